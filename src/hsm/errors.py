@@ -1,0 +1,13 @@
+"""Exceptions raised for bad input. Each message is one line meant for a person."""
+
+
+class HSMError(Exception):
+    """Base class of every error this package raises on purpose."""
+
+
+class InputError(HSMError, ValueError):
+    """The caller gave invalid input (text, room, options, paths)."""
+
+
+class RoomError(InputError):
+    """A room description is unreadable or geometrically invalid."""
