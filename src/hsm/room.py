@@ -37,7 +37,7 @@ ON_WALL_TOL = 0.02
 class Opening(BaseModel):
     """A door or window on a wall."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
     id: str = ""
     kind: Literal["door", "window"] = "door"
@@ -84,7 +84,7 @@ class Wall:
 class Room(BaseModel):
     """A room: boundary polygon in XZ, height, doors and windows."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
     vertices: list[tuple[float, float]]
     height: float = 2.7

@@ -27,7 +27,7 @@ Level = Literal["floor", "wall", "ceiling", "small"]
 
 
 class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
 
 class Transform(_Model):

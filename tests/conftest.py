@@ -1,0 +1,23 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO.parent / "shared"
+
+
+@pytest.fixture(scope="session")
+def shared_dir() -> Path:
+    if not SHARED.is_dir():
+        pytest.skip("../shared is not available")
+    return SHARED
+
+
+@pytest.fixture(scope="session")
+def bedroom_scene():
+    import hsm
+
+    return hsm.generate("A bedroom with a double bed against the wall, two nightstands, a wardrobe, a desk with "
+                        "an office chair, a rug, a painting, a ceiling lamp and a table lamp on the desk.", seed=3)
