@@ -13,7 +13,7 @@ from typing import Optional
 
 import typer
 
-from .errors import HSMError
+from .errors import HSMError, InputError
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="HSM: text -> dense, physically valid 3D indoor scenes (offline by default).")
@@ -32,20 +32,36 @@ def generate(
     out: Path = typer.Option(..., "-o", "--out", help="Output folder (created; existing files are replaced)."),
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same scene."),
     room: Optional[Path] = typer.Option(None, "--room", help="Room JSON: vertices, height, doors, windows."),
+    backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or openai."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`)."),
+    no_motifs: bool = typer.Option(False, "--no-motifs", help="Ablation: place objects one by one."),
+    no_solver: bool = typer.Option(False, "--no-solver", help="Ablation: keep the initial placements."),
+    no_optimizer: bool = typer.Option(False, "--no-optimizer", help="Ablation: skip the spatial optimiser."),
+    no_wall_ceiling: bool = typer.Option(False, "--no-wall-ceiling", help="Ablation: floor and small objects only."),
+    no_extra: bool = typer.Option(False, "--no-extra", help="Ablation: no occupancy-driven extra objects."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
 ) -> None:
-    """Generate a scene and write OUT/scene.json, OUT/scene.glb and OUT/top.png."""
+    """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
     from .export import write_outputs
     from .io import check_output_dir
-    from .pipeline import generate as run, validate_text
+    from .logs import capture_log
+    from .pipeline import GenerateOptions, generate as run, validate_text
+    from .progress import stage_display
     from .room import load_room
 
     try:
         validate_text(text)
         check_output_dir(out)
         room_obj = load_room(room) if room is not None else None
-        scene = run(text, room=room_obj, seed=seed)
-        paths = write_outputs(scene, out)
+        if assets is not None and not assets.exists():
+            raise InputError(f"asset catalogue not found: {assets}")
+        options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
+                                  use_motifs=not no_motifs, use_solver=not no_solver,
+                                  use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
+                                  extra_objects=not no_extra)
+        with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
+            scene = run(text, room=room_obj, seed=seed, options=options, progress=progress)
+        paths = write_outputs(scene, out, extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:
         _fail(str(e))
         return

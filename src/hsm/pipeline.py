@@ -8,6 +8,7 @@ live in :mod:`hsm.export`; nothing here touches the file system.
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,15 +32,27 @@ MAX_TEXT = 20_000
 
 @dataclass
 class GenerateOptions:
-    """Options of one generation run (part of the scene's identity: same options + seed = same scene)."""
+    """Options of one generation run (part of the scene's identity: same options + seed = same scene).
+
+    The ``use_*`` switches mirror the paper's ablations.
+    """
 
     backend: str = "rules"
+    """Planner backend: ``rules`` (offline default) or ``openai`` (any OpenAI-compatible endpoint)."""
+    assets_catalog: str | None = None
+    """Asset-pack catalogue to retrieve from before falling back to procedural assets."""
+    use_motifs: bool = True
+    use_solver: bool = True
+    use_optimizer: bool = True
     wall_and_ceiling: bool = True
+    extra_objects: bool = True
     small_objects: bool = True
 
     def as_dict(self) -> dict:
-        return {"backend": self.backend, "wall_and_ceiling": self.wall_and_ceiling,
-                "small_objects": self.small_objects}
+        return dict(self.__dict__)
+
+
+ProgressFn = Callable[[str], None]
 
 
 @dataclass
@@ -70,26 +83,37 @@ def validate_text(text: str) -> str:
 
 
 def generate(text: str, room: Room | None = None, seed: int = 0, options: GenerateOptions | None = None,
-             planner: Planner | None = None, assets: AssetLibrary | None = None) -> Scene:
+             planner: Planner | None = None, assets: AssetLibrary | None = None,
+             progress: ProgressFn | None = None) -> Scene:
     """Generate a scene for ``text`` (and optionally a fixed ``room``).
 
     Deterministic: the same inputs, options and seed give the same scene.
+    ``progress`` is called with the name of each stage as it starts.
     """
     text = validate_text(text)
     options = options or GenerateOptions()
     planner = planner or get_planner(options.backend)
     assets = assets or AssetLibrary()
+    step = progress or (lambda _name: None)
+
+    step("plan")
     plan = planner.decompose(text)
     log.info("plan: room type %s, %d requirements", plan.room_type, len(plan.objects))
     if room is None:
+        step("room")
         room = planner.room_boundary(text, plan, seed)
+    log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
+             room.height)
     b = _Build(room=room)
     b.regions.append(floor_region(room))
+    step("floor")
     _place_floor(b, plan, assets, seed)
     if options.wall_and_ceiling:
         b.regions.extend(wall_regions(room))
         b.regions.append(ceiling_region(room))
+        step("walls")
         _place_wall(b, plan, assets, seed)
+        step("ceiling")
         _place_ceiling(b, plan, assets, seed)
     else:
         for r in plan.objects:
@@ -97,7 +121,11 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
                 b.report.add_unplaced(name=r.name, requested=r.amount, level=r.kind, stage="options",
                                       reason="wall and ceiling levels are disabled", requirement_id=r.id)
     if options.small_objects:
+        step("small objects")
         _place_small(b, plan, assets, seed)
+    for u in b.report.unplaced:
+        log.warning("not placed: %s x%d [%s] %s", u.name, u.requested - u.placed, u.stage, u.reason)
+    log.info("scene: %d objects, %d not placed", len(b.objects), sum(u.requested - u.placed for u in b.report.unplaced))
     return Scene(text=text, seed=seed, options=options.as_dict(), room=room, objects=b.objects, motifs=b.motifs,
                  regions=b.regions, report=b.report)
 

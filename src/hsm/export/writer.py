@@ -15,13 +15,18 @@ from .glb import scene_to_glb
 from .topdown import render_top_down
 
 
-def write_outputs(scene: Scene, out_dir: str | Path, assets: AssetLibrary | None = None) -> dict[str, Path]:
-    """Write ``scene.json``, ``scene.glb`` and ``top.png`` into ``out_dir``; return their paths."""
+def write_outputs(scene: Scene, out_dir: str | Path, assets: AssetLibrary | None = None,
+                  extra_files: dict[str, bytes] | None = None) -> dict[str, Path]:
+    """Write ``scene.json``, ``scene.glb``, ``top.png`` (and ``extra_files``) into ``out_dir``.
+
+    Returns the written paths by file name.
+    """
     out = check_output_dir(out_dir)
     blobs = {
         "scene.json": scene.to_json().encode("utf-8"),
         "scene.glb": scene_to_glb(scene, assets),
         "top.png": render_top_down(scene),
+        **(extra_files or {}),
     }
     out.mkdir(parents=True, exist_ok=True)
     return {name: atomic_write_bytes(out / name, data) for name, data in blobs.items()}
