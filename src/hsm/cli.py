@@ -98,6 +98,44 @@ def plan(
         typer.echo(f"  #{r.subject} {r.relation} {'' if r.target is None else '#' + str(r.target)}")
 
 
+@app.command()
+def batch(
+    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"seed\"?, \"room\"?} per line."),
+    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/."),
+    workers: int = typer.Option(1, "--workers", "-j", min=1, help="Local worker processes."),
+) -> None:
+    """Generate many scenes; jobs already done with the same inputs are skipped (cached)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from .batch import read_jobs, run_jobs
+    from .io import atomic_write_text, check_output_dir
+
+    try:
+        jobs = read_jobs(jobs_file)
+        check_output_dir(out)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    out.mkdir(parents=True, exist_ok=True)
+    executor = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
+    results = []
+    try:
+        for r in run_jobs(jobs, out, executor):
+            results.append(r)
+            typer.echo(f"{r.id}: {r.status}" + (f" ({r.error})" if r.error else
+                                                 f" {r.objects} objects, {r.unplaced} not placed, {r.seconds:.1f} s"
+                                                 if r.status == "done" else ""))
+    finally:
+        if executor is not None:
+            executor.shutdown()
+    results.sort(key=lambda r: r.id)
+    atomic_write_text(out / "batch_summary.jsonl", "".join(r.model_dump_json() + "\n" for r in results))
+    failed = [r for r in results if r.status == "failed"]
+    typer.echo(f"{len(results) - len(failed)} of {len(results)} jobs ok; summary in {out / 'batch_summary.jsonl'}")
+    if failed:
+        raise typer.Exit(1)
+
+
 def main() -> None:
     try:
         app()
