@@ -1,0 +1,59 @@
+from __future__ import annotations
+
+from typing import Annotated
+
+from pydantic import Field
+
+from ..arrangement import Arrangement, place
+from ..registry import Count, Gap, Item, MAX_COUNT, motif
+
+PerSide = Annotated[list[Annotated[int, Field(ge=0, le=MAX_COUNT)]], Field(min_length=4, max_length=4)]
+
+_SIDES = ("front", "back", "left", "right")
+_YAW = {"front": 180.0, "back": 0.0, "left": -90.0, "right": 90.0}
+
+
+def split_count(count: int, width: float, depth: float) -> list[int]:
+    """Copies per side ``[front (+Z), back (-Z), left (+X), right (-X)]``, proportional to side length."""
+    lengths = [width, width, depth, depth]
+    n = [0, 0, 0, 0]
+    for _ in range(count):
+        k = max(range(4), key=lambda i: (lengths[i] / (n[i] + 1), -i))
+        n[k] += 1
+    return n
+
+
+@motif(unique_types=(2, 2))
+def rectangular_perimeter(center: Item, item: Item, count: Count = 4, clearance: Gap = 0.1,
+                          per_side: PerSide | None = None) -> Arrangement:
+    """Place copies of `item` around the four sides of a rectangular `center`, each facing the centre's side.
+
+    Arguments:
+      center: the central rectangular object (e.g. "dining table", "rug").
+      item: the surrounding object (e.g. "dining chair"); its front points straight at the side it stands at.
+      count: total number of copies, 1..50; split over the sides in proportion to their length
+        (long sides first) unless `per_side` is given.
+      clearance: free distance in metres between the centre's side and each copy's bounding box.
+      per_side: optional copies per side [front (+Z), back (-Z), left (+X), right (-X)]; must sum to `count`.
+    Copies on one side are evenly spaced along it (spread wider than the side if they do not fit).
+    Example: "a rectangular table with eight dining chairs around it"
+      -> rectangular_perimeter(center="dining table", item="dining chair", count=8)
+    """
+    cw, _, cd = center.dims
+    iw, _, idp = item.dims
+    if per_side is not None and sum(per_side) != count:
+        raise ValueError(f"rectangular_perimeter(): argument 'per_side' must sum to count={count} "
+                         f"(got {per_side}, sum {sum(per_side)})")
+    n = list(per_side) if per_side is not None else split_count(count, cw, cd)
+    members = [place(center, (0.0, 0.0, 0.0))]
+    for side, k in zip(_SIDES, n):
+        if k == 0:
+            continue
+        length = cw if side in ("front", "back") else cd
+        step = max(length / k, iw + 0.02)
+        off = (cd if side in ("front", "back") else cw) / 2 + clearance + idp / 2
+        for i in range(k):
+            u = (i - (k - 1) / 2) * step
+            pos = {"front": (u, off), "back": (-u, -off), "left": (off, -u), "right": (-off, u)}[side]
+            members.append(place(item, (pos[0], 0.0, pos[1]), _YAW[side]))
+    return Arrangement("rectangular_perimeter", members)
