@@ -82,6 +82,33 @@ def plan(
         typer.echo(f"  #{r.subject} {r.relation} {'' if r.target is None else '#' + str(r.target)}")
 
 
+@app.command()
+def motif(
+    text: str = typer.Argument(..., help="Motif description, e.g. 'a stack of five books'."),
+    out: Path = typer.Option(..., "-o", "--out", help="Output folder (created; existing files are replaced)."),
+    seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same motif."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
+) -> None:
+    """Build one scene motif and write OUT/motif.json, OUT/motif.glb and OUT/views.png."""
+    from .io import check_output_dir
+    from .motifs.generate import generate_motif, write_motif_outputs
+
+    try:
+        check_output_dir(out)
+        result = generate_motif(text, seed=seed)
+        paths = write_motif_outputs(result, out)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    if not quiet:
+        rec = result.record
+        typer.echo(f"{len(rec.objects)} objects: {rec.call}; wrote {', '.join(str(p) for p in paths.values())}")
+        for w in rec.report.warnings:
+            typer.echo(f"  warning: {w}")
+        for u in rec.report.unplaced:
+            typer.echo(f"  not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}")
+
+
 def main() -> None:
     try:
         app()

@@ -76,7 +76,7 @@ def _text(v: Any) -> str:
         return json.dumps(v.label)
     if isinstance(v, MotifCall):
         return v.to_text()
-    if isinstance(v, str):
+    if isinstance(v, (str, list)):
         return json.dumps(v)
     return repr(v)
 

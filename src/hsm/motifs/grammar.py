@@ -1,0 +1,291 @@
+"""Rule-based decomposition of a motif description into a :class:`HierarchyNode` tree.
+
+Covers the phrasings of SceneMotifCoder's descriptions and the paper's
+examples, compositionally: single-type patterns ("a stack of five books",
+"a horizontal row of three wall hooks", "a 2x3 grid of paintings on a wall",
+"a letter H made of plates"), binary relations between two phrases ("X on top
+of Y", "X left of Y", "X in front of Y", "X next to Y", "X facing Y",
+"N X around a round Y", "X and Y on each side of Z") where each side may be
+itself a phrase, and attachments ("Y with N X around it", "P with a glass in
+front", "a bed with nightstands on each side"). Anything else raises
+:class:`hsm.errors.InputError` with a one-line reason.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+from .. import categories as cats
+from ..errors import InputError
+from .hierarchy import HierarchyNode
+
+NUMBERS = {"a": 1, "an": 1, "one": 1, "single": 1, "two": 2, "pair of": 2, "a pair of": 2, "three": 3, "four": 4,
+           "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12,
+           "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "twenty": 20, "several": 3,
+           "some": 3, "a few": 3}
+_NUM = r"(?:\d+|a pair of|pair of|a few|" + "|".join(sorted((k for k in NUMBERS if " " not in k), key=len, reverse=True)) + r")"
+_SHAPES = {"round", "circular", "rectangular", "rectangle", "square", "oval", "large", "small", "big", "little",
+           "tall", "short", "long"}
+_SEATING = {"chair", "dining_chair", "office_chair", "armchair", "stool", "bar_stool", "sofa", "bench", "recliner",
+            "loveseat"}
+_TABLES = {"desk", "table", "dining_table", "coffee_table", "side_table", "console_table", "kitchen_island",
+           "l_shaped_desk", "piano", "tv_stand"}
+
+FONT = {  # 5 rows x 3 columns, "#" = object
+    "A": [".#.", "#.#", "###", "#.#", "#.#"], "B": ["##.", "#.#", "##.", "#.#", "##."],
+    "C": [".##", "#..", "#..", "#..", ".##"], "D": ["##.", "#.#", "#.#", "#.#", "##."],
+    "E": ["###", "#..", "##.", "#..", "###"], "F": ["###", "#..", "##.", "#..", "#.."],
+    "G": [".##", "#..", "#.#", "#.#", ".##"], "H": ["#.#", "#.#", "###", "#.#", "#.#"],
+    "I": ["###", ".#.", ".#.", ".#.", "###"], "J": ["..#", "..#", "..#", "#.#", ".#."],
+    "K": ["#.#", "#.#", "##.", "#.#", "#.#"], "L": ["#..", "#..", "#..", "#..", "###"],
+    "M": ["#.#", "###", "###", "#.#", "#.#"], "N": ["#.#", "###", "###", "###", "#.#"],
+    "O": [".#.", "#.#", "#.#", "#.#", ".#."], "P": ["##.", "#.#", "##.", "#..", "#.."],
+    "Q": [".#.", "#.#", "#.#", "##.", ".##"], "R": ["##.", "#.#", "##.", "#.#", "#.#"],
+    "S": [".##", "#..", ".#.", "..#", "##."], "T": ["###", ".#.", ".#.", ".#.", ".#."],
+    "U": ["#.#", "#.#", "#.#", "#.#", "###"], "V": ["#.#", "#.#", "#.#", "#.#", ".#."],
+    "W": ["#.#", "#.#", "###", "###", "#.#"], "X": ["#.#", "#.#", ".#.", "#.#", "#.#"],
+    "Y": ["#.#", "#.#", ".#.", ".#.", ".#."], "Z": ["###", "..#", ".#.", "#..", "###"],
+}
+
+
+def parse_description(text: str) -> HierarchyNode:
+    """The motif hierarchy of a description such as "a stack of five books" (see module doc)."""
+    if not isinstance(text, str) or not text.strip():
+        raise InputError("the motif description is empty")
+    if len(text) > 500:
+        raise InputError(f"the motif description is too long ({len(text)} characters, at most 500)")
+    t = _clean(text)
+    node = _phrase(t, wall=_is_wall_text(t))
+    if node.type == "object":
+        if (node.amount or 1) == 1:
+            raise InputError(f"no arrangement in {text.strip()!r}: describe how objects are arranged "
+                             f"(e.g. 'a stack of five books', 'a lamp left of a vase')")
+        node = HierarchyNode(type="row", description=t, elements=[node])
+    node.description = text.strip()
+    return node
+
+
+def _clean(text: str) -> str:
+    t = text.lower().strip().rstrip(".!")
+    t = re.sub(r"[,;]", " ", t)
+    t = re.sub(r"\s+", " ", t)
+    t = re.sub(r"\b(evenly spaced|neatly|placed|arranged|positioned|standing|set)\b", " ", t)
+    return re.sub(r"\s+", " ", t).strip()
+
+
+def _is_wall_text(t: str) -> bool:
+    return bool(re.search(r"\b(on|along|against) (a|the) wall\b|\bwall[- ]mounted\b|\bhanging\b", t))
+
+
+def _strip_wall(t: str) -> str:
+    return re.sub(r"\s*\b(on|along|against) (a|the) wall\b", "", t).strip()
+
+
+# --- phrases -----------------------------------------------------------------------------
+
+_ATTACH = [
+    (r"(?:circularly )?(?:around|surrounding) (?:it|them)", "around"),
+    (r"on (?:each|either|both) sides?(?: of (?:it|them))?", "each_side"),
+    (r"in front(?: of (?:it|them))?", "front"),
+    (r"behind(?: (?:it|them))?|at the back", "behind"),
+    (r"on top(?: of (?:it|them))?", "top"),
+    (r"(?:to|on) the left(?: of (?:it|them))?|on its left", "left"),
+    (r"(?:to|on) the right(?: of (?:it|them))?|on its right", "right"),
+    (r"next to (?:it|them)|beside (?:it|them)|nearby|alongside", "next"),
+]
+_BINARY = [
+    (r" on each side of | on either side of | on both sides of ", "each_side_of"),
+    (r" circularly surrounding | surrounding | around ", "around"),
+    (r" on top of ", "top"),
+    (r" (?:to the )?left of ", "left"),
+    (r" (?:to the )?right of ", "right"),
+    (r" in front of ", "front"),
+    (r" behind ", "behind"),
+    (r" next to | beside ", "next"),
+    (r" facing ", "facing"),
+    (r" on ", "top"),
+]
+
+
+def _phrase(t: str, wall: bool) -> HierarchyNode:
+    t = _strip_wall(t.strip())
+    # attachments: "HEAD with TAIL REL"
+    for m in reversed(list(re.finditer(r" with ", t))):
+        head, tail = t[:m.start()], t[m.end():]
+        for pat, rel in _ATTACH:
+            mm = re.fullmatch(rf"(.+?) (?:{pat})", tail)
+            if mm:
+                return _relate(rel, _phrase(head, wall), _phrase(mm.group(1), wall), t)
+    for pat, rel in _BINARY:
+        m = re.search(pat, t)
+        if m and m.start() > 0:
+            left, right = t[:m.start()], t[m.end():]
+            return _binary(rel, left, right, t, wall)
+    single = _single(t, wall)
+    if single is not None:
+        return single
+    return _objects(t)
+
+
+def _binary(rel: str, left: str, right: str, t: str, wall: bool) -> HierarchyNode:
+    if rel == "each_side_of":
+        parts = re.split(r" and ", left)
+        center = _phrase(right, wall)
+        sides = [_objects(p) for p in parts]
+        return _relate("each_side", center, sides[0] if len(sides) == 1 else sides, t)
+    a, b = _phrase(left, wall), _phrase(right, wall)
+    return _relate({"top": "top", "left": "left", "right": "right", "front": "front", "behind": "behind",
+                    "next": "next", "facing": "facing", "around": "around"}[rel], b, a, t)
+
+
+def _relate(rel: str, ref: HierarchyNode, other, t: str) -> HierarchyNode:
+    """Motif for ``other`` placed by relation ``rel`` relative to ``ref`` (the primary)."""
+    if isinstance(other, list):
+        if len(other) > 2:
+            raise InputError(f"on_each_side takes at most two side objects, got {len(other)} in {t!r}")
+        return HierarchyNode(type="on_each_side", description=t, elements=[ref, *other])
+    if rel == "around":
+        cat = _category(ref)
+        rect = cat is not None and (cat.name in ("dining_table", "rug", "bed", "coffee_table", "desk", "counter",
+                                                 "pool_table", "ping_pong_table", "kitchen_island"))
+        shape = ref.params.pop("_shape", None) if ref.type == "object" else None
+        if shape in ("rectangular", "rectangle", "square", "oval"):
+            rect = True
+        elif shape in ("round", "circular"):
+            rect = False
+        if other.type == "object" and other.params.pop("_plural", False):
+            other = other.model_copy(update={"amount": 4})
+        return HierarchyNode(type="rectangular_perimeter" if rect else "surround", description=t,
+                             elements=[_obj_only(ref), other])
+    if rel == "each_side":
+        cat = _category(ref)
+        if cat is not None and cat.name in ("bed", "bunk_bed") and other.type == "object":
+            return HierarchyNode(type="bed_setup", description=t, elements=[ref, other])
+        if other.type == "object" and (other.amount or 1) > 2:
+            raise InputError(f"'on each side' places one or two objects, got {other.amount} in {t!r}")
+        return HierarchyNode(type="on_each_side", description=t, elements=[ref, _one(other)])
+    if rel == "top":
+        return HierarchyNode(type="on_top", description=t, elements=[ref, other])
+    if rel == "left":
+        return HierarchyNode(type="left_of", description=t, elements=[ref, other])
+    if rel == "right":
+        return HierarchyNode(type="left_of", description=t, elements=[other, ref])
+    if rel == "behind":
+        return HierarchyNode(type="in_front_of", description=t, elements=[other, ref])
+    if rel == "facing":
+        return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
+    if rel == "front":
+        rc, oc = _category(ref), _category(other)
+        if rc is not None and oc is not None and rc.name in _TABLES and oc.name in _SEATING:
+            return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
+        return HierarchyNode(type="in_front_of", description=t, elements=[ref, other])
+    return HierarchyNode(type="next_to", description=t, elements=[ref, other])
+
+
+def _one(n: HierarchyNode) -> HierarchyNode:
+    return n.model_copy(update={"amount": 1}) if n.type == "object" else n
+
+
+def _obj_only(n: HierarchyNode) -> HierarchyNode:
+    if n.type == "object":
+        n.params.pop("_shape", None)
+    return n
+
+
+def _category(n: HierarchyNode):
+    return cats.lookup(n.description)[0] if n.type == "object" else None
+
+
+_SINGLE = re.compile(
+    rf"^(?:a |an )?(?:(?P<orient>horizontal|vertical) )?(?:(?P<r>\d+) ?x ?(?P<c>\d+) )?"
+    rf"(?:(?P<shape>rectangle|rectangular|square) )?(?P<kind>stack|pile|row|line|column|pyramid|grid)"
+    rf" of (?:(?P<n>{_NUM}) )?(?P<what>.+)$")
+
+
+def _single(t: str, wall: bool) -> HierarchyNode | None:
+    m = re.fullmatch(r"(?:a |an |the )?letter (?P<ch>[a-z]) (?:made of|made out of|formed by|of) (?P<what>.+)", t)
+    if m:
+        obj = _objects(m.group("what"))
+        mask = FONT[m.group("ch").upper()]
+        n = sum(r.count("#") for r in mask)
+        return HierarchyNode(type="grid", description=t, elements=[obj.model_copy(update={"amount": n})],
+                             params={"rows": len(mask), "cols": len(mask[0]), "mask": mask})
+    m = re.fullmatch(rf"(?P<n>{_NUM}) (?P<what>.+?) (?P<kind>stacked(?: up)?(?: on top of each other)?|"
+                     rf"in a (?:horizontal |vertical )?(?:row|line|column|pile|stack|grid)|piled(?: up)?|"
+                     rf"vertically aligned|side by side)", t)
+    if m:
+        k = m.group("kind")
+        kind = ("stack" if "stack" in k else "pile" if "pile" in k else "grid" if "grid" in k else
+                "column" if ("column" in k or "vertical" in k) else "row")
+        return _make_single(kind, "vertical" if "vertical" in k else None, None, m.group("n"), m.group("what"), t, wall)
+    m = _SINGLE.match(_strip_wall(t))
+    if not m:
+        return None
+    rc = (int(m.group("r")), int(m.group("c"))) if m.group("r") else None
+    return _make_single(m.group("kind"), m.group("orient"), rc, m.group("n"), m.group("what"), t, wall)
+
+
+def _make_single(kind: str, orient: str | None, rc, n: str | None, what: str, t: str, wall: bool) -> HierarchyNode:
+    obj = _objects(_strip_wall(what) if n is None else f"{n} {_strip_wall(what)}")
+    count = obj.amount or 1
+    if rc is not None:
+        count = rc[0] * rc[1]
+    cat = _category(obj)
+    walled = wall or (cat is not None and cat.kind == "wall") or "wall" in obj.description
+    one = obj.model_copy(update={"amount": count})
+    if kind == "stack":
+        return HierarchyNode(type="stack", description=t, elements=[one])
+    if kind == "pile":
+        return HierarchyNode(type="pile", description=t, elements=[one])
+    if kind == "pyramid":
+        return HierarchyNode(type="pyramid", description=t, elements=[one])
+    if kind == "grid":
+        r, c = rc if rc else _factor(count)
+        typ = "wall_grid" if (orient == "vertical" or walled) else "grid"
+        return HierarchyNode(type=typ, description=t, elements=[one],
+                             params={"rows": r, "cols": c})
+    if kind == "column" or orient == "vertical":
+        return HierarchyNode(type="wall_vertical_column" if walled or orient == "vertical" else "stack",
+                             description=t, elements=[one])
+    return HierarchyNode(type="wall_horizontal_row" if walled else "row", description=t, elements=[one])
+
+
+def _factor(n: int) -> tuple[int, int]:
+    """Rows x columns closest to square with rows * cols == n (rows <= cols)."""
+    r = int(math.isqrt(n))
+    while n % r:
+        r -= 1
+    return r, n // r
+
+
+def _objects(t: str) -> HierarchyNode:
+    """One object phrase: optional count word, adjectives, a (plural) noun."""
+    t = _strip_wall(t.strip())
+    t = re.sub(r"^(?:the|some of the)\s+", "", t)
+    m = re.match(rf"^({_NUM})\s+(.+)$", t)
+    amount, rest = 1, t
+    plural = False
+    if m:
+        word = m.group(1)
+        amount = int(word) if word.isdigit() else NUMBERS[word]
+        rest = m.group(2)
+    rest = re.sub(r"\b(of|made of)\b.*$", "", rest).strip() if not re.search(r"\bcup of\b", rest) else rest
+    words = [w for w in re.split(r"\s+", rest) if w]
+    shape = next((w for w in words if w in _SHAPES), None)
+    words = [w for w in words if w not in _SHAPES] or words
+    if not words or not all(re.fullmatch(r"[a-z][a-z'\-]*", w) for w in words):
+        raise InputError(f"cannot read an object name in {t!r}")
+    if len(words) > 4:
+        raise InputError(f"cannot understand {t!r}: expected an object such as 'a book' or 'three chairs'")
+    if not m and cats.singular(words[-1]) != words[-1] and not words[-1].endswith("ss"):
+        amount, plural = 2, True
+    words[-1] = cats.singular(words[-1])
+    if words[-1] == "wineglass":
+        words[-1:] = ["wine", "glass"]
+    if amount < 1 or amount > 50:
+        raise InputError(f"count {amount} in {t!r} is out of range (1..50)")
+    params = {"_shape": shape} if shape else {}
+    if plural:
+        params["_plural"] = True
+    return HierarchyNode(type="object", description=" ".join(words), amount=amount, params=params)
