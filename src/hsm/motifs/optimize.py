@@ -39,14 +39,21 @@ def _translate(arr: Arrangement, i: int, v: np.ndarray) -> None:
 
 
 def penetration(a: trimesh.Trimesh, b: trimesh.Trimesh) -> float:
-    """Deepest contact depth between two meshes in metres (0 when they do not touch), from python-fcl."""
+    """Deepest contact depth between two meshes in metres (0 when they do not touch), from python-fcl.
+
+    Bounded by the thickness of the overlap of the two bounding boxes, so
+    face-to-face contact (boxes that only touch) counts as 0.
+    """
+    overlap = float((np.minimum(a.bounds[1], b.bounds[1]) - np.maximum(a.bounds[0], b.bounds[0])).min())
+    if overlap <= TOUCH_TOL:
+        return 0.0
     mgr = CollisionManager()
     mgr.add_object("a", a)
     mgr.add_object("b", b)
     hit, data = mgr.in_collision_internal(return_data=True)
     if not hit:
         return 0.0
-    return max([float(d.depth) for d in data] + [TOUCH_TOL * 1.01])
+    return min(overlap, max([float(d.depth) for d in data] + [TOUCH_TOL * 1.01]))
 
 
 def collides(a: trimesh.Trimesh, b: trimesh.Trimesh) -> bool:
@@ -107,11 +114,13 @@ def _separation(fixed: trimesh.Trimesh, mover: trimesh.Trimesh, d: np.ndarray) -
     mgr.add_object("mover", mover)
 
     def hit(t: float) -> bool:
+        lo_b, hi_b = mover.bounds[0] + d * t, mover.bounds[1] + d * t
+        if float((np.minimum(fixed.bounds[1], hi_b) - np.maximum(fixed.bounds[0], lo_b)).min()) <= TOUCH_TOL:
+            return False
         m = np.eye(4)
         m[:3, 3] = d * t
         mgr.set_transform("mover", m)
-        ok, data = mgr.in_collision_internal(return_data=True)
-        return ok and max([float(c.depth) for c in data] + [TOUCH_TOL * 1.01]) > TOUCH_TOL
+        return bool(mgr.in_collision_internal())
 
     lo, hi = 0.0, 0.005
     while hit(hi):
@@ -145,7 +154,9 @@ def _settle_touching(arr: Arrangement) -> None:
 
 
 def _xz_overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    return bool(a[0, 0] < b[1, 0] and b[0, 0] < a[1, 0] and a[0, 2] < b[1, 2] and b[0, 2] < a[1, 2])
+    """Bounding boxes overlap in X and Z by more than :data:`TOUCH_TOL` (side contact does not count)."""
+    return bool(min(a[1, 0], b[1, 0]) - max(a[0, 0], b[0, 0]) > TOUCH_TOL and
+                min(a[1, 2], b[1, 2]) - max(a[0, 2], b[0, 2]) > TOUCH_TOL)
 
 
 def drop_distance(mover: trimesh.Trimesh, below: list[trimesh.Trimesh]) -> float:
@@ -161,7 +172,7 @@ def drop_distance(mover: trimesh.Trimesh, below: list[trimesh.Trimesh]) -> float
 
 def _drop(arr: Arrangement, i: int, settled: list[int]) -> None:
     mesh = arr.member_mesh(i)
-    below = [arr.member_mesh(k) for k in settled]
+    below = [m for m in (arr.member_mesh(k) for k in settled) if _xz_overlap(m.bounds, mesh.bounds)]
     d = drop_distance(mesh, below)
     step = d - EPS if below or d > EPS else d
     if mesh.bounds[0, 1] - step < 0:
