@@ -107,3 +107,11 @@ def test_huge_object_totals_are_rejected_before_building():
     call = parse_call('row(obj=grid(obj="cup", rows=50, cols=50), count=50)')
     with pytest.raises(MotifCallError, match="more than the limit of 200"):
         Builder(optimize=False).build(call)
+
+
+def test_huge_object_sizes_are_rejected():
+    from hsm.motifs.build import Builder, ObjectSpec
+
+    b = Builder(objects={"book": ObjectSpec("book", dims=(100.0, 0.2, 0.2))}, optimize=False)
+    with pytest.raises(MotifCallError, match="implausible size"):
+        b.build(parse_call('stack(obj="book", count=2)', objects=["book"]))

@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
+from trimesh.collision import CollisionManager
+
 from hsm.conventions import RIGHT, front_vector
 from hsm.motifs import registry
 from hsm.motifs.arrangement import Arrangement
@@ -58,11 +60,17 @@ def check_common(arr: Arrangement, expected: int) -> None:
 
 
 def check_resting(arr: Arrangement) -> None:
-    """Every member rests on the member below or on the base plane: free fall under 2 mm."""
+    """Every member rests on the member below or on the base plane: free fall under 2 mm (embree rays), and
+    a member off the floor is within 2 mm of a member below it (python-fcl distance, an independent check)."""
     items = world(arr)
     for k, (_, _, m) in enumerate(items):
         others = [o for j, (_, _, o) in enumerate(items) if j != k and o.bounds[0, 1] < m.bounds[0, 1] - 1e-6]
         assert drop_distance(m, others) < 2e-3
+        if m.bounds[0, 1] > 2e-3:
+            mgr = CollisionManager()
+            for j, o in enumerate(others):
+                mgr.add_object(str(j), o)
+            assert mgr.min_distance_single(m) < 2e-3
 
 
 def poses(arr: Arrangement):
@@ -315,3 +323,6 @@ def test_nested_motif_as_argument_and_scene_records():
     for leaf, mat in arr.world_leaves():
         np.testing.assert_allclose(objs[leaf.object_id].transform.matrix(), mat, atol=1e-7)
     assert arr.footprint().area > 0
+    tree = arr.to_tree()
+    assert [m["motif"] for m in tree["members"]] == ["stack", "row"]
+    assert len(tree["members"][0]["members"]) == 3 and "local" in tree["members"][0]["members"][0]

@@ -211,6 +211,25 @@ class Arrangement:
                          object_ids=[m.object_id for m in self.members if isinstance(m, Leaf)],
                          description=self.description)
 
+    def to_tree(self) -> dict[str, Any]:
+        """JSON-able tree: every node and leaf with its local pose in its parent's frame, plus this node's
+        bounding box and XZ footprint in its own frame."""
+        if self.node_id is None:
+            self.assign_ids()
+        lo, hi = self.bounds()
+        members = []
+        for m in self.members:
+            pose = {"position": list(m.pose.position), "yaw_deg": m.pose.yaw_deg}
+            if isinstance(m, Leaf):
+                members.append({"object_id": m.object_id, "label": m.label, "category": m.category,
+                                "dimensions": list(m.dims), "local": pose})
+            else:
+                members.append({**m.to_tree(), "local": pose})
+        return {"id": self.node_id, "motif": self.motif, "args": self.args,
+                "bbox_min": [float(v) for v in lo], "bbox_max": [float(v) for v in hi],
+                "footprint": [[float(x), float(z)] for x, z in list(self.footprint().exterior.coords)[:-1]],
+                "members": members}
+
     def to_scene_objects(self, origin: np.ndarray | None = None) -> list[SceneObject]:
         """One :class:`SceneObject` per leaf, placed by ``origin`` (4×4, default identity) ∘ its motif transform."""
         if self.node_id is None:

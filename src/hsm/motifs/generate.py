@@ -46,6 +46,8 @@ class SceneMotifRecord(BaseModel):
     """Canonical call text of the root motif (nested calls inline)."""
     call_json: dict[str, Any]
     motif: MotifNode
+    tree: dict[str, Any]
+    """The arrangement tree with every member's local pose (see :meth:`Arrangement.to_tree`)."""
     objects: list[SceneObject]
     """Leaves in the motif frame (pivot = footprint centre at the origin, floor y = 0)."""
     bbox_min: tuple[float, float, float]
@@ -93,7 +95,7 @@ def generate_motif(description: str, planner: MotifPlanner | None = None, seed: 
     lo, hi = arr.bounds()
     fp = [tuple(float(v) for v in p) for p in np.asarray(arr.footprint().exterior.coords)[:-1]]
     rec = SceneMotifRecord(description=description, seed=seed, planner=planner.name, hierarchy=hierarchy,
-                           call=call.to_text(), call_json=call.to_json(), motif=arr.to_motif_node(),
+                           call=call.to_text(), call_json=call.to_json(), motif=arr.to_motif_node(), tree=arr.to_tree(),
                            objects=arr.to_scene_objects(), bbox_min=tuple(float(v) for v in lo),
                            bbox_max=tuple(float(v) for v in hi), footprint=fp, hierarchy_validation=hval,
                            visual_validation=vis, max_penetration_m=pen, report=report)

@@ -62,8 +62,10 @@ def render_views(arr: Arrangement, size: int = 320) -> Image.Image:
     scale = float((hi - lo).max()) / size
     light = np.array([0.3, 0.8, 0.5])
     light /= np.linalg.norm(light)
-    top = _render(mesh, (0, 2), np.array([0.0, -1.0, 0.0]), False, lo, scale, (size, size), light)
-    front = _render(mesh, (0, 1), np.array([0.0, 0.0, -1.0]), True, lo, scale, (size, size), light)
+    top = _render(mesh, (0, 2), np.array([0.0, -1.0, 0.0]), False, _centred(lo, hi, (0, 2), scale, size), scale,
+                  (size, size), light)
+    front = _render(mesh, (0, 1), np.array([0.0, 0.0, -1.0]), True, _centred(lo, hi, (0, 1), scale, size), scale,
+                    (size, size), light)
     canvas = Image.new("RGB", (2 * size + 10, size + 18), BACKGROUND)
     canvas.paste(Image.fromarray(top), (0, 18))
     canvas.paste(Image.fromarray(front), (size + 10, 18))
@@ -72,6 +74,14 @@ def render_views(arr: Arrangement, size: int = 320) -> Image.Image:
     d.text((size + 14, 3), "front (seen from +Z, +Y up)", fill=(0, 0, 0))
     d.line([(size + 5, 0), (size + 5, size + 18)], fill=(180, 180, 180))
     return canvas
+
+
+def _centred(lo: np.ndarray, hi: np.ndarray, axes: tuple[int, int], scale: float, size: int) -> np.ndarray:
+    """Lower corner that centres the content of ``axes`` in a ``size``-pixel panel at ``scale`` metres/pixel."""
+    out = lo.copy()
+    for a in axes:
+        out[a] = (lo[a] + hi[a]) / 2 - size * scale / 2
+    return out
 
 
 def views_png(arr: Arrangement, size: int = 320) -> bytes:
