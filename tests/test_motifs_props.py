@@ -13,12 +13,12 @@ from trimesh.collision import CollisionManager
 from hsm.conventions import RIGHT, front_vector
 from hsm.motifs import registry
 from hsm.motifs.arrangement import Arrangement
-from hsm.motifs.build import Builder
+from hsm.motifs.build import Builder, estimate_objects
 from hsm.motifs.calls import parse_call
 from hsm.motifs.generate import max_penetration
 from hsm.motifs.optimize import drop_distance
 
-PROPS = settings(max_examples=6, deadline=None, derandomize=True,
+PROPS = settings(max_examples=10, deadline=None, derandomize=True,
                  suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 SMALL = st.sampled_from(["book", "plate", "bowl", "cup", "box", "towel", "laptop", "tray"])
@@ -28,8 +28,10 @@ GAP = st.floats(min_value=0.0, max_value=0.3, allow_nan=False)
 
 
 def build(text: str) -> Arrangement:
-    arr = Builder(seed=0).build(parse_call(text))
+    call = parse_call(text)
+    arr = Builder(seed=0).build(call)
     arr.assign_ids()
+    assert arr.count() == estimate_objects(call)  # the pre-build limit check counts exactly
     return arr
 
 
@@ -326,3 +328,42 @@ def test_nested_motif_as_argument_and_scene_records():
     tree = arr.to_tree()
     assert [m["motif"] for m in tree["members"]] == ["stack", "row"]
     assert len(tree["members"][0]["members"]) == 3 and "local" in tree["members"][0]["members"][0]
+
+
+# --- random nested trees --------------------------------------------------------------------
+
+INNER = st.one_of(
+    st.builds(lambda o, n: f'stack(obj="{o}", count={n})', SMALL, st.integers(1, 3)),
+    st.builds(lambda o, n: f'row(obj="{o}", count={n})', SMALL, st.integers(1, 3)),
+    st.builds(lambda o, r, c: f'grid(obj="{o}", rows={r}, cols={c})', SMALL, st.integers(1, 2), st.integers(1, 2)),
+    st.builds(lambda o, n: f'pile(obj="{o}", count={n})', SMALL, st.integers(1, 3)),
+    SMALL.map(lambda o: f'"{o}"'),
+)
+OUTER = st.sampled_from(["left_of(primary={a}, secondary={b})", "in_front_of(primary={a}, secondary={b})",
+                         "next_to(primary={a}, secondary={b}, side=\"left\")", "on_each_side(primary={a}, secondary={b})",
+                         "face_to_face(primary={a}, secondary={b})", "on_top(primary={a}, secondary={b})",
+                         "surround(center={a}, item={b}, count=3)"])
+
+
+@settings(PROPS, max_examples=30)
+@given(outer=OUTER, a=INNER, b=INNER, turn=st.floats(-180, 180))
+def test_random_nested_trees(outer, a, b, turn):
+    text = outer.format(a=a, b=b)
+    arr = build(text)
+    check_common(arr, estimate_objects(parse_call(text)))
+    assert poses(arr) == poses(build(text))
+    if arr.touching:
+        check_resting(arr)
+    # each child arrangement is a rigid unit: its internal relations equal those of the child built alone
+    for member, src in zip(arr.members, (a, b)):
+        if isinstance(member, Arrangement):
+            alone = [m for _, m in build(src).world_leaves()]
+            inside = [m for _, m in member.world_leaves()]
+            for x, y in zip(alone, inside):
+                np.testing.assert_allclose(np.linalg.inv(alone[0]) @ x, np.linalg.inv(inside[0]) @ y, atol=1e-9)
+    # and rotating the whole tree about its pivot keeps every relation too
+    spun = Arrangement("row", [arr.rotated(turn)])
+    got = [m for _, m in spun.world_leaves()]
+    ref = [m for _, m in arr.world_leaves()]
+    for x, y in zip(ref, got):
+        np.testing.assert_allclose(np.linalg.inv(ref[0]) @ x, np.linalg.inv(got[0]) @ y, atol=1e-9)
