@@ -39,6 +39,14 @@ DEV = Path(__file__).resolve().parents[1] / ".." / "shared" / "prompts" / "motif
     ("a pyramid of six boxes", 'pyramid(obj="box", count=6)'),
     ("a bookshelf next to a sofa", 'next_to(primary="sofa", secondary="bookshelf")'),
     ("a sofa with two side tables on each side", 'on_each_side(primary="sofa", secondary="side table")'),
+    ("A sofa in front of a coffee table, with two side tables on each side of the sofa.",
+     'face_to_face(primary="coffee table", secondary=on_each_side(primary="sofa", secondary="side table"))'),
+    ("a desk with a lamp on the left and a chair in front",
+     'face_to_face(primary=left_of(primary="desk", secondary="lamp"), secondary="chair")'),
+    ("a plate with a knife and a fork on each side", 'on_each_side(primary="plate", secondary="knife", tertiary="fork")'),
+    ("three cups stacked", 'stack(obj="cup", count=3)'),
+    ("a vase behind a candle", 'in_front_of(primary="vase", secondary="candle")'),
+    ("a chair facing a desk", 'face_to_face(primary="desk", secondary="chair")'),
 ])
 def test_grammar_to_call(text, call):
     h = parse_description(text)
@@ -48,7 +56,8 @@ def test_grammar_to_call(text, call):
 
 
 @pytest.mark.parametrize("text", ["", "a book", "the quick brown fox jumps over a lazy dog named rex today",
-                                  "a stack of 500 books"])
+                                  "a stack of 500 books", "a table with four chairs around it and",
+                                  "a stack of books; import os"])
 def test_grammar_rejects_with_one_line(text):
     with pytest.raises(InputError) as e:
         parse_description(text)

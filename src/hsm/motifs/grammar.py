@@ -55,6 +55,11 @@ def parse_description(text: str) -> HierarchyNode:
         raise InputError("the motif description is empty")
     if len(text) > 500:
         raise InputError(f"the motif description is too long ({len(text)} characters, at most 500)")
+    odd = re.search(r"[^a-zA-Z0-9 ,.;:!'\-\s]", text)
+    if odd or ";" in text:
+        ch = odd.group(0) if odd else ";"
+        raise InputError(f"unexpected character {ch!r} in the motif description; use plain words such as "
+                         f"'a stack of five books'")
     t = _clean(text)
     node = _phrase(t, wall=_is_wall_text(t))
     if node.type == "object":
@@ -94,6 +99,16 @@ _ATTACH = [
     (r"(?:to|on) the right(?: of (?:it|them))?|on its right", "right"),
     (r"next to (?:it|them)|beside (?:it|them)|nearby|alongside", "next"),
 ]
+_ATTACH_OF = [
+    (r"on (?:each|either|both) sides? of", "each_side"),
+    (r"(?:circularly )?(?:around|surrounding)", "around"),
+    (r"in front of", "front"),
+    (r"behind", "behind"),
+    (r"on top of", "top"),
+    (r"(?:to|on) the left of|left of", "left"),
+    (r"(?:to|on) the right of|right of", "right"),
+    (r"next to|beside", "next"),
+]
 _BINARY = [
     (r" on each side of | on either side of | on both sides of ", "each_side_of"),
     (r" circularly surrounding | surrounding | around ", "around"),
@@ -113,10 +128,23 @@ def _phrase(t: str, wall: bool) -> HierarchyNode:
     # attachments: "HEAD with TAIL REL"
     for m in reversed(list(re.finditer(r" with ", t))):
         head, tail = t[:m.start()], t[m.end():]
-        for pat, rel in _ATTACH:
-            mm = re.fullmatch(rf"(.+?) (?:{pat})", tail)
-            if mm:
-                return _relate(rel, _phrase(head, wall), _phrase(mm.group(1), wall), t)
+        for pat, rel in _ATTACH_OF:  # "... with two side tables on each side of the sofa": attach to that object
+            mm = re.fullmatch(rf"(.+?) (?:{pat}) (?:the|it|them|a|an) (.+)", tail)
+            if mm and mm.group(2) not in ("it", "them"):
+                head_node = _phrase(head, wall)
+                target = _objects(mm.group(2)).description
+                if _replace_object(head_node, target, lambda ref, _r=rel, _o=mm.group(1): _relate(
+                        _r, ref, _phrase(_o, wall), tail)):
+                    head_node.description = t
+                    return head_node
+        parts = _attachments(tail)
+        if parts:
+            node = _phrase(head, wall)
+            for rel, what in parts:  # "with a lamp on the left and a chair in front": nest in order
+                sides = re.split(r" and ", what) if rel == "each_side" else [what]
+                other = _phrase(what, wall) if len(sides) == 1 else [_objects(x) for x in sides]
+                node = _relate(rel, node, other, t)
+            return node
     for pat, rel in _BINARY:
         m = re.search(pat, t)
         if m and m.start() > 0:
@@ -126,6 +154,33 @@ def _phrase(t: str, wall: bool) -> HierarchyNode:
     if single is not None:
         return single
     return _objects(t)
+
+
+def _attachments(tail: str) -> list[tuple[str, str]] | None:
+    """``[(relation, phrase), ...]`` when ``tail`` is one or more ``and``-joined parts each ending in a relation."""
+    split = re.split(r" and (?=(?:a|an|the|one|two|three|four|five|six|\d+) )", tail)
+    for pieces in ([split] if len(split) > 1 else []) + [[tail]]:
+        out = []
+        for piece in pieces:
+            rel = next(((r, mm.group(1)) for pat, r in _ATTACH if (mm := re.fullmatch(rf"(.+?) (?:{pat})", piece))),
+                       None)
+            if rel is None:
+                break
+            out.append(rel)
+        else:
+            return out
+    return None
+
+
+def _replace_object(node: HierarchyNode, label: str, make) -> bool:
+    """Replace the first object element labelled ``label`` in ``node``'s tree by ``make(element)``."""
+    for k, e in enumerate(node.elements):
+        if e.type == "object" and e.description == label:
+            node.elements[k] = make(e)
+            return True
+        if e.type != "object" and _replace_object(e, label, make):
+            return True
+    return False
 
 
 def _binary(rel: str, left: str, right: str, t: str, wall: bool) -> HierarchyNode:
@@ -176,11 +231,18 @@ def _relate(rel: str, ref: HierarchyNode, other, t: str) -> HierarchyNode:
     if rel == "facing":
         return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
     if rel == "front":
-        rc, oc = _category(ref), _category(other)
+        rc, oc = _category(_first_object(ref)), _category(other)
         if rc is not None and oc is not None and rc.name in _TABLES and oc.name in _SEATING:
             return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
         return HierarchyNode(type="in_front_of", description=t, elements=[ref, other])
     return HierarchyNode(type="next_to", description=t, elements=[ref, other])
+
+
+def _first_object(n: HierarchyNode) -> HierarchyNode:
+    """The primary object of a subtree (following the first element down)."""
+    while n.type != "object" and n.elements:
+        n = n.elements[0]
+    return n
 
 
 def _one(n: HierarchyNode) -> HierarchyNode:
@@ -276,6 +338,12 @@ def _objects(t: str) -> HierarchyNode:
     words = [w for w in words if w not in _SHAPES] or words
     if not words or not all(re.fullmatch(r"[a-z][a-z'\-]*", w) for w in words):
         raise InputError(f"cannot read an object name in {t!r}")
+    stop = {"it", "them", "and", "or", "with", "the", "of", "to", "on", "in", "at", "is", "are", "a", "an", "by",
+            "from", "each", "around", "behind", "next", "beside", "facing", "surrounding"}
+    bad = [w for w in words if w in stop]
+    if bad:
+        raise InputError(f"cannot read an object name in {t!r} (unexpected word {bad[0]!r}); describe the "
+                         f"arrangement like 'four chairs around a round table'")
     if len(words) > 4:
         raise InputError(f"cannot understand {t!r}: expected an object such as 'a book' or 'three chairs'")
     if not m and cats.singular(words[-1]) != words[-1] and not words[-1].endswith("ss"):
