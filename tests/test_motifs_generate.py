@@ -16,8 +16,8 @@ from hsm.errors import InputError
 from hsm.motifs.calls import parse_call
 from hsm.motifs.generate import generate_motif, write_motif_outputs
 from hsm.motifs.grammar import parse_description
-from hsm.motifs.hierarchy import (ArrangementChoice, HierarchyNode, MotifPlanner, RuleMotifPlanner, node_to_call,
-                                  validate_hierarchy)
+from hsm.motifs.hierarchy import (ArrangementChoice, HierarchyNode, MotifCallAnswer, MotifPlanner, RuleMotifPlanner,
+                                  node_to_call, parse_model_json, validate_hierarchy)
 
 DEV = Path(__file__).resolve().parents[1] / ".." / "shared" / "prompts" / "motifs_dev.jsonl"
 
@@ -151,3 +151,65 @@ def test_cli_motif(tmp_path):
     assert {p.name for p in out.iterdir()} == {"motif.json", "motif.glb", "views.png"}
     bad = CliRunner().invoke(app, ["motif", "a book", "-o", str(tmp_path / "x")])
     assert bad.exit_code == 2 and "error:" in bad.output and not (tmp_path / "x").exists()
+
+
+class _JsonModel(RuleMotifPlanner):
+    """A VLM stand-in whose hierarchy and calls arrive as JSON text (the paper's answer formats)."""
+
+    name = "json-model"
+    HIERARCHY = """```json
+    {"type": "in_front_of", "description": "A coffee table in front of a sofa with side tables",
+     "elements": [
+       {"type": "object", "amount": 1, "description": "coffee table"},
+       {"type": "on_each_side", "description": "A sofa with two side tables on each side of it",
+        "elements": [{"type": "object", "amount": 1, "description": "sofa"},
+                     {"type": "object", "amount": 2, "description": "side table"}]}]}
+    ```"""
+
+    def object_counts(self, description):
+        return {"coffee table": 1, "sofa": 1, "side table": 2}
+
+    def identify_primary(self, description, objects):
+        return parse_model_json('{"rationale": "seating", "motif_type": "on_each_side", "description": '
+                                '"a sofa with side tables", "objects": {"sofa": 1, "side table": 2}, '
+                                '"constraint_check": 2}', ArrangementChoice)
+
+    def identify_remaining(self, description, primary, remaining):
+        return [ArrangementChoice(motif_type="in_front_of", description="coffee table in front",
+                                  objects={"coffee table": 1}, constraint_check=2)]
+
+    def compose(self, description, primary, secondary):
+        return parse_model_json(self.HIERARCHY, HierarchyNode)
+
+    def validate_hierarchy(self, description, hierarchy):
+        return validate_hierarchy(hierarchy, self.object_counts(description))
+
+    def motif_call(self, node, child_calls, feedback=None):
+        if node.type == "on_each_side":
+            return MotifCallAnswer(call='{"motif": "on_each_side", "args": {"primary": "sofa", '
+                                        '"secondary": "side table", "gap": 0.05}}')
+        return MotifCallAnswer(call=f'in_front_of(primary={child_calls[0]}, secondary="coffee table", gap=0.4, '
+                                    f'face_primary=True)')
+
+
+def test_model_planner_json_answers_give_the_same_kind_of_motif():
+    r = generate_motif("a sofa with side tables and a coffee table in front", planner=_JsonModel())
+    rec = r.record
+    assert rec.planner == "json-model" and rec.hierarchy.type == "in_front_of"
+    assert sorted(o.category for o in rec.objects) == ["coffee_table", "side_table", "side_table", "sofa"]
+    assert rec.call.startswith('in_front_of(primary=on_each_side(primary="sofa", secondary="side table"')
+    assert rec.max_penetration_m <= 1e-3 and rec.visual_validation.passed
+
+
+def test_parse_model_json_errors_are_one_line():
+    with pytest.raises(InputError, match="not valid JSON"):
+        parse_model_json("{nope", HierarchyNode)
+    with pytest.raises(InputError, match="amount"):
+        parse_model_json('{"type": "object", "description": "book", "amount": 1000}', HierarchyNode)
+
+
+def test_motif_definitions_cover_every_motif():
+    from hsm.motifs.registry import motif_definitions, names
+
+    text = motif_definitions()
+    assert all(f"`{n}`" in text for n in names())

@@ -118,6 +118,34 @@ class MotifPlanner(Protocol):
     def validate_views(self, description: str, png: bytes, facts: dict[str, Any]) -> VisualValidation: ...
 
 
+def parse_model_json(text: str, model: type[BaseModel]):
+    """Parse a model's JSON answer (optionally inside a ```json fence) into ``model``; one-line errors.
+
+    Raises :class:`hsm.errors.InputError` whose message can be fed back to the model.
+    """
+    import json
+    import re
+
+    from pydantic import ValidationError
+
+    from ..errors import InputError
+
+    if not isinstance(text, str) or len(text) > 50_000:
+        raise InputError("the answer must be a JSON text of at most 50000 characters")
+    m = re.search(r"```(?:json)?\s*(.*?)```", text, flags=re.S)
+    body = (m.group(1) if m else text).strip()
+    try:
+        data = json.loads(body)
+    except json.JSONDecodeError as e:
+        raise InputError(f"the answer is not valid JSON: {e.msg} at character {e.pos}") from None
+    try:
+        return model.model_validate(data)
+    except ValidationError as e:
+        err = e.errors()[0]
+        where = ".".join(str(x) for x in err["loc"]) or "answer"
+        raise InputError(f"invalid {model.__name__}: {where}: {err['msg']}") from None
+
+
 # --- rule-based implementation -------------------------------------------------------
 
 def validate_hierarchy(hierarchy: HierarchyNode, expected: dict[str, int] | None = None) -> HierarchyValidation:

@@ -131,6 +131,26 @@ def describe_library() -> str:
     return "\n\n".join(f"{get(n).signature_text()}\n{get(n).doc}" for n in names())
 
 
+def motif_definitions() -> str:
+    """The motif catalogue for the decomposition prompt (the paper's ``motifs`` block): grouped by the number of
+    unique object types, each with its description, example and constraints."""
+    groups: dict[tuple[int, int], list[str]] = {}
+    for n in names():
+        p = get(n)
+        lines = p.doc.splitlines()
+        example = next((ln.split("Example:", 1)[1].split("->")[0].strip() for ln in lines if "Example:" in ln), "")
+        lo, hi = p.unique_types
+        types = f"{lo} unique object type{'s' if hi > 1 else ''}" if lo == hi else f"{lo} to {hi} unique object types"
+        extra = " Requires wall placement." if p.wall else ""
+        groups.setdefault(p.unique_types, []).append(
+            f"  `{n}`:\n    Description: {lines[0]}\n    Example: {example}\n    Constraints: {types}.{extra}")
+    out = []
+    for key in sorted(groups):
+        out.append(f"### Motifs for {key[0]}" + (f"-{key[1]}" if key[1] != key[0] else "") + " unique object type(s)")
+        out.extend(groups[key])
+    return "\n".join(out)
+
+
 def _type_text(p: Param) -> str:
     ann = p.annotation
     base = typing.get_args(ann)[0] if typing.get_origin(ann) is Annotated else ann
