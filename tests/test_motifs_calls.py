@@ -5,6 +5,9 @@ from __future__ import annotations
 import pytest
 
 from hsm.motifs import registry
+from hsm.motifs.arrangement import Arrangement, place
+from hsm.motifs.build import build_call
+from hsm.motifs.registry import _REGISTRY, Count, Item, motif
 from hsm.motifs.calls import MotifCall, MotifCallError, ObjectRef, parse_call
 
 
@@ -115,3 +118,27 @@ def test_huge_object_sizes_are_rejected():
     b = Builder(objects={"book": ObjectSpec("book", dims=(100.0, 0.2, 0.2))}, optimize=False)
     with pytest.raises(MotifCallError, match="implausible size"):
         b.build(parse_call('stack(obj="book", count=2)', objects=["book"]))
+
+
+def test_adding_a_motif_is_one_registered_function():
+    @motif(unique_types=(1, 1))
+    def diagonal(obj: Item, count: Count = 2) -> Arrangement:
+        """Copies of `obj` along the X = Z diagonal, touching at corners.
+
+        Arguments:
+          obj: the object label.
+          count: number of copies, 1..50.
+        Example: "two boxes on a diagonal" -> diagonal(obj="box", count=2)
+        """
+        w, _, d = obj.dims
+        return Arrangement("diagonal", [place(obj, (k * w, 0.0, k * d)) for k in range(count)])
+
+    try:
+        assert "diagonal" in registry.names()
+        assert "diagonal(obj: object, count: int (>= 1, <= 50) = 2)" in registry.describe_library()
+        arr, _ = build_call('diagonal(obj="box", count=3)')
+        assert arr.count() == 3
+        with pytest.raises(MotifCallError, match="argument 'count'"):
+            parse_call('diagonal(obj="box", count=0)')
+    finally:
+        del _REGISTRY["diagonal"]
