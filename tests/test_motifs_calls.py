@@ -69,6 +69,8 @@ def test_negative_literals_and_lists():
     ('stack(obj="book", count=2.5)', "argument 'count'"),
     ('stack(obj="book", count=True)', "argument 'count'"),
     ('stack(obj="book", gap=1e9)', "argument 'gap'"),
+    ('{"motif": "stack", "args": {"obj": "book", "gap": NaN}}', "must be a finite number"),
+    ('{"motif": "on_top", "args": {"primary": "book", "secondary": "cup", "offset_x": -Infinity}}', "finite"),
     ('stack(obj="book", colour="red")', "has no argument 'colour'"),
     ('stack(count=3)', "missing the required argument 'obj'"),
     ('stack("book", obj="book")', "both by position and by name"),

@@ -12,6 +12,7 @@ is shown (:func:`describe_library`). Adding a motif = adding one module under
 from __future__ import annotations
 
 import inspect
+import math
 import typing
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -75,6 +76,9 @@ class MotifProgram:
     def validate_value(self, name: str, value: Any) -> Any:
         """Check one value argument; raises ``ValueError`` with a model-readable message."""
         p = self.param(name)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"{self.name}(): argument {name!r} must be a finite number (got {value!r}); "
+                             f"expected {_type_text(p)}")
         try:
             return p.adapter.validate_python(value, strict=True)
         except ValidationError as e:
