@@ -32,6 +32,9 @@ def build(text: str) -> Arrangement:
     arr = Builder(seed=0).build(call)
     arr.assign_ids()
     assert arr.count() == estimate_objects(call)  # the pre-build limit check counts exactly
+    again = Builder(seed=0).build(parse_call(text))
+    again.assign_ids()
+    assert poses(again) == poses(arr)  # deterministic, for every motif and every generated call
     return arr
 
 
