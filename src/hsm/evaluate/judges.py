@@ -1,0 +1,123 @@
+"""Local, rule-based stand-ins for the VLM steps of SceneEval (no network, no weights).
+
+SceneEval asks GPT-4o three classification questions; here each is a table
+or a rule, so results are deterministic ("SceneEval-geometry + local judge",
+not GPT-4o-comparable):
+
+* :func:`support_type` — what an object rests on: ``ground`` (or ``object``,
+  treated identically by SUP), ``wall`` or ``ceiling``; from the category's
+  kind in :mod:`hsm.categories` (wall art, mirrors, TVs, shelves → wall;
+  pendant lights, fans, ceiling lamps → ceiling; everything else → ground).
+* :func:`functional_sides` — the sides of an object that must stay reachable
+  (ACC), a subset of ``front, back, left, right`` in SceneEval's default pose
+  (front = the asset front; "left" = local −X, "right" = local +X).
+* :func:`match_category` — which annotated target category an object is (CNT
+  and everything built on it), through category names, synonyms, ancestors
+  (``dining_chair`` counts as a ``chair``) and the requested name of a
+  substituted asset.
+"""
+
+from __future__ import annotations
+
+from .. import categories as cats
+from ..scene import SceneObject
+from .geometry import object_kind
+
+ALL_SIDES = ("front", "back", "left", "right")
+_SIDES: dict[str, tuple[str, ...]] = {
+    "bed": ("front", "left", "right"), "bunk_bed": ("left", "right"), "crib": ("left", "right"),
+    "sofa": ("front",), "loveseat": ("front",), "sectional_sofa": ("front",), "armchair": ("front",),
+    "recliner": ("front",), "bench": ("front", "back"), "bean_bag": ("front",),
+    "chair": ALL_SIDES, "dining_chair": ALL_SIDES, "office_chair": ALL_SIDES, "stool": ALL_SIDES,
+    "bar_stool": ALL_SIDES,
+    "desk": ("front",), "l_shaped_desk": ("front",), "table": ALL_SIDES, "dining_table": ALL_SIDES,
+    "coffee_table": ("front", "back"), "side_table": ("front",), "console_table": ("front",),
+    "kitchen_island": ALL_SIDES, "counter": ("front",), "pool_table": ALL_SIDES, "ping_pong_table": ALL_SIDES,
+    "nightstand": ("front",), "dresser": ("front",), "wardrobe": ("front",), "cabinet": ("front",),
+    "sideboard": ("front",), "tv_stand": ("front",), "bookshelf": ("front",), "shelving_unit": ("front",),
+    "filing_cabinet": ("front",), "toy_chest": ("front",), "shoe_rack": ("front",), "coat_rack": ("front",),
+    "towel_rack": ("front",), "bathtub": ("front",), "shower": ("front",), "toilet": ("front",),
+    "sink": ("front",), "refrigerator": ("front",), "stove": ("front",), "dishwasher": ("front",),
+    "washing_machine": ("front",), "piano": ("front",), "treadmill": ("back",), "exercise_bike": ("left", "right"),
+    "easel": ("front",), "play_tent": ("front",),
+}
+"""Functional sides per category, modelled on SceneEval's prompt (bed F/L/R; desk, sofa, wardrobe F;
+chairs all four; small, wall and ceiling items none)."""
+
+
+def support_type(category: str, level: str = "floor") -> str:
+    """``ground``, ``object``, ``wall`` or ``ceiling`` for SUP's gravity direction."""
+    kind = object_kind(category, level)
+    if kind == "wall":
+        return "wall"
+    if kind == "ceiling":
+        return "ceiling"
+    return "object" if kind == "small" else "ground"
+
+
+def functional_sides(category: str, level: str = "floor") -> tuple[str, ...]:
+    """Sides that must stay reachable; empty for small, wall, ceiling and flat items."""
+    if category in _SIDES:
+        return _SIDES[category]
+    cat = _closest(category)
+    while cat is not None:
+        if cat.name in _SIDES:
+            return _SIDES[cat.name]
+        cat = cats.get(cat.parent) if cat.parent and cat.parent in cats.names() else None
+    return ()
+
+
+def _closest(name: str) -> cats.Category | None:
+    try:
+        return cats.get(name)
+    except KeyError:
+        return cats.lookup(name)[0]
+
+
+def ancestors(category: str) -> list[str]:
+    """The category and its broader categories, nearest first."""
+    out: list[str] = []
+    cat = _closest(category)
+    while cat is not None and cat.name not in out:
+        out.append(cat.name)
+        cat = cats.get(cat.parent) if cat.parent and cat.parent in cats.names() else None
+    return out or [category]
+
+
+def target_category(target: str) -> str:
+    """Canonical category of an annotation's target name (``tv_stand`` -> ``tv_stand``, ``bookcase`` -> ``bookshelf``)."""
+    cat, _ = cats.lookup(target.replace("_", " "))
+    return cat.name if cat is not None else cats.normalize(target).replace(" ", "_")
+
+
+def match_category(obj: SceneObject, targets: list[str]) -> str | None:
+    """The annotated target an object counts as, or ``None``.
+
+    Preference: the exact requested name (a substituted asset keeps the name it
+    was asked for), then the target named exactly like the object's category,
+    then a target of the object's category family named in its description,
+    then the target whose canonical category is the object's own, then the nearest ancestor (a ``dining_chair`` counts as ``chair`` only
+    when no closer target exists). Ties go to the target listed first.
+    """
+    if not targets:
+        return None
+    norm = {t: cats.normalize(t).replace(" ", "_") for t in targets}
+    wanted = obj.asset.substituted_from
+    if wanted:
+        w = cats.normalize(wanted).replace(" ", "_")
+        for t in targets:
+            if norm[t] == w:
+                return t
+    chain = ancestors(obj.category)
+    desc = " " + cats.normalize(obj.description) + " "
+    for t in targets:
+        if norm[t] == obj.category:
+            return t
+    for t in targets:
+        if target_category(t) in chain and f" {norm[t].replace('_', ' ')} " in desc:
+            return t
+    for depth, name in enumerate(chain):
+        for t in targets:
+            if target_category(t) == name:
+                return t
+    return None
