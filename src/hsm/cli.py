@@ -82,6 +82,53 @@ def plan(
         typer.echo(f"  #{r.subject} {r.relation} {'' if r.target is None else '#' + str(r.target)}")
 
 
+@app.command("export-sceneeval")
+def export_sceneeval(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="Output folder: input/<METHOD>/scene_<ID>.json and assets/."),
+    scene_id: int = typer.Option(0, "--scene-id", help="SceneEval-500 row of this scene (names scene_<ID>.json)."),
+    method: str = typer.Option("HSM", "--method", help="Method folder name under input/."),
+) -> None:
+    """Export a scene in SceneEval's format (Z-up sceneState + one GLB and data.json per asset)."""
+    from .export.sceneeval import load_scene_dir, write_sceneeval
+
+    try:
+        paths = write_sceneeval(load_scene_dir(scene_dir), out, method=method, scene_id=scene_id)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    n_assets = sum(p.name == "data.json" for p in paths.values())
+    typer.echo(f"wrote {out / 'input' / method / f'scene_{scene_id}.json'} and {n_assets} assets under "
+               f"{out / 'assets'}")
+
+
+@app.command("eval")
+def eval_cmd(
+    scene_dirs: list[Path] = typer.Argument(..., help="Scene folders written by `hsm generate`."),
+    annotations: Optional[Path] = typer.Option(None, "--annotations", help="JSONL fidelity annotations "
+                                               "(dev_scenes.jsonl format); matched by folder name or text."),
+    as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON instead of a table."),
+    summary: Optional[Path] = typer.Option(None, "-o", "--out", help="Also write the summary JSON to this file."),
+) -> None:
+    """Compute SceneEval-style metrics; writes SCENE_DIR/eval.json for each scene and prints a table."""
+    from .evaluate.runner import check_scene_dirs, evaluate_dirs, format_table
+    from .io import atomic_write_text
+
+    try:
+        check_scene_dirs(scene_dirs)
+        if summary is not None and summary.is_dir():
+            raise HSMError(f"--out {summary} is a directory; give a file name")
+        report = evaluate_dirs(scene_dirs, annotations)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    data = report.as_dict()
+    text = json.dumps(data, indent=1, allow_nan=False)
+    if summary is not None:
+        atomic_write_text(summary, text + "\n")
+    typer.echo(text if as_json else format_table(report))
+
+
 def main() -> None:
     try:
         app()

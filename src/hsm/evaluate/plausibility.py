@@ -278,17 +278,19 @@ def _architecture(es: EvalScene) -> list[trimesh.Trimesh]:
 def support(es: EvalScene, seed: int = SEED) -> tuple[dict[str, bool], dict[str, str]]:
     rng = np.random.default_rng(seed)
     arch = _architecture(es)
-    meshes = [o.mesh for o in es.objects] + arch
-    owner = np.concatenate([np.full(len(m.faces), i if i < len(es.objects) else -1)
-                            for i, m in enumerate(meshes)]) if meshes else np.zeros(0, dtype=int)
-    full = trimesh.util.concatenate(meshes)
+    bounds = np.array([o.mesh.bounds for o in es.objects]) if es.objects else np.zeros((0, 2, 3))
+    reach = SUP_LIFT + SUP_CONTACT + 0.005
     supported, types = {}, {}
     for i, o in enumerate(es.objects):
         kind = support_type(o.category, o.obj.level)
         types[o.id] = kind
         g = _gravity(o, kind)
         origins = _ray_origins(o.mesh, g, rng) - g * SUP_LIFT
-        contact = _contacts(full, owner, i, origins, g)
+        # only meshes whose box comes within reach of this object's box can hold a contact
+        lo, hi = bounds[i, 0] - reach, bounds[i, 1] + reach
+        near = [es.objects[j].mesh for j in range(len(es.objects))
+                if j != i and np.all(bounds[j, 0] <= hi) and np.all(lo <= bounds[j, 1])]
+        contact = _contacts(trimesh.util.concatenate(near + arch), origins, g)
         if kind in ("wall", "ceiling"):
             supported[o.id] = len(contact) > 0
         else:
@@ -296,21 +298,14 @@ def support(es: EvalScene, seed: int = SEED) -> tuple[dict[str, bool], dict[str,
     return supported, types
 
 
-def _contacts(full: trimesh.Trimesh, owner: np.ndarray, self_index: int, origins: np.ndarray,
-              g: np.ndarray) -> np.ndarray:
-    """Hit points within :data:`SUP_CONTACT` of their origin, nearest hit on anything but the object itself."""
+def _contacts(target: trimesh.Trimesh, origins: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """First hits along ``g`` that lie within :data:`SUP_CONTACT` of their origin."""
     dirs = np.tile(g, (len(origins), 1))
-    locs, ray, tri = full.ray.intersects_location(origins, dirs, multiple_hits=True)
-    keep = owner[tri] != self_index
-    locs, ray = locs[keep], ray[keep]
+    locs, ray, _ = target.ray.intersects_location(origins, dirs, multiple_hits=False)
     if not len(ray):
         return np.zeros((0, 3))
     dist = np.einsum("ij,ij->i", locs - origins[ray], dirs[ray])
-    best = np.full(len(origins), np.inf)
-    np.minimum.at(best, ray, dist)
-    first = dist <= best[ray] + 1e-12
-    hit = first & (dist <= SUP_CONTACT) & (dist >= -SUP_CONTACT)
-    return locs[hit]
+    return locs[dist <= SUP_CONTACT]
 
 
 def _stable(contacts: np.ndarray, centroid: np.ndarray, g: np.ndarray) -> bool:
