@@ -135,12 +135,28 @@ def object_kind(category: str, level: str) -> str:
         return cat.kind if cat is not None else level
 
 
+def object_mesh(assets: AssetLibrary, obj: SceneObject) -> trimesh.Trimesh:
+    """The asset mesh of ``obj`` in its own frame, with extent ``obj.dimensions``.
+
+    ``AssetLibrary.mesh_for`` caches by asset reference only, so two objects with
+    the same reference but different sizes would share the first one's mesh; a
+    mesh whose extent disagrees with the object's dimensions is rebuilt with an
+    empty library.
+    """
+    mesh = assets.mesh_for(obj.asset, obj.dimensions)
+    if not np.allclose(mesh.extents, obj.dimensions, atol=1e-4):
+        fresh = type(assets)().mesh_for(obj.asset, obj.dimensions)
+        if np.allclose(fresh.extents, obj.dimensions, atol=1e-4):
+            return fresh
+    return mesh
+
+
 def build_eval_scene(scene: Scene, assets: AssetLibrary | None = None) -> EvalScene:
     """World meshes for every object of ``scene`` (rebuilt from the asset library)."""
     assets = assets or AssetLibrary()
     out = []
     for obj in scene.objects:
-        local = assets.mesh_for(obj.asset, obj.dimensions)
+        local = object_mesh(assets, obj)
         world = local.copy()
         world.apply_transform(obj.transform.matrix())
         lb = np.asarray(local.bounds, dtype=float) * np.asarray(obj.transform.scale, dtype=float)

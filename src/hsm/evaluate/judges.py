@@ -10,7 +10,8 @@ not GPT-4o-comparable):
   pendant lights, fans, ceiling lamps → ceiling; everything else → ground).
 * :func:`functional_sides` — the sides of an object that must stay reachable
   (ACC), a subset of ``front, back, left, right`` in SceneEval's default pose
-  (front = the asset front; "left" = local −X, "right" = local +X).
+  (front = the asset front; "left" = local −X and "right" = local +X, i.e. as
+  seen by someone facing the object's front).
 * :func:`match_category` — which annotated target category an object is (CNT
   and everything built on it), through category names, synonyms, ancestors
   (``dining_chair`` counts as a ``chair``) and the requested name of a
@@ -96,8 +97,9 @@ def match_category(obj: SceneObject, targets: list[str]) -> str | None:
     Preference: the exact requested name (a substituted asset keeps the name it
     was asked for), then the target named exactly like the object's category,
     then a target of the object's category family named in its description,
-    then the target whose canonical category is the object's own, then the nearest ancestor (a ``dining_chair`` counts as ``chair`` only
-    when no closer target exists). Ties go to the target listed first.
+    then the target whose canonical category is the object's own, then the
+    nearest ancestor (a ``dining_chair`` counts as ``chair`` only when no
+    closer target exists). Ties go to the target listed first.
     """
     if not targets:
         return None

@@ -39,6 +39,10 @@ SUP — support
     within 1 cm is a contact. Wall and ceiling objects need one contact; ground
     and object types need ≥ 4 contacts (≥ 3 distinct) whose convex hull contains
     the projection of the object's centroid. Reported as the share of objects.
+DOOR — opening clearance (extra; SceneEval's Opening Clearance, not in HSM's table)
+    A box in front of each door on the room side, as deep and as wide as the
+    door; its occlusion is the share of its area covered by the footprints of
+    objects whose bottom is below the door top. A door is blocked above 50 %.
 """
 
 from __future__ import annotations
@@ -73,6 +77,7 @@ SUP_MIN_PER_FACE = 32
 SUP_DENSITY = 256.0
 SUP_MAX_SAMPLES = 100_000
 SEED = 42
+DOOR_BLOCKED = 0.5
 
 
 @dataclass
@@ -88,6 +93,8 @@ class PlausibilityResult:
     nav_components: int = 0
     access: dict[str, float] = field(default_factory=dict)
     """Object id -> best-side accessibility in [0, 1], or −1 without functional sides."""
+    door_occlusion: dict[str, float] = field(default_factory=dict)
+    """Door id -> covered share of its clearance box, in [0, 1]."""
 
     @property
     def col_objects(self) -> float:
@@ -113,12 +120,13 @@ class PlausibilityResult:
     def summary(self) -> dict:
         return {"n_objects": self.n_objects, "COL_ob": self.col_objects, "COL_sc": self.scene_in_collision,
                 "SUP": self.sup, "NAV": self.nav, "ACC": self.acc, "OOB": self.oob_objects,
-                "n_acc_scored": sum(v >= 0 for v in self.access.values())}
+                "n_acc_scored": sum(v >= 0 for v in self.access.values()),
+                "doors_blocked": sorted(k for k, v in self.door_occlusion.items() if v > DOOR_BLOCKED)}
 
     def details(self) -> dict:
         return {"collisions": self.collisions, "in_bound_ratio": self.oob, "supported": self.supported,
                 "support_type": self.support_types, "nav_components": self.nav_components,
-                "accessibility": self.access}
+                "accessibility": self.access, "door_occlusion": self.door_occlusion}
 
 
 # --- COL ---------------------------------------------------------------------------
@@ -319,6 +327,23 @@ def _stable(contacts: np.ndarray, centroid: np.ndarray, g: np.ndarray) -> bool:
     return bool(hull.buffer(1e-6).covers(Point(centroid[0], centroid[2])))
 
 
+def door_occlusion(es: EvalScene) -> dict[str, float]:
+    """Door id -> share of its clearance box (door width × door width, room side) covered by objects."""
+    from shapely.ops import unary_union
+
+    room = es.room
+    out = {}
+    for k, door in enumerate(room.doors):
+        w = room.walls()[door.wall]
+        a, b = room.opening_segment(door)
+        n = w.inward * door.width
+        clear = Polygon([tuple(a), tuple(b), tuple(b + n), tuple(a + n)])
+        blockers = [o.footprint for o in es.objects if o.bottom < es.floor_y + door.sill + door.height]
+        covered = unary_union(blockers).intersection(clear).area if blockers else 0.0
+        out[door.id or f"door_{k}"] = float(covered / clear.area) if clear.area > 0 else 0.0
+    return out
+
+
 def evaluate_plausibility(es: EvalScene, seed: int = SEED) -> PlausibilityResult:
     res = PlausibilityResult(n_objects=len(es.objects))
     res.collisions = collisions(es)
@@ -326,8 +351,9 @@ def evaluate_plausibility(es: EvalScene, seed: int = SEED) -> PlausibilityResult
     res.supported, res.support_types = support(es, seed)
     res.nav, res.nav_components = navigability(es)
     res.access = accessibility(es)
+    res.door_occlusion = door_occlusion(es)
     return res
 
 
 __all__ = ["PlausibilityResult", "evaluate_plausibility", "collisions", "in_bound_ratios", "navigability",
-           "accessibility", "support", "side_strip", "Polygon"]
+           "accessibility", "support", "side_strip", "door_occlusion"]

@@ -29,7 +29,7 @@ Object–object (``pred(a, b)``: subject ``a``, reference ``b``):
                    of ``b`` and ``c`` is below 0.294 · |bc| (SceneEval's Gaussian, σ = 0.25,
                    above 0.5)
 ``surround``       (subjects as a set) handled in :mod:`.fidelity`: the subjects next to the
-                   reference, at least 3, with no angular gap of 180° or more around it
+                   reference, at least 3, with no angular gap above 200° around it
 =================  ==========================================================================
 
 Object–architecture (``pred(a, scene, ref)``):

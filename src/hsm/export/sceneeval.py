@@ -41,6 +41,7 @@ import trimesh
 from ..assets import AssetLibrary
 from ..conventions import yup_to_zup
 from ..errors import InputError
+from ..evaluate.geometry import object_mesh
 from ..io import atomic_write_bytes, check_output_dir
 from ..scene import Scene, SceneObject
 
@@ -192,7 +193,7 @@ def scene_to_sceneeval(scene: Scene, assets: AssetLibrary | None = None, method:
     for i, obj in enumerate(scene.objects):
         aid = asset_id_for(obj, max_index)
         if aid not in exported:
-            exported[aid] = _asset(obj, aid, assets.mesh_for(obj.asset, obj.dimensions))
+            exported[aid] = _asset(obj, aid, object_mesh(assets, obj))
         m = sceneeval_matrix(obj)
         assert np.allclose(m, yup_to_zup() @ obj.transform.matrix(), atol=1e-9)
         objects.append({"id": obj.id, "index": i, "modelId": f"{MODEL_PREFIX}.{aid}",
