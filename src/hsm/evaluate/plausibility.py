@@ -32,11 +32,12 @@ SUP — support
     Support type from :func:`.judges.support_type`. Gravity is −Y for ground and
     object, +Y for ceiling and the object's back (−front) for wall. The object
     is lifted 5 mm against gravity; ray origins are its vertices within 1 cm of
-    its extreme gravity-side coordinate plus area samples (≥ 32 per face,
-    256/m², ≤ 1e5 in all) on faces there whose normal is within ``|cos| > 0.9`` of
-    gravity. Rays go along gravity onto every other object, the floor (at the
-    lowest object point), the walls and a ceiling at floor + room height; a hit
-    within 1 cm is a contact. Wall and ceiling objects need one contact; ground
+    its extreme gravity-side coordinate plus, on every face there whose normal
+    is within ``|cos| > 0.9`` of gravity, ``max(32, 256/m² × largest such face
+    area)`` samples (at most 1e5 in all). Rays go along gravity onto each other
+    object separately, the floor (1 mm slab at the lowest object point), the walls
+    (1 mm boxes on the wall lines, holes open) and a ceiling (the floor raised by
+    the room height); a first hit on a target closer than 1 cm is a contact. Wall and ceiling objects need one contact; ground
     and object types need ≥ 4 contacts (≥ 3 distinct) whose convex hull contains
     the projection of the object's centroid. Reported as the share of objects.
 DOOR — opening clearance (extra; SceneEval's Opening Clearance, not in HSM's table)
@@ -55,7 +56,6 @@ import trimesh
 from scipy import ndimage
 from shapely.geometry import MultiPoint, Point, Polygon
 
-from ..export.glb import room_meshes
 from .geometry import EvalObject, EvalScene
 from .judges import functional_sides, support_type
 from .raster import floor_mask, raster_for
@@ -76,6 +76,7 @@ SUP_COS = 0.9
 SUP_MIN_PER_FACE = 32
 SUP_DENSITY = 256.0
 SUP_MAX_SAMPLES = 100_000
+ARCH_T = 0.001
 SEED = 42
 DOOR_BLOCKED = 0.5
 
@@ -250,37 +251,62 @@ def _gravity(o: EvalObject, kind: str) -> np.ndarray:
 
 
 def _ray_origins(mesh: trimesh.Trimesh, g: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Vertices within 1 cm of the extreme gravity-side coordinate, plus samples on the faces there."""
     proj = mesh.vertices @ g
-    ext = proj.max()
-    verts = mesh.vertices[proj >= ext - SUP_BAND]
-    normals_ok = np.abs(mesh.face_normals @ g) > SUP_COS
-    face_proj = mesh.triangles @ g  # (f, 3)
-    faces = np.nonzero(normals_ok & np.all(face_proj >= ext - SUP_BAND, axis=1))[0]
-    samples = [verts]
+    near = proj >= proj.max() - SUP_BAND
+    faces = np.nonzero(np.all(near[mesh.faces], axis=1) & (np.abs(mesh.face_normals @ g) > SUP_COS))[0]
+    samples = [mesh.vertices[near]]
     if len(faces):
-        areas = mesh.area_faces[faces]
-        counts = np.maximum(SUP_MIN_PER_FACE, np.ceil(areas * SUP_DENSITY)).astype(int)
-        if counts.sum() > SUP_MAX_SAMPLES:
-            counts = np.maximum((counts * SUP_MAX_SAMPLES / counts.sum()).astype(int), 1)
-        tri = np.repeat(mesh.triangles[faces], counts, axis=0)
+        per_face = max(SUP_MIN_PER_FACE, int(mesh.area_faces[faces].max() * SUP_DENSITY))
+        per_face = max(1, min(per_face, SUP_MAX_SAMPLES // len(faces)))
+        tri = np.repeat(mesh.triangles[faces], per_face, axis=0)
         u, v = rng.random((2, len(tri)))
         flip = u + v > 1
         u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
-        pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
-        samples.append(pts)
+        samples.append(tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0]))
     return np.concatenate(samples, axis=0)
 
 
+def _slab(poly: Polygon, center_y: float) -> trimesh.Trimesh:
+    """The floor polygon as a slab ``ARCH_T`` thick centred on ``center_y`` (SceneEval's floor/ceiling)."""
+    slab = trimesh.creation.extrude_polygon(poly, ARCH_T)
+    # extrude works in XY along +Z; (a, b, c) -> (a, c + y0, b) puts it in XZ at height y0
+    slab.apply_transform(np.array([[1, 0, 0, 0], [0, 0, 1, center_y - ARCH_T / 2], [0, 1, 0, 0], [0, 0, 0, 1.0]]))
+    slab.invert()
+    return slab
+
+
+def _wall_boxes(es: EvalScene) -> list[trimesh.Trimesh]:
+    """Walls as SceneEval builds them: boxes ``ARCH_T`` thick centred on the wall line, holes left open."""
+    room = es.room
+    out = []
+    for w in es.walls:
+        cuts = sorted((o.position - o.width / 2, o.position + o.width / 2, o.sill, o.sill + o.height)
+                      for o in room.openings() if o.wall == w.index)
+        pieces, u = [], 0.0
+        for u0, u1, v0, v1 in cuts:
+            if u0 > u:
+                pieces.append((u, u0, 0.0, room.height))
+            pieces += [(u0, u1, 0.0, v0), (u0, u1, v1, room.height)]
+            u = max(u, u1)
+        if u < w.length:
+            pieces.append((u, w.length, 0.0, room.height))
+        yaw = np.arctan2(-w.direction[1], w.direction[0])
+        for u0, u1, v0, v1 in pieces:
+            if u1 - u0 <= 1e-6 or v1 - v0 <= 1e-6:
+                continue
+            m = trimesh.creation.box(extents=(u1 - u0, v1 - v0, ARCH_T))
+            m.apply_transform(trimesh.transformations.rotation_matrix(yaw, [0, 1, 0]))
+            c = w.point_at((u0 + u1) / 2)
+            m.apply_translation([c[0], es.floor_y + (v0 + v1) / 2, c[1]])
+            out.append(m)
+    return out
+
+
 def _architecture(es: EvalScene) -> list[trimesh.Trimesh]:
-    """Floor slab (top at the lowest object point), walls with holes, and a ceiling at floor + height."""
-    poly = es.floor_polygon
-    meshes = []
-    for top in (es.floor_y, es.floor_y + es.room.height + 0.001):
-        slab = trimesh.creation.extrude_polygon(poly, 0.001)
-        slab.apply_transform(np.array([[1, 0, 0, 0], [0, 0, 1, top - 0.001], [0, 1, 0, 0], [0, 0, 0, 1.0]]))
-        meshes.append(slab)
-    meshes.extend(m for name, m in room_meshes(es.scene).items() if name.startswith("room/wall"))
-    return meshes
+    """Floor at the lowest object point, a ceiling one room height above it, and the walls."""
+    return [_slab(es.floor_polygon, es.floor_y), _slab(es.floor_polygon, es.floor_y + es.room.height),
+            *_wall_boxes(es)]
 
 
 def support(es: EvalScene, seed: int = SEED) -> tuple[dict[str, bool], dict[str, str]]:
@@ -298,7 +324,7 @@ def support(es: EvalScene, seed: int = SEED) -> tuple[dict[str, bool], dict[str,
         lo, hi = bounds[i, 0] - reach, bounds[i, 1] + reach
         near = [es.objects[j].mesh for j in range(len(es.objects))
                 if j != i and np.all(bounds[j, 0] <= hi) and np.all(lo <= bounds[j, 1])]
-        contact = _contacts(trimesh.util.concatenate(near + arch), origins, g)
+        contact = np.concatenate([_contacts(t, origins, g) for t in near + arch], axis=0)
         if kind in ("wall", "ceiling"):
             supported[o.id] = len(contact) > 0
         else:
@@ -307,13 +333,12 @@ def support(es: EvalScene, seed: int = SEED) -> tuple[dict[str, bool], dict[str,
 
 
 def _contacts(target: trimesh.Trimesh, origins: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """First hits along ``g`` that lie within :data:`SUP_CONTACT` of their origin."""
+    """First hits on ``target`` along ``g`` closer than :data:`SUP_CONTACT` to their origin."""
     dirs = np.tile(g, (len(origins), 1))
     locs, ray, _ = target.ray.intersects_location(origins, dirs, multiple_hits=False)
     if not len(ray):
         return np.zeros((0, 3))
-    dist = np.einsum("ij,ij->i", locs - origins[ray], dirs[ray])
-    return locs[dist <= SUP_CONTACT]
+    return locs[np.linalg.norm(locs - origins[ray], axis=1) < SUP_CONTACT]
 
 
 def _stable(contacts: np.ndarray, centroid: np.ndarray, g: np.ndarray) -> bool:

@@ -199,10 +199,10 @@ def scene_to_sceneeval(scene: Scene, assets: AssetLibrary | None = None, method:
         objects.append({"id": obj.id, "index": i, "modelId": f"{MODEL_PREFIX}.{aid}",
                         "transform": {"rows": 4, "cols": 4, "data": column_major(m)}})
     state = {"format": "sceneState",
-             "scene": {"version": "scene@1.0.2", "up": {"x": 0, "y": 0, "z": 1}, "front": {"x": 0, "y": -1, "z": 0},
+             "scene": {"version": "scene@1.0.2", "up": [0, 0, 1], "front": [0, -1, 0],
                        "unit": 1, "assetSource": [MODEL_PREFIX],
-                       "arch": {"version": "arch@1.0.2", "up": {"x": 0, "y": 0, "z": 1},
-                                "front": {"x": 0, "y": -1, "z": 0}, "elements": arch_elements(scene)},
+                       "arch": {"version": "arch@1.0.2", "up": [0, 0, 1], "front": [0, -1, 0],
+                                "elements": arch_elements(scene)},
                        "object": objects},
              "hsm": {"text": scene.text, "seed": scene.seed, "room_type": scene.room.room_type,
                      "object_ids": [o.id for o in scene.objects]}}
