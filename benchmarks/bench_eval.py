@@ -66,12 +66,69 @@ def furnished_share(scene_dirs: list[Path]) -> tuple[int, int]:
     return have, total
 
 
+def crosscheck(dirs: list[Path], report) -> None:
+    """Export each scene to SceneEval's format, reload it as SceneEval does (Z-up) and redo COL and OOB there.
+
+    COL: python-fcl pairs, then the 5 mm re-test; OOB: rays straight down (-Z) from surface samples
+    (count from each mesh's own oriented bounding box) onto a 1 mm floor slab at the lowest object point.
+    """
+    import numpy as np
+    import shapely
+    import trimesh
+
+    from hsm.export.sceneeval import load_scene_dir, read_sceneeval_objects, write_sceneeval
+
+    agree_col = agree_oob = total = 0
+    for d, ev in zip(dirs, report.scenes):
+        scene = load_scene_dir(d)
+        with tempfile.TemporaryDirectory() as tmp:
+            write_sceneeval(scene, tmp)
+            meshes = list(read_sceneeval_objects(tmp).values())
+        ids = [o.id for o in scene.objects]
+        col = set()
+        for i, a in enumerate(meshes):
+            cm = trimesh.collision.CollisionManager()
+            cm.add_object("a", a)
+            for j in range(i + 1, len(meshes)):
+                hit, data = cm.in_collision_single(meshes[j], return_data=True)
+                if hit:
+                    pts = np.array([c.point for c in data])
+                    v = meshes[j].centroid - pts.mean(axis=0)
+                    t = np.eye(4)
+                    t[:3, 3] = v / max(np.linalg.norm(v), 1e-12) * 0.005
+                    if cm.in_collision_single(meshes[j], transform=t):
+                        col |= {ids[i], ids[j]}
+        floor_z = min(m.bounds[0][2] for m in meshes) if meshes else 0.0
+        poly = shapely.Polygon([(x, -z) for x, z in scene.room.vertices])
+        slab = trimesh.creation.extrude_polygon(poly, 0.001)
+        slab.apply_translation([0, 0, floor_z - 0.0005])
+        oob = set()
+        for k, m in enumerate(meshes):
+            n = int(max(m.bounding_box_oriented.volume * 5000, 1000))
+            pts, _ = trimesh.sample.sample_surface(m, n, seed=k)
+            hits, _, _ = slab.ray.intersects_location(pts, np.tile([0, 0, -1.0], (n, 1)), multiple_hits=False)
+            if 1 - (n - len(hits)) / n < 0.99:
+                oob.add(ids[k])
+        ours_col = set(ev.plausibility.collisions)
+        ours_oob = {k for k, r in ev.plausibility.oob.items() if r < 0.99}
+        total += len(ids)
+        agree_col += sum((i in col) == (i in ours_col) for i in ids)
+        agree_oob += sum((i in oob) == (i in ours_oob) for i in ids)
+        if col != ours_col or oob != ours_oob:
+            print(f"  {Path(d).name}: COL re-done {sorted(col)} vs ours {sorted(ours_col)}; "
+                  f"OOB re-done {sorted(oob)} vs ours {sorted(ours_oob)}")
+    print(f"cross-check on the SceneEval export: COL agrees on {agree_col}/{total} objects, "
+          f"OOB on {agree_oob}/{total}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=int, default=None)
     ap.add_argument("--no-generate", action="store_true", help="re-evaluate the scenes already in --out")
+    ap.add_argument("--crosscheck", action="store_true",
+                    help="also export to SceneEval's format and redo COL/OOB on the reloaded Z-up meshes")
     args = ap.parse_args()
     if not DEV.is_file():
         sys.exit(f"error: dev prompts not found at {DEV}")
@@ -106,6 +163,8 @@ def main() -> None:
         print(f"generated {len(dirs)}/{len(prompts)} scenes; seconds per scene (hsm generate, subprocess): "
               f"median {statistics.median(ts):.2f}, max {max(ts):.2f} (target median <= 30 s)")
     print(f"evaluation: {eval_s:.1f} s for {len(dirs)} scenes ({eval_s / max(len(dirs), 1):.2f} s per scene)")
+    if args.crosscheck:
+        crosscheck(dirs, report)
     print(f"scenes in {out}")
 
 

@@ -145,3 +145,30 @@ def test_write_and_cli(tmp_path):
     assert (tmp_path / "cli" / "input" / "HSM" / "scene_3.json").is_file()
     r = CliRunner().invoke(app, ["export-sceneeval", str(tmp_path / "missing"), "-o", str(tmp_path / "x")])
     assert r.exit_code == 2 and r.output.strip().count("\n") == 0 and "no scene.json" in r.output
+
+
+def test_reloaded_export_gives_the_same_collisions_and_bounds(tmp_path):
+    """What SceneEval would load is the evaluator's own geometry, turned Z-up."""
+    from hsm.evaluate import build_eval_scene
+    from hsm.evaluate.plausibility import collisions
+    from hsm.export.sceneeval import read_sceneeval_objects
+
+    scene = _two_object_scene()
+    scene = scene.model_copy(update={"objects": [*scene.objects,
+                                                 box_object("crate", "box", (1.2, 0, 1.4), (0.5, 0.5, 0.5))]})
+    write_sceneeval(scene, tmp_path)
+    loaded = read_sceneeval_objects(tmp_path)
+    es = build_eval_scene(scene)
+    names = list(loaded)
+    for name, eo in zip(names, es.objects):
+        zup = eo.mesh.copy()
+        zup.apply_transform(yup_to_zup())
+        assert np.allclose(loaded[name].bounds, zup.bounds, atol=1e-6)
+    cm = trimesh.collision.CollisionManager()
+    for name in names:
+        cm.add_object(name, loaded[name])
+    _, pairs = cm.in_collision_internal(return_names=True)
+    ids = {name: o.id for name, o in zip(names, es.objects)}
+    hit = {frozenset((ids[a], ids[b])) for a, b in pairs}
+    ours = {frozenset((a, b)) for a, bs in collisions(es).items() for b in bs}
+    assert hit == ours == {frozenset(("table_0", "crate"))}

@@ -228,3 +228,20 @@ def load_scene_dir(scene_dir: str | Path) -> Scene:
     except (ValueError, OSError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else e.__class__.__name__
         raise InputError(f"cannot read scene {path}: {first}") from None
+
+
+def read_sceneeval_objects(out_dir: str | Path, method: str = "HSM", scene_id: int = 0) -> dict[str, trimesh.Trimesh]:
+    """Reload an export the way SceneEval's Trimesh scene does (for checks): Z-up world meshes by name.
+
+    Each asset GLB is read with ``trimesh.load(force="mesh")``, transformed by
+    ``reshape(4, 4).T`` of its ``transform.data`` and keyed ``idx{index}_{modelId}``.
+    """
+    out = Path(out_dir)
+    state = json.loads((out / "input" / method / f"scene_{scene_id}.json").read_text(encoding="utf-8"))
+    meshes = {}
+    for o in state["scene"]["object"]:
+        aid = o["modelId"].split(".", 1)[1]
+        mesh = trimesh.load(out / "assets" / aid / f"{aid}.glb", force="mesh")
+        mesh.apply_transform(np.asarray(o["transform"]["data"], dtype=float).reshape(4, 4).T)
+        meshes[f"idx{o['index']}_{o['modelId']}"] = mesh
+    return meshes
