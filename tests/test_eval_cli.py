@@ -85,3 +85,17 @@ def test_generated_dev_scene_exports_and_evaluates(tmp_path):
     assert r.exit_code == 0, r.output
     state = json.loads((tmp_path / "se" / "input" / "HSM" / "scene_0.json").read_text())
     assert len(state["scene"]["object"]) == agg["objects"]
+
+
+def test_unwritable_scene_folder_is_a_one_line_error(tmp_path):
+    import os
+
+    d = _write(tmp_path, "ro", [])
+    os.chmod(d, 0o500)
+    try:
+        if os.access(d, os.W_OK):
+            pytest.skip("running with permissions that ignore read-only folders")
+        r = CliRunner().invoke(app, ["eval", str(d)])
+        assert r.exit_code == 2 and "cannot write" in r.output and r.output.strip().count("\n") == 0
+    finally:
+        os.chmod(d, 0o700)

@@ -170,3 +170,11 @@ def test_scene_without_specs_has_no_values_not_nan():
     r = evaluate_fidelity(es_of(), ann())
     assert r.summary() == {"CNT": None, "ATR": None, "OOR": None, "OAR": None,
                            "n_specs": {"CNT": 0, "ATR": 0, "OOR": 0, "OAR": 0}}
+
+
+def test_generic_object_matches_the_single_narrower_target():
+    table = box_object("t", "table", (2, 0, 2), (1.6, 0.75, 0.9))
+    r = evaluate_fidelity(es_of(table), ann(counts=[["eq", "1", "dining_table"], ["eq", "0", "chair"]]))
+    assert r.matching == {"t": "dining_table"}
+    r = evaluate_fidelity(es_of(table), ann(counts=[["eq", "1", "dining_table"], ["eq", "1", "coffee_table"]]))
+    assert r.matching == {"t": None}   # ambiguous: not counted for either

@@ -97,6 +97,9 @@ def export_sceneeval(
     except HSMError as e:
         _fail(str(e))
         return
+    except OSError as e:
+        _fail(f"cannot write under {out}: {e.strerror or e.__class__.__name__}")
+        return
     n_assets = sum(p.name == "data.json" for p in paths.values())
     typer.echo(f"wrote {out / 'input' / method / f'scene_{scene_id}.json'} and {n_assets} assets under "
                f"{out / 'assets'}")
@@ -119,13 +122,16 @@ def eval_cmd(
         if summary is not None and summary.is_dir():
             raise HSMError(f"--out {summary} is a directory; give a file name")
         report = evaluate_dirs(scene_dirs, annotations)
+        data = report.as_dict()
+        text = json.dumps(data, indent=1, allow_nan=False)
+        if summary is not None:
+            atomic_write_text(summary, text + "\n")
     except HSMError as e:
         _fail(str(e))
         return
-    data = report.as_dict()
-    text = json.dumps(data, indent=1, allow_nan=False)
-    if summary is not None:
-        atomic_write_text(summary, text + "\n")
+    except OSError as e:
+        _fail(f"cannot write results: {e.strerror or e.__class__.__name__} ({e.filename or ''})")
+        return
     typer.echo(text if as_json else format_table(report))
 
 

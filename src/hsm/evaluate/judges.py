@@ -99,7 +99,9 @@ def match_category(obj: SceneObject, targets: list[str]) -> str | None:
     then a target of the object's category family named in its description,
     then the target whose canonical category is the object's own, then the
     nearest ancestor (a ``dining_chair`` counts as ``chair`` only when no
-    closer target exists). Ties go to the target listed first.
+    closer target exists), and last a single narrower target (a ``table`` counts
+    as the ``dining_table`` when that is the only kind of table asked for).
+    Ties go to the target listed first.
     """
     if not targets:
         return None
@@ -118,8 +120,10 @@ def match_category(obj: SceneObject, targets: list[str]) -> str | None:
     for t in targets:
         if target_category(t) in chain and f" {norm[t].replace('_', ' ')} " in desc:
             return t
-    for depth, name in enumerate(chain):
+    for name in chain:
         for t in targets:
             if target_category(t) == name:
                 return t
-    return None
+    # a generic object (``table``) is the one target it is the broader category of (``dining_table``)
+    narrower = [t for t in targets if obj.category in ancestors(target_category(t))[1:]]
+    return narrower[0] if len(narrower) == 1 else None
