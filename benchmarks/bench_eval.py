@@ -46,26 +46,6 @@ def generate_all(prompts: list[dict], out: Path, seed: int) -> dict[str, float]:
     return times
 
 
-def furnished_share(scene_dirs: list[Path]) -> tuple[int, int]:
-    """(furniture with a usable surface that carries ≥ 1 small object, all such furniture)."""
-    from hsm import categories as cats
-    from hsm.scene import Scene
-
-    have, total = 0, 0
-    for d in scene_dirs:
-        s = Scene.load(d / "scene.json")
-        parents = {o.support.parent_id for o in s.objects if o.support and o.support.parent_id}
-        for o in s.objects:
-            try:
-                surf = cats.get(o.category).has_surface
-            except KeyError:
-                surf = False
-            if surf and o.level in ("floor", "wall"):
-                total += 1
-                have += o.id in parents
-    return have, total
-
-
 def crosscheck(dirs: list[Path], report) -> None:
     """Export each scene to SceneEval's format, reload it as SceneEval does (Z-up) and redo COL and OOB there.
 
@@ -155,9 +135,9 @@ def main() -> None:
         vs = "—" if v is None else f"{v:.3f}" if k in ("NAV", "ACC") else f"{v:.1f}"
         print(f"{k:<17} {vs:>7}   {op + ' ' + str(t) if t is not None else '':<9}  {PAPER.get(k, ''):>8}"
               f"                          {ok}")
-    have, total = furnished_share(dirs)
-    share = 100.0 * have / total if total else 0.0
-    print(f"\nsmall objects on furniture with a usable surface: {have}/{total} = {share:.1f}% (target >= 80%)")
+    have, total = sum(s.surfaces[0] for s in report.scenes), sum(s.surfaces[1] for s in report.scenes)
+    print(f"\nsmall objects on furniture with a usable surface: {have}/{total} = "
+          f"{agg['furnished_surfaces']:.1f}% (target >= 80%)")
     ts = sorted(times.values())
     if ts:
         print(f"generated {len(dirs)}/{len(prompts)} scenes; seconds per scene (hsm generate, subprocess): "

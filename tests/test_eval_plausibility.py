@@ -184,3 +184,16 @@ def test_aggregate_pools_objects_and_counts_scenes():
 def test_deterministic():
     es = es_of(box_object("a", "box", (4.0, 0, 2.0), (1.0, 1.0, 1.0)), box_object("b", "chair", (2, 0, 2), (0.5, 0.9, 0.5)))
     assert evaluate_plausibility(es).details() == evaluate_plausibility(es).details()
+
+
+def test_furnished_surfaces_counts_furniture_carrying_objects():
+    from hsm.evaluate.runner import furnished_surfaces
+    from hsm.scene import SupportRef
+
+    table = box_object("table_0", "table", (1.0, 0, 1.0), (1.0, 0.7, 1.0))
+    shelf = box_object("shelf_0", "bookshelf", (3.0, 0, 0.3), (0.9, 1.8, 0.3))
+    chair = box_object("chair_0", "chair", (2.0, 0, 2.0), (0.5, 0.9, 0.5))
+    book = box_object("book_0", "book", (1.0, 0.7, 1.0), (0.15, 0.03, 0.22), level="small",
+                      support=SupportRef(region_id="table_0/surface_0", parent_id="table_0"))
+    assert furnished_surfaces(box_scene([table, shelf, chair, book])) == (1, 2)
+    assert furnished_surfaces(box_scene([])) == (0, 0)

@@ -10,8 +10,8 @@ COL — collision
     surfaces pass. ``COL_ob`` = share of objects in a collision; a scene is in
     collision (``COL_sc``) when any object is. Empty scene: 0 objects, not in collision.
 OOB — out of bounds
-    ``max(5000 · box volume, 1000)`` points are sampled on each object's
-    surface (box = the default-pose box, m³) and dropped straight down onto the
+    ``max(5000 · OBB volume, 1000)`` points are sampled on each object's
+    surface (OBB = the mesh's oriented bounding box, m³) and dropped straight down onto the
     floor; a point misses when its XZ lies outside the floor polygon (a 1 mm
     tolerance keeps objects flush with a wall inside). An object is OOB when
     fewer than 99 % of its points hit. Reported as the share of objects.
@@ -54,7 +54,7 @@ import numpy as np
 import shapely
 import trimesh
 from scipy import ndimage
-from shapely.geometry import MultiPoint, Point, Polygon
+from shapely.geometry import Point, Polygon
 
 from .geometry import EvalObject, EvalScene
 from .judges import functional_sides, support_type
@@ -167,7 +167,7 @@ def in_bound_ratios(es: EvalScene, seed: int = SEED) -> dict[str, float]:
     floor = es.floor_polygon.buffer(OOB_TOL, join_style="mitre")
     out = {}
     for k, o in enumerate(es.objects):
-        n = int(max(OOB_DENSITY * float(np.prod(o.extents)), OOB_MIN_POINTS))
+        n = int(max(OOB_DENSITY * float(o.mesh.bounding_box_oriented.volume), OOB_MIN_POINTS))
         pts, _ = trimesh.sample.sample_surface(o.mesh, n, seed=seed + k)
         inside = shapely.intersects_xy(floor, pts[:, 0], pts[:, 2])
         out[o.id] = float(np.mean(inside)) if len(pts) else 1.0
@@ -344,11 +344,11 @@ def _contacts(target: trimesh.Trimesh, origins: np.ndarray, g: np.ndarray) -> np
 def _stable(contacts: np.ndarray, centroid: np.ndarray, g: np.ndarray) -> bool:
     if len(contacts) < 4:
         return False
-    # project onto the plane orthogonal to gravity (g is ±Y here: keep X and Z)
-    p2 = contacts[:, [0, 2]]
-    if len(np.unique(np.round(p2, 6), axis=0)) < 3:
+    if len(np.unique(contacts, axis=0)) < 3:
         return False
-    hull = MultiPoint([tuple(p) for p in p2]).convex_hull
+    # project onto the plane orthogonal to gravity (g is -Y here: keep X and Z)
+    p2 = np.unique(np.round(contacts[:, [0, 2]], 9), axis=0)
+    hull = shapely.multipoints(p2).convex_hull
     return bool(hull.buffer(1e-6).covers(Point(centroid[0], centroid[2])))
 
 

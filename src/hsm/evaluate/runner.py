@@ -10,6 +10,9 @@ Aggregates (percentages unless noted; every value is defined for empty inputs, n
 * ``CNT``, ``ATR``, ``OOR``, ``OAR`` — pooled share of satisfied specs over the annotated
   scenes (``None`` where no scene has a spec of that kind); macro = mean of per-scene shares.
 * ``objects_per_scene`` — mean object count.
+* ``furnished_surfaces`` — share of furniture with a usable surface (a category with
+  ``has_surface``, on the floor or a wall) that carries at least one object
+  (``support.parent_id``); 0 when there is no such furniture. Not a SceneEval metric.
 """
 
 from __future__ import annotations
@@ -33,15 +36,35 @@ EVAL_FILE = "eval.json"
 LABEL = "SceneEval-geometry + local judge"
 
 
+def furnished_surfaces(scene: Scene) -> tuple[int, int]:
+    """(furniture with a usable surface carrying ≥ 1 object, all furniture with a usable surface)."""
+    from .. import categories as cats
+
+    parents = {o.support.parent_id for o in scene.objects if o.support and o.support.parent_id}
+    have = total = 0
+    for o in scene.objects:
+        try:
+            surf = cats.get(o.category).has_surface
+        except KeyError:
+            surf = False
+        if surf and o.level in ("floor", "wall"):
+            total += 1
+            have += o.id in parents
+    return have, total
+
+
 @dataclass
 class SceneEvaluation:
     name: str
     plausibility: PlausibilityResult
     fidelity: FidelityResult | None = None
     note: str = ""
+    surfaces: tuple[int, int] = (0, 0)
+    """(furniture with a usable surface that carries objects, all such furniture)."""
 
     def as_dict(self) -> dict:
-        d = {"scene": self.name, "method": LABEL, "summary": self.plausibility.summary(),
+        d = {"scene": self.name, "method": LABEL,
+             "summary": {**self.plausibility.summary(), "furnished_surfaces": list(self.surfaces)},
              "details": self.plausibility.details(), "note": self.note}
         if self.fidelity is not None:
             d["fidelity"] = {"summary": self.fidelity.summary(), "details": self.fidelity.details()}
@@ -68,6 +91,7 @@ class EvalReport:
             "NAV": float(np.mean([p.nav for p in ps])) if ps else 1.0,
             "ACC": float(np.mean(acc)) if acc else 1.0,
             "OOB": 100.0 * oob / n_obj if n_obj else 0.0,
+            "furnished_surfaces": _pct(sum(s.surfaces[0] for s in self.scenes), sum(s.surfaces[1] for s in self.scenes)),
             "macro": {
                 "COL_ob": _mean([100.0 * p.col_objects for p in ps], 0.0),
                 "SUP": _mean([100.0 * p.sup for p in ps], 100.0),
@@ -93,6 +117,10 @@ class EvalReport:
                            for s in self.scenes]}
 
 
+def _pct(part: int, whole: int) -> float:
+    return 100.0 * part / whole if whole else 0.0
+
+
 def _mean(values: list[float], empty: float) -> float:
     return float(np.mean(values)) if values else empty
 
@@ -102,7 +130,8 @@ def evaluate_scene(scene: Scene, annotation: Annotation | None = None, assets: A
     """All metrics of one scene (fidelity only with an annotation)."""
     es = build_eval_scene(scene, assets)
     fid = evaluate_fidelity(es, annotation) if annotation is not None else None
-    return SceneEvaluation(name=name, plausibility=evaluate_plausibility(es), fidelity=fid)
+    return SceneEvaluation(name=name, plausibility=evaluate_plausibility(es), fidelity=fid,
+                           surfaces=furnished_surfaces(scene))
 
 
 def evaluate_dirs(scene_dirs: list[Path], annotations: str | Path | None = None, write: bool = True,
