@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 import pytest
 
 from hsm.evaluate import build_eval_scene, evaluate_plausibility
@@ -197,3 +199,16 @@ def test_furnished_surfaces_counts_furniture_carrying_objects():
                       support=SupportRef(region_id="table_0/surface_0", parent_id="table_0"))
     assert furnished_surfaces(box_scene([table, shelf, chair, book])) == (1, 2)
     assert furnished_surfaces(box_scene([])) == (0, 0)
+
+
+def test_access_strip_follows_yaw():
+    from hsm.evaluate.plausibility import side_strip
+
+    # yaw 90 turns the front from +Z to +X: the front strip lies 0.3 + 0.05 + 0.1 m along +X
+    wardrobe = box_object("w", "wardrobe", (0.3, 0, 2.0), (1.2, 2.0, 0.6), yaw=90.0)
+    es = es_of(wardrobe)
+    c, size = side_strip(es.objects[0], "front")
+    assert np.allclose(c, [0.75, 2.0]) and np.allclose(size, (1.2, 0.2))
+    block = box_object("b", "box", (1.0, 0, 2.0), (0.8, 1.0, 2.0))           # x 0.6 .. 1.4
+    assert accessibility(es_of(wardrobe, block))["w"] == 0.0
+    assert accessibility(es_of(wardrobe))["w"] == 1.0
