@@ -189,7 +189,7 @@ def navigability(es: EvalScene, robot_width: float = ROBOT_WIDTH) -> tuple[float
     blocked = np.zeros_like(floor)
     for o in _low_objects(es):
         poly = r.box_px(o.center[[0, 2]], (o.extents[0], o.extents[2]), o.yaw_deg)
-        blocked |= r.fill(poly, buffer_px=k / 2)
+        blocked |= r.fill(poly, buffer_px=k / 2 + 0.5)  # ~ cv2.drawContours(thickness=k), checked
     free = floor & ~blocked
     labels, n = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
     if n == 0:
