@@ -101,6 +101,97 @@ def crosscheck(dirs: list[Path], report) -> None:
           f"OOB on {agree_oob}/{total}")
 
 
+def crosscheck_cv2(dirs: list[Path]) -> None:
+    """Redo NAV and ACC with OpenCV (``cv2.fillPoly``/``erode``/``drawContours``/``boxPoints``/
+    ``connectedComponentsWithStats``) in SceneEval's Z-up image frame and compare. Needs
+    ``opencv-python-headless`` importable (not a project dependency); skipped otherwise."""
+    try:
+        import cv2
+    except ImportError:
+        print("cv2 cross-check skipped: opencv is not installed (pip install --target DIR opencv-python-headless)")
+        return
+    import numpy as np
+    import shapely
+    import trimesh
+
+    from hsm.evaluate.geometry import build_eval_scene
+    from hsm.evaluate.judges import functional_sides
+    from hsm.evaluate.plausibility import _low_objects, accessibility, navigability
+    from hsm.export.sceneeval import load_scene_dir, sceneeval_matrix
+
+    def frame(es):
+        floor = trimesh.creation.extrude_polygon(shapely.Polygon([(x, -z) for x, z in es.room.vertices]), 0.001)
+        fc = floor.bounds[0] + floor.extents / 2
+        fv = floor.vertices - fc
+        return floor, fc, fv, float(np.max(np.abs(fv[:, :2]))) + 0.2
+
+    def px(x, y, scale):
+        return int(x / scale * 128) + 128, int(-y / scale * 128) + 128
+
+    def base_image(es, erode: bool, contour: bool):
+        floor, fc, fv, scale = frame(es)
+        img = np.zeros((256, 256, 3), np.uint8)
+        for f in floor.faces:
+            cv2.fillPoly(img, [np.array([px(x, y, scale) for x, y in fv[f][:, :2]], np.int32).reshape(-1, 1, 2)],
+                         [255, 0, 0])
+        rw = int(0.2 / scale * 128)
+        if erode:
+            img[:, :, 0] = cv2.erode(img[:, :, 0], np.ones((rw, rw)), iterations=1)
+        for o in _low_objects(es):
+            c = np.array([o.center[0], -o.center[2]]) - fc[:2]
+            bp = cv2.boxPoints((px(c[0], c[1], scale), (int(o.extents[0] / scale * 128),
+                                int(o.extents[2] / scale * 128)), -o.yaw_deg)).astype(int)
+            if contour:
+                cv2.drawContours(img, [bp], 0, [0, 255, 0], rw)
+            cv2.fillPoly(img, [bp], [0, 255, 0])
+        return img, fc, scale
+
+    def nav(es):
+        img, _, _ = base_image(es, True, True)
+        wm = img[:, :, 0].copy()
+        n, labels, _, _ = cv2.connectedComponentsWithStats(wm, connectivity=8)
+        return max((labels == k).sum() for k in range(1, n)) * 255 / wm.sum() if n > 1 else 0.0
+
+    def acc(es):
+        mask, fc, scale = base_image(es, False, False)
+        rx = np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1.0]])
+        out = {}
+        for o in es.objects:
+            sides = functional_sides(o.category, o.obj.level)
+            if not sides:
+                out[o.id] = -1.0
+                continue
+            (x0, _, z0), (x1, _, z1) = o.local_bounds
+            m = sceneeval_matrix(o.obj)
+            m[:3, :3] = m[:3, :3] @ np.diag(1 / np.asarray(o.obj.transform.scale))
+            best = 0.0
+            for side in sides:   # SceneEval's default pose: front -Y, left -X
+                d = {"front": (0, -1), "back": (0, 1), "left": (-1, 0), "right": (1, 0)}[side]
+                ext = (x1 - x0, z1 - z0)
+                dist, size = (ext[1] / 2, (ext[0], 0.2)) if d[1] else (ext[0] / 2, (0.2, ext[1]))
+                lc = np.array([(x0 + x1) / 2 + d[0] * (dist + 0.15), -(z0 + z1) / 2 + d[1] * (dist + 0.15), 0, 1])
+                wc = (m @ np.linalg.inv(rx) @ lc)[:3] - fc
+                bp = cv2.boxPoints((px(wc[0], wc[1], scale), (int(size[0] / scale * 128), int(size[1] / scale * 128)),
+                                    -o.yaw_deg)).astype(int)
+                am = np.zeros((256, 256), np.uint8)
+                cv2.fillPoly(am, [bp], 255)
+                canvas = np.zeros((256, 256), np.uint8)
+                cv2.fillPoly(canvas, [bp - np.mean(bp, axis=0).astype(int) + 128], 255)
+                free = np.all(mask[am == 255] == [255, 0, 0], axis=-1).sum()
+                best = max(best, free / max((canvas == 255).sum(), 1))
+            out[o.id] = float(best)
+        return out
+
+    dn, da = [], []
+    for d in dirs:
+        es = build_eval_scene(load_scene_dir(d))
+        dn.append(abs(navigability(es)[0] - nav(es)))
+        ours, theirs = accessibility(es), acc(es)
+        da += [abs(ours[k] - theirs[k]) for k in ours if ours[k] >= 0]
+    print(f"cv2 cross-check: max |NAV - NAV_cv2| = {max(dn, default=0):.4f}; per-object |ACC - ACC_cv2| "
+          f"mean {np.mean(da) if da else 0:.4f}, max {max(da, default=0):.4f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=None)
@@ -108,7 +199,8 @@ def main() -> None:
     ap.add_argument("--limit", type=int, default=None)
     ap.add_argument("--no-generate", action="store_true", help="re-evaluate the scenes already in --out")
     ap.add_argument("--crosscheck", action="store_true",
-                    help="also export to SceneEval's format and redo COL/OOB on the reloaded Z-up meshes")
+                    help="also export to SceneEval's format and redo COL/OOB on the reloaded Z-up meshes, "
+                         "and NAV/ACC with OpenCV when it is importable")
     args = ap.parse_args()
     if not DEV.is_file():
         sys.exit(f"error: dev prompts not found at {DEV}")
@@ -145,6 +237,7 @@ def main() -> None:
     print(f"evaluation: {eval_s:.1f} s for {len(dirs)} scenes ({eval_s / max(len(dirs), 1):.2f} s per scene)")
     if args.crosscheck:
         crosscheck(dirs, report)
+        crosscheck_cv2(dirs)
     print(f"scenes in {out}")
 
 
