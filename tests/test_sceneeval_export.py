@@ -172,3 +172,23 @@ def test_reloaded_export_gives_the_same_collisions_and_bounds(tmp_path):
     hit = {frozenset((ids[a], ids[b])) for a, b in pairs}
     ours = {frozenset((a, b)) for a, bs in collisions(es).items() for b in bs}
     assert hit == ours == {frozenset(("table_0", "crate"))}
+
+
+def test_export_is_deterministic():
+    a = scene_to_sceneeval(_two_object_scene()).files()
+    b = scene_to_sceneeval(_two_object_scene()).files()
+    assert a.keys() == b.keys()
+    assert all(a[k] == b[k] for k in a)
+
+
+def test_same_asset_different_sizes_get_their_own_meshes():
+    # AssetLibrary.mesh_for caches by reference only; the exporter must not reuse the wrong size
+    small = box_object("a", "table", (1.0, 0, 1.0), (0.6, 0.7, 0.6))
+    big = box_object("b", "table", (3.0, 0, 2.0), (1.6, 0.7, 0.9))
+    ex = scene_to_sceneeval(box_scene([small, big]))
+    sizes = []
+    for o in ex.scene_state["scene"]["object"]:
+        aid = o["modelId"].split(".", 1)[1]
+        sizes.append(tuple(np.round(trimesh.load(io.BytesIO(ex.assets[aid].glb), file_type="glb",
+                                                 force="mesh").extents, 6)))
+    assert sizes == [(0.6, 0.7, 0.6), (1.6, 0.7, 0.9)]
