@@ -74,3 +74,16 @@ def test_too_much_furniture_is_reported_not_dropped():
     assert placed + reported == 14
     assert reported > 0
     assert all(u.reason for u in scene.report.unplaced)
+
+
+def test_wall_objects_hang_flat_on_the_wall_inside_the_room():
+    scene = hsm.generate("a living room with a sofa, a tv on the wall, a mirror, a clock and two paintings", seed=1)
+    wall_objs = [o for o in scene.objects if o.level == "wall"]
+    assert len(wall_objs) == 5
+    room_poly = scene.room.polygon().buffer(1e-6)
+    for o in wall_objs:
+        assert room_poly.contains(_fp(o)), o.id
+        wall = scene.room.walls()[int(o.support.region_id.split("_")[1])]
+        back = float(np.min((o.footprint() - wall.start) @ wall.inward))
+        assert 0.0 <= back <= 0.01, (o.id, back)
+        assert 0.0 < o.bottom() and o.top() < scene.room.height

@@ -267,7 +267,7 @@ def _place_wall(b: _Build, plan: RequirementPlan, assets: AssetLibrary, seed: in
                 continue
             wi, u, v = spot
             w = room.walls()[wi]
-            base = w.point_at(u) + w.inward * 0.005
+            base = w.point_at(u) + w.inward * (d_ / 2 + 0.005)  # back of the object 5 mm off the wall
             _add_object(b, r, res, "wall", (base[0], v - h_ / 2, base[1]), w.facing_yaw,
                         SupportRef(region_id=f"wall_{wi}"))
 
