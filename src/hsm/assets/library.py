@@ -1,19 +1,30 @@
 """The asset library seen by the pipeline: name + size + style -> mesh and metadata.
 
-The embedded default is procedural (:mod:`hsm.assets.procedural`). A mesh
-is always rebuilt from its :class:`~hsm.scene.AssetRef`, so a scene file plus
-the library reproduces every mesh.
+The embedded default is procedural (:mod:`hsm.assets.procedural`). With a
+catalogue (``AssetLibrary(catalog=path)``) a real asset of the wanted category
+is retrieved first (:mod:`hsm.assets.retrieval`) and the procedural library
+fills in what the pack lacks; every such fallback is recorded as a
+:class:`~hsm.scene.Substitution`. A mesh is always rebuilt from its
+:class:`~hsm.scene.AssetRef`, so a scene file plus the library reproduces
+every mesh.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
+import numpy as np
 import trimesh
 
 from .. import categories as cats
+from ..errors import InputError
 from ..scene import AssetRef, Substitution
-from .procedural import AnalyticRegion, generate
+from .base import NAMED_COLORS, AnalyticRegion, centered_rect
+from .catalog import Catalog, load_catalog, load_mesh
+from .procedural import STYLE_KEYS, generate
+from .retrieval import MAX_SCALE, retrieve
 
 
 @dataclass
@@ -27,15 +38,71 @@ class ResolvedAsset:
     substitution: Substitution | None = None
 
 
-class AssetLibrary:
-    """Procedural asset library (offline default)."""
+PLAIN_BOX = "plain_box"
+"""Generator name of the plain coloured box used for names no category matches."""
 
-    def __init__(self) -> None:
+_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8}
+
+
+def style_from_text(category: str, words: list[str]) -> dict:
+    """Style parameters read from a name and its attributes (``"round"``, ``"oak"``, ``"5 shelves"``, ...).
+
+    Only keys the category's generator understands are returned.
+    """
+    text = " ".join(words).lower()
+    style: dict = {}
+    for c in NAMED_COLORS:
+        if re.search(rf"\b{c}\b", text):
+            style["color"] = c
+            break
+    from .base import MATERIAL_WORDS
+
+    for wd, mat in MATERIAL_WORDS.items():
+        if re.search(rf"\b{wd}\b", text):
+            style["material"] = mat
+            break
+    for shape in ("round", "oval", "square", "circular"):
+        if re.search(rf"\b{shape}\b", text):
+            style["shape"] = "round" if shape == "circular" else shape
+            break
+    if re.search(r"\b(rectangular|rectangle)\b", text):
+        style["shape"] = "rect"
+    m = re.search(r"\b(\d+|" + "|".join(_NUMBER_WORDS) + r")[\s-]*(shelf|shelves|level|levels|tier|tiers)\b", text)
+    if m:
+        style["levels"] = int(_NUMBER_WORDS.get(m.group(1), m.group(1)))
+    m = re.search(r"\b(\d+|" + "|".join(_NUMBER_WORDS) + r")[\s-]*(seat|seater|seats)\b", text)
+    if m:
+        style["seats"] = int(_NUMBER_WORDS.get(m.group(1), m.group(1)))
+    if re.search(r"\bwith (glass )?doors\b|\bclosed\b", text):
+        style["doors"] = True
+    if re.search(r"\b(open[\s-]back|backless|open)\b", text):
+        style["back"] = False
+    m = re.search(r"\b(\d+|" + "|".join(_NUMBER_WORDS) + r")[\s-]*drawers?\b", text)
+    if m:
+        style["drawers"] = int(_NUMBER_WORDS.get(m.group(1), m.group(1)))
+    from .procedural import generator_for
+
+    keys = STYLE_KEYS.get(generator_for(category)[0], ("color", "material"))
+    return {k: v for k, v in style.items() if k in keys}
+
+
+class AssetLibrary:
+    """Procedural asset library (offline default), optionally backed by an indexed asset pack."""
+
+    def __init__(self, catalog: str | Path | Catalog | None = None, max_scale: float = MAX_SCALE) -> None:
         self._cache: dict[str, trimesh.Trimesh] = {}
+        self._catalog_meshes: dict[str, trimesh.Trimesh] = {}
+        self.max_scale = max_scale
+        self.catalog: Catalog | None = (load_catalog(catalog) if isinstance(catalog, (str, Path))
+                                        else catalog)
+        self.log: list[str] = []
+        """Retrieval decisions and problems, one line each (for reports and ``--verbose``)."""
+
+    # -- resolving ---------------------------------------------------------------------
 
     def resolve(self, name: str, dims: tuple[float, float, float], seed: int = 0,
                 attributes: list[str] | None = None) -> ResolvedAsset:
-        """An asset for ``name`` with extent ``dims = (w, h, d)`` metres."""
+        """An asset for ``name`` with extent ``dims = (w, h, d)`` metres (the catalogue first, if any)."""
         cat, how = cats.lookup(name)
         substitution = None
         if cat is None:
@@ -46,24 +113,90 @@ class AssetLibrary:
             category = cat.name
             if normalize_name(name) != category and how != "exact":
                 substitution = Substitution(requested=name, used=category, reason=f"closest category ({how} match)")
-        asset = generate(category, dims, seed=seed)
-        ref = AssetRef(source="procedural", id=category, params=_json_params(asset.params),
+        words = [*(attributes or []), name]
+        if self.catalog is not None and cat is not None:
+            got = self._from_catalog(name, category, words, dims, substitution)
+            if isinstance(got, ResolvedAsset):
+                return got
+            substitution = substitution or Substitution(requested=name, used=f"procedural {category}",
+                                                        reason=f"{got}; a procedural asset is used")
+        style = style_from_text(category, words) if cat is not None else {}
+        asset = generate(category if cat is not None else PLAIN_BOX, dims, seed=seed, **style)
+        ref = AssetRef(source="procedural" if category != "box" else "box", id=category,
+                       params=_json_params(asset.params),
                        substituted_from=substitution.requested if substitution else None)
-        key = ref.model_dump_json()
-        self._cache[key] = asset.mesh
+        self._cache[ref.model_dump_json()] = asset.mesh
         return ResolvedAsset(ref=ref, category=category, dimensions=asset.dimensions, mesh=asset.mesh,
                              regions=asset.regions, description=asset.description, substitution=substitution)
+
+    def _from_catalog(self, name: str, category: str, words: list[str], dims, substitution) -> ResolvedAsset | str:
+        assert self.catalog is not None
+        match, why = retrieve(self.catalog, category, " ".join(words), tuple(dims), max_scale=self.max_scale)
+        if match is None:
+            self.log.append(f"{name}: {why}; procedural fallback")
+            return why
+        e = match.entry
+        try:
+            mesh = self._catalog_mesh(e.id, match.scale)
+        except InputError as err:
+            self.log.append(f"{name}: {e.id} could not be loaded ({err}); procedural fallback")
+            return f"catalogue asset {e.id} could not be loaded ({err})"
+        ref = AssetRef(source="catalog", id=e.id, path=e.path, scale=round(match.scale, 6),
+                       params={"similarity": round(match.similarity, 4), "category": e.category},
+                       substituted_from=substitution.requested if substitution else None)
+        self._cache[ref.model_dump_json()] = mesh
+        dimensions = tuple(float(x) for x in mesh.extents)
+        self.log.append(f"{name}: retrieved {e.id} (similarity {match.similarity:.2f}, scale {match.scale:.3f})")
+        return ResolvedAsset(ref=ref, category=category, dimensions=dimensions, mesh=mesh,
+                             regions=_bbox_top_region(category, dimensions), description=e.description,
+                             substitution=substitution)
+
+    def _catalog_mesh(self, entry_id: str, scale: float) -> trimesh.Trimesh:
+        assert self.catalog is not None
+        if entry_id not in self._catalog_meshes:
+            e = self.catalog.entry(entry_id)
+            if e is None:
+                raise InputError(f"no entry {entry_id!r} in the catalogue")
+            self._catalog_meshes[entry_id] = load_mesh(self.catalog, e)
+        m = self._catalog_meshes[entry_id].copy()
+        if scale != 1.0:
+            m.apply_scale(scale)
+        return m
+
+    # -- rebuilding --------------------------------------------------------------------
 
     def mesh_for(self, ref: AssetRef, dimensions: tuple[float, float, float]) -> trimesh.Trimesh:
         """The mesh of an asset reference in its own frame (cached)."""
         key = ref.model_dump_json()
         if key not in self._cache:
-            if ref.source == "procedural":
+            if ref.source == "box":
+                self._cache[key] = generate(PLAIN_BOX, dimensions, seed=int(ref.params.get("seed", 0))).mesh
+            elif ref.source == "procedural":
                 style = {k: v for k, v in ref.params.items() if k not in ("seed", "generator")}
                 self._cache[key] = generate(ref.id, dimensions, seed=int(ref.params.get("seed", 0)), **style).mesh
+            elif ref.source == "catalog" and self.catalog is not None and self.catalog.entry(ref.id) is not None:
+                try:
+                    self._cache[key] = self._catalog_mesh(ref.id, ref.scale)
+                except InputError as err:
+                    self.log.append(f"{ref.id}: could not be loaded ({err}); drawn as a box")
+                    self._cache[key] = generate(PLAIN_BOX, dimensions).mesh
             else:
-                self._cache[key] = generate("box", dimensions).mesh
+                self.log.append(f"{ref.id}: not in the loaded catalogue; drawn as a box")
+                self._cache[key] = generate(PLAIN_BOX, dimensions).mesh
         return self._cache[key]
+
+
+def _bbox_top_region(category: str, dims: tuple[float, float, float]) -> list[AnalyticRegion]:
+    """A retrieved mesh has no built regions; for surface categories its bounding-box top stands in
+    (approximate: support-region extraction from the mesh refines it)."""
+    try:
+        has_surface = cats.get(category).has_surface
+    except KeyError:
+        has_surface = False
+    if not has_surface:
+        return []
+    w, h, d = dims
+    return [AnalyticRegion(h, centered_rect(w * 0.9, d * 0.9), 0.5, True)]
 
 
 def normalize_name(name: str) -> str:
@@ -72,3 +205,6 @@ def normalize_name(name: str) -> str:
 
 def _json_params(params: dict) -> dict:
     return {k: v for k, v in params.items() if isinstance(v, (str, int, float, bool)) or v is None}
+
+
+_unused = np

@@ -137,7 +137,7 @@ def describe(category: str, gen_name: str, style: dict, regions: list[AnalyticRe
         bits.append("with doors")
     if style.get("seats"):
         bits.append(f"{style['seats']} seats")
-    doc = (builder.__doc__ or "").strip().splitlines()[0].rstrip(".") if builder.__doc__ else ""
+    doc = (builder.__doc__ or "").strip().splitlines()[0].rstrip(".").replace("``", "") if builder.__doc__ else ""
     out = f"procedural {head}"
     if bits:
         out += " (" + ", ".join(bits) + ")"

@@ -1,0 +1,75 @@
+"""User-facing search and contact-sheet item lists (behind ``hsm assets search`` / ``sheet``)."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from .. import categories as cats
+from ..errors import InputError
+from .catalog import load_catalog, load_mesh
+from .embedding import get_embedder
+from .procedural import generate, procedural_categories
+from .retrieval import search
+
+
+def search_catalog(catalog_path: str | Path, query: str, dims: tuple[float, float, float] | None,
+                   top: int = 5) -> list[dict]:
+    """Ranked catalogue matches as plain dicts (id, category, score, dimensions, scale, path, description)."""
+    cat = load_catalog(catalog_path)
+    matches = search(cat, query, dims, k=max(top, 5), limit=top)[:top]
+    return [{"id": m.entry.id, "category": m.entry.category, "score": round(m.similarity, 4),
+             "dimensions": [round(x, 4) for x in m.dimensions], "scale": round(m.scale, 4),
+             "native_dimensions": list(m.entry.dimensions), "dim_error": round(m.dim_error, 4),
+             "path": m.entry.path, "description": m.entry.description} for m in matches]
+
+
+def _category_text(name: str) -> str:
+    c = cats.get(name)
+    return f"{name.replace('_', ' ')}: " + ", ".join(c.synonyms)
+
+
+@lru_cache(maxsize=2)
+def _category_vectors(embedder_name: str) -> tuple[list[str], np.ndarray]:
+    names = procedural_categories()
+    return names, get_embedder("auto").embed([_category_text(n) for n in names])
+
+
+def search_procedural(query: str, dims: tuple[float, float, float] | None, top: int = 5) -> list[dict]:
+    """Procedural categories ranked for ``query``: the looked-up category first, then by text similarity."""
+    emb = get_embedder("auto")
+    names, vecs = _category_vectors(emb.name)
+    sims = vecs @ emb.embed([query])[0]
+    hit, _ = cats.lookup(query)
+    order = sorted(range(len(names)), key=lambda i: (names[i] != (hit.name if hit else None), -float(sims[i]),
+                                                     names[i]))
+    out = []
+    for i in order[:top]:
+        n = names[i]
+        d = list(dims) if dims is not None else list(cats.get(n).dims)
+        out.append({"id": f"procedural/{n}", "category": n, "score": round(float(sims[i]), 4),
+                    "dimensions": [round(x, 4) for x in d], "scale": 1.0, "native_dimensions": d, "dim_error": 0.0,
+                    "path": None, "description": generate(n, d).description})
+    return out
+
+
+def sheet_items(catalog_path: str | Path | None, seed: int = 0) -> tuple[list[tuple[str, trimesh.Trimesh]], str,
+                                                                          list[str]]:
+    """(label, mesh) pairs for a contact sheet, its title, and what could not be drawn."""
+    if catalog_path is None:
+        names = procedural_categories()
+        items = [(n, generate(n, cats.get(n).dims, seed=seed).mesh) for n in names]
+        return items, f"hsm procedural asset library: {len(names)} categories (seed {seed})", []
+    cat = load_catalog(catalog_path)
+    items, skipped = [], []
+    for e in cat.entries:
+        try:
+            items.append((f"{e.category}:{Path(e.path).stem}", load_mesh(cat, e)))
+        except InputError as err:
+            skipped.append(f"{e.path}: {err}")
+    if not items:
+        raise InputError(f"catalogue {catalog_path} has no drawable assets")
+    return items, f"catalogue {catalog_path}: {len(items)} assets", skipped
