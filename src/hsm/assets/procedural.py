@@ -64,12 +64,12 @@ def generator_for(category: str) -> tuple[str, Builder]:
             name = cats.get(name).parent
         except KeyError:
             break
-    return "box", _fallback
+    return "plain_box", _fallback
 
 
 def procedural_categories() -> list[str]:
     """Every vocabulary category that has its own (or an ancestor's) part-based builder."""
-    return [n for n in cats.names() if generator_for(n)[0] != "box"]
+    return [n for n in cats.names() if generator_for(n)[0] != "plain_box"]
 
 
 def style_seed(category: str, seed: int) -> int:
@@ -141,7 +141,7 @@ def describe(category: str, gen_name: str, style: dict, regions: list[AnalyticRe
     out = f"procedural {head}"
     if bits:
         out += " (" + ", ".join(bits) + ")"
-    if doc and gen_name != "box":
+    if doc and gen_name != "plain_box":
         out += f"; {doc[0].lower() + doc[1:]}"
     return out
 
