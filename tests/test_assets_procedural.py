@@ -201,3 +201,15 @@ def test_library_resolve_reads_style_from_attributes_and_records_substitutions()
     u = lib.resolve("flux capacitor", (0.3, 0.3, 0.3))
     assert u.substitution is not None and u.ref.source == "box"
     assert np.allclose(u.mesh.extents, (0.3, 0.3, 0.3))
+
+
+def test_unknown_name_maps_to_nearest_category_by_embedding_and_is_recorded():
+    from hsm.assets.embedding import minilm_dir
+
+    if minilm_dir() is None:
+        pytest.skip("needs the MiniLM package")
+    lib = AssetLibrary()
+    r = lib.resolve("lantern", (0.2, 0.35, 0.2))
+    assert r.category in ("lamp", "table_lamp", "floor_lamp", "pendant_light", "chandelier")
+    assert r.substitution is not None and "text-embedding" in r.substitution.reason
+    assert lib.resolve("quantum entanglement", (0.3, 0.3, 0.3)).ref.source == "box"

@@ -149,8 +149,20 @@ class MiniLMEmbedder:
     def embed(self, texts: list[str], batch: int = 32) -> np.ndarray:
         if not texts:
             return np.zeros((0, self.dim), dtype=np.float32)
-        out = [self._encode_batch(texts[i:i + batch]) for i in range(0, len(texts), batch)]
+        with _single_blas_thread():
+            out = [self._encode_batch(texts[i:i + batch]) for i in range(0, len(texts), batch)]
         return _normalize(np.concatenate(out))
+
+
+def _single_blas_thread():
+    """These matrices are small: one BLAS thread is faster, and much faster on a busy machine."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # optional
+        import contextlib
+
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
 
 
 class ClipTextEmbedder:  # pragma: no cover - needs user-provided weights and open_clip

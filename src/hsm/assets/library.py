@@ -106,6 +106,12 @@ class AssetLibrary:
         cat, how = cats.lookup(name)
         substitution = None
         if cat is None:
+            from .search import nearest_category
+
+            near = nearest_category(name)
+            if near is not None:
+                cat, how = cats.get(near[0]), f"text-embedding, similarity {near[1]:.2f}"
+        if cat is None:
             category = "box"
             substitution = Substitution(requested=name, used="box",
                                         reason="no category matches; a plain box of the requested size is used")

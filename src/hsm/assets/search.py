@@ -38,6 +38,22 @@ def _category_vectors(embedder_name: str) -> tuple[list[str], np.ndarray]:
     return names, get_embedder("auto").embed([_category_text(n) for n in names])
 
 
+NEAREST_MIN_SIMILARITY = {"all-MiniLM-L6-v2": 0.42, "lexical": 0.45}
+"""Below this text similarity a name is not mapped to a category (a plain box is used instead)."""
+
+
+def nearest_category(name: str) -> tuple[str, float] | None:
+    """The vocabulary category whose name and synonyms are closest to ``name`` by text embedding,
+    with its similarity; ``None`` when nothing is close enough."""
+    emb = get_embedder("auto")
+    names, vecs = _category_vectors(emb.name)
+    sims = vecs @ emb.embed([name])[0]
+    i = int(np.argmax(sims))
+    if float(sims[i]) < NEAREST_MIN_SIMILARITY.get(emb.name, 0.5):
+        return None
+    return names[i], float(sims[i])
+
+
 def search_procedural(query: str, dims: tuple[float, float, float] | None, top: int = 5) -> list[dict]:
     """Procedural categories ranked for ``query``: the looked-up category first, then by text similarity."""
     emb = get_embedder("auto")
