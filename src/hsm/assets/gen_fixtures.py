@@ -31,23 +31,23 @@ def bathtub(w, h, d, s: Style):
 
 @generator("toilet", keys=())
 def toilet(w, h, d, s: Style):
-    """Toilet: pedestal, bowl, seat and lid at the front; cistern against the wall (-Z)."""
+    """Toilet: pedestal, bowl and seat at the front; a cistern with a lid against the wall (-Z)."""
     c = s.color("ceramic") if s.get("color") else WHITE
     tank_d = min(0.2, d * 0.3)
     seat_h = min(0.42, h * 0.55)
-    bowl_d = d - tank_d
-    bz = -d / 2 + tank_d + bowl_d / 2
-    sx = w / 2 * 0.9 / (bowl_d / 2)
-    parts = [lathe([(0, 0), (bowl_d * 0.22, 0), (bowl_d * 0.18, seat_h * 0.5), (bowl_d * 0.48, seat_h - 0.04),
-                    (0, seat_h - 0.04)], (0, 0, bz), c, "bowl", 32, (min(sx, 1.0) * 0.8, 1.0)),
-             lathe([(0, seat_h - 0.04), (bowl_d * 0.5, seat_h - 0.04), (bowl_d * 0.5, seat_h), (0, seat_h)],
-                   (0, 0, bz), c, "seat", 32, (min(sx, 1.0) * 0.8, 1.0)),
-             box_span((-w / 2, seat_h - 0.1, -d / 2), (w / 2, h - 0.03, -d / 2 + tank_d), c, "tank"),
-             box_span((-w / 2 - 0.0, h - 0.03, -d / 2), (w / 2, h, -d / 2 + tank_d), c, "tank_lid"),
-             box_span((-0.08, seat_h - 0.1, -d / 2 + tank_d * 0.3), (0.08, seat_h, -d / 2 + tank_d), c, "neck"),
-             box_span((w * 0.2, h - 0.05, -d / 2 + tank_d), (w * 0.3, h - 0.04, -d / 2 + tank_d + 0.01), METAL,
+    bowl_d = d - tank_d * 0.6
+    bz = d / 2 - bowl_d / 2
+    sx = (w * 0.45) / (bowl_d * 0.5)
+    parts = [lathe([(0, 0), (bowl_d * 0.26, 0), (bowl_d * 0.22, seat_h * 0.45), (bowl_d * 0.48, seat_h - 0.03),
+                    (0, seat_h - 0.03)], (0, 0, bz), c, "bowl", 40, (sx, 1.0)),
+             lathe([(0, seat_h - 0.03), (bowl_d * 0.5, seat_h - 0.03), (bowl_d * 0.5, seat_h), (0, seat_h)],
+                   (0, 0, bz), c, "seat", 40, (sx, 1.0)),
+             box_span((-w * 0.25, 0, -d / 2 + tank_d * 0.5), (w * 0.25, seat_h - 0.03, bz), c, "pedestal"),
+             box_span((-w / 2, seat_h - 0.03, -d / 2), (w / 2, h - 0.03, -d / 2 + tank_d), c, "tank"),
+             box_span((-w / 2, h - 0.03, -d / 2), (w / 2, h, -d / 2 + tank_d + 0.01), c, "tank_lid"),
+             box_span((w * 0.2, h - 0.08, -d / 2 + tank_d), (w * 0.32, h - 0.06, -d / 2 + tank_d + 0.01), METAL,
                       "flush")]
-    return parts, [top(h, rect(-w / 2, w / 2, -d / 2, -d / 2 + tank_d))]
+    return parts, [top(h, rect(-w / 2, w / 2, -d / 2, -d / 2 + tank_d + 0.01))]
 
 
 @generator("sink", keys=())
@@ -159,8 +159,8 @@ def rug(w, h, d, s: Style):
     border = s.accent("fabric")
     shape = str(s.get("shape", "rect")).lower()
     if shape in ("round", "oval", "circle"):
-        return [slab(circle(0.5, 48, sx=w, sz=d), 0, h, border, "border"),
-                slab(circle(0.5, 48, sx=w * 0.9, sz=d * 0.9), h * 0.5, h * 1.0, c, "field")], []
+        return [slab(circle(0.5, 48, sx=w, sz=d), 0, h * 0.8, border, "border"),
+                slab(circle(0.5, 48, sx=w * 0.88, sz=d * 0.88), h * 0.5, h, c, "field")], []
     b = min(0.08, min(w, d) * 0.06)
     return [box_span((-w / 2, 0, -d / 2), (w / 2, h * 0.9, d / 2), border, "border"),
             box_span((-w / 2 + b, h * 0.9, -d / 2 + b), (w / 2 - b, h, d / 2 - b), c, "field")], []
