@@ -210,3 +210,19 @@ def test_external_meshes_load_normalised(external_catalog):
         lo, hi = m.bounds
         assert np.allclose(hi - lo, e.dimensions, atol=1e-5)
         assert abs(lo[1]) < 1e-6 and abs(lo[0] + hi[0]) < 1e-6 and abs(lo[2] + hi[2]) < 1e-6
+
+
+def test_a_tampered_catalogue_cannot_read_outside_its_pack(tmp_path):
+    pack = tmp_path / "pack"
+    _glb(pack / "a.glb")
+    _glb(tmp_path / "outside.glb")
+    cat = index_folder(pack, embedder="lexical")
+    cat.entries[0].path = "../outside.glb"
+    cat.entries[0].category = "chair"
+    with pytest.raises(InputError, match="outside the pack"):
+        load_mesh(cat, cat.entries[0])
+    from hsm.assets import AssetLibrary
+
+    lib = AssetLibrary(catalog=cat)
+    r = lib.resolve("chair", (0.4, 0.8, 0.3))  # the only entry is unreadable: procedural fallback, logged
+    assert r.ref.source == "procedural" and any("could not be loaded" in x for x in lib.log)
