@@ -54,6 +54,8 @@ class Catalog(BaseModel):
     root: str
     """Pack root: relative to the catalogue file's folder when possible, else absolute."""
     embedder: str = "lexical"
+    embedder_spec: str | None = None
+    """How to rebuild the embedder for queries (``clip:ARCH@PATH``); ``None`` for the built-in ones."""
     entries: list[CatalogEntry] = Field(default_factory=list)
     embeddings: list[list[float]] = Field(default_factory=list)
     """One unit vector per entry (same order), from ``embedder``."""

@@ -9,9 +9,10 @@ and L2-normalised, as sentence-transformers does. Nothing is downloaded.
 When the package is missing, :class:`LexicalEmbedder` gives hashed
 word + character-trigram vectors, so retrieval still works (less well).
 
-An optional CLIP text encoder can be used by users who have OpenCLIP weights
-on disk (:func:`get_embedder` with ``"clip:/path/to/model"``); it is only
-imported when asked for.
+An optional OpenCLIP path serves users who have CLIP weights on disk
+(:func:`get_embedder` with ``"clip:ARCH@/path/to/weights"``): assets are then
+embedded from rendered thumbnails (image tower) and queries with the text
+tower, as in the paper. It is only imported when asked for.
 """
 
 from __future__ import annotations
@@ -165,16 +166,25 @@ def _single_blas_thread():
     return threadpool_limits(limits=1, user_api="blas")
 
 
-class ClipTextEmbedder:  # pragma: no cover - needs user-provided weights and open_clip
-    """OpenCLIP text tower for users with weights on disk (``open_clip`` and torch required)."""
+class ClipEmbedder:  # pragma: no cover - needs open_clip, torch and user-provided weights
+    """OpenCLIP for users with weights on disk, as in the paper (text-to-image similarity).
+
+    ``spec`` is ``ARCH@/path/to/weights`` (e.g. ``ViT-H-14-378-quickgelu@/models/dfn5b.bin``).
+    :meth:`embed` encodes text; :meth:`embed_images` encodes images, which the
+    indexer uses on rendered thumbnails of each asset so queries are matched
+    against what the assets look like. Nothing is downloaded.
+    """
 
     def __init__(self, spec: str) -> None:
-        import open_clip  # type: ignore[import-not-found]
-
         arch, _, path = spec.partition("@")
         if not path or not Path(path).is_file():
-            raise FileNotFoundError(f"CLIP weights not found: {path!r} (use clip:ARCH@/path/to/weights.bin)")
-        self.model, _, _ = open_clip.create_model_and_transforms(arch, pretrained=path)
+            raise FileNotFoundError(f"CLIP weights not found: {path!r} (use clip:ARCH@/path/to/weights)")
+        try:
+            import open_clip  # type: ignore[import-not-found]
+        except ImportError:
+            raise ImportError("the CLIP path needs open_clip and torch: pip install open_clip_torch") from None
+        self.model, _, self.preprocess = open_clip.create_model_and_transforms(arch, pretrained=path)
+        self.model.eval()
         self.tokenizer = open_clip.get_tokenizer(arch)
         self.name = f"clip:{arch}"
         self.dim = int(self.model.text_projection.shape[1])
@@ -186,13 +196,22 @@ class ClipTextEmbedder:  # pragma: no cover - needs user-provided weights and op
             v = self.model.encode_text(self.tokenizer(texts)).float().numpy()
         return _normalize(v)
 
+    def embed_images(self, images: list) -> np.ndarray:
+        """``(n, dim)`` unit vectors of PIL images."""
+        import torch  # type: ignore[import-not-found]
+
+        with torch.no_grad():
+            batch = torch.stack([self.preprocess(im) for im in images])
+            v = self.model.encode_image(batch).float().numpy()
+        return _normalize(v)
+
 
 @lru_cache(maxsize=4)
 def get_embedder(kind: str = "auto") -> Embedder:
     """``"auto"``: MiniLM when its package is installed, else lexical; ``"minilm"``, ``"lexical"``,
     or ``"clip:ARCH@/path/to/weights"`` (optional, needs open_clip)."""
     if kind.startswith("clip:"):
-        return ClipTextEmbedder(kind[5:])
+        return ClipEmbedder(kind[5:])
     if kind in ("auto", "minilm"):
         d = minilm_dir()
         if d is not None:

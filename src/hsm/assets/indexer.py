@@ -334,6 +334,14 @@ def index_folder(folder: str | Path, embedder: str = "auto",
         entries.append(e)
     entries.sort(key=lambda e: e.id)
     emb = get_embedder(embedder)
-    vectors = emb.embed([e.description for e in entries]) if entries else np.zeros((0, emb.dim))
+    if hasattr(emb, "embed_images") and entries:  # CLIP: match text against what the assets look like
+        from .catalog import load_mesh
+        from .sheet import render
+
+        probe = Catalog(root=str(root), entries=entries)
+        vectors = emb.embed_images([render(load_mesh(probe, e), 224) for e in entries])
+    else:
+        vectors = emb.embed([e.description for e in entries]) if entries else np.zeros((0, emb.dim))
     return Catalog(root=str(root), embedder=emb.name, entries=entries,
+                   embedder_spec=embedder if embedder.startswith("clip:") else None,
                    embeddings=np.round(vectors, 6).tolist(), warnings=warnings)

@@ -132,8 +132,10 @@ class AssetLibrary:
                        params=_json_params(asset.params),
                        substituted_from=substitution.requested if substitution else None)
         self._cache[ref.model_dump_json()] = asset.mesh
+        # regions behind closed doors are real boards but not usable for placing objects
+        usable = [r for r in asset.regions if not r.enclosed]
         return ResolvedAsset(ref=ref, category=category, dimensions=asset.dimensions, mesh=asset.mesh,
-                             regions=asset.regions, description=asset.description, substitution=substitution)
+                             regions=usable, description=asset.description, substitution=substitution)
 
     def _from_catalog(self, name: str, category: str, words: list[str], dims, substitution) -> ResolvedAsset | str:
         assert self.catalog is not None

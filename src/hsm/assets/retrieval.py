@@ -76,9 +76,14 @@ def similarities(catalog: Catalog, query: str, idx: list[int]) -> np.ndarray:
     if not idx:
         return np.zeros(0)
     emb = get_embedder("auto")
+    if catalog.embedder_spec:  # a CLIP catalogue: its image vectors need the CLIP text tower
+        try:
+            emb = get_embedder(catalog.embedder_spec)
+        except (ImportError, OSError, ValueError):
+            pass  # weights gone: re-embed the descriptions with the local text model below
     q = emb.embed([query])[0]
     m = catalog.embedding_matrix()
-    if catalog.embedder == emb.name and m.shape == (len(catalog.entries), emb.dim):
+    if catalog.embedder == emb.name and m.shape == (len(catalog.entries), emb.dim):  # same model: reuse
         vecs = m[idx]
     else:
         vecs = emb.embed([catalog.entries[i].description for i in idx])
