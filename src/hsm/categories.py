@@ -184,7 +184,7 @@ CATEGORIES: tuple[Category, ...] = (
        parent="lamp"),
     _c("desk_lamp", "small", (0.18, 0.42, 0.25), ("desk lamp", "task lamp", "study lamp"), parent="table_lamp"),
     _c("lamp", "small", (0.3, 0.5, 0.3), ()),
-    _c("laptop", "small", (0.34, 0.02, 0.24), ("notebook computer", "macbook"), tags=("electronics",)),
+    _c("laptop", "small", (0.34, 0.23, 0.25), ("notebook computer", "macbook"), tags=("electronics",)),
     _c("monitor", "small", (0.55, 0.42, 0.18), ("computer monitor", "screen", "display", "computer"),
        tags=("electronics",)),
     _c("keyboard", "small", (0.44, 0.03, 0.14), ("computer keyboard",), tags=("electronics",)),
