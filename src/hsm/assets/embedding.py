@@ -103,7 +103,7 @@ class MiniLMEmbedder:
     name = "all-MiniLM-L6-v2"
     dim = 384
     heads = 12
-    max_len = 128
+    max_len = 256  # as sentence-transformers uses for this model
 
     def __init__(self, model_dir: Path) -> None:
         from safetensors.numpy import load_file

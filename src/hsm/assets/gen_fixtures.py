@@ -166,15 +166,6 @@ def rug(w, h, d, s: Style):
             box_span((-w / 2 + b, h * 0.9, -d / 2 + b), (w / 2 - b, h, d / 2 - b), c, "field")], []
 
 
-def _shade(r_bot, r_top, y0, hgt, color, name="shade", sections=32):
-    """A hollow lamp shade (thin-walled truncated cone) from ``y0`` up ``hgt``."""
-    t = 0.006
-    prof = [(r_top, y0 + hgt), (r_bot, y0), (r_bot - t, y0), (r_top - t, y0 + hgt)]
-    # ring profile revolved: close it through the inner edge, kept off the axis
-    return lathe([(max(r_top - t, 0.002), y0 + hgt), *prof[::-1][:0], (r_top - t, y0 + hgt), (r_bot - t, y0),
-                  (r_bot, y0), (r_top, y0 + hgt)], (0, 0, 0), color, name, sections)
-
-
 @generator("floor_lamp", "lamp", keys=())
 def floor_lamp(w, h, d, s: Style):
     """Floor lamp: weighted disc base, pole, bulb and a fabric drum shade."""
@@ -271,8 +262,6 @@ def aframe(w, h, d, s: Style):
                  box_span((-w * 0.4, h * 0.45, 0.03), (w * 0.4, h * 0.9, 0.05), WHITE, "canvas"),
                  box_span((-w * 0.4, h * 0.43, 0.02), (w * 0.4, h * 0.45, 0.1), c, "ledge")]
         return parts, []
-    tri = [(-w / 2, -d / 2), (w / 2, -d / 2), (0.0, -d / 2 + 0.01)]
-    del tri
     parts = [slab([(-w / 2, -d / 2), (w / 2, -d / 2), (w / 2, d / 2), (-w / 2, d / 2)], 0, 0.01, c, "floor")]
     # two sloped fabric panels (thin boxes rotated about Z)
     ang = np.degrees(np.arctan2(h, w / 2))
@@ -472,4 +461,3 @@ def ceiling_fan(w, h, d, s: Style):
     return parts, []
 
 
-_unused = (rect, _shade, top)

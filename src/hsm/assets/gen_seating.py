@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import DARK, METAL, AnalyticRegion, Style, circle, generator, rect, top
-from .parts import box, box_span, cylinder, ellipsoid, frustum, legs, lathe, rod, slab
+from .base import DARK, METAL, AnalyticRegion, Style, generator, rect, top
+from .parts import box, box_span, cylinder, ellipsoid, frustum, lathe, legs, rod
 
 
 @generator("chair", "dining_chair", keys=("arms",))
@@ -283,4 +283,3 @@ def crib(w, h, d, s: Style):
     return parts, [top(y_m + mat_h, rect(ix0, ix1, iz0, iz1))]
 
 
-_unused = (METAL, circle, slab, cylinder)

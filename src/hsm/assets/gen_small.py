@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import BULB, DARK, METAL, WHITE, Style, centered_rect, circle, generator, rect, top
-from .parts import (box, box_span, cylinder, cylinder_z, ellipsoid, frame_bars, frustum, lathe, rod, rotated,
-                    slab)
+from .base import BULB, DARK, METAL, WHITE, Style, centered_rect, generator, rect, top
+from .parts import box, box_span, cylinder, cylinder_z, ellipsoid, frame_bars, frustum, lathe, rod, rotated
 
 
 def _sx(w, d, r):
@@ -237,12 +236,11 @@ def keyboard(w, h, d, s: Style):
     c = s.color("plastic")
     key = DARK if sum(c[:3]) > 380 else (200, 200, 200, 255)
     parts = [box_span((-w / 2, 0, -d / 2), (w / 2, h * 0.5, d / 2), c, "case")]
-    rows, cols = 5, max(8, int(w / 0.02))
-    kw, kd = w * 0.94 / cols, d * 0.86 / rows
+    rows = 5
+    kd = d * 0.86 / rows
     for r in range(rows):
         z0 = -d / 2 + d * 0.07 + r * kd
         parts.append(box_span((-w * 0.47, h * 0.5, z0 + kd * 0.1), (w * 0.47, h, z0 + kd * 0.9), key, "key_row"))
-    del kw
     return parts, []
 
 
@@ -413,4 +411,3 @@ def sculpture(w, h, d, s: Style):
             ellipsoid((r * 0.4, h * 0.18, r * 0.4), (0, h * 0.8, 0), c, "form", 2)], []
 
 
-_unused = (circle, rect, slab, box, frame_bars)

@@ -9,9 +9,10 @@ board above.
 from __future__ import annotations
 
 import numpy as np
+import trimesh
 
 from .base import DARK, METAL, AnalyticRegion, Style, centered_rect, generator, rect, top
-from .parts import box, box_span, cylinder
+from .parts import box_span, cylinder
 
 BOARD = 0.02
 BACK = 0.008
@@ -117,7 +118,6 @@ def tv_stand(w, h, d, s: Style):
     leg_h = min(0.08, h * 0.15)
     t = _board_t(w, h, d)
     bays = s.int("columns", 3 if w > 1.3 else 2, 1, 6)
-    body_h = h - leg_h
     parts = [box_span((-w / 2, leg_h, -d / 2), (-w / 2 + t, h - t, d / 2), wood, "side"),
              box_span((w / 2 - t, leg_h, -d / 2), (w / 2, h - t, d / 2), wood, "side"),
              box_span((-w / 2, h - t, -d / 2), (w / 2, h, d / 2), wood, "top"),
@@ -144,7 +144,6 @@ def tv_stand(w, h, d, s: Style):
         if closed:
             r.enclosed = True
         regions.append(r)
-    del body_h
     regions.append(top(h, centered_rect(w, d)))
     return parts, regions
 
@@ -291,7 +290,6 @@ def nightstand(w, h, d, s: Style):
 
 
 def _rot_x_about(p):
-    import trimesh
     return trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0], p)
 
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import numpy as np
+import trimesh
+
 from .base import DARK, METAL, AnalyticRegion, Style, centered_rect, circle, generator, rect, top
 from .parts import aprons, box, box_span, cylinder, frustum, legs, slab
 
@@ -72,15 +75,15 @@ def game_table(w, h, d, s: Style):
     rim = 0.06 if s.category == "pool_table" else 0.0
     body_t = 0.12
     parts = [box_span((-w / 2, h - body_t, -d / 2), (w / 2, h - rim, d / 2), wood, "body"),
-             box_span((-w / 2 + 0.08, h - rim - 0.01, -d / 2 + 0.08), (w / 2 - 0.08, h - rim, d / 2 - 0.08),
+             box_span((-w / 2 + 0.08, h - rim - 0.01, -d / 2 + 0.08), (w / 2 - 0.08, h - rim - 0.0005, d / 2 - 0.08),
                       felt, "surface")]
     if rim:
         parts += [box_span((-w / 2, h - rim, -d / 2), (w / 2, h, -d / 2 + 0.08), wood, "cushion"),
                   box_span((-w / 2, h - rim, d / 2 - 0.08), (w / 2, h, d / 2), wood, "cushion"),
                   box_span((-w / 2, h - rim, -d / 2 + 0.08), (-w / 2 + 0.08, h, d / 2 - 0.08), wood, "cushion"),
                   box_span((w / 2 - 0.08, h - rim, -d / 2 + 0.08), (w / 2, h, d / 2 - 0.08), wood, "cushion")]
-    else:
-        parts.append(box_span((-0.005, h, -d / 2), (0.005, h, d / 2), WHITE_LINE, "line"))
+    else:  # the centre line, inlaid flush with the playing surface
+        parts.append(box_span((-0.005, h - 0.01, -d / 2 + 0.08), (0.005, h, d / 2 - 0.08), WHITE_LINE, "line"))
     parts += legs(w, d, h - body_t, 0.1, 0.1, wood)
     surf = rect(-w / 2 + 0.08, w / 2 - 0.08, -d / 2 + 0.08, d / 2 - 0.08)
     return parts, [top(h - rim, surf) if rim else top(h, centered_rect(w, d))]
@@ -192,8 +195,6 @@ def gym(w, h, d, s: Style):
                   box_span((-w / 2 + 0.05, h - 0.06, d / 2 - 0.32), (w / 2 - 0.05, h, d / 2 - 0.05), DARK,
                            "handlebar"),
                   cylinder(0.22, 0.06, (0, 0.25, d / 2 - 0.25), DARK, "flywheel", 24)]
-        import numpy as np
-        import trimesh
         parts[-1].apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [0, 0, 1], (0, 0.28, 0)))
         parts[-1].apply_translation([0.0, 0.05, -0.1])
     return parts, []

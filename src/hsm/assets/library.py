@@ -15,7 +15,6 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import trimesh
 
 from .. import categories as cats
@@ -215,4 +214,3 @@ def _json_params(params: dict) -> dict:
     return {k: v for k, v in params.items() if isinstance(v, (str, int, float, bool)) or v is None}
 
 
-_unused = np
