@@ -73,17 +73,19 @@ def game_table(w, h, d, s: Style):
     wood = s.accent("wood")
     felt = s.color("fabric") if s.category == "pool_table" else (30, 90, 60, 255)
     rim = 0.06 if s.category == "pool_table" else 0.0
-    body_t = 0.12
-    parts = [box_span((-w / 2, h - body_t, -d / 2), (w / 2, h - rim, d / 2), wood, "body"),
-             box_span((-w / 2 + 0.08, h - rim - 0.01, -d / 2 + 0.08), (w / 2 - 0.08, h - rim - 0.0005, d / 2 - 0.08),
-                      felt, "surface")]
+    body_t, surf_t = 0.12, 0.012
+    ys = h - rim - surf_t  # the body's top / the playing surface's underside
+    parts = [box_span((-w / 2, h - body_t, -d / 2), (w / 2, ys, d / 2), wood, "body")]
     if rim:
-        parts += [box_span((-w / 2, h - rim, -d / 2), (w / 2, h, -d / 2 + 0.08), wood, "cushion"),
-                  box_span((-w / 2, h - rim, d / 2 - 0.08), (w / 2, h, d / 2), wood, "cushion"),
-                  box_span((-w / 2, h - rim, -d / 2 + 0.08), (-w / 2 + 0.08, h, d / 2 - 0.08), wood, "cushion"),
-                  box_span((w / 2 - 0.08, h - rim, -d / 2 + 0.08), (w / 2, h, d / 2 - 0.08), wood, "cushion")]
-    else:  # the centre line, inlaid flush with the playing surface
-        parts.append(box_span((-0.005, h - 0.01, -d / 2 + 0.08), (0.005, h, d / 2 - 0.08), WHITE_LINE, "line"))
+        parts += [box_span((-w / 2 + 0.08, ys, -d / 2 + 0.08), (w / 2 - 0.08, h - rim, d / 2 - 0.08), felt, "surface"),
+                  box_span((-w / 2, ys, -d / 2), (w / 2, h, -d / 2 + 0.08), wood, "cushion"),
+                  box_span((-w / 2, ys, d / 2 - 0.08), (w / 2, h, d / 2), wood, "cushion"),
+                  box_span((-w / 2, ys, -d / 2 + 0.08), (-w / 2 + 0.08, h, d / 2 - 0.08), wood, "cushion"),
+                  box_span((w / 2 - 0.08, ys, -d / 2 + 0.08), (w / 2, h, d / 2 - 0.08), wood, "cushion")]
+    else:  # two halves with the white centre line inlaid between them
+        parts += [box_span((-w / 2, ys, -d / 2), (-0.005, h, d / 2), felt, "surface"),
+                  box_span((0.005, ys, -d / 2), (w / 2, h, d / 2), felt, "surface"),
+                  box_span((-0.005, ys, -d / 2), (0.005, h, d / 2), WHITE_LINE, "line")]
     parts += legs(w, d, h - body_t, 0.1, 0.1, wood)
     surf = rect(-w / 2 + 0.08, w / 2 - 0.08, -d / 2 + 0.08, d / 2 - 0.08)
     return parts, [top(h - rim, surf) if rim else top(h, centered_rect(w, d))]
