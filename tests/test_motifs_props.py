@@ -211,7 +211,13 @@ def test_on_top(p, s):
     check_common(arr, 2)
     check_resting(arr)
     items = world(arr)
-    assert items[1][2].bounds[0, 1] >= items[0][2].bounds[1, 1] - 2e-3  # on the primary's top
+    # on the primary's support surface: its top, or the inner floor of a container such as a tray
+    from hsm.assets.procedural import generate
+
+    prim = arr.members[0] if hasattr(arr.members[0], "category") else None
+    tops = [r.height for r in generate(prim.category, prim.dims).regions if r.is_top] if prim is not None else []
+    support_y = items[0][2].bounds[0, 1] + (max(tops) if tops else items[0][2].bounds[1, 1] - items[0][2].bounds[0, 1])
+    assert items[1][2].bounds[0, 1] >= support_y - 2e-3
 
 
 @PROPS

@@ -33,13 +33,14 @@ def generate(
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same scene."),
     room: Optional[Path] = typer.Option(None, "--room", help="Room JSON: vertices, height, doors, windows."),
     backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or openai."),
-    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`)."),
     no_motifs: bool = typer.Option(False, "--no-motifs", help="Ablation: place objects one by one."),
     no_solver: bool = typer.Option(False, "--no-solver", help="Ablation: keep the initial placements."),
     no_optimizer: bool = typer.Option(False, "--no-optimizer", help="Ablation: skip the spatial optimiser."),
     no_wall_ceiling: bool = typer.Option(False, "--no-wall-ceiling", help="Ablation: floor and small objects only."),
     no_extra: bool = typer.Option(False, "--no-extra", help="Ablation: no occupancy-driven extra objects."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
+                                          "its models are used first, procedural assets fill in the rest."),
 ) -> None:
     """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
     from .export import write_outputs
@@ -53,15 +54,19 @@ def generate(
         validate_text(text)
         check_output_dir(out)
         room_obj = load_room(room) if room is not None else None
+        from .assets import AssetLibrary
+
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
+        library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
                                   extra_objects=not no_extra)
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
-            scene = run(text, room=room_obj, seed=seed, options=options, progress=progress)
-        paths = write_outputs(scene, out, extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
+            scene = run(text, room=room_obj, seed=seed, options=options, assets=library, progress=progress)
+        paths = write_outputs(scene, out, library,
+                              extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:
         _fail(str(e))
         return
@@ -214,6 +219,98 @@ def eval_cmd(
         _fail(f"cannot write results: {e.strerror or e.__class__.__name__} ({e.filename or ''})")
         return
     typer.echo(text if as_json else format_table(report))
+
+
+# --- hsm assets: index / search / sheet ------------------------------------------------------
+
+assets_app = typer.Typer(add_completion=False, no_args_is_help=True,
+                         help="Asset library: index real asset packs, search, draw contact sheets.")
+app.add_typer(assets_app, name="assets")
+
+
+@assets_app.command("index")
+def assets_index(
+    folder: Path = typer.Argument(..., help="Folder of GLB/glTF/OBJ models (with manifest.json or HSSD-style CSV)."),
+    out: Path = typer.Option(..., "-o", "--out", help="Catalogue file to write (JSON)."),
+    embedder: str = typer.Option("auto", "--embedder", help="auto (MiniLM if installed), minilm, lexical, "
+                                 "or clip:ARCH@WEIGHTS."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="Print only warnings."),
+) -> None:
+    """Index an asset pack into a searchable catalogue (models normalised to metres, +Y up, front +Z)."""
+    from .assets.indexer import index_folder
+
+    try:
+        if out.exists() and out.is_dir():
+            raise HSMError(f"output {out} is a folder; give a catalogue file name such as {out / 'catalog.json'}")
+        catalog = index_folder(folder, embedder=embedder, warn=lambda m: typer.echo(f"warning: {m}", err=True))
+        catalog.save(out)
+    except (HSMError, ValueError, ImportError) as e:
+        _fail(str(e))
+        return
+    if not quiet:
+        n_cat = len({e.category for e in catalog.entries})
+        typer.echo(f"indexed {len(catalog.entries)} models in {n_cat} categories "
+                   f"({len(catalog.warnings)} warnings, embeddings: {catalog.embedder}); wrote {out}")
+
+
+@assets_app.command("search")
+def assets_search(
+    query: str = typer.Argument(..., help="What you want, e.g. 'tall wooden bookcase'."),
+    catalog: Optional[Path] = typer.Option(None, "--catalog", "-c", help="Catalogue; without one the procedural "
+                                           "library's categories are searched."),
+    dims: Optional[tuple[float, float, float]] = typer.Option(None, "--dims", help="Wanted W H D in metres."),
+    top: int = typer.Option(5, "--top", "-k", help="How many results."),
+    as_json: bool = typer.Option(False, "--json", help="Print the results as one JSON object."),
+) -> None:
+    """Search a catalogue (category filter, text similarity, then best size match) or the procedural library."""
+    from .assets.search import search_catalog, search_procedural
+
+    try:
+        if not query.strip():
+            raise HSMError("the search query is empty")
+        if dims is not None and not all(x > 0 for x in dims):
+            raise HSMError(f"--dims must be three positive numbers (metres), got {list(dims)}")
+        results = (search_catalog(catalog, query, dims, top) if catalog is not None
+                   else search_procedural(query, dims, top))
+    except HSMError as e:
+        _fail(str(e))
+        return
+    if as_json:
+        typer.echo(json.dumps({"query": query, "catalog": str(catalog) if catalog else None, "results": results}))
+        return
+    if not results:
+        typer.echo("no results")
+    for r in results:
+        typer.echo(f"{r['score']:.3f}  {r['id']:<60s} {r['category']:<16s} "
+                   f"{' x '.join(f'{x:.2f}' for x in r['dimensions'])} m  scale {r['scale']:.2f}")
+
+
+@assets_app.command("sheet")
+def assets_sheet(
+    out: Path = typer.Option(..., "-o", "--out", help="PNG file to write."),
+    catalog: Optional[Path] = typer.Option(None, "--catalog", "-c", help="Draw this catalogue's assets instead "
+                                           "of the procedural categories."),
+    columns: int = typer.Option(12, "--columns", help="Tiles per row."),
+    tile: int = typer.Option(150, "--tile", help="Tile size in pixels."),
+    seed: int = typer.Option(0, "--seed", help="Style seed of the procedural assets."),
+) -> None:
+    """Render every procedural category (or every catalogue asset) on one contact sheet."""
+    from .assets.search import sheet_items
+    from .assets.sheet import contact_sheet, save_png
+
+    try:
+        if out.suffix.lower() != ".png":
+            raise HSMError(f"the contact sheet is a PNG; give a file name ending in .png, not {out.name}")
+        if not (1 <= columns <= 100) or not (32 <= tile <= 1024):
+            raise HSMError("--columns must be 1..100 and --tile 32..1024")
+        items, title, skipped = sheet_items(catalog, seed)
+        for msg in skipped:
+            typer.echo(f"warning: {msg}", err=True)
+        save_png(contact_sheet(items, columns=columns, tile=tile, title=title), out)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"drew {len(items)} assets; wrote {out}")
 
 
 def main() -> None:
