@@ -130,7 +130,7 @@ class AssetLibrary:
         ref = AssetRef(source="procedural" if category != "box" else "box", id=category,
                        params=_json_params(asset.params),
                        substituted_from=substitution.requested if substitution else None)
-        self._cache[ref.model_dump_json()] = asset.mesh
+        self._cache[_cache_key(ref, asset.dimensions)] = asset.mesh
         # regions behind closed doors are real boards but not usable for placing objects
         usable = [r for r in asset.regions if not r.enclosed]
         return ResolvedAsset(ref=ref, category=category, dimensions=asset.dimensions, mesh=asset.mesh,
@@ -151,8 +151,8 @@ class AssetLibrary:
         ref = AssetRef(source="catalog", id=e.id, path=e.path, scale=round(match.scale, 6),
                        params={"similarity": round(match.similarity, 4), "category": e.category},
                        substituted_from=substitution.requested if substitution else None)
-        self._cache[ref.model_dump_json()] = mesh
         dimensions = tuple(float(x) for x in mesh.extents)
+        self._cache[_cache_key(ref, dimensions)] = mesh
         self.log.append(f"{name}: retrieved {e.id} (similarity {match.similarity:.2f}, scale {match.scale:.3f})")
         return ResolvedAsset(ref=ref, category=category, dimensions=dimensions, mesh=mesh,
                              regions=_bbox_top_region(category, dimensions), description=e.description,
@@ -173,8 +173,8 @@ class AssetLibrary:
     # -- rebuilding --------------------------------------------------------------------
 
     def mesh_for(self, ref: AssetRef, dimensions: tuple[float, float, float]) -> trimesh.Trimesh:
-        """The mesh of an asset reference in its own frame (cached)."""
-        key = ref.model_dump_json()
+        """The mesh of an asset reference in its own frame (cached by reference and extent)."""
+        key = _cache_key(ref, dimensions)
         if key not in self._cache:
             if ref.source == "box":
                 self._cache[key] = generate(PLAIN_BOX, dimensions, seed=int(ref.params.get("seed", 0))).mesh
@@ -191,6 +191,11 @@ class AssetLibrary:
                 self.log.append(f"{ref.id}: not in the loaded catalogue; drawn as a box")
                 self._cache[key] = generate(PLAIN_BOX, dimensions).mesh
         return self._cache[key]
+
+
+def _cache_key(ref: AssetRef, dimensions: tuple[float, float, float]) -> str:
+    """Procedural meshes depend on the extent as well as the reference: two beds of one style, two sizes."""
+    return ref.model_dump_json() + "|" + ",".join(f"{float(d):.6f}" for d in dimensions)
 
 
 def _bbox_top_region(category: str, dims: tuple[float, float, float]) -> list[AnalyticRegion]:
