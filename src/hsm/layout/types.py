@@ -2,16 +2,24 @@
 
 A motif to place is an oriented rectangle with a front (+Z of its own
 frame); a placement is its footprint centre and yaw in the region's 2D frame.
+All lengths are metres, all angles degrees (see :mod:`hsm.conventions`).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
-from shapely.geometry import Polygon
+from shapely.geometry import MultiPolygon, Polygon
 
 from ..conventions import footprint_corners
+
+RelationKind = Literal["near", "far", "in_front_of", "behind", "left_of", "right_of", "side_of", "face_to",
+                       "face_same_as", "center_aligned", "around"]
+RELATION_KINDS: tuple[str, ...] = ("near", "far", "in_front_of", "behind", "left_of", "right_of", "side_of",
+                                   "face_to", "face_same_as", "center_aligned", "around")
 
 
 @dataclass
@@ -23,15 +31,131 @@ class LayoutItem:
     """Extent along the item's own Z, its front direction (metres)."""
     against_wall: bool = False
     wall_id: int | None = None
+    """When set (with ``against_wall``), the wall (index into ``LayoutProblem.walls``) it must stand against."""
     ignore_collision: bool = False
+    """Rugs and the like: may overlap other motifs (still inside the region and clear of fixed obstacles)."""
     initial: tuple[float, float] | None = None
+    """Preferred centre (metres, region frame), e.g. from the VLM; ``None``: the region centroid."""
     initial_yaw: float | None = None
+    """Preferred yaw (degrees); tried besides the four axis orientations."""
     required: bool = True
     """Explicitly asked for by the text (reported when it cannot be placed)."""
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.width) and math.isfinite(self.depth) and self.width > 0 and self.depth > 0):
+            raise ValueError(f"item {self.id!r}: width and depth must be finite and positive, "
+                             f"got {self.width} × {self.depth}")
 
     @property
     def area(self) -> float:
         return self.width * self.depth
+
+
+@dataclass(frozen=True)
+class Relation:
+    """A soft relation between two motifs: ``subject`` <kind> ``target``.
+
+    Semantics (target frame: its own X is lateral, its +Z is its front):
+
+    * ``near`` / ``far``: footprint gap below / at least :attr:`SolverConfig.near_distance`.
+    * ``in_front_of``: subject centre beyond the target's front face, laterally within the target's width.
+    * ``behind``: beyond the back face. ``left_of`` / ``right_of``: beyond the target's own left (+X) / right (-X)
+      side, within its depth band. ``side_of``: either side.
+    * ``face_to``: the subject's front ray hits the target footprint. ``face_same_as``: same yaw.
+    * ``center_aligned``: centres aligned (within 5 cm) along one of the target's axes.
+    * ``around``: near and face_to.
+    """
+
+    subject: str
+    kind: str
+    target: str
+    weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.kind not in RELATION_KINDS:
+            raise ValueError(f"unknown relation {self.kind!r} (known: {', '.join(RELATION_KINDS)})")
+        if self.subject == self.target:
+            raise ValueError(f"relation {self.kind!r} of {self.subject!r} with itself")
+
+
+@dataclass(frozen=True)
+class WallSpec:
+    """A straight wall segment of a region: back-against-wall candidates are generated along it."""
+
+    index: int
+    start: tuple[float, float]
+    end: tuple[float, float]
+    inward: tuple[float, float]
+    """Unit normal pointing into the region."""
+
+    @property
+    def length(self) -> float:
+        return float(math.dist(self.start, self.end))
+
+    @property
+    def facing_yaw(self) -> float:
+        from ..conventions import yaw_from_front
+
+        return yaw_from_front(float(self.inward[0]), float(self.inward[1]))
+
+
+@dataclass
+class LayoutProblem:
+    """One support region to fill: its free polygon (with holes), fixed obstacles, walls and motifs."""
+
+    region: Polygon | MultiPolygon
+    """The support region in its own 2D frame (metres), holes allowed."""
+    items: list[LayoutItem]
+    walls: list[WallSpec] = field(default_factory=list)
+    obstacles: list[Polygon] = field(default_factory=list)
+    """Fixed footprints nothing may overlap (door clearance boxes, window clearance, placed furniture)."""
+    relations: list[Relation] = field(default_factory=list)
+    kind: Literal["floor", "wall", "ceiling", "surface"] = "floor"
+    orientations: tuple[float, ...] | None = None
+    """Yaw choices (deg); ``None``: 0, 90, 180, -90 (plus each item's initial yaw)."""
+
+    def __post_init__(self) -> None:
+        if self.region.is_empty or self.region.area <= 0:
+            raise ValueError("layout region is empty")
+        ids = [it.id for it in self.items]
+        if len(ids) != len(set(ids)):
+            raise ValueError(f"duplicate layout item ids: {sorted({i for i in ids if ids.count(i) > 1})}")
+        known = set(ids)
+        for r in self.relations:
+            if r.subject not in known or r.target not in known:
+                raise ValueError(f"relation {r.subject!r} {r.kind} {r.target!r} names an unknown item")
+        for it in self.items:
+            if it.wall_id is not None and not any(w.index == it.wall_id for w in self.walls):
+                raise ValueError(f"item {it.id!r} asks for wall {it.wall_id}, which the region does not have")
+
+
+@dataclass
+class SolverConfig:
+    """Parameters of the DFS solver (defaults from the HSM paper, supplement Sec. DFS solver)."""
+
+    grid: float | None = None
+    """Grid step (m); ``None``: 0.1 m for floor/wall/ceiling, 0.01 m for furniture surfaces."""
+    top_k: int = 10
+    """Candidates explored per level (real backtracking over them)."""
+    time_limit_s: float = 10.0
+    alpha: float = 5.0
+    beta: float = 2.5
+    d_init: float = 5.0
+    d_wall: float = 0.5
+    relation_weight: float = 2.0
+    """Score of one fully satisfied soft relation (times the relation's own weight)."""
+    near_distance: float = 1.5
+    """Footprint gap (m) below which ``near`` holds; ``far`` holds at or above it."""
+    align_tol: float = 0.05
+    wall_gap: float = 0.01
+    """Gap (m) left between a wall-aligned motif's back and its wall."""
+    relax_wall_alignment: bool = True
+    """When a wall-aligned motif fits along no wall, place it freely and say so (key ``<id>#wall``)."""
+    seed: int = 0
+    """Only breaks exact score ties (deterministic for a given seed)."""
+
+    def grid_for(self, kind: str) -> float:
+        return self.grid if self.grid is not None else (0.01 if kind == "surface" else 0.1)
 
 
 @dataclass
@@ -47,11 +171,26 @@ class Placement:
 
 
 @dataclass
+class SolverStats:
+    nodes: int = 0
+    """Candidate placements tried (DFS nodes)."""
+    backtracks: int = 0
+    complete: bool = False
+    """Every placeable item was placed without skipping."""
+    timed_out: bool = False
+    time_to_first_complete_s: float | None = None
+    time_s: float = 0.0
+
+
+@dataclass
 class LayoutResult:
     placements: dict[str, Placement] = field(default_factory=dict)
     unplaced: dict[str, str] = field(default_factory=dict)
-    """Item id -> reason it could not be placed."""
+    """Item id -> reason it could not be placed (``<id>#wall``: placed, but not against a wall)."""
     score: float = 0.0
+    relation_scores: dict[str, float] = field(default_factory=dict)
+    """``"subject kind target"`` -> achieved score in [0, 1] (0 when either side is unplaced)."""
+    stats: SolverStats = field(default_factory=SolverStats)
 
     def __post_init__(self) -> None:
         if not np.isfinite(self.score):

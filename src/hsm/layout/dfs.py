@@ -1,0 +1,429 @@
+"""Grid DFS layout solver (HSM supplement, "DFS Solver"), with real backtracking.
+
+Motifs are placed largest footprint first. For each motif every grid point × orientation
+is evaluated at once: containment in the free region through a summed-area table
+(precomputed once per motif), collisions with placed motifs by Minkowski box fills on
+the candidate grid, then the paper's score
+
+    σ = α [1 − |p − p0| / D_init]+  +  δ_edge β [1 − φ_wall / D_wall]+
+
+plus the soft relations to motifs already placed. The best ``top_k`` candidates, each
+confirmed by an exact geometric test, are explored depth first; when a motif has no
+candidate the search backtracks. If no complete layout is found (or the time limit
+hits), a second pass places what fits and reports every other motif with the reason.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .geometry import FreeSpace, is_axis_yaw, rect_half_aabb, rects_overlap
+from .relations import relation_score
+from .types import LayoutItem, LayoutProblem, LayoutResult, Placement, SolverConfig, SolverStats, WallSpec
+
+AXIS_YAWS = (0.0, 90.0, 180.0, -90.0)
+
+
+class _Timeout(Exception):
+    pass
+
+
+@dataclass
+class _Cands:
+    """Candidate poses of one motif at one level (arrays of equal length)."""
+
+    x: np.ndarray
+    z: np.ndarray
+    yaw: np.ndarray
+    wall: np.ndarray
+    """Wall index for wall-aligned candidates, -1 otherwise."""
+
+    def __len__(self) -> int:
+        return int(self.x.shape[0])
+
+    @staticmethod
+    def concat(parts: list[_Cands]) -> _Cands:
+        parts = [p for p in parts if len(p)]
+        if not parts:
+            e = np.zeros(0)
+            return _Cands(e, e, e, np.zeros(0, dtype=int))
+        return _Cands(*(np.concatenate([getattr(p, f) for p in parts]) for f in ("x", "z", "yaw", "wall")))
+
+    def take(self, idx: np.ndarray) -> _Cands:
+        return _Cands(self.x[idx], self.z[idx], self.yaw[idx], self.wall[idx])
+
+
+@dataclass
+class _Item:
+    item: LayoutItem
+    hw: float
+    hd: float
+    yaws: tuple[float, ...]
+    p0: tuple[float, float]
+    grid_static: dict[float, np.ndarray] = field(default_factory=dict)
+    """Yaw -> (nx, nz) mask of grid points whose footprint lies in the free region."""
+    wall_static: _Cands | None = None
+    wall_mode: bool = False
+    relaxed: bool = False
+
+
+@dataclass
+class _Placed:
+    idx: int
+    x: float
+    z: float
+    yaw: float
+    wall: int
+    score: float
+
+
+class DFSSolver:
+    """One solver run over a :class:`LayoutProblem` (use :func:`solve_layout`)."""
+
+    def __init__(self, problem: LayoutProblem, config: SolverConfig) -> None:
+        self.p, self.cfg = problem, config
+        self.step = config.grid_for(problem.kind)
+        res = self.step / 2.0
+        minx, minz, maxx, maxz = problem.region.bounds
+        res = max(res, max(maxx - minx, maxz - minz) / 600.0)   # cap the raster at ~600 cells a side
+        self.space = FreeSpace(problem.region, problem.obstacles, res)
+        self.xs = np.arange(minx, maxx + 1e-9, self.step)
+        self.zs = np.arange(minz, maxz + 1e-9, self.step)
+        c = problem.region.centroid
+        if not problem.region.contains(c):
+            c = problem.region.representative_point()
+        self.centroid = (float(c.x), float(c.y))
+        self.rng = np.random.default_rng(config.seed)
+        self.items: list[_Item] = []
+        self.unplaced: dict[str, str] = {}
+        self.rel_by_item: dict[int, list[tuple[int, int, str, float]]] = {}
+        self._prepare()
+
+    # --- setup --------------------------------------------------------------------
+    def _prepare(self) -> None:
+        base = self.p.orientations if self.p.orientations is not None else AXIS_YAWS
+        for it in self.p.items:
+            yaws = list(base)
+            if it.initial_yaw is not None and not any(abs(_wrap(it.initial_yaw - y)) < 1e-6 for y in yaws):
+                yaws.insert(0, float(it.initial_yaw))
+            p0 = it.initial if it.initial is not None else self.centroid
+            rec = _Item(it, it.width / 2, it.depth / 2, tuple(yaws), (float(p0[0]), float(p0[1])))
+            for y in rec.yaws:
+                rec.grid_static[y] = self._grid_static(rec, y)
+            if it.against_wall:
+                rec.wall_static = self._wall_candidates(rec)
+                rec.wall_mode = len(rec.wall_static) > 0
+                rec.relaxed = not rec.wall_mode
+            self.items.append(rec)
+        index = {it.item.id: k for k, it in enumerate(self.items)}
+        for r in self.p.relations:
+            s, t = index[r.subject], index[r.target]
+            self.rel_by_item.setdefault(s, []).append((s, t, r.kind, r.weight))
+            self.rel_by_item.setdefault(t, []).append((s, t, r.kind, r.weight))
+
+    def _grid_static(self, rec: _Item, yaw: float) -> np.ndarray:
+        X, Z = np.meshgrid(self.xs, self.zs, indexing="ij")
+        if is_axis_yaw(np.array([yaw]))[0]:
+            ex, ez = rect_half_aabb(np.array(yaw), np.array(rec.hw), np.array(rec.hd))
+            return self.space.aabb_free(X - ex, Z - ez, X + ex, Z + ez)
+        flat = self.space.contains_exact(X.ravel(), Z.ravel(), yaw, rec.hw, rec.hd)
+        return flat.reshape(X.shape)
+
+    def _walls_for(self, rec: _Item) -> list[WallSpec]:
+        if rec.item.wall_id is not None:
+            return [w for w in self.p.walls if w.index == rec.item.wall_id]
+        return list(self.p.walls)
+
+    def _wall_candidates(self, rec: _Item, extra_u: dict[int, list[float]] | None = None) -> _Cands:
+        """Back-against-wall poses along each allowed wall (front into the region), statically valid."""
+        parts = []
+        for w in self._walls_for(rec):
+            length = w.length
+            if length < rec.item.width:
+                continue
+            us = np.arange(rec.hw, length - rec.hw + 1e-9, self.step) if extra_u is None else \
+                np.array([u for u in extra_u.get(w.index, []) if rec.hw - 1e-9 <= u <= length - rec.hw + 1e-9])
+            if us.size == 0:
+                continue
+            d = (np.asarray(w.end) - np.asarray(w.start)) / length
+            n = np.asarray(w.inward)
+            off = rec.hd + self.cfg.wall_gap
+            x = w.start[0] + d[0] * us + n[0] * off
+            z = w.start[1] + d[1] * us + n[1] * off
+            yaw = np.full(us.shape, w.facing_yaw)
+            parts.append(_Cands(x, z, yaw, np.full(us.shape, w.index, dtype=int)))
+        c = _Cands.concat(parts)
+        return c.take(np.nonzero(self._static_ok(c, rec))[0]) if len(c) else c
+
+    def _static_ok(self, c: _Cands, rec: _Item) -> np.ndarray:
+        ok = np.zeros(len(c), dtype=bool)
+        ax = is_axis_yaw(c.yaw)
+        if ax.any():
+            ex, ez = rect_half_aabb(c.yaw[ax], rec.hw, rec.hd)
+            ok[ax] = self.space.aabb_free(c.x[ax] - ex, c.z[ax] - ez, c.x[ax] + ex, c.z[ax] + ez)
+        if (~ax).any():
+            ok[~ax] = self.space.contains_exact(c.x[~ax], c.z[~ax], c.yaw[~ax], rec.hw, rec.hd)
+        return ok
+
+    # --- candidates at one level ------------------------------------------------------
+    def _blockers(self, placed: list[_Placed], rec: _Item) -> list[_Placed]:
+        if rec.item.ignore_collision:
+            return []
+        return [q for q in placed if not self.items[q.idx].item.ignore_collision]
+
+    def _grid_free(self, rec: _Item, blockers: list[_Placed]) -> _Cands:
+        parts = []
+        for y in rec.yaws:
+            mask = rec.grid_static[y].copy()
+            ax, az = rect_half_aabb(np.array(y), np.array(rec.hw), np.array(rec.hd))
+            for q in blockers:
+                qr = self.items[q.idx]
+                ex, ez = rect_half_aabb(np.array(q.yaw), np.array(qr.hw), np.array(qr.hd))
+                i0 = np.searchsorted(self.xs, q.x - ex - ax + 1e-6, side="right")
+                i1 = np.searchsorted(self.xs, q.x + ex + ax - 1e-6, side="left")
+                j0 = np.searchsorted(self.zs, q.z - ez - az + 1e-6, side="right")
+                j1 = np.searchsorted(self.zs, q.z + ez + az - 1e-6, side="left")
+                if i1 > i0 and j1 > j0:
+                    mask[i0:i1, j0:j1] = False
+            ii, jj = np.nonzero(mask)
+            parts.append(_Cands(self.xs[ii], self.zs[jj], np.full(ii.shape, y), np.full(ii.shape, -1, dtype=int)))
+        return _Cands.concat(parts)
+
+    def _extra(self, rec: _Item, k: int, placed: list[_Placed], blockers: list[_Placed]) -> _Cands:
+        """Poses off the grid: the initial pose and lines aligned with related motifs' centres."""
+        parts = []
+        related = [q for q in placed if any(q.idx in (s, t) for (s, t, _, _) in self.rel_by_item.get(k, []))]
+        if rec.wall_mode:
+            extra_u: dict[int, list[float]] = {}
+            for w in self._walls_for(rec):
+                d = (np.asarray(w.end) - np.asarray(w.start)) / w.length
+                extra_u[w.index] = [float((np.array([q.x, q.z]) - np.asarray(w.start)) @ d) for q in related]
+            parts.append(self._wall_candidates(rec, extra_u))
+        else:
+            if rec.item.initial is not None:
+                parts.append(_Cands(np.array([rec.p0[0]] * len(rec.yaws)), np.array([rec.p0[1]] * len(rec.yaws)),
+                                    np.array(rec.yaws), np.full(len(rec.yaws), -1, dtype=int)))
+            for q in related:
+                for y in rec.yaws:
+                    n1, n2 = len(self.zs), len(self.xs)
+                    parts.append(_Cands(np.full(n1, q.x), self.zs.copy(), np.full(n1, y), np.full(n1, -1, dtype=int)))
+                    parts.append(_Cands(self.xs.copy(), np.full(n2, q.z), np.full(n2, y), np.full(n2, -1, dtype=int)))
+            c = _Cands.concat(parts)
+            parts = [c.take(np.nonzero(self._static_ok(c, rec))[0])] if len(c) else []
+        c = _Cands.concat(parts)
+        if len(c) and blockers:
+            c = c.take(np.nonzero(~self._collides(c, rec, blockers))[0])
+        return c
+
+    def _collides(self, c: _Cands, rec: _Item, blockers: list[_Placed]) -> np.ndarray:
+        if not blockers or not len(c):
+            return np.zeros(len(c), dtype=bool)
+        b = (np.array([q.x for q in blockers]), np.array([q.z for q in blockers]),
+             np.array([q.yaw for q in blockers]), np.array([self.items[q.idx].hw for q in blockers]),
+             np.array([self.items[q.idx].hd for q in blockers]))
+        n = len(c)
+        a = (c.x, c.z, c.yaw, np.full(n, rec.hw), np.full(n, rec.hd))
+        return rects_overlap(a, b).any(axis=1)
+
+    def _score(self, c: _Cands, rec: _Item, k: int, placed: list[_Placed], wall_aligned: bool) -> np.ndarray:
+        cfg = self.cfg
+        d = np.hypot(c.x - rec.p0[0], c.z - rec.p0[1])
+        s = cfg.alpha * np.clip(1.0 - d / cfg.d_init, 0.0, None)
+        if wall_aligned:
+            s = s + cfg.beta * max(0.0, 1.0 - cfg.wall_gap / cfg.d_wall)
+        s = s + self._relation_terms(c, rec, k, placed)
+        return s
+
+    def _relation_terms(self, c: _Cands, rec: _Item, k: int, placed: list[_Placed]) -> np.ndarray:
+        out = np.zeros(len(c))
+        by_idx = {q.idx: q for q in placed}
+        n = len(c)
+        mine = (c.x, c.z, c.yaw, np.full(n, rec.hw), np.full(n, rec.hd))
+        for (s, t, kind, w) in self.rel_by_item.get(k, []):
+            other = t if s == k else s
+            q = by_idx.get(other)
+            if q is None:
+                continue
+            qr = self.items[other]
+            theirs = tuple(np.array([v]) for v in (q.x, q.z, q.yaw, qr.hw, qr.hd))
+            sc = relation_score(kind, mine, theirs, self.cfg.near_distance, self.cfg.align_tol) if s == k else \
+                relation_score(kind, theirs, mine, self.cfg.near_distance, self.cfg.align_tol)
+            out += self.cfg.relation_weight * w * np.broadcast_to(sc, out.shape)
+        return out
+
+    def candidates(self, k: int, placed: list[_Placed], relax: bool) -> list[tuple[float, float, float, int, float]]:
+        """Top-``k`` verified candidates ``(x, z, yaw, wall, score)`` of item ``k``, best first."""
+        rec = self.items[k]
+        blockers = self._blockers(placed, rec)
+        wall_aligned = rec.wall_mode
+        if rec.wall_mode:
+            base = rec.wall_static
+            if blockers and len(base):
+                base = base.take(np.nonzero(~self._collides(base, rec, blockers))[0])
+            c = _Cands.concat([base, self._extra(rec, k, placed, blockers)])
+            if not len(c) and relax and self.cfg.relax_wall_alignment:
+                wall_aligned = False
+                c = self._free_candidates(rec, k, placed, blockers, force=True)
+        else:
+            c = self._free_candidates(rec, k, placed, blockers)
+        if not len(c):
+            return []
+        score = self._score(c, rec, k, placed, wall_aligned)
+        # ties broken by a seeded permutation, then a stable sort: deterministic
+        perm = self.rng.permutation(len(c)) if self.cfg.seed else np.arange(len(c))
+        order = perm[np.argsort(-score[perm], kind="stable")]
+        out: list[tuple[float, float, float, int, float]] = []
+        seen: set[tuple[int, int, int]] = set()
+        chunk = max(4 * self.cfg.top_k, 32)
+        pos = 0
+        while len(out) < self.cfg.top_k and pos < len(order):
+            idx = order[pos:pos + chunk]
+            pos += chunk
+            sub = c.take(idx)
+            ok = self.space.contains_exact(sub.x, sub.z, sub.yaw, rec.hw, rec.hd) & ~self._collides(sub, rec, blockers)
+            for j in np.nonzero(ok)[0]:
+                key = (round(sub.x[j] * 1000), round(sub.z[j] * 1000), round(_wrap(sub.yaw[j]) * 10))
+                if key in seen:
+                    continue
+                seen.add(key)
+                out.append((float(sub.x[j]), float(sub.z[j]), float(sub.yaw[j]),
+                            int(sub.wall[j]) if wall_aligned else -1, float(score[idx[j]])))
+                if len(out) >= self.cfg.top_k:
+                    break
+        return out
+
+    def _free_candidates(self, rec: _Item, k: int, placed: list[_Placed], blockers: list[_Placed],
+                         force: bool = False) -> _Cands:
+        saved = rec.wall_mode
+        rec.wall_mode = False
+        try:
+            return _Cands.concat([self._grid_free(rec, blockers), self._extra(rec, k, placed, blockers)])
+        finally:
+            rec.wall_mode = saved
+
+    def statically_impossible(self, k: int) -> bool:
+        rec = self.items[k]
+        if rec.wall_mode:
+            return False
+        return not any(m.any() for m in rec.grid_static.values()) and rec.item.initial is None
+
+
+def _wrap(y: float) -> float:
+    return (float(y) + 180.0) % 360.0 - 180.0
+
+
+def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> LayoutResult:
+    """Place ``problem.items`` in ``problem.region``; every item not placed is reported with the reason.
+
+    Deterministic for a given problem and ``config.seed``. Never returns a NaN score.
+    """
+    cfg = config or SolverConfig()
+    t_start = time.perf_counter()
+    solver = DFSSolver(problem, cfg)
+    stats = SolverStats()
+    n = len(solver.items)
+    order = sorted(range(n), key=lambda k: (-solver.items[k].item.area, solver.items[k].item.id))
+    unplaced: dict[str, str] = {}
+    todo = []
+    for k in order:
+        it = solver.items[k].item
+        if solver.statically_impossible(k):
+            unplaced[it.id] = (f"{it.width:.2f} × {it.depth:.2f} m fits nowhere in the {problem.kind} region "
+                               f"(too large for every free spot, even with nothing else placed)")
+        else:
+            todo.append(k)
+    best: dict = {"placed": [], "score": -math.inf, "skipped": {}}
+    deadline_total = t_start + cfg.time_limit_s
+
+    def snapshot(placed: list[_Placed], skipped: dict[int, str]) -> None:
+        sc = sum(q.score for q in placed)
+        if (len(placed), sc) > (len(best["placed"]), best["score"]):
+            best["placed"], best["score"], best["skipped"] = list(placed), sc, dict(skipped)
+
+    def dfs(level: int, placed: list[_Placed], skipped: dict[int, str], allow_skip: bool, deadline: float) -> bool:
+        if time.perf_counter() > deadline:
+            raise _Timeout
+        if level == len(todo):
+            snapshot(placed, skipped)
+            return True
+        k = todo[level]
+        cands = solver.candidates(k, placed, relax=allow_skip)
+        if not cands:
+            snapshot(placed, skipped)
+            if allow_skip:
+                skipped[k] = (f"no free spot of {solver.items[k].item.width:.2f} × "
+                              f"{solver.items[k].item.depth:.2f} m left after placing {len(placed)} larger motifs")
+                return dfs(level + 1, placed, skipped, allow_skip, deadline)
+            return False
+        for (x, z, yaw, wall, score) in cands:
+            stats.nodes += 1
+            placed.append(_Placed(k, x, z, yaw, wall, score))
+            if dfs(level + 1, placed, skipped, allow_skip, deadline):
+                return True
+            placed.pop()
+            stats.backtracks += 1
+        return False
+
+    free_area = solver.space.free.area
+    need = sum(solver.items[k].item.area for k in todo if not solver.items[k].item.ignore_collision)
+    complete = False
+    if need <= free_area + 1e-9:
+        try:
+            complete = dfs(0, [], {}, False, t_start + 0.7 * cfg.time_limit_s)
+        except _Timeout:
+            stats.timed_out = True
+    if complete:
+        stats.time_to_first_complete_s = time.perf_counter() - t_start
+    else:
+        phase1 = (list(best["placed"]), best["score"])
+        best.update(placed=[], score=-math.inf, skipped={})
+        try:
+            dfs(0, [], {}, True, max(deadline_total, time.perf_counter() + 0.5 * cfg.time_limit_s))
+        except _Timeout:
+            stats.timed_out = True
+        if (len(phase1[0]), phase1[1]) > (len(best["placed"]), best["score"]):
+            best.update(placed=phase1[0], score=phase1[1], skipped={})
+    result = LayoutResult()
+    placed_idx = set()
+    for q in best["placed"]:
+        rec = solver.items[q.idx]
+        placed_idx.add(q.idx)
+        result.placements[rec.item.id] = Placement(rec.item.id, q.x, q.z, _wrap(q.yaw), q.wall if q.wall >= 0 else None)
+        if rec.item.against_wall and q.wall < 0:
+            unplaced[rec.item.id + "#wall"] = "no free wall span; placed away from the walls"
+    for k in todo:
+        if k not in placed_idx:
+            it = solver.items[k].item
+            why = best["skipped"].get(k)
+            if why is None:
+                why = (f"no free spot of {it.width:.2f} × {it.depth:.2f} m left "
+                       f"({'time limit reached' if stats.timed_out else 'search exhausted'} after {stats.nodes} nodes)")
+            unplaced[it.id] = why
+    result.unplaced = unplaced
+    score = float(sum(q.score for q in best["placed"]))
+    result.score = score if math.isfinite(score) else 0.0
+    result.relation_scores = _final_relation_scores(solver, best["placed"])
+    stats.complete = complete
+    stats.time_s = time.perf_counter() - t_start
+    result.stats = stats
+    return result
+
+
+def _final_relation_scores(solver: DFSSolver, placed: list[_Placed]) -> dict[str, float]:
+    by_idx = {q.idx: q for q in placed}
+    out = {}
+    for r in solver.p.relations:
+        key = f"{r.subject} {r.kind} {r.target}"
+        ids = {it.item.id: k for k, it in enumerate(solver.items)}
+        s, t = by_idx.get(ids[r.subject]), by_idx.get(ids[r.target])
+        if s is None or t is None:
+            out[key] = 0.0
+            continue
+        sp = tuple(np.array([v]) for v in (s.x, s.z, s.yaw, solver.items[s.idx].hw, solver.items[s.idx].hd))
+        tp = tuple(np.array([v]) for v in (t.x, t.z, t.yaw, solver.items[t.idx].hw, solver.items[t.idx].hd))
+        out[key] = float(relation_score(r.kind, sp, tp, solver.cfg.near_distance, solver.cfg.align_tol)[0])
+    return out

@@ -1,0 +1,180 @@
+"""Vectorised geometry for the layout solver: free-space raster with a summed-area table,
+exact rectangle-in-region tests and oriented-rectangle overlap, all over arrays of candidates.
+
+Rectangles are given as centre ``(cx, cz)``, yaw (deg) and half extents ``(hw, hd)``
+along their own X and Z (metres). Everything is numpy over ``N`` candidates at once.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.ops import unary_union
+
+EPS = 1e-6
+"""Geometric tolerance (m): touching is allowed, overlap deeper than this is not."""
+
+
+def rect_corners(cx: np.ndarray, cz: np.ndarray, yaw: np.ndarray, hw: np.ndarray, hd: np.ndarray) -> np.ndarray:
+    """Corners ``(N, 4, 2)`` of rectangles (same rotation as :func:`hsm.conventions.rotate_xz`)."""
+    t = np.radians(yaw)
+    c, s = np.cos(t), np.sin(t)
+    lx = np.stack([-hw, hw, hw, -hw], axis=-1)
+    lz = np.stack([-hd, -hd, hd, hd], axis=-1)
+    x = c[..., None] * lx + s[..., None] * lz + cx[..., None]
+    z = -s[..., None] * lx + c[..., None] * lz + cz[..., None]
+    return np.stack([x, z], axis=-1)
+
+
+def rect_half_aabb(yaw: np.ndarray, hw: np.ndarray, hd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Half extents along world X and Z of the axis-aligned box around rotated rectangles."""
+    t = np.radians(yaw)
+    c, s = np.abs(np.cos(t)), np.abs(np.sin(t))
+    return c * hw + s * hd, s * hw + c * hd
+
+
+def is_axis_yaw(yaw: np.ndarray, tol: float = 1e-6) -> np.ndarray:
+    """True where the yaw is a multiple of 90 degrees."""
+    r = np.mod(np.asarray(yaw, dtype=float), 90.0)
+    return (r < tol) | (r > 90.0 - tol)
+
+
+def boundary_segments(geom: Polygon | MultiPolygon) -> np.ndarray:
+    """All boundary segments ``(E, 2, 2)`` (exteriors and holes) of a polygonal set."""
+    segs = []
+    polys = list(geom.geoms) if isinstance(geom, MultiPolygon) else [geom]
+    for p in polys:
+        for ring in [p.exterior, *p.interiors]:
+            c = np.asarray(ring.coords, dtype=float)
+            segs.append(np.stack([c[:-1], c[1:]], axis=1))
+    return np.concatenate(segs, axis=0) if segs else np.zeros((0, 2, 2))
+
+
+class FreeSpace:
+    """The free part of a region (region minus fixed obstacles), answering containment queries in bulk.
+
+    Axis-aligned queries go through a boolean raster and its summed-area table (O(1) per
+    rectangle); :meth:`contains_exact` is the exact test used to confirm candidates.
+    """
+
+    def __init__(self, region: Polygon | MultiPolygon, obstacles: list[Polygon], res: float) -> None:
+        free = region
+        if obstacles:
+            free = region.difference(unary_union([o.buffer(0) for o in obstacles]))
+        if free.geom_type == "GeometryCollection":
+            free = unary_union([g for g in free.geoms if g.geom_type in ("Polygon", "MultiPolygon")])
+        self.free = free
+        self.closed = free.buffer(EPS, join_style="mitre")
+        shapely.prepare(self.closed)
+        self.segments = boundary_segments(free) if not free.is_empty else np.zeros((0, 2, 2))
+        minx, minz, maxx, maxz = region.bounds
+        self.res = float(res)
+        self.origin = np.array([minx, minz])
+        self.nx = max(1, int(math.ceil((maxx - minx) / res - 1e-9)))
+        self.nz = max(1, int(math.ceil((maxz - minz) / res - 1e-9)))
+        self.sat = self._build_sat()
+
+    def _build_sat(self) -> np.ndarray:
+        """Summed-area table ``(nx+1, nz+1)`` of *blocked* cells."""
+        r = self.res
+        gx = self.origin[0] + np.arange(self.nx + 1) * r
+        gz = self.origin[1] + np.arange(self.nz + 1) * r
+        X, Z = np.meshgrid(gx, gz, indexing="ij")
+        corner_in = shapely.contains_xy(self.closed, X, Z)
+        cx = (gx[:-1] + gx[1:]) / 2
+        cz = (gz[:-1] + gz[1:]) / 2
+        CX, CZ = np.meshgrid(cx, cz, indexing="ij")
+        centre_in = shapely.contains_xy(self.closed, CX, CZ)
+        free = centre_in & corner_in[:-1, :-1] & corner_in[1:, :-1] & corner_in[:-1, 1:] & corner_in[1:, 1:]
+        if len(self.segments):
+            # a boundary vertex strictly inside a cell blocks it
+            v = self.segments[:, 0, :]
+            f = (v - self.origin) / r
+            i, j = np.floor(f[:, 0]).astype(int), np.floor(f[:, 1]).astype(int)
+            strict = (f[:, 0] - i > 1e-6) & (f[:, 1] - j > 1e-6)
+            ok = strict & (i >= 0) & (i < self.nx) & (j >= 0) & (j < self.nz)
+            free[i[ok], j[ok]] = False
+        blocked = (~free).astype(np.int32)
+        sat = np.zeros((self.nx + 1, self.nz + 1), dtype=np.int32)
+        sat[1:, 1:] = blocked.cumsum(0).cumsum(1)
+        return sat
+
+    def aabb_free(self, x0: np.ndarray, z0: np.ndarray, x1: np.ndarray, z1: np.ndarray) -> np.ndarray:
+        """Raster test: every cell the box ``[x0,x1]×[z0,z1]`` touches is free (conservative)."""
+        r = self.res
+        i0 = np.floor((x0 - self.origin[0]) / r + 1e-6).astype(np.int64)
+        j0 = np.floor((z0 - self.origin[1]) / r + 1e-6).astype(np.int64)
+        i1 = np.ceil((x1 - self.origin[0]) / r - 1e-6).astype(np.int64)
+        j1 = np.ceil((z1 - self.origin[1]) / r - 1e-6).astype(np.int64)
+        inside = (i0 >= 0) & (j0 >= 0) & (i1 <= self.nx) & (j1 <= self.nz) & (i1 > i0) & (j1 > j0)
+        a, b = np.clip(i0, 0, self.nx), np.clip(j0, 0, self.nz)
+        c, d = np.clip(i1, 0, self.nx), np.clip(j1, 0, self.nz)
+        s = self.sat[c, d] - self.sat[a, d] - self.sat[c, b] + self.sat[a, b]
+        return inside & (s == 0)
+
+    def contains_exact(self, cx, cz, yaw, hw, hd) -> np.ndarray:
+        """Exact test: each rectangle lies in the free set (boundary contact allowed)."""
+        cx, cz, yaw, hw, hd = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (cx, cz, yaw, hw, hd)))
+        n = cx.shape[0]
+        if n == 0 or self.free.is_empty:
+            return np.zeros(n, dtype=bool)
+        corners = rect_corners(cx, cz, yaw, hw, hd)
+        ok = shapely.contains_xy(self.closed, corners[..., 0], corners[..., 1]).all(axis=1)
+        if len(self.segments) == 0 or not ok.any():
+            return ok
+        idx = np.nonzero(ok)[0]
+        ok[idx] = ~_segments_cross_rects(self.segments, cx[idx], cz[idx], yaw[idx], hw[idx], hd[idx])
+        return ok
+
+
+def _segments_cross_rects(segs: np.ndarray, cx, cz, yaw, hw, hd, chunk: int = 4096) -> np.ndarray:
+    """True where any segment meets the open interior of a rectangle (Liang-Barsky clip in its frame)."""
+    out = np.zeros(cx.shape[0], dtype=bool)
+    for s0 in range(0, cx.shape[0], chunk):
+        sl = slice(s0, s0 + chunk)
+        t = np.radians(yaw[sl])
+        c, s = np.cos(t)[:, None], np.sin(t)[:, None]
+        px = segs[None, :, :, 0] - cx[sl, None, None]
+        pz = segs[None, :, :, 1] - cz[sl, None, None]
+        # inverse rotation: local = R(-yaw) · p
+        lx = c[..., None] * px - s[..., None] * pz
+        lz = s[..., None] * px + c[..., None] * pz
+        ax, az = lx[..., 0], lz[..., 0]
+        dx, dz = lx[..., 1] - ax, lz[..., 1] - az
+        bx = (hw[sl] - EPS)[:, None]
+        bz = (hd[sl] - EPS)[:, None]
+        t0 = np.zeros_like(ax)
+        t1 = np.ones_like(ax)
+        valid = np.ones_like(ax, dtype=bool)
+        for p, q in ((-dx, ax + bx), (dx, bx - ax), (-dz, az + bz), (dz, bz - az)):
+            par = np.abs(p) < 1e-12
+            valid &= ~(par & (q <= 0))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                r = np.where(par, 0.0, q / np.where(par, 1.0, p))
+            t0 = np.where(~par & (p < 0), np.maximum(t0, r), t0)
+            t1 = np.where(~par & (p > 0), np.minimum(t1, r), t1)
+        hit = valid & (t1 - t0 > 1e-9)
+        out[sl] = hit.any(axis=1)
+    return out
+
+
+def rects_overlap(a: tuple, b: tuple) -> np.ndarray:
+    """Pairwise interior overlap ``(N, M)`` of rectangles ``a`` (N) and ``b`` (M) by separating axes.
+
+    Each of ``a``/``b`` is ``(cx, cz, yaw, hw, hd)`` arrays. Touching is not overlap.
+    """
+    ca = rect_corners(*a)[:, None]          # (N,1,4,2)
+    cb = rect_corners(*b)[None]             # (1,M,4,2)
+    sep = np.zeros((ca.shape[0], cb.shape[1]), dtype=bool)
+    for corners_src, yaw_src in ((ca, a[2]), (cb, b[2])):
+        for ang in (0.0, 90.0):
+            t = np.radians(np.asarray(yaw_src, dtype=float) + ang)
+            ax = np.stack([np.cos(t), -np.sin(t)], axis=-1)   # rect's own axes in world
+            ax = ax[:, None, None, :] if corners_src is ca else ax[None, :, None, :]
+            pa = (ca * ax).sum(-1)
+            pb = (cb * ax).sum(-1)
+            sep |= (pa.max(-1) <= pb.min(-1) + EPS) | (pb.max(-1) <= pa.min(-1) + EPS)
+    return ~sep
