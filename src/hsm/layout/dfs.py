@@ -66,6 +66,8 @@ class _Item:
     p0: tuple[float, float]
     grid_static: dict[float, np.ndarray] = field(default_factory=dict)
     """Yaw -> (nx, nz) mask of grid points whose footprint lies in the free region."""
+    grid_stack: np.ndarray | None = None
+    """The same masks stacked ``(n_yaws, nx, nz)`` in :attr:`yaws` order."""
     wall_static: _Cands | None = None
     wall_mode: bool = False
     relaxed: bool = False
@@ -101,6 +103,8 @@ class DFSSolver:
         self.items: list[_Item] = []
         self.unplaced: dict[str, str] = {}
         self.rel_by_item: dict[int, list[tuple[int, int, str, float]]] = {}
+        self._XZ = np.meshgrid(self.xs, self.zs, indexing="ij")
+        self._static_cache: dict[tuple[float, float], np.ndarray] = {}
         self._prepare()
 
     # --- setup --------------------------------------------------------------------
@@ -114,6 +118,7 @@ class DFSSolver:
             rec = _Item(it, it.width / 2, it.depth / 2, tuple(yaws), (float(p0[0]), float(p0[1])))
             for y in rec.yaws:
                 rec.grid_static[y] = self._grid_static(rec, y)
+            rec.grid_stack = np.stack([rec.grid_static[y] for y in rec.yaws])
             if it.against_wall:
                 rec.wall_static = self._wall_candidates(rec)
                 rec.wall_mode = len(rec.wall_static) > 0
@@ -126,10 +131,13 @@ class DFSSolver:
             self.rel_by_item.setdefault(t, []).append((s, t, r.kind, r.weight))
 
     def _grid_static(self, rec: _Item, yaw: float) -> np.ndarray:
-        X, Z = np.meshgrid(self.xs, self.zs, indexing="ij")
+        X, Z = self._XZ
         if is_axis_yaw(np.array([yaw]))[0]:
             ex, ez = rect_half_aabb(np.array(yaw), np.array(rec.hw), np.array(rec.hd))
-            return self.space.aabb_free(X - ex, Z - ez, X + ex, Z + ez)
+            key = (round(float(ex), 9), round(float(ez), 9))
+            if key not in self._static_cache:
+                self._static_cache[key] = self.space.aabb_free(X - ex, Z - ez, X + ex, Z + ez)
+            return self._static_cache[key]
         flat = self.space.contains_exact(X.ravel(), Z.ravel(), yaw, rec.hw, rec.hd)
         return flat.reshape(X.shape)
 
@@ -176,9 +184,8 @@ class DFSSolver:
         return [q for q in placed if not self.items[q.idx].item.ignore_collision]
 
     def _grid_free(self, rec: _Item, blockers: list[_Placed]) -> _Cands:
-        parts = []
-        for y in rec.yaws:
-            mask = rec.grid_static[y].copy()
+        mask = rec.grid_stack.copy()
+        for o, y in enumerate(rec.yaws):
             ax, az = rect_half_aabb(np.array(y), np.array(rec.hw), np.array(rec.hd))
             for q in blockers:
                 qr = self.items[q.idx]
@@ -188,10 +195,9 @@ class DFSSolver:
                 j0 = np.searchsorted(self.zs, q.z - ez - az + 1e-6, side="right")
                 j1 = np.searchsorted(self.zs, q.z + ez + az - 1e-6, side="left")
                 if i1 > i0 and j1 > j0:
-                    mask[i0:i1, j0:j1] = False
-            ii, jj = np.nonzero(mask)
-            parts.append(_Cands(self.xs[ii], self.zs[jj], np.full(ii.shape, y), np.full(ii.shape, -1, dtype=int)))
-        return _Cands.concat(parts)
+                    mask[o, i0:i1, j0:j1] = False
+        oo, ii, jj = np.nonzero(mask)
+        return _Cands(self.xs[ii], self.zs[jj], np.asarray(rec.yaws, dtype=float)[oo], np.full(ii.shape, -1, dtype=int))
 
     def _extra(self, rec: _Item, k: int, placed: list[_Placed], blockers: list[_Placed]) -> _Cands:
         """Poses off the grid: the initial pose and lines aligned with related motifs' centres."""
@@ -232,7 +238,8 @@ class DFSSolver:
     def _score(self, c: _Cands, rec: _Item, k: int, placed: list[_Placed], wall_aligned: bool) -> np.ndarray:
         cfg = self.cfg
         d = np.hypot(c.x - rec.p0[0], c.z - rec.p0[1])
-        s = cfg.alpha * np.clip(1.0 - d / cfg.d_init, 0.0, None)
+        alpha = cfg.alpha if rec.item.initial is not None else cfg.centroid_weight
+        s = alpha * np.clip(1.0 - d / cfg.d_init, 0.0, None)
         if wall_aligned:
             s = s + cfg.beta * max(0.0, 1.0 - cfg.wall_gap / cfg.d_wall)
         s = s + self._relation_terms(c, rec, k, placed)
@@ -312,6 +319,43 @@ class DFSSolver:
         return not any(m.any() for m in rec.grid_static.values()) and rec.item.initial is None
 
 
+def _improve(solver: DFSSolver, todo: list[int], best: dict, dfs, deadline: float) -> None:
+    """Anytime refinement after the first complete layout (limited discrepancy search).
+
+    Level by level, each other top candidate replaces the best layout's choice there and the
+    rest is completed depth first; the best-scoring complete layout is kept.
+    """
+    try:
+        for level in range(len(todo)):
+            prefix = list(best["placed"][:level])
+            chosen = best["placed"][level]
+            for (x, z, yaw, wall, score) in solver.candidates(todo[level], prefix, relax=False):
+                if (x, z, yaw) == (chosen.x, chosen.z, chosen.yaw):
+                    continue
+                dfs(level + 1, [*prefix, _Placed(todo[level], x, z, yaw, wall, score)], {}, False, deadline)
+    except _Timeout:
+        pass
+
+
+def placement_order(solver: DFSSolver) -> list[int]:
+    """Largest footprint first, except that a motif comes after the targets of its relations
+    (Kahn's order with area priority; a cycle is broken at its largest motif)."""
+    n = len(solver.items)
+    key = {k: (-solver.items[k].item.area, solver.items[k].item.id) for k in range(n)}
+    deps = {k: set() for k in range(n)}
+    for rels in solver.rel_by_item.values():
+        for (s, t, _, _) in rels:
+            deps[s].add(t)
+    done: list[int] = []
+    left = set(range(n))
+    while left:
+        ready = [k for k in left if not (deps[k] & left)]
+        k = min(ready or left, key=key.__getitem__)
+        done.append(k)
+        left.discard(k)
+    return done
+
+
 def _wrap(y: float) -> float:
     return (float(y) + 180.0) % 360.0 - 180.0
 
@@ -326,7 +370,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     solver = DFSSolver(problem, cfg)
     stats = SolverStats()
     n = len(solver.items)
-    order = sorted(range(n), key=lambda k: (-solver.items[k].item.area, solver.items[k].item.id))
+    order = placement_order(solver)
     unplaced: dict[str, str] = {}
     todo = []
     for k in order:
@@ -345,7 +389,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
             best["placed"], best["score"], best["skipped"] = list(placed), sc, dict(skipped)
 
     def dfs(level: int, placed: list[_Placed], skipped: dict[int, str], allow_skip: bool, deadline: float) -> bool:
-        if time.perf_counter() > deadline:
+        if time.perf_counter() > deadline or stats.nodes >= stats.nodes_limit:
             raise _Timeout
         if level == len(todo):
             snapshot(placed, skipped)
@@ -378,6 +422,9 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
             stats.timed_out = True
     if complete:
         stats.time_to_first_complete_s = time.perf_counter() - t_start
+        if cfg.improve_nodes > 0:
+            stats.nodes_limit = stats.nodes + cfg.improve_nodes
+            _improve(solver, todo, best, dfs, deadline_total)
     else:
         phase1 = (list(best["placed"]), best["score"])
         best.update(placed=[], score=-math.inf, skipped={})

@@ -162,19 +162,33 @@ def _segments_cross_rects(segs: np.ndarray, cx, cz, yaw, hw, hd, chunk: int = 40
 
 
 def rects_overlap(a: tuple, b: tuple) -> np.ndarray:
-    """Pairwise interior overlap ``(N, M)`` of rectangles ``a`` (N) and ``b`` (M) by separating axes.
+    """Pairwise interior overlap ``(N, M)`` of rectangles ``a`` (N) and ``b`` (M).
 
-    Each of ``a``/``b`` is ``(cx, cz, yaw, hw, hd)`` arrays. Touching is not overlap.
+    Each of ``a``/``b`` is ``(cx, cz, yaw, hw, hd)`` arrays. Touching is not overlap. World-axis
+    boxes decide pairs of axis-aligned rectangles; other pairs whose boxes meet go through
+    the separating-axis test.
     """
-    ca = rect_corners(*a)[:, None]          # (N,1,4,2)
-    cb = rect_corners(*b)[None]             # (1,M,4,2)
-    sep = np.zeros((ca.shape[0], cb.shape[1]), dtype=bool)
-    for corners_src, yaw_src in ((ca, a[2]), (cb, b[2])):
+    a = tuple(np.asarray(v, dtype=float) for v in a)
+    b = tuple(np.asarray(v, dtype=float) for v in b)
+    aex, aez = rect_half_aabb(a[2], a[3], a[4])
+    bex, bez = rect_half_aabb(b[2], b[3], b[4])
+    box_hit = ((np.abs(a[0][:, None] - b[0][None, :]) < aex[:, None] + bex[None, :] - EPS)
+               & (np.abs(a[1][:, None] - b[1][None, :]) < aez[:, None] + bez[None, :] - EPS))
+    exact = box_hit & ~(is_axis_yaw(a[2])[:, None] & is_axis_yaw(b[2])[None, :])
+    if exact.any():
+        ia, ib = np.nonzero(exact)
+        box_hit[ia, ib] = _sat_overlap(tuple(v[ia] for v in a), tuple(v[ib] for v in b))
+    return box_hit
+
+
+def _sat_overlap(a: tuple, b: tuple) -> np.ndarray:
+    """Element-wise separating-axis overlap test of rectangle pairs ``a[i]``, ``b[i]``."""
+    ca, cb = rect_corners(*a), rect_corners(*b)          # (K,4,2)
+    sep = np.zeros(ca.shape[0], dtype=bool)
+    for yaw in (a[2], b[2]):
         for ang in (0.0, 90.0):
-            t = np.radians(np.asarray(yaw_src, dtype=float) + ang)
-            ax = np.stack([np.cos(t), -np.sin(t)], axis=-1)   # rect's own axes in world
-            ax = ax[:, None, None, :] if corners_src is ca else ax[None, :, None, :]
-            pa = (ca * ax).sum(-1)
-            pb = (cb * ax).sum(-1)
+            t = np.radians(yaw + ang)
+            ax = np.stack([np.cos(t), -np.sin(t)], axis=-1)[:, None, :]
+            pa, pb = (ca * ax).sum(-1), (cb * ax).sum(-1)
             sep |= (pa.max(-1) <= pb.min(-1) + EPS) | (pb.max(-1) <= pa.min(-1) + EPS)
     return ~sep

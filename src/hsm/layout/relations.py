@@ -56,7 +56,7 @@ def relation_score(kind: str, subj: Pose, targ: Pose, near_distance: float = 1.5
     if kind in ("near", "far"):
         gap = footprint_gap(subj, targ)
         if kind == "near":
-            return np.clip(1.0 - gap / near_distance, 0.0, 1.0) * (gap < near_distance)
+            return (0.5 + 0.5 * np.clip(1.0 - gap / near_distance, 0.0, 1.0)) * (gap < near_distance)
         return np.where(gap >= near_distance, 1.0, 0.5 * gap / near_distance)
     if kind == "around":
         return 0.5 * relation_score("near", subj, targ, near_distance) + 0.5 * ray_hits(subj, targ)

@@ -138,10 +138,16 @@ class SolverConfig:
     top_k: int = 10
     """Candidates explored per level (real backtracking over them)."""
     time_limit_s: float = 10.0
+    improve_nodes: int = 0
+    """After the first complete layout, explore up to this many more DFS nodes for a better-scoring
+    one (0: stop at the first complete layout, as in the paper). A node budget, not a time, keeps
+    the result deterministic; the time limit still caps it."""
     alpha: float = 5.0
     beta: float = 2.5
     d_init: float = 5.0
     d_wall: float = 0.5
+    centroid_weight: float = 2.0
+    """Replaces ``alpha`` for motifs without an initial position: a weak pull to the region centroid."""
     relation_weight: float = 2.0
     """Score of one fully satisfied soft relation (times the relation's own weight)."""
     near_distance: float = 1.5
@@ -175,6 +181,7 @@ class SolverStats:
     nodes: int = 0
     """Candidate placements tried (DFS nodes)."""
     backtracks: int = 0
+    nodes_limit: float = float("inf")
     complete: bool = False
     """Every placeable item was placed without skipping."""
     timed_out: bool = False
