@@ -64,10 +64,8 @@ class _Item:
     hd: float
     yaws: tuple[float, ...]
     p0: tuple[float, float]
-    grid_static: dict[float, np.ndarray] = field(default_factory=dict)
-    """Yaw -> (nx, nz) mask of grid points whose footprint lies in the free region."""
     grid_stack: np.ndarray | None = None
-    """The same masks stacked ``(n_yaws, nx, nz)`` in :attr:`yaws` order."""
+    """``(n_yaws, nx, nz)`` masks of grid points whose footprint lies in the free region (lazy)."""
     wall_static: _Cands | None = None
     wall_mode: bool = False
     relaxed: bool = False
@@ -105,6 +103,7 @@ class DFSSolver:
         self.rel_by_item: dict[int, list[tuple[int, int, str, float]]] = {}
         self._XZ = np.meshgrid(self.xs, self.zs, indexing="ij")
         self._static_cache: dict[tuple[float, float], np.ndarray] = {}
+        self._flush_cache: dict[tuple, _Cands] = {}
         self._prepare()
 
     # --- setup --------------------------------------------------------------------
@@ -116,9 +115,6 @@ class DFSSolver:
                 yaws.insert(0, float(it.initial_yaw))
             p0 = it.initial if it.initial is not None else self.centroid
             rec = _Item(it, it.width / 2, it.depth / 2, tuple(yaws), (float(p0[0]), float(p0[1])))
-            for y in rec.yaws:
-                rec.grid_static[y] = self._grid_static(rec, y)
-            rec.grid_stack = np.stack([rec.grid_static[y] for y in rec.yaws])
             if it.against_wall:
                 rec.wall_static = self._wall_candidates(rec)
                 rec.wall_mode = len(rec.wall_static) > 0
@@ -130,16 +126,53 @@ class DFSSolver:
             self.rel_by_item.setdefault(s, []).append((s, t, r.kind, r.weight))
             self.rel_by_item.setdefault(t, []).append((s, t, r.kind, r.weight))
 
+    def _grid_stack(self, rec: _Item) -> np.ndarray:
+        """Static masks of ``rec`` (computed on first use), stacked ``(n_yaws, nx, nz)``."""
+        if rec.grid_stack is None:
+            rec.grid_stack = np.stack([self._grid_static(rec, y) for y in rec.yaws])
+        return rec.grid_stack
+
     def _grid_static(self, rec: _Item, yaw: float) -> np.ndarray:
         X, Z = self._XZ
         if is_axis_yaw(np.array([yaw]))[0]:
             ex, ez = rect_half_aabb(np.array(yaw), np.array(rec.hw), np.array(rec.hd))
             key = (round(float(ex), 9), round(float(ez), 9))
             if key not in self._static_cache:
-                self._static_cache[key] = self.space.aabb_free(X - ex, Z - ez, X + ex, Z + ez)
+                self._static_cache[key] = self.space.grid_free(self.xs, self.zs, float(ex), float(ez))
             return self._static_cache[key]
         flat = self.space.contains_exact(X.ravel(), Z.ravel(), yaw, rec.hw, rec.hd)
         return flat.reshape(X.shape)
+
+    def _flush(self, rec: _Item) -> _Cands:
+        """Statically valid poses flush against the free region's boundary segments (cached per size).
+
+        Grid points rarely put a motif exactly against a wall or obstacle; these poses do, in
+        every orientation, at grid steps along each segment.
+        """
+        key = (round(rec.hw, 9), round(rec.hd, 9), rec.yaws)
+        if key in self._flush_cache:
+            return self._flush_cache[key]
+        parts = []
+        for a, b in self.space.segments:
+            seg = b - a
+            length = float(np.hypot(*seg))
+            if length < 1e-9:
+                continue
+            d = seg / length
+            us = np.arange(0.0, length + 1e-9, self.step)
+            for y in rec.yaws:
+                t = math.radians(y)
+                ax_x, ax_z = np.array([math.cos(t), -math.sin(t)]), np.array([math.sin(t), math.cos(t)])
+                for n in (np.array([-d[1], d[0]]), np.array([d[1], -d[0]])):
+                    off = abs(rec.hw * (ax_x @ n)) + abs(rec.hd * (ax_z @ n))
+                    along = abs(rec.hw * (ax_x @ d)) + abs(rec.hd * (ax_z @ d))
+                    u = np.clip(us, min(along, length / 2), max(length - along, length / 2))
+                    parts.append(_Cands(a[0] + d[0] * u + n[0] * off, a[1] + d[1] * u + n[1] * off,
+                                        np.full(u.shape, y), np.full(u.shape, -1, dtype=int)))
+        c = _Cands.concat(parts)
+        c = c.take(np.nonzero(self._static_ok(c, rec))[0]) if len(c) else c
+        self._flush_cache[key] = c
+        return c
 
     def _walls_for(self, rec: _Item) -> list[WallSpec]:
         if rec.item.wall_id is not None:
@@ -184,12 +217,15 @@ class DFSSolver:
         return [q for q in placed if not self.items[q.idx].item.ignore_collision]
 
     def _grid_free(self, rec: _Item, blockers: list[_Placed]) -> _Cands:
-        mask = rec.grid_stack.copy()
+        mask = self._grid_stack(rec).copy()
+        boxes = []
+        for q in blockers:
+            qr = self.items[q.idx]
+            ex, ez = rect_half_aabb(np.array(q.yaw), np.array(qr.hw), np.array(qr.hd))
+            boxes.append((q, float(ex), float(ez)))
         for o, y in enumerate(rec.yaws):
             ax, az = rect_half_aabb(np.array(y), np.array(rec.hw), np.array(rec.hd))
-            for q in blockers:
-                qr = self.items[q.idx]
-                ex, ez = rect_half_aabb(np.array(q.yaw), np.array(qr.hw), np.array(qr.hd))
+            for q, ex, ez in boxes:
                 i0 = np.searchsorted(self.xs, q.x - ex - ax + 1e-6, side="right")
                 i1 = np.searchsorted(self.xs, q.x + ex + ax - 1e-6, side="left")
                 j0 = np.searchsorted(self.zs, q.z - ez - az + 1e-6, side="right")
@@ -308,7 +344,10 @@ class DFSSolver:
         saved = rec.wall_mode
         rec.wall_mode = False
         try:
-            return _Cands.concat([self._grid_free(rec, blockers), self._extra(rec, k, placed, blockers)])
+            flush = self._flush(rec)
+            if blockers and len(flush):
+                flush = flush.take(np.nonzero(~self._collides(flush, rec, blockers))[0])
+            return _Cands.concat([self._grid_free(rec, blockers), flush, self._extra(rec, k, placed, blockers)])
         finally:
             rec.wall_mode = saved
 
@@ -316,7 +355,7 @@ class DFSSolver:
         rec = self.items[k]
         if rec.wall_mode:
             return False
-        return not any(m.any() for m in rec.grid_static.values()) and rec.item.initial is None
+        return not self._grid_stack(rec).any() and not len(self._flush(rec)) and rec.item.initial is None
 
 
 def _improve(solver: DFSSolver, todo: list[int], best: dict, dfs, deadline: float) -> None:

@@ -115,6 +115,24 @@ class FreeSpace:
         s = self.sat[c, d] - self.sat[a, d] - self.sat[c, b] + self.sat[a, b]
         return inside & (s == 0)
 
+    def grid_free(self, xs: np.ndarray, zs: np.ndarray, ex: float, ez: float) -> np.ndarray:
+        """:meth:`aabb_free` for boxes of half size ``(ex, ez)`` centred on every grid point ``(nx, nz)``.
+
+        The box test is separable, so index bounds are computed per axis and only the
+        four summed-area lookups are done on the full grid.
+        """
+        r = self.res
+        i0 = np.floor((xs - ex - self.origin[0]) / r + 1e-6).astype(np.int64)
+        i1 = np.ceil((xs + ex - self.origin[0]) / r - 1e-6).astype(np.int64)
+        j0 = np.floor((zs - ez - self.origin[1]) / r + 1e-6).astype(np.int64)
+        j1 = np.ceil((zs + ez - self.origin[1]) / r - 1e-6).astype(np.int64)
+        okx = (i0 >= 0) & (i1 <= self.nx) & (i1 > i0)
+        okz = (j0 >= 0) & (j1 <= self.nz) & (j1 > j0)
+        a, c = np.clip(i0, 0, self.nx)[:, None], np.clip(i1, 0, self.nx)[:, None]
+        b, d = np.clip(j0, 0, self.nz)[None, :], np.clip(j1, 0, self.nz)[None, :]
+        s = self.sat[c, d] - self.sat[a, d] - self.sat[c, b] + self.sat[a, b]
+        return okx[:, None] & okz[None, :] & (s == 0)
+
     def contains_exact(self, cx, cz, yaw, hw, hd) -> np.ndarray:
         """Exact test: each rectangle lies in the free set (boundary contact allowed)."""
         cx, cz, yaw, hw, hd = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (cx, cz, yaw, hw, hd)))

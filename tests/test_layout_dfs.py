@@ -1,0 +1,244 @@
+"""DFS layout solver: exact invariants on random and adversarial problems."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from shapely.geometry import Point, Polygon, box
+
+from hsm.layout import LayoutItem, LayoutProblem, Relation, SolverConfig, WallSpec, solve_layout
+from hsm.layout.geometry import FreeSpace, rects_overlap
+from hsm.layout.problems import ceiling_problem, floor_problem, wall_problem
+from hsm.room import Opening, Room, rectangle_room
+
+TOL = 1e-6
+
+
+def walls_of(poly: Polygon) -> list[WallSpec]:
+    c = list(poly.exterior.coords)[:-1]
+    ccw = poly.exterior.is_ccw
+    out = []
+    for i in range(len(c)):
+        a, b = np.array(c[i]), np.array(c[(i + 1) % len(c)])
+        d = (b - a) / np.linalg.norm(b - a)
+        n = np.array([-d[1], d[0]]) if ccw else np.array([d[1], -d[0]])
+        out.append(WallSpec(i, tuple(a), tuple(b), tuple(n)))
+    return out
+
+
+def check_invariants(problem: LayoutProblem, result, cfg: SolverConfig) -> None:
+    items = {it.id: it for it in problem.items}
+    assert math.isfinite(result.score)
+    # nothing dropped silently
+    for iid in items:
+        assert (iid in result.placements) != (iid in result.unplaced), iid
+    for key, why in result.unplaced.items():
+        assert why.strip()
+        assert key.split("#")[0] in items
+    region = problem.region.buffer(TOL)
+    fps = {iid: p.footprint(items[iid]) for iid, p in result.placements.items()}
+    for iid, fp in fps.items():
+        assert region.contains(fp), f"{iid} leaves the region"
+        for ob in problem.obstacles:
+            assert fp.intersection(ob).area < 1e-6, f"{iid} overlaps a fixed obstacle"
+    ids = sorted(fps)
+    for i, a in enumerate(ids):
+        for b in ids[i + 1:]:
+            if items[a].ignore_collision or items[b].ignore_collision:
+                continue
+            assert fps[a].intersection(fps[b]).area < 1e-6, f"{a} overlaps {b}"
+    walls = {w.index: w for w in problem.walls}
+    for iid, p in result.placements.items():
+        it = items[iid]
+        if it.against_wall and iid + "#wall" not in result.unplaced:
+            assert p.wall_id is not None
+            w = walls[p.wall_id]
+            if it.wall_id is not None:
+                assert p.wall_id == it.wall_id
+            front = np.array([math.sin(math.radians(p.yaw_deg)), math.cos(math.radians(p.yaw_deg))])
+            assert front @ np.array(w.inward) > 0.999
+            back = np.array([p.x, p.z]) - front * it.depth / 2
+            seg_d = Point(back).distance(Polygon([w.start, w.end, w.end]).exterior)
+            assert seg_d <= cfg.wall_gap + 1e-6
+
+
+def random_items(rng, n, max_side=1.6, wall_frac=0.4):
+    return [LayoutItem(id=f"it{k}", width=float(rng.uniform(0.3, max_side)), depth=float(rng.uniform(0.3, max_side)),
+                       against_wall=bool(rng.random() < wall_frac)) for k in range(n)]
+
+
+SHAPES = {
+    "rect": Polygon([(0, 0), (5, 0), (5, 4), (0, 4)]),
+    "narrow": Polygon([(0, 0), (8, 0), (8, 1.2), (0, 1.2)]),
+    "L": Polygon([(0, 0), (6, 0), (6, 3), (3, 3), (3, 6), (0, 6)]),
+    "concave_U": Polygon([(0, 0), (6, 0), (6, 5), (4, 5), (4, 2), (2, 2), (2, 5), (0, 5)]),
+    "slanted": Polygon([(0, 0), (5, 0), (6, 4), (1, 5)]),
+    "holes": Polygon([(0, 0), (6, 0), (6, 6), (0, 6)], holes=[[(2, 2), (3, 2), (3, 3), (2, 3)],
+                                                              [(4, 4), (5, 4), (5, 4.6), (4, 4.6)]]),
+}
+
+
+@pytest.mark.parametrize("shape", sorted(SHAPES))
+@pytest.mark.parametrize("seed", [0, 1])
+def test_random_problems_keep_every_invariant(shape, seed):
+    rng = np.random.default_rng(100 * seed + len(shape))
+    poly = SHAPES[shape]
+    items = random_items(rng, 8)
+    obstacles = [box(0.5, 0.0, 1.5, 1.0)] if shape != "narrow" else [box(0.5, 0.0, 1.5, 0.6)]
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly), obstacles=obstacles)
+    cfg = SolverConfig(time_limit_s=3.0, seed=seed)
+    result = solve_layout(problem, cfg)
+    check_invariants(problem, result, cfg)
+
+
+def test_more_furniture_than_fits_reports_the_rest():
+    poly = Polygon([(0, 0), (3, 0), (3, 3), (0, 3)])
+    items = [LayoutItem(id=f"b{k}", width=1.2, depth=1.0) for k in range(12)]
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly))
+    cfg = SolverConfig(time_limit_s=2.0)
+    result = solve_layout(problem, cfg)
+    check_invariants(problem, result, cfg)
+    assert 0 < len(result.placements) < 12
+    assert len(result.placements) + len(result.unplaced) == 12
+    assert all("no free spot" in why for why in result.unplaced.values())
+    # 9 m² room: at most 7 such footprints (1.2 m²) fit by area
+    assert len(result.placements) <= 7
+
+
+def test_tight_problem_needs_backtracking():
+    # two 1 x 1.5 boxes fill a 2 x 1.5 room only when the first one moves to a side
+    poly = box(0, 0, 2, 1.5)
+    items = [LayoutItem(id="a", width=1.0, depth=1.5, initial=(0.8, 0.75)),
+             LayoutItem(id="b", width=1.0, depth=1.5)]
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly), orientations=(0.0,))
+    result = solve_layout(problem, SolverConfig())
+    assert set(result.placements) == {"a", "b"}
+    assert result.stats.complete and result.stats.backtracks > 0
+    check_invariants(problem, result, SolverConfig())
+
+
+def test_item_larger_than_region_is_reported_immediately():
+    poly = box(0, 0, 3, 3)
+    problem = LayoutProblem(region=poly, items=[LayoutItem(id="huge", width=4.0, depth=1.0),
+                                                LayoutItem(id="ok", width=1.0, depth=1.0)], walls=walls_of(poly))
+    result = solve_layout(problem)
+    assert "ok" in result.placements
+    assert "fits nowhere" in result.unplaced["huge"]
+
+
+def test_same_seed_same_layout_and_seed_only_breaks_ties():
+    rng = np.random.default_rng(7)
+    poly = SHAPES["L"]
+    items = random_items(rng, 10)
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly))
+    r1 = solve_layout(problem, SolverConfig(seed=3))
+    r2 = solve_layout(problem, SolverConfig(seed=3))
+    assert {k: (p.x, p.z, p.yaw_deg) for k, p in r1.placements.items()} == \
+        {k: (p.x, p.z, p.yaw_deg) for k, p in r2.placements.items()}
+    assert r1.unplaced == r2.unplaced and r1.score == r2.score
+
+
+def test_door_box_stays_clear_and_wall_items_touch_their_wall():
+    room = rectangle_room(4.0, 3.5)
+    items = [LayoutItem(id="bed", width=1.6, depth=2.0, against_wall=True, wall_id=2),
+             LayoutItem(id="wardrobe", width=1.2, depth=0.6, against_wall=True),
+             LayoutItem(id="desk", width=1.2, depth=0.6, against_wall=True),
+             LayoutItem(id="rug", width=2.0, depth=1.4, ignore_collision=True)]
+    problem = floor_problem(room, items)
+    result = solve_layout(problem)
+    check_invariants(problem, result, SolverConfig())
+    assert set(result.placements) == {"bed", "wardrobe", "desk", "rug"}
+    assert result.placements["bed"].wall_id == 2
+    door = room.door_clearance_boxes()[0]
+    for iid, p in result.placements.items():
+        assert p.footprint(next(i for i in items if i.id == iid)).intersection(door).area < 1e-6
+
+
+def test_cross_motif_relation_desk_faces_bed():
+    room = rectangle_room(5.0, 4.0)
+    items = [LayoutItem(id="bed", width=1.6, depth=2.0, against_wall=True),
+             LayoutItem(id="desk", width=1.2, depth=0.6, against_wall=True)]
+    rel = [Relation("desk", "face_to", "bed")]
+    result = solve_layout(floor_problem(room, items, relations=rel))
+    assert result.relation_scores["desk face_to bed"] == 1.0
+    # without the relation the same problem need not satisfy it: the score key exists only with it
+    plain = solve_layout(floor_problem(room, items))
+    assert plain.relation_scores == {}
+
+
+def test_initial_position_is_honoured_when_free():
+    poly = box(0, 0, 5, 5)
+    items = [LayoutItem(id="t", width=1.0, depth=0.6, initial=(1.3, 3.7), initial_yaw=30.0)]
+    result = solve_layout(LayoutProblem(region=poly, items=items))
+    p = result.placements["t"]
+    assert (p.x, p.z, p.yaw_deg) == pytest.approx((1.3, 3.7, 30.0))
+
+
+def test_wall_region_avoids_openings_and_furniture():
+    room = Room(vertices=[(0, 0), (0, 4), (5, 4), (5, 0)], height=2.7,
+                windows=[Opening(id="w", kind="window", wall=1, position=2.5, width=1.2, height=1.2, sill=0.9)])
+    sofa = (np.array([[0.5, 3.0], [2.5, 3.0], [2.5, 3.9], [0.5, 3.9]]), 0.9)
+    items = [LayoutItem(id="tv", width=1.2, depth=0.7, initial=(2.5, 1.4)),
+             LayoutItem(id="clock", width=0.4, depth=0.4, initial=(1.0, 1.9))]
+    problem = wall_problem(room, 1, items, footprints=[sofa])
+    result = solve_layout(problem)
+    check_invariants(problem, result, SolverConfig())
+    assert set(result.placements) == {"tv", "clock"}
+    win = box(2.5 - 0.6, 0.9, 2.5 + 0.6, 2.1)
+    for iid, p in result.placements.items():
+        fp = p.footprint(next(i for i in items if i.id == iid))
+        assert fp.intersection(win).area < 1e-9
+        assert p.yaw_deg == 0.0
+
+
+def test_ceiling_and_surface_grids():
+    room = rectangle_room(4.0, 4.0)
+    lamps = [LayoutItem(id=f"l{k}", width=0.5, depth=0.5) for k in range(3)]
+    r = solve_layout(ceiling_problem(room, lamps))
+    assert len(r.placements) == 3
+    table = LayoutProblem(region=box(-0.4, -0.3, 0.4, 0.3), kind="surface",
+                          items=[LayoutItem(id=f"cup{k}", width=0.08, depth=0.08) for k in range(6)])
+    rs = solve_layout(table)
+    assert len(rs.placements) == 6
+    xs = [p.x for p in rs.placements.values()]
+    # 0.01 m grid on furniture surfaces
+    assert all(abs(round(x * 100) - x * 100) < 1e-6 for x in xs)
+
+
+def test_bad_input_is_rejected_clearly():
+    with pytest.raises(ValueError, match="positive"):
+        LayoutItem(id="x", width=0.0, depth=1.0)
+    with pytest.raises(ValueError, match="unknown item"):
+        LayoutProblem(region=box(0, 0, 1, 1), items=[LayoutItem(id="a", width=0.2, depth=0.2)],
+                      relations=[Relation("a", "near", "b")])
+    with pytest.raises(ValueError, match="unknown relation"):
+        Relation("a", "hugs", "b")
+
+
+def test_geometry_helpers_agree_with_shapely():
+    rng = np.random.default_rng(5)
+    poly = SHAPES["holes"]
+    fs = FreeSpace(poly, [box(0, 0, 1, 1)], 0.05)
+    n = 300
+    cx, cz = rng.uniform(0, 6, n), rng.uniform(0, 6, n)
+    yaw = rng.choice([0.0, 90.0, 33.0, -120.0], n)
+    hw, hd = rng.uniform(0.1, 1.0, n), rng.uniform(0.1, 1.0, n)
+    got = fs.contains_exact(cx, cz, yaw, hw, hd)
+    from hsm.conventions import footprint_corners
+    free = poly.difference(box(0, 0, 1, 1)).buffer(1e-6)
+    want = np.array([free.contains(Polygon(footprint_corners((cx[i], cz[i]), 2 * hw[i], 2 * hd[i], yaw[i])))
+                     for i in range(n)])
+    assert (got == want).all()
+    a = (cx[:40], cz[:40], yaw[:40], hw[:40], hd[:40])
+    b = (cx[40:80], cz[40:80], yaw[40:80], hw[40:80], hd[40:80])
+    ov = rects_overlap(a, b)
+    for i in range(40):
+        pa = Polygon(footprint_corners((a[0][i], a[1][i]), 2 * a[3][i], 2 * a[4][i], a[2][i]))
+        for j in range(40):
+            pb = Polygon(footprint_corners((b[0][j], b[1][j]), 2 * b[3][j], 2 * b[4][j], b[2][j]))
+            area = pa.intersection(pb).area
+            if area > 1e-4 or area == 0.0:
+                assert ov[i, j] == (area > 0), (i, j, area)
