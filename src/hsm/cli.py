@@ -82,6 +82,34 @@ def plan(
         typer.echo(f"  #{r.subject} {r.relation} {'' if r.target is None else '#' + str(r.target)}")
 
 
+@app.command("layout-bench")
+def layout_bench(
+    problem: Path = typer.Argument(..., help="Holodeck layout problem JSON (room in cm, footprints, constraints, door)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+    time_limit: float = typer.Option(10.0, "--time-limit", help="Solver time limit in seconds."),
+    seed: int = typer.Option(0, "--seed", help="Tie-break seed."),
+) -> None:
+    """Solve a Holodeck floor-layout problem with the DFS solver and judge it with Holodeck's predicates."""
+    from .layout.holodeck import run_bench
+    from .layout.types import SolverConfig
+
+    try:
+        rec = run_bench(problem, SolverConfig(time_limit_s=time_limit, seed=seed))
+    except HSMError as e:
+        _fail(str(e))
+        return
+    out = {k: rec[k] for k in ("placed", "total", "time_to_first_complete_s", "time_s", "constraints_satisfied",
+                               "constraints_total", "placements")}
+    if as_json:
+        typer.echo(json.dumps(out))
+        return
+    typer.echo(f"placed {out['placed']}/{out['total']}, constraints {out['constraints_satisfied']}/"
+               f"{out['constraints_total']}, first complete layout {out['time_to_first_complete_s'] * 1000:.1f} ms, "
+               f"total {out['time_s'] * 1000:.1f} ms")
+    for name, why in rec["unplaced"].items():
+        typer.echo(f"  not placed: {name}: {why}")
+
+
 def main() -> None:
     try:
         app()

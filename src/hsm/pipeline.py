@@ -17,7 +17,7 @@ from . import categories as cats
 from .assets import AssetLibrary
 from .conventions import rotate_xz
 from .errors import InputError
-from .layout import LayoutItem, place_greedy
+from .layout import LayoutItem, SolverConfig, floor_problem, solve_layout
 from .planner import Planner, get_planner
 from .planner.schema import ObjectRequirement, RequirementPlan
 from .regions import ceiling_region, floor_region, wall_regions
@@ -144,8 +144,7 @@ def _place_floor(b: _Build, plan: RequirementPlan, assets: AssetLibrary, seed: i
                                     against_wall=_against_wall(plan, r),
                                     ignore_collision=bool(cat and cat.ignore_collision)))
             resolved_by_item[iid], req_by_item[iid] = res, r
-    obstacles = room.door_clearance_boxes()
-    result = place_greedy(room.polygon(), room.walls(), items, obstacles)
+    result = solve_layout(floor_problem(room, items), SolverConfig(seed=seed))
     for it in items:
         r, res = req_by_item[it.id], resolved_by_item[it.id]
         if it.id in result.placements:

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..conventions import normalize_yaw
 from .geometry import FreeSpace, is_axis_yaw, rect_half_aabb, rects_overlap
 from .relations import relation_score
 from .types import LayoutItem, LayoutProblem, LayoutResult, Placement, SolverConfig, SolverStats, WallSpec
@@ -104,6 +105,7 @@ class DFSSolver:
         self._XZ = np.meshgrid(self.xs, self.zs, indexing="ij")
         self._static_cache: dict[tuple[float, float], np.ndarray] = {}
         self._flush_cache: dict[tuple, _Cands] = {}
+        self._seg_samples = self._sample_segments()
         self._prepare()
 
     # --- setup --------------------------------------------------------------------
@@ -143,6 +145,23 @@ class DFSSolver:
         flat = self.space.contains_exact(X.ravel(), Z.ravel(), yaw, rec.hw, rec.hd)
         return flat.reshape(X.shape)
 
+    def _sample_segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Grid-step samples along every free-region boundary segment: start, direction, length, u (per sample)."""
+        a_l, d_l, len_l, u_l = [], [], [], []
+        for a, b in self.space.segments:
+            length = float(np.hypot(*(b - a)))
+            if length < 1e-9:
+                continue
+            us = np.arange(0.0, length + 1e-9, self.step)
+            a_l.append(np.repeat(a[None], len(us), 0))
+            d_l.append(np.repeat(((b - a) / length)[None], len(us), 0))
+            len_l.append(np.full(len(us), length))
+            u_l.append(us)
+        if not a_l:
+            z = np.zeros((0, 2))
+            return z, z, np.zeros(0), np.zeros(0)
+        return np.concatenate(a_l), np.concatenate(d_l), np.concatenate(len_l), np.concatenate(u_l)
+
     def _flush(self, rec: _Item) -> _Cands:
         """Statically valid poses flush against the free region's boundary segments (cached per size).
 
@@ -152,23 +171,19 @@ class DFSSolver:
         key = (round(rec.hw, 9), round(rec.hd, 9), rec.yaws)
         if key in self._flush_cache:
             return self._flush_cache[key]
+        a, d, length, u = self._seg_samples
+        n_l = np.stack([-d[:, 1], d[:, 0]], axis=1)
         parts = []
-        for a, b in self.space.segments:
-            seg = b - a
-            length = float(np.hypot(*seg))
-            if length < 1e-9:
-                continue
-            d = seg / length
-            us = np.arange(0.0, length + 1e-9, self.step)
-            for y in rec.yaws:
-                t = math.radians(y)
-                ax_x, ax_z = np.array([math.cos(t), -math.sin(t)]), np.array([math.sin(t), math.cos(t)])
-                for n in (np.array([-d[1], d[0]]), np.array([d[1], -d[0]])):
-                    off = abs(rec.hw * (ax_x @ n)) + abs(rec.hd * (ax_z @ n))
-                    along = abs(rec.hw * (ax_x @ d)) + abs(rec.hd * (ax_z @ d))
-                    u = np.clip(us, min(along, length / 2), max(length - along, length / 2))
-                    parts.append(_Cands(a[0] + d[0] * u + n[0] * off, a[1] + d[1] * u + n[1] * off,
-                                        np.full(u.shape, y), np.full(u.shape, -1, dtype=int)))
+        for y in rec.yaws:
+            t = math.radians(y)
+            ax_x, ax_z = np.array([math.cos(t), -math.sin(t)]), np.array([math.sin(t), math.cos(t)])
+            along = np.abs(rec.hw * (d @ ax_x)) + np.abs(rec.hd * (d @ ax_z))
+            uu = np.clip(u, np.minimum(along, length / 2), np.maximum(length - along, length / 2))
+            for n in (n_l, -n_l):
+                off = np.abs(rec.hw * (n @ ax_x)) + np.abs(rec.hd * (n @ ax_z))
+                px = a[:, 0] + d[:, 0] * uu + n[:, 0] * off
+                pz = a[:, 1] + d[:, 1] * uu + n[:, 1] * off
+                parts.append(_Cands(px, pz, np.full(px.shape, y), np.full(px.shape, -1, dtype=int)))
         c = _Cands.concat(parts)
         c = c.take(np.nonzero(self._static_ok(c, rec))[0]) if len(c) else c
         self._flush_cache[key] = c
@@ -478,7 +493,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     for q in best["placed"]:
         rec = solver.items[q.idx]
         placed_idx.add(q.idx)
-        result.placements[rec.item.id] = Placement(rec.item.id, q.x, q.z, _wrap(q.yaw), q.wall if q.wall >= 0 else None)
+        result.placements[rec.item.id] = Placement(rec.item.id, q.x, q.z, normalize_yaw(q.yaw), q.wall if q.wall >= 0 else None)
         if rec.item.against_wall and q.wall < 0:
             unplaced[rec.item.id + "#wall"] = "no free wall span; placed away from the walls"
     for k in todo:
