@@ -177,10 +177,10 @@ class DFSSolver:
         for y in rec.yaws:
             t = math.radians(y)
             ax_x, ax_z = np.array([math.cos(t), -math.sin(t)]), np.array([math.sin(t), math.cos(t)])
-            along = np.abs(rec.hw * (d @ ax_x)) + np.abs(rec.hd * (d @ ax_z))
+            along = np.abs(rec.hw * _dot(d, ax_x)) + np.abs(rec.hd * _dot(d, ax_z))
             uu = np.clip(u, np.minimum(along, length / 2), np.maximum(length - along, length / 2))
             for n in (n_l, -n_l):
-                off = np.abs(rec.hw * (n @ ax_x)) + np.abs(rec.hd * (n @ ax_z))
+                off = np.abs(rec.hw * _dot(n, ax_x)) + np.abs(rec.hd * _dot(n, ax_z))
                 px = a[:, 0] + d[:, 0] * uu + n[:, 0] * off
                 pz = a[:, 1] + d[:, 1] * uu + n[:, 1] * off
                 parts.append(_Cands(px, pz, np.full(px.shape, y), np.full(px.shape, -1, dtype=int)))
@@ -258,7 +258,7 @@ class DFSSolver:
             extra_u: dict[int, list[float]] = {}
             for w in self._walls_for(rec):
                 d = (np.asarray(w.end) - np.asarray(w.start)) / w.length
-                extra_u[w.index] = [float((np.array([q.x, q.z]) - np.asarray(w.start)) @ d) for q in related]
+                extra_u[w.index] = [float((q.x - w.start[0]) * d[0] + (q.z - w.start[1]) * d[1]) for q in related]
             parts.append(self._wall_candidates(rec, extra_u))
         else:
             if rec.item.initial is not None:
@@ -408,6 +408,11 @@ def placement_order(solver: DFSSolver) -> list[int]:
         done.append(k)
         left.discard(k)
     return done
+
+
+def _dot(v: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Row-wise dot of ``(N, 2)`` with a 2-vector (no BLAS call: these arrays are small)."""
+    return v[:, 0] * w[0] + v[:, 1] * w[1]
 
 
 def _wrap(y: float) -> float:

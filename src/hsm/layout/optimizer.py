@@ -1,0 +1,419 @@
+"""Scene-level spatial optimiser (HSM supplement, "Scene Spatial Optimization"), run after each level.
+
+Motifs are rigid units: all objects with the same ``motif_id`` move together. For the
+motifs of one level it
+
+1. detects mesh interpenetration between units (python-fcl through
+   :class:`trimesh.collision.CollisionManager`, contact depth in metres);
+2. resolves a collision by a small lift first (only where the unit may leave its plane
+   upwards: small objects, wall objects), then by horizontal moves away from the colliders
+   with a step adapted to the penetration depth; floor units stay on the floor and in the
+   room, wall units slide along their wall, ceiling units stay on the ceiling;
+3. validates support by downward rays (embree through trimesh) from the centre and
+   corners of each floor/small unit's base, 1 cm tolerance, and drops an unsupported unit
+   onto the nearest support below.
+
+Units that are already valid do not move. The report lists every move and every problem
+it could not fix; the input scene is not modified.
+
+Meshes are given per object id in the object's own asset frame (origin at the bottom centre,
+front +Z); the object's :class:`~hsm.scene.Transform` places them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import trimesh
+from shapely.geometry import Polygon
+
+from ..scene import Scene, SceneObject, Transform
+
+PEN_TOL = 0.003
+"""Penetration (m) below which two meshes count as touching, not colliding."""
+SUPPORT_TOL = 0.01
+"""A base point is supported when a surface lies within this distance (m) below it."""
+
+
+@dataclass
+class OptimizerConfig:
+    max_iterations: int = 50
+    pen_tol: float = PEN_TOL
+    support_tol: float = SUPPORT_TOL
+    max_lift: float = 0.05
+    """Largest vertical lift (m) tried first for small and wall units."""
+    min_step: float = 0.005
+    max_step: float = 0.10
+
+
+@dataclass
+class MotifMove:
+    motif_id: str
+    object_ids: list[str]
+    delta: tuple[float, float, float]
+    """Translation applied (m, world)."""
+    reason: str
+
+
+@dataclass
+class OptimizeReport:
+    scene: Scene
+    """The optimised copy of the input scene."""
+    moved: list[MotifMove] = field(default_factory=list)
+    unresolved: dict[str, str] = field(default_factory=dict)
+    """Motif id -> what could not be fixed."""
+    checked: list[str] = field(default_factory=list)
+    """Motif ids of the level that were examined."""
+    max_penetration_before: float = 0.0
+    max_penetration_after: float = 0.0
+
+
+@dataclass
+class _Unit:
+    id: str
+    objects: list[SceneObject]
+    level: str
+    mesh: trimesh.Trimesh
+    """Combined world mesh at the unit's original pose."""
+    parts: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list)
+    """Convex pieces ``(vertices (k, 3), unit face normals (m, 3))`` in world at the original pose."""
+    offset: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    movable: bool = False
+
+    def transform(self) -> np.ndarray:
+        m = np.eye(4)
+        m[:3, 3] = self.offset
+        return m
+
+    def bounds(self) -> np.ndarray:
+        return self.mesh.bounds + self.offset
+
+
+def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh], level: str,
+                   config: OptimizerConfig | None = None) -> OptimizeReport:
+    """Fix interpenetration and support of the motifs of ``level`` in ``scene`` (see module doc)."""
+    cfg = config or OptimizerConfig()
+    missing = [o.id for o in scene.objects if o.id not in meshes_by_object_id]
+    if missing:
+        raise ValueError(f"no mesh for objects {missing[:5]}{' ...' if len(missing) > 5 else ''}")
+    units = _units(scene, meshes_by_object_id, level)
+    report = OptimizeReport(scene=scene, checked=[u.id for u in units.values() if u.movable])
+    if not report.checked:
+        report.scene = scene.model_copy(deep=True)
+        return report
+    manager = trimesh.collision.CollisionManager()
+    for u in units.values():
+        manager.add_object(u.id, u.mesh, transform=u.transform())
+    pairs = _penetrations(manager, units)
+    report.max_penetration_before = max((d for (a, b), d in pairs.items() if _involves_movable(units, a, b)),
+                                        default=0.0)
+    room_poly = scene.room.polygon().buffer(1e-6)
+    for uid in sorted(u.id for u in units.values() if u.movable):
+        u = units[uid]
+        why = _resolve_collisions(u, units, manager, room_poly, scene, cfg)
+        if why:
+            report.unresolved[uid] = why
+    _validate_support(units, manager, cfg, report)
+    pairs = _penetrations(manager, units)
+    report.max_penetration_after = max((d for (a, b), d in pairs.items() if _involves_movable(units, a, b)),
+                                       default=0.0)
+    for (a, b), d in sorted(pairs.items()):
+        if d > cfg.pen_tol and _involves_movable(units, a, b):
+            for uid in (a, b):
+                if units[uid].movable and uid not in report.unresolved:
+                    report.unresolved[uid] = f"still penetrates {b if uid == a else a} by {d * 100:.1f} cm"
+    report.scene = _apply(scene, units, report)
+    return report
+
+
+# --- units -------------------------------------------------------------------------------
+
+def _units(scene: Scene, meshes: dict[str, trimesh.Trimesh], level: str) -> dict[str, _Unit]:
+    groups: dict[str, list[SceneObject]] = {}
+    for o in scene.objects:
+        groups.setdefault(o.motif_id or o.id, []).append(o)
+    units = {}
+    for uid, objs in groups.items():
+        parts = [meshes[o.id].copy().apply_transform(o.transform.matrix()) for o in objs]
+        mesh = trimesh.util.concatenate(parts) if len(parts) > 1 else parts[0]
+        lvl = objs[0].level
+        pieces = []
+        for o in objs:
+            m = o.transform.matrix()
+            for v, n in convex_pieces(meshes[o.id]):
+                pieces.append((v @ m[:3, :3].T + m[:3, 3], _unit_rows(n @ m[:3, :3].T)))
+        units[uid] = _Unit(uid, objs, lvl, mesh, parts=pieces, movable=all(o.level == level for o in objs))
+    return units
+
+
+_PIECES: dict[int, tuple[trimesh.Trimesh, list[tuple[np.ndarray, np.ndarray]]]] = {}
+
+
+def convex_pieces(mesh: trimesh.Trimesh) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Connected components of a mesh as convex hulls: ``(vertices, unique face normals)`` (cached)."""
+    hit = _PIECES.get(id(mesh))
+    if hit is not None and hit[0] is mesh:
+        return hit[1]
+    comps = mesh.split(only_watertight=False) if len(mesh.faces) else []
+    out = []
+    for c in comps or [mesh]:
+        try:
+            h = c.convex_hull
+        except Exception:  # degenerate (flat) piece: its bounding box stands in
+            h = c.bounding_box
+        n = np.round(h.face_normals, 6)
+        n = n * np.where((n[:, :1] < 0) | ((n[:, :1] == 0) & (n[:, 1:2] < 0)) |
+                         ((n[:, :1] == 0) & (n[:, 1:2] == 0) & (n[:, 2:3] < 0)), -1.0, 1.0)
+        out.append((np.asarray(h.vertices, dtype=float), np.unique(n, axis=0)))
+    if len(_PIECES) > 4096:
+        _PIECES.clear()
+    _PIECES[id(mesh)] = (mesh, out)
+    return out
+
+
+def _unit_rows(n: np.ndarray) -> np.ndarray:
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+
+
+def pieces_depth(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
+                 pb: list[tuple[np.ndarray, np.ndarray]], ob: np.ndarray) -> float:
+    """Penetration depth (m) between two sets of convex pieces shifted by ``oa`` / ``ob``.
+
+    Per piece pair: the smallest overlap of their projections over both pieces' face normals
+    (separating-axis test; 0 when touching or apart). The result is the deepest pair.
+    """
+    best = 0.0
+    for va, na in pa:
+        va = va + oa
+        lo_a, hi_a = va.min(0), va.max(0)
+        for vb, nb in pb:
+            vb = vb + ob
+            if np.any(lo_a > vb.max(0) + 1e-9) or np.any(vb.min(0) > hi_a + 1e-9):
+                continue
+            axes = np.concatenate([na, nb])
+            a, b = va @ axes.T, vb @ axes.T
+            ov = np.minimum(a.max(0) - b.min(0), b.max(0) - a.min(0))
+            d = float(ov.min())
+            if d > best:
+                best = d
+    return best
+
+
+def unit_depth(a: _Unit, b: _Unit) -> float:
+    return pieces_depth(a.parts, a.offset, b.parts, b.offset)
+
+
+def _involves_movable(units: dict[str, _Unit], a: str, b: str) -> bool:
+    return units[a].movable or units[b].movable
+
+
+def _penetrations(manager: trimesh.collision.CollisionManager, units: dict[str, _Unit]) -> dict[tuple[str, str], float]:
+    """Penetration depth (m) per pair of unit ids that fcl finds in contact (sorted pair).
+
+    fcl finds the pairs; the depth comes from :func:`unit_depth`, because fcl's mesh-mesh
+    contact depth is unreliable for coplanar touching faces (it reports tens of cm for
+    furniture placed flush against each other).
+    """
+    hit, names = manager.in_collision_internal(return_names=True)
+    out: dict[tuple[str, str], float] = {}
+    if not hit:
+        return out
+    for pair in names:
+        a, b = sorted(pair)
+        out[(a, b)] = unit_depth(units[a], units[b])
+    return out
+
+
+def _depth_of(u: _Unit, manager: trimesh.collision.CollisionManager,
+              units: dict[str, _Unit], tol: float) -> tuple[float, list[str]]:
+    """Deepest penetration of ``u`` with any other unit, and the ids it penetrates beyond ``tol``."""
+    manager.remove_object(u.id)
+    hit, names = manager.in_collision_single(u.mesh, transform=u.transform(), return_names=True)
+    manager.add_object(u.id, u.mesh, transform=u.transform())
+    if not hit:
+        return 0.0, []
+    per = {n: unit_depth(u, units[n]) for n in names if n in units and n != u.id}
+    deep = max(per.values(), default=0.0)
+    return deep, sorted(k for k, v in per.items() if v > tol)
+
+
+# --- collisions --------------------------------------------------------------------------
+
+def _plane_dirs(u: _Unit, away: np.ndarray) -> list[np.ndarray]:
+    """Allowed horizontal move directions for a unit: away from the colliders, then sideways, then back."""
+    if u.level == "wall":
+        yaw = math.radians(u.objects[0].transform.yaw_deg)
+        t = np.array([math.cos(yaw), 0.0, -math.sin(yaw)])   # along the wall
+        s = 1.0 if float(away @ t) >= 0 else -1.0
+        return [s * t, -s * t]
+    a = np.array([away[0], 0.0, away[2]])
+    n = np.linalg.norm(a)
+    a = a / n if n > 1e-9 else np.array([1.0, 0.0, 0.0])
+    perp = np.array([-a[2], 0.0, a[0]])
+    return [a, perp, -perp, -a]
+
+
+def _inside_room(u: _Unit, room_poly: Polygon) -> bool:
+    if u.level not in ("floor", "ceiling"):
+        return True
+    for o in u.objects:
+        fp = o.footprint() + u.offset[[0, 2]]
+        if not room_poly.contains(Polygon(fp)):
+            return False
+    return True
+
+
+def _resolve_collisions(u: _Unit, units: dict[str, _Unit], manager, room_poly: Polygon, scene: Scene,
+                        cfg: OptimizerConfig) -> str | None:
+    depth, others = _depth_of(u, manager, units, cfg.pen_tol)
+    if depth <= cfg.pen_tol or not others:
+        return None
+    # 1. a small lift, where leaving the plane upwards keeps the unit valid
+    if u.level in ("small", "wall"):
+        lift = min(cfg.max_lift, depth + 0.002)
+        u.offset = u.offset + np.array([0.0, lift, 0.0])
+        manager.set_transform(u.id, u.transform())
+        d2, o2 = _depth_of(u, manager, units, cfg.pen_tol)
+        if d2 <= cfg.pen_tol or not o2:
+            return None
+        if d2 >= depth:
+            u.offset = u.offset - np.array([0.0, lift, 0.0])
+            manager.set_transform(u.id, u.transform())
+        else:
+            depth, others = d2, o2
+    # 2. horizontal moves away from the colliders, step adapted to the depth
+    for _ in range(cfg.max_iterations):
+        centre = (u.bounds()[0] + u.bounds()[1]) / 2
+        col = np.mean([(units[o].bounds()[0] + units[o].bounds()[1]) / 2 for o in others], axis=0)
+        step = float(np.clip(depth + 0.002, cfg.min_step, cfg.max_step))
+        best = None
+        for d in _plane_dirs(u, centre - col):
+            trial = u.offset + d * step
+            saved = u.offset
+            u.offset = trial
+            manager.set_transform(u.id, u.transform())
+            ok = _inside_room(u, room_poly) and _within_wall(u, scene)
+            dd, oo = _depth_of(u, manager, units, cfg.pen_tol) if ok else (math.inf, others)
+            u.offset = saved
+            manager.set_transform(u.id, u.transform())
+            if ok and (best is None or dd < best[0] - 1e-9):
+                best = (dd, oo, trial)
+            if ok and (dd <= cfg.pen_tol or not oo):
+                break
+        if best is None:
+            return "boxed in: every allowed move leaves the room or its wall"
+        u.offset = best[2]
+        manager.set_transform(u.id, u.transform())
+        depth, others = best[0], best[1]
+        if depth <= cfg.pen_tol or not others:
+            return None
+    return f"still penetrates {', '.join(others)} by {depth * 100:.1f} cm after {cfg.max_iterations} moves"
+
+
+def _within_wall(u: _Unit, scene: Scene) -> bool:
+    """Wall units stay on their wall span (u in [0, length]) and under the ceiling."""
+    if u.level != "wall":
+        return True
+    b = u.bounds()
+    if b[0][1] < -1e-6 or b[1][1] > scene.room.height + 1e-6:
+        return False
+    for o in u.objects:
+        if o.support is None or not o.support.region_id.startswith("wall_"):
+            continue
+        w = scene.room.walls()[int(o.support.region_id.split("_")[1])]
+        fp = o.footprint() + u.offset[[0, 2]]
+        s = (fp - w.start) @ w.direction
+        if s.min() < -1e-6 or s.max() > w.length + 1e-6:
+            return False
+    return True
+
+
+# --- support -------------------------------------------------------------------------------
+
+def _validate_support(units: dict[str, _Unit], manager, cfg: OptimizerConfig, report: OptimizeReport) -> None:
+    movable = [u for u in units.values() if u.movable and u.level in ("floor", "small")]
+    if not movable:
+        return
+    for u in sorted(movable, key=lambda v: v.id):
+        b = u.bounds()
+        base = b[0][1]
+        if u.level == "floor" and base < -cfg.support_tol:
+            u.offset = u.offset + np.array([0.0, -base, 0.0])
+            manager.set_transform(u.id, u.transform())
+            continue
+        drop = _support_gap(u, units, cfg)
+        if drop is None:
+            if u.id not in report.unresolved:
+                report.unresolved[u.id] = "nothing below it to stand on"
+            continue
+        if drop > cfg.support_tol:
+            u.offset = u.offset - np.array([0.0, drop, 0.0])
+            manager.set_transform(u.id, u.transform())
+
+
+def _support_gap(u: _Unit, units: dict[str, _Unit], cfg: OptimizerConfig) -> float | None:
+    """Smallest distance (m) from the unit's base sample points down to a surface (floor or another unit)."""
+    b = u.bounds()
+    (x0, y0, z0), (x1, _, z1) = b
+    inset = 0.01
+    xs = [(x0 + x1) / 2, x0 + inset, x1 - inset, x0 + inset, x1 - inset]
+    zs = [(z0 + z1) / 2, z0 + inset, z0 + inset, z1 - inset, z1 - inset]
+    lift = 0.005
+    origins = np.array([[x, y0 + lift, z] for x, z in zip(xs, zs)])
+    dirs = np.tile([0.0, -1.0, 0.0], (len(origins), 1))
+    best = y0 if y0 >= -cfg.support_tol else None   # the floor plane y = 0
+    others = [v for v in units.values() if v.id != u.id]
+    if others:
+        target = trimesh.util.concatenate([v.mesh.copy().apply_translation(v.offset) for v in others])
+        locs, ray_idx, _ = target.ray.intersects_location(origins, dirs, multiple_hits=True)
+        if len(locs):
+            dist = origins[ray_idx, 1] - locs[:, 1] - lift
+            dist = dist[dist >= -lift - 1e-9]
+            if dist.size:
+                d = float(max(dist.min(), 0.0))
+                best = d if best is None else min(best, d)
+    return best
+
+
+# --- output --------------------------------------------------------------------------------
+
+def _apply(scene: Scene, units: dict[str, _Unit], report: OptimizeReport) -> Scene:
+    out = scene.model_copy(deep=True)
+    by_id = {o.id: o for o in out.objects}
+    moved_lines = list(out.report.moved)
+    for uid in sorted(units):
+        u = units[uid]
+        if not u.movable or np.linalg.norm(u.offset) < 1e-9:
+            continue
+        delta = tuple(float(v) for v in u.offset)
+        ids = [o.id for o in u.objects]
+        for oid in ids:
+            o = by_id[oid]
+            p = o.transform.position
+            o.transform = Transform(position=(p[0] + delta[0], p[1] + delta[1], p[2] + delta[2]),
+                                    yaw_deg=o.transform.yaw_deg, scale=o.transform.scale)
+        reason = "collision" if abs(delta[0]) + abs(delta[2]) > 0 or delta[1] > 0 else "support"
+        report.moved.append(MotifMove(uid, ids, delta, reason))
+        moved_lines.append(f"{uid} ({', '.join(ids)}) moved by ({delta[0]:.3f}, {delta[1]:.3f}, {delta[2]:.3f}) m "
+                           f"[{reason}]")
+    out.report.moved = moved_lines
+    warnings = list(out.report.warnings)
+    for uid, why in sorted(report.unresolved.items()):
+        warnings.append(f"spatial optimiser could not fix {uid}: {why}")
+    out.report.warnings = warnings
+    return out
+
+
+def max_penetration(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]) -> tuple[float, tuple[str, str] | None]:
+    """Deepest interpenetration (m) between any two motifs of ``scene``, and that pair."""
+    units = _units(scene, meshes_by_object_id, level="")
+    manager = trimesh.collision.CollisionManager()
+    for u in units.values():
+        manager.add_object(u.id, u.mesh)
+    pairs = _penetrations(manager, units)
+    if not pairs:
+        return 0.0, None
+    pair = max(pairs, key=lambda k: (pairs[k], k))
+    return pairs[pair], pair

@@ -1,0 +1,126 @@
+"""Scene-level spatial optimiser: interpenetration and support on generated scenes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+import hsm
+from hsm.assets import AssetLibrary
+from hsm.layout.optimizer import OptimizerConfig, max_penetration, optimize_scene, pieces_depth, convex_pieces
+from hsm.scene import Transform
+
+
+def _meshes(scene):
+    lib = AssetLibrary()
+    return {o.id: lib.mesh_for(o.asset, o.dimensions) for o in scene.objects}
+
+
+def _max_penetration(scene, meshes):
+    return max_penetration(scene, meshes)[0]
+
+
+def _shift(scene, oid, dx=0.0, dy=0.0, dz=0.0):
+    s = scene.model_copy(deep=True)
+    o = s.object(oid)
+    p = o.transform.position
+    o.transform = Transform(position=(p[0] + dx, p[1] + dy, p[2] + dz), yaw_deg=o.transform.yaw_deg)
+    return s
+
+
+@pytest.fixture(scope="module")
+def bedroom():
+    scene = hsm.generate("a bedroom with a bed, two nightstands, a wardrobe, a desk and a chair", seed=0,
+                         options=hsm.pipeline.GenerateOptions(small_objects=False, wall_and_ceiling=False))
+    return scene, _meshes(scene)
+
+
+def test_valid_scene_is_left_alone(bedroom):
+    scene, meshes = bedroom
+    assert _max_penetration(scene, meshes) <= OptimizerConfig().pen_tol
+    rep = optimize_scene(scene, meshes, "floor")
+    assert rep.moved == [] and rep.unresolved == {}
+    assert [o.transform for o in rep.scene.objects] == [o.transform for o in scene.objects]
+    assert len(rep.checked) == len({o.motif_id for o in scene.objects if o.level == "floor"})
+
+
+def test_pushed_together_objects_are_separated(bedroom):
+    scene, meshes = bedroom
+    floor = [o for o in scene.objects if o.level == "floor"]
+    a, b = floor[0], floor[1]
+    # move b half way onto a
+    d = np.array(a.transform.position) - np.array(b.transform.position)
+    bad = _shift(scene, b.id, dx=0.6 * d[0], dz=0.6 * d[2])
+    assert _max_penetration(bad, meshes) > 0.01
+    rep = optimize_scene(bad, meshes, "floor")
+    assert rep.unresolved == {}
+    assert _max_penetration(rep.scene, meshes) <= 0.01
+    assert rep.moved and rep.scene.report.moved
+    moved_ids = {i for m in rep.moved for i in m.object_ids}
+    # only colliding motifs move; floor objects stay on the floor
+    for o in rep.scene.objects:
+        if o.level == "floor":
+            assert o.transform.position[1] == pytest.approx(0.0, abs=1e-9)
+        if o.id not in moved_ids:
+            assert o.transform == bad.object(o.id).transform
+    poly = rep.scene.room.polygon().buffer(1e-6)
+    from shapely.geometry import Polygon
+    for oid in moved_ids:
+        assert poly.contains(Polygon(rep.scene.object(oid).footprint()))
+    assert rep.scene is not bad and bad.object(b.id).transform != rep.scene.object(b.id).transform or \
+        bad.object(a.id).transform != rep.scene.object(a.id).transform
+
+
+def test_floating_object_is_dropped_to_the_floor(bedroom):
+    scene, meshes = bedroom
+    oid = next(o.id for o in scene.objects if o.level == "floor")
+    bad = _shift(scene, oid, dy=0.2)
+    rep = optimize_scene(bad, meshes, "floor")
+    assert rep.scene.object(oid).transform.position[1] == pytest.approx(0.0, abs=0.011)
+    assert any(m.reason == "support" for m in rep.moved)
+
+
+def test_small_object_sunk_into_its_support_is_lifted():
+    scene = hsm.generate("a living room with a coffee table and a vase on the coffee table", seed=1,
+                         options=hsm.pipeline.GenerateOptions(wall_and_ceiling=False))
+    meshes = _meshes(scene)
+    small = [o for o in scene.objects if o.level == "small"]
+    if not small:
+        pytest.skip("planner placed no small object")
+    oid = small[0].id
+    bad = _shift(scene, oid, dy=-0.02)
+    rep = optimize_scene(bad, meshes, "small")
+    new_y = rep.scene.object(oid).transform.position[1]
+    assert new_y > bad.object(oid).transform.position[1]
+    assert _max_penetration(rep.scene, meshes) <= 0.01
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_generated_scenes_end_without_deep_interpenetration(seed):
+    scene = hsm.generate("a living room with a sofa, a coffee table, two armchairs, a tv stand and a bookshelf",
+                         seed=seed, options=hsm.pipeline.GenerateOptions(small_objects=False, wall_and_ceiling=False))
+    meshes = _meshes(scene)
+    rng = np.random.default_rng(seed)
+    floor = [o for o in scene.objects if o.level == "floor"]
+    bad = scene
+    for o in rng.choice(floor, size=min(2, len(floor)), replace=False):
+        bad = _shift(bad, o.id, dx=float(rng.uniform(-0.3, 0.3)), dz=float(rng.uniform(-0.3, 0.3)))
+    rep = optimize_scene(bad, meshes, "floor")
+    assert _max_penetration(rep.scene, meshes) <= 0.01
+    assert rep.unresolved == {}
+
+
+def test_missing_mesh_is_an_error(bedroom):
+    scene, meshes = bedroom
+    with pytest.raises(ValueError, match="no mesh"):
+        optimize_scene(scene, {}, "floor")
+
+
+def test_penetration_depth_of_boxes():
+    a = trimesh.creation.box((1.0, 1.0, 1.0))
+    pa = convex_pieces(a)
+    assert pieces_depth(pa, np.zeros(3), pa, np.array([0.8, 0.0, 0.0])) == pytest.approx(0.2)
+    assert pieces_depth(pa, np.zeros(3), pa, np.array([1.0, 0.0, 0.0])) == pytest.approx(0.0, abs=1e-9)
+    assert pieces_depth(pa, np.zeros(3), pa, np.array([1.5, 0.3, 0.0])) == 0.0
+    assert pieces_depth(pa, np.zeros(3), pa, np.array([0.9, 0.95, 0.0])) == pytest.approx(0.05)
