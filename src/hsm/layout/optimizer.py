@@ -110,7 +110,8 @@ def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]
     report.max_penetration_before = max((d for (a, b), d in pairs.items() if _involves_movable(units, a, b)),
                                         default=0.0)
     room_poly = scene.room.polygon().buffer(1e-6)
-    for uid in sorted(u.id for u in units.values() if u.movable):
+    # smallest first: of two colliding motifs the smaller one moves, the larger stays put
+    for uid in sorted((u.id for u in units.values() if u.movable), key=lambda i: (_area(units[i]), i)):
         u = units[uid]
         why = _resolve_collisions(u, units, manager, room_poly, scene, cfg)
         if why:
@@ -203,6 +204,11 @@ def pieces_depth(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
 
 def unit_depth(a: _Unit, b: _Unit) -> float:
     return pieces_depth(a.parts, a.offset, b.parts, b.offset)
+
+
+def _area(u: _Unit) -> float:
+    b = u.mesh.bounds
+    return float((b[1][0] - b[0][0]) * (b[1][2] - b[0][2]))
 
 
 def _involves_movable(units: dict[str, _Unit], a: str, b: str) -> bool:
