@@ -1,7 +1,8 @@
 """Layout benchmark: the DFS solver on Holodeck's own floor problems (shared/bench/layout/).
 
-Prints one table: objects placed, constraints met (Holodeck's predicates), median wall and CPU
-time to the first complete layout over several runs, and Holodeck's numbers measured on this
+Prints one table: objects placed, constraints met (Holodeck's predicates), median and minimum
+wall time to the first complete layout over several runs (solver only), median CPU time of a
+whole run (load, solve, judge), and Holodeck's numbers measured on this
 machine (shared/notes/peer_systems.md §1.4) with the speed-up of the median.
 
     PYTHONPATH=src python benchmarks/bench_layout.py [--runs 7]
@@ -32,8 +33,8 @@ def main() -> int:
         print(f"no problems in {BENCH}", file=sys.stderr)
         return 1
     run_bench(files[0])  # warm imports and caches
-    head = (f"{'problem':<18} {'placed':>7} {'sat':>7} {'valid':>5} {'first ms (med)':>14} {'cpu ms (med)':>12} "
-            f"{'| Holodeck placed':>17} {'sat':>9} {'first s':>8} {'speed-up':>9}")
+    head = (f"{'problem':<18} {'placed':>7} {'sat':>7} {'valid':>5} {'first ms med':>12} {'min':>6} "
+            f"{'cpu ms med':>10} {'| Holodeck placed':>17} {'sat':>9} {'first s':>8} {'x (med)':>8} {'x (min)':>8}")
     print(head)
     print("-" * len(head))
     for f in files:
@@ -48,8 +49,9 @@ def main() -> int:
         med = statistics.median(walls)
         h = HOLODECK.get(f.stem, ("?", float("nan"), "?"))
         print(f"{f.stem:<18} {rec['placed']:>3}/{rec['total']:<3} {rec['constraints_satisfied']:>3}/"
-              f"{rec['constraints_total']:<3} {'yes' if not errs else 'NO':>5} {med * 1000:>14.1f} "
-              f"{statistics.median(cpus) * 1000:>12.1f} | {h[0]:>15} {h[2]:>9} {h[1]:>8.2f} {h[1] / med:>8.0f}x")
+              f"{rec['constraints_total']:<3} {'yes' if not errs else 'NO':>5} {med * 1000:>12.1f} "
+              f"{min(walls) * 1000:>6.1f} {statistics.median(cpus) * 1000:>10.1f} | {h[0]:>15} {h[2]:>9} "
+              f"{h[1]:>8.2f} {h[1] / med:>7.0f}x {h[1] / min(walls):>7.0f}x")
         for e in errs:
             print(f"    invalid: {e}")
     return 0

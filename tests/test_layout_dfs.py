@@ -242,3 +242,15 @@ def test_geometry_helpers_agree_with_shapely():
             area = pa.intersection(pb).area
             if area > 1e-4 or area == 0.0:
                 assert ov[i, j] == (area > 0), (i, j, area)
+
+
+def test_raster_shortcut_matches_exact_test_on_rectilinear_regions():
+    rng = np.random.default_rng(11)
+    poly = SHAPES["L"]
+    fs = FreeSpace(poly, [box(1.0, 0.0, 2.0, 1.0)], 0.05)
+    assert fs.raster_exact
+    n = 400
+    args = (rng.uniform(0, 6, n), rng.uniform(0, 6, n), rng.choice([0.0, 90.0, 180.0, -90.0], n),
+            np.round(rng.uniform(0.1, 1.0, n), 2), np.round(rng.uniform(0.1, 1.0, n), 2))
+    assert (fs.contains(*args) == fs.contains_exact(*args)).all()
+    assert not FreeSpace(SHAPES["slanted"], [], 0.05).raster_exact

@@ -106,6 +106,7 @@ class DFSSolver:
         self._static_cache: dict[tuple[float, float], np.ndarray] = {}
         self._flush_cache: dict[tuple, _Cands] = {}
         self._seg_samples = self._sample_segments()
+        self._facing = {w.index: w.facing_yaw for w in problem.walls}
         self._prepare()
 
     # --- setup --------------------------------------------------------------------
@@ -210,7 +211,7 @@ class DFSSolver:
             off = rec.hd + self.cfg.wall_gap
             x = w.start[0] + d[0] * us + n[0] * off
             z = w.start[1] + d[1] * us + n[1] * off
-            yaw = np.full(us.shape, w.facing_yaw)
+            yaw = np.full(us.shape, self._facing[w.index])
             parts.append(_Cands(x, z, yaw, np.full(us.shape, w.index, dtype=int)))
         c = _Cands.concat(parts)
         return c.take(np.nonzero(self._static_ok(c, rec))[0]) if len(c) else c
@@ -236,10 +237,10 @@ class DFSSolver:
         boxes = []
         for q in blockers:
             qr = self.items[q.idx]
-            ex, ez = rect_half_aabb(np.array(q.yaw), np.array(qr.hw), np.array(qr.hd))
-            boxes.append((q, float(ex), float(ez)))
+            ex, ez = _half_aabb(q.yaw, qr.hw, qr.hd)
+            boxes.append((q, ex, ez))
         for o, y in enumerate(rec.yaws):
-            ax, az = rect_half_aabb(np.array(y), np.array(rec.hw), np.array(rec.hd))
+            ax, az = _half_aabb(y, rec.hw, rec.hd)
             for q, ex, ez in boxes:
                 i0 = np.searchsorted(self.xs, q.x - ex - ax + 1e-6, side="right")
                 i1 = np.searchsorted(self.xs, q.x + ex + ax - 1e-6, side="left")
@@ -333,16 +334,19 @@ class DFSSolver:
         score = self._score(c, rec, k, placed, wall_aligned)
         # ties broken by a seeded permutation, then a stable sort: deterministic
         perm = self.rng.permutation(len(c)) if self.cfg.seed else np.arange(len(c))
-        order = perm[np.argsort(-score[perm], kind="stable")]
+        chunk = max(4 * self.cfg.top_k, 32)
+        order, full = _ranked(score, perm, 2 * chunk)
         out: list[tuple[float, float, float, int, float]] = []
         seen: set[tuple[int, int, int]] = set()
-        chunk = max(4 * self.cfg.top_k, 32)
         pos = 0
-        while len(out) < self.cfg.top_k and pos < len(order):
+        while len(out) < self.cfg.top_k and (pos < len(order) or not full):
+            if pos >= len(order):
+                order, full = _ranked(score, perm, None)
+                continue
             idx = order[pos:pos + chunk]
             pos += chunk
             sub = c.take(idx)
-            ok = self.space.contains_exact(sub.x, sub.z, sub.yaw, rec.hw, rec.hd) & ~self._collides(sub, rec, blockers)
+            ok = self.space.contains(sub.x, sub.z, sub.yaw, rec.hw, rec.hd) & ~self._collides(sub, rec, blockers)
             for j in np.nonzero(ok)[0]:
                 key = (round(sub.x[j] * 1000), round(sub.z[j] * 1000), round(_wrap(sub.yaw[j]) * 10))
                 if key in seen:
@@ -408,6 +412,29 @@ def placement_order(solver: DFSSolver) -> list[int]:
         done.append(k)
         left.discard(k)
     return done
+
+
+def _ranked(score: np.ndarray, perm: np.ndarray, m: int | None) -> tuple[np.ndarray, bool]:
+    """Candidate indices by decreasing score (ties in ``perm`` order) and whether the list is complete.
+
+    With ``m``, only the candidates scoring at least the ``m``-th best are ranked (a
+    partition instead of a full sort); they are exactly the head of the full ranking.
+    """
+    s = score[perm]
+    n = len(s)
+    if m is not None and n > 4 * m:
+        thr = np.partition(s, n - m)[n - m]
+        top = np.nonzero(s >= thr)[0]
+        if len(top) <= 4 * m:
+            return perm[top[np.argsort(-s[top], kind="stable")]], False
+    return perm[np.argsort(-s, kind="stable")], True
+
+
+def _half_aabb(yaw: float, hw: float, hd: float) -> tuple[float, float]:
+    """Scalar :func:`rect_half_aabb`."""
+    t = math.radians(yaw)
+    c, s = abs(math.cos(t)), abs(math.sin(t))
+    return c * hw + s * hd, s * hw + c * hd
 
 
 def _dot(v: np.ndarray, w: np.ndarray) -> np.ndarray:

@@ -76,6 +76,32 @@ class FreeSpace:
         self.nx = max(1, int(math.ceil((maxx - minx) / res - 1e-9)))
         self.nz = max(1, int(math.ceil((maxz - minz) / res - 1e-9)))
         self.sat = self._build_sat()
+        self.raster_exact = self._raster_is_exact()
+        """Every boundary segment is axis-aligned on raster lines: the raster test is then exact."""
+
+    def _raster_is_exact(self) -> bool:
+        if not len(self.segments):
+            return True
+        d = self.segments[:, 1] - self.segments[:, 0]
+        axis = (np.abs(d[:, 0]) < 1e-9) | (np.abs(d[:, 1]) < 1e-9)
+        f = (self.segments.reshape(-1, 2) - self.origin) / self.res
+        on_lines = np.abs(f - np.round(f)) < 1e-6
+        return bool(axis.all() and on_lines.all())
+
+    def contains(self, cx, cz, yaw, hw, hd) -> np.ndarray:
+        """Exact containment: through the raster when that is exact (axis-aligned yaws, rectilinear
+        region on raster lines), else :meth:`contains_exact`."""
+        cx, cz, yaw, hw, hd = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (cx, cz, yaw, hw, hd)))
+        if not self.raster_exact:
+            return self.contains_exact(cx, cz, yaw, hw, hd)
+        ax = is_axis_yaw(yaw)
+        out = np.zeros(cx.shape[0], dtype=bool)
+        if ax.any():
+            ex, ez = rect_half_aabb(yaw[ax], hw[ax], hd[ax])
+            out[ax] = self.aabb_free(cx[ax] - ex, cz[ax] - ez, cx[ax] + ex, cz[ax] + ez)
+        if (~ax).any():
+            out[~ax] = self.contains_exact(cx[~ax], cz[~ax], yaw[~ax], hw[~ax], hd[~ax])
+        return out
 
     def _build_sat(self) -> np.ndarray:
         """Summed-area table ``(nx+1, nz+1)`` of *blocked* cells."""
