@@ -254,3 +254,13 @@ def test_raster_shortcut_matches_exact_test_on_rectilinear_regions():
             np.round(rng.uniform(0.1, 1.0, n), 2), np.round(rng.uniform(0.1, 1.0, n), 2))
     assert (fs.contains(*args) == fs.contains_exact(*args)).all()
     assert not FreeSpace(SHAPES["slanted"], [], 0.05).raster_exact
+
+
+def test_window_clearance_is_optional():
+    room = rectangle_room(3.0, 3.0, windows=1)
+    items = [LayoutItem(id=f"c{k}", width=0.8, depth=0.5, against_wall=True) for k in range(6)]
+    with_clear = floor_problem(room, items, window_clearance=True)
+    assert len(with_clear.obstacles) == len(room.doors) + len(room.windows)
+    r = solve_layout(with_clear)
+    check_invariants(with_clear, r, SolverConfig())
+    assert len(solve_layout(floor_problem(room, items)).placements) >= len(r.placements)

@@ -124,3 +124,29 @@ def test_penetration_depth_of_boxes():
     assert pieces_depth(pa, np.zeros(3), pa, np.array([1.0, 0.0, 0.0])) == pytest.approx(0.0, abs=1e-9)
     assert pieces_depth(pa, np.zeros(3), pa, np.array([1.5, 0.3, 0.0])) == 0.0
     assert pieces_depth(pa, np.zeros(3), pa, np.array([0.9, 0.95, 0.0])) == pytest.approx(0.05)
+
+
+def test_wall_objects_slide_along_their_wall():
+    scene = hsm.generate("a living room with a sofa, a tv on the wall and a mirror on the wall", seed=0,
+                         options=hsm.pipeline.GenerateOptions(small_objects=False))
+    meshes = _meshes(scene)
+    wall = [o for o in scene.objects if o.level == "wall"]
+    if len(wall) < 2:
+        pytest.skip("planner placed fewer than two wall objects")
+    a, b = wall[0], wall[1]
+    # hang b onto a (same wall, same height, same pose): a deep overlap
+    s = scene.model_copy(deep=True)
+    s.object(b.id).transform = Transform(position=a.transform.position, yaw_deg=a.transform.yaw_deg)
+    s.object(b.id).support = a.support
+    assert _max_penetration(s, meshes) > 0.01
+    rep = optimize_scene(s, meshes, "wall")
+    assert rep.unresolved == {}
+    assert _max_penetration(rep.scene, meshes) <= 0.01
+    w = scene.room.walls()[int(a.support.region_id.split("_")[1])]
+    for o in (rep.scene.object(a.id), rep.scene.object(b.id)):
+        p = np.array([o.transform.position[0], o.transform.position[2]])
+        # still on the wall plane (distance from the wall unchanged) and inside the wall span
+        assert float((p - w.start) @ w.inward) == pytest.approx(float((np.array(
+            [a.transform.position[0], a.transform.position[2]]) - w.start) @ w.inward), abs=1e-9)
+        assert 0.0 <= float((p - w.start) @ w.direction) <= w.length
+        assert o.top() <= scene.room.height + 1e-6
