@@ -264,3 +264,17 @@ def test_window_clearance_is_optional():
     r = solve_layout(with_clear)
     check_invariants(with_clear, r, SolverConfig())
     assert len(solve_layout(floor_problem(room, items)).placements) >= len(r.placements)
+
+
+def test_area_feasible_but_geometrically_impossible_problem_ends_with_a_reason():
+    # four 1.3 x 0.75 boxes (3.9 m²) cannot tile a 2 x 2 room (1.3 + 0.75 > 2 on every axis)
+    poly = box(0, 0, 2, 2)
+    items = [LayoutItem(id=f"b{k}", width=1.3, depth=0.75) for k in range(4)]
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly))
+    cfg = SolverConfig(max_nodes=300)
+    r = solve_layout(problem, cfg)
+    check_invariants(problem, r, cfg)
+    assert not r.stats.complete
+    assert len(r.placements) == 2 and len(r.unplaced) == 2
+    assert r.stats.node_budget_hit or not r.stats.timed_out
+    assert solve_layout(problem, cfg).placements.keys() == r.placements.keys()

@@ -99,6 +99,7 @@ class DFSSolver:
             c = problem.region.representative_point()
         self.centroid = (float(c.x), float(c.y))
         self.rng = np.random.default_rng(config.seed)
+        self.pack = False
         self.items: list[_Item] = []
         self.unplaced: dict[str, str] = {}
         self.rel_by_item: dict[int, list[tuple[int, int, str, float]]] = {}
@@ -289,9 +290,14 @@ class DFSSolver:
 
     def _score(self, c: _Cands, rec: _Item, k: int, placed: list[_Placed], wall_aligned: bool) -> np.ndarray:
         cfg = self.cfg
-        d = np.hypot(c.x - rec.p0[0], c.z - rec.p0[1])
-        alpha = cfg.alpha if rec.item.initial is not None else cfg.centroid_weight
-        s = alpha * np.clip(1.0 - d / cfg.d_init, 0.0, None)
+        if self.pack:
+            # bottom-left packing: used when the normal pass leaves motifs out
+            minx, minz = self.xs[0], self.zs[0]
+            s = -((c.z - minz) + 0.05 * (c.x - minx))
+        else:
+            d = np.hypot(c.x - rec.p0[0], c.z - rec.p0[1])
+            alpha = cfg.alpha if rec.item.initial is not None else cfg.centroid_weight
+            s = alpha * np.clip(1.0 - d / cfg.d_init, 0.0, None)
         if wall_aligned:
             s = s + cfg.beta * max(0.0, 1.0 - cfg.wall_gap / cfg.d_wall)
         s = s + self._relation_terms(c, rec, k, placed)
@@ -455,7 +461,6 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     t_start = time.perf_counter()
     solver = DFSSolver(problem, cfg)
     stats = SolverStats()
-    n = len(solver.items)
     order = placement_order(solver)
     unplaced: dict[str, str] = {}
     todo = []
@@ -502,23 +507,42 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     need = sum(solver.items[k].item.area for k in todo if not solver.items[k].item.ignore_collision)
     complete = False
     if need <= free_area + 1e-9:
+        stats.nodes_limit = cfg.max_nodes
         try:
             complete = dfs(0, [], {}, False, t_start + 0.7 * cfg.time_limit_s)
         except _Timeout:
-            stats.timed_out = True
+            stats.node_budget_hit = stats.nodes >= stats.nodes_limit
+            stats.timed_out = not stats.node_budget_hit
     if complete:
         stats.time_to_first_complete_s = time.perf_counter() - t_start
         if cfg.improve_nodes > 0:
             stats.nodes_limit = stats.nodes + cfg.improve_nodes
             _improve(solver, todo, best, dfs, deadline_total)
     else:
+        stats.nodes_limit = float("inf")
         phase1 = (list(best["placed"]), best["score"])
         best.update(placed=[], score=-math.inf, skipped={})
+        deadline2 = max(deadline_total, time.perf_counter() + 0.5 * cfg.time_limit_s)
         try:
-            dfs(0, [], {}, True, max(deadline_total, time.perf_counter() + 0.5 * cfg.time_limit_s))
+            dfs(0, [], {}, True, deadline2)
         except _Timeout:
             stats.timed_out = True
-        if (len(phase1[0]), phase1[1]) > (len(best["placed"]), best["score"]):
+        if len(best["placed"]) < len(todo):
+            # a packing pass (bottom-left) may fit more; it only wins by placing more motifs
+            normal = dict(best)
+            best.update(placed=[], score=-math.inf, skipped={})
+            solver.pack = True
+            try:
+                dfs(0, [], {}, True, deadline2)
+            except _Timeout:
+                stats.timed_out = True
+            solver.pack = False
+            if len(best["placed"]) <= len(normal["placed"]):
+                best.clear()
+                best.update(normal)
+            else:
+                best["placed"] = _rescore(solver, best["placed"])
+        if len(phase1[0]) > len(best["placed"]):
             best.update(placed=phase1[0], score=phase1[1], skipped={})
     result = LayoutResult()
     placed_idx = set()
@@ -534,7 +558,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
             why = best["skipped"].get(k)
             if why is None:
                 why = (f"no free spot of {it.width:.2f} × {it.depth:.2f} m left "
-                       f"({'time limit reached' if stats.timed_out else 'search exhausted'} after {stats.nodes} nodes)")
+                       f"({_stop_reason(stats)} after {stats.nodes} nodes)")
             unplaced[it.id] = why
     result.unplaced = unplaced
     score = float(sum(q.score for q in best["placed"]))
@@ -544,6 +568,25 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     stats.time_s = time.perf_counter() - t_start
     result.stats = stats
     return result
+
+
+def _rescore(solver: DFSSolver, placed: list[_Placed]) -> list[_Placed]:
+    """Give placements found by the packing pass their regular scores (in placement order)."""
+    out: list[_Placed] = []
+    for q in placed:
+        rec = solver.items[q.idx]
+        c = _Cands(np.array([q.x]), np.array([q.z]), np.array([q.yaw]), np.array([q.wall]))
+        sc = float(solver._score(c, rec, q.idx, out, q.wall >= 0)[0])
+        out.append(_Placed(q.idx, q.x, q.z, q.yaw, q.wall, sc))
+    return out
+
+
+def _stop_reason(stats: SolverStats) -> str:
+    if stats.timed_out:
+        return "time limit reached"
+    if stats.node_budget_hit:
+        return "node budget spent"
+    return "search exhausted"
 
 
 def _final_relation_scores(solver: DFSSolver, placed: list[_Placed]) -> dict[str, float]:

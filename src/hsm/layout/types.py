@@ -138,6 +138,8 @@ class SolverConfig:
     top_k: int = 10
     """Candidates explored per level (real backtracking over them)."""
     time_limit_s: float = 10.0
+    max_nodes: int = 3000
+    """Node budget of the backtracking phase (deterministic, unlike the time limit; about 1 ms a node)."""
     improve_nodes: int = 0
     """After the first complete layout, explore up to this many more DFS nodes for a better-scoring
     one (0: stop at the first complete layout, as in the paper). A node budget, not a time, keeps
@@ -185,6 +187,7 @@ class SolverStats:
     complete: bool = False
     """Every placeable item was placed without skipping."""
     timed_out: bool = False
+    node_budget_hit: bool = False
     time_to_first_complete_s: float | None = None
     time_s: float = 0.0
 
