@@ -150,3 +150,14 @@ def test_wall_objects_slide_along_their_wall():
             [a.transform.position[0], a.transform.position[2]]) - w.start) @ w.inward), abs=1e-9)
         assert 0.0 <= float((p - w.start) @ w.direction) <= w.length
         assert o.top() <= scene.room.height + 1e-6
+
+
+def test_optimize_levels_on_a_full_generated_scene_leaves_no_deep_penetration():
+    from hsm.layout import optimize_levels
+
+    scene = hsm.generate("a bedroom with a bed, a nightstand with a lamp on it, a tv on the wall and a ceiling light",
+                         seed=3)
+    out, reports = optimize_levels(scene)
+    assert [r.checked is not None for r in reports] == [True] * 4
+    assert max_penetration(out, _meshes(out))[0] <= 0.01
+    assert {o.id for o in out.objects} == {o.id for o in scene.objects}

@@ -423,3 +423,23 @@ def max_penetration(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh
         return 0.0, None
     pair = max(pairs, key=lambda k: (pairs[k], k))
     return pairs[pair], pair
+
+
+def scene_meshes(scene: Scene, assets=None) -> dict[str, trimesh.Trimesh]:
+    """Asset-frame meshes of every object of ``scene`` from the asset library (procedural by default)."""
+    from ..assets import AssetLibrary
+
+    lib = assets or AssetLibrary()
+    return {o.id: lib.mesh_for(o.asset, o.dimensions) for o in scene.objects}
+
+
+def optimize_levels(scene: Scene, assets=None, levels: tuple[str, ...] = ("floor", "wall", "ceiling", "small"),
+                    config: OptimizerConfig | None = None) -> tuple[Scene, list[OptimizeReport]]:
+    """Run :func:`optimize_scene` level after level (the pipeline's order) on a finished scene."""
+    meshes = scene_meshes(scene, assets)
+    reports = []
+    for level in levels:
+        rep = optimize_scene(scene, meshes, level, config)
+        scene = rep.scene
+        reports.append(rep)
+    return scene, reports
