@@ -95,7 +95,7 @@ def layout_bench(
 
     try:
         rec = run_bench(problem, SolverConfig(time_limit_s=time_limit, seed=seed))
-    except HSMError as e:
+    except (HSMError, ValueError) as e:
         _fail(str(e))
         return
     out = {k: rec[k] for k in ("placed", "total", "time_to_first_complete_s", "time_s", "constraints_satisfied",
