@@ -27,6 +27,9 @@ from .relations import relation_score
 from .types import LayoutItem, LayoutProblem, LayoutResult, Placement, SolverConfig, SolverStats, WallSpec
 
 AXIS_YAWS = (0.0, 90.0, 180.0, -90.0)
+ALIGNING = frozenset({"center_aligned", "in_front_of", "behind", "face_to", "around", "left_of", "right_of",
+                      "side_of"})
+"""Relations whose optimum lies on a line through the other motif's centre (extra candidates there)."""
 
 
 class _Timeout(Exception):
@@ -255,7 +258,8 @@ class DFSSolver:
     def _extra(self, rec: _Item, k: int, placed: list[_Placed], blockers: list[_Placed]) -> _Cands:
         """Poses off the grid: the initial pose and lines aligned with related motifs' centres."""
         parts = []
-        related = [q for q in placed if any(q.idx in (s, t) for (s, t, _, _) in self.rel_by_item.get(k, []))]
+        related = [q for q in placed if any(q.idx in (s, t) and kind in ALIGNING
+                                            for (s, t, kind, _) in self.rel_by_item.get(k, []))]
         if rec.wall_mode:
             extra_u: dict[int, list[float]] = {}
             for w in self._walls_for(rec):
@@ -592,9 +596,9 @@ def _stop_reason(stats: SolverStats) -> str:
 def _final_relation_scores(solver: DFSSolver, placed: list[_Placed]) -> dict[str, float]:
     by_idx = {q.idx: q for q in placed}
     out = {}
+    ids = {it.item.id: k for k, it in enumerate(solver.items)}
     for r in solver.p.relations:
         key = f"{r.subject} {r.kind} {r.target}"
-        ids = {it.item.id: k for k, it in enumerate(solver.items)}
         s, t = by_idx.get(ids[r.subject]), by_idx.get(ids[r.target])
         if s is None or t is None:
             out[key] = 0.0
