@@ -71,13 +71,30 @@ class FreeSpace:
         shapely.prepare(self.closed)
         self.segments = boundary_segments(free) if not free.is_empty else np.zeros((0, 2, 2))
         minx, minz, maxx, maxz = region.bounds
-        self.res = float(res)
         self.origin = np.array([minx, minz])
+        self.res = self._coarsest_exact_res(float(res))
         self.nx = max(1, int(math.ceil((maxx - minx) / res - 1e-9)))
         self.nz = max(1, int(math.ceil((maxz - minz) / res - 1e-9)))
         self.sat = self._build_sat()
         self.raster_exact = self._raster_is_exact()
         """Every boundary segment is axis-aligned on raster lines: the raster test is then exact."""
+
+    def _coarsest_exact_res(self, res: float) -> float:
+        """For a rectilinear free set, the coarsest cell size (>= ``res``) whose lines pass through every
+        vertex: the raster is then exact and small. Otherwise ``res``."""
+        if not len(self.segments):
+            return res
+        d = self.segments[:, 1] - self.segments[:, 0]
+        if not ((np.abs(d[:, 0]) < 1e-9) | (np.abs(d[:, 1]) < 1e-9)).all():
+            return res
+        f = self.segments.reshape(-1, 2) - self.origin
+        for r in (1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005):
+            if r < res - 1e-12:
+                break
+            q = f / r
+            if (np.abs(q - np.round(q)) < 1e-6).all():
+                return r
+        return res
 
     def _raster_is_exact(self) -> bool:
         if not len(self.segments):
