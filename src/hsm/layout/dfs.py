@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..conventions import normalize_yaw
-from .geometry import FreeSpace, is_axis_yaw, rect_half_aabb, rects_overlap
+from .geometry import FreeSpace, is_axis_yaw, rect_half_aabb, rects_overlap_any
 from .relations import relation_score
 from .types import LayoutItem, LayoutProblem, LayoutResult, Placement, SolverConfig, SolverStats, WallSpec
 
@@ -45,6 +45,7 @@ class _Cands:
     yaw: np.ndarray
     wall: np.ndarray
     """Wall index for wall-aligned candidates, -1 otherwise."""
+    _half: tuple | None = None
 
     def __len__(self) -> int:
         return int(self.x.shape[0])
@@ -58,7 +59,17 @@ class _Cands:
         return _Cands(*(np.concatenate([getattr(p, f) for p in parts]) for f in ("x", "z", "yaw", "wall")))
 
     def take(self, idx: np.ndarray) -> _Cands:
-        return _Cands(self.x[idx], self.z[idx], self.yaw[idx], self.wall[idx])
+        out = _Cands(self.x[idx], self.z[idx], self.yaw[idx], self.wall[idx])
+        if self._half is not None:
+            out._half = tuple(h[idx] for h in self._half)
+        return out
+
+    def half(self, rec: _Item) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """World-box half extents and axis flags of the candidates (computed once)."""
+        if self._half is None:
+            ex, ez = rect_half_aabb(self.yaw, rec.hw, rec.hd)
+            self._half = (ex, ez, is_axis_yaw(self.yaw))
+        return self._half
 
 
 @dataclass
@@ -103,6 +114,7 @@ class DFSSolver:
         self.centroid = (float(c.x), float(c.y))
         self.rng = np.random.default_rng(config.seed)
         self.pack = False
+        self._block_arrays: tuple | None = None
         self.items: list[_Item] = []
         self.unplaced: dict[str, str] = {}
         self.rel_by_item: dict[int, list[tuple[int, int, str, float]]] = {}
@@ -222,10 +234,9 @@ class DFSSolver:
 
     def _static_ok(self, c: _Cands, rec: _Item) -> np.ndarray:
         ok = np.zeros(len(c), dtype=bool)
-        ax = is_axis_yaw(c.yaw)
+        ex, ez, ax = c.half(rec)
         if ax.any():
-            ex, ez = rect_half_aabb(c.yaw[ax], rec.hw, rec.hd)
-            ok[ax] = self.space.aabb_free(c.x[ax] - ex, c.z[ax] - ez, c.x[ax] + ex, c.z[ax] + ez)
+            ok[ax] = self.space.aabb_free(c.x[ax] - ex[ax], c.z[ax] - ez[ax], c.x[ax] + ex[ax], c.z[ax] + ez[ax])
         if (~ax).any():
             ok[~ax] = self.space.contains_exact(c.x[~ax], c.z[~ax], c.yaw[~ax], rec.hw, rec.hd)
         return ok
@@ -285,12 +296,18 @@ class DFSSolver:
     def _collides(self, c: _Cands, rec: _Item, blockers: list[_Placed]) -> np.ndarray:
         if not blockers or not len(c):
             return np.zeros(len(c), dtype=bool)
-        b = (np.array([q.x for q in blockers]), np.array([q.z for q in blockers]),
-             np.array([q.yaw for q in blockers]), np.array([self.items[q.idx].hw for q in blockers]),
-             np.array([self.items[q.idx].hd for q in blockers]))
+        cached = self._block_arrays
+        if cached is None or cached[0] is not blockers:
+            items = [self.items[q.idx] for q in blockers]
+            b = (np.array([q.x for q in blockers]), np.array([q.z for q in blockers]),
+                 np.array([q.yaw for q in blockers]), np.array([r.hw for r in items]),
+                 np.array([r.hd for r in items]))
+            ex, ez = rect_half_aabb(b[2], b[3], b[4])
+            cached = (blockers, b, (ex, ez, is_axis_yaw(b[2])))
+            self._block_arrays = cached
         n = len(c)
         a = (c.x, c.z, c.yaw, np.full(n, rec.hw), np.full(n, rec.hd))
-        return rects_overlap(a, b).any(axis=1)
+        return rects_overlap_any(a, c.half(rec), cached[1], cached[2])
 
     def _score(self, c: _Cands, rec: _Item, k: int, placed: list[_Placed], wall_aligned: bool) -> np.ndarray:
         cfg = self.cfg

@@ -253,3 +253,16 @@ def _sat_overlap(a: tuple, b: tuple) -> np.ndarray:
             pa, pb = (ca * ax).sum(-1), (cb * ax).sum(-1)
             sep |= (pa.max(-1) <= pb.min(-1) + EPS) | (pb.max(-1) <= pa.min(-1) + EPS)
     return ~sep
+
+
+def rects_overlap_any(a: tuple, a_half: tuple, b: tuple, b_half: tuple) -> np.ndarray:
+    """``rects_overlap(a, b).any(axis=1)`` with precomputed world-box half extents ``(ex, ez, is_axis)``."""
+    aex, aez, aax = a_half
+    bex, bez, bax = b_half
+    box_hit = ((np.abs(a[0][:, None] - b[0][None, :]) < aex[:, None] + bex[None, :] - EPS)
+               & (np.abs(a[1][:, None] - b[1][None, :]) < aez[:, None] + bez[None, :] - EPS))
+    exact = box_hit & ~(aax[:, None] & bax[None, :])
+    if exact.any():
+        ia, ib = np.nonzero(exact)
+        box_hit[ia, ib] = _sat_overlap(tuple(v[ia] for v in a), tuple(v[ib] for v in b))
+    return box_hit.any(axis=1)
