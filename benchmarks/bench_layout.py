@@ -54,7 +54,46 @@ def main() -> int:
               f"{h[1]:>8.2f} {h[1] / med:>7.0f}x {h[1] / min(walls):>7.0f}x")
         for e in errs:
             print(f"    invalid: {e}")
+    bench_optimizer()
     return 0
+
+
+PROMPTS = ["a living room with a sofa, a coffee table, two armchairs, a tv stand and a bookshelf",
+           "a bedroom with a bed, two nightstands, a wardrobe, a desk and a chair",
+           "an office with two desks, two chairs, a filing cabinet and a bookshelf"]
+
+
+def bench_optimizer(seeds: int = 3) -> None:
+    """Generated scenes with two floor motifs shoved up to 0.4 m: penetration before/after the optimiser."""
+    import numpy as np
+
+    import hsm
+    from hsm.layout.optimizer import max_penetration, optimize_scene, scene_meshes
+    from hsm.pipeline import GenerateOptions
+    from hsm.scene import Transform
+
+    print()
+    head = f"{'scene':<10} {'seed':>4} {'pen before cm':>13} {'pen after cm':>12} {'moved':>5} {'unresolved':>10} {'ms':>7}"
+    print(head)
+    print("-" * len(head))
+    for k, text in enumerate(PROMPTS):
+        for seed in range(seeds):
+            scene = hsm.generate(text, seed=seed, options=GenerateOptions(small_objects=False, wall_and_ceiling=False))
+            meshes = scene_meshes(scene)
+            rng = np.random.default_rng(seed)
+            floor = [o for o in scene.objects if o.level == "floor"]
+            for o in rng.choice(floor, size=min(2, len(floor)), replace=False):
+                p = scene.object(o.id).transform.position
+                scene.object(o.id).transform = Transform(
+                    position=(p[0] + float(rng.uniform(-0.4, 0.4)), p[1], p[2] + float(rng.uniform(-0.4, 0.4))),
+                    yaw_deg=o.transform.yaw_deg)
+            before = max_penetration(scene, meshes)[0]
+            t = time.perf_counter()
+            rep = optimize_scene(scene, meshes, "floor")
+            ms = (time.perf_counter() - t) * 1000
+            after = max_penetration(rep.scene, meshes)[0]
+            print(f"{'prompt ' + str(k):<10} {seed:>4} {before * 100:>13.1f} {after * 100:>12.1f} {len(rep.moved):>5} "
+                  f"{len(rep.unresolved):>10} {ms:>7.1f}")
 
 
 if __name__ == "__main__":

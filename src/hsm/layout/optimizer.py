@@ -40,12 +40,15 @@ SUPPORT_TOL = 0.01
 @dataclass
 class OptimizerConfig:
     max_iterations: int = 50
+    rounds: int = 3
+    """Passes over the still-colliding motifs of the level."""
     pen_tol: float = PEN_TOL
     support_tol: float = SUPPORT_TOL
     max_lift: float = 0.05
     """Largest vertical lift (m) tried first for small and wall units."""
     min_step: float = 0.005
-    max_step: float = 0.10
+    max_step: float = 0.30
+    """Largest single horizontal move (m) before the step is doubled for a stuck motif."""
 
 
 @dataclass
@@ -111,11 +114,18 @@ def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]
                                         default=0.0)
     room_poly = scene.room.polygon().buffer(1e-6)
     # smallest first: of two colliding motifs the smaller one moves, the larger stays put
-    for uid in sorted((u.id for u in units.values() if u.movable), key=lambda i: (_area(units[i]), i)):
-        u = units[uid]
-        why = _resolve_collisions(u, units, manager, room_poly, scene, cfg)
-        if why:
-            report.unresolved[uid] = why
+    order = sorted((u.id for u in units.values() if u.movable), key=lambda i: (_area(units[i]), i))
+    # rounds: a move can push a motif into a neighbour that was fine before, or free a stuck one
+    for _ in range(cfg.rounds):
+        todo = [uid for uid in order if _depth_of(units[uid], manager, units, cfg.pen_tol)[1]]
+        if not todo:
+            break
+        for uid in todo:
+            why = _resolve_collisions(units[uid], units, manager, room_poly, scene, cfg)
+            if why:
+                report.unresolved[uid] = why
+            else:
+                report.unresolved.pop(uid, None)
     _validate_support(units, manager, cfg, report)
     pairs = _penetrations(manager, units)
     report.max_penetration_after = max((d for (a, b), d in pairs.items() if _involves_movable(units, a, b)),
@@ -202,6 +212,41 @@ def pieces_depth(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
     return best
 
 
+def horizontal_mtd(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
+                   pb: list[tuple[np.ndarray, np.ndarray]], ob: np.ndarray,
+                   only: np.ndarray | None = None) -> tuple[float, np.ndarray]:
+    """Horizontal separation of ``a`` from ``b``: distance (m) and unit XZ direction to move ``a``.
+
+    Over horizontal separating axes only (piece face normals in the XZ plane, plus world X and Z;
+    or just the axis ``only``), for the deepest interpenetrating piece pair; ``(0, 0-vector)`` when
+    nothing overlaps.
+    """
+    best, best_dir = 0.0, np.zeros(3)
+    world = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    for va, na in pa:
+        va = va + oa
+        lo_a, hi_a = va.min(0), va.max(0)
+        for vb, nb in pb:
+            vb = vb + ob
+            if np.any(lo_a >= vb.max(0) - 1e-9) or np.any(vb.min(0) >= hi_a - 1e-9):
+                continue
+            if only is not None:
+                axes = only.reshape(1, 3)
+            else:
+                axes = np.concatenate([na, nb, world])
+                axes = axes[np.abs(axes[:, 1]) < 0.5]
+                axes[:, 1] = 0.0
+                axes = _unit_rows(axes)
+            a, b = va @ axes.T, vb @ axes.T
+            neg = a.max(0) - b.min(0)     # move a along -axis by this much
+            pos = b.max(0) - a.min(0)     # move a along +axis by this much
+            k_n, k_p = int(np.argmin(neg)), int(np.argmin(pos))
+            d, v = (neg[k_n], -axes[k_n]) if neg[k_n] <= pos[k_p] else (pos[k_p], axes[k_p])
+            if d > best:
+                best, best_dir = float(d), v
+    return best, best_dir
+
+
 def unit_depth(a: _Unit, b: _Unit) -> float:
     return pieces_depth(a.parts, a.offset, b.parts, b.offset)
 
@@ -261,14 +306,16 @@ def _plane_dirs(u: _Unit, away: np.ndarray) -> list[np.ndarray]:
     return [a, perp, -perp, -a]
 
 
-def _inside_room(u: _Unit, room_poly: Polygon) -> bool:
+def _outside_area(u: _Unit, room_poly: Polygon) -> float:
+    """Footprint area (m²) of a floor/ceiling unit outside the room (0 for other levels)."""
     if u.level not in ("floor", "ceiling"):
-        return True
+        return 0.0
+    total = 0.0
     for o in u.objects:
-        fp = o.footprint() + u.offset[[0, 2]]
-        if not room_poly.contains(Polygon(fp)):
-            return False
-    return True
+        fp = Polygon(o.footprint() + u.offset[[0, 2]])
+        if not room_poly.contains(fp):
+            total += fp.difference(room_poly).area
+    return total
 
 
 def _resolve_collisions(u: _Unit, units: dict[str, _Unit], manager, room_poly: Polygon, scene: Scene,
@@ -289,33 +336,63 @@ def _resolve_collisions(u: _Unit, units: dict[str, _Unit], manager, room_poly: P
             manager.set_transform(u.id, u.transform())
         else:
             depth, others = d2, o2
-    # 2. horizontal moves away from the colliders, step adapted to the depth
+    # 2. horizontal moves away from the colliders, step adapted to the depth; a move may not
+    #    take the unit (further) out of the room or off its wall
+    step_scale = 1.0
+    cur = _progress(u, units, others, depth, cfg)
     for _ in range(cfg.max_iterations):
         centre = (u.bounds()[0] + u.bounds()[1]) / 2
         col = np.mean([(units[o].bounds()[0] + units[o].bounds()[1]) / 2 for o in others], axis=0)
-        step = float(np.clip(depth + 0.002, cfg.min_step, cfg.max_step))
+        only = _wall_tangent(u) if u.level == "wall" else None
+        hd, hdir = max((horizontal_mtd(u.parts, u.offset, units[o].parts, units[o].offset, only) for o in others),
+                       key=lambda t: t[0])
+        step = float(np.clip((max(hd, depth) + 0.002) * step_scale, cfg.min_step, cfg.max_step * step_scale))
+        out_now = _outside_area(u, room_poly)
         best = None
-        for d in _plane_dirs(u, centre - col):
-            trial = u.offset + d * step
+        dirs = _plane_dirs(u, centre - col)
+        if hd > 0:
+            dirs = [hdir, *dirs]
+        for d in dirs:
             saved = u.offset
-            u.offset = trial
+            u.offset = saved + d * step
             manager.set_transform(u.id, u.transform())
-            ok = _inside_room(u, room_poly) and _within_wall(u, scene)
-            dd, oo = _depth_of(u, manager, units, cfg.pen_tol) if ok else (math.inf, others)
+            ok = _outside_area(u, room_poly) <= out_now + 1e-9 and _within_wall(u, scene)
+            if ok:
+                dd, oo = _depth_of(u, manager, units, cfg.pen_tol)
+                prog = _progress(u, units, oo, dd, cfg)
+            trial = u.offset
             u.offset = saved
             manager.set_transform(u.id, u.transform())
-            if ok and (best is None or dd < best[0] - 1e-9):
-                best = (dd, oo, trial)
-            if ok and (dd <= cfg.pen_tol or not oo):
+            if ok and (best is None or prog < best[0] - 1e-9):
+                best = (prog, dd, oo, trial)
+            if ok and prog == 0.0:
                 break
-        if best is None:
-            return "boxed in: every allowed move leaves the room or its wall"
-        u.offset = best[2]
+        if best is None or best[0] >= cur - 1e-9:
+            if step_scale >= 8.0:
+                return ("boxed in: every allowed move leaves the room or its wall" if best is None else
+                        f"still penetrates {', '.join(others)} by {depth * 100:.1f} cm (no move reduces it)")
+            step_scale *= 2.0
+            continue
+        u.offset = best[3]
         manager.set_transform(u.id, u.transform())
-        depth, others = best[0], best[1]
-        if depth <= cfg.pen_tol or not others:
+        cur, depth, others = best[0], best[1], best[2]
+        if cur == 0.0:
             return None
     return f"still penetrates {', '.join(others)} by {depth * 100:.1f} cm after {cfg.max_iterations} moves"
+
+
+def _progress(u: _Unit, units: dict[str, _Unit], others: list[str], depth: float, cfg: OptimizerConfig) -> float:
+    """0 when ``u`` is free; else how far (m) it still has to go: its horizontal separation distance
+    summed over the colliders (plus the depth itself, so a purely vertical overlap still counts)."""
+    if depth <= cfg.pen_tol or not others:
+        return 0.0
+    only = _wall_tangent(u) if u.level == "wall" else None
+    return depth + sum(horizontal_mtd(u.parts, u.offset, units[o].parts, units[o].offset, only)[0] for o in others)
+
+
+def _wall_tangent(u: _Unit) -> np.ndarray:
+    yaw = math.radians(u.objects[0].transform.yaw_deg)
+    return np.array([math.cos(yaw), 0.0, -math.sin(yaw)])
 
 
 def _within_wall(u: _Unit, scene: Scene) -> bool:
