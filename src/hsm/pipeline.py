@@ -18,6 +18,7 @@ from .assets import AssetLibrary
 from .conventions import rotate_xz
 from .errors import InputError
 from .layout import LayoutItem, SolverConfig, floor_problem, solve_layout
+from .layout import Relation as LayoutRelation
 from .planner import Planner, get_planner
 from .planner.schema import ObjectRequirement, RequirementPlan
 from .regions import ceiling_region, floor_region, wall_regions
@@ -144,7 +145,7 @@ def _place_floor(b: _Build, plan: RequirementPlan, assets: AssetLibrary, seed: i
                                     against_wall=_against_wall(plan, r),
                                     ignore_collision=bool(cat and cat.ignore_collision)))
             resolved_by_item[iid], req_by_item[iid] = res, r
-    result = solve_layout(floor_problem(room, items), SolverConfig(seed=seed))
+    result = solve_layout(floor_problem(room, items, relations=_floor_relations(plan, items)), SolverConfig(seed=seed))
     for it in items:
         r, res = req_by_item[it.id], resolved_by_item[it.id]
         if it.id in result.placements:
@@ -157,6 +158,25 @@ def _place_floor(b: _Build, plan: RequirementPlan, assets: AssetLibrary, seed: i
     for key, why in result.unplaced.items():
         if key.endswith("#wall"):
             b.report.warn(f"{req_by_item[key[:-5]].name}: {why}")
+
+
+_PLAN_TO_LAYOUT = {"in_front_of": "in_front_of", "behind": "behind", "face_to": "face_to", "next_to": "near",
+                   "side_of": "side_of", "left_of": "left_of", "right_of": "right_of", "surround": "around"}
+
+
+def _floor_relations(plan: RequirementPlan, items: list[LayoutItem]) -> list[LayoutRelation]:
+    """Plan relations between floor requirements as soft layout relations (each copy to the target's first)."""
+    ids = {it.id for it in items}
+    out = []
+    for rel in plan.relations:
+        kind = _PLAN_TO_LAYOUT.get(rel.relation)
+        if kind is None or rel.target is None or rel.target == rel.subject or f"{rel.target}:0" not in ids:
+            continue
+        k = 0
+        while f"{rel.subject}:{k}" in ids:
+            out.append(LayoutRelation(f"{rel.subject}:{k}", kind, f"{rel.target}:0"))
+            k += 1
+    return out
 
 
 # --- walls -------------------------------------------------------------------------
