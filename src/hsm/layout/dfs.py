@@ -123,6 +123,15 @@ class DFSSolver:
         self._flush_cache: dict[tuple, _Cands] = {}
         self._seg_samples = self._sample_segments()
         self._facing = {w.index: w.facing_yaw for w in problem.walls}
+        nw = max((w.index for w in problem.walls), default=-1) + 1
+        self._wall_start, self._wall_dir = np.zeros((nw, 2)), np.zeros((nw, 2))
+        self._wall_in, self._wall_yaw = np.zeros((nw, 2)), np.zeros(nw)
+        self._wall_len: dict[int, float] = {}
+        for w in problem.walls:
+            a, b = np.asarray(w.start, dtype=float), np.asarray(w.end, dtype=float)
+            self._wall_len[w.index] = float(np.hypot(*(b - a)))
+            self._wall_start[w.index], self._wall_dir[w.index] = a, (b - a) / self._wall_len[w.index]
+            self._wall_in[w.index], self._wall_yaw[w.index] = w.inward, w.facing_yaw
         self._prepare()
 
     # --- setup --------------------------------------------------------------------
@@ -154,10 +163,10 @@ class DFSSolver:
     def _grid_static(self, rec: _Item, yaw: float) -> np.ndarray:
         X, Z = self._XZ
         if is_axis_yaw(np.array([yaw]))[0]:
-            ex, ez = rect_half_aabb(np.array(yaw), np.array(rec.hw), np.array(rec.hd))
-            key = (round(float(ex), 9), round(float(ez), 9))
+            ex, ez = _half_aabb(yaw, rec.hw, rec.hd)
+            key = (round(ex, 9), round(ez, 9))
             if key not in self._static_cache:
-                self._static_cache[key] = self.space.grid_free(self.xs, self.zs, float(ex), float(ez))
+                self._static_cache[key] = self.space.grid_free(self.xs, self.zs, ex, ez)
             return self._static_cache[key]
         flat = self.space.contains_exact(X.ravel(), Z.ravel(), yaw, rec.hw, rec.hd)
         return flat.reshape(X.shape)
@@ -213,24 +222,26 @@ class DFSSolver:
 
     def _wall_candidates(self, rec: _Item, extra_u: dict[int, list[float]] | None = None) -> _Cands:
         """Back-against-wall poses along each allowed wall (front into the region), statically valid."""
-        parts = []
+        idx, us = [], []
         for w in self._walls_for(rec):
-            length = w.length
+            length = self._wall_len[w.index]
             if length < rec.item.width:
                 continue
-            us = np.arange(rec.hw, length - rec.hw + 1e-9, self.step) if extra_u is None else \
-                np.array([u for u in extra_u.get(w.index, []) if rec.hw - 1e-9 <= u <= length - rec.hw + 1e-9])
-            if us.size == 0:
-                continue
-            d = (np.asarray(w.end) - np.asarray(w.start)) / length
-            n = np.asarray(w.inward)
-            off = rec.hd + self.cfg.wall_gap
-            x = w.start[0] + d[0] * us + n[0] * off
-            z = w.start[1] + d[1] * us + n[1] * off
-            yaw = np.full(us.shape, self._facing[w.index])
-            parts.append(_Cands(x, z, yaw, np.full(us.shape, w.index, dtype=int)))
-        c = _Cands.concat(parts)
-        return c.take(np.nonzero(self._static_ok(c, rec))[0]) if len(c) else c
+            if extra_u is None:
+                u = np.arange(rec.hw, length - rec.hw + 1e-9, self.step)
+            else:
+                u = np.array([v for v in extra_u.get(w.index, []) if rec.hw - 1e-9 <= v <= length - rec.hw + 1e-9])
+            if u.size:
+                idx.append(np.full(u.shape, w.index, dtype=int))
+                us.append(u)
+        if not idx:
+            return _Cands.concat([])
+        wi, u = np.concatenate(idx), np.concatenate(us)
+        a, d, n = self._wall_start[wi], self._wall_dir[wi], self._wall_in[wi]
+        off = rec.hd + self.cfg.wall_gap
+        c = _Cands(a[:, 0] + d[:, 0] * u + n[:, 0] * off, a[:, 1] + d[:, 1] * u + n[:, 1] * off,
+                   self._wall_yaw[wi], wi)
+        return c.take(np.nonzero(self._static_ok(c, rec))[0])
 
     def _static_ok(self, c: _Cands, rec: _Item) -> np.ndarray:
         ok = np.zeros(len(c), dtype=bool)
@@ -272,11 +283,12 @@ class DFSSolver:
         related = [q for q in placed if any(q.idx in (s, t) and kind in ALIGNING
                                             for (s, t, kind, _) in self.rel_by_item.get(k, []))]
         if rec.wall_mode:
-            extra_u: dict[int, list[float]] = {}
-            for w in self._walls_for(rec):
-                d = (np.asarray(w.end) - np.asarray(w.start)) / w.length
-                extra_u[w.index] = [float((q.x - w.start[0]) * d[0] + (q.z - w.start[1]) * d[1]) for q in related]
-            parts.append(self._wall_candidates(rec, extra_u))
+            if related:
+                extra_u: dict[int, list[float]] = {}
+                for w in self._walls_for(rec):
+                    a, d = self._wall_start[w.index], self._wall_dir[w.index]
+                    extra_u[w.index] = [float((q.x - a[0]) * d[0] + (q.z - a[1]) * d[1]) for q in related]
+                parts.append(self._wall_candidates(rec, extra_u))
         else:
             if rec.item.initial is not None:
                 parts.append(_Cands(np.array([rec.p0[0]] * len(rec.yaws)), np.array([rec.p0[1]] * len(rec.yaws)),
@@ -328,14 +340,15 @@ class DFSSolver:
         out = np.zeros(len(c))
         by_idx = {q.idx: q for q in placed}
         n = len(c)
-        mine = (c.x, c.z, c.yaw, np.full(n, rec.hw), np.full(n, rec.hd))
+        ex, ez, _ = c.half(rec)
+        mine = (c.x, c.z, c.yaw, np.full(n, rec.hw), np.full(n, rec.hd), ex, ez)
         for (s, t, kind, w) in self.rel_by_item.get(k, []):
             other = t if s == k else s
             q = by_idx.get(other)
             if q is None:
                 continue
             qr = self.items[other]
-            theirs = tuple(np.array([v]) for v in (q.x, q.z, q.yaw, qr.hw, qr.hd))
+            theirs = tuple(np.array([v]) for v in (q.x, q.z, q.yaw, qr.hw, qr.hd, *_half_aabb(q.yaw, qr.hw, qr.hd)))
             sc = relation_score(kind, mine, theirs, self.cfg.near_distance, self.cfg.align_tol) if s == k else \
                 relation_score(kind, theirs, mine, self.cfg.near_distance, self.cfg.align_tol)
             out += self.cfg.relation_weight * w * np.broadcast_to(sc, out.shape)

@@ -1,7 +1,7 @@
 """Soft relations between motifs, scored for arrays of candidate poses at once.
 
 A pose is ``(cx, cz, yaw_deg, hw, hd)``: centre, yaw and half extents (metres) of a
-footprint rectangle. Either side may hold ``N`` candidates; the other broadcasts.
+footprint rectangle, optionally followed by its world-box half extents ``(ex, ez)``. Either side may hold ``N`` candidates; the other broadcasts.
 Scores lie in ``[0, 1]``; a relation counts as satisfied at score ``>= 0.5``
 (see :func:`relation_holds`). Semantics are documented on :class:`~hsm.layout.types.Relation`.
 """
@@ -24,8 +24,8 @@ def _local(subj: Pose, targ: Pose) -> tuple[np.ndarray, np.ndarray]:
 
 def footprint_gap(a: Pose, b: Pose) -> np.ndarray:
     """Distance (m) between two footprints, from their world-axis boxes (exact for axis-aligned yaws)."""
-    ax, az = rect_half_aabb(a[2], a[3], a[4])
-    bx, bz = rect_half_aabb(b[2], b[3], b[4])
+    ax, az = (a[5], a[6]) if len(a) > 5 else rect_half_aabb(a[2], a[3], a[4])
+    bx, bz = (b[5], b[6]) if len(b) > 5 else rect_half_aabb(b[2], b[3], b[4])
     gx = np.maximum(np.abs(a[0] - b[0]) - ax - bx, 0.0)
     gz = np.maximum(np.abs(a[1] - b[1]) - az - bz, 0.0)
     return np.hypot(gx, gz)
