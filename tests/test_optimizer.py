@@ -161,3 +161,25 @@ def test_optimize_levels_on_a_full_generated_scene_leaves_no_deep_penetration():
     assert [r.checked is not None for r in reports] == [True] * 4
     assert max_penetration(out, _meshes(out))[0] <= 0.01
     assert {o.id for o in out.objects} == {o.id for o in scene.objects}
+
+
+def test_motif_moves_as_one_rigid_unit(bedroom):
+    scene, meshes = bedroom
+    s = scene.model_copy(deep=True)
+    floor = [o for o in s.objects if o.level == "floor"]
+    desk = next(o for o in floor if o.category == "desk")
+    chair = next(o for o in floor if o.category == "chair")
+    chair.motif_id = desk.motif_id            # desk + chair form one motif
+    wardrobe = next(o for o in floor if o.category == "wardrobe")
+    # push the wardrobe into the desk
+    d = np.array(desk.transform.position) - np.array(wardrobe.transform.position)
+    bad = _shift(s, wardrobe.id, dx=0.5 * d[0], dz=0.5 * d[2])
+    before = {o.id: np.array(o.transform.position) for o in bad.objects}
+    rep = optimize_scene(bad, meshes, "floor")
+    assert rep.unresolved == {}
+    after = {o.id: np.array(o.transform.position) for o in rep.scene.objects}
+    assert np.allclose(after[desk.id] - before[desk.id], after[chair.id] - before[chair.id])
+    for m in rep.moved:
+        if desk.id in m.object_ids:
+            assert chair.id in m.object_ids
+    assert _max_penetration(rep.scene, meshes) <= 0.01
