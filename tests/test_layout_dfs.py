@@ -277,3 +277,14 @@ def test_area_feasible_but_geometrically_impossible_problem_ends_with_a_reason()
     assert len(r.placements) == 2 and len(r.unplaced) == 2
     assert r.stats.node_budget_hit or not r.stats.timed_out
     assert solve_layout(problem, cfg).placements.keys() == r.placements.keys()
+
+
+def test_time_limit_is_honoured_and_everything_is_reported():
+    poly = SHAPES["rect"]
+    items = random_items(np.random.default_rng(2), 6)
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly))
+    cfg = SolverConfig(time_limit_s=1e-4)
+    r = solve_layout(problem, cfg)
+    check_invariants(problem, r, cfg)
+    assert r.stats.timed_out and not r.stats.complete
+    assert all("time limit" in why for key, why in r.unplaced.items() if "#" not in key)

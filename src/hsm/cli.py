@@ -103,9 +103,10 @@ def layout_bench(
     if as_json:
         typer.echo(json.dumps(out))
         return
+    first = (f"first complete layout {out['time_to_first_complete_s'] * 1000:.1f} ms"
+             if out["placed"] == out["total"] else "no complete layout")
     typer.echo(f"placed {out['placed']}/{out['total']}, constraints {out['constraints_satisfied']}/"
-               f"{out['constraints_total']}, first complete layout {out['time_to_first_complete_s'] * 1000:.1f} ms, "
-               f"total {out['time_s'] * 1000:.1f} ms")
+               f"{out['constraints_total']}, {first}, total {out['time_s'] * 1000:.1f} ms")
     for name, why in rec["unplaced"].items():
         typer.echo(f"  not placed: {name}: {why}")
 

@@ -96,6 +96,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
 
     def dfs(level: int, placed: list[Placed], skipped: dict[int, str], allow_skip: bool, deadline: float) -> bool:
         if time.perf_counter() > deadline or stats.nodes >= stats.nodes_limit:
+            snapshot(placed, skipped)
             raise _Timeout
         if level == len(todo):
             snapshot(placed, skipped)
