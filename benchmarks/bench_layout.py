@@ -54,8 +54,36 @@ def main() -> int:
               f"{h[1]:>8.2f} {h[1] / med:>7.0f}x {h[1] / min(walls):>7.0f}x")
         for e in errs:
             print(f"    invalid: {e}")
+    bench_scaling()
     bench_optimizer()
     return 0
+
+
+def bench_scaling() -> None:
+    """Synthetic rooms with many motifs (40 % of them against a wall): solver time and objects placed."""
+    import numpy as np
+    from shapely.geometry import box
+
+    from hsm.layout import LayoutItem, LayoutProblem, SolverConfig, WallSpec, solve_layout
+
+    print()
+    head = f"{'room':<12} {'motifs':>6} {'placed':>6} {'complete':>8} {'strict':>6} {'not at wall':>11} {'nodes':>6} {'ms':>8}"
+    print(head)
+    print("-" * len(head))
+    for (w, d, n) in ((6.0, 6.0, 20), (8.0, 8.0, 40), (12.0, 10.0, 80)):
+        rng = np.random.default_rng(n)
+        items = [LayoutItem(id=f"m{k}", width=float(rng.uniform(0.4, 1.6)), depth=float(rng.uniform(0.4, 1.0)),
+                            against_wall=bool(rng.random() < 0.4)) for k in range(n)]
+        c = [(0.0, 0.0), (w, 0.0), (w, d), (0.0, d)]
+        walls = [WallSpec(i, c[i], c[(i + 1) % 4], n_) for i, n_ in
+                 enumerate([(0.0, 1.0), (-1.0, 0.0), (0.0, -1.0), (1.0, 0.0)])]
+        problem = LayoutProblem(region=box(0, 0, w, d), items=items, walls=walls, obstacles=[box(1, 0, 2, 1)])
+        t = time.perf_counter()
+        r = solve_layout(problem, SolverConfig())
+        ms = (time.perf_counter() - t) * 1000
+        relaxed = sum(1 for key in r.unplaced if key.endswith("#wall"))
+        print(f"{f'{w:g} x {d:g} m':<12} {n:>6} {len(r.placements):>6} {str(r.stats.complete):>8} "
+              f"{str(r.stats.strict):>6} {relaxed:>11} {r.stats.nodes:>6} {ms:>8.1f}")
 
 
 PROMPTS = ["a living room with a sofa, a coffee table, two armchairs, a tv stand and a bookshelf",

@@ -115,7 +115,7 @@ def test_tight_problem_needs_backtracking():
     problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly), orientations=(0.0,))
     result = solve_layout(problem, SolverConfig())
     assert set(result.placements) == {"a", "b"}
-    assert result.stats.complete and result.stats.backtracks > 0
+    assert result.stats.complete and result.stats.strict and result.stats.backtracks > 0
     check_invariants(problem, result, SolverConfig())
 
 

@@ -130,6 +130,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
             stats.node_budget_hit = stats.nodes >= stats.nodes_limit
             stats.timed_out = not stats.node_budget_hit
     if complete:
+        stats.strict = True
         stats.time_to_first_complete_s = time.perf_counter() - t_start
         if cfg.improve_nodes > 0:
             stats.nodes_limit = stats.nodes + cfg.improve_nodes
@@ -160,6 +161,9 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
                 best["placed"] = _rescore(solver, best["placed"])
         if len(phase1[0]) > len(best["placed"]):
             best.update(placed=phase1[0], score=phase1[1], skipped={})
+        if len(best["placed"]) == len(todo):
+            complete = True   # everything placed, some wall-aligned motifs perhaps away from the walls
+            stats.time_to_first_complete_s = time.perf_counter() - t_start
     result = LayoutResult()
     placed_idx = set()
     for q in best["placed"]:

@@ -232,7 +232,11 @@ def judge(hp: HolodeckProblem, result: LayoutResult) -> tuple[int, int]:
 
 
 def run_bench(path: str | Path, config: SolverConfig | None = None) -> dict:
-    """Solve one Holodeck problem and return the benchmark record (see ``hsm layout-bench``)."""
+    """Solve one Holodeck problem and return the benchmark record (see ``hsm layout-bench``).
+
+    ``time_to_first_complete_s`` equals ``time_s`` when no complete layout was found
+    (then ``placed < total``).
+    """
     hp = load_problem(path)
     problem = to_layout_problem(hp)
     result = solve_layout(problem, config or SolverConfig())

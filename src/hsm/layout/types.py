@@ -138,7 +138,7 @@ class SolverConfig:
     top_k: int = 10
     """Candidates explored per level (real backtracking over them)."""
     time_limit_s: float = 10.0
-    max_nodes: int = 3000
+    max_nodes: int = 1000
     """Node budget of the backtracking phase (deterministic, unlike the time limit; about 1 ms a node)."""
     improve_nodes: int = 0
     """After the first complete layout, explore up to this many more DFS nodes for a better-scoring
@@ -185,7 +185,9 @@ class SolverStats:
     backtracks: int = 0
     nodes_limit: float = float("inf")
     complete: bool = False
-    """Every placeable item was placed without skipping."""
+    """Every placeable item was placed (wall-aligned ones may have been relaxed: see ``<id>#wall``)."""
+    strict: bool = False
+    """The backtracking search itself completed the layout (no relaxed or skipped motif)."""
     timed_out: bool = False
     node_budget_hit: bool = False
     time_to_first_complete_s: float | None = None
