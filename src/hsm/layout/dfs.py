@@ -122,7 +122,9 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     free_area = solver.space.free.area
     need = sum(solver.items[k].item.area for k in todo if not solver.items[k].item.ignore_collision)
     complete = False
-    if need <= free_area + 1e-9:
+    wall_need = sum(solver.items[k].item.width for k in todo if solver.items[k].wall_mode)
+    wall_have = sum(w.length for w in problem.walls)
+    if need <= free_area + 1e-9 and wall_need <= wall_have + 1e-9:
         stats.nodes_limit = cfg.max_nodes
         try:
             complete = dfs(0, [], {}, False, t_start + 0.7 * cfg.time_limit_s)
