@@ -288,3 +288,27 @@ def test_time_limit_is_honoured_and_everything_is_reported():
     check_invariants(problem, r, cfg)
     assert r.stats.timed_out and not r.stats.complete
     assert all("time limit" in why for key, why in r.unplaced.items() if "#" not in key)
+
+
+def test_grid_minkowski_fill_blocks_overlaps_but_allows_touching():
+    from hsm.layout.candidates import CandidateGenerator, Placed
+
+    poly = box(0, 0, 4, 4)
+    items = [LayoutItem(id="blocker", width=1.0, depth=1.0), LayoutItem(id="m", width=1.0, depth=0.6)]
+    gen = CandidateGenerator(LayoutProblem(region=poly, items=items), SolverConfig())
+    placed = [Placed(0, 1.5, 1.5, 0.0, -1, 0.0)]
+    c = gen._grid_free(gen.items[1], placed)
+    got = {(round(x, 6), round(z, 6), y) for x, z, y in zip(c.x, c.z, c.yaw)}
+    # every grid pose is free of the blocker exactly when its footprint does not overlap it
+    from hsm.layout.geometry import rects_overlap
+    X, Z = np.meshgrid(gen.xs, gen.zs, indexing="ij")
+    for y in gen.items[1].yaws:
+        n = X.size
+        ov = rects_overlap((X.ravel(), Z.ravel(), np.full(n, y), np.full(n, 0.5), np.full(n, 0.3)),
+                           (np.array([1.5]), np.array([1.5]), np.array([0.0]), np.array([0.5]), np.array([0.5])))[:, 0]
+        static = gen._grid_stack(gen.items[1])[gen.items[1].yaws.index(y)].ravel()
+        for k in range(n):
+            key = (round(X.ravel()[k], 6), round(Z.ravel()[k], 6), y)
+            assert (key in got) == (bool(static[k]) and not ov[k]), key
+    assert (0.5, 1.5, 0.0) in got and (2.5, 1.5, 0.0) in got      # touching the blocker's sides
+    assert (0.6, 1.5, 0.0) not in got

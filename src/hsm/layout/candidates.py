@@ -247,21 +247,25 @@ class CandidateGenerator:
         return [q for q in placed if not self.items[q.idx].item.ignore_collision]
 
     def _grid_free(self, rec: Item, blockers: list[Placed]) -> Cands:
+        """Grid poses clear of every placed motif: each blocker, grown by the candidate's half extents
+        (Minkowski sum of world boxes), clears a box of grid indices per orientation."""
         mask = self._grid_stack(rec).copy()
-        boxes = []
-        for q in blockers:
-            qr = self.items[q.idx]
-            ex, ez = half_aabb(q.yaw, qr.hw, qr.hd)
-            boxes.append((q, ex, ez))
-        for o, y in enumerate(rec.yaws):
-            ax, az = half_aabb(y, rec.hw, rec.hd)
-            for q, ex, ez in boxes:
-                i0 = np.searchsorted(self.xs, q.x - ex - ax + 1e-6, side="right")
-                i1 = np.searchsorted(self.xs, q.x + ex + ax - 1e-6, side="left")
-                j0 = np.searchsorted(self.zs, q.z - ez - az + 1e-6, side="right")
-                j1 = np.searchsorted(self.zs, q.z + ez + az - 1e-6, side="left")
-                if i1 > i0 and j1 > j0:
-                    mask[o, i0:i1, j0:j1] = False
+        if blockers:
+            b = np.array([(q.x, q.z, *half_aabb(q.yaw, self.items[q.idx].hw, self.items[q.idx].hd))
+                          for q in blockers])                                  # (M, 4)
+            a = np.array([half_aabb(y, rec.hw, rec.hd) for y in rec.yaws])      # (Y, 2)
+            gx = b[None, :, 2] + a[:, None, 0]                                  # (Y, M)
+            gz = b[None, :, 3] + a[:, None, 1]
+            x0, z0, st = self.xs[0], self.zs[0], self.step
+            # grid points strictly inside the open grown box (touching is allowed)
+            i0 = np.floor((b[None, :, 0] - gx + 1e-6 - x0) / st + 1e-9).astype(int) + 1
+            i1 = np.ceil((b[None, :, 0] + gx - 1e-6 - x0) / st - 1e-9).astype(int)
+            j0 = np.floor((b[None, :, 1] - gz + 1e-6 - z0) / st + 1e-9).astype(int) + 1
+            j1 = np.ceil((b[None, :, 1] + gz - 1e-6 - z0) / st - 1e-9).astype(int)
+            i0, i1 = np.clip(i0, 0, len(self.xs)), np.clip(i1, 0, len(self.xs))
+            j0, j1 = np.clip(j0, 0, len(self.zs)), np.clip(j1, 0, len(self.zs))
+            for o, m in zip(*np.nonzero((i1 > i0) & (j1 > j0))):
+                mask[o, i0[o, m]:i1[o, m], j0[o, m]:j1[o, m]] = False
         oo, ii, jj = np.nonzero(mask)
         return Cands(self.xs[ii], self.zs[jj], np.asarray(rec.yaws, dtype=float)[oo], np.full(ii.shape, -1, dtype=int))
 
