@@ -18,9 +18,9 @@ from .relations import relation_score
 from .types import LayoutItem, LayoutProblem, SolverConfig, WallSpec
 
 AXIS_YAWS = (0.0, 90.0, 180.0, -90.0)
-ALIGNING = frozenset({"center_aligned", "in_front_of", "behind", "face_to", "around", "left_of", "right_of",
-                      "side_of"})
-"""Relations whose optimum lies on a line through the other motif's centre (extra candidates there)."""
+ALIGNING = frozenset({"center_aligned"})
+"""Relations whose optimum lies on a line through the other motif's centre, off the grid (extra candidates
+there); the band-shaped ones (in front of, side of, ...) are met on the grid itself."""
 
 
 
