@@ -145,9 +145,8 @@ def test_wall_objects_slide_along_their_wall():
     w = scene.room.walls()[int(a.support.region_id.split("_")[1])]
     for o in (rep.scene.object(a.id), rep.scene.object(b.id)):
         p = np.array([o.transform.position[0], o.transform.position[2]])
-        # still on the wall plane (distance from the wall unchanged) and inside the wall span
-        assert float((p - w.start) @ w.inward) == pytest.approx(float((np.array(
-            [a.transform.position[0], a.transform.position[2]]) - w.start) @ w.inward), abs=1e-9)
+        # still on the wall: back within 1 cm of the wall plane, inside the wall span
+        assert abs(float(((o.footprint() - w.start) @ w.inward).min())) <= 0.01
         assert 0.0 <= float((p - w.start) @ w.direction) <= w.length
         assert o.top() <= scene.room.height + 1e-6
 
@@ -183,3 +182,25 @@ def test_motif_moves_as_one_rigid_unit(bedroom):
         if desk.id in m.object_ids:
             assert chair.id in m.object_ids
     assert _max_penetration(rep.scene, meshes) <= 0.01
+
+
+def test_wall_and_ceiling_objects_stay_attached():
+    scene = hsm.generate("a living room with a sofa, a tv on the wall and a ceiling light", seed=0,
+                         options=hsm.pipeline.GenerateOptions(small_objects=False))
+    meshes = _meshes(scene)
+    tv = next((o for o in scene.objects if o.level == "wall"), None)
+    lamp = next((o for o in scene.objects if o.level == "ceiling"), None)
+    if tv is None or lamp is None:
+        pytest.skip("planner placed no wall or ceiling object")
+    w = scene.room.walls()[int(tv.support.region_id.split("_")[1])]
+    away = _shift(scene, tv.id, dx=0.2 * float(w.inward[0]), dz=0.2 * float(w.inward[1]))
+    rep = optimize_scene(away, meshes, "wall")
+    back = float(((rep.scene.object(tv.id).footprint() - w.start) @ w.inward).min())
+    assert abs(back) <= 0.01
+    low = _shift(scene, lamp.id, dy=-0.3)
+    rep = optimize_scene(low, meshes, "ceiling")
+    assert rep.scene.object(lamp.id).top() == pytest.approx(scene.room.height, abs=0.01)
+    # the optimiser's output is a fixed point: running it again moves nothing
+    for level in ("wall", "ceiling"):
+        once = optimize_scene(scene, meshes, level).scene
+        assert optimize_scene(once, meshes, level).moved == []

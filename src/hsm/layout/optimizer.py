@@ -127,6 +127,7 @@ def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]
             else:
                 report.unresolved.pop(uid, None)
     _validate_support(units, manager, cfg, report)
+    _validate_attachment(units, manager, scene, cfg, report)
     pairs = _penetrations(manager, units)
     report.max_penetration_after = max((d for (a, b), d in pairs.items() if _involves_movable(units, a, b)),
                                        default=0.0)
@@ -433,6 +434,29 @@ def _validate_support(units: dict[str, _Unit], manager, cfg: OptimizerConfig, re
             continue
         if drop > cfg.support_tol:
             u.offset = u.offset - np.array([0.0, drop, 0.0])
+            manager.set_transform(u.id, u.transform())
+
+
+def _validate_attachment(units: dict[str, _Unit], manager, scene: Scene, cfg: OptimizerConfig,
+                         report: OptimizeReport) -> None:
+    """Wall units keep their back on their wall, ceiling units their top at the ceiling (1 cm tolerance)."""
+    for u in sorted((v for v in units.values() if v.movable and v.level in ("wall", "ceiling")), key=lambda v: v.id):
+        if u.level == "ceiling":
+            gap = scene.room.height - float(u.bounds()[1][1])
+            if abs(gap) > cfg.support_tol:
+                u.offset = u.offset + np.array([0.0, gap, 0.0])
+                manager.set_transform(u.id, u.transform())
+            continue
+        o = u.objects[0]
+        if o.support is None or not o.support.region_id.startswith("wall_"):
+            report.unresolved.setdefault(u.id, "wall object without a wall support region")
+            continue
+        w = scene.room.walls()[int(o.support.region_id.split("_")[1])]
+        fp = o.footprint() + u.offset[[0, 2]]
+        gap = float(((fp - w.start) @ w.inward).min())     # back of the object to the wall plane
+        if abs(gap) > cfg.support_tol:
+            shift = -gap * w.inward
+            u.offset = u.offset + np.array([shift[0], 0.0, shift[1]])
             manager.set_transform(u.id, u.transform())
 
 
