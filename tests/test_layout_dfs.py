@@ -312,3 +312,22 @@ def test_grid_minkowski_fill_blocks_overlaps_but_allows_touching():
             assert (key in got) == (bool(static[k]) and not ov[k]), key
     assert (0.5, 1.5, 0.0) in got and (2.5, 1.5, 0.0) in got      # touching the blocker's sides
     assert (0.6, 1.5, 0.0) not in got
+
+
+def test_refinement_after_first_layout_never_lowers_the_score():
+    room = rectangle_room(5.0, 4.0)
+    items = [LayoutItem(id="sofa", width=2.0, depth=0.9, against_wall=True),
+             LayoutItem(id="table", width=1.1, depth=0.6),
+             LayoutItem(id="tv", width=1.6, depth=0.45, against_wall=True),
+             LayoutItem(id="chair", width=0.8, depth=0.8)]
+    rels = [Relation("table", "in_front_of", "sofa"), Relation("tv", "face_to", "sofa"),
+            Relation("chair", "around", "table")]
+    problem = floor_problem(room, items, relations=rels)
+    first = solve_layout(problem, SolverConfig())
+    better = solve_layout(problem, SolverConfig(improve_nodes=200))
+    assert better.stats.complete and better.score >= first.score - 1e-9
+    assert better.stats.nodes > first.stats.nodes
+    again = solve_layout(problem, SolverConfig(improve_nodes=200))
+    assert {k: (p.x, p.z, p.yaw_deg) for k, p in again.placements.items()} == \
+        {k: (p.x, p.z, p.yaw_deg) for k, p in better.placements.items()}
+    check_invariants(problem, better, SolverConfig())
