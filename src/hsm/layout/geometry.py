@@ -67,17 +67,24 @@ class FreeSpace:
         if free.geom_type == "GeometryCollection":
             free = unary_union([g for g in free.geoms if g.geom_type in ("Polygon", "MultiPolygon")])
         self.free = free
-        self.closed = free.buffer(EPS, join_style="mitre")
-        shapely.prepare(self.closed)
+        self._closed = None
         self.segments = boundary_segments(free) if not free.is_empty else np.zeros((0, 2, 2))
         minx, minz, maxx, maxz = region.bounds
         self.origin = np.array([minx, minz])
         self.res = self._coarsest_exact_res(float(res))
-        self.nx = max(1, int(math.ceil((maxx - minx) / res - 1e-9)))
-        self.nz = max(1, int(math.ceil((maxz - minz) / res - 1e-9)))
-        self.sat = self._build_sat()
+        self.nx = max(1, int(math.ceil((maxx - minx) / self.res - 1e-9)))
+        self.nz = max(1, int(math.ceil((maxz - minz) / self.res - 1e-9)))
         self.raster_exact = self._raster_is_exact()
         """Every boundary segment is axis-aligned on raster lines: the raster test is then exact."""
+        self.sat = self._build_sat()
+
+    @property
+    def closed(self):
+        """The free set grown by :data:`EPS` (boundary contact counts as inside), prepared."""
+        if self._closed is None:
+            self._closed = self.free.buffer(EPS, join_style="mitre")
+            shapely.prepare(self._closed)
+        return self._closed
 
     def _coarsest_exact_res(self, res: float) -> float:
         """For a rectilinear free set, the coarsest cell size (>= ``res``) whose lines pass through every
@@ -125,14 +132,18 @@ class FreeSpace:
         r = self.res
         gx = self.origin[0] + np.arange(self.nx + 1) * r
         gz = self.origin[1] + np.arange(self.nz + 1) * r
-        X, Z = np.meshgrid(gx, gz, indexing="ij")
-        corner_in = shapely.contains_xy(self.closed, X, Z)
         cx = (gx[:-1] + gx[1:]) / 2
         cz = (gz[:-1] + gz[1:]) / 2
         CX, CZ = np.meshgrid(cx, cz, indexing="ij")
-        centre_in = shapely.contains_xy(self.closed, CX, CZ)
-        free = centre_in & corner_in[:-1, :-1] & corner_in[1:, :-1] & corner_in[:-1, 1:] & corner_in[1:, 1:]
-        if len(self.segments):
+        if self.raster_exact:
+            # every cell lies wholly inside or wholly outside: its centre decides
+            free = shapely.contains_xy(self.free, CX, CZ) if not self.free.is_empty else np.zeros(CX.shape, bool)
+        else:
+            X, Z = np.meshgrid(gx, gz, indexing="ij")
+            corner_in = shapely.contains_xy(self.closed, X, Z)
+            centre_in = shapely.contains_xy(self.closed, CX, CZ)
+            free = centre_in & corner_in[:-1, :-1] & corner_in[1:, :-1] & corner_in[:-1, 1:] & corner_in[1:, 1:]
+        if len(self.segments) and not self.raster_exact:
             # a boundary vertex strictly inside a cell blocks it
             v = self.segments[:, 0, :]
             f = (v - self.origin) / r
