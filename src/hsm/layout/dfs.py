@@ -1,16 +1,21 @@
 """Grid DFS layout solver (HSM supplement, "DFS Solver"), with real backtracking.
 
-Motifs are placed largest footprint first. For each motif every grid point × orientation
-is evaluated at once: containment in the free region through a summed-area table
-(precomputed once per motif), collisions with placed motifs by Minkowski box fills on
-the candidate grid, then the paper's score
+Motifs are placed largest footprint first (a motif after the targets of its relations). For
+each motif :class:`~hsm.layout.candidates.CandidateGenerator` evaluates every grid point ×
+orientation at once and returns the best ``top_k`` verified candidates under the paper's score
 
     σ = α [1 − |p − p0| / D_init]+  +  δ_edge β [1 − φ_wall / D_wall]+
 
-plus the soft relations to motifs already placed. The best ``top_k`` candidates, each
-confirmed by an exact geometric test, are explored depth first; when a motif has no
-candidate the search backtracks. If no complete layout is found (or the time limit
-hits), a second pass places what fits and reports every other motif with the reason.
+plus the soft relations to motifs already placed. They are explored depth first; a motif
+without candidates makes the search backtrack.
+
+1. Strict search: hard wall alignment, backtracking within a node budget and 70 % of the
+   time limit; it stops at the first complete layout (optionally refined, ``improve_nodes``).
+2. If that fails: a pass that skips what does not fit and lets wall-aligned motifs without a
+   free wall span stand elsewhere (reported as ``<id>#wall``), then a bottom-left packing pass
+   that wins only by placing more motifs.
+
+Every motif not placed is reported with its reason; the score is always finite.
 """
 
 from __future__ import annotations
@@ -141,7 +146,7 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
         stats.nodes_limit = float("inf")
         phase1 = (list(best["placed"]), best["score"])
         best.update(placed=[], score=-math.inf, skipped={})
-        deadline2 = max(deadline_total, time.perf_counter() + 0.5 * cfg.time_limit_s)
+        deadline2 = deadline_total   # phase 1 stopped at 70 % of the limit at the latest
         try:
             dfs(0, [], {}, True, deadline2)
         except _Timeout:
