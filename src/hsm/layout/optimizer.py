@@ -189,6 +189,20 @@ def _unit_rows(n: np.ndarray) -> np.ndarray:
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
 
 
+def _piece_pairs(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
+                 pb: list[tuple[np.ndarray, np.ndarray]], ob: np.ndarray, strict: bool) -> list[tuple[int, int]]:
+    """Index pairs of pieces whose bounding boxes overlap (one broadcast test over all pairs)."""
+    if not pa or not pb:
+        return []
+    la = np.array([v.min(0) for v, _ in pa]) + oa
+    ha = np.array([v.max(0) for v, _ in pa]) + oa
+    lb = np.array([v.min(0) for v, _ in pb]) + ob
+    hb = np.array([v.max(0) for v, _ in pb]) + ob
+    tol = -1e-9 if strict else 1e-9
+    hit = ((la[:, None, :] < hb[None, :, :] + tol) & (lb[None, :, :] < ha[:, None, :] + tol)).all(-1)
+    return list(zip(*np.nonzero(hit)))
+
+
 def pieces_depth(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
                  pb: list[tuple[np.ndarray, np.ndarray]], ob: np.ndarray) -> float:
     """Penetration depth (m) between two sets of convex pieces shifted by ``oa`` / ``ob``.
@@ -197,19 +211,12 @@ def pieces_depth(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
     (separating-axis test; 0 when touching or apart). The result is the deepest pair.
     """
     best = 0.0
-    for va, na in pa:
-        va = va + oa
-        lo_a, hi_a = va.min(0), va.max(0)
-        for vb, nb in pb:
-            vb = vb + ob
-            if np.any(lo_a > vb.max(0) + 1e-9) or np.any(vb.min(0) > hi_a + 1e-9):
-                continue
-            axes = np.concatenate([na, nb])
-            a, b = va @ axes.T, vb @ axes.T
-            ov = np.minimum(a.max(0) - b.min(0), b.max(0) - a.min(0))
-            d = float(ov.min())
-            if d > best:
-                best = d
+    for i, j in _piece_pairs(pa, oa, pb, ob, strict=False):
+        (va, na), (vb, nb) = pa[i], pb[j]
+        axes = np.concatenate([na, nb])
+        a, b = (va + oa) @ axes.T, (vb + ob) @ axes.T
+        d = float(np.minimum(a.max(0) - b.min(0), b.max(0) - a.min(0)).min())
+        best = max(best, d)
     return best
 
 
@@ -224,27 +231,23 @@ def horizontal_mtd(pa: list[tuple[np.ndarray, np.ndarray]], oa: np.ndarray,
     """
     best, best_dir = 0.0, np.zeros(3)
     world = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
-    for va, na in pa:
-        va = va + oa
-        lo_a, hi_a = va.min(0), va.max(0)
-        for vb, nb in pb:
-            vb = vb + ob
-            if np.any(lo_a >= vb.max(0) - 1e-9) or np.any(vb.min(0) >= hi_a - 1e-9):
-                continue
-            if only is not None:
-                axes = only.reshape(1, 3)
-            else:
-                axes = np.concatenate([na, nb, world])
-                axes = axes[np.abs(axes[:, 1]) < 0.5]
-                axes[:, 1] = 0.0
-                axes = _unit_rows(axes)
-            a, b = va @ axes.T, vb @ axes.T
-            neg = a.max(0) - b.min(0)     # move a along -axis by this much
-            pos = b.max(0) - a.min(0)     # move a along +axis by this much
-            k_n, k_p = int(np.argmin(neg)), int(np.argmin(pos))
-            d, v = (neg[k_n], -axes[k_n]) if neg[k_n] <= pos[k_p] else (pos[k_p], axes[k_p])
-            if d > best:
-                best, best_dir = float(d), v
+    for i, j in _piece_pairs(pa, oa, pb, ob, strict=True):
+        (va, na), (vb, nb) = pa[i], pb[j]
+        va, vb = va + oa, vb + ob
+        if only is not None:
+            axes = only.reshape(1, 3)
+        else:
+            axes = np.concatenate([na, nb, world])
+            axes = axes[np.abs(axes[:, 1]) < 0.5]
+            axes[:, 1] = 0.0
+            axes = _unit_rows(axes)
+        a, b = va @ axes.T, vb @ axes.T
+        neg = a.max(0) - b.min(0)     # move a along -axis by this much
+        pos = b.max(0) - a.min(0)     # move a along +axis by this much
+        k_n, k_p = int(np.argmin(neg)), int(np.argmin(pos))
+        d, v = (neg[k_n], -axes[k_n]) if neg[k_n] <= pos[k_p] else (pos[k_p], axes[k_p])
+        if d > best:
+            best, best_dir = float(d), v
     return best, best_dir
 
 
