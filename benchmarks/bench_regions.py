@@ -1,0 +1,160 @@
+"""Benchmark of support-region extraction: accuracy (paper metric) and speed.
+
+Run from the repository root:
+
+    PYTHONPATH=src python benchmarks/bench_regions.py [--seeds 3] [--speed-reps 7] [--only accuracy|speed]
+
+(a) procedural library: every category of ``hsm.categories.names()`` with
+    several seeds (size jittered ±15 % per seed) against the generators'
+    analytic regions;
+(b) hand-annotated external assets (``tests/data/regions/annotations.json``,
+    meshes from ``../shared/assets_external``; skipped when absent).
+
+Both sets are also scored for the paper's top-surface-only baseline (one
+region on the bounding-box top, as Holodeck places objects) and for the top
+surfaces of our own extraction. Speed: median wall time per mesh on meshes of
+about 10k faces (one thread; the machine is shared, so read it as indicative).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+import warnings
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+import trimesh  # noqa: E402
+
+from hsm import categories as cats  # noqa: E402
+from hsm.assets.procedural import generate  # noqa: E402
+from hsm.regions.extract import extract_support_regions  # noqa: E402
+from hsm.regions.loading import load_mesh_file  # noqa: E402
+from hsm.regions.metrics import aggregate, score_object, top_only  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO / ".." / "shared"
+ANNOTATIONS = REPO / "tests" / "data" / "regions" / "annotations.json"
+
+
+class _R:
+    def __init__(self, height, polygon, clearance, is_top, holes=()):
+        self.height, self.polygon, self.clearance, self.is_top, self.holes = height, polygon, clearance, is_top, list(holes)
+
+
+def bbox_top(mesh: trimesh.Trimesh) -> list[_R]:
+    (x0, y0, z0), (x1, y1, z1) = mesh.bounds
+    return [_R(float(y1), [(x0, z0), (x1, z0), (x1, z1), (x0, z1)], 0.5, True)]
+
+
+def procedural_cases(seeds: int):
+    for name in cats.names():
+        c = cats.get(name)
+        for s in range(seeds):
+            jit = np.random.default_rng(1000 + s).uniform(0.85, 1.15, 3) if s else np.ones(3)
+            dims = tuple(float(v) for v in np.asarray(c.dims) * jit)
+            a = generate(name, dims, seed=s)
+            yield f"{name}#{s}", a.mesh, [_R(r.height, r.polygon, r.clearance, r.is_top) for r in a.regions]
+
+
+def external_cases():
+    if not ANNOTATIONS.is_file() or not SHARED.is_dir():
+        return
+    data = json.loads(ANNOTATIONS.read_text())
+    for obj in data["objects"]:
+        path = SHARED / "assets_external" / obj["file"]
+        if not path.is_file():
+            continue
+        gt = [_R(r["height"], r["polygon"], r["clearance"], r["is_top"], r.get("holes", ())) for r in obj["regions"]]
+        yield obj["file"], load_mesh_file(path), gt
+
+
+def score(cases, verbose: bool):
+    rows = {"ours": [], "ours, top surfaces only": [], "baseline: bbox top only": []}
+    per_cat: dict[str, list] = {}
+    for name, mesh, gt in cases:
+        pred = extract_support_regions(mesh)
+        s = score_object(pred, gt)
+        rows["ours"].append(s)
+        rows["ours, top surfaces only"].append(score_object(top_only(pred), gt))
+        rows["baseline: bbox top only"].append(score_object(bbox_top(mesh), gt))
+        per_cat.setdefault(name.split("#")[0], []).append(s)
+        if verbose and (s.iou < 0.85 or s.hits < max(s.n_pred, s.n_true)):
+            print(f"  {name:55s} iou={s.iou:.2f} hits={s.hits} pred={s.n_pred} true={s.n_true}")
+    return rows, per_cat
+
+
+def print_table(title: str, rows) -> None:
+    print(f"\n### {title}\n")
+    print("| method | objects | true regions | predicted | mean IoU | precision | recall | F1 |")
+    print("|---|---|---|---|---|---|---|---|")
+    for k, v in rows.items():
+        a = aggregate(v)
+        print(f"| {k} | {a.n_objects} | {a.n_true} | {a.n_pred} | {a.mean_iou:.3f} | {a.precision:.3f} | "
+              f"{a.recall:.3f} | {a.f1:.3f} |")
+
+
+def speed(reps: int) -> None:
+    meshes = []
+    for rel in ("robotlocomotion_models/tutorials_polyhaven/wooden_bookshelf_worn_1k.gltf",
+                "quaternius_furniture/models/2019/Bookcase_Books.glb",
+                "robotlocomotion_models/tutorials_polyhaven/sofa_03_1k.gltf",
+                "robotlocomotion_models/dishes/evo_bowl.gltf"):
+        p = SHARED / "assets_external" / rel
+        if p.is_file():
+            meshes.append((rel.split("/")[-1], load_mesh_file(p)))
+    for cat in ("bookshelf", "tv_stand", "table", "bed"):
+        m = generate(cat, cats.get(cat).dims, seed=0).mesh
+        while len(m.faces) < 10_000:
+            m = m.subdivide()
+        meshes.append((f"procedural {cat} (subdivided)", m))
+    print("\n### speed (ms per mesh, median of %d runs)\n" % reps)
+    print("| mesh | faces | median ms | min ms |")
+    print("|---|---|---|---|")
+    meds = []
+    for name, m in meshes:
+        extract_support_regions(m)  # warm caches / imports
+        ts = []
+        for _ in range(reps):
+            t = time.perf_counter()
+            extract_support_regions(m)
+            ts.append((time.perf_counter() - t) * 1000)
+        meds.append(statistics.median(ts) * 10_000 / len(m.faces))
+        print(f"| {name} | {len(m.faces)} | {statistics.median(ts):.1f} | {min(ts):.1f} |")
+    if meds:
+        print(f"\nmedian over meshes, normalised to 10k faces: {statistics.median(meds):.1f} ms")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--speed-reps", type=int, default=7)
+    ap.add_argument("--only", choices=["accuracy", "speed"])
+    ap.add_argument("-v", "--verbose", action="store_true")
+    a = ap.parse_args()
+    warnings.simplefilter("ignore")
+    if a.only != "speed":
+        rows, per_cat = score(procedural_cases(a.seeds), a.verbose)
+        print_table(f"(a) procedural library, {len(per_cat)} categories × {a.seeds} seeds", rows)
+        with_gt = {k: v for k, v in per_cat.items() if any(s.n_true for s in v)}
+        sub = {"ours": [s for v in with_gt.values() for s in v]}
+        print_table(f"(a') procedural, only the {len(with_gt)} categories whose generator declares regions", sub)
+        rows_b, _ = score(external_cases(), a.verbose)
+        if rows_b["ours"]:
+            print_table("(b) hand-annotated external assets", rows_b)
+        else:
+            print("\n(b) skipped: annotations or ../shared/assets_external not found")
+    if a.only != "accuracy":
+        speed(a.speed_reps)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,322 @@
+"""Planar face clustering (paper Algorithm 1) and per-cluster plane fits.
+
+Algorithm 1 seeds a cluster with the largest unclustered face ``f0`` and grows
+it over shared edges: a neighbour ``f`` of an accepted face ``f'`` is queued if
+``n_f · n_f' >= t_adj`` and accepted if ``n_f · n_f0 >= t_norm``. Rejected faces
+are never expanded, so the cluster is exactly the set of unclustered faces
+reachable from ``f0`` through ``t_adj`` edges whose every face passes the
+``t_norm`` test; the traversal order (by area) does not change that set. We use
+this to vectorise: components of the ``t_adj`` edge graph are found at once with
+scipy, and a component whose faces all pass ``t_norm`` against its largest face
+is one cluster. Only the other (curved) components run the seed loop.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import shapely
+import trimesh
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+from .config import RegionConfig
+
+Orientation = Literal["up", "down", "vertical", "other"]
+
+
+def planar_clusters(normals: np.ndarray, areas: np.ndarray, adjacency: np.ndarray, t_norm: float,
+                    t_adj: float) -> np.ndarray:
+    """Cluster label per face (``(n,)`` int, labels ``0..k-1`` in seed order by area).
+
+    ``normals`` ``(n, 3)`` unit face normals, ``areas`` ``(n,)`` m², ``adjacency``
+    ``(m, 2)`` pairs of faces sharing an edge (``trimesh.Trimesh.face_adjacency``).
+    """
+    n = len(normals)
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    adjacency = np.asarray(adjacency, dtype=np.int64).reshape(-1, 2)
+    keep = np.einsum("ij,ij->i", normals[adjacency[:, 0]], normals[adjacency[:, 1]]) >= t_adj
+    edges = adjacency[keep]
+    comp = _components(n, edges)
+    order = np.lexsort((np.arange(n), -areas, comp))  # by component, then largest face first
+    first = np.ones(n, dtype=bool)
+    first[1:] = comp[order[1:]] != comp[order[:-1]]
+    seed_of_comp = np.empty(comp.max() + 1, dtype=np.int64)
+    seed_of_comp[comp[order[first]]] = order[first]
+    dots = np.einsum("ij,ij->i", normals, normals[seed_of_comp[comp]])
+    bad = np.zeros(len(seed_of_comp), dtype=bool)
+    bad[comp[dots < t_norm]] = True
+    labels = np.where(bad[comp], -1, comp)
+    if bad.any():
+        _split_curved(labels, np.flatnonzero(bad[comp]), normals, areas, edges, t_norm, comp.max() + 1)
+    return _relabel_by_seed_area(labels, areas)
+
+
+def _components(n: int, edges: np.ndarray) -> np.ndarray:
+    g = coo_matrix((np.ones(len(edges), dtype=np.int8), (edges[:, 0], edges[:, 1])), shape=(n, n))
+    return connected_components(g, directed=False)[1]
+
+
+def _split_curved(labels: np.ndarray, faces: np.ndarray, normals: np.ndarray, areas: np.ndarray,
+                  edges: np.ndarray, t_norm: float, next_label: int) -> None:
+    """Run the seed loop of Algorithm 1 on the faces of non-planar components (in place).
+
+    All such components advance together: each round seeds every component
+    with its largest unclustered face and takes the faces reachable from it
+    through faces that pass ``t_norm`` against that seed.
+    """
+    n = len(labels)
+    comp = np.full(n, -1, dtype=np.int64)
+    comp[faces] = _components(n, edges)[faces]
+    todo = np.zeros(n, dtype=bool)
+    todo[faces] = True
+    while todo.any():
+        idx = np.flatnonzero(todo)
+        order = idx[np.lexsort((idx, -areas[idx], comp[idx]))]
+        first = np.ones(len(order), dtype=bool)
+        first[1:] = comp[order[1:]] != comp[order[:-1]]
+        seeds = order[first]
+        seed_of = np.full(comp.max() + 1, -1, dtype=np.int64)
+        seed_of[comp[seeds]] = seeds
+        ok = todo.copy()
+        ok[idx] = np.einsum("ij,ij->i", normals[idx], normals[seed_of[comp[idx]]]) >= t_norm
+        e = edges[ok[edges[:, 0]] & ok[edges[:, 1]]]
+        reach = _components(n, e)
+        seed_part = np.full(n + 1, -1, dtype=np.int64)
+        seed_part[reach[seeds]] = seeds
+        grab = ok & (seed_part[reach] >= 0)
+        grab[seeds] = True
+        new = np.full(n, -1, dtype=np.int64)
+        new[seeds] = next_label + np.arange(len(seeds))
+        labels[grab] = new[seed_part[reach[grab]]]
+        next_label += len(seeds)
+        todo &= ~grab
+
+
+def _relabel_by_seed_area(labels: np.ndarray, areas: np.ndarray) -> np.ndarray:
+    """Renumber labels ``0..k-1`` by decreasing cluster area (ties: lowest face index)."""
+    uniq, inv = np.unique(labels, return_inverse=True)
+    tot = np.bincount(inv, weights=areas, minlength=len(uniq))
+    first_face = np.full(len(uniq), len(labels))
+    np.minimum.at(first_face, inv, np.arange(len(labels)))
+    rank = np.empty(len(uniq), dtype=np.int64)
+    rank[np.lexsort((first_face, -tot))] = np.arange(len(uniq))
+    return rank[inv]
+
+
+ORIENTATIONS: tuple[Orientation, ...] = ("other", "up", "down", "vertical")
+
+
+@dataclass
+class Cluster:
+    """One face cluster with its fitted plane (a view into a :class:`ClusterSet`).
+
+    ``normal`` is the unit plane normal signed like the faces' mean normal;
+    ``dims`` the fitted OBB sides sorted ascending (metres); ``y_range`` its
+    vertical extent and ``height`` the area-weighted mean height of its face
+    centroids (metres).
+    """
+
+    index: int
+    faces: np.ndarray
+    area: float
+    normal: np.ndarray
+    dims: np.ndarray
+    planar: bool
+    orientation: Orientation
+    y_range: tuple[float, float]
+    height: float
+
+
+@dataclass
+class ClusterSet:
+    """All clusters of a mesh as arrays (``k`` clusters); :meth:`of` lists one orientation."""
+
+    order: np.ndarray      # faces sorted by cluster
+    bounds: np.ndarray     # (k+1,) slices of ``order``
+    area: np.ndarray       # (k,) m²
+    normal: np.ndarray     # (k, 3)
+    dims: np.ndarray       # (k, 3) sorted OBB sides, metres
+    planar: np.ndarray     # (k,) bool
+    code: np.ndarray       # (k,) index into ORIENTATIONS
+    ymin: np.ndarray
+    ymax: np.ndarray
+    height: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.area)
+
+    def faces(self, c: int) -> np.ndarray:
+        return self.order[self.bounds[c]:self.bounds[c + 1]]
+
+    def get(self, c: int) -> Cluster:
+        return Cluster(int(c), self.faces(c), float(self.area[c]), self.normal[c], self.dims[c], bool(self.planar[c]),
+                       ORIENTATIONS[self.code[c]], (float(self.ymin[c]), float(self.ymax[c])), float(self.height[c]))
+
+    def of(self, orientation: Orientation) -> list[Cluster]:
+        return [self.get(c) for c in np.flatnonzero(self.code == ORIENTATIONS.index(orientation))]
+
+
+def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig) -> ClusterSet:
+    """Fit a plane to every cluster and classify it as up / down / vertical / other.
+
+    Every cluster gets a batched fit: its upright box (principal axes of the XZ
+    projection × the Y extent) against its principal-axes box, with the paper's
+    ``obb_tol`` rule. Clusters of at least ``exact_fit_area`` whose mean normal
+    is near horizontal or vertical are refitted exactly: minimum-area rectangle
+    (upright OBB) against trimesh's minimum-volume OBB. Single triangles are exact.
+    """
+    areas, normals, tri = mesh.area_faces, mesh.face_normals, mesh.triangles
+    k = int(labels.max()) + 1 if len(labels) else 0
+    order = np.argsort(labels, kind="stable")
+    bounds = np.searchsorted(labels[order], np.arange(k + 1))
+    count = np.diff(bounds)
+    tot_area = np.bincount(labels, weights=areas, minlength=k)
+    mean_n = np.stack([np.bincount(labels, weights=areas * normals[:, j], minlength=k) for j in range(3)], axis=1)
+    mean_n /= np.maximum(np.linalg.norm(mean_n, axis=1, keepdims=True), 1e-300)
+    cy = tri[:, :, 1].mean(axis=1)
+    height = np.bincount(labels, weights=areas * cy, minlength=k) / np.maximum(tot_area, 1e-300)
+    starts = bounds[:-1]
+    ymin = np.minimum.reduceat(tri[order, :, 1].min(axis=1), starts) if k else np.zeros(0)
+    ymax = np.maximum.reduceat(tri[order, :, 1].max(axis=1), starts) if k else np.zeros(0)
+    normal, dims, agree = _batched_fit(tri[order].reshape(-1, 3), 3 * starts, count, mean_n, config)
+    single = count == 1
+    if single.any():
+        f = order[bounds[:-1][single]]
+        normal[single] = normals[f]
+        dims[single] = _triangle_dims(tri[f])
+    exact = (~single) & (tot_area >= config.exact_fit_area) & (
+        (np.abs(mean_n[:, 1]) >= 0.8) | (np.abs(mean_n[:, 1]) <= 0.3)) & ~agree
+    for c in np.flatnonzero(exact):
+        faces = order[bounds[c]:bounds[c + 1]]
+        normal[c], dims[c] = _fit_plane(np.unique(tri[faces].reshape(-1, 3), axis=0), mean_n[c], config)
+    normal *= np.where(np.einsum("ij,ij->i", normal, mean_n) < 0, -1.0, 1.0)[:, None]
+    planar = dims[:, 0] <= config.r_plane * dims[:, 1] + 1e-12
+    ny = normal[:, 1]
+    code = np.where(~planar, 0, np.where(ny >= config.t_hzn, 1, np.where(ny <= -config.t_hzn, 2,
+                                                                          np.where(np.abs(ny) < config.t_vert, 3, 0))))
+    return ClusterSet(order, bounds, tot_area, normal, dims, planar, code, ymin, ymax, height)
+
+
+def _ptp_by(values: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """Per-group range of ``values`` (grouped rows starting at ``starts``)."""
+    return np.maximum.reduceat(values, starts, axis=0) - np.minimum.reduceat(values, starts, axis=0)
+
+
+def _batched_fit(pts: np.ndarray, starts: np.ndarray, count: np.ndarray, mean_n: np.ndarray,
+                 config: RegionConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Vectorised plane fit of all clusters: upright vs principal-axes box.
+
+    ``pts`` are the face corners grouped by cluster (group ``c`` starts at
+    ``starts[c]`` and has ``3 * count[c]`` rows). Returns ``(k, 3)`` normals,
+    ``(k, 3)`` sorted sides and whether both boxes give the same class (then
+    the exact minimum-volume box cannot change it).
+    """
+    k = len(starts)
+    if k == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, dtype=bool)
+    lab = np.repeat(np.arange(k), 3 * count)
+    mean = np.add.reduceat(pts, starts, axis=0) / (3 * count)[:, None]
+    d = pts - mean[lab]
+    cov = np.add.reduceat(d[:, :, None] * d[:, None, :], starts, axis=0)
+    _, vec = np.linalg.eigh(cov)  # columns: axes, ascending variance
+    axes = np.transpose(vec, (0, 2, 1))  # rows
+    ext = _ptp_by(np.einsum("ij,ikj->ik", d, axes[lab]), starts)
+    p_vol = ext.prod(axis=1)
+    i = np.argsort(ext, axis=1)
+    p_dims = np.take_along_axis(ext, i, axis=1)
+    p_normal = axes[np.arange(k), i[:, 0]]
+    # upright: principal axes of the XZ projection, times the Y extent
+    _, v2 = np.linalg.eigh(cov[:, [0, 2]][:, :, [0, 2]])
+    ax2 = np.transpose(v2, (0, 2, 1))
+    ext2 = _ptp_by(np.einsum("ij,ikj->ik", d[:, [0, 2]], ax2[lab]), starts)
+    u_ext = np.column_stack([_ptp_by(d[:, 1], starts), ext2])
+    u_vol = u_ext.prod(axis=1)
+    ui = np.argsort(u_ext, axis=1)
+    u_dims = np.take_along_axis(u_ext, ui, axis=1)
+    cand = np.zeros((k, 3, 3))
+    cand[:, 0] = [0.0, 1.0, 0.0]
+    # the side along XZ axis j has its normal along the other XZ axis
+    cand[:, 1, [0, 2]] = ax2[:, 1]
+    cand[:, 2, [0, 2]] = ax2[:, 0]
+    u_normal = cand[np.arange(k), ui[:, 0]]
+    use_up = (u_vol <= config.upright_eps) | (u_vol <= (1.0 + config.obb_tol) * p_vol)
+    normal = np.where(use_up[:, None], u_normal, p_normal)
+    dims = np.where(use_up[:, None], u_dims, p_dims)
+    return normal, dims, _class_code(u_normal, u_dims, config) == _class_code(p_normal, p_dims, config)
+
+
+def _class_code(normal: np.ndarray, dims: np.ndarray, config: RegionConfig) -> np.ndarray:
+    """0 not planar, 1 horizontal, 2 vertical, 3 other (sign of the normal ignored)."""
+    planar = dims[:, 0] <= config.r_plane * dims[:, 1] + 1e-12
+    ny = np.abs(normal[:, 1])
+    return np.where(~planar, 0, np.where(ny >= config.t_hzn, 1, np.where(ny < config.t_vert, 2, 3)))
+
+
+def _triangle_dims(t: np.ndarray) -> np.ndarray:
+    """OBB sides ``(m, 3)`` of triangles ``(m, 3, 3)``: zero thickness, height over the longest edge, longest edge."""
+    e = np.linalg.norm(t - np.roll(t, 1, axis=1), axis=2)
+    longest = e.max(axis=1)
+    area = 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)
+    return np.column_stack([np.zeros(len(t)), np.minimum(longest, 2 * area / np.maximum(longest, 1e-300)), longest])
+
+
+def _fit_plane(pts: np.ndarray, mean_normal: np.ndarray,
+               config: RegionConfig) -> tuple[np.ndarray, tuple[float, float, float]]:
+    """Plane normal and sorted OBB sides from the upright-vs-unconstrained OBB rule."""
+    up_vol, up_dims, up_normal = _upright_obb(pts)
+    if up_vol <= config.upright_eps:
+        return up_normal, up_dims
+    u_vol, u_dims, u_normal = _free_obb(pts, mean_normal)
+    if up_vol <= (1.0 + config.obb_tol) * u_vol:
+        return up_normal, up_dims
+    return u_normal, u_dims
+
+
+def _upright_obb(pts: np.ndarray) -> tuple[float, tuple[float, float, float], np.ndarray]:
+    """Minimum-area rectangle in XZ × the Y extent; normal along its thinnest side."""
+    hy = float(np.ptp(pts[:, 1]))
+    rect = shapely.MultiPoint(pts[:, [0, 2]]).minimum_rotated_rectangle
+    if isinstance(rect, shapely.Polygon):
+        c = np.asarray(rect.exterior.coords)[:4]
+        e1, e2 = c[1] - c[0], c[2] - c[1]
+        a, b = float(np.linalg.norm(e1)), float(np.linalg.norm(e2))
+    elif isinstance(rect, shapely.LineString):
+        c = np.asarray(rect.coords)
+        e1 = c[-1] - c[0]
+        a, b = float(np.linalg.norm(e1)), 0.0
+        e2 = np.array([-e1[1], e1[0]])
+    else:
+        e1, e2, a, b = np.array([1.0, 0.0]), np.array([0.0, 1.0]), 0.0, 0.0
+    sides = [(hy, np.array([0.0, 1.0, 0.0]))]
+    sides.append((a, _xz_unit(e2)))  # side along e1 has its normal along e2
+    sides.append((b, _xz_unit(e1)))
+    sides.sort(key=lambda s: s[0])
+    dims = (sides[0][0], sides[1][0], sides[2][0])
+    return dims[0] * dims[1] * dims[2], dims, sides[0][1]
+
+
+def _xz_unit(v: np.ndarray) -> np.ndarray:
+    n = float(np.hypot(v[0], v[1]))
+    return np.array([v[0] / n, 0.0, v[1] / n]) if n > 0 else np.array([1.0, 0.0, 0.0])
+
+
+def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[float, float, float], np.ndarray]:
+    """Unconstrained minimum-volume OBB (trimesh); PCA box if the points are degenerate."""
+    try:
+        to_origin, ext = trimesh.bounds.oriented_bounds(pts)
+        axes = np.linalg.inv(to_origin)[:3, :3].T  # rows: box axes in world
+    except Exception:  # coplanar / collinear points: fall back to the principal axes
+        c = pts - pts.mean(axis=0)
+        _, _, vh = np.linalg.svd(c, full_matrices=False)
+        axes = vh
+        ext = np.ptp(c @ vh.T, axis=0)
+        if len(axes) < 3:
+            return 0.0, (0.0, 0.0, float(ext.max(initial=0.0))), mean_normal
+    i = np.argsort(ext)
+    dims = (float(ext[i[0]]), float(ext[i[1]]), float(ext[i[2]]))
+    return dims[0] * dims[1] * dims[2], dims, axes[i[0]] / np.linalg.norm(axes[i[0]])
+

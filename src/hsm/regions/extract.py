@@ -1,0 +1,397 @@
+"""Support regions of any furniture mesh (paper Sec. 3.3, Algorithm 1).
+
+Steps, all in the mesh's own frame (metres, +Y up):
+
+1. :func:`~hsm.regions.loading.prepare_mesh`: merge, drop degenerate faces,
+   fix the winding.
+2. Planar clustering (Algorithm 1) and an upright-vs-unconstrained OBB plane
+   fit per cluster; clusters are classified up / down / vertical / other.
+3. Upward clusters at one height (``level_tol``) are unioned in XZ and split
+   into connected surfaces. Footprints of downward faces resting on a surface
+   (``contact_tol``) are cut out (a mattress on a bed frame, a divider on a shelf).
+4. Vertical surfaces standing on a surface and spanning ``t_seg`` of its
+   extent along their own direction cut it into compartments (both axes, any yaw).
+5. Clearance per region from the geometry above it: upward rays on a grid
+   over the region; a region mostly open to the sky is a top surface and gets
+   ``top_clearance``; otherwise clearance is a low quantile of the free heights.
+6. Surfaces too small, too low, or boxed in on every side (inside closed
+   cabinets) are dropped, each with its reason.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+import trimesh
+from pydantic import BaseModel, ConfigDict
+
+from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
+from .config import RegionConfig
+from .loading import prepare_mesh
+
+Vec2 = tuple[float, float]
+RAY_EPS = 1e-3
+"""Rays start this far (metres) above a surface so they do not hit it."""
+
+
+class ExtractedRegion(BaseModel):
+    """One support surface of a mesh, in the mesh's own frame."""
+
+    model_config = ConfigDict(frozen=True)
+
+    id: str
+    """Stable id ``s<k>``: regions sorted by height, then z, then x of their centroid."""
+    height: float
+    """Height of the surface (metres, +Y)."""
+    polygon: list[Vec2]
+    """Outer boundary in the mesh's XZ plane (metres), counter-clockwise in (x, z), not closed."""
+    holes: list[list[Vec2]] = []
+    area: float
+    """Area of the polygon minus its holes (m²)."""
+    clearance: float
+    """Free height above the surface (metres); ``top_clearance`` for top surfaces."""
+    is_top: bool
+    """Nothing (or only a little, ``top_cover_max``) is above this surface."""
+
+    def shape(self) -> shapely.Polygon:
+        return shapely.Polygon(self.polygon, self.holes)
+
+
+class DroppedRegion(BaseModel):
+    """A candidate surface that is not a region, with the reason."""
+
+    height: float
+    area: float
+    centroid: Vec2
+    reason: str
+
+
+@dataclass
+class RegionExtraction:
+    """Everything :func:`extract_regions_report` found: regions, drops, and counts."""
+
+    regions: list[ExtractedRegion]
+    dropped: list[DroppedRegion] = field(default_factory=list)
+    n_faces: int = 0
+    n_clusters: int = 0
+
+
+@dataclass
+class _Candidate:
+    height: float
+    shape: shapely.Polygon
+    top_y: float
+
+
+def extract_support_regions(mesh: trimesh.Trimesh | trimesh.Scene,
+                            config: RegionConfig = RegionConfig()) -> list[ExtractedRegion]:
+    """Support regions of a furniture mesh (see :func:`extract_regions_report` for drops)."""
+    return extract_regions_report(mesh, config).regions
+
+
+def extract_regions_report(mesh: trimesh.Trimesh | trimesh.Scene,
+                           config: RegionConfig = RegionConfig()) -> RegionExtraction:
+    """Regions plus every dropped candidate with its reason. Raises ``InputError`` on unusable meshes."""
+    m = prepare_mesh(mesh)
+    labels = planar_clusters(m.face_normals, m.area_faces, m.face_adjacency, config.t_norm, config.t_adj)
+    clusters = fit_clusters(m, labels, config)
+    dropped: list[DroppedRegion] = []
+    candidates = _surfaces(m, clusters, config, dropped)
+    candidates = _cut_dividers(m, candidates, clusters.of("vertical"), config, dropped)
+    regions = _clearances(m, candidates, config, dropped)
+    regions.sort(key=lambda r: (round(r[0].height, 4), round(r[0].shape.centroid.y, 4), round(r[0].shape.centroid.x, 4)))
+    out = [_region(f"s{k}", c, clr, top) for k, (c, clr, top) in enumerate(regions)]
+    dropped.sort(key=lambda d: (round(d.height, 4), d.centroid[1], d.centroid[0], d.reason))
+    return RegionExtraction(out, dropped, n_faces=len(m.faces), n_clusters=len(clusters))
+
+
+# --- surfaces ---------------------------------------------------------------
+
+def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray) -> shapely.Geometry:
+    """Union of the XZ projections of ``faces``.
+
+    A planar cluster's triangles form a coverage, whose union is cheap; if the
+    result does not keep the summed area (overlaps), the general union is used.
+    """
+    xz = m.triangles[faces][:, :, [0, 2]]
+    a2 = np.abs(np.cross(xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]))
+    xz = xz[a2 > 1e-14]
+    if len(xz) == 0:
+        return shapely.Polygon()
+    polys = shapely.polygons(xz)
+    total = float(a2[a2 > 1e-14].sum()) / 2
+    try:
+        u = shapely.coverage_union_all(polys)
+        if u.is_valid and abs(u.area - total) <= 1e-9 + 1e-6 * total:
+            return u
+    except shapely.errors.GEOSException:
+        pass
+    return shapely.make_valid(shapely.union_all(polys))
+
+
+def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
+              dropped: list[DroppedRegion]) -> list[_Candidate]:
+    """Connected upward surfaces per height level, minus what rests on them."""
+    ups = sorted(clusters.of("up"), key=lambda c: (c.height, c.index))
+    downs = clusters.of("down")
+    levels: list[list[Cluster]] = []
+    for c in ups:
+        if levels and c.height - levels[-1][-1].height <= config.level_tol:
+            levels[-1].append(c)
+        else:
+            levels.append([c])
+    out = []
+    for lv in levels:
+        area = sum(c.area for c in lv)
+        h = sum(c.height * c.area for c in lv) / area
+        top_y = max(c.y_range[1] for c in lv)
+        if area < config.min_area:  # cannot hold a region: skip the polygon work
+            if area >= 1e-4:
+                dropped.append(DroppedRegion(height=h, area=area, centroid=_centroid(m, lv),
+                                             reason=f"too small ({area * 1e4:.0f} cm², minimum "
+                                                    f"{config.min_area * 1e4:.0f} cm²)"))
+            continue
+        shape = _close(_tri_shapes(m, np.concatenate([c.faces for c in lv])), config.seam_gap)
+        resting = [d.faces for d in downs if h - config.contact_tol <= d.height <= top_y + config.contact_tol]
+        if resting:
+            shape = shape.difference(_tri_shapes(m, np.concatenate(resting)))
+        for poly in _parts(shape):
+            _keep_or_drop(poly, h, top_y, config, dropped, out)
+    return out
+
+
+def _centroid(m: trimesh.Trimesh, lv: list[Cluster]) -> Vec2:
+    f = np.concatenate([c.faces for c in lv])
+    c = m.triangles_center[f][:, [0, 2]].mean(axis=0)
+    return (float(c[0]), float(c[1]))
+
+
+def _parts(g: shapely.Geometry) -> list[shapely.Polygon]:
+    if g.is_empty:
+        return []
+    parts = [p for p in getattr(g, "geoms", [g]) if isinstance(p, shapely.Polygon)]
+    for p in getattr(g, "geoms", []):
+        if isinstance(p, (shapely.MultiPolygon, shapely.GeometryCollection)):
+            parts += _parts(p)
+    return [p for p in parts if not p.is_empty and p.area > 0]
+
+
+def _close(g: shapely.Geometry, gap: float) -> shapely.Geometry:
+    """Morphological closing: fill gaps and notches narrower than ``gap`` (metres)."""
+    if gap <= 0 or g.is_empty:
+        return g
+    return g.buffer(gap / 2, join_style="mitre").buffer(-gap / 2, join_style="mitre")
+
+
+def _keep_or_drop(poly: shapely.Polygon, h: float, top_y: float, config: RegionConfig,
+                  dropped: list[DroppedRegion], out: list[_Candidate]) -> None:
+    """Keep the parts of ``poly`` that can hold a ``min_extent`` square; report the rest.
+
+    An opening by ``min_extent`` removes strips too narrow to hold anything
+    (board edges, rims, a bed frame around its mattress) while keeping
+    rectangles exact (mitred joins).
+    """
+    r = config.min_extent / 2
+    opened = poly.buffer(-r, join_style="mitre").buffer(r, join_style="mitre") if r > 0 else poly
+    opened = opened.intersection(poly) if not opened.is_empty else opened
+    kept = 0.0
+    for part in _parts(opened):
+        part = part.simplify(1e-5)
+        if part.area < config.min_area:
+            _note(dropped, part, h, f"too small ({part.area * 1e4:.0f} cm², minimum {config.min_area * 1e4:.0f} cm²)")
+            continue
+        kept += part.area
+        out.append(_Candidate(h, part if part.is_valid else shapely.make_valid(part), top_y))
+    rest = poly.area - kept
+    if rest >= 1e-3 and kept == 0.0:
+        _note(dropped, poly, h, f"narrower than {config.min_extent * 100:.0f} cm everywhere")
+
+
+def _note(dropped: list[DroppedRegion], poly: shapely.Geometry, h: float, reason: str) -> None:
+    if poly.area >= 1e-4:  # report anything a person would call a surface
+        c = poly.representative_point()
+        dropped.append(DroppedRegion(height=h, area=poly.area, centroid=(c.x, c.y), reason=reason))
+
+
+def _extents(poly: shapely.Geometry) -> tuple[float, float]:
+    """Sides of the minimum rotated rectangle, ascending (metres)."""
+    r = poly.minimum_rotated_rectangle
+    if not isinstance(r, shapely.Polygon):
+        return (0.0, float(r.length))
+    c = np.asarray(r.exterior.coords)
+    a, b = float(np.linalg.norm(c[1] - c[0])), float(np.linalg.norm(c[2] - c[1]))
+    return (min(a, b), max(a, b))
+
+
+# --- dividers ---------------------------------------------------------------
+
+@dataclass
+class _Dividers:
+    """Vertical planar surfaces as arrays (``k`` of them), in XZ."""
+
+    u: np.ndarray       # (k, 2) unit in-plane horizontal direction
+    n: np.ndarray       # (k, 2) unit plane normal
+    offset: np.ndarray  # (k,) plane position along n, metres
+    s0: np.ndarray      # (k,) extent along u, metres
+    s1: np.ndarray
+    y0: np.ndarray      # (k,) vertical extent, metres
+    y1: np.ndarray
+
+
+def _dividers(m: trimesh.Trimesh, verticals: list[Cluster]) -> _Dividers:
+    k = len(verticals)
+    if k == 0:
+        z = np.zeros(0)
+        return _Dividers(np.zeros((0, 2)), np.zeros((0, 2)), z, z, z, z, z)
+    n = np.array([[c.normal[0], c.normal[2]] for c in verticals])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+    u = np.column_stack([-n[:, 1], n[:, 0]])
+    faces = np.concatenate([c.faces for c in verticals])
+    lab = np.repeat(np.repeat(np.arange(k), [len(c.faces) for c in verticals]), 3)
+    pts = m.triangles[faces].reshape(-1, 3)[:, [0, 2]]
+    su = np.einsum("ij,ij->i", pts, u[lab])
+    s0 = np.full(k, np.inf)
+    s1 = np.full(k, -np.inf)
+    np.minimum.at(s0, lab, su)
+    np.maximum.at(s1, lab, su)
+    off = np.bincount(lab, weights=np.einsum("ij,ij->i", pts, n[lab]), minlength=k) / np.bincount(lab, minlength=k)
+    return _Dividers(u, n, off, s0, s1, np.array([c.y_range[0] for c in verticals]),
+                     np.array([c.y_range[1] for c in verticals]))
+
+
+def _cut_dividers(m: trimesh.Trimesh, cands: list[_Candidate], verticals: list[Cluster], config: RegionConfig,
+                  dropped: list[DroppedRegion]) -> list[_Candidate]:
+    """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
+    d = _dividers(m, verticals)
+    out: list[_Candidate] = []
+    for cand in cands:
+        cuts = _cut_lines(cand, d, config)
+        if not cuts:
+            out.append(cand)
+            continue
+        pieces = cand.shape.difference(shapely.union_all(cuts))
+        for poly in _parts(pieces):
+            _keep_or_drop(poly, cand.height, cand.top_y, config, dropped, out)
+    return out
+
+
+def _cut_lines(cand: _Candidate, d: _Dividers, config: RegionConfig) -> list[shapely.Geometry]:
+    """Thin cut strips of the dividers that stand on ``cand`` and span ``t_seg`` of it along themselves."""
+    h = cand.top_y
+    sel = np.flatnonzero((d.y0 <= h + config.divider_band) & (d.y1 >= h + config.t_clear))
+    if len(sel) == 0:
+        return []
+    coords = np.asarray(cand.shape.exterior.coords)
+    su = coords @ d.u[sel].T  # (p, k)
+    sn = coords @ d.n[sel].T
+    lo, hi = su.min(axis=0), su.max(axis=0)
+    inside = (sn.min(axis=0) + 1e-3 < d.offset[sel]) & (d.offset[sel] < sn.max(axis=0) - 1e-3) & (hi - lo > 0)
+    cover = np.clip(np.minimum(hi, d.s1[sel]) - np.maximum(lo, d.s0[sel]), 0, None) / np.maximum(hi - lo, 1e-300)
+    out = []
+    for j in np.flatnonzero(inside & (cover >= config.t_seg)):
+        i = sel[j]
+        a = d.n[i] * d.offset[i] + d.u[i] * (lo[j] - 1.0)
+        b = d.n[i] * d.offset[i] + d.u[i] * (hi[j] + 1.0)
+        line = shapely.LineString([a, b]).buffer(5e-4, cap_style="flat")
+        if line.intersects(cand.shape):
+            out.append(line)
+    return out
+
+
+# --- clearance --------------------------------------------------------------
+
+def _samples(poly: shapely.Polygon, config: RegionConfig) -> np.ndarray:
+    """Grid points (x, z) inside ``poly``, at most about ``max_samples``."""
+    x0, z0, x1, z1 = poly.bounds
+    step = max(config.sample_spacing, float(np.sqrt(poly.area / config.max_samples)))
+    xs = np.arange(x0 + step / 2, x1, step)
+    zs = np.arange(z0 + step / 2, z1, step)
+    gx, gz = np.meshgrid(xs, zs)
+    pts = np.stack([gx.ravel(), gz.ravel()], axis=1)
+    pts = pts[shapely.contains_xy(poly, pts[:, 0], pts[:, 1])] if len(pts) else pts
+    if len(pts) < 4:
+        p = poly.representative_point()
+        pts = np.vstack([pts.reshape(-1, 2), [[p.x, p.y]]])
+    return pts
+
+
+def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray) -> np.ndarray:
+    """Distance along each ray to the first hit (``inf`` when it escapes)."""
+    dist = np.full(len(origins), np.inf)
+    if len(origins) == 0:
+        return dist
+    loc, idx, _ = m.ray.intersects_location(origins, dirs, multiple_hits=False)
+    if len(idx):
+        dist[idx] = np.einsum("ij,ij->i", loc - origins[idx], dirs[idx])
+    return dist
+
+
+def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig,
+                dropped: list[DroppedRegion]) -> list[tuple[_Candidate, float, bool]]:
+    """Per-region clearance from upward rays; drop low and enclosed surfaces."""
+    if not cands:
+        return []
+    pts = [_samples(c.shape, config) for c in cands]
+    origins = np.concatenate([np.column_stack([p[:, 0], np.full(len(p), c.top_y + RAY_EPS), p[:, 1]])
+                              for p, c in zip(pts, cands)])
+    up = np.tile([0.0, 1.0, 0.0], (len(origins), 1))
+    dist = _first_hits(m, origins, up)
+    splits = np.cumsum([len(p) for p in pts])[:-1]
+    out = []
+    pending = []
+    for c, p, d in zip(cands, pts, np.split(dist, splits)):
+        covered = np.isfinite(d)
+        if covered.mean() <= config.top_cover_max:
+            out.append((c, config.top_clearance, True))
+            continue
+        clr = float(np.quantile(d[covered], config.clearance_quantile)) + RAY_EPS + (c.top_y - c.height)
+        if clr < config.t_clear:
+            _drop(dropped, c, f"clearance {clr * 100:.1f} cm below {config.t_clear * 100:.0f} cm")
+            continue
+        pending.append((c, p, clr))
+    if config.drop_enclosed and pending:
+        open_ = _open_sides(m, pending, config)
+        for (c, _, clr), ok in zip(pending, open_):
+            if ok:
+                out.append((c, clr, False))
+            else:
+                _drop(dropped, c, "enclosed on every side (inside a closed cabinet or drawer)")
+    else:
+        out += [(c, clr, False) for c, _, clr in pending]
+    return out
+
+
+def _open_sides(m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]],
+                config: RegionConfig) -> list[bool]:
+    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape."""
+    dirs4 = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 0, 1.0], [0, 0, -1.0]])
+    origins, dirs, owner = [], [], []
+    for k, (c, p, clr) in enumerate(pending):
+        sel = p[np.linspace(0, len(p) - 1, min(len(p), 16)).astype(int)]
+        y = c.top_y + min(clr / 2, 0.1)
+        o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
+        for j in range(4):
+            origins.append(o)
+            dirs.append(np.tile(dirs4[j], (len(o), 1)))
+            owner.append(np.full(len(o), 4 * k + j))
+    d = _first_hits(m, np.concatenate(origins), np.concatenate(dirs))
+    owner = np.concatenate(owner)
+    esc = np.bincount(owner, weights=np.isinf(d), minlength=4 * len(pending))
+    tot = np.bincount(owner, minlength=4 * len(pending))
+    share = (esc / np.maximum(tot, 1)).reshape(-1, 4)
+    return list((share >= config.open_share).any(axis=1))
+
+
+def _drop(dropped: list[DroppedRegion], c: _Candidate, reason: str) -> None:
+    p = c.shape.representative_point()
+    dropped.append(DroppedRegion(height=c.height, area=c.shape.area, centroid=(p.x, p.y), reason=reason))
+
+
+def _region(rid: str, c: _Candidate, clearance: float, is_top: bool) -> ExtractedRegion:
+    poly = shapely.geometry.polygon.orient(c.shape, 1.0)
+    ext = [(float(x), float(z)) for x, z in np.asarray(poly.exterior.coords)[:-1]]
+    holes = [[(float(x), float(z)) for x, z in np.asarray(r.coords)[:-1]] for r in poly.interiors]
+    return ExtractedRegion(id=rid, height=float(c.height), polygon=ext, holes=holes, area=float(poly.area),
+                           clearance=float(clearance), is_top=bool(is_top))

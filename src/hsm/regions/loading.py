@@ -1,0 +1,127 @@
+"""Robust mesh input for region extraction: load files, flatten scenes, repair.
+
+``load_mesh_file`` reads glb/gltf/obj/ply/stl (plus whatever else trimesh
+reads), applies every scene node transform, and returns one Y-up
+:class:`trimesh.Trimesh`. ``prepare_mesh`` makes a mesh safe to cluster:
+finite vertices, merged duplicates, no degenerate or repeated faces, and a
+consistent outward winding per connected part.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import trimesh
+
+from ..errors import InputError
+
+UpAxis = Literal["auto", "y", "z"]
+MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off", ".dae", ".3mf"}
+Y_UP_FORMATS = {".glb", ".gltf"}  # glTF mandates +Y up
+Z_TO_Y = np.array([[1.0, 0, 0, 0], [0, 0, 1.0, 0], [0, -1.0, 0, 0], [0, 0, 0, 1.0]])
+"""Rotation of -90° about +X taking a Z-up file to +Y up: (x, y, z) -> (x, z, -y)."""
+
+
+def load_mesh_file(path: str | Path, up: UpAxis = "auto") -> trimesh.Trimesh:
+    """Load a mesh file as one Y-up triangle mesh in the file's own units and origin.
+
+    Scenes are flattened with their node transforms. ``up="auto"`` trusts glTF
+    (Y-up by specification) and otherwise guesses Z-up from the geometry (see
+    :func:`guess_up_axis`); a Z-up mesh is turned Y-up by ``(x, y, z) -> (x, z, -y)``.
+    Raises :class:`InputError` with a one-line message for unreadable input.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"mesh file not found: {p}")
+    if p.suffix.lower() not in MESH_SUFFIXES:
+        raise InputError(f"unsupported mesh format {p.suffix or '(none)'!r}; use one of "
+                         f"{', '.join(sorted(MESH_SUFFIXES))}")
+    try:
+        loaded = trimesh.load(str(p), force="scene", process=False)
+    except Exception as e:  # noqa: BLE001 - any parser failure is bad input
+        raise InputError(f"cannot read mesh file {p.name}: {type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}"
+                         ) from None
+    mesh = as_trimesh(loaded)
+    if up == "auto":
+        up = "y" if p.suffix.lower() in Y_UP_FORMATS else guess_up_axis(mesh)
+    if up == "z":
+        mesh.apply_transform(Z_TO_Y)
+    return mesh
+
+
+def as_trimesh(obj: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
+    """One triangle mesh from a mesh or a scene (node transforms applied; points and paths skipped)."""
+    if isinstance(obj, trimesh.Trimesh):
+        return trimesh.Trimesh(vertices=np.asarray(obj.vertices, dtype=float), faces=np.asarray(obj.faces),
+                               process=False)
+    if not isinstance(obj, trimesh.Scene):
+        raise InputError(f"expected a triangle mesh or scene, got {type(obj).__name__}")
+    verts, faces, off = [], [], 0
+    for node in obj.graph.nodes_geometry:
+        transform, geom_name = obj.graph[node]
+        g = obj.geometry.get(geom_name)
+        if not isinstance(g, trimesh.Trimesh) or len(g.faces) == 0:
+            continue
+        v = trimesh.transform_points(np.asarray(g.vertices, dtype=float), transform)
+        verts.append(v)
+        faces.append(np.asarray(g.faces, dtype=np.int64) + off)
+        off += len(v)
+    if not faces:
+        raise InputError("the file holds no triangle geometry")
+    return trimesh.Trimesh(vertices=np.concatenate(verts), faces=np.concatenate(faces), process=False)
+
+
+def guess_up_axis(mesh: trimesh.Trimesh) -> Literal["y", "z"]:
+    """Guess whether a mesh of unknown convention is Y-up or Z-up.
+
+    Furniture stands on its lowest points: along the true up axis the bottom
+    1 % of the height holds contact points spread over a good part of the
+    footprint (feet, plinth). We score each candidate axis by the convex-hull
+    area of those bottom points relative to the footprint box and keep Y
+    unless Z is clearly better (25 % more).
+    """
+    v = np.asarray(mesh.vertices, dtype=float)
+    scores = {}
+    for axis, (a, b) in (("y", (0, 2)), ("z", (0, 1))):
+        k = 1 if axis == "y" else 2
+        lo, span = v[:, k].min(), np.ptp(v[:, k])
+        base = v[v[:, k] <= lo + 0.01 * max(span, 1e-9)][:, [a, b]]
+        foot = max(float(np.prod(np.ptp(v[:, [a, b]], axis=0))), 1e-12)
+        scores[axis] = _hull_area(base) / foot
+    return "z" if scores["z"] > 1.25 * scores["y"] + 1e-6 else "y"
+
+
+def _hull_area(pts: np.ndarray) -> float:
+    import shapely
+
+    if len(pts) < 3:
+        return 0.0
+    return float(shapely.MultiPoint(pts).convex_hull.area)
+
+
+def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
+    """A cleaned copy ready for clustering; raises :class:`InputError` if nothing usable is left.
+
+    Drops faces with non-finite vertices, merges duplicate vertices (so
+    neighbouring faces share edges), removes degenerate and repeated faces, and
+    makes the winding consistent and outward per connected part
+    (``trimesh.repair.fix_normals``), so flipped or mixed normals do not matter.
+    """
+    m = as_trimesh(mesh)
+    v, f = np.asarray(m.vertices, dtype=float), np.asarray(m.faces, dtype=np.int64)
+    if len(f) == 0:
+        raise InputError("mesh has no faces")
+    if f.min() < 0 or f.max() >= len(v):
+        raise InputError("mesh faces refer to missing vertices")
+    f = f[np.isfinite(v[f]).all(axis=(1, 2))]
+    m = trimesh.Trimesh(vertices=v, faces=f, process=False)
+    m.merge_vertices(merge_tex=True, merge_norm=True)
+    m.update_faces(m.nondegenerate_faces(height=1e-9))
+    m.update_faces(m.unique_faces())
+    m.remove_unreferenced_vertices()
+    if len(m.faces) == 0:
+        raise InputError("mesh has no non-degenerate faces")
+    trimesh.repair.fix_normals(m, multibody=True)
+    return m
