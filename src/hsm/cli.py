@@ -82,6 +82,51 @@ def plan(
         typer.echo(f"  #{r.subject} {r.relation} {'' if r.target is None else '#' + str(r.target)}")
 
 
+@app.command()
+def regions(
+    mesh_file: Path = typer.Argument(..., help="Furniture mesh: glb, gltf, obj, ply or stl."),
+    as_json: bool = typer.Option(False, "--json", help="Print exactly one JSON object with the regions."),
+    plot: Optional[Path] = typer.Option(None, "--plot", help="Write a PNG with each level and its regions."),
+    up: str = typer.Option("auto", "--up", help="Up axis of the file: auto, y or z (glTF is always y)."),
+) -> None:
+    """Extract the support regions of a furniture mesh (file frame, metres, +Y up)."""
+    from .regions.extract import extract_regions_report
+    from .regions.loading import load_mesh_file
+
+    try:
+        if up not in ("auto", "y", "z"):
+            raise HSMError(f"--up must be auto, y or z, got {up!r}")
+        if plot is not None and plot.suffix.lower() != ".png":
+            raise HSMError(f"--plot must name a .png file, got {plot}")
+        mesh = load_mesh_file(mesh_file, up=up)  # type: ignore[arg-type]
+        res = extract_regions_report(mesh)
+        if plot is not None:
+            from .regions.plot import plot_regions
+
+            plot_regions(mesh, res.regions, plot, res.dropped, title=mesh_file.name)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    if as_json:
+        typer.echo(json.dumps({"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
+                                            "holes": [[list(p) for p in h] for h in r.holes],
+                                            "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
+                                           for r in res.regions]}))
+        return
+    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates dropped "
+               f"({res.n_faces} faces, {res.n_clusters} clusters)")
+    for r in res.regions:
+        x = [p[0] for p in r.polygon]
+        z = [p[1] for p in r.polygon]
+        typer.echo(f"  {r.id}: y={r.height:.3f} m, {r.area:.3f} m², clearance {r.clearance:.3f} m"
+                   f"{' (top)' if r.is_top else ''}, x {min(x):.3f}..{max(x):.3f}, z {min(z):.3f}..{max(z):.3f}")
+    for d in res.dropped:
+        if d.area >= 0.005:
+            typer.echo(f"  dropped at y={d.height:.3f} m ({d.area:.3f} m²): {d.reason}")
+    if plot is not None:
+        typer.echo(f"wrote {plot}")
+
+
 def main() -> None:
     try:
         app()

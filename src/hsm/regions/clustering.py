@@ -13,6 +13,7 @@ is one cluster. Only the other (curved) components run the seed loop.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import Literal
 
@@ -307,7 +308,9 @@ def _xz_unit(v: np.ndarray) -> np.ndarray:
 def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[float, float, float], np.ndarray]:
     """Unconstrained minimum-volume OBB (trimesh); PCA box if the points are degenerate."""
     try:
-        to_origin, ext = trimesh.bounds.oriented_bounds(pts)
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            to_origin, ext = trimesh.bounds.oriented_bounds(pts)
         axes = np.linalg.inv(to_origin)[:3, :3].T  # rows: box axes in world
     except Exception:  # coplanar / collinear points: fall back to the principal axes
         c = pts - pts.mean(axis=0)

@@ -116,7 +116,8 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray) -> shapely.Geometry:
     result does not keep the summed area (overlaps), the general union is used.
     """
     xz = m.triangles[faces][:, :, [0, 2]]
-    a2 = np.abs(np.cross(xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]))
+    e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
+    a2 = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
     xz = xz[a2 > 1e-14]
     if len(xz) == 0:
         return shapely.Polygon()
@@ -197,15 +198,15 @@ def _keep_or_drop(poly: shapely.Polygon, h: float, top_y: float, config: RegionC
     opened = poly.buffer(-r, join_style="mitre").buffer(r, join_style="mitre") if r > 0 else poly
     opened = opened.intersection(poly) if not opened.is_empty else opened
     kept = 0.0
-    for part in _parts(opened):
+    parts = _parts(opened)
+    for part in parts:
         part = part.simplify(1e-5)
         if part.area < config.min_area:
             _note(dropped, part, h, f"too small ({part.area * 1e4:.0f} cm², minimum {config.min_area * 1e4:.0f} cm²)")
             continue
         kept += part.area
         out.append(_Candidate(h, part if part.is_valid else shapely.make_valid(part), top_y))
-    rest = poly.area - kept
-    if rest >= 1e-3 and kept == 0.0:
+    if not parts:
         _note(dropped, poly, h, f"narrower than {config.min_extent * 100:.0f} cm everywhere")
 
 
