@@ -116,7 +116,10 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     if f.min() < 0 or f.max() >= len(v):
         raise InputError("mesh faces refer to missing vertices")
     f = f[np.isfinite(v[f]).all(axis=(1, 2))]
-    m = trimesh.Trimesh(vertices=v, faces=f, process=False)
+    if len(f) == 0:
+        raise InputError("mesh has no faces with finite vertices")
+    used, f = np.unique(f, return_inverse=True)
+    m = trimesh.Trimesh(vertices=v[used], faces=f.reshape(-1, 3), process=False)
     m.merge_vertices(merge_tex=True, merge_norm=True)
     m.update_faces(m.nondegenerate_faces(height=1e-9))
     m.update_faces(m.unique_faces())
