@@ -62,10 +62,11 @@ class RegionConfig(BaseModel):
     clearance_quantile: float = Field(0.1, ge=0, le=1)
     """Region clearance = this quantile of the per-ray free heights under covering geometry."""
     top_cover_max: float = Field(0.3, ge=0, le=1)
-    """A region whose area is covered from above by at most this share is a top surface."""
+    """Covered from above on at most this share: a top surface; on at least ``1 -`` this: covered;
+    in between the surface is split into a covered part and an open top part."""
     drop_enclosed: bool = True
     """Drop surfaces boxed in on every side (inside closed cabinets and drawers)."""
-    open_share: float = Field(0.5, gt=0, le=1)
+    open_share: float = Field(0.25, gt=0, le=1)
     """A side is open if at least this share of horizontal rays towards it escape the mesh."""
     exact_fit_area: float = Field(0.005, ge=0)
     """Clusters at least this large (m²) get the exact OBB fit; smaller ones the batched one (ours, for speed)."""

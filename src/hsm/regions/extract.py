@@ -267,14 +267,17 @@ def _cut_dividers(m: trimesh.Trimesh, cands: list[_Candidate], verticals: list[C
     """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
     d = _dividers(m, verticals)
     out: list[_Candidate] = []
-    for cand in cands:
-        cuts = _cut_lines(cand, d, config)
+    todo = [(c, 0) for c in cands]
+    while todo:  # a piece is checked again: a divider may span 80 % of a piece but not of the whole
+        cand, depth = todo.pop(0)
+        cuts = _cut_lines(cand, d, config) if depth < 4 else []
         if not cuts:
             out.append(cand)
             continue
-        pieces = cand.shape.difference(shapely.union_all(cuts))
-        for poly in _parts(pieces):
-            _keep_or_drop(poly, cand.height, cand.top_y, config, dropped, out)
+        pieces: list[_Candidate] = []
+        for poly in _parts(cand.shape.difference(shapely.union_all(cuts))):
+            _keep_or_drop(poly, cand.height, cand.top_y, config, dropped, pieces)
+        todo += [(p, depth + 1) for p in pieces]
     return out
 
 
@@ -303,8 +306,8 @@ def _cut_lines(cand: _Candidate, d: _Dividers, config: RegionConfig) -> list[sha
 
 # --- clearance --------------------------------------------------------------
 
-def _samples(poly: shapely.Polygon, config: RegionConfig) -> np.ndarray:
-    """Grid points (x, z) inside ``poly``, at most about ``max_samples``."""
+def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, float]:
+    """Grid points (x, z) inside ``poly``, at most about ``max_samples``, and the grid step (metres)."""
     x0, z0, x1, z1 = poly.bounds
     step = max(config.sample_spacing, float(np.sqrt(poly.area / config.max_samples)))
     xs = np.arange(x0 + step / 2, x1, step)
@@ -315,7 +318,7 @@ def _samples(poly: shapely.Polygon, config: RegionConfig) -> np.ndarray:
     if len(pts) < 4:
         p = poly.representative_point()
         pts = np.vstack([pts.reshape(-1, 2), [[p.x, p.y]]])
-    return pts
+    return pts, step
 
 
 def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray) -> np.ndarray:
@@ -331,30 +334,40 @@ def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray) -> np
 
 def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig,
                 dropped: list[DroppedRegion]) -> list[tuple[_Candidate, float, bool]]:
-    """Per-region clearance from upward rays; drop low and enclosed surfaces."""
+    """Per-region clearance from upward rays; split half-covered surfaces; drop low and enclosed ones.
+
+    A surface whose area is covered from above by at most ``top_cover_max`` is
+    a top surface. One covered by at least ``1 - top_cover_max`` gets the
+    ``clearance_quantile`` of its free heights. In between (a desk or counter
+    with a hutch over part of it) it is split along the raster of covered rays
+    into a covered part and an open top part, each kept if big enough.
+    """
     if not cands:
         return []
-    pts = [_samples(c.shape, config) for c in cands]
+    grids = [_samples(c.shape, config) for c in cands]
     origins = np.concatenate([np.column_stack([p[:, 0], np.full(len(p), c.top_y + RAY_EPS), p[:, 1]])
-                              for p, c in zip(pts, cands)])
-    up = np.tile([0.0, 1.0, 0.0], (len(origins), 1))
-    dist = _first_hits(m, origins, up)
-    splits = np.cumsum([len(p) for p in pts])[:-1]
-    out = []
-    pending = []
-    for c, p, d in zip(cands, pts, np.split(dist, splits)):
+                              for (p, _), c in zip(grids, cands)])
+    dist = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
+    splits = np.cumsum([len(p) for p, _ in grids])[:-1]
+    out: list[tuple[_Candidate, float, bool]] = []
+    pending: list[tuple[_Candidate, np.ndarray, float]] = []
+    for c, (p, step), d in zip(cands, grids, np.split(dist, splits)):
         covered = np.isfinite(d)
-        if covered.mean() <= config.top_cover_max:
+        share = covered.mean()
+        if share <= config.top_cover_max:
             out.append((c, config.top_clearance, True))
-            continue
-        clr = float(np.quantile(d[covered], config.clearance_quantile)) + RAY_EPS + (c.top_y - c.height)
-        if clr < config.t_clear:
-            _drop(dropped, c, f"clearance {clr * 100:.1f} cm below {config.t_clear * 100:.0f} cm")
-            continue
-        pending.append((c, p, clr))
+        elif share >= 1.0 - config.top_cover_max:
+            _covered(c, p, d, config, dropped, pending)
+        else:
+            under, open_ = _split_by_cover(c, p[covered], step, config, dropped)
+            for part in under:
+                inside = shapely.contains_xy(part.shape, p[:, 0], p[:, 1]) & covered
+                if inside.sum() == 0:
+                    continue
+                _covered(part, p[inside], d[inside], config, dropped, pending)
+            out += [(part, config.top_clearance, True) for part in open_]
     if config.drop_enclosed and pending:
-        open_ = _open_sides(m, pending, config)
-        for (c, _, clr), ok in zip(pending, open_):
+        for (c, _, clr), ok in zip(pending, _open_sides(m, pending, config)):
             if ok:
                 out.append((c, clr, False))
             else:
@@ -364,13 +377,38 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
     return out
 
 
+def _covered(c: _Candidate, p: np.ndarray, d: np.ndarray, config: RegionConfig, dropped: list[DroppedRegion],
+             pending: list[tuple[_Candidate, np.ndarray, float]]) -> None:
+    """Clearance of a covered surface from its free heights ``d`` (metres); drop it when too low."""
+    clr = float(np.quantile(d[np.isfinite(d)], config.clearance_quantile)) + RAY_EPS + (c.top_y - c.height)
+    if clr < config.t_clear:
+        _drop(dropped, c, f"clearance {clr * 100:.1f} cm below {config.t_clear * 100:.0f} cm")
+    else:
+        pending.append((c, p, clr))
+
+
+def _split_by_cover(c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig,
+                    dropped: list[DroppedRegion]) -> tuple[list[_Candidate], list[_Candidate]]:
+    """Covered and open parts of a surface from the grid cells of its covered rays."""
+    h = step / 2
+    cells = shapely.box(covered_pts[:, 0] - h, covered_pts[:, 1] - h, covered_pts[:, 0] + h, covered_pts[:, 1] + h)
+    cover = shapely.coverage_union_all(cells)
+    under: list[_Candidate] = []
+    open_: list[_Candidate] = []
+    for g in _parts(c.shape.intersection(cover)):
+        _keep_or_drop(g, c.height, c.top_y, config, dropped, under)
+    for g in _parts(c.shape.difference(cover)):
+        _keep_or_drop(g, c.height, c.top_y, config, dropped, open_)
+    return under, open_
+
+
 def _open_sides(m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]],
                 config: RegionConfig) -> list[bool]:
     """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape."""
     dirs4 = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 0, 1.0], [0, 0, -1.0]])
     origins, dirs, owner = [], [], []
     for k, (c, p, clr) in enumerate(pending):
-        sel = p[np.linspace(0, len(p) - 1, min(len(p), 16)).astype(int)]
+        sel = p[::max(1, len(p) // 48)]
         y = c.top_y + min(clr / 2, 0.1)
         o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
         for j in range(4):

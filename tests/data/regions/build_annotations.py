@@ -78,12 +78,16 @@ SPEC = [
      "regions": [{"y": 0.054, "window": BIG, "clearance": 0.336},
                  {"y": 0.444, "window": BIG, "clearance": 0.282},
                  {"y": 0.780, "window": BIG, "clearance": "top"}]},
-    {"file": Q + "2019/Bookcase.glb", "kind": "bookcase: closed lower cabinet, open upper shelves",
+    {"file": Q + "2019/Bookcase.glb",
+     "kind": "bookcase: closed lower cabinet, open upper shelves (their back 9 cm is inside the back wall "
+             "at z = -0.046), crown with 13 cm corner blocks",
      "regions": [{"y": 1.004, "window": W(0.6, 0.25), "clearance": 0.245},
-                 {"y": 1.280, "window": W(0.6, 0.25), "clearance": 0.345},
-                 {"y": 1.656, "window": W(0.6, 0.25), "clearance": 0.345},
-                 {"y": 2.033, "window": W(0.6, 0.25), "clearance": 0.238},
-                 {"y": 2.389, "window": W(0.62, 0.25), "clearance": "top"}]},
+                 {"y": 1.280, "window": W(0.6, 0.25), "clip": [-9, 9, -0.046, 9], "clearance": 0.345},
+                 {"y": 1.656, "window": W(0.6, 0.25), "clip": [-9, 9, -0.046, 9], "clearance": 0.345},
+                 {"y": 2.033, "window": W(0.6, 0.25), "clip": [-9, 9, -0.046, 9], "clearance": 0.238},
+                 {"y": 2.389, "window": W(0.62, 0.25), "clearance": "top"}]
+                + [{"y": 2.481, "polygon": [[x0, z0], [x1, z0], [x1, z1], [x0, z1]], "clearance": "top"}
+                   for x0, x1 in ((-0.691, -0.558), (0.558, 0.691)) for z0, z1 in ((-0.249, -0.117), (0.117, 0.249))]},
     # --- hutch --------------------------------------------------------------
     {"file": P + "painted_wooden_cabinet_02_1k.gltf",
      "kind": "hutch: closed lower cabinet + drawer, counter 1.166 m, open upper shelves at the back",
@@ -143,6 +147,18 @@ SPEC = [
 ]
 
 
+MIN_AREA = 0.01  # m²: the rule's minimum area (README)
+
+
+def _parts(g) -> list[shapely.Polygon]:
+    return [p for p in getattr(g, "geoms", [g]) if isinstance(p, shapely.Polygon) and not p.is_empty]
+
+
+def _narrow(p: shapely.Polygon) -> bool:
+    """No 5 cm × 5 cm square fits anywhere in ``p``."""
+    return p.buffer(-0.025, join_style="mitre").is_empty
+
+
 def outline(mesh, y: float, window) -> list[shapely.Polygon]:
     n, c = mesh.face_normals, mesh.triangles_center
     x0, x1, z0, z1 = window
@@ -164,7 +180,13 @@ def main() -> None:
         regs = []
         for r in e["regions"]:
             polys = [shapely.Polygon(r["polygon"])] if "polygon" in r else outline(mesh, r["y"], r["window"])
+            if "clip" in r:
+                x0, x1, z0, z1 = r["clip"]
+                polys = [q for p in polys for q in _parts(p.intersection(shapely.box(x0, z0, x1, z1)))]
             for p in polys:
+                if p.area < MIN_AREA or _narrow(p):
+                    print(f"  rule drop: {e['file']} y={r['y']} area {p.area:.4f} m2")
+                    continue
                 p = shapely.geometry.polygon.orient(p, 1.0)
                 regs.append({"height": r["y"], "polygon": [[round(x, 4), round(z, 4)] for x, z in p.exterior.coords[:-1]],
                              "holes": [[[round(x, 4), round(z, 4)] for x, z in h.coords[:-1]] for h in p.interiors],
