@@ -1,0 +1,92 @@
+"""``hsm regions`` CLI and the hand-annotated external set (skipped without ../shared)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import trimesh
+from typer.testing import CliRunner
+
+from hsm.cli import app
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO / ".." / "shared"
+ANN = REPO / "tests" / "data" / "regions" / "annotations.json"
+
+
+def _shelf(tmp_path: Path) -> Path:
+    parts = [trimesh.creation.box(extents=(0.8, 0.02, 0.4)) for _ in range(3)]
+    for k, p in enumerate(parts):
+        p.apply_translation([1.0, 0.01 + 0.4 * k, 0.0])
+    sides = [trimesh.creation.box(extents=(0.02, 0.82, 0.4)) for _ in range(2)]
+    sides[0].apply_translation([1.0 - 0.41, 0.41, 0])
+    sides[1].apply_translation([1.0 + 0.41, 0.41, 0])
+    path = tmp_path / "shelf.glb"
+    trimesh.Scene(trimesh.util.concatenate(parts + sides)).export(path)
+    return path
+
+
+def test_cli_json_is_one_object_in_file_frame(tmp_path):
+    r = CliRunner().invoke(app, ["regions", str(_shelf(tmp_path)), "--json"])
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert list(data) == ["regions"]
+    regs = data["regions"]
+    assert [round(x["height"], 3) for x in regs] == [0.02, 0.42, 0.82]
+    for x in regs:
+        assert {"id", "height", "polygon", "clearance", "is_top", "area"} <= set(x)
+        xs = [p[0] for p in x["polygon"]]
+        assert min(xs) >= 0.58 - 1e-6 and max(xs) <= 1.42 + 1e-6  # not re-centred (x in 0.58..1.42)
+    assert [x["is_top"] for x in regs] == [False, False, True]
+    assert regs[0]["clearance"] == pytest.approx(0.38, abs=2e-3)
+
+
+def test_cli_plot_and_text(tmp_path):
+    png = tmp_path / "out" / "regions.png"
+    r = CliRunner().invoke(app, ["regions", str(_shelf(tmp_path)), "--plot", str(png)])
+    assert r.exit_code == 0, r.output
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "3 regions" in r.stdout
+
+
+@pytest.mark.parametrize("args", [["nope.glb"], ["{shelf}", "--up", "x"], ["{shelf}", "--plot", "a.jpg"]])
+def test_cli_errors_are_one_line_exit_2(tmp_path, args):
+    shelf = str(_shelf(tmp_path))
+    r = CliRunner().invoke(app, ["regions"] + [a.format(shelf=shelf) for a in args])
+    assert r.exit_code == 2
+    err = r.stderr if hasattr(r, "stderr") else r.output
+    assert err.strip().startswith("error:") and len(err.strip().splitlines()) == 1
+
+
+def test_annotations_file_is_well_formed():
+    data = json.loads(ANN.read_text())
+    objs = data["objects"]
+    assert len(objs) >= 20
+    kinds = " ".join(o["kind"] for o in objs)
+    for word in ("hutch", "TV stand", "stretcher", "stool", "doors", "shelves"):
+        assert word in kinds
+    for o in objs:
+        for r in o["regions"]:
+            assert len(r["polygon"]) >= 3 and r["clearance"] >= 0.05 and isinstance(r["is_top"], bool)
+
+
+@pytest.mark.skipif(not (SHARED / "assets_external").is_dir(), reason="../shared/assets_external not available")
+def test_external_set_meets_targets():
+    from hsm.regions import extract_support_regions, load_mesh_file
+    from hsm.regions.metrics import aggregate, score_object
+
+    class G:
+        def __init__(self, r):
+            self.height, self.polygon, self.holes = r["height"], r["polygon"], r.get("holes", [])
+            self.clearance, self.is_top = r["clearance"], r["is_top"]
+
+    scores = []
+    for o in json.loads(ANN.read_text())["objects"]:
+        p = SHARED / "assets_external" / o["file"]
+        if p.is_file():
+            scores.append(score_object(extract_support_regions(load_mesh_file(p)), [G(r) for r in o["regions"]]))
+    assert len(scores) >= 20
+    a = aggregate(scores)
+    assert a.mean_iou >= 0.85 and a.f1 >= 0.85
