@@ -115,21 +115,24 @@ def speed(reps: int) -> None:
         while len(m.faces) < 10_000:
             m = m.subdivide()
         meshes.append((f"procedural {cat} (subdivided)", m))
-    print("\n### speed (ms per mesh, median of %d runs)\n" % reps)
-    print("| mesh | faces | median ms | min ms |")
-    print("|---|---|---|---|")
-    meds = []
+    print("\n### speed (ms per mesh, median of %d runs; CPU = process time of all threads)\n" % reps)
+    print("| mesh | faces | median wall ms | min wall ms | median CPU ms |")
+    print("|---|---|---|---|---|")
+    meds, cpus = [], []
     for name, m in meshes:
         extract_support_regions(m)  # warm caches / imports
-        ts = []
+        ts, cs = [], []
         for _ in range(reps):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             extract_support_regions(m)
             ts.append((time.perf_counter() - t) * 1000)
+            cs.append((time.process_time() - c) * 1000)
         meds.append(statistics.median(ts) * 10_000 / len(m.faces))
-        print(f"| {name} | {len(m.faces)} | {statistics.median(ts):.1f} | {min(ts):.1f} |")
+        cpus.append(statistics.median(cs) * 10_000 / len(m.faces))
+        print(f"| {name} | {len(m.faces)} | {statistics.median(ts):.1f} | {min(ts):.1f} | {statistics.median(cs):.1f} |")
     if meds:
-        print(f"\nmedian over meshes, normalised to 10k faces: {statistics.median(meds):.1f} ms")
+        print(f"\nmedian over meshes, normalised to 10k faces: wall {statistics.median(meds):.1f} ms, "
+              f"CPU {statistics.median(cpus):.1f} ms (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
 
 
 def main() -> int:

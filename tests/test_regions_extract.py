@@ -336,3 +336,27 @@ def test_procedural_library_shelves_match_analytic_regions():
         s = score_object(extract_support_regions(a.mesh), a.regions)
         assert s.hits == s.n_true == s.n_pred
         assert s.iou > 0.9
+
+
+def test_orient_outward_fixes_random_flips_per_part():
+    from hsm.regions.loading import orient_outward
+
+    a = trimesh.creation.icosphere(subdivisions=2)
+    b = trimesh.creation.icosphere(subdivisions=1)
+    b.apply_translation([3, 0, 0])
+    m = trimesh.util.concatenate([a, b])
+    f = m.faces.copy()
+    flip = np.random.default_rng(4).random(len(f)) < 0.5
+    f[flip] = f[flip][:, ::-1]
+    bad = trimesh.Trimesh(m.vertices, f, process=False)
+    bad.invert()
+    orient_outward(bad)
+    centres = np.where(bad.triangles_center[:, :1] > 1.5, [3, 0, 0], [0, 0, 0])
+    assert (np.einsum("ij,ij->i", bad.face_normals, bad.triangles_center - centres) > 0).all()
+
+
+def test_to_support_region_fits_the_scene_model():
+    r = extract_support_regions(shelf_unit(levels=1))[0]
+    s = r.to_support_region("bookshelf_0")
+    assert s.kind == "surface" and s.owner_id == "bookshelf_0" and s.id == "bookshelf_0/s0"
+    assert (s.height, s.clearance, s.is_top, s.area) == (r.height, r.clearance, r.is_top, r.area)

@@ -13,7 +13,6 @@ is one cluster. Only the other (curved) components run the seed loop.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from typing import Literal
 
@@ -193,7 +192,7 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
         (np.abs(mean_n[:, 1]) >= 0.8) | (np.abs(mean_n[:, 1]) <= 0.3)) & ~agree
     for c in np.flatnonzero(exact):
         faces = order[bounds[c]:bounds[c + 1]]
-        normal[c], dims[c] = _fit_plane(np.unique(tri[faces].reshape(-1, 3), axis=0), mean_n[c], config)
+        normal[c], dims[c] = _fit_plane(mesh.vertices[np.unique(mesh.faces[faces])], mean_n[c], config)
     normal *= np.where(np.einsum("ij,ij->i", normal, mean_n) < 0, -1.0, 1.0)[:, None]
     planar = dims[:, 0] <= config.r_plane * dims[:, 1] + 1e-12
     ny = normal[:, 1]
@@ -306,20 +305,39 @@ def _xz_unit(v: np.ndarray) -> np.ndarray:
 
 
 def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[float, float, float], np.ndarray]:
-    """Unconstrained minimum-volume OBB (trimesh); PCA box if the points are degenerate."""
-    try:
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
-            warnings.simplefilter("ignore")
-            to_origin, ext = trimesh.bounds.oriented_bounds(pts)
-        axes = np.linalg.inv(to_origin)[:3, :3].T  # rows: box axes in world
-    except Exception:  # coplanar / collinear points: fall back to the principal axes
-        c = pts - pts.mean(axis=0)
-        _, _, vh = np.linalg.svd(c, full_matrices=False)
-        axes = vh
-        ext = np.ptp(c @ vh.T, axis=0)
-        if len(axes) < 3:
-            return 0.0, (0.0, 0.0, float(ext.max(initial=0.0))), mean_normal
-    i = np.argsort(ext)
-    dims = (float(ext[i[0]]), float(ext[i[1]]), float(ext[i[2]]))
-    return dims[0] * dims[1] * dims[2], dims, axes[i[0]] / np.linalg.norm(axes[i[0]])
+    """Unconstrained OBB of a surface cluster: sorted sides (metres), volume and normal.
 
+    The minimum-volume box of a plane-like point set has its thin side along
+    (nearly) the plane normal. We try the principal (least-variance) axis and
+    the area-weighted mean normal as that side, take the minimum-area rectangle
+    of the points projected on the plane across it, and keep the smaller box.
+    This is an upper bound of the exact minimum-volume box that is within a few
+    per cent of it on surfaces, at a fraction of the cost of the exhaustive
+    hull search (``trimesh.bounds.oriented_bounds``).
+    """
+    c = pts - pts.mean(axis=0)
+    _, _, vh = np.linalg.svd(c, full_matrices=False)
+    best = None
+    for n in (vh[-1] if len(vh) == 3 else mean_normal, mean_normal):
+        n = n / max(np.linalg.norm(n), 1e-300)
+        a = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
+        a /= np.linalg.norm(a)
+        b = np.cross(n, a)
+        thick = float(np.ptp(c @ n))
+        r = shapely.MultiPoint(np.column_stack([c @ a, c @ b])).minimum_rotated_rectangle
+        if isinstance(r, shapely.Polygon):
+            q = np.asarray(r.exterior.coords)
+            s1, s2 = float(np.linalg.norm(q[1] - q[0])), float(np.linalg.norm(q[2] - q[1]))
+        else:
+            s1, s2 = float(r.length), 0.0
+        vol = thick * s1 * s2
+        if best is None or vol < best[0]:
+            best = (vol, tuple(sorted((thick, s1, s2))), n)
+    vol, dims, n = best
+    return vol, dims, n if dims[0] == float(np.ptp(c @ n)) else _thin_axis(c, n, dims)
+
+
+def _thin_axis(c: np.ndarray, n: np.ndarray, dims) -> np.ndarray:
+    """When the plane normal is not the thinnest side (a strip), fall back to the principal axis."""
+    _, _, vh = np.linalg.svd(c, full_matrices=False)
+    return vh[-1] if len(vh) == 3 else n

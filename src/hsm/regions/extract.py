@@ -27,6 +27,7 @@ import shapely
 import trimesh
 from pydantic import BaseModel, ConfigDict
 
+from ..scene import SupportRegion
 from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
 from .config import RegionConfig
 from .loading import prepare_mesh
@@ -57,6 +58,12 @@ class ExtractedRegion(BaseModel):
 
     def shape(self) -> shapely.Polygon:
         return shapely.Polygon(self.polygon, self.holes)
+
+    def to_support_region(self, owner_id: str) -> SupportRegion:
+        """This region as a scene :class:`~hsm.scene.SupportRegion` (``kind="surface"``, asset frame)."""
+        return SupportRegion(id=f"{owner_id}/{self.id}", kind="surface", owner_id=owner_id, height=self.height,
+                             polygon=self.polygon, holes=self.holes, clearance=self.clearance, is_top=self.is_top,
+                             area=self.area)
 
 
 class DroppedRegion(BaseModel):
@@ -109,7 +116,7 @@ def extract_regions_report(mesh: trimesh.Trimesh | trimesh.Scene,
 
 # --- surfaces ---------------------------------------------------------------
 
-def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray) -> shapely.Geometry:
+def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) -> shapely.Geometry:
     """Union of the XZ projections of ``faces``.
 
     A planar cluster's triangles form a coverage, whose union is cheap; if the
@@ -122,7 +129,11 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray) -> shapely.Geometry:
     if len(xz) == 0:
         return shapely.Polygon()
     polys = shapely.polygons(xz)
+    if len(polys) == 1:
+        return polys[0]
     total = float(a2[a2 > 1e-14].sum()) / 2
+    if not coverage:
+        return shapely.make_valid(shapely.union_all(polys))
     try:
         u = shapely.coverage_union_all(polys)
         if u.is_valid and abs(u.area - total) <= 1e-9 + 1e-6 * total:
@@ -154,10 +165,10 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
                                              reason=f"too small ({area * 1e4:.0f} cm², minimum "
                                                     f"{config.min_area * 1e4:.0f} cm²)"))
             continue
-        shape = _close(_tri_shapes(m, np.concatenate([c.faces for c in lv])), config.seam_gap)
+        shape = _level_shape(m, lv, config)
         resting = [d.faces for d in downs if h - config.contact_tol <= d.height <= top_y + config.contact_tol]
         if resting:
-            shape = shape.difference(_tri_shapes(m, np.concatenate(resting)))
+            shape = shape.difference(shapely.union_all([_tri_shapes(m, f) for f in resting]))
         for poly in _parts(shape):
             _keep_or_drop(poly, h, top_y, config, dropped, out)
     return out
@@ -179,6 +190,18 @@ def _parts(g: shapely.Geometry) -> list[shapely.Polygon]:
     return [p for p in parts if not p.is_empty and p.area > 0]
 
 
+def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], config: RegionConfig) -> shapely.Geometry:
+    """Union of a level's clusters in XZ; seams closed when several clusters meet."""
+    if len(lv) == 1:
+        return _tri_shapes(m, lv[0].faces)
+    faces = [c.faces for c in lv]
+    if sum(len(f) for f in faces) <= 64:  # few triangles: one plain union is cheapest
+        u = _tri_shapes(m, np.concatenate(faces), coverage=False)
+    else:
+        u = shapely.union_all([_tri_shapes(m, f) for f in faces])
+    return _close(u, config.seam_gap)
+
+
 def _close(g: shapely.Geometry, gap: float) -> shapely.Geometry:
     """Morphological closing: fill gaps and notches narrower than ``gap`` (metres)."""
     if gap <= 0 or g.is_empty:
@@ -195,10 +218,14 @@ def _keep_or_drop(poly: shapely.Polygon, h: float, top_y: float, config: RegionC
     rectangles exact (mitred joins).
     """
     r = config.min_extent / 2
-    opened = poly.buffer(-r, join_style="mitre").buffer(r, join_style="mitre") if r > 0 else poly
-    opened = opened.intersection(poly) if not opened.is_empty else opened
+    rect = poly.minimum_rotated_rectangle
+    if len(poly.interiors) == 0 and poly.area >= (1 - 1e-9) * rect.area:  # a rectangle: opening is a no-op
+        parts = [poly] if _extents(poly)[0] >= config.min_extent else []
+    else:
+        opened = poly.buffer(-r, join_style="mitre").buffer(r, join_style="mitre") if r > 0 else poly
+        opened = opened.intersection(poly) if not opened.is_empty else opened
+        parts = _parts(opened)
     kept = 0.0
-    parts = _parts(opened)
     for part in parts:
         part = part.simplify(1e-5)
         if part.area < config.min_area:

@@ -14,6 +14,8 @@ from typing import Literal
 
 import numpy as np
 import trimesh
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
 from ..errors import InputError
 
@@ -107,7 +109,7 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     Drops faces with non-finite vertices, merges duplicate vertices (so
     neighbouring faces share edges), removes degenerate and repeated faces, and
     makes the winding consistent and outward per connected part
-    (``trimesh.repair.fix_normals``), so flipped or mixed normals do not matter.
+    (:func:`orient_outward`), so flipped or mixed normals do not matter.
     """
     m = as_trimesh(mesh)
     v, f = np.asarray(m.vertices, dtype=float), np.asarray(m.faces, dtype=np.int64)
@@ -126,5 +128,52 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     m.remove_unreferenced_vertices()
     if len(m.faces) == 0:
         raise InputError("mesh has no non-degenerate faces")
-    trimesh.repair.fix_normals(m, multibody=True)
+    orient_outward(m)
     return m
+
+
+def orient_outward(m: trimesh.Trimesh) -> None:
+    """Make the winding consistent and outward on every connected part (in place, vectorised).
+
+    Consistency is a two-colouring: faces ``a`` and ``b`` sharing an edge must
+    run it in opposite directions. On the doubled graph whose nodes are
+    (face, flipped?) the edge links equal states when the pair agrees and
+    opposite states when it does not; the component of (root, unflipped)
+    then tells every face of the part whether to flip. A part whose signed
+    volume (about its own centroid) is negative is turned inside out.
+    Non-orientable parts keep the states reached from their root.
+    """
+    f = m.faces.copy()
+    n = len(f)
+    adj, edges = m.face_adjacency, m.face_adjacency_edges
+    if len(adj):
+        agree = _runs(f[adj[:, 0]], edges) != _runs(f[adj[:, 1]], edges)
+        a, b = adj[:, 0], adj[:, 1]
+        src = np.concatenate([a, a + n, a, a + n])
+        dst = np.concatenate([b, b + n, b + n, b])
+        keep = np.concatenate([agree, agree, ~agree, ~agree])
+        lab2 = connected_components(coo_matrix((np.ones(keep.sum()), (src[keep], dst[keep])), shape=(2 * n, 2 * n)),
+                                    directed=False)[1]
+        part = connected_components(coo_matrix((np.ones(len(a)), (a, b)), shape=(n, n)), directed=False)[1]
+    else:
+        lab2 = np.arange(2 * n)
+        part = np.arange(n)
+    root = np.full(part.max() + 1, n)
+    np.minimum.at(root, part, np.arange(n))
+    flip = (lab2[np.arange(n) + n] == lab2[root[part]]) & (lab2[np.arange(n)] != lab2[root[part]])
+    f[flip] = f[flip][:, ::-1]
+    tri = m.vertices[f]
+    centre = np.stack([np.bincount(part, weights=tri[:, :, j].mean(axis=1)) for j in range(3)], axis=1)
+    centre /= np.bincount(part)[:, None]
+    t = tri - centre[part][:, None, :]
+    vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])))
+    inv = vol[part] < 0
+    f[inv] = f[inv][:, ::-1]
+    m.faces = f
+
+
+def _runs(faces: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """Whether each face (row) runs its shared edge ``(u, v)`` from u to v."""
+    u, v = edges[:, 0:1], edges[:, 1:2]
+    nxt = np.roll(faces, -1, axis=1)
+    return ((faces == u) & (nxt == v)).any(axis=1)
