@@ -250,10 +250,10 @@ def _batched_fit(pts: np.ndarray, starts: np.ndarray, count: np.ndarray, mean_n:
 
 
 def _class_code(normal: np.ndarray, dims: np.ndarray, config: RegionConfig) -> np.ndarray:
-    """0 not planar, 1 horizontal, 2 vertical, 3 other (sign of the normal ignored)."""
+    """0 other (not planar, or tilted), 1 horizontal, 2 vertical (sign of the normal ignored)."""
     planar = dims[:, 0] <= config.r_plane * dims[:, 1] + 1e-12
     ny = np.abs(normal[:, 1])
-    return np.where(~planar, 0, np.where(ny >= config.t_hzn, 1, np.where(ny < config.t_vert, 2, 3)))
+    return np.where(~planar, 0, np.where(ny >= config.t_hzn, 1, np.where(ny < config.t_vert, 2, 0)))
 
 
 def _triangle_dims(t: np.ndarray) -> np.ndarray:
@@ -318,11 +318,9 @@ def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[fl
     c = pts - pts.mean(axis=0)
     _, _, vh = np.linalg.svd(c, full_matrices=False)
     best = None
-    for n in (vh[-1] if len(vh) == 3 else mean_normal, mean_normal):
-        n = n / max(np.linalg.norm(n), 1e-300)
-        a = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
-        a /= np.linalg.norm(a)
-        b = np.cross(n, a)
+    bases = [(vh[2], vh[0], vh[1])] if len(vh) == 3 else []
+    bases.append(_basis(mean_normal / max(np.linalg.norm(mean_normal), 1e-300)))
+    for n, a, b in bases:
         thick = float(np.ptp(c @ n))
         r = shapely.MultiPoint(np.column_stack([c @ a, c @ b])).minimum_rotated_rectangle
         if isinstance(r, shapely.Polygon):
@@ -334,10 +332,15 @@ def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[fl
         if best is None or vol < best[0]:
             best = (vol, tuple(sorted((thick, s1, s2))), n)
     vol, dims, n = best
-    return vol, dims, n if dims[0] == float(np.ptp(c @ n)) else _thin_axis(c, n, dims)
+    if dims[0] != float(np.ptp(c @ n)) and len(vh) == 3:  # a strip: the plane normal is not the thin side
+        n = vh[-1]
+    return vol, dims, n
 
 
-def _thin_axis(c: np.ndarray, n: np.ndarray, dims) -> np.ndarray:
-    """When the plane normal is not the thinnest side (a strip), fall back to the principal axis."""
-    _, _, vh = np.linalg.svd(c, full_matrices=False)
-    return vh[-1] if len(vh) == 3 else n
+def _basis(n: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``n`` and two unit vectors completing an orthonormal basis."""
+    h = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    a = h - (h @ n) * n
+    a /= np.linalg.norm(a)
+    b = np.array([n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]])
+    return n, a, b
