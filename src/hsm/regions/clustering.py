@@ -73,7 +73,12 @@ def _split_curved(labels: np.ndarray, faces: np.ndarray, normals: np.ndarray, ar
     comp[faces] = _components(n, edges)[faces]
     todo = np.zeros(n, dtype=bool)
     todo[faces] = True
+    rounds = 0
     while todo.any():
+        rounds += 1
+        if rounds > 8:  # a long tail of seeds in a few big curved parts: finish face by face
+            _seed_loop(labels, todo, normals, areas, edges, t_norm, next_label)
+            return
         idx = np.flatnonzero(todo)
         order = idx[np.lexsort((idx, -areas[idx], comp[idx]))]
         first = np.ones(len(order), dtype=bool)
@@ -94,6 +99,38 @@ def _split_curved(labels: np.ndarray, faces: np.ndarray, normals: np.ndarray, ar
         labels[grab] = new[seed_part[reach[grab]]]
         next_label += len(seeds)
         todo &= ~grab
+
+
+def _seed_loop(labels: np.ndarray, todo: np.ndarray, normals: np.ndarray, areas: np.ndarray, edges: np.ndarray,
+               t_norm: float, next_label: int) -> None:
+    """Algorithm 1's seed loop, one seed at a time, on the faces still ``todo`` (in place)."""
+    from scipy.sparse import csr_matrix
+
+    n = len(labels)
+    e = edges[todo[edges[:, 0]] & todo[edges[:, 1]]]
+    g = csr_matrix((np.ones(2 * len(e), dtype=np.int8), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
+                   shape=(n, n))
+    indptr, indices = g.indptr.tolist(), g.indices.tolist()
+    idx = np.flatnonzero(todo)
+    free = todo.tolist()
+    nrm = normals.tolist()
+    for seed in idx[np.lexsort((idx, -areas[idx]))].tolist():
+        if not free[seed]:
+            continue
+        sx, sy, sz = nrm[seed]
+        free[seed] = False
+        labels[seed] = next_label
+        stack = [seed]
+        while stack:
+            f = stack.pop()
+            for h in indices[indptr[f]:indptr[f + 1]]:
+                if free[h]:
+                    nx, ny, nz = nrm[h]
+                    if nx * sx + ny * sy + nz * sz >= t_norm:
+                        free[h] = False
+                        labels[h] = next_label
+                        stack.append(h)
+        next_label += 1
 
 
 def _relabel_by_seed_area(labels: np.ndarray, areas: np.ndarray) -> np.ndarray:

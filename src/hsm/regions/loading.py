@@ -158,8 +158,10 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     else:
         lab2 = np.arange(2 * n)
         part = np.arange(n)
-    root = np.full(part.max() + 1, n)
-    np.minimum.at(root, part, np.arange(n))
+    order = np.argsort(part, kind="stable")
+    first = np.r_[0, np.flatnonzero(np.diff(part[order])) + 1]
+    root = np.empty(part.max() + 1, dtype=np.int64)
+    root[part[order[first]]] = order[first]  # lowest face index of each part
     flip = (lab2[np.arange(n) + n] == lab2[root[part]]) & (lab2[np.arange(n)] != lab2[root[part]])
     f[flip] = f[flip][:, ::-1]
     tri = m.vertices[f]
