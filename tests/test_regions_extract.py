@@ -360,3 +360,26 @@ def test_to_support_region_fits_the_scene_model():
     s = r.to_support_region("bookshelf_0")
     assert s.kind == "surface" and s.owner_id == "bookshelf_0" and s.id == "bookshelf_0/s0"
     assert (s.height, s.clearance, s.is_top, s.area) == (r.height, r.clearance, r.is_top, r.area)
+
+
+def _table():
+    return trimesh.util.concatenate([box((0.8, 0.05, 0.4), (0, 0.725, 0))] +
+                                    [box((0.04, 0.7, 0.04), (x, 0.35, z)) for x in (-0.35, 0.35) for z in (-0.15, 0.15)])
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".ply"])
+def test_y_up_files_are_not_turned(tmp_path, suffix):
+    p = tmp_path / f"table{suffix}"
+    _table().export(p)
+    assert _sig(extract_support_regions(load_mesh_file(p))) == _sig(extract_support_regions(_table()))
+
+
+def test_scene_with_many_geometries():
+    sc = trimesh.Scene()
+    for k in range(60):  # 60 small boards in a grid, each its own geometry and node
+        b = box((0.2, 0.02, 0.2), (0, 0, 0))
+        sc.add_geometry(b, node_name=f"n{k}", geom_name=f"g{k}",
+                        transform=trimesh.transformations.translation_matrix([0.3 * (k % 10), 0.5 + 0.3 * (k // 10), 0]))
+    regs = extract_support_regions(sc)
+    assert len(regs) == 60
+    assert sorted({round(r.height, 3) for r in regs}) == [round(0.51 + 0.3 * i, 3) for i in range(6)]
