@@ -383,3 +383,9 @@ def test_scene_with_many_geometries():
     regs = extract_support_regions(sc)
     assert len(regs) == 60
     assert sorted({round(r.height, 3) for r in regs}) == [round(0.51 + 0.3 * i, 3) for i in range(6)]
+
+
+def test_thin_glass_shelf_keeps_its_top():
+    glass = box((0.6, 0.003, 0.3), (0, 0.5, 0))  # 3 mm thick: its own underside is not "resting" on it
+    regs = extract_support_regions(glass)
+    assert len(regs) == 1 and regs[0].area == pytest.approx(0.18)

@@ -166,7 +166,8 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
                                                     f"{config.min_area * 1e4:.0f} cm²)"))
             continue
         shape = _level_shape(m, lv, config)
-        resting = [d.faces for d in downs if h - config.contact_tol <= d.height <= top_y + config.contact_tol]
+        # undersides from 1 mm below (coplanar contact; not the board's own underside) to contact_tol above
+        resting = [d.faces for d in downs if h - 1e-3 <= d.height <= top_y + config.contact_tol]
         if resting:
             shape = shape.difference(shapely.union_all([_tri_shapes(m, f) for f in resting]))
         for poly in _parts(shape):
