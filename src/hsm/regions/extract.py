@@ -150,7 +150,7 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
     downs = clusters.of("down")
     levels: list[list[Cluster]] = []
     for c in ups:
-        if levels and c.height - levels[-1][-1].height <= config.level_tol:
+        if levels and c.height - levels[-1][0].height <= config.level_tol:  # no chaining of small steps
             levels[-1].append(c)
         else:
             levels.append([c])
