@@ -64,11 +64,13 @@ def procedural_cases(seeds: int):
             yield f"{name}#{s}", a.mesh, [_R(r.height, r.polygon, r.clearance, r.is_top) for r in a.regions]
 
 
-def external_cases():
+def external_cases(heldout: bool | None = None):
     if not ANNOTATIONS.is_file() or not SHARED.is_dir():
         return
     data = json.loads(ANNOTATIONS.read_text())
     for obj in data["objects"]:
+        if heldout is not None and bool(obj.get("heldout")) != heldout:
+            continue
         path = SHARED / "assets_external" / obj["file"]
         if not path.is_file():
             continue
@@ -156,7 +158,9 @@ def main() -> int:
         print(f"\nhas_surface categories whose generator declares no region: {', '.join(empty) or 'none'}")
         rows_b, _ = score(external_cases(), a.verbose)
         if rows_b["ours"]:
-            print_table("(b) hand-annotated external assets", rows_b)
+            print_table("(b) hand-annotated external assets (all)", rows_b)
+            print_table("(b1) held-out part: annotated before the extractor was run on them",
+                        score(external_cases(heldout=True), a.verbose)[0])
         else:
             print("\n(b) skipped: annotations or ../shared/assets_external not found")
     if a.only != "accuracy":

@@ -144,6 +144,21 @@ SPEC = [
     {"file": K + "benchCushionLow.glb", "kind": "cushioned bench with an H stretcher (8 cm bars)",
      "regions": [{"y": 0.14, "window": BIG, "clearance": 0.14},
                  {"y": 0.40, "window": BIG, "clearance": "top"}]},
+    # --- held out: annotated from the listing before the extractor was ever run on them ---
+    {"file": K + "bench.glb", "heldout": True, "kind": "bench with backrest and an 8 cm stretcher",
+     "regions": [{"y": 0.14, "window": BIG, "clearance": 0.24},
+                 {"y": 0.48, "window": BIG, "clearance": "top"},
+                 {"y": 0.94, "window": BIG, "clearance": "top"}]},
+    {"file": K + "kitchenCabinetUpper.glb", "heldout": True, "kind": "wall cabinet with a door",
+     "regions": [{"y": 0.78, "window": BIG, "clearance": "top"}]},
+    {"file": K + "bathroomCabinet.glb", "heldout": True, "kind": "bathroom wall cabinet with a door",
+     "regions": [{"y": 0.78, "window": BIG, "clearance": "top"}]},
+    {"file": K + "cabinetBedDrawerTable.glb", "heldout": True, "kind": "nightstand with a drawer",
+     "regions": [{"y": 0.526, "window": BIG, "clearance": "top"}]},
+    {"file": Q + "2017/Table.glb", "heldout": True, "kind": "table with an apron",
+     "regions": [{"y": 0.623, "window": BIG, "clearance": "top"}]},
+    {"file": Q + "2019/Desk.glb", "heldout": True, "kind": "desk with two drawer pedestals",
+     "regions": [{"y": 0.689, "window": BIG, "clearance": "top"}]},
 ]
 
 
@@ -192,7 +207,7 @@ def main() -> None:
                              "holes": [[[round(x, 4), round(z, 4)] for x, z in h.coords[:-1]] for h in p.interiors],
                              "clearance": 0.5 if r["clearance"] == "top" else r["clearance"],
                              "is_top": r["clearance"] == "top", "area": round(p.area, 5)})
-        objects.append({"file": e["file"], "kind": e["kind"], "regions": regs})
+        objects.append({"file": e["file"], "kind": e["kind"], "heldout": bool(e.get("heldout")), "regions": regs})
         print(f"{e['file']:60s} {len(regs)} regions")
     out = {"rule": "see README.md in this folder", "objects": objects}
     (HERE / "annotations.json").write_text(json.dumps(out, indent=1) + "\n")
