@@ -159,6 +159,13 @@ SPEC = [
      "regions": [{"y": 0.623, "window": BIG, "clearance": "top"}]},
     {"file": Q + "2019/Desk.glb", "heldout": True, "kind": "desk with two drawer pedestals",
      "regions": [{"y": 0.689, "window": BIG, "clearance": "top"}]},
+    {"file": K + "kitchenBar.glb", "heldout": True, "kind": "kitchen bar counter",
+     "regions": [{"y": 0.84, "window": BIG, "clearance": "top"}]},
+    {"file": Q + "2017/Closet2.glb", "heldout": True, "kind": "chest of drawers, top inside a 2.4 cm rim",
+     "regions": [{"y": 0.945, "window": BIG, "clearance": "top"}]},
+    {"file": Q + "2019/ShortCloset.glb", "heldout": True,
+     "kind": "wardrobe: drawers, closed doors, top inside a 3 cm crown",
+     "regions": [{"y": 1.580, "window": BIG, "clearance": "top"}]},
 ]
 
 
