@@ -154,10 +154,10 @@ def orient_outward(m: trimesh.Trimesh) -> None:
         keep = np.concatenate([agree, agree, ~agree, ~agree])
         lab2 = connected_components(coo_matrix((np.ones(keep.sum()), (src[keep], dst[keep])), shape=(2 * n, 2 * n)),
                                     directed=False)[1]
-        part = connected_components(coo_matrix((np.ones(len(a)), (a, b)), shape=(n, n)), directed=False)[1]
     else:
         lab2 = np.arange(2 * n)
-        part = np.arange(n)
+    # every face of a part has the same pair {comp(f, 0), comp(f, 1)}: its smaller label names the part
+    part = np.unique(np.minimum(lab2[:n], lab2[n:]), return_inverse=True)[1]
     order = np.argsort(part, kind="stable")
     first = np.r_[0, np.flatnonzero(np.diff(part[order])) + 1]
     root = np.empty(part.max() + 1, dtype=np.int64)
