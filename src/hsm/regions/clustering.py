@@ -214,7 +214,7 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
     tot_area = np.bincount(labels, weights=areas, minlength=k)
     mean_n = np.stack([np.bincount(labels, weights=areas * normals[:, j], minlength=k) for j in range(3)], axis=1)
     mean_n /= np.maximum(np.linalg.norm(mean_n, axis=1, keepdims=True), 1e-300)
-    cy = tri[:, :, 1].mean(axis=1)
+    cy = (tri[:, 0, 1] + tri[:, 1, 1] + tri[:, 2, 1]) / 3.0
     height = np.bincount(labels, weights=areas * cy, minlength=k) / np.maximum(tot_area, 1e-300)
     starts = bounds[:-1]
     ymin = np.minimum.reduceat(tri[order, :, 1].min(axis=1), starts) if k else np.zeros(0)

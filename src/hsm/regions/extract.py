@@ -204,8 +204,12 @@ def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], config: RegionConfig) ->
 
 
 def _close(g: shapely.Geometry, gap: float) -> shapely.Geometry:
-    """Morphological closing: fill gaps and notches narrower than ``gap`` (metres)."""
-    if gap <= 0 or g.is_empty:
+    """Morphological closing: fill gaps, slits and notches narrower than ``gap`` (metres).
+
+    A single polygon without holes has no gap between pieces to close; its
+    notches are left (they are real, or removed later by the size opening).
+    """
+    if gap <= 0 or g.is_empty or (isinstance(g, shapely.Polygon) and not g.interiors):
         return g
     return g.buffer(gap / 2, join_style="mitre").buffer(-gap / 2, join_style="mitre")
 

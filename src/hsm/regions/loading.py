@@ -165,7 +165,8 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     flip = (lab2[np.arange(n) + n] == lab2[root[part]]) & (lab2[np.arange(n)] != lab2[root[part]])
     f[flip] = f[flip][:, ::-1]
     tri = m.vertices[f]
-    centre = np.stack([np.bincount(part, weights=tri[:, :, j].mean(axis=1)) for j in range(3)], axis=1)
+    fc = (tri[:, 0] + tri[:, 1] + tri[:, 2]) / 3.0
+    centre = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
     centre /= np.bincount(part)[:, None]
     t = tri - centre[part][:, None, :]
     vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])))
