@@ -120,7 +120,7 @@ def speed(reps: int) -> None:
     print("\n### speed (ms per mesh, median of %d runs; CPU = process time of all threads)\n" % reps)
     print("| mesh | faces | median wall ms | min wall ms | median CPU ms |")
     print("|---|---|---|---|---|")
-    meds, cpus = [], []
+    meds, cpus, mins = [], [], []
     for name, m in meshes:
         extract_support_regions(m)  # warm caches / imports
         ts, cs = [], []
@@ -131,10 +131,12 @@ def speed(reps: int) -> None:
             cs.append((time.process_time() - c) * 1000)
         meds.append(statistics.median(ts) * 10_000 / len(m.faces))
         cpus.append(statistics.median(cs) * 10_000 / len(m.faces))
+        mins.append(min(ts) * 10_000 / len(m.faces))
         print(f"| {name} | {len(m.faces)} | {statistics.median(ts):.1f} | {min(ts):.1f} | {statistics.median(cs):.1f} |")
     if meds:
         print(f"\nmedian over meshes, normalised to 10k faces: wall {statistics.median(meds):.1f} ms, "
-              f"CPU {statistics.median(cpus):.1f} ms (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
+              f"CPU {statistics.median(cpus):.1f} ms, best-of-runs wall {statistics.median(mins):.1f} ms "
+              f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
 
 
 def main() -> int:
