@@ -120,9 +120,11 @@ def regions(
         z = [p[1] for p in r.polygon]
         typer.echo(f"  {r.id}: y={r.height:.3f} m, {r.area:.3f} m², clearance {r.clearance:.3f} m"
                    f"{' (top)' if r.is_top else ''}, x {min(x):.3f}..{max(x):.3f}, z {min(z):.3f}..{max(z):.3f}")
-    for d in res.dropped:
-        if d.area >= 0.005:
-            typer.echo(f"  dropped at y={d.height:.3f} m ({d.area:.3f} m²): {d.reason}")
+    big = [d for d in res.dropped if d.area >= 0.005]
+    for d in big:
+        typer.echo(f"  dropped at y={d.height:.3f} m ({d.area:.3f} m²): {d.reason}")
+    if len(big) < len(res.dropped):
+        typer.echo(f"  ({len(res.dropped) - len(big)} dropped candidates under 50 cm² not listed)")
     if plot is not None:
         typer.echo(f"wrote {plot}")
 
