@@ -13,9 +13,18 @@ Steps, all in the mesh's own frame (metres, +Y up):
    extent along their own direction cut it into compartments (both axes, any yaw).
 5. Clearance per region from the geometry above it: upward rays on a grid
    over the region; a region mostly open to the sky is a top surface and gets
-   ``top_clearance``; otherwise clearance is a low quantile of the free heights.
-6. Surfaces too small, too low, or boxed in on every side (inside closed
-   cabinets) are dropped, each with its reason.
+   ``top_clearance``; a mostly covered one gets a low quantile of the free
+   heights; a half-covered one (a counter under a hutch) is split in two.
+6. Surfaces too small (narrower than ``min_extent`` anywhere, or under
+   ``min_area``), too low, or boxed in on every side (inside closed cabinets
+   and drawers) are dropped, each with its reason (slivers under 1 cm² are
+   not listed).
+
+Deviation from the paper, for speed: the unconstrained OBB of a cluster is
+the better of two minimum-area-rectangle boxes (principal axis, mean normal),
+and is only fitted for clusters of at least ``exact_fit_area`` where a batched
+upright-versus-principal-axes fit could change the class (see
+:mod:`hsm.regions.clustering`).
 """
 
 from __future__ import annotations
