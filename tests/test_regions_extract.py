@@ -389,3 +389,11 @@ def test_thin_glass_shelf_keeps_its_top():
     glass = box((0.6, 0.003, 0.3), (0, 0.5, 0))  # 3 mm thick: its own underside is not "resting" on it
     regs = extract_support_regions(glass)
     assert len(regs) == 1 and regs[0].area == pytest.approx(0.18)
+
+
+def test_single_sided_board_facing_down_is_turned_up():
+    quad = trimesh.Trimesh([[-0.3, 0.6, -0.2], [0.3, 0.6, -0.2], [0.3, 0.6, 0.2], [-0.3, 0.6, 0.2]],
+                           [[0, 1, 2], [0, 2, 3]], process=False)  # normals +Y
+    quad.invert()  # now facing down, as some exporters leave single-sided planes
+    regs = extract_support_regions(quad)
+    assert [(round(r.height, 3), round(r.area, 3), r.is_top) for r in regs] == [(0.6, 0.24, True)]

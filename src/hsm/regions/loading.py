@@ -140,7 +140,8 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     (face, flipped?) the edge links equal states when the pair agrees and
     opposite states when it does not; the component of (root, unflipped)
     then tells every face of the part whether to flip. A part whose signed
-    volume (about its own centroid) is negative is turned inside out.
+    volume (about its own centroid) is negative is turned inside out; a sheet
+    without volume (a single-sided board) is turned to face upwards.
     Non-orientable parts keep the states reached from their root.
     """
     f = m.faces.copy()
@@ -169,8 +170,13 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     centre = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
     centre /= np.bincount(part)[:, None]
     t = tri - centre[part][:, None, :]
+    cr = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])  # 2 × area × normal, after the flips
     vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])))
-    inv = vol[part] < 0
+    area = np.bincount(part, weights=np.linalg.norm(cr, axis=1)) / 2
+    up = np.bincount(part, weights=cr[:, 1]) / 2
+    # a sheet (no enclosed volume: a single-sided board) has no outside; face it upwards
+    sheet = np.abs(vol) / 6 <= 1e-6 * area ** 1.5
+    inv = np.where(sheet, up < 0, vol < 0)[part]
     f[inv] = f[inv][:, ::-1]
     m.faces = f
 
