@@ -90,3 +90,22 @@ def test_external_set_meets_targets():
     assert len(scores) >= 20
     a = aggregate(scores)
     assert a.mean_iou >= 0.85 and a.f1 >= 0.85
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (SHARED / "assets_external").is_dir(), reason="../shared/assets_external not available")
+def test_every_external_asset_extracts_without_crash():
+    """All 181 glb/gltf files: regions or a clean InputError, never another exception (run: pytest -m slow)."""
+    from hsm.errors import InputError
+    from hsm.regions import extract_regions_report, load_mesh_file
+
+    files = sorted((SHARED / "assets_external").rglob("*.gl[bt]*"))
+    files = [f for f in files if f.suffix in (".glb", ".gltf")]
+    assert len(files) > 100
+    for f in files:
+        try:
+            res = extract_regions_report(load_mesh_file(f))
+        except InputError:
+            continue
+        for r in res.regions:
+            assert r.area > 0 and r.clearance >= 0.05 and len(r.polygon) >= 3
