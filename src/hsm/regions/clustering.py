@@ -219,9 +219,15 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
     starts = bounds[:-1]
     ymin = np.minimum.reduceat(tri[order, :, 1].min(axis=1), starts) if k else np.zeros(0)
     ymax = np.maximum.reduceat(tri[order, :, 1].max(axis=1), starts) if k else np.zeros(0)
-    normal, dims, agree = _batched_fit(tri[order].reshape(-1, 3), 3 * starts, count, mean_n, config)
     single = count == 1
-    if single.any():
+    normal, dims, agree = np.zeros((k, 3)), np.zeros((k, 3)), np.ones(k, dtype=bool)
+    multi = np.flatnonzero(~single)
+    if len(multi):  # batched fit of the clusters with several faces only
+        sel = order[~single[labels[order]]]
+        sub_starts = np.r_[0, np.cumsum(count[multi])[:-1]]
+        normal[multi], dims[multi], agree[multi] = _batched_fit(tri[sel].reshape(-1, 3), 3 * sub_starts,
+                                                                count[multi], mean_n[multi], config)
+    if single.any():  # a triangle is its own plane
         f = order[bounds[:-1][single]]
         normal[single] = normals[f]
         dims[single] = _triangle_dims(tri[f])
