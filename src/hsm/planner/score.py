@@ -1,0 +1,120 @@
+"""Scorer for planner decompositions against annotated prompts (``dev_scenes.jsonl``).
+
+Each annotated scene lists ``counts`` ``[op, n, category]``, ``attributes`` ``[op, n, category, attr]``,
+``object_relations`` ``[op, n, relation, subject, target(, target2)]`` and ``arch_relations``
+``[op, n, relation, subject(, window|door)]`` with ``op`` in ``eq``/``ge``. A category is matched
+by exact name first, then by shared category (synonym) through :func:`hsm.categories.lookup`, and
+only when neither finds anything by a narrower category whose parent chain reaches it ("swivel
+chair" is an office chair is a chair). Relation names outside the plan vocabulary are mapped to
+the nearest one (``across_from`` -> ``face_to``, ``inside_of`` -> ``on_top``); ``next_to`` is
+symmetric, and the two targets of ``middle_of`` are unordered.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .. import categories as cats
+from .schema import RequirementPlan
+
+RELATION_ALIASES = {"across_from": "face_to", "inside_of": "on_top", "on": "on_top", "facing": "face_to"}
+SYMMETRIC = frozenset({"next_to"})
+
+
+def _norm(s: str) -> str:
+    return cats.normalize(s).replace(" ", "").replace("-", "")
+
+
+def _chain(name: str) -> set[str]:
+    c, _ = cats.lookup(name)
+    out: set[str] = set()
+    while c is not None and c.name not in out:
+        out.add(c.name)
+        c = cats._BY_NAME.get(c.parent) if c.parent else None
+    return out
+
+
+def match_objects(plan: RequirementPlan, category: str) -> list[int]:
+    """Ids of plan objects that are ``category`` (exact name, then synonym, then narrower category)."""
+    exact = [o.id for o in plan.objects if _norm(o.name) == _norm(category)]
+    if exact:
+        return exact
+    want, _ = cats.lookup(category)
+    if want is not None:
+        same = [o.id for o in plan.objects if (cats.lookup(o.name)[0] or object()) == want]
+        if same:
+            return same
+        return [o.id for o in plan.objects if want.name in _chain(o.name)]
+    return []
+
+
+def _ok(op: str, got: int, n: int) -> bool:
+    return got == n if op == "eq" else got >= n
+
+
+@dataclass
+class SceneScore:
+    id: str
+    counts: list[tuple[str, bool]] = field(default_factory=list)
+    relations: list[tuple[str, bool]] = field(default_factory=list)
+    attributes: list[tuple[str, bool]] = field(default_factory=list)
+    room_type: bool = False
+
+
+def score_scene(plan: RequirementPlan, ann: dict) -> SceneScore:
+    s = SceneScore(id=ann.get("id", "?"), room_type=plan.room_type == ann.get("room_type"))
+    amounts = {o.id: o.amount for o in plan.objects}
+    for op, n, cat in ann.get("counts", []):
+        got = sum(amounts[i] for i in match_objects(plan, cat))
+        s.counts.append((f"{cat} {op} {n} (got {got})", _ok(op, got, int(n))))
+    for op, n, cat, attr in ann.get("attributes", []):
+        ids = match_objects(plan, cat)
+        have = {_norm(a) for i in ids for a in plan.by_id(i).attributes}
+        s.attributes.append((f"{cat} {attr}", _norm(attr) in have or _norm(attr).rstrip("d") in have
+                             or _norm(attr) + "d" in have))
+    for rel in ann.get("object_relations", []) + ann.get("arch_relations", []):
+        s.relations.append((" ".join(map(str, rel[2:])), relation_present(plan, rel)))
+    return s
+
+
+def relation_present(plan: RequirementPlan, rel: list) -> bool:
+    name, subj, targets = rel[2], rel[3], list(rel[4:])
+    name = RELATION_ALIASES.get(name, name)
+    if targets and targets[0] in ("window", "door") and name in ("next_to", "face_to"):
+        name, targets = f"next_to_{targets[0]}", []
+    subs = set(match_objects(plan, subj))
+    tsets = [set(match_objects(plan, t)) for t in targets]
+    for r in plan.relations:
+        if r.relation != name:
+            continue
+        if not targets:
+            if r.subject in subs:
+                return True
+            continue
+        got = [x for x in (r.target, r.extra_target) if x is not None]
+        pairs = [(r.subject, got)]
+        if name in SYMMETRIC and r.target is not None:
+            pairs.append((r.target, [r.subject]))
+        for s_, g in pairs:
+            if s_ not in subs or len(g) < len(tsets):
+                continue
+            if len(tsets) == 1 and g[0] in tsets[0]:
+                return True
+            if len(tsets) == 2 and ((g[0] in tsets[0] and g[1] in tsets[1]) or (g[1] in tsets[0] and g[0] in tsets[1])):
+                return True
+    return False
+
+
+def load_annotations(path: str | Path) -> list[dict]:
+    return [json.loads(line) for line in Path(path).read_text(encoding="utf-8").splitlines() if line.strip()]
+
+
+def summarize(scores: list[SceneScore]) -> dict[str, float]:
+    def frac(key: str) -> float:
+        items = [ok for s in scores for (_, ok) in getattr(s, key)]
+        return sum(items) / len(items) if items else 1.0
+
+    return {"counts": frac("counts"), "relations": frac("relations"), "attributes": frac("attributes"),
+            "room_type": sum(s.room_type for s in scores) / max(1, len(scores))}
