@@ -62,7 +62,7 @@ def _noun_table() -> dict[str, Noun]:
 
 
 PSEUDO = {"place setting": "setting", "table setting": "setting", "setting": "setting", "seat": "seat",
-          "place": "seat", "person": "seat", "guest": "seat", "side": "side"}
+          "place": "seat", "person": "seat", "guest": "seat"}
 """Group nouns that govern an ``each ...`` list without being objects themselves."""
 
 
@@ -344,7 +344,8 @@ _REV_END = re.compile(rf"(?:^|\s)(?:each\s+|that\s+|which\s+|and\s+)?({_alt(_REV
 _PRON = re.compile(rf"(?:^|\s)({_alt(_OBJ_PHRASES)})\s+(it|them|each other|one another|both)\b")
 _BARE = re.compile(r"(?:^|\s)(on top|on (?:each|either|both|the other|one) (?:long |short |\w+ )?sides?"
                    r"|at (?:each|either|both) ends?|on it|on them|around|in front|behind|beside|nearby|"
-                   r"on the (?:left|right)(?: side)?|to the (?:left|right))(?=\s*(?:$|[,.;]|and\b|with\b))")
+                   r"on the (?:left|right)(?: side)?|to the (?:left|right))"
+                   r"(?=\s*(?:$|[,.;]|and\b|with\b|sits?\b|stands?\b|is\b|are\b|rests?\b|placed\b))")
 _WALL = re.compile(r"\b(?:against|along|flush with|on|onto|across|up on|lining)\s+(?:the\s+|a\s+|one\s+|each\s+|another\s+|an\s+)?"
                    r"(?:opposite\s+|far\s+|back\s+|side\s+|long\s+|short\s+|left\s+|right\s+|other\s+|same\s+|"
                    r"main\s+|accent\s+|north\s+|south\s+|east\s+|west\s+|adjacent\s+|entire\s+)?walls?\b"
@@ -434,7 +435,8 @@ class _Parser:
                 if m.is_target and not m.location and head is not None and head != i and rel in ("_with", "on_top"):
                     gov = head
                 if self.mentions[gov].noun is None or (m.kind == "small" and self.mentions[gov].kind != "small"
-                                                       and m.gov is not None and rel == "_with"):
+                                                       and m.gov is not None and rel == "_with") \
+                        or (m.kind == "wall" and m.gov is not None and rel == "_with"):
                     gov = m.gov if m.gov is not None else gov
                 items = self._list_from(idx, j + 1, toks)
                 each = bool(re.search(r"\beach\b", link)) or m.each or m.pseudo != ""
@@ -516,6 +518,10 @@ class _Parser:
 
     def _group_amount(self, gov: int) -> int:
         g = self.mentions[gov]
+        if g.each and not g.explicit_count and g.noun is not None:
+            ref = [m for m in self.mentions[:gov] if m.noun is not None and m.name == g.name]
+            if ref:
+                return ref[0].amount * ref[0].multiplier
         if g.pseudo == "seat":
             seats = [m for m in self.mentions if m.noun and m.noun.name in lx.SEATING and m.kind == "floor"]
             return max(1, sum(m.amount * m.multiplier for m in seats if not m.definite)) if seats else 1
@@ -603,8 +609,9 @@ class _Parser:
     def _room_relations(self, i: int, link: str, prev: int | None, toks: list[str]) -> None:
         m = self.mentions[i]
         subj = i
+        wall_dep = m.kind == "wall" and re.search(r"\b(?:against|along|flush with)\s+(?:\w+\s+){0,2}walls?\b", link)
         if m.kind == "small" or (m.gov is not None and self.mentions[m.gov].noun is not None
-                                 and self.mentions[m.gov].kind != "small" and m.kind != "wall"):
+                                 and self.mentions[m.gov].kind != "small" and (m.kind != "wall" or wall_dep)):
             subj = m.gov if m.gov is not None else i
         elif m.is_target:
             src = [r.subject for r in self.rels if r.target == i and r.relation not in ("on_top",)]
@@ -679,6 +686,7 @@ class _Parser:
             by_name.setdefault(m.name, rid)
             by_name.setdefault(name, rid)
         self._parents(objs)
+        objs = _split_synonyms(objs)
         rels = self._relations(objs)
         return RequirementPlan(room_type=room_type, objects=objs, relations=rels)
 
@@ -800,6 +808,26 @@ def _refers_to(m: Mention, objs: list[ObjectRequirement], ms: list[Mention]) -> 
         if m.name in chain or (words and cats.singular(words[-1]) == head):
             return o.id
     return None
+
+
+def _split_synonyms(objs: list[ObjectRequirement]) -> list[ObjectRequirement]:
+    """Objects of one category named by different nouns ("a vanity with two sinks") keep the text's nouns."""
+    heads: dict[str, set[str]] = {}
+    for o in objs:
+        words = o.description.split()
+        if words:
+            heads.setdefault(o.name, set()).add(cats.singular(words[-1]))
+    out = []
+    for o in objs:
+        words = o.description.split()
+        if len(heads.get(o.name, ())) > 1 and words:
+            head = cats.singular(words[-1])
+            if head != o.name.replace("_", " ") and head.isalpha() and head not in lx.STRUCTURE_NOUNS \
+                    and cats.lookup(head)[0] is not None and cats.lookup(head)[0].name == o.name \
+                    and not any(p.name == head for p in objs):
+                o = o.model_copy(update={"name": head})
+        out.append(o)
+    return out
 
 
 def _has_surface(name: str) -> bool:
