@@ -154,6 +154,84 @@ def find_mentions(tokens: list[str]) -> list[Mention]:
             m.start = out[-1].start
             out.pop()
         out.append(m)
+    out.extend(_unknown_nouns(tokens, out))
+    out.sort(key=lambda m: m.start)
+    return out
+
+
+_UNKNOWN_DIMS = {"floor": (0.6, 0.8, 0.6), "small": (0.15, 0.15, 0.15), "wall": (0.6, 0.5, 0.05),
+                 "ceiling": (0.4, 0.3, 0.4)}
+_NON_NOUN = frozenset({"bright", "simple", "spacious", "open", "cozy", "modern", "few", "lot", "very", "quite",
+                       "same", "other", "such", "more", "most", "much", "little", "well", "perfect", "nice",
+                       "great", "good", "new", "old", "clean", "tidy", "warm", "cool", "calm", "quiet", "busy",
+                       "functional", "comfortable", "relaxing", "inviting", "dedicated", "separate", "shared",
+                       "main", "second", "first", "third", "last", "next", "whole", "entire", "total", "number",
+                       "variety", "mix", "total", "plenty", "couple", "pair", "focus", "touch", "sense", "tone",
+                       "centerpiece", "center", "centre", "middle", "lots", "spot", "range", "host", "theme",
+                       "x", "long", "wide", "tall", "high", "deep", "meter", "meters", "metre", "metres", "cm", "m",
+                       "size", "shape", "height", "width", "depth", "length", "distance", "gap", "clearance"})
+
+
+_ING_NOUNS = frozenset({"painting", "building", "ring", "swing", "string", "king", "wing", "sling", "ceiling",
+                        "railing", "clothing", "bedding", "seating", "lighting", "bed", "shed", "sled"})
+
+
+def _unknown_nouns(tokens: list[str], known: list[Mention]) -> list[Mention]:
+    """Noun phrases after a determiner or number that no vocabulary knows ("a harp", "a metronome").
+
+    Their support level is guessed from the words after them; the asset layer then substitutes or reports.
+    """
+    covered = [False] * len(tokens)
+    for m in known:
+        for k in range(m.start, m.end):
+            covered[k] = True
+    room_words = {w for _, keys in lx.ROOM_TYPES for k in keys for w in k.split()}
+    out = []
+    i = 0
+    while i < len(tokens):
+        w = tokens[i]
+        if not (w in ("a", "an", "another", "some", "two", "three", "four", "five", "six", "several")
+                or re.fullmatch(r"\d+", w)) or covered[i]:
+            i += 1
+            continue
+        j = i + 1
+        if j + 1 < len(tokens) and tokens[j] in lx.COLLECTIVES and tokens[j + 1] == "of":
+            j += 2
+            if j < len(tokens) and _number(tokens[j]) is not None:
+                j += 1
+            i = j - 1
+        while j < len(tokens) and not covered[j] and tokens[j] not in _PUNCT and tokens[j] not in _BREAK_WORDS \
+                and tokens[j] not in DETERMINERS and _number(tokens[j]) is None and j - i <= 4:
+            if j > i + 1 and tokens[j].endswith(("ing", "ed")) and tokens[j] not in _ING_NOUNS:
+                break
+            j += 1
+        if j == i + 1 or (j < len(tokens) and covered[j]):
+            i = j
+            continue
+        words = tokens[i + 1:j]
+        head = words[-1]
+        if (head in lx.STRUCTURE_NOUNS or cats.singular(head) in lx.STRUCTURE_NOUNS or head in lx.ATTRIBUTE_WORDS
+                or head in _NON_NOUN or head in room_words or cats.singular(head) in room_words
+                or head in lx.COLLECTIVES or not head.isalpha() or len(head) < 3 or head.endswith(("ly", "ing", "ed"))
+                or any(w in room_words for w in words) or head in lx.FEATURE_NOUNS):
+            i = j
+            continue
+        nouns = [x for x in words if x not in lx.ATTRIBUTE_WORDS]
+        name = "_".join(cats.singular(x) for x in nouns) if nouns else cats.singular(head)
+        after = " ".join(tokens[j:j + 8])
+        before = " ".join(tokens[max(0, i - 3):i])
+        kind = "floor"
+        if re.search(r"\b(from the ceiling|on the ceiling|ceiling-mounted)\b", after.split(",")[0]):
+            kind = "ceiling"
+        elif re.search(r"\b(on the wall|on a wall|mounted|hung on|hanging on)\b", after.split(",")[0]):
+            kind = "wall"
+        elif re.search(r"\b(on it|on them|on top|on (?:the|a|an|each|its) (?!floor|wall|ceiling))", after.split(",")[0]) \
+                or re.search(r"\b(holding|filled with|topped with|full of|stocked with)\b", before):
+            kind = "small"
+        noun = Noun(name, kind, _UNKNOWN_DIMS[kind], False, False)
+        plural = cats.singular(head) != head
+        out.append(Mention(i + 1, j, noun, words, plural))
+        i = j
     return out
 
 
@@ -661,6 +739,9 @@ class _Parser:
             if m.noun is None:
                 continue
             existing = by_name.get(m.name)
+            if existing is not None and m.definite and m.attrs:
+                same = [o.id for o in objs if o.name == objs[existing].name and set(m.attrs) <= set(o.attributes)]
+                existing = same[-1] if same else existing
             if existing is None and (m.definite or m.each or m.is_target) and not m.explicit_count:
                 existing = _refers_to(m, objs, ms)
             if existing is not None and (m.definite or m.each) and not m.explicit_count:
@@ -848,7 +929,12 @@ def room_type_of(text: str) -> str:
                 cand = (mt.start(), -len(k), name)
                 if best is None or cand < best:
                     best = cand
-    return best[2] if best else lx.DEFAULT_ROOM_TYPE
+    if best:
+        return best[2]
+    other = re.search(r"\s([a-z]+(?:'s)?) (room|area|studio|space)\s", t)
+    if other and other.group(1) not in ("a", "an", "the", "this", "large", "small", "big", "open"):
+        return f"{other.group(1)} {other.group(2)}"
+    return lx.DEFAULT_ROOM_TYPE
 
 
 def parse(text: str, room_type: str | None = None) -> RequirementPlan:

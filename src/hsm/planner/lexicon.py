@@ -51,7 +51,7 @@ STYLE_WORDS = ("modern", "vintage", "rustic", "minimalist", "cozy", "industrial"
                "matching", "comfortable", "comfy", "sturdy", "stylish", "ergonomic", "cute")
 TYPE_WORDS = ("single", "double", "queen", "king", "twin", "bunk", "queen-size", "king-size", "queen-sized",
               "king-sized", "full-size", "three-seat", "two-seat", "3-seat", "2-seat", "three-seater", "two-seater",
-              "sectional", "picture", "folded", "hardcover", "paperback")
+              "sectional", "picture", "folded", "hardcover", "paperback", "grand", "upright", "baby")
 ATTRIBUTE_WORDS = frozenset(SIZE_WORDS + SHAPE_WORDS + MATERIAL_WORDS + COLOUR_WORDS + STYLE_WORDS + TYPE_WORDS)
 
 COMPOUND_SUFFIXES = ("shaped", "seat", "seater", "size", "sized", "level", "tier", "tiered", "door", "drawer",
