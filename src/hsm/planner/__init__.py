@@ -1,6 +1,6 @@
 """Planner: text -> typed plan. The seat of the VLM, with an offline rule planner by default."""
 
-from .base import Planner, get_planner
+from .base import BACKENDS, Planner, get_planner
 from .schema import ObjectRequirement, Relation, RequirementPlan
 
-__all__ = ["Planner", "get_planner", "ObjectRequirement", "Relation", "RequirementPlan"]
+__all__ = ["BACKENDS", "Planner", "get_planner", "ObjectRequirement", "Relation", "RequirementPlan"]

@@ -1,8 +1,10 @@
-"""Offline rule planner: answers the planner's typed requests from English text.
+"""Offline rule planner (the default): answers every typed planner request without a model.
 
-This first version is a keyword planner: it finds category mentions (with
-synonyms and plurals), their counts and a few attributes and relations, and
-proposes a rectangular room that fits the furniture.
+Text understanding lives in :mod:`hsm.planner.grammar`; this module adds the rule answers of the
+other steps: room sizing, motif grouping and hierarchy by relation phrases ("chairs around a round
+table" -> ``surround``, "a stack of books" -> ``stack``, "nightstands on each side of the bed" ->
+``bed_setup``), motif call arguments, wall-aligned layout of motifs with functional zones and facing
+relations, room-type priors for extra objects, and small-object hosts, distribution and placement.
 """
 
 from __future__ import annotations
@@ -10,141 +12,396 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
+
 from .. import categories as cats
-from ..room import Room, rectangle_room
-from .schema import ObjectRequirement, Relation, RequirementPlan
-
-NUMBER_WORDS = {
-    "a": 1, "an": 1, "one": 1, "single": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
-    "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "pair": 2, "couple": 2,
-    "few": 3, "several": 4, "some": 3, "many": 6, "dozen": 12, "both": 2, "multiple": 3,
-}
-
-ROOM_TYPES = (
-    ("living room", ("living room", "lounge", "family room", "sitting room")),
-    ("bedroom", ("bedroom", "guest room", "master room", "dorm")),
-    ("kids room", ("kid's room", "kids room", "kids' room", "child's room", "children's room", "nursery",
-                   "playroom", "play room")),
-    ("dining room", ("dining room", "dining area")),
-    ("kitchen", ("kitchen",)),
-    ("bathroom", ("bathroom", "restroom", "washroom", "toilet room")),
-    ("office", ("office", "study", "workspace", "study room")),
-    ("gaming room", ("gaming room", "game room", "games room")),
-    ("basement", ("basement", "gym", "home gym")),
-    ("den", ("den", "library", "reading room")),
+from ..room import Room
+from . import lexicon as lx
+from .grammar import parse, room_type_of
+from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
+from .schema import (
+    Arrangement, DecomposedObject, DescribeRoomRequest, ExtraObjects, ExtraObjectsRequest, FunctionalZone,
+    HostChoice, MotifBox, MotifCall, MotifCallRequest, MotifGrouping, MotifGroupingRequest, MotifHierarchy,
+    MotifHierarchyRequest, MotifNodeSpec, MotifObject, MotifPlacement, MotifValidation, MotifValidationRequest,
+    ObjectRef, ObjectRequirement, PlacementRequest, PlacementResponse, RequirementPlan, RoomBoundaryRequest,
+    RoomDescription, RoomProposal, RoomTypeRequest, RoomTypeResponse, SmallDistribution, SmallDistributionRequest,
+    SmallHosts, SmallHostsRequest, SmallPlacement, SmallPlacementRequest, SmallPlacementResponse, SurfaceAssignment,
 )
 
-ATTRIBUTE_WORDS = (
-    "small", "large", "big", "tall", "short", "low", "high", "long", "wide", "narrow", "round", "square",
-    "rectangular", "oval", "circular", "l-shaped", "wooden", "wood", "metal", "glass", "leather", "fabric",
-    "velvet", "marble", "plastic", "wicker", "white", "black", "grey", "gray", "brown", "red", "blue", "green",
-    "yellow", "beige", "pink", "purple", "orange", "modern", "vintage", "rustic", "minimalist", "cozy",
-    "single", "double", "queen", "king", "three-seat", "two-seat", "3-seat", "2-seat", "open", "empty",
-)
-
-_TOKEN = re.compile(r"[a-z0-9]+(?:[-'][a-z0-9]+)*")
+WALL_MOTIFS = {"row": "wall_horizontal_row", "grid": "wall_grid", "wall_vertical_column": "wall_vertical_column"}
+_PAIR_MOTIF = {"surround": "surround", "side_of": "on_each_side", "face_to": "face_to_face",
+               "in_front_of": "in_front_of", "behind": "in_front_of", "next_to": "next_to", "left_of": "left_of",
+               "right_of": "left_of", "on_top": "on_top", "middle_of": "next_to", "under": "on_top"}
+_GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {"under"}
 
 
-def _room_type(text: str) -> str:
-    t = text.lower()
-    for name, keys in ROOM_TYPES:
-        if any(re.search(rf"\b{re.escape(k)}\b", t) for k in keys):
-            return name
-    return "living room"
-
-
-def _find_mentions(tokens: list[str]) -> list[tuple[int, int, cats.Category]]:
-    """Non-overlapping category mentions ``(start, end, category)``, longest phrase first."""
-    taken = [False] * len(tokens)
-    found = []
-    for n in (4, 3, 2, 1):
-        for i in range(len(tokens) - n + 1):
-            if any(taken[i:i + n]):
-                continue
-            phrase = " ".join(tokens[i:i + n])
-            sing = " ".join(cats.singular(w) for w in tokens[i:i + n])
-            table = cats._alias_table()
-            name = table.get(phrase) or table.get(sing)
-            if name is None:
-                continue
-            found.append((i, i + n, cats.get(name)))
-            for k in range(i, i + n):
-                taken[k] = True
-    found.sort(key=lambda m: m[0])
-    return found
-
-
-def _count_before(tokens: list[str], start: int, plural: bool) -> int:
-    """Count word within the few tokens before a mention ("two large nightstands")."""
-    for k in range(start - 1, max(-1, start - 4), -1):
-        w = tokens[k]
-        if w.isdigit():
-            return max(1, min(int(w), 200))
-        if w in NUMBER_WORDS:
-            n = NUMBER_WORDS[w]
-            if w in ("a", "an") and plural:
-                continue  # "a few books", "a pair of" handled by the words after
-            return n
-        if w in ("of", "with", "and", "the", "on", "in", "by") and k < start - 1:
-            break
-    return 2 if plural else 1
+def _category(name: str):
+    c, _ = cats.lookup(name)
+    return c
 
 
 class RulePlanner:
-    """Keyword planner (offline default)."""
+    """Offline planner: English grammar plus layout rules."""
 
     name = "rules"
 
+    # --- scene level ----------------------------------------------------------------------
+
+    def room_type(self, req: RoomTypeRequest) -> RoomTypeResponse:
+        return RoomTypeResponse(room_type=room_type_of(req.text))
+
     def decompose(self, text: str) -> RequirementPlan:
-        room_type = _room_type(text)
-        objects: list[ObjectRequirement] = []
-        relations: list[Relation] = []
-        by_cat: dict[str, int] = {}
-        for sentence in re.split(r"[.;!?]\s*", text.lower()):
-            tokens = _TOKEN.findall(sentence)
-            mentions = _find_mentions(tokens)
-            last_furniture: int | None = None
-            for (s, e, cat) in mentions:
-                plural = tokens[e - 1] != cats.singular(tokens[e - 1])
-                amount = _count_before(tokens, s, plural)
-                attrs = [w for w in tokens[max(0, s - 3):s] if w in ATTRIBUTE_WORDS]
-                if cat.name in by_cat and cat.kind != "small":
-                    # a second mention of the same furniture refers to the first one
-                    rid = by_cat[cat.name]
-                else:
-                    rid = len(objects)
-                    parent = None
-                    if cat.kind == "small":
-                        parent = last_furniture if last_furniture is not None else _first_surface(objects)
-                    objects.append(ObjectRequirement(
-                        id=rid, name=cat.name, kind=cat.kind, amount=amount, parent=parent,
-                        dimensions=cat.dims, description=" ".join(tokens[max(0, s - 3):e]), attributes=attrs))
-                    by_cat.setdefault(cat.name, rid)
-                if cat.kind != "small" and cat.has_surface:
-                    last_furniture = rid
-                window = " ".join(tokens[e:e + 4])
-                if "against the wall" in window or "against a wall" in window:
-                    relations.append(Relation(subject=rid, relation="against_wall"))
-        return RequirementPlan(room_type=room_type, objects=objects, relations=relations)
+        return parse(text)
+
+    def propose_room(self, req: RoomBoundaryRequest) -> RoomProposal:
+        width, depth, height = fit_rectangle(req.text, req.plan)
+        t = req.text.lower()
+        if re.search(r"\bl-shaped (?:room|space|layout|floor ?plan|kitchen|living room|bedroom|office|area)\b", t):
+            return l_proposal(width * 1.15, depth * 1.15, height)
+        n_win = 0 if re.search(r"\b(windowless|no windows?|basement)\b", t) else \
+            2 if re.search(r"\bwindows\b|\bbright\b|\bsunny\b", t) else 1
+        return rectangle_proposal(width, depth, height, windows=n_win)
 
     def room_boundary(self, text: str, plan: RequirementPlan, seed: int) -> Room:
-        """A rectangle whose area is ~3× the furniture footprint, at least 3 × 3 m."""
-        footprint = sum(o.dimensions[0] * o.dimensions[2] * o.amount for o in plan.objects
-                        if o.kind == "floor" and o.name not in ("rug", "play_mat"))
-        t = text.lower()
-        scale = 0.8 if re.search(r"\b(small|tiny|compact|cozy)\b", t) else 1.25 if re.search(
-            r"\b(large|big|spacious|huge)\b", t) else 1.0
-        area = max(9.0, 3.2 * footprint) * scale
-        longest = max((max(o.dimensions[0], o.dimensions[2]) for o in plan.objects if o.kind == "floor"),
-                       default=2.0)
-        width = max(3.0, longest + 1.2, math.sqrt(area * 1.25))
-        depth = max(2.6, area / width)
-        width, depth = round(width * 10) / 10, round(depth * 10) / 10
-        return rectangle_room(width, depth, height=2.7, room_type=plan.room_type, door_wall=3, windows=1)
+        prop = self.propose_room(RoomBoundaryRequest(text=text, room_type=plan.room_type, plan=plan, seed=seed))
+        return proposal_to_room(prop, plan.room_type)
+
+    def describe_room(self, req: DescribeRoomRequest) -> RoomDescription:
+        v = np.asarray(req.room_vertices, dtype=float)
+        w, d = float(np.ptp(v[:, 0])), float(np.ptp(v[:, 1]))
+        zones = [FunctionalZone(name=z, location=loc) for z, loc in _ZONES.get(req.room_type, _ZONES["living room"])]
+        text = (f"A {req.room_type} of about {w:.2f} × {d:.2f} m ({len(v)} walls) with the door at "
+                f"{list(req.door_location) if req.door_location else 'an unknown place'} and "
+                f"{len(req.window_locations)} window(s). Zones: "
+                + "; ".join(f"{z.name} {z.location}" for z in zones) + ".")
+        return RoomDescription(description=text, zones=zones)
+
+    # --- furniture level ---------------------------------------------------------------------
+
+    def group_motifs(self, req: MotifGroupingRequest) -> MotifGrouping:
+        objs = {o.id: o for o in req.objects}
+        parent = {i: i for i in objs}
+
+        def find(i: int) -> int:
+            while parent[i] != i:
+                parent[i] = parent[parent[i]]
+                i = parent[i]
+            return i
+
+        typed: dict[int, str] = {}
+        for r in req.relations:
+            if r.relation not in _GROUPING_RELATIONS or r.target is None:
+                continue
+            if r.subject not in objs or r.target not in objs:
+                continue
+            if any(_is_flat(objs[k].name) for k in (r.subject, r.target)):
+                continue  # rugs are always a motif of their own
+            a, b = find(r.subject), find(r.target)
+            if a != b:
+                parent[a] = b
+            typed.setdefault(r.target, _pair_motif(r.relation, objs[r.target], objs[r.subject]))
+            typed.setdefault(r.subject, typed[r.target])
+        groups: dict[int, list[int]] = {}
+        for i in objs:
+            groups.setdefault(find(i), []).append(i)
+        arrangements = []
+        for root, members in sorted(groups.items(), key=lambda kv: min(kv[1])):
+            members.sort()
+            main = max(members, key=lambda i: objs[i].dimensions[0] * objs[i].dimensions[2])
+            if len(members) == 1:
+                o = objs[main]
+                mtype = _single_motif(o, req.region)
+            else:
+                mtype = typed.get(main) or typed.get(members[0]) or "next_to"
+            arrangements.append(Arrangement(
+                id="_".join(objs[i].name for i in members)[:60] + f"_{root}",
+                area_name=objs[main].name, description=_describe(members, objs, mtype),
+                furniture=[ObjectRef(id=i, amount=objs[i].amount) for i in members],
+                total_footprint=_footprint(members, objs, mtype), clearance=0.6 if req.region == "floor" else 0.02,
+                motif_type=mtype, rationale="objects linked by explicit relations" if len(members) > 1 else
+                "a single object type"))
+        return MotifGrouping(arrangements=arrangements)
+
+    def motif_hierarchy(self, req: MotifHierarchyRequest) -> MotifHierarchy:
+        desc = req.description.lower()
+        objs = list(req.objects)
+        if len(objs) == 1:
+            node = MotifNodeSpec(motif_type=_phrase_motif(desc, 1, objs[0].amount), description=req.description,
+                                 objects=objs)
+            return MotifHierarchy(primary=node, composition=node, reason="one object type")
+        primary_objs = objs[:2]
+        ptype = _phrase_motif(desc, 2, sum(o.amount for o in primary_objs))
+        if ptype in ("stack", "pile", "row", "grid", "pyramid"):
+            ptype = "on_top" if "on top" in desc or " on " in desc else "next_to"
+        primary = MotifNodeSpec(motif_type=ptype, description=f"{primary_objs[0].name} and {primary_objs[1].name}",
+                                objects=primary_objs)
+        remaining = [MotifNodeSpec(motif_type=_phrase_motif(desc, 1, o.amount) if o.amount > 1 else "single",
+                                   description=o.name, objects=[o]) for o in objs[2:]]
+        if not remaining:
+            return MotifHierarchy(primary=primary, composition=primary, reason="two object types")
+        comp = MotifNodeSpec(motif_type="next_to", description=req.description, children=[primary, *remaining])
+        return MotifHierarchy(primary=primary, remaining=remaining, composition=comp,
+                              reason=f"{len(objs)} object types: one primary pair and {len(remaining)} more")
+
+    def motif_call(self, req: MotifCallRequest) -> MotifCall:
+        o = req.objects
+        dims = [x.dimensions or (0.3, 0.3, 0.3) for x in o]
+        t = req.motif_type
+        args: dict = {"objects": [x.name for x in o], "counts": [float(x.amount) for x in o]}
+        if t in ("stack", "pile", "pyramid"):
+            args.update(object=o[0].name, count=o[0].amount, spacing=round(dims[0][1], 3))
+        elif t in ("row", "wall_horizontal_row", "wall_vertical_column"):
+            args.update(object=o[0].name, count=o[0].amount, spacing=round((dims[0][1] if "vertical" in t
+                                                                             else dims[0][0]) + 0.05, 3))
+        elif t in ("grid", "wall_grid"):
+            n = o[0].amount
+            cols = int(math.ceil(math.sqrt(n)))
+            args.update(object=o[0].name, rows=int(math.ceil(n / cols)), columns=cols,
+                        spacing=[round(dims[0][0] + 0.1, 3), round(dims[0][2] + 0.1, 3)])
+        elif t in ("surround", "rectangular_perimeter", "bed_setup", "on_each_side") and len(o) >= 2:
+            args.update(center=o[0].name, around=o[1].name, count=o[1].amount,
+                        distance=round(max(dims[0][0], dims[0][2]) / 2 + dims[1][2] / 2 + 0.05, 3))
+        elif len(o) >= 2:
+            args.update(primary=o[0].name, secondary=o[1].name,
+                        distance=round(dims[0][2] / 2 + dims[1][2] / 2 + 0.1, 3))
+        return MotifCall(motif_type=t, arguments=args)
+
+    def validate_motif(self, req: MotifValidationRequest) -> MotifValidation:
+        return MotifValidation(valid=True, checked=False,
+                               reason="the offline rule planner cannot see images; only geometric checks apply")
+
+    def place_motifs(self, req: PlacementRequest) -> PlacementResponse:
+        return PlacementResponse(positions=layout_motifs(req))
+
+    def extra_objects(self, req: ExtraObjectsRequest) -> ExtraObjects:
+        have = {cats.lookup(n)[0].name if cats.lookup(n)[0] else n for n in req.existing}
+        priors = lx.EXTRA_PRIORS.get(req.room_type) or lx.EXTRA_PRIORS.get(room_type_of(req.room_type), ())
+        n_new = min(req.max_new, 3 if req.occupancy < 0.2 else 2 if req.occupancy < 0.35 else 1)
+        out = []
+        for name in priors:
+            if name in have or len(out) >= n_new:
+                continue
+            c = cats.get(name)
+            out.append(DecomposedObject(id=len(out), name=name, description=f"a {name.replace('_', ' ')}",
+                                        dimensions=c.dims, amount=1))
+        return ExtraObjects(objects=out)
+
+    # --- small-object level ---------------------------------------------------------------------
+
+    def small_hosts(self, req: SmallHostsRequest) -> SmallHosts:
+        hosts = []
+        for f in req.furniture:
+            if not f.has_surface:
+                continue
+            c = _category(f.name)
+            key = c.name if c else f.name
+            if f.id in req.planned:
+                hosts.append(HostChoice(id=f.id, suggestions=list(req.planned[f.id])))
+            elif key in lx.SMALL_PRIORS:
+                hosts.append(HostChoice(id=f.id, suggestions=list(lx.SMALL_PRIORS[key])))
+        return SmallHosts(hosts=hosts)
+
+    def distribute_small(self, req: SmallDistributionRequest) -> SmallDistribution:
+        surfaces = sorted(req.surfaces, key=lambda s: (s.layer, s.surface))
+        out = []
+        for o in req.objects:
+            fits = [s for s in surfaces if s.space_above >= o.dimensions[1] and s.width >= o.dimensions[0] * 0.9
+                    and s.depth >= o.dimensions[2] * 0.9] or surfaces
+            spread = _spreads(o.name) and len(fits) > 1
+            if not spread:
+                out.append(SurfaceAssignment(object_id=o.id, layer=fits[0].layer, surface=fits[0].surface,
+                                             amount=o.amount))
+                continue
+            areas = np.array([s.width * s.depth for s in fits])
+            share = np.floor(o.amount * areas / areas.sum()).astype(int)
+            for k in np.argsort(-areas, kind="stable")[:o.amount - int(share.sum())]:
+                share[k] += 1
+            for s, n in zip(fits, share):
+                if n > 0:
+                    out.append(SurfaceAssignment(object_id=o.id, layer=s.layer, surface=s.surface, amount=int(n)))
+        return SmallDistribution(assignments=out)
+
+    def place_small(self, req: SmallPlacementRequest) -> SmallPlacementResponse:
+        hw, hd = req.surface.width / 2, req.surface.depth / 2
+        n = len(req.motifs)
+        out = []
+        seats = [p for _, p in req.surrounding]
+        for k, m in enumerate(req.motifs):
+            if seats and k < len(seats):
+                sx, sz = seats[k]
+                r = math.hypot(sx, sz) or 1.0
+                x = float(np.clip(sx / r * hw * 0.6, -hw + m.extents[0] / 2, hw - m.extents[0] / 2))
+                z = float(np.clip(sz / r * hd * 0.6, -hd + m.extents[2] / 2, hd - m.extents[2] / 2))
+                out.append(SmallPlacement(id=m.id, position=(round(x, 3), round(z, 3)),
+                                          facing=req.surrounding[k][0]))
+                continue
+            x = -hw + req.surface.width * (k + 0.5) / n
+            x = float(np.clip(x, -hw + min(hw, m.extents[0] / 2), hw - min(hw, m.extents[0] / 2)))
+            out.append(SmallPlacement(id=m.id, position=(round(x, 3), 0.0), angle=0.0))
+        return SmallPlacementResponse(placements=out)
 
 
-def _first_surface(objects: list[ObjectRequirement]) -> int | None:
-    for o in objects:
-        if o.kind != "small" and cats.get(o.name).has_surface:
-            return o.id
-    return None
+# --- helpers ---------------------------------------------------------------------------------------
+
+_ZONES = {
+    "bedroom": (("sleeping", "bed against the wall opposite the door"), ("storage", "along a side wall"),
+                ("dressing", "near the door")),
+    "living room": (("seating", "sofa against the longest wall facing the media wall"),
+                    ("media", "on the wall opposite the sofa"), ("reading", "in a corner by the window")),
+    "dining room": (("dining", "table in the middle of the room"), ("serving", "sideboard against a wall")),
+    "kitchen": (("cooking", "counters along the walls"), ("eating", "table or island in the middle")),
+    "office": (("work", "desk by the window"), ("storage", "shelves against a wall"), ("meeting", "open middle")),
+    "bathroom": (("bathing", "tub or shower along the far wall"), ("washing", "sink near the door")),
+}
+
+
+def _is_flat(name: str) -> bool:
+    c = _category(name)
+    return bool(c and c.ignore_collision) or name in ("rug", "play_mat", "yoga_mat")
+
+
+def _pair_motif(relation: str, target: ObjectRequirement, subject: ObjectRequirement) -> str:
+    if relation == "side_of" and target.name in ("bed", "bunk_bed", "crib"):
+        return "bed_setup"
+    if relation in ("surround", "side_of") and target.name in lx.TABLES:
+        round_ = any(a in ("round", "circular", "oval") for a in target.attributes)
+        return "surround" if round_ else "rectangular_perimeter"
+    return _PAIR_MOTIF.get(relation, "next_to")
+
+
+def _single_motif(o: ObjectRequirement, region: str) -> str:
+    if o.amount == 1:
+        return "single"
+    mt = _phrase_motif(o.description.lower(), 1, o.amount)
+    if region.startswith("wall") or o.kind == "wall":
+        return WALL_MOTIFS.get(mt, "wall_horizontal_row")
+    return mt
+
+
+def _phrase_motif(desc: str, n_types: int, amount: int) -> str:
+    """Motif named by the phrase ("a stack of", "around", "on each side"); a row by default."""
+    for phrase, motif in lx.MOTIF_PHRASES:
+        if phrase in desc:
+            single = motif in ("stack", "pile", "row", "grid", "pyramid", "wall_vertical_column")
+            if (n_types == 1) == single:
+                return motif
+    if n_types == 1:
+        if amount > 1 and ("book" in desc or "plate" in desc or "towel" in desc) and "row" not in desc:
+            return "stack"
+        return "row" if amount > 1 else "single"
+    return "next_to"
+
+
+def _spreads(name: str) -> bool:
+    c = _category(name)
+    return bool(c and ("stackable" in c.tags or c.name in ("box", "toy", "book", "towel", "plate", "bowl")))
+
+
+def _describe(members: list[int], objs: dict[int, ObjectRequirement], mtype: str) -> str:
+    parts = [f"{objs[i].amount} {objs[i].name.replace('_', ' ')}" for i in members]
+    return f"{mtype.replace('_', ' ')}: " + ", ".join(parts)
+
+
+def _footprint(members: list[int], objs: dict[int, ObjectRequirement], mtype: str) -> tuple[float, float, float]:
+    """Rough (w, h, d) m of a motif's bounding box before it is built."""
+    main = max(members, key=lambda i: objs[i].dimensions[0] * objs[i].dimensions[2])
+    w, h, d = objs[main].dimensions
+    if len(members) == 1:
+        n = objs[main].amount
+        if mtype in ("stack", "pile", "pyramid"):
+            return (w, min(20.0, h * n), d)
+        if mtype in ("row", "wall_horizontal_row"):
+            return (min(20.0, (w + 0.05) * n), h, d)
+        if mtype in ("grid", "wall_grid"):
+            cols = math.ceil(math.sqrt(n))
+            return (min(20.0, (w + 0.1) * cols), h, min(20.0, (d + 0.1) * math.ceil(n / cols)))
+        return (w, h, d)
+    W, D, H = w, d, h
+    for i in members:
+        if i == main:
+            continue
+        ow, oh, od = objs[i].dimensions
+        H = max(H, oh)
+        if mtype in ("surround", "rectangular_perimeter"):
+            W, D = W + 2 * od, D + 2 * od
+        elif mtype in ("bed_setup", "on_each_side", "next_to", "left_of"):
+            W = W + ow * min(objs[i].amount, 2)
+            D = max(D, od)
+        else:
+            D = D + od + 0.3
+            W = max(W, ow * objs[i].amount)
+    return (round(min(W, 20.0), 3), round(min(H, 20.0), 3), round(min(D, 20.0), 3))
+
+
+def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
+    """Rule layout: wall motifs go to walls (longest first, away from the door), the rest spread inwards.
+
+    Positions are motif bounding-box centres in room XZ; rotation turns the motif's front (+Z) into the room
+    (wall motifs) or towards the motif it faces.
+    """
+    room = Room(vertices=list(req.room_vertices), height=3.0)
+    walls = room.walls()
+    door = np.asarray(req.door_location, dtype=float) if req.door_location is not None else None
+    used = {w.index: 0.3 for w in walls}  # metres already taken along each wall from its start
+    order = sorted(range(len(req.motifs)), key=lambda k: -req.motifs[k].extents[0] * req.motifs[k].extents[2])
+    poly = room.polygon()
+    c = poly.centroid
+    centre = np.array([c.x, c.y])
+    out: dict[str, MotifPlacement] = {}
+    free_slots = _interior_slots(room, sum(1 for m in req.motifs if not m.against_wall))
+    slot = 0
+    for k in order:
+        m = req.motifs[k]
+        w_, _, d_ = m.extents
+        if m.against_wall:
+            best = None
+            for wall in sorted(walls, key=lambda w: -w.length):
+                start = used[wall.index]
+                if start + w_ + 0.1 > wall.length:
+                    continue
+                u = start + w_ / 2
+                p = wall.point_at(u) + wall.inward * (d_ / 2 + 0.01)
+                penalty = 0.0
+                if door is not None and np.linalg.norm(p - door) < 1.2 + w_ / 2:
+                    penalty = 5.0
+                score = penalty - wall.length
+                if best is None or score < best[0]:
+                    best = (score, wall, u, p)
+            if best is not None:
+                _, wall, u, p = best
+                used[wall.index] = u + w_ / 2 + 0.1
+                out[m.id] = MotifPlacement(id=m.id, position=(round(float(p[0]), 3), round(float(p[1]), 3)),
+                                           rotation=round(wall.facing_yaw, 3), wall_alignment=True,
+                                           wall_alignment_id=wall.index, ignore_collision=m.ignore_collision,
+                                           rationale=f"against wall {wall.index}")
+                continue
+        p = free_slots[slot % len(free_slots)] if free_slots else centre
+        slot += 1
+        out[m.id] = MotifPlacement(id=m.id, position=(round(float(p[0]), 3), round(float(p[1]), 3)), rotation=0.0,
+                                   ignore_collision=m.ignore_collision, rationale="free-standing, spread inwards")
+    # facing: turn a motif towards the one it faces
+    for m in req.motifs:
+        if m.facing and m.facing in out and m.id in out and not out[m.id].wall_alignment:
+            a, b = np.asarray(out[m.id].position), np.asarray(out[m.facing].position)
+            v = b - a
+            if np.linalg.norm(v) > 1e-6:
+                from ..conventions import yaw_from_front
+
+                out[m.id] = out[m.id].model_copy(update={"rotation": round(yaw_from_front(float(v[0]), float(v[1])) % 360, 3)})
+    return [out[m.id] for m in req.motifs]
+
+
+def _interior_slots(room: Room, n: int) -> list[np.ndarray]:
+    """``n`` interior points: the centroid first, then points on a ring around it."""
+    if n <= 0:
+        return []
+    poly = room.polygon()
+    c = poly.centroid
+    centre = np.array([c.x, c.y]) if poly.contains(c) else np.array(poly.representative_point().coords[0])
+    minx, minz, maxx, maxz = poly.bounds
+    r = 0.25 * min(maxx - minx, maxz - minz)
+    pts = [centre]
+    for k in range(n - 1):
+        a = 2 * math.pi * k / max(1, n - 1)
+        pts.append(centre + r * np.array([math.cos(a), math.sin(a)]))
+    return pts

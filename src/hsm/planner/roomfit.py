@@ -1,0 +1,109 @@
+"""Room proposals: sizing a room to its furniture, and turning a :class:`RoomProposal` into a :class:`Room`."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+from ..errors import RoomError
+from ..room import Opening, Room
+from .schema import RequirementPlan, RoomProposal
+
+DOOR_WIDTH = 0.9
+WINDOW_WIDTH = 1.2
+_SIZE_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)?\s*(?:by|x|×)\s*(\d+(?:\.\d+)?)\s*(?:m\b|meters?|metres?)")
+_AREA_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:square meters|square metres|sq m|m2|m²|sqm)")
+
+
+def furniture_footprint(plan: RequirementPlan) -> float:
+    """Total floor footprint (m²) of the floor objects that block the floor (rugs excluded)."""
+    return float(sum(o.dimensions[0] * o.dimensions[2] * o.amount for o in plan.objects
+                     if o.kind == "floor" and o.name not in ("rug", "play_mat", "yoga_mat")))
+
+
+def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:
+    """``(width, depth, height)`` m: an explicit size in the text, else ~3.2× the furniture footprint (≥ 3 × 2.6 m)."""
+    t = text.lower()
+    height = 2.7
+    hm = re.search(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)\s+(?:high|tall) ceilings?|ceiling height of (\d+(?:\.\d+)?)", t)
+    if hm:
+        v = float(hm.group(1) or hm.group(2))
+        if 2.0 <= v <= 6.0:
+            height = v
+    m = _SIZE_RE.search(t)
+    if m:
+        w, d = float(m.group(1)), float(m.group(2))
+        if 1.5 <= w <= 30 and 1.5 <= d <= 30:
+            return round(max(w, d), 2), round(min(w, d), 2), height
+    scale = 0.8 if re.search(r"\b(small|tiny|compact|cozy|cosy|narrow)\b", t) else 1.25 if re.search(
+        r"\b(large|big|spacious|huge|open-plan|open plan|grand)\b", t) else 1.0
+    area = max(9.0, 3.2 * furniture_footprint(plan)) * scale
+    am = _AREA_RE.search(t)
+    if am and 4 <= float(am.group(1)) <= 400:
+        area = float(am.group(1))
+    longest = max((max(o.dimensions[0], o.dimensions[2]) for o in plan.objects if o.kind == "floor"), default=2.0)
+    width = max(3.0, longest + 1.2, math.sqrt(area * 1.25))
+    depth = max(2.6, area / width)
+    # the paper rounds to 0.25 m
+    return math.ceil(width * 4) / 4, math.ceil(depth * 4) / 4, height
+
+
+def rectangle_proposal(width: float, depth: float, height: float, windows: int = 1) -> RoomProposal:
+    """Clockwise rectangle from (0, 0), door near a corner of the wall along +X, windows opposite."""
+    verts = [(0.0, 0.0), (0.0, depth), (width, depth), (width, 0.0)]
+    door = (round(width - min(0.9, width / 2), 3), 0.0)
+    wins = [(round(width * (k + 1) / (windows + 1), 3), depth) for k in range(windows)]
+    return RoomProposal(room_height=height, room_vertices=verts, door_location=door, window_locations=wins)
+
+
+def l_proposal(width: float, depth: float, height: float) -> RoomProposal:
+    """An L-shaped room: the rectangle with its (width, depth) corner cut by a third on each side."""
+    cw, cd = round(width * 0.4, 2), round(depth * 0.4, 2)
+    verts = [(0.0, 0.0), (0.0, depth), (width - cw, depth), (width - cw, depth - cd), (width, depth - cd), (width, 0.0)]
+    door = (round(width - min(0.9, width / 2), 3), 0.0)
+    return RoomProposal(room_height=height, room_vertices=verts, door_location=door,
+                        window_locations=[(round((width - cw) / 2, 3), depth)])
+
+
+def _nearest_wall(verts: np.ndarray, p: np.ndarray) -> tuple[int, float, float]:
+    """(wall index, distance along it, distance to it) of the wall nearest to ``p``."""
+    best = None
+    n = len(verts)
+    for i in range(n):
+        a, b = verts[i], verts[(i + 1) % n]
+        ab = b - a
+        L = float(np.linalg.norm(ab))
+        u = float(np.clip((p - a) @ ab / (L * L), 0, 1)) * L
+        d = float(np.linalg.norm(a + ab / L * u - p))
+        if best is None or d < best[2]:
+            best = (i, u, d)
+    assert best is not None
+    return best
+
+
+def proposal_to_room(p: RoomProposal, room_type: str, snap_tol: float = 0.5) -> Room:
+    """A validated :class:`Room` from a proposal; doors/windows snap to the nearest wall (within ``snap_tol`` m)."""
+    verts = np.asarray(p.room_vertices, dtype=float)
+    height = p.room_height
+    lengths = [float(np.linalg.norm(verts[(i + 1) % len(verts)] - verts[i])) for i in range(len(verts))]
+
+    def opening(pt, kind: str, k: int, width: float, h: float, sill: float) -> Opening:
+        wi, u, dist = _nearest_wall(verts, np.asarray(pt, dtype=float))
+        if dist > snap_tol:
+            raise RoomError(f"{kind} at {list(pt)} is {dist:.2f} m from the nearest wall (must lie on a wall)")
+        width = min(width, lengths[wi] * 0.8)
+        u = float(np.clip(u, width / 2 + 0.05, lengths[wi] - width / 2 - 0.05)) if lengths[wi] > width + 0.1 \
+            else lengths[wi] / 2
+        return Opening(id=f"{kind}_{k}", kind=kind, wall=wi, position=u, width=width, height=h, sill=sill)
+
+    door = opening(p.door_location, "door", 0, DOOR_WIDTH, min(2.1, height - 0.05), 0.0)
+    windows = []
+    for k, w in enumerate(p.window_locations):
+        win = opening(w, "window", k, WINDOW_WIDTH, min(1.2, height * 0.45), min(0.9, height * 0.33))
+        if win.wall == door.wall and abs(win.position - door.position) < (win.width + door.width) / 2 + 0.1:
+            raise RoomError(f"window {k} at {list(w)} overlaps the door on wall {door.wall}")
+        windows.append(win)
+    return Room(vertices=[tuple(map(float, v)) for v in verts], height=height, doors=[door], windows=windows,
+                room_type=room_type)
