@@ -61,16 +61,25 @@ def generate(
 def plan(
     text: str = typer.Argument(..., help="Scene description."),
     as_json: bool = typer.Option(False, "--json", help="Print the plan as one JSON object."),
+    backend: str = typer.Option("rules", "--backend", help="Planner backend: rules (offline) or vlm."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config",
+                                              help="JSON config of the vlm backend (else HSM_VLM_* variables)."),
+    usage: bool = typer.Option(False, "--usage", help="With --backend vlm: print token/cost usage on stderr."),
 ) -> None:
     """Decompose a description into required objects and relations (no geometry)."""
     from .pipeline import validate_text
     from .planner import get_planner
 
     try:
-        p = get_planner("rules").decompose(validate_text(text))
+        planner = get_planner(backend, config_path=vlm_config) if backend == "vlm" else get_planner(backend)
+        p = planner.decompose(validate_text(text))
     except HSMError as e:
         _fail(str(e))
         return
+    for line in getattr(planner, "events", []):
+        typer.echo(f"warning: {line}", err=True)
+    if usage and hasattr(planner, "usage"):
+        typer.echo(f"usage: {json.dumps(planner.usage.as_dict())}", err=True)
     if as_json:
         typer.echo(json.dumps(p.plan_json()))
         return

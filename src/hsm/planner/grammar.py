@@ -299,9 +299,11 @@ def read_count(tokens: list[str], m: Mention) -> None:
     after = " ".join(tokens[m.end:m.end + 6])
     if re.match(r"^(?:(?:placed|arranged|set|sitting|standing|one)\s+)?(?:on|at) (?:each|either|both) (?:\w+ )?(?:side|sides|end|ends)\b",
                 after):
-        m.amount = min(MAX_AMOUNT, m.amount * 2 if m.explicit_count and not m.plural or m.explicit_count else 2)
+        each_side = re.search(r"\b(?:each|both) (?:long |short )?(?:side|sides|end|ends)\b", after)
         if not m.explicit_count:
-            m.amount = 2
+            m.amount = 2  # "nightstands on each side", "a plant on each side"
+        elif m.amount != 2 and each_side:
+            m.amount = min(MAX_AMOUNT, m.amount * 2)  # "three chairs on each long side"; "two ... on each side" = 2
     feat = re.match(r"^(?:with|has|having|of) (\w+)(?: \w+)? (levels|shelves|tiers|drawers|doors|seats|compartments)\b",
                     after)
     if feat and _number(feat.group(1)):
