@@ -853,6 +853,8 @@ class _Parser:
                 rel = "on_top"
             if so.kind == "small" and rel in ("under",) and t is not None and objs[t].kind != "small":
                 continue
+            if so.kind == "small" and rel == "on_top" and so.parent is not None and t != so.parent:
+                continue  # one support per small object: its parent
             add(s, rel, t, x)
             if rel == "in_front_of" and t is not None and so.name in lx.SEATING and objs[t].name in lx.TABLES:
                 add(s, "face_to", t)

@@ -1,0 +1,354 @@
+"""VLM backend: recorded exchanges (httpx.MockTransport) and one real HTTP server on 127.0.0.1."""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+import threading
+import time
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+
+import httpx
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from vlm_fakes import Replay, chat_response, last_user_text  # noqa: E402
+
+from hsm.errors import InputError  # noqa: E402
+from hsm.planner import get_planner  # noqa: E402
+from hsm.planner import schema as S  # noqa: E402
+from hsm.planner.vlm import (  # noqa: E402
+    STEPS, PlannerStepError, ResponseCache, VLMConfig, VLMPlanner, _values, fill, load_prompt,
+)
+
+
+def _cfg(tmp_path: Path | None = None, **kw) -> VLMConfig:
+    base = dict(base_url="http://vlm.test/v1", model="test-vlm", api_key="sk-test", fallback="none",
+                cache_dir=tmp_path / "cache" if tmp_path else None, backoff_s=0.01)
+    base.update(kw)
+    return VLMConfig(**base)
+
+
+def _planner(handler, tmp_path=None, sleeps=None, **kw) -> VLMPlanner:
+    sleeps = sleeps if sleeps is not None else []
+    return VLMPlanner(_cfg(tmp_path, **kw), transport=httpx.MockTransport(handler), sleep=sleeps.append)
+
+
+# --- recorded exchanges ---------------------------------------------------------------------------
+
+def test_recorded_decompose_gives_typed_plan_and_accounts_tokens():
+    text, replay = Replay.load("decompose_bedroom.json")
+    p = VLMPlanner(_cfg(), transport=replay.transport())
+    plan = p.decompose(text)
+    assert plan.room_type == "bedroom"
+    by_name = {o.name: o for o in plan.objects}
+    assert by_name["nightstand"].amount == 2 and by_name["nightstand"].kind == "floor"
+    assert by_name["painting"].kind == "wall"
+    assert by_name["table lamp"].kind == "small" and by_name["table lamp"].parent == by_name["nightstand"].id
+    assert {(r.subject, r.relation, r.target) for r in plan.relations} >= {(1, "side_of", 0), (2, "above", 0)}
+    body = replay.requests[1]
+    assert body["model"] == "test-vlm" and body["response_format"] == {"type": "json_object"}
+    assert body["temperature"] == 0.0 and body["seed"] == 0
+    assert [m["role"] for m in body["messages"]] == ["system", "user"]
+    assert text in last_user_text(body)
+    assert p.usage.calls == 2 and p.usage.prompt_tokens == 80 + 900 and p.usage.completion_tokens == 6 + 310
+    assert p.usage.validation_retries == 0
+
+
+def test_bad_answers_are_retried_with_feedback_and_the_last_retry_counts():
+    text, replay = Replay.load("decompose_bad_then_good.json")
+    p = VLMPlanner(_cfg(max_retries=5), transport=replay.transport())
+    plan = p.decompose(text)  # 5 bad answers (not JSON, wrong shape, negative size, unknown id, missing object)
+    assert len(replay.requests) == 7
+    assert p.usage.validation_retries == 5 and p.usage.failed_steps == 0
+    assert {o.name for o in plan.objects} == {"bed", "nightstand", "painting", "table lamp"}
+    for body in replay.requests[2:]:
+        # stateless: system, task, last bad answer, feedback — never the whole history
+        assert [m["role"] for m in body["messages"]] == ["system", "user", "assistant", "user"]
+        assert body["messages"][1] == replay.requests[1]["messages"][1]
+
+
+def test_exhausted_retries_fail_the_step_with_one_line():
+    calls = []
+
+    def handler(request):
+        calls.append(1)
+        return httpx.Response(200, json=chat_response('{"room_type": ""}'))
+
+    p = _planner(handler, max_retries=2)
+    with pytest.raises(PlannerStepError) as e:
+        p.room_type(S.RoomTypeRequest(text="a bedroom"))
+    assert len(calls) == 3
+    msg = str(e.value)
+    assert "\n" not in msg and msg.startswith("room_type: no valid answer after 3 tries")
+    assert p.usage.failed_steps == 1
+
+
+def test_fallback_answers_a_failed_step_and_records_it():
+    def handler(request):
+        return httpx.Response(200, json=chat_response("I cannot help with that."))
+
+    p = VLMPlanner(_cfg(max_retries=1, fallback="rules"), transport=httpx.MockTransport(handler))
+    plan = p.decompose("A bedroom with a bed and two nightstands.")
+    assert {o.name: o.amount for o in plan.objects} == {"bed": 1, "nightstand": 2}
+    assert len(p.events) == 2 and all("answered by the rule planner" in e for e in p.events)
+
+
+def _grouping_request() -> S.MotifGroupingRequest:
+    objs = [S.ObjectRequirement(id=0, name="dining_table", kind="floor", dimensions=(1.6, 0.75, 0.9)),
+            S.ObjectRequirement(id=1, name="chair", kind="floor", amount=4, dimensions=(0.48, 0.9, 0.52))]
+    return S.MotifGroupingRequest(text="a table with four chairs", room_type="dining room", objects=objs)
+
+
+def test_unknown_object_ids_are_fed_back():
+    answers = [
+        {"arrangements": [{"id": "t", "description": "table and chairs", "furniture": [{"id": 0}, {"id": 7, "amount": 4}],
+                           "total_footprint": [2.6, 0.9, 1.9], "motif_type": "rectangular_perimeter"}]},
+        {"arrangements": [{"id": "t", "description": "table and chairs", "furniture": [{"id": 0}, {"id": 1, "amount": 4}],
+                           "total_footprint": [2.6, 0.9, 1.9], "motif_type": "rectangular_perimeter"}]},
+    ]
+    seen = []
+
+    def handler(request):
+        body = json.loads(request.content)
+        seen.append(last_user_text(body))
+        return httpx.Response(200, json=chat_response(json.dumps(answers[len(seen) - 1])))
+
+    g = _planner(handler, max_retries=1).group_motifs(_grouping_request())
+    assert "unknown object id 7" in seen[1]
+    assert g.arrangements[0].furniture[1].id == 1
+
+
+@pytest.mark.parametrize("dims", [[1.0, -0.5, 1.0], [1.0, 0.0, 1.0], [80.0, 1.0, 1.0]])
+def test_negative_or_absurd_dimensions_are_rejected(dims):
+    bad = {"objects": [{"id": 0, "name": "bed", "dimensions": dims, "amount": 1}]}
+    good = {"objects": [{"id": 0, "name": "bed", "dimensions": [1.6, 1.0, 2.1], "amount": 1}]}
+    answers = [json.dumps({"room_type": "bedroom"}), json.dumps(bad), json.dumps(good)]
+    seen = []
+
+    def handler(request):
+        seen.append(last_user_text(json.loads(request.content)))
+        return httpx.Response(200, json=chat_response(answers[len(seen) - 1]))
+
+    plan = _planner(handler, max_retries=1).decompose("A bedroom with a bed.")
+    assert plan.objects[0].dimensions == (1.6, 1.0, 2.1)
+    assert "dimensions must be in (0, 20.0] m" in seen[2]
+
+
+def test_backoff_on_429_and_5xx_honours_retry_after():
+    statuses = [429, 503, 200]
+    sleeps: list[float] = []
+
+    def handler(request):
+        s = statuses.pop(0)
+        if s != 200:
+            return httpx.Response(s, json={"error": "busy"}, headers={"Retry-After": "3"} if s == 429 else {})
+        return httpx.Response(200, json=chat_response('{"room_type": "office"}'))
+
+    p = _planner(handler, sleeps=sleeps, backoff_s=0.5)
+    assert p.room_type(S.RoomTypeRequest(text="an office")).room_type == "office"
+    assert sleeps == [3.0, 1.0]  # Retry-After, then 0.5 * 2**1
+    assert p.usage.http_retries == 2
+
+
+def test_a_model_that_never_answers_fails_cleanly():
+    def handler(request):
+        raise httpx.ReadTimeout("no answer", request=request)
+
+    sleeps: list[float] = []
+    p = _planner(handler, sleeps=sleeps, http_retries=2, timeout_s=0.5)
+    with pytest.raises(PlannerStepError, match=r"no answer from the endpoint after 3 tries \(timed out after 0.5 s\)"):
+        p.room_type(S.RoomTypeRequest(text="a den"))
+    assert len(sleeps) == 2
+
+
+def test_client_errors_are_not_retried():
+    calls = []
+
+    def handler(request):
+        calls.append(1)
+        return httpx.Response(401, json={"error": {"message": "bad key"}})
+
+    with pytest.raises(PlannerStepError, match="HTTP 401"):
+        _planner(handler).room_type(S.RoomTypeRequest(text="a den"))
+    assert len(calls) == 1
+
+
+def test_json_mode_is_dropped_when_the_server_rejects_it():
+    bodies = []
+
+    def handler(request):
+        body = json.loads(request.content)
+        bodies.append(body)
+        if "response_format" in body:
+            return httpx.Response(400, json={"error": "response_format is not supported"})
+        return httpx.Response(200, json=chat_response('```json\n{"room_type": "kitchen"}\n```'))
+
+    p = _planner(handler)
+    assert p.room_type(S.RoomTypeRequest(text="a kitchen")).room_type == "kitchen"
+    assert "response_format" in bodies[0] and "response_format" not in bodies[1]
+
+
+def test_cache_makes_a_rerun_free(tmp_path):
+    text, replay = Replay.load("decompose_bedroom.json")
+    p1 = VLMPlanner(_cfg(tmp_path), transport=replay.transport())
+    plan1 = p1.decompose(text)
+
+    def offline(request):
+        raise AssertionError("a cached re-run must not touch the network")
+
+    p2 = VLMPlanner(_cfg(tmp_path, price_prompt_per_1k=1.0), transport=httpx.MockTransport(offline))
+    plan2 = p2.decompose(text)
+    assert plan1 == plan2
+    assert p2.usage.calls == 0 and p2.usage.cached_calls == 2 and p2.usage.cost_usd == 0.0
+    assert not any("sk-test" in f.read_text() for f in (tmp_path / "cache").rglob("*.json"))
+
+
+def test_cache_key_depends_on_model_messages_images_and_parameters():
+    base = {"model": "m", "messages": [{"role": "user", "content": "x"}], "temperature": 0.0}
+    keys = {ResponseCache.key(base),
+            ResponseCache.key({**base, "model": "m2"}),
+            ResponseCache.key({**base, "temperature": 0.7}),
+            ResponseCache.key({**base, "messages": [{"role": "user", "content": [
+                {"type": "image_url", "image_url": {"url": "data:image/png;base64,AAAA"}}]}]})}
+    assert len(keys) == 4
+    assert ResponseCache.key(dict(reversed(list(base.items())))) == ResponseCache.key(base)
+
+
+def test_images_are_sent_as_base64_png_parts():
+    png = b"\x89PNG\r\n\x1a\nfake"
+    bodies = []
+
+    def handler(request):
+        bodies.append(json.loads(request.content))
+        return httpx.Response(200, json=chat_response('{"valid": false, "reason": "only 3 chairs"}'))
+
+    req = S.MotifValidationRequest(description="four chairs around a table", object_counts={"chair": 4},
+                                   views=[S.ViewImage(name="top", png=png), S.ViewImage(name="front", png=png)])
+    v = _planner(handler).validate_motif(req)
+    assert v.valid is False and v.reason == "only 3 chairs"
+    parts = bodies[0]["messages"][1]["content"]
+    urls = [p["image_url"]["url"] for p in parts if p["type"] == "image_url"]
+    assert len(urls) == 2 and all(u == "data:image/png;base64,iVBORw0KGgpmYWtl" for u in urls)
+
+
+def test_concurrency_limit_bounds_requests_in_flight():
+    state = {"now": 0, "max": 0}
+    lock = threading.Lock()
+
+    def handler(request):
+        with lock:
+            state["now"] += 1
+            state["max"] = max(state["max"], state["now"])
+        time.sleep(0.03)
+        with lock:
+            state["now"] -= 1
+        return httpx.Response(200, json=chat_response('{"room_type": "office"}'))
+
+    p = _planner(handler, concurrency=2)
+    out = p.ask_many([("room_type", S.RoomTypeRequest(text=f"office {k}")) for k in range(6)])
+    assert [o.room_type for o in out] == ["office"] * 6
+    assert state["max"] <= 2
+
+
+def test_every_step_prompt_fills_all_placeholders():
+    plan = S.RequirementPlan(room_type="bedroom", objects=[
+        S.ObjectRequirement(id=0, name="bed", kind="floor", dimensions=(1.6, 1.0, 2.1))])
+    furn = S.FurnitureInfo(id=0, name="desk", dimensions=(1.2, 0.75, 0.6))
+    surf = S.SurfaceInfo(layer=0, surface=0, height=0.75, space_above=1.0, width=1.2, depth=0.6)
+    box = S.MotifBox(id="m0", extents=(0.3, 0.3, 0.3))
+    reqs = {
+        "room_type": S.RoomTypeRequest(text="t"),
+        "room_boundary": S.RoomBoundaryRequest(text="t", room_type="bedroom", plan=plan),
+        "describe_room": S.DescribeRoomRequest(room_type="bedroom", room_vertices=[(0, 0), (0, 3), (4, 3), (4, 0)]),
+        "decompose": S.DecomposeRequest(text="t"),
+        "group_motifs": _grouping_request(),
+        "motif_hierarchy": S.MotifHierarchyRequest(description="d", objects=[S.MotifObject(name="book", amount=3)]),
+        "motif_call": S.MotifCallRequest(motif_type="stack", description="d", objects=[S.MotifObject(name="book")]),
+        "validate_motif": S.MotifValidationRequest(description="d"),
+        "place_motifs": S.PlacementRequest(room_type="bedroom", room_vertices=[(0, 0), (0, 3), (4, 3), (4, 0)],
+                                           motifs=[box]),
+        "extra_objects": S.ExtraObjectsRequest(room_type="bedroom"),
+        "small_hosts": S.SmallHostsRequest(room_type="office", furniture=[furn]),
+        "distribute_small": S.SmallDistributionRequest(furniture=furn, surfaces=[surf], objects=plan.objects),
+        "place_small": S.SmallPlacementRequest(furniture=furn, surface=surf, motifs=[box]),
+    }
+    assert set(reqs) == set(STEPS)
+    for step, req in reqs.items():
+        spec = STEPS[step]
+        text = fill(load_prompt(spec.prompt), _values(step, req, spec.response))
+        assert not re.search(r"<[A-Z][A-Z_]+>", text), step
+        assert '"properties"' in text  # the response schema is in the prompt
+        assert load_prompt(spec.system).strip()
+
+
+def test_vlm_backend_without_endpoint_is_a_clear_input_error(monkeypatch):
+    for var in ("HSM_VLM_BASE_URL", "HSM_VLM_MODEL", "HSM_VLM_CONFIG"):
+        monkeypatch.delenv(var, raising=False)
+    with pytest.raises(InputError, match="HSM_VLM_BASE_URL and HSM_VLM_MODEL"):
+        get_planner("vlm")
+
+
+def test_config_comes_from_environment(monkeypatch, tmp_path):
+    monkeypatch.setenv("HSM_VLM_BASE_URL", "http://127.0.0.1:9/v1")
+    monkeypatch.setenv("HSM_VLM_MODEL", "local")
+    monkeypatch.setenv("HSM_VLM_API_KEY", "secret")
+    monkeypatch.setenv("HSM_VLM_CACHE", str(tmp_path))
+    cfg = VLMConfig.from_env()
+    assert (cfg.base_url, cfg.model, cfg.api_key, cfg.cache_dir) == ("http://127.0.0.1:9/v1", "local", "secret",
+                                                                      tmp_path)
+    assert "secret" not in repr(cfg)
+
+
+# --- a real HTTP server on 127.0.0.1 ----------------------------------------------------------------
+
+class _Canned(BaseHTTPRequestHandler):
+    answers: list[str] = []
+    seen: list[dict] = []
+
+    def do_POST(self):  # noqa: N802
+        n = int(self.headers.get("Content-Length", 0))
+        body = json.loads(self.rfile.read(n))
+        type(self).seen.append({"path": self.path, "auth": self.headers.get("Authorization"), "body": body})
+        task = last_user_text(body).lower()
+        content = self.answers[0] if "room type" in task else self.answers[1]
+        data = json.dumps(chat_response(content, 50, 20)).encode()
+        self.send_response(200)
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+    def log_message(self, *args):
+        pass
+
+
+def test_real_http_server_on_localhost(tmp_path):
+    decomp = {"objects": [{"id": 0, "name": "desk", "dimensions": [1.3, 0.75, 0.65], "amount": 1},
+                          {"id": 1, "name": "office chair", "dimensions": [0.6, 1.0, 0.6], "amount": 1}],
+              "small_objects": [{"id": 2, "name": "laptop", "dimensions": [0.34, 0.02, 0.24], "amount": 1,
+                                 "parent_object": 0}],
+              "relations": [{"subject": 1, "relation": "face_to", "target": 0}]}
+    _Canned.answers = [json.dumps({"room_type": "office"}), json.dumps(decomp)]
+    _Canned.seen = []
+    server = ThreadingHTTPServer(("127.0.0.1", 0), _Canned)
+    t = threading.Thread(target=server.serve_forever, daemon=True)
+    t.start()
+    try:
+        cfg = VLMConfig(base_url=f"http://127.0.0.1:{server.server_address[1]}/v1", model="local", api_key="k",
+                        cache_dir=tmp_path, fallback="none", timeout_s=10)
+        p = VLMPlanner(cfg)
+        plan = p.decompose("An office with a desk, an office chair facing it and a laptop on the desk.")
+        p.client.close()
+    finally:
+        server.shutdown()
+        server.server_close()
+    assert plan.room_type == "office"
+    assert [(o.name, o.kind, o.parent) for o in plan.objects] == [("desk", "floor", None),
+                                                                 ("office chair", "floor", None),
+                                                                 ("laptop", "small", 0)]
+    assert all(s["path"] == "/v1/chat/completions" and s["auth"] == "Bearer k" for s in _Canned.seen)
+    assert p.usage.prompt_tokens == 100 and p.usage.completion_tokens == 40
