@@ -733,7 +733,23 @@ class _Parser:
 
     # -- assembly --
 
+    def _standing_variants(self) -> None:
+        """A bare "lamp"/"plant" placed beside seating (not on anything) is the floor-standing kind."""
+        table = _noun_table()
+        for i, m in enumerate(self.mentions):
+            if m.noun is None or m.kind != "small" or cats.singular(m.words[-1]) not in lx.STANDING_VARIANT:
+                continue
+            if len(m.words) > 1 or any(r.subject == i and r.relation == "on_top" for r in self.rels):
+                continue
+            beside = [r for r in self.rels if r.subject == i and r.target is not None
+                      and r.relation in ("side_of", "next_to", "behind", "in_front_of", "left_of", "right_of")]
+            if beside and all(self.mentions[r.target].noun is not None and self.mentions[r.target].kind == "floor"
+                              and not self.mentions[r.target].noun.has_surface for r in beside):
+                m.noun = table[lx.STANDING_VARIANT[cats.singular(m.words[-1])]]
+                m.dims = m.noun.dims  # type: ignore[attr-defined]
+
     def build(self, room_type: str) -> RequirementPlan:
+        self._standing_variants()
         objs: list[ObjectRequirement] = []
         by_name: dict[str, int] = {}
         ms = self.mentions

@@ -187,3 +187,6 @@ SEATING = frozenset({"chair", "dining_chair", "office_chair", "armchair", "stool
                      "recliner", "bean_bag", "loveseat", "sofa", "sectional_sofa", "rocking_chair"})
 TABLES = frozenset({"table", "desk", "l_shaped_desk", "dining_table", "kitchen_island", "counter", "coffee_table",
                     "side_table", "console_table", "pool_table", "ping_pong_table", "vanity_table"})
+
+STANDING_VARIANT = {"lamp": "floor lamp", "plant": "potted plant"}
+"""A bare noun beside floor furniture without a surface is its floor-standing kind ("a lamp next to the sofa")."""

@@ -1,0 +1,293 @@
+"""Offline rule planner: grammar (counts, attributes, relations, parents) and the rule answers of every step."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from shapely.geometry import Point, Polygon
+
+from hsm.planner import get_planner
+from hsm.planner import schema as S
+from hsm.planner.grammar import parse, room_type_of
+from hsm.planner.rules import RulePlanner
+
+P = RulePlanner()
+
+
+def _amounts(text: str) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for o in parse(text).objects:
+        out[o.name] = out.get(o.name, 0) + o.amount
+    return out
+
+
+def _rels(text: str) -> set[tuple[str, str, str | None]]:
+    plan = parse(text)
+    name = {o.id: o.name for o in plan.objects}
+    return {(name[r.subject], r.relation, name.get(r.target)) for r in plan.relations}
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("A bedroom with two nightstands.", {"nightstand": 2}),
+    ("A living room with a pair of armchairs.", {"armchair": 2}),
+    ("A desk with a few books on it.", {"desk": 1, "book": 3}),
+    ("A dining room with six chairs and a table.", {"chair": 6, "dining_table": 1}),
+    ("A shelf unit with a stack of five plates.", {"bookshelf": 1, "plate": 5}),
+    ("An office with 3 desks and 12 office chairs.", {"desk": 3, "office_chair": 12}),
+    ("A den with a couch and two bookcases.", {"sofa": 1, "bookshelf": 2}),
+    ("A table with three chairs on each long side.", {"table": 1, "chair": 6}),
+    ("A bed with nightstands on either side.", {"bed": 1, "nightstand": 2}),
+    ("A kitchen island with four bar stools, each with a cushion on it.", {"kitchen_island": 1, "bar_stool": 4,
+                                                                         "pillow": 4}),
+    ("Two desks, each desk with a monitor and a keyboard.", {"desk": 2, "monitor": 2, "keyboard": 2}),
+])
+def test_counts_plurals_and_synonyms(text, expected):
+    assert _amounts(text) == expected
+
+
+def test_counts_after_each_seat_follow_the_seating():
+    a = _amounts("A dining table with four chairs around it. Each seat has a plate with a fork and a knife.")
+    assert a["plate"] == 4 and a["fork"] == 4 and a["knife"] == 4
+
+
+def test_second_mention_refers_to_the_first():
+    plan = parse("A bedroom with a bed and a lamp. A rug lies under the bed.")
+    assert [o.name for o in plan.objects].count("bed") == 1
+
+
+@pytest.mark.parametrize("text, name, attrs", [
+    ("A room with a large round wooden table.", "table", {"large", "round", "wooden"}),
+    ("A room with a blue velvet sofa.", "sofa", {"blue", "velvet"}),
+    ("A room with a sofa in grey linen.", "sofa", {"grey", "linen"}),
+    ("A room with a king-size bed.", "bed", {"king-size"}),
+    ("A room with a modern minimalist desk.", "desk", {"modern", "minimalist"}),
+    ("A room with a bookshelf with four shelves.", "bookshelf", {"four-shelf"}),
+    ("A room with a three-seat leather sofa.", "sofa", {"three-seat", "leather"}),
+])
+def test_attributes(text, name, attrs):
+    objs = {o.name: o for o in parse(text).objects}
+    assert attrs <= set(objs[name].attributes)
+
+
+def test_size_words_change_default_dimensions():
+    small = parse("a small desk").objects[0].dimensions
+    large = parse("a large desk").objects[0].dimensions
+    plain = parse("a desk").objects[0].dimensions
+    assert small[0] < plain[0] < large[0]
+    assert parse("a desk 1.8 m wide").objects[0].dimensions[0] == pytest.approx(1.8)
+    tall = parse("a tall bookshelf").objects[0].dimensions
+    assert tall[1] > parse("a bookshelf").objects[0].dimensions[1]
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("A chair in front of the desk.", ("chair", "in_front_of", "desk")),
+    ("A sofa facing the tv stand.", ("sofa", "face_to", "tv_stand")),
+    ("A dresser opposite the bed.", ("dresser", "face_to", "bed")),
+    ("A nightstand next to the bed.", ("nightstand", "next_to", "bed")),
+    ("An armchair beside the sofa.", ("armchair", "next_to", "sofa")),
+    ("A plant behind the sofa.", ("plant", "behind", "sofa")),
+    ("Four chairs around a round table.", ("chair", "surround", "table")),
+    ("A table surrounded by four chairs.", ("chair", "surround", "table")),
+    ("A bed flanked by two nightstands.", ("nightstand", "side_of", "bed")),
+    ("Two lamps on each side of the sofa.", ("floor_lamp", "side_of", "sofa")),
+    ("An armchair to the left of the sofa.", ("armchair", "left_of", "sofa")),
+    ("A floor lamp to the right of the armchair.", ("floor_lamp", "right_of", "armchair")),
+    ("A rug under the coffee table.", ("rug", "under", "coffee_table")),
+    ("A painting above the sofa.", ("painting", "above", "sofa")),
+    ("A vase on top of the dresser.", ("vase", "on_top", "dresser")),
+    ("A book on the nightstand.", ("book", "on_top", "nightstand")),
+    ("A sink with a mirror above it.", ("mirror", "above", "sink")),
+    ("A sofa against the wall.", ("sofa", "against_wall", None)),
+    ("A clock mounted on the wall.", ("clock", "on_wall", None)),
+    ("A desk in the corner.", ("desk", "corner_of_room", None)),
+    ("A rug in the middle of the room.", ("rug", "middle_of_room", None)),
+    ("A desk by the window.", ("desk", "next_to_window", None)),
+    ("An armchair under the window.", ("armchair", "next_to_window", None)),
+    ("A coat rack near the door.", ("coat_rack", "next_to_door", None)),
+    ("A chandelier hanging from the ceiling.", ("chandelier", "hang_from_ceiling", None)),
+])
+def test_explicit_relations(text, rel):
+    assert rel in _rels(text)
+
+
+def test_between_gives_two_targets():
+    plan = parse("A sofa facing a TV stand, with a coffee table between them.")
+    mid = [r for r in plan.relations if r.relation == "middle_of"]
+    names = {o.id: o.name for o in plan.objects}
+    assert len(mid) == 1 and names[mid[0].subject] == "coffee_table"
+    assert {names[mid[0].target], names[mid[0].extra_target]} == {"sofa", "tv_stand"}
+
+
+def test_small_objects_get_the_furniture_they_sit_on():
+    plan = parse("A coffee table in front of the sofa with a vase and two magazines on it, "
+                 "and a nightstand next to the bed holding a lamp.")
+    by = {o.name: o for o in plan.objects}
+    assert by["vase"].parent == by["coffee_table"].id
+    assert by["book"].parent == by["coffee_table"].id and by["book"].amount == 2
+    assert by["table_lamp"].parent == by["nightstand"].id
+    for o in plan.objects:
+        if o.kind == "small":
+            assert any(r.subject == o.id and r.relation == "on_top" and r.target == o.parent for r in plan.relations)
+
+
+def test_unknown_nouns_are_kept_not_dropped():
+    plan = parse("A music room with a harp next to the window and a metronome on the piano.")
+    by = {o.name: o for o in plan.objects}
+    assert by["harp"].kind == "floor"
+    assert by["metronome"].kind == "small" and by["metronome"].parent == by["piano"].id
+
+
+def test_kinds_follow_the_category():
+    by = {o.name: o.kind for o in parse("A room with a sofa, a painting, a pendant light and a cup.").objects}
+    assert by == {"sofa": "floor", "painting": "wall", "pendant_light": "ceiling", "cup": "small"}
+
+
+@pytest.mark.parametrize("text, room", [
+    ("A cozy bedroom with a bed.", "bedroom"), ("A kids bedroom with bunk beds.", "kids room"),
+    ("An open kitchen and dining area.", "kitchen"), ("A home office.", "office"),
+    ("A reading nook with an armchair.", "den"), ("A basement home gym.", "basement"),
+    ("A music room with a piano.", "music room"), ("A sofa and a lamp.", "living room"),
+])
+def test_room_type(text, room):
+    assert room_type_of(text) == room
+    assert P.room_type(S.RoomTypeRequest(text=text)).room_type == room
+
+
+def test_plan_is_deterministic_and_valid():
+    text = "A dining room with a round table, six chairs around it, a chandelier above the table and plates on it."
+    a, b = parse(text), parse(text)
+    assert json.dumps(a.plan_json()) == json.dumps(b.plan_json())
+    S.RequirementPlan.model_validate(a.model_dump())
+
+
+# --- room -------------------------------------------------------------------------------------
+
+def test_room_fits_the_furniture_and_is_clockwise():
+    text = "A living room with a sectional sofa, two armchairs, a coffee table, a tv stand and a bookshelf."
+    plan = P.decompose(text)
+    room = P.room_boundary(text, plan, seed=0)
+    poly = Polygon(room.vertices)
+    foot = sum(o.dimensions[0] * o.dimensions[2] * o.amount for o in plan.objects if o.kind == "floor")
+    assert poly.area >= 2.5 * foot
+    assert room.vertices[0] == (0.0, 0.0)
+    longest = max(max(o.dimensions[0], o.dimensions[2]) for o in plan.objects if o.kind == "floor")
+    minx, minz, maxx, maxz = poly.bounds
+    assert max(maxx - minx, maxz - minz) >= longest
+    assert len(room.doors) == 1 and room.doors[0].width > 0
+
+
+def test_explicit_room_size_is_used():
+    plan = P.decompose("A 4 by 5 m bedroom with a bed.")
+    prop = P.propose_room(S.RoomBoundaryRequest(text="A 4 by 5 m bedroom with a bed.", room_type="bedroom", plan=plan))
+    xs = [v[0] for v in prop.room_vertices]
+    zs = [v[1] for v in prop.room_vertices]
+    assert sorted([max(xs) - min(xs), max(zs) - min(zs)]) == [4.0, 5.0]
+
+
+def test_l_shaped_room():
+    text = "An L-shaped living room with a sofa."
+    prop = P.propose_room(S.RoomBoundaryRequest(text=text, room_type="living room", plan=P.decompose(text)))
+    assert len(prop.room_vertices) == 6
+
+
+# --- motifs -------------------------------------------------------------------------------------
+
+def _group(text: str) -> dict[frozenset, str]:
+    plan = P.decompose(text)
+    floor = [o for o in plan.objects if o.kind == "floor"]
+    req = S.MotifGroupingRequest(text=text, room_type=plan.room_type, objects=floor, relations=plan.relations)
+    g = P.group_motifs(req)
+    S.check_response(req, g)
+    names = {o.id: o.name for o in floor}
+    return {frozenset(names[f.id] for f in a.furniture): a.motif_type for a in g.arrangements}
+
+
+def test_phrases_map_to_motifs():
+    assert _group("Chairs around a round table.")[frozenset({"chair", "table"})] == "surround"
+    assert _group("A bed with nightstands on each side of the bed.")[frozenset({"bed", "nightstand"})] == "bed_setup"
+    assert _group("A desk with a chair in front of it.")[frozenset({"desk", "chair"})] in ("face_to_face",
+                                                                                         "in_front_of")
+    g = _group("A dining table with six chairs around it and a rug under the table.")
+    assert g[frozenset({"rug"})] == "single"  # rugs are a motif of their own
+    h = P.motif_hierarchy(S.MotifHierarchyRequest(description="a stack of books",
+                                                  objects=[S.MotifObject(name="book", amount=4)]))
+    assert h.primary.motif_type == "stack"
+
+
+def test_motif_hierarchy_keeps_counts():
+    req = S.MotifHierarchyRequest(description="a plate with a fork on the left and a knife on the right, and a glass",
+                                  objects=[S.MotifObject(name="plate"), S.MotifObject(name="fork"),
+                                           S.MotifObject(name="knife"), S.MotifObject(name="glass")])
+    h = P.motif_hierarchy(req)
+    S.check_response(req, h)
+    assert h.composition.object_counts() == {"plate": 1, "fork": 1, "knife": 1, "glass": 1}
+
+
+def test_motif_call_is_typed_arguments():
+    call = P.motif_call(S.MotifCallRequest(motif_type="stack", description="a stack of 3 books",
+                                           objects=[S.MotifObject(name="book", amount=3, dimensions=(0.15, 0.03, 0.22))]))
+    assert call.arguments["count"] == 3 and call.arguments["spacing"] == pytest.approx(0.03)
+
+
+def test_layout_aligns_wall_motifs_to_walls_inside_the_room():
+    room = P.room_boundary("a bedroom", P.decompose("a bedroom with a bed"), 0)
+    motifs = [S.MotifBox(id="bed", extents=(2.6, 1.0, 2.1), against_wall=True),
+              S.MotifBox(id="wardrobe", extents=(1.2, 2.0, 0.6), against_wall=True),
+              S.MotifBox(id="rug", extents=(2.0, 0.01, 1.4), ignore_collision=True)]
+    door = room.walls()[room.doors[0].wall].point_at(room.doors[0].position)
+    req = S.PlacementRequest(room_type="bedroom", room_vertices=room.vertices, door_location=tuple(door),
+                             motifs=motifs)
+    res = P.place_motifs(req)
+    S.check_response(req, res)
+    poly = Polygon(room.vertices)
+    by = {p.id: p for p in res.positions}
+    for m in motifs:
+        p = by[m.id]
+        assert poly.contains(Point(p.position))
+        if m.against_wall:
+            w = room.walls()[p.wall_alignment_id]
+            dist = float((np.asarray(p.position) - w.start) @ w.inward)
+            assert dist == pytest.approx(m.extents[2] / 2 + 0.01, abs=1e-3)
+            assert p.rotation == pytest.approx(w.facing_yaw % 360, abs=1e-3)
+    assert by["rug"].ignore_collision and not by["rug"].wall_alignment
+
+
+def test_extra_objects_come_from_room_priors_and_skip_existing():
+    res = P.extra_objects(S.ExtraObjectsRequest(room_type="bedroom", existing=["bed", "nightstand"], occupancy=0.1))
+    names = [o.name for o in res.objects]
+    assert 1 <= len(names) <= 3 and "bed" not in names and "nightstand" not in names
+    assert P.extra_objects(S.ExtraObjectsRequest(room_type="bedroom", occupancy=0.5)).objects.__len__() == 1
+
+
+# --- small objects -------------------------------------------------------------------------------
+
+def test_small_hosts_distribution_and_placement():
+    furn = [S.FurnitureInfo(id=0, name="nightstand", dimensions=(0.5, 0.55, 0.4)),
+            S.FurnitureInfo(id=1, name="sofa", dimensions=(2.1, 0.85, 0.9), has_surface=False),
+            S.FurnitureInfo(id=2, name="bookshelf", dimensions=(0.9, 1.8, 0.32))]
+    hosts = P.small_hosts(S.SmallHostsRequest(room_type="bedroom", furniture=furn, planned={2: ["book"]}))
+    assert {h.id for h in hosts.hosts} == {0, 2}
+    surfaces = [S.SurfaceInfo(layer=k, surface=0, height=1.8 - 0.4 * k, space_above=0.35, width=0.86, depth=0.3)
+                for k in range(4)]
+    books = S.ObjectRequirement(id=5, name="book", kind="small", amount=10, dimensions=(0.15, 0.22, 0.03))
+    lamp = S.ObjectRequirement(id=6, name="table_lamp", kind="small", amount=1, dimensions=(0.3, 0.5, 0.3))
+    req = S.SmallDistributionRequest(furniture=furn[2], surfaces=surfaces, objects=[books, lamp])
+    dist = P.distribute_small(req)
+    S.check_response(req, dist)
+    assert sum(a.amount for a in dist.assignments if a.object_id == 5) == 10
+    assert len({a.layer for a in dist.assignments if a.object_id == 5}) == 4  # books spread over the layers
+    preq = S.SmallPlacementRequest(furniture=furn[0], surface=surfaces[0],
+                                   motifs=[S.MotifBox(id="a", extents=(0.2, 0.3, 0.2)),
+                                           S.MotifBox(id="b", extents=(0.1, 0.1, 0.1))])
+    S.check_response(preq, P.place_small(preq))
+
+
+def test_validate_motif_says_it_did_not_look():
+    v = P.validate_motif(S.MotifValidationRequest(description="x"))
+    assert v.valid and not v.checked and v.reason
+
+
+def test_get_planner_default_is_rules():
+    assert get_planner().name == "rules"
