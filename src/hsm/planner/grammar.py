@@ -66,8 +66,20 @@ PSEUDO = {"place setting": "setting", "table setting": "setting", "setting": "se
 """Group nouns that govern an ``each ...`` list without being objects themselves."""
 
 
+def _singular(word: str) -> str:
+    """:func:`hsm.categories.singular` plus ``-ves`` plurals it leaves alone ("bookshelves")."""
+    s = cats.singular(word)
+    if word.endswith("ves") and s == word[:-1] and len(word) > 4:
+        return word[:-3] + "f"
+    return s
+
+
 def _match_noun(words: list[str]) -> Noun | None:
     table = _noun_table()
+    if words and words[-1].endswith("ves"):
+        alt = " ".join(words[:-1] + [_singular(words[-1])])
+        if alt in table:
+            return table[alt]
     phrase = " ".join(words)
     if phrase in table:
         return table[phrase]
@@ -140,7 +152,7 @@ def find_mentions(tokens: list[str]) -> list[Mention]:
                     continue
             if n == 1 and noun is not None and _is_structure_use(tokens, i):
                 continue
-            plural = cats.singular(words[-1]) != words[-1] and words[-1] not in ("glass", "bus", "canvas")
+            plural = _singular(words[-1]) != words[-1] and words[-1] not in ("glass", "bus", "canvas")
             found.append(Mention(i, i + n, noun, words, plural, pseudo=pseudo))
             for k in range(i, i + n):
                 taken[k] = True
@@ -285,7 +297,7 @@ def read_count(tokens: list[str], m: Mention) -> None:
             break
         mods.append(w)
         k -= 1
-    m.attrs = attributes_of(mods[::-1] + m.words[:-1])
+    m.attrs = attributes_of(mods[::-1] + m.words[:-1], free=mods[::-1])
     if not m.desc:
         m.desc = " ".join(mods[::-1] + m.words)
     if count is None:
@@ -321,12 +333,18 @@ def read_count(tokens: list[str], m: Mention) -> None:
     m.attrs = list(dict.fromkeys(m.attrs))
 
 
-def attributes_of(words: list[str]) -> list[str]:
+def attributes_of(words: list[str], free: list[str] = ()) -> list[str]:
+    """Attribute words of a noun phrase: known size/shape/material/colour/style words and ``N-suffix``
+    compounds anywhere, plus any other plain modifier in ``free`` (the words between determiner and noun)."""
     out = []
     for w in words:
         if w in lx.ATTRIBUTE_WORDS:
             out.append(w)
         elif "-" in w and w.split("-")[-1] in lx.COMPOUND_SUFFIXES:
+            out.append(w)
+        elif w in free and w.isalpha() and len(w) > 2 and w not in DETERMINERS and w not in _BREAK_WORDS \
+                and w not in lx.STRUCTURE_NOUNS and w not in lx.COLLECTIVES and _number(w) is None \
+                and w not in ("also", "just", "only", "very", "another", "other", "more", "each", "few"):
             out.append(w)
     return out
 
@@ -423,7 +441,7 @@ _FWD_END = re.compile(rf"(?:^|\s)({_alt(_OBJ_PHRASES)})\s+{_FREE}$")
 _REV_END = re.compile(rf"(?:^|\s)(?:each\s+|that\s+|which\s+|and\s+)?({_alt(_REV_PHRASES)})\s+{_FREE}$")
 _PRON = re.compile(rf"(?:^|\s)({_alt(_OBJ_PHRASES)})\s+(it|them|each other|one another|both)\b")
 _BARE = re.compile(r"(?:^|\s)(on top|on (?:each|either|both|the other|one) (?:long |short |\w+ )?sides?"
-                   r"|at (?:each|either|both) ends?|on it|on them|around|in front|behind|beside|nearby|"
+                   r"|at (?:each|either|both) ends?|on each(?: one)?|on it|on them|around|in front|behind|beside|nearby|"
                    r"on the (?:left|right)(?: side)?|to the (?:left|right))"
                    r"(?=\s*(?:$|[,.;]|and\b|with\b|sits?\b|stands?\b|is\b|are\b|rests?\b|placed\b))")
 _WALL = re.compile(r"\b(?:against|along|flush with|on|onto|across|up on|lining)\s+(?:the\s+|a\s+|one\s+|each\s+|another\s+|an\s+)?"
@@ -477,6 +495,10 @@ class _Parser:
             read_count(toks, m)
             m.dims = dimensions_of(m, toks) if m.noun else None  # type: ignore[attr-defined]
         base = len(self.mentions)
+        for k, m in enumerate(local):
+            m.sentence = base  # type: ignore[attr-defined]
+            between = " ".join(toks[m.end:local[k + 1].start]) + " " if k + 1 < len(local) else ""
+            m.coord_next = bool(re.fullmatch(r"(?:,\s*)?(?:and\s+|,\s+)" + _FREE, between))  # type: ignore[attr-defined]
         self.mentions.extend(local)
         idx = list(range(base, base + len(local)))
         head: int | None = prev_head
@@ -542,8 +564,13 @@ class _Parser:
                     continue
                 subj = i
                 n.is_target = True
+                if re.search(r"\b(?:each|every)\s+(?:[a-z-]+\s+)?$", link) and not (m.explicit_count and m.amount > 1):
+                    m.multiplier = max(m.multiplier, self._group_amount(nxt) if n.explicit_count or n.each
+                                       else self._referent_amount(nxt))
                 if rel == "middle_of":
                     extra = self._second_target(idx, j + 1, toks)
+                    if extra is None and (n.amount >= 2 or self._referent_amount(nxt) >= 2):
+                        extra = nxt
                     self.rels.append(_Rel(subj, rel, nxt, extra))
                 elif rel == "side_of" and re.search(r"\b(?:each|either|both)\b", fwd.group(0)) is None and \
                         fwd.group(1) == "along" and n.kind == "small":
@@ -596,6 +623,12 @@ class _Parser:
                 closed = True
         return items
 
+    def _referent_amount(self, k: int) -> int:
+        """Amount of the earlier group a mention ("each bed", "the beds") refers to."""
+        g = self.mentions[k]
+        ref = [m for m in self.mentions[:k] if m.noun is not None and g.noun is not None and m.name == g.name]
+        return ref[0].amount * ref[0].multiplier if ref else g.amount
+
     def _group_amount(self, gov: int) -> int:
         g = self.mentions[gov]
         if g.each and not g.explicit_count and g.noun is not None:
@@ -644,8 +677,11 @@ class _Parser:
             ant = self._antecedent(i, head, prev_head)
             if ant is None:
                 continue
-            if phrase.startswith(("on top", "on it", "on them")):
+            if phrase.startswith(("on top", "on it", "on them", "on each")) and "side" not in phrase \
+                    and "end" not in phrase:
                 self.rels.append(_Rel(i, "on_top", ant))
+                if phrase in ("on each", "on each one", "on them each") or phrase.startswith("on each"):
+                    m.multiplier = max(m.multiplier, self._group_amount(ant))
             elif "side" in phrase or "end" in phrase:
                 if "left" in phrase or "right" in phrase:
                     self._left_right(i, phrase, ant)
@@ -748,7 +784,24 @@ class _Parser:
                 m.noun = table[lx.STANDING_VARIANT[cats.singular(m.words[-1])]]
                 m.dims = m.noun.dims  # type: ignore[attr-defined]
 
+    def _share_support(self) -> None:
+        """"a globe and a pile of papers on the desk": coordinated small objects share the explicit support."""
+        ms = self.mentions
+        for k, m in enumerate(ms):
+            if m.noun is None or m.kind != "small":
+                continue
+            sup = next((r.target for r in self.rels if r.subject == k and r.relation == "on_top"
+                        and r.target is not None), None)
+            if sup is None:
+                continue
+            j = k - 1
+            while j >= 0 and ms[j].noun is not None and ms[j].kind == "small" and ms[j].sentence == m.sentence \
+                    and ms[j].coord_next and not any(r.subject == j and r.relation == "on_top" for r in self.rels):
+                self.rels.append(_Rel(j, "on_top", sup))
+                j -= 1
+
     def build(self, room_type: str) -> RequirementPlan:
+        self._share_support()
         self._standing_variants()
         objs: list[ObjectRequirement] = []
         by_name: dict[str, int] = {}
