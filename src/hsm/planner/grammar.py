@@ -114,6 +114,10 @@ class Mention:
     multiplier: int = 1
     is_target: bool = False
     location: bool = False
+    sentence: int = 0
+    coord_next: bool = False
+    """True when only "and"/"," (and determiners/modifiers) separate this mention from the next."""
+    dims: tuple[float, float, float] | None = None
 
     @property
     def kind(self) -> str:
@@ -493,12 +497,12 @@ class _Parser:
         local = find_mentions(toks)
         for m in local:
             read_count(toks, m)
-            m.dims = dimensions_of(m, toks) if m.noun else None  # type: ignore[attr-defined]
+            m.dims = dimensions_of(m, toks) if m.noun else None
         base = len(self.mentions)
         for k, m in enumerate(local):
-            m.sentence = base  # type: ignore[attr-defined]
+            m.sentence = base
             between = " ".join(toks[m.end:local[k + 1].start]) + " " if k + 1 < len(local) else ""
-            m.coord_next = bool(re.fullmatch(r"(?:,\s*)?(?:and\s+|,\s+)" + _FREE, between))  # type: ignore[attr-defined]
+            m.coord_next = bool(re.fullmatch(r"(?:,\s*)?(?:and\s+|,\s+)" + _FREE, between))
         self.mentions.extend(local)
         idx = list(range(base, base + len(local)))
         head: int | None = prev_head
@@ -782,7 +786,7 @@ class _Parser:
             if beside and all(self.mentions[r.target].noun is not None and self.mentions[r.target].kind == "floor"
                               and not self.mentions[r.target].noun.has_surface for r in beside):
                 m.noun = table[lx.STANDING_VARIANT[cats.singular(m.words[-1])]]
-                m.dims = m.noun.dims  # type: ignore[attr-defined]
+                m.dims = m.noun.dims
 
     def _share_support(self) -> None:
         """"a globe and a pile of papers on the desk": coordinated small objects share the explicit support."""
@@ -832,7 +836,7 @@ class _Parser:
                 if cats.normalize(head) != cats.normalize(m.name) and head not in by_name:
                     name = head
             objs.append(ObjectRequirement(id=rid, name=name, kind=m.noun.kind, amount=amount,
-                                          dimensions=m.dims,  # type: ignore[attr-defined]
+                                          dimensions=m.dims,
                                           description=m.desc, attributes=m.attrs))
             m.obj = rid
             by_name.setdefault(m.name, rid)
