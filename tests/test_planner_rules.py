@@ -139,6 +139,12 @@ def test_unknown_nouns_are_kept_not_dropped():
     assert by["metronome"].kind == "small" and by["metronome"].parent == by["piano"].id
 
 
+def test_context_picks_wall_or_floor_variants():
+    kinds = {o.name: o.kind for o in parse("A shelf on the wall holding books, a lamp beside the sofa.").objects}
+    assert kinds["wall_shelf"] == "wall" and kinds["floor_lamp"] == "floor"
+    assert {o.name for o in parse("A lamp on the desk.").objects} == {"table_lamp", "desk"}
+
+
 def test_kinds_follow_the_category():
     by = {o.name: o.kind for o in parse("A room with a sofa, a painting, a pendant light and a cup.").objects}
     assert by == {"sofa": "floor", "painting": "wall", "pendant_light": "ceiling", "cup": "small"}

@@ -115,6 +115,8 @@ class Mention:
     is_target: bool = False
     location: bool = False
     sentence: int = 0
+    after: str = ""
+    """The words between this mention and the next one."""
     coord_next: bool = False
     """True when only "and"/"," (and determiners/modifiers) separate this mention from the next."""
     dims: tuple[float, float, float] | None = None
@@ -502,6 +504,7 @@ class _Parser:
         for k, m in enumerate(local):
             m.sentence = base
             between = " ".join(toks[m.end:local[k + 1].start]) + " " if k + 1 < len(local) else ""
+            m.after = between or " ".join(toks[m.end:]) + " "
             m.coord_next = bool(re.fullmatch(r"(?:,\s*)?(?:and\s+|,\s+)" + _FREE, between))
         self.mentions.extend(local)
         idx = list(range(base, base + len(local)))
@@ -804,7 +807,20 @@ class _Parser:
                 self.rels.append(_Rel(j, "on_top", sup))
                 j -= 1
 
+    def _wall_variants(self) -> None:
+        """A bare "shelf"/"cabinet"/"lamp" said to be on the wall is the wall-mounted kind."""
+        table = _noun_table()
+        for m in self.mentions:
+            head = _singular(m.words[-1]) if m.words else ""
+            if m.noun is None or m.kind == "wall" or len(m.words) > 1 or head not in lx.WALL_VARIANT:
+                continue
+            if re.match(r"^(?:(?:that is|which is|is|are)\s+)?(?:on|onto|mounted on|hung on|hanging on|fixed to)"
+                        r"\s+(?:the|a)\s+walls?\b|^(?:wall-)?mounted\b", m.after.strip()):
+                m.noun = table[lx.WALL_VARIANT[head]]
+                m.dims = m.noun.dims
+
     def build(self, room_type: str) -> RequirementPlan:
+        self._wall_variants()
         self._share_support()
         self._standing_variants()
         objs: list[ObjectRequirement] = []
@@ -916,6 +932,8 @@ class _Parser:
                 continue
             so = objs[s]
             rel = r.relation
+            if rel == "against_wall" and so.kind == "wall":
+                rel = "on_wall"
             if rel == "on_top" and so.kind not in ("small", "wall") and t is not None:
                 if objs[t].kind == "floor" and so.name in ("rug", "play_mat"):
                     rel = "under"

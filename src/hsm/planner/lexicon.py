@@ -121,6 +121,9 @@ EXTRA_NOUNS: tuple[ExtraNoun, ...] = (
     ExtraNoun("guitar", "floor", (0.4, 1.0, 0.12), ("guitar",), against_wall=True),
     ExtraNoun("aquarium", "small", (0.6, 0.4, 0.3), ("aquarium", "fish tank")),
     ExtraNoun("air_conditioner", "wall", (0.9, 0.3, 0.25), ("air conditioner", "ac unit")),
+    ExtraNoun("projector_screen", "wall", (2.0, 1.2, 0.05), ("projector screen", "projection screen")),
+    ExtraNoun("projector", "ceiling", (0.35, 0.15, 0.3), ("projector",)),
+    ExtraNoun("shelf", "floor", (0.9, 1.8, 0.32), ("shelf",), has_surface=True, against_wall=True),
 )
 
 MOTIF_PHRASES = (
@@ -137,7 +140,8 @@ ROOM_TYPES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("kids room", ("kids bedroom", "kid's bedroom", "kids' bedroom", "children's bedroom", "child's bedroom",
                    "kids room", "kid's room", "kids' room", "child's room", "children's room", "nursery",
                    "playroom", "play room", "boy's room", "girl's room")),
-    ("living room", ("living room", "lounge", "family room", "sitting room", "living area", "tv room", "salon")),
+    ("living room", ("living room", "lounge", "family room", "sitting room", "living area", "living space",
+                     "tv room", "salon")),
     ("bedroom", ("bedroom", "guest room", "master room", "dorm room", "dorm", "sleeping area")),
     ("dining room", ("dining room", "dining area", "dining hall", "breakfast nook")),
     ("kitchen", ("kitchen", "kitchenette", "pantry")),
@@ -190,3 +194,7 @@ TABLES = frozenset({"table", "desk", "l_shaped_desk", "dining_table", "kitchen_i
 
 STANDING_VARIANT = {"lamp": "floor lamp", "plant": "potted plant"}
 """A bare noun beside floor furniture without a surface is its floor-standing kind ("a lamp next to the sofa")."""
+
+WALL_VARIANT = {"shelf": "wall shelf", "shelve": "wall shelf", "cabinet": "wall cabinet", "lamp": "sconce",
+                "light": "sconce", "bookshelf": "wall shelf"}
+"""A bare noun said to be on the wall is its wall-mounted kind ("a shelf on the wall")."""
