@@ -782,7 +782,7 @@ class _Parser:
         for i, m in enumerate(self.mentions):
             if m.noun is None or m.kind != "small" or cats.singular(m.words[-1]) not in lx.STANDING_VARIANT:
                 continue
-            if len(m.words) > 1 or any(r.subject == i and r.relation == "on_top" for r in self.rels):
+            if len(m.words) > 1:
                 continue
             beside = [r for r in self.rels if r.subject == i and r.target is not None
                       and r.relation in ("side_of", "next_to", "behind", "in_front_of", "left_of", "right_of")]
@@ -790,6 +790,8 @@ class _Parser:
                               and not self.mentions[r.target].noun.has_surface for r in beside):
                 m.noun = table[lx.STANDING_VARIANT[cats.singular(m.words[-1])]]
                 m.dims = m.noun.dims
+                m.gov = None  # it stands on the floor: no list or clause puts it on something
+                self.rels = [r for r in self.rels if not (r.subject == i and r.relation == "on_top")]
 
     def _share_support(self) -> None:
         """"a globe and a pile of papers on the desk": coordinated small objects share the explicit support."""
