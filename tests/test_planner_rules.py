@@ -297,3 +297,33 @@ def test_validate_motif_says_it_did_not_look():
 
 def test_get_planner_default_is_rules():
     assert get_planner().name == "rules"
+
+
+def test_capped_counts_and_empty_plans_are_reported():
+    plan = parse("A hall with 5000 chairs.")
+    assert plan.objects[0].amount == S.MAX_AMOUNT
+    assert any("5000 requested, capped at 200" in n for n in plan.notes)
+    assert parse("A quiet and calm place.").notes == ["no objects recognised in the description"]
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_WORDS = ["a", "an", "the", "two", "three", "few", "pair", "of", "stack", "with", "and", "on", "each", "side",
+          "next", "to", "in", "front", "between", "them", "it", "around", "against", "wall", "corner", "window",
+          "bed", "nightstands", "table", "chairs", "sofa", "lamp", "books", "desk", "rug", "under", "above",
+          "mirror", "painting", "ceiling", "fan", "harp", "blue", "wooden", "large", ",", ".", "holding", "filled",
+          "flanked", "by", "surrounded", "room", "bedroom", "left", "right", "of", "middle", "100", "0"]
+
+
+@settings(max_examples=150, deadline=None, derandomize=True)
+@given(st.lists(st.sampled_from(_WORDS), min_size=1, max_size=40))
+def test_grammar_never_crashes_and_plans_are_valid(words):
+    text = " ".join(words)
+    plan = parse(text)
+    S.RequirementPlan.model_validate(plan.model_dump())
+    assert parse(text) == plan  # deterministic
+    for o in plan.objects:
+        if o.kind == "small" and o.parent is not None:
+            assert any(r.subject == o.id and r.relation == "on_top" and r.target == o.parent for r in plan.relations)
+        if o.kind != "small":
+            assert o.parent is None

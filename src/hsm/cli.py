@@ -76,7 +76,7 @@ def plan(
     except HSMError as e:
         _fail(str(e))
         return
-    for line in getattr(planner, "events", []):
+    for line in [*getattr(planner, "events", []), *p.notes]:
         typer.echo(f"warning: {line}", err=True)
     if usage and hasattr(planner, "usage"):
         typer.echo(f"usage: {json.dumps(planner.usage.as_dict())}", err=True)

@@ -115,6 +115,8 @@ class Mention:
     is_target: bool = False
     location: bool = False
     sentence: int = 0
+    requested: int = 1
+    """The count as written, before capping at ``MAX_AMOUNT``."""
     after: str = ""
     """The words between this mention and the next one."""
     coord_next: bool = False
@@ -313,6 +315,7 @@ def read_count(tokens: list[str], m: Mention) -> None:
                                                  before) else (3 if m.kind == "small" else 2)
         else:
             count = 1
+    m.requested = int(count)
     m.amount = max(1, min(int(count), MAX_AMOUNT))
     after = " ".join(tokens[m.end:m.end + 6])
     if re.match(r"^(?:(?:placed|arranged|set|sitting|standing|one)\s+)?(?:on|at) (?:each|either|both) (?:\w+ )?(?:side|sides|end|ends)\b",
@@ -480,6 +483,7 @@ class _Parser:
         self.text = text
         self.mentions: list[Mention] = []
         self.rels: list[_Rel] = []
+        self.notes: list[str] = []
 
     # -- driver --
 
@@ -844,6 +848,9 @@ class _Parser:
                 m.obj = existing
                 continue
             amount = max(1, min(MAX_AMOUNT, m.amount * m.multiplier))
+            if max(m.requested, m.amount * m.multiplier) > MAX_AMOUNT:
+                self.notes.append(f"{m.desc or m.name}: {max(m.requested, m.amount * m.multiplier)} requested, "
+                                  f"capped at {MAX_AMOUNT}")
             rid = len(objs)
             name = m.name
             if name == "table" and room_type in ("dining room", "kitchen") and m.words[-1] in ("table", "tables"):
@@ -862,7 +869,9 @@ class _Parser:
         self._parents(objs)
         objs = _split_synonyms(objs)
         rels = self._relations(objs)
-        return RequirementPlan(room_type=room_type, objects=objs, relations=rels)
+        if not objs:
+            self.notes.append("no objects recognised in the description")
+        return RequirementPlan(room_type=room_type, objects=objs, relations=rels, notes=self.notes)
 
     def _host_of(self, i: int) -> int | None:
         """Mention index of the furniture a small mention sits on."""

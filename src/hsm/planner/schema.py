@@ -103,6 +103,8 @@ class RequirementPlan(_Model):
     room_type: str
     objects: list[ObjectRequirement]
     relations: list[Relation] = Field(default_factory=list)
+    notes: list[str] = Field(default_factory=list)
+    """What the planner changed or could not read (capped counts, nothing recognised); not in ``plan_json``."""
 
     @model_validator(mode="after")
     def _ids(self) -> RequirementPlan:
