@@ -352,3 +352,31 @@ def test_real_http_server_on_localhost(tmp_path):
                                                                  ("laptop", "small", 0)]
     assert all(s["path"] == "/v1/chat/completions" and s["auth"] == "Bearer k" for s in _Canned.seen)
     assert p.usage.prompt_tokens == 100 and p.usage.completion_tokens == 40
+
+
+def test_cache_only_mode_replays_and_fails_cleanly_on_a_miss(tmp_path):
+    text, replay = Replay.load("decompose_bedroom.json")
+    VLMPlanner(_cfg(tmp_path), transport=replay.transport()).decompose(text)
+
+    def offline(request):
+        raise AssertionError("cache-only mode must not touch the network")
+
+    p = VLMPlanner(_cfg(tmp_path, cache_only=True), transport=httpx.MockTransport(offline))
+    assert {o.name for o in p.decompose(text).objects} == {"bed", "nightstand", "painting", "table lamp"}
+    with pytest.raises(PlannerStepError, match="cache-only mode"):
+        p.room_type(S.RoomTypeRequest(text="a different text"))
+
+
+def test_a_model_that_insists_on_leaving_an_object_out_is_noted_not_silent():
+    short = {"objects": [{"id": 0, "name": "bed", "dimensions": [1.6, 1.0, 2.1], "amount": 1}]}
+    answers = [json.dumps({"room_type": "bedroom"}), json.dumps(short), json.dumps(short)]
+    seen = []
+
+    def handler(request):
+        seen.append(last_user_text(json.loads(request.content)))
+        return httpx.Response(200, json=chat_response(answers[len(seen) - 1]))
+
+    plan = _planner(handler, max_retries=2).decompose("A bedroom with a bed and a wardrobe.")
+    assert "misses objects the description names: wardrobe" in seen[2]
+    assert [o.name for o in plan.objects] == ["bed"]
+    assert any("wardrobe" in n for n in plan.notes)

@@ -76,6 +76,8 @@ class VLMConfig(BaseModel):
     price_prompt_per_1k: float = Field(0.0, ge=0)
     price_completion_per_1k: float = Field(0.0, ge=0)
     fallback: Literal["rules", "none"] = "rules"
+    cache_only: bool = False
+    """Replay mode: answer from the cache only; a miss fails the step instead of calling the endpoint."""
 
     @classmethod
     def from_env(cls, config_path: str | Path | None = None, **overrides: Any) -> VLMConfig:
@@ -88,7 +90,8 @@ class VLMConfig(BaseModel):
             except (OSError, json.JSONDecodeError) as e:
                 raise InputError(f"cannot read VLM config {path}: {e.__class__.__name__}") from None
         env = {"base_url": "HSM_VLM_BASE_URL", "model": "HSM_VLM_MODEL", "api_key": "HSM_VLM_API_KEY",
-               "timeout_s": "HSM_VLM_TIMEOUT", "concurrency": "HSM_VLM_CONCURRENCY", "cache_dir": "HSM_VLM_CACHE"}
+               "timeout_s": "HSM_VLM_TIMEOUT", "concurrency": "HSM_VLM_CONCURRENCY", "cache_dir": "HSM_VLM_CACHE",
+               "cache_only": "HSM_VLM_CACHE_ONLY"}
         for key, var in env.items():
             if os.environ.get(var):
                 data.setdefault(key, os.environ[var])
@@ -288,6 +291,8 @@ class VLMClient:
             with self._lock:
                 self.usage.cached_calls += 1
             return self._content(hit, step)
+        if self.config.cache_only:
+            raise PlannerStepError(f"{step}: no cached answer for this request and the backend is in cache-only mode")
         data, sent = self._post(body, step)
         with self._lock:
             u = data.get("usage") or {}
@@ -449,9 +454,17 @@ class VLMPlanner:
         rt = self.room_type(S.RoomTypeRequest(text=text)).room_type
         req = S.DecomposeRequest(text=text)
 
+        asked = {"missing": False}
+
         def check(resp: S.DecomposeResponse) -> S.RequirementPlan:
             plan = resp.to_plan(rt)
-            _check_missing(text, plan)
+            missing = _missing(text, plan)
+            if missing and not asked["missing"] and self.config.max_retries > 0:
+                asked["missing"] = True  # ask once; a model that insists is trusted, and the plan says so
+                raise ValueError(f"the decomposition misses objects the description names: {', '.join(missing)}")
+            if missing:
+                plan = plan.model_copy(update={"notes": [*plan.notes, "the model left out objects the rule "
+                                                         f"grammar reads in the text: {', '.join(missing)}"]})
             return plan
 
         return self._run("decompose", req, lambda: self._fallback.decompose(text), check)
@@ -497,8 +510,8 @@ class VLMPlanner:
         return self._run("place_small", req, lambda: self._fallback.place_small(req))
 
 
-def _check_missing(text: str, plan: S.RequirementPlan) -> None:
-    """Objects the text plainly names (known categories) must appear in the model's decomposition."""
+def _missing(text: str, plan: S.RequirementPlan) -> list[str]:
+    """Objects the text plainly names (known categories) that the model's decomposition lacks."""
     from .. import categories as cats
     from .grammar import parse
 
@@ -516,5 +529,4 @@ def _check_missing(text: str, plan: S.RequirementPlan) -> None:
             kids = {k.name for k in cats.CATEGORIES if k.parent == c.name}
             if not (kids & have):
                 missing.append(o.name)
-    if missing:
-        raise ValueError(f"the decomposition misses objects the description names: {', '.join(sorted(set(missing)))}")
+    return sorted(set(missing))
