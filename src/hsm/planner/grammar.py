@@ -337,8 +337,6 @@ def read_count(tokens: list[str], m: Mention) -> None:
         for w in post.group(1).split():
             if w in lx.MATERIAL_WORDS or w in lx.COLOUR_WORDS:
                 m.attrs.append(w)
-    if re.search(r"\b(wall-mounted|mounted on the wall|hung on the wall)\b", after) and "wall-mounted" not in m.attrs:
-        pass
     m.attrs = list(dict.fromkeys(m.attrs))
 
 
@@ -540,8 +538,6 @@ class _Parser:
             self._pronoun_relations(i, link, head, prev_head)
             rev = _REV_END.search(link)
             fwd = _FWD_END.search(link)
-            if m.location and rev is None and fwd is None:
-                rev = re.search(r"(there)", link) and _REV_END.search("with a")
             if rev is not None and (fwd is None or rev.start(1) <= fwd.start(1) or _REV_MAP[rev.group(1)] != "_with"):
                 rel = _REV_MAP[rev.group(1)]
                 gov = i if not m.is_target or m.location or m.kind != "small" else (m.gov if m.gov is not None else i)
@@ -588,11 +584,6 @@ class _Parser:
                     continue
                 else:
                     self.rels.append(_Rel(subj, rel, nxt))
-                    if m.gov is None and m.kind != "small":
-                        pass
-                # coordinated subjects: "a treadmill and a rowing machine next to ..." is rare; skip
-            if _SIDE_BY_SIDE.search(link) and j > 0:
-                pass
         # "X and Y side by side"
         for j in range(1, len(idx)):
             a, b = self.mentions[idx[j - 1]], self.mentions[idx[j]]
