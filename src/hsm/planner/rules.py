@@ -21,8 +21,8 @@ from .grammar import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
     Arrangement, DecomposedObject, DescribeRoomRequest, ExtraObjects, ExtraObjectsRequest, FunctionalZone,
-    HostChoice, MotifBox, MotifCall, MotifCallRequest, MotifGrouping, MotifGroupingRequest, MotifHierarchy,
-    MotifHierarchyRequest, MotifNodeSpec, MotifObject, MotifPlacement, MotifValidation, MotifValidationRequest,
+    HostChoice, MotifCall, MotifCallRequest, MotifGrouping, MotifGroupingRequest, MotifHierarchy,
+    MotifHierarchyRequest, MotifNodeSpec, MotifPlacement, MotifValidation, MotifValidationRequest,
     ObjectRef, ObjectRequirement, PlacementRequest, PlacementResponse, RequirementPlan, RoomBoundaryRequest,
     RoomDescription, RoomProposal, RoomTypeRequest, RoomTypeResponse, SmallDistribution, SmallDistributionRequest,
     SmallHosts, SmallHostsRequest, SmallPlacement, SmallPlacementRequest, SmallPlacementResponse, SurfaceAssignment,
