@@ -327,3 +327,10 @@ def test_grammar_never_crashes_and_plans_are_valid(words):
             assert any(r.subject == o.id and r.relation == "on_top" and r.target == o.parent for r in plan.relations)
         if o.kind != "small":
             assert o.parent is None
+
+
+def test_bare_plurals_in_lists_are_objects():
+    names = {o.name: o for o in parse("A gym with a treadmill, dumbbells on a rack, and fairy lights on the wall.").objects}
+    assert names["dumbbell"].kind == "small" and names["dumbbell"].parent == names["rack"].id
+    assert names["fairy_light"].kind == "wall"
+    assert "natural_light" not in {o.name for o in parse("A room with lots of natural light and a sofa.").objects}

@@ -192,6 +192,20 @@ _NON_NOUN = frozenset({"bright", "simple", "spacious", "open", "cozy", "modern",
                        "size", "shape", "height", "width", "depth", "length", "distance", "gap", "clearance"})
 
 
+def _bare_plural_at(tokens: list[str], covered: list[bool], k: int) -> bool:
+    """A bare plural noun phrase starts at ``k`` after a list separator ("..., fairy lights on the wall")."""
+    if k >= len(tokens) or covered[k] or tokens[k - 1] not in (",", "and", "with", "holding", "plus"):
+        return False
+    j = k
+    while j < len(tokens) and not covered[j] and tokens[j] not in _PUNCT and tokens[j] not in _BREAK_WORDS \
+            and tokens[j] not in DETERMINERS and j - k < 3:
+        j += 1
+    if j == k or (j < len(tokens) and covered[j]):
+        return False
+    head = tokens[j - 1]
+    return head.isalpha() and len(head) > 3 and head.endswith("s") and _singular(head) != head
+
+
 _ING_NOUNS = frozenset({"painting", "building", "ring", "swing", "string", "king", "wing", "sling", "ceiling",
                         "railing", "clothing", "bedding", "seating", "lighting", "bed", "shed", "sled"})
 
@@ -210,8 +224,9 @@ def _unknown_nouns(tokens: list[str], known: list[Mention]) -> list[Mention]:
     i = 0
     while i < len(tokens):
         w = tokens[i]
-        if not (w in ("a", "an", "another", "some", "two", "three", "four", "five", "six", "several")
-                or re.fullmatch(r"\d+", w)) or covered[i]:
+        if covered[i] or not (w in ("a", "an", "another", "some", "two", "three", "four", "five", "six", "several",
+                                    "many")
+                              or re.fullmatch(r"\d+", w) or _bare_plural_at(tokens, covered, i + 1)):
             i += 1
             continue
         j = i + 1
@@ -230,7 +245,8 @@ def _unknown_nouns(tokens: list[str], known: list[Mention]) -> list[Mention]:
             continue
         words = tokens[i + 1:j]
         head = words[-1]
-        if (head in lx.STRUCTURE_NOUNS or cats.singular(head) in lx.STRUCTURE_NOUNS or head in lx.ATTRIBUTE_WORDS
+        if (head in lx.STRUCTURE_NOUNS or (_singular(head) in lx.STRUCTURE_NOUNS and head != "lights")
+                or head in lx.ATTRIBUTE_WORDS
                 or head in _NON_NOUN or head in room_words or cats.singular(head) in room_words
                 or head in lx.COLLECTIVES or not head.isalpha() or len(head) < 3 or head.endswith(("ly", "ing", "ed"))
                 or any(w in room_words for w in words) or head in lx.FEATURE_NOUNS):
@@ -243,7 +259,8 @@ def _unknown_nouns(tokens: list[str], known: list[Mention]) -> list[Mention]:
         kind = "floor"
         if re.search(r"\b(from the ceiling|on the ceiling|ceiling-mounted)\b", after.split(",")[0]):
             kind = "ceiling"
-        elif re.search(r"\b(on the wall|on a wall|mounted|hung on|hanging on)\b", after.split(",")[0]):
+        elif re.search(r"\b(on the wall|on a wall|mounted|hung on|hanging on|hung above|(?:above|over) (?:the|a|an))\b",
+                       after.split(",")[0]):
             kind = "wall"
         elif re.search(r"\b(on it|on them|on top|on (?:the|a|an|each|its) (?!floor|wall|ceiling))", after.split(",")[0]) \
                 or re.search(r"\b(holding|filled with|topped with|full of|stocked with)\b", before):
@@ -349,7 +366,7 @@ def attributes_of(words: list[str], free: list[str] = ()) -> list[str]:
             out.append(w)
         elif "-" in w and w.split("-")[-1] in lx.COMPOUND_SUFFIXES:
             out.append(w)
-        elif w in free and w.isalpha() and len(w) > 2 and w not in DETERMINERS and w not in _BREAK_WORDS \
+        elif w in free and w.replace("-", "").isalpha() and len(w) > 2 and w not in DETERMINERS and w not in _BREAK_WORDS \
                 and w not in lx.STRUCTURE_NOUNS and w not in lx.COLLECTIVES and _number(w) is None \
                 and w not in ("also", "just", "only", "very", "another", "other", "more", "each", "few"):
             out.append(w)
@@ -1029,7 +1046,8 @@ def room_type_of(text: str) -> str:
     if best:
         return best[2]
     other = re.search(r"\s([a-z]+(?:'s)?) (room|area|studio|space)\s", t)
-    if other and other.group(1) not in ("a", "an", "the", "this", "large", "small", "big", "open"):
+    if other and other.group(1) not in ("a", "an", "the", "this") and other.group(1) not in lx.ATTRIBUTE_WORDS \
+            and other.group(1) not in _NON_NOUN:
         return f"{other.group(1)} {other.group(2)}"
     return lx.DEFAULT_ROOM_TYPE
 
