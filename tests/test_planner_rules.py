@@ -331,6 +331,6 @@ def test_grammar_never_crashes_and_plans_are_valid(words):
 
 def test_bare_plurals_in_lists_are_objects():
     names = {o.name: o for o in parse("A gym with a treadmill, dumbbells on a rack, and fairy lights on the wall.").objects}
-    assert names["dumbbell"].kind == "small" and names["dumbbell"].parent == names["rack"].id
+    assert names["dumbbell"].kind == "small" and names["dumbbell"].parent == names["shelving_unit"].id
     assert names["fairy_light"].kind == "wall"
     assert "natural_light" not in {o.name for o in parse("A room with lots of natural light and a sofa.").objects}

@@ -55,6 +55,9 @@ def _noun_table() -> dict[str, Noun]:
         n = Noun(e.name, e.kind, e.dims, e.has_surface, e.against_wall)
         for p in (e.name.replace("_", " "), *e.phrases):
             table[cats.normalize(p)] = n
+    for phrase, name in lx.PHRASE_ALIASES.items():
+        c = cats.get(name)
+        table[cats.normalize(phrase)] = Noun(c.name, c.kind, c.dims, c.has_surface, c.against_wall)
     for alias, name in cats._alias_table().items():
         c = cats.get(name)
         table.setdefault(alias, Noun(c.name, c.kind, c.dims, c.has_surface, c.against_wall))

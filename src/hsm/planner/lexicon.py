@@ -106,7 +106,7 @@ EXTRA_NOUNS: tuple[ExtraNoun, ...] = (
     ExtraNoun("yoga_mat", "floor", (0.6, 0.01, 1.8), ("yoga mat", "exercise mat")),
     ExtraNoun("punching_bag", "ceiling", (0.35, 1.2, 0.35), ("punching bag", "boxing bag")),
     ExtraNoun("fireplace", "floor", (1.5, 1.1, 0.45), ("fireplace", "hearth"), against_wall=True, has_surface=True),
-    ExtraNoun("vanity_table", "floor", (1.0, 0.76, 0.45), ("vanity table", "dressing table", "makeup table"),
+    ExtraNoun("dressing_table", "floor", (1.0, 0.76, 0.45), ("vanity table", "dressing table", "makeup table"),
               against_wall=True, has_surface=True),
     ExtraNoun("changing_table", "floor", (0.9, 0.95, 0.55), ("changing table",), against_wall=True, has_surface=True),
     ExtraNoun("rocking_chair", "floor", (0.65, 1.05, 0.9), ("rocking chair", "rocker")),
@@ -123,7 +123,6 @@ EXTRA_NOUNS: tuple[ExtraNoun, ...] = (
     ExtraNoun("air_conditioner", "wall", (0.9, 0.3, 0.25), ("air conditioner", "ac unit")),
     ExtraNoun("projector_screen", "wall", (2.0, 1.2, 0.05), ("projector screen", "projection screen")),
     ExtraNoun("projector", "ceiling", (0.35, 0.15, 0.3), ("projector",)),
-    ExtraNoun("shelf", "floor", (0.9, 1.8, 0.32), ("shelf",), has_surface=True, against_wall=True),
 )
 
 MOTIF_PHRASES = (
@@ -198,3 +197,9 @@ STANDING_VARIANT = {"lamp": "floor lamp", "plant": "potted plant"}
 WALL_VARIANT = {"shelf": "wall shelf", "shelve": "wall shelf", "cabinet": "wall cabinet", "lamp": "sconce",
                 "light": "sconce", "bookshelf": "wall shelf"}
 """A bare noun said to be on the wall is its wall-mounted kind ("a shelf on the wall")."""
+
+PHRASE_ALIASES = {"shelf": "bookshelf", "rack": "shelving_unit", "pouffe": "stool", "footrest": "stool",
+                  "foot rest": "stool", "telly": "tv", "lounger": "recliner", "wall hanging": "painting",
+                  "tapestry": "painting", "settee": "sofa", "chaise": "sofa", "chaise longue": "sofa",
+                  "standing lamp": "floor_lamp", "night light": "table_lamp", "end tables": "side_table"}
+"""Extra phrases for shared categories (the vocabulary itself belongs to :mod:`hsm.categories`)."""
