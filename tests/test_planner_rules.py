@@ -334,3 +334,20 @@ def test_bare_plurals_in_lists_are_objects():
     assert names["dumbbell"].kind == "small" and names["dumbbell"].parent == names["shelving_unit"].id
     assert names["fairy_light"].kind == "wall"
     assert "natural_light" not in {o.name for o in parse("A room with lots of natural light and a sofa.").objects}
+
+
+def test_layout_puts_facing_wall_motifs_on_opposite_walls_and_centres_them():
+    verts = [(0.0, 0.0), (0.0, 4.0), (5.0, 4.0), (5.0, 0.0)]
+    motifs = [S.MotifBox(id="sofa", extents=(2.2, 0.9, 0.9), against_wall=True),
+              S.MotifBox(id="tv", extents=(1.6, 0.5, 0.45), against_wall=True, facing="sofa")]
+    req = S.PlacementRequest(room_type="living room", room_vertices=verts, door_location=(4.1, 0.0), motifs=motifs)
+    res = {p.id: p for p in P.place_motifs(req).positions}
+    from hsm.room import Room
+
+    walls = Room(vertices=verts).walls()
+    n_sofa = walls[res["sofa"].wall_alignment_id].inward
+    n_tv = walls[res["tv"].wall_alignment_id].inward
+    assert float(n_sofa @ n_tv) == pytest.approx(-1.0)
+    sofa_wall = walls[res["sofa"].wall_alignment_id]
+    u = float((np.asarray(res["sofa"].position) - sofa_wall.start) @ sofa_wall.direction)
+    assert u == pytest.approx(sofa_wall.length / 2)

@@ -342,34 +342,36 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
     room = Room(vertices=list(req.room_vertices), height=3.0)
     walls = room.walls()
     door = np.asarray(req.door_location, dtype=float) if req.door_location is not None else None
-    used = {w.index: 0.3 for w in walls}  # metres already taken along each wall from its start
+    occupied: dict[int, list[tuple[float, float]]] = {w.index: [] for w in walls}
     order = sorted(range(len(req.motifs)), key=lambda k: -req.motifs[k].extents[0] * req.motifs[k].extents[2])
     poly = room.polygon()
     c = poly.centroid
     centre = np.array([c.x, c.y])
     out: dict[str, MotifPlacement] = {}
+    wall_of: dict[str, int] = {}
     free_slots = _interior_slots(room, sum(1 for m in req.motifs if not m.against_wall))
     slot = 0
+    partners = {m.id: {x.id for x in req.motifs if x.facing == m.id} | ({m.facing} if m.facing else set())
+                for m in req.motifs}
     for k in order:
         m = req.motifs[k]
         w_, _, d_ = m.extents
         if m.against_wall:
             best = None
-            for wall in sorted(walls, key=lambda w: -w.length):
-                start = used[wall.index]
-                if start + w_ + 0.1 > wall.length:
-                    continue
-                u = start + w_ / 2
+            for wall, u in ((wall, u) for wall in walls for u in _free_spots(occupied[wall.index], wall.length, w_)):
                 p = wall.point_at(u) + wall.inward * (d_ / 2 + 0.01)
-                penalty = 0.0
-                if door is not None and np.linalg.norm(p - door) < 1.2 + w_ / 2:
-                    penalty = 5.0
-                score = penalty - wall.length
+                score = -0.5 * wall.length + 0.2 * abs(u - wall.length / 2)
+                if door is not None and np.linalg.norm(p - door) < 1.0 + w_ / 2:
+                    score += 5.0  # keep the door swing free
+                for other in partners[m.id]:
+                    if other in wall_of:  # facing motifs go on opposite walls
+                        score += 3.0 * (1.0 + float(wall.inward @ walls[wall_of[other]].inward)) / 2.0
                 if best is None or score < best[0]:
                     best = (score, wall, u, p)
             if best is not None:
                 _, wall, u, p = best
-                used[wall.index] = u + w_ / 2 + 0.1
+                occupied[wall.index].append((u - w_ / 2 - 0.05, u + w_ / 2 + 0.05))
+                wall_of[m.id] = wall.index
                 out[m.id] = MotifPlacement(id=m.id, position=(round(float(p[0]), 3), round(float(p[1]), 3)),
                                            rotation=round(wall.facing_yaw, 3), wall_alignment=True,
                                            wall_alignment_id=wall.index, ignore_collision=m.ignore_collision,
@@ -389,6 +391,23 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
 
                 out[m.id] = out[m.id].model_copy(update={"rotation": round(yaw_from_front(float(v[0]), float(v[1])) % 360, 3)})
     return [out[m.id] for m in req.motifs]
+
+
+def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1) -> list[float]:
+    """Candidate centres ``u`` (m along a wall) of free spans for ``width``: each span's point nearest the
+    wall's middle, and its two ends."""
+    gaps, a = [], margin
+    for t0, t1 in sorted(taken):
+        gaps.append((a, t0))
+        a = max(a, t1)
+    gaps.append((a, length - margin))
+    out: list[float] = []
+    for g0, g1 in gaps:
+        if g1 - g0 < width:
+            continue
+        lo, hi = g0 + width / 2, g1 - width / 2
+        out.extend(dict.fromkeys([float(np.clip(length / 2, lo, hi)), lo, hi]))
+    return out
 
 
 def _interior_slots(room: Room, n: int) -> list[np.ndarray]:
