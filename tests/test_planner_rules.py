@@ -351,3 +351,32 @@ def test_layout_puts_facing_wall_motifs_on_opposite_walls_and_centres_them():
     sofa_wall = walls[res["sofa"].wall_alignment_id]
     u = float((np.asarray(res["sofa"].position) - sofa_wall.start) @ sofa_wall.direction)
     assert u == pytest.approx(sofa_wall.length / 2)
+
+
+def test_both_backends_implement_the_protocol():
+    from hsm.planner import Planner
+    from hsm.planner.vlm import VLMConfig, VLMPlanner
+
+    assert isinstance(P, Planner)
+    assert isinstance(VLMPlanner(VLMConfig(base_url="http://127.0.0.1:9/v1", model="m")), Planner)
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("A desk in front of the window. Behind it is a leather chair.", ("chair", "behind", "desk")),
+    ("A twin bed against the wall, with a small nightstand to its right.", ("nightstand", "right_of", "bed")),
+    ("Two sofas face each other.", ("sofa", "face_to", "sofa")),
+    ("Two stools at the counter.", ("stool", "next_to", "counter")),
+    ("Bookshelves line the walls.", ("bookshelf", "against_wall", None)),
+    ("Three beanbags in a semicircle around a low table with snacks on it.", ("bean_bag", "surround", "table")),
+    ("Three beanbags in a semicircle around a low table with snacks on it.", ("snack", "on_top", "table")),
+])
+def test_more_phrasings(text, rel):
+    assert rel in _rels(text)
+
+
+def test_with_x_in_the_middle_of_a_group():
+    plan = parse("Two sofas face each other with a coffee table in the middle.")
+    by = {o.name: o for o in plan.objects}
+    assert by["coffee_table"].amount == 1  # "each other" is not "each"
+    assert any(r.relation == "middle_of" and r.subject == by["coffee_table"].id and r.target == by["sofa"].id
+               for r in plan.relations)

@@ -436,7 +436,7 @@ _OBJ_PHRASES: tuple[tuple[str, str], ...] = (
     ("on the right of", "right_of"), ("right of", "right_of"),
     ("next to", "next_to"), ("beside", "next_to"), ("besides", "next_to"), ("alongside", "next_to"),
     ("close to", "next_to"), ("adjacent to", "next_to"), ("near", "next_to"), ("nearby", "next_to"),
-    ("by", "next_to"), ("with", "_with"), ("and", "_and"),
+    ("by", "next_to"), ("at", "next_to"), ("with", "_with"), ("and", "_and"),
     ("on top of", "on_top"), ("on", "on_top"), ("onto", "on_top"), ("atop", "on_top"), ("upon", "on_top"),
     ("inside of", "on_top"), ("inside", "on_top"), ("in", "on_top"), ("within", "on_top"),
     ("in the middle of", "on_top"), ("in the center of", "on_top"), ("in the centre of", "on_top"),
@@ -469,9 +469,9 @@ _REV_END = re.compile(rf"(?:^|\s)(?:each\s+|that\s+|which\s+|and\s+)?({_alt(_REV
 _PRON = re.compile(rf"(?:^|\s)({_alt(_OBJ_PHRASES)})\s+(it|them|each other|one another|both)\b")
 _BARE = re.compile(r"(?:^|\s)(on top|on (?:each|either|both|the other|one) (?:long |short |\w+ )?sides?"
                    r"|at (?:each|either|both) ends?|on each(?: one)?|on it|on them|around|in front|behind|beside|nearby|"
-                   r"on the (?:left|right)(?: side)?|to the (?:left|right))"
+                   r"(?:on|to) (?:the|its|their) (?:left|right)(?: side)?(?: of it)?)"
                    r"(?=\s*(?:$|[,.;]|and\b|with\b|sits?\b|stands?\b|is\b|are\b|rests?\b|placed\b))")
-_WALL = re.compile(r"\b(?:against|along|flush with|on|onto|across|up on|lining)\s+(?:the\s+|a\s+|one\s+|each\s+|another\s+|an\s+)?"
+_WALL = re.compile(r"\b(?:against|along|flush with|on|onto|across|up on|lining|line|lines)\s+(?:the\s+|a\s+|one\s+|each\s+|another\s+|an\s+)?"
                    r"(?:opposite\s+|far\s+|back\s+|side\s+|long\s+|short\s+|left\s+|right\s+|other\s+|same\s+|"
                    r"main\s+|accent\s+|north\s+|south\s+|east\s+|west\s+|adjacent\s+|entire\s+)?walls?\b"
                    r"|\bwall-mounted\b|\bmounted\b|\bhung\b|\bhanging\b|\bhangs\b")
@@ -485,6 +485,8 @@ _CEIL = re.compile(r"\b(?:hang(?:s|ing)?|hung|suspended|mounted|dangling)\s+(?:d
                    r"|\bon the ceiling\b|\bceiling-mounted\b|\bhanging\b|\bhangs\b|\bsuspended\b")
 _MIDDLE = re.compile(r"\b(?:in|at|near|into)\s+the\s+(?:very\s+)?(?:middle|center|centre)"
                      r"(?:\s+of\s+the\s+(?:room|space|floor|area))?\b|\bcentered in the room\b|\bcentrally placed\b")
+_FRONTED = re.compile(rf"^({_alt(_OBJ_PHRASES)})\s+(?:it|them)\s+(?:is|are|stands|stand|sits|sit|there is|there are|"
+                      rf"you find|we have|lies|hangs)\s+{_FREE}$")
 _SIDE_BY_SIDE = re.compile(r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|\btogether\b")
 
 
@@ -535,6 +537,9 @@ class _Parser:
         if local and re.fullmatch(r"(?:\w+\s+)?(?:on|atop|on top of|upon|in|inside)\s+(?:the|a|an|each|its)(?:\s+\w+)?",
                                   prefix.strip()):
             local[0].location = True
+        fronted = _FRONTED.match(prefix.strip() + " ") if local else None
+        if fronted and prev_head is not None and not _OBJ_MAP[fronted.group(1)].startswith("_"):
+            self.rels.append(_Rel(base, _OBJ_MAP[fronted.group(1)], prev_head))
         scope: dict | None = None
         for j, i in enumerate(idx):
             m = self.mentions[i]
@@ -568,13 +573,17 @@ class _Parser:
                         or (m.kind == "wall" and m.gov is not None and rel == "_with"):
                     gov = m.gov if m.gov is not None else gov
                 items = self._list_from(idx, j + 1, toks)
-                each = bool(re.search(r"\beach\b", link)) or m.each or m.pseudo != ""
+                each = bool(re.search(r"\beach\b(?! other)", link)) or m.each or m.pseudo != ""
                 mult = self._group_amount(gov) if each else self.mentions[gov].multiplier
                 if each or m.pseudo:
                     scope = {"mult": mult, "items": set(items)}
                 for k in items:
                     d = self.mentions[k]
                     d.gov = gov
+                    g = self.mentions[gov]
+                    if d.kind == "small" and gov != i and m.noun is not None and m.noun.has_surface \
+                            and (g.noun is None or not g.noun.has_surface):
+                        d.gov = i  # "beanbags around a low table with snacks on it": the snacks go on the table
                     if each or mult > 1:
                         d.multiplier = mult
                     if rel != "_with":
@@ -690,6 +699,8 @@ class _Parser:
                     self.rels.append(_Rel(i, rel, pair[0], pair[1]))
                 continue
             if pm.group(2) in ("each other", "one another"):
+                if rel == "face_to" and m.amount >= 2:
+                    self.rels.append(_Rel(i, rel, i))  # "two sofas face each other"
                 continue
             ant = self._antecedent(i, head, prev_head)
             if ant is not None:
@@ -767,7 +778,11 @@ class _Parser:
         if _DOOR.search(link):
             found.append("next_to_door")
         mid = _MIDDLE.search(link)
-        if mid and not re.match(r"\s+of\s+(?:the|a|an)\s*(?:\w+\s*){0,2}$", link[mid.end():]):
+        bare_mid = re.match(r"^\s*(?:in the (?:middle|center|centre)|in between)\s*(?:[,.;]|and\b|$)", link)
+        if bare_mid and m.gov is not None and self.mentions[m.gov].noun is not None and m.kind != "small" \
+                and self.mentions[m.gov].amount >= 2:
+            self.rels.append(_Rel(i, "middle_of", m.gov, m.gov))  # "two sofas ... with a table in the middle"
+        elif mid and not re.match(r"\s+of\s+(?:the|a|an)\s*(?:\w+\s*){0,2}$", link[mid.end():]):
             found.append("middle_of_room")
         if s.kind == "ceiling" and _CEIL.search(link):
             found.append("hang_from_ceiling")
@@ -942,7 +957,9 @@ class _Parser:
 
         def add(s, rel, t=None, x=None):
             key = (s, rel, t, x)
-            if s is None or (t is not None and t == s and x is None) or key in out:
+            if s is None or key in out:
+                return
+            if t is not None and t == s and x is None and not (rel == "face_to" and objs[s].amount >= 2):
                 return
             out.append(key)
 

@@ -74,7 +74,8 @@ STRUCTURE_NOUNS = frozenset({
     "kids", "kid", "people", "person", "guests", "guest", "teenager", "user", "users", "sunlight", "atmosphere",
     "seat", "seats", "setting", "settings", "tea", "coffee", "water", "wine", "fruit", "food", "flowers",
     "level", "levels", "shelves", "drawers", "opposite", "apartment", "house", "home", "studio", "window sill",
-    "selection", "collection", "assortment", "series", "trio", "handful", "column", "cluster",
+    "selection", "collection", "assortment", "series", "trio", "handful", "column", "cluster", "semicircle",
+    "circle", "ring", "arc", "u-shape", "formation", "arrangement", "configuration", "pattern",
 })
 """Nouns that are never objects to place (room structure, quantities, people)."""
 
