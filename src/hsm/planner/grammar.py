@@ -547,88 +547,89 @@ class _Parser:
             link_toks = toks[m.end:self.mentions[nxt].start] if nxt is not None else toks[m.end:]
             link = " ".join(link_toks) + " "
             # governor bookkeeping
-            if m.gov is None and not m.is_target:
-                if m.kind not in ("small",) or head is None:
-                    prev_head, head = (head if head != i else prev_head), i
+            if m.gov is None and not m.is_target and (m.kind != "small" or head is None):
+                prev_head, head = (head if head != i else prev_head), i
             if m.location:
                 head = i
             # each-scope multiplier
             if scope is not None and i in scope["items"]:
                 m.multiplier = scope["mult"]
             self._room_relations(i, link, idx[j - 1] if j > 0 else None, toks)
-            if nxt is None:
-                self._pronoun_relations(i, link, head, prev_head)
-                continue
-            n = self.mentions[nxt]
             self._pronoun_relations(i, link, head, prev_head)
+            if nxt is None:
+                continue
             rev = _REV_END.search(link)
             fwd = _FWD_END.search(link)
             if rev is not None and (fwd is None or rev.start(1) <= fwd.start(1) or _REV_MAP[rev.group(1)] != "_with"):
-                rel = _REV_MAP[rev.group(1)]
-                gov = i if not m.is_target or m.location or m.kind != "small" else (m.gov if m.gov is not None else i)
-                if m.is_target and not m.location and head is not None and head != i and rel in ("_with", "on_top"):
-                    gov = head
-                if self.mentions[gov].noun is None or (m.kind == "small" and self.mentions[gov].kind != "small"
-                                                       and m.gov is not None and rel == "_with") \
-                        or (m.kind == "wall" and m.gov is not None and rel == "_with"):
-                    gov = m.gov if m.gov is not None else gov
-                items = self._list_from(idx, j + 1, toks)
-                each = bool(re.search(r"\beach\b(?! other)", link)) or m.each or m.pseudo != ""
-                mult = self._group_amount(gov) if each else self.mentions[gov].multiplier
-                if each or m.pseudo:
-                    scope = {"mult": mult, "items": set(items)}
-                for k in items:
-                    d = self.mentions[k]
-                    d.gov = gov
-                    g = self.mentions[gov]
-                    if d.kind == "small" and gov != i and m.noun is not None and m.noun.has_surface \
-                            and (g.noun is None or not g.noun.has_surface):
-                        d.gov = i  # "beanbags around a low table with snacks on it": the snacks go on the table
-                    if each or mult > 1:
-                        d.multiplier = mult
-                    if rel != "_with":
-                        self.rels.append(_Rel(k, rel, gov))
-                continue
-            if fwd is not None:
-                rel = _OBJ_MAP[fwd.group(1)]
-                if rel == "_and":
-                    continue
-                if rel == "_with":
-                    n.gov = i if m.noun is not None else m.gov
-                    if m.is_target and head is not None and head != i:
-                        n.gov = head
-                    continue
-                subj = i
-                n.is_target = True
-                if re.search(r"\b(?:each|every)\s+(?:[a-z-]+\s+)?$", link) and not (m.explicit_count and m.amount > 1):
-                    m.multiplier = max(m.multiplier, self._group_amount(nxt) if n.explicit_count or n.each
-                                       else self._referent_amount(nxt))
-                if rel == "middle_of":
-                    extra = self._second_target(idx, j + 1, toks)
-                    if extra is None and (n.amount >= 2 or self._referent_amount(nxt) >= 2):
-                        extra = nxt
-                    self.rels.append(_Rel(subj, rel, nxt, extra))
-                elif rel == "side_of" and re.search(r"\b(?:each|either|both)\b", fwd.group(0)) is None and \
-                        fwd.group(1) == "along" and n.kind == "small":
-                    continue
-                else:
-                    self.rels.append(_Rel(subj, rel, nxt))
+                scope = self._reverse(i, j, idx, toks, link, _REV_MAP[rev.group(1)], head) or scope
+            elif fwd is not None:
+                self._forward(i, nxt, j, idx, toks, link, fwd, head)
         # "X and Y side by side"
         for j in range(1, len(idx)):
             a, b = self.mentions[idx[j - 1]], self.mentions[idx[j]]
             link_prev = " ".join(toks[a.end:b.start]) + " "
             after_b = " ".join(toks[b.end:b.end + 4])
-            if re.fullmatch(r"(?:,\s*)?and\s+" + _FREE, link_prev ) and _SIDE_BY_SIDE.search(after_b) \
+            if re.fullmatch(r"(?:,\s*)?and\s+" + _FREE, link_prev) and _SIDE_BY_SIDE.search(after_b) \
                     and a.noun and b.noun:
                 self.rels.append(_Rel(idx[j - 1], "next_to", idx[j]))
         return head
 
     # -- helpers --
 
+    def _reverse(self, i: int, j: int, idx: list[int], toks: list[str], link: str, rel: str,
+                 head: int | None) -> dict | None:
+        """``X surrounded by / holding / with Y, Z and W``: the list after the link depends on X (or the head)."""
+        m = self.mentions[i]
+        gov = i if not m.is_target or m.location or m.kind != "small" else (m.gov if m.gov is not None else i)
+        if m.is_target and not m.location and head is not None and head != i and rel in ("_with", "on_top"):
+            gov = head
+        if self.mentions[gov].noun is None or (m.kind == "small" and self.mentions[gov].kind != "small"
+                                               and m.gov is not None and rel == "_with") \
+                or (m.kind == "wall" and m.gov is not None and rel == "_with"):
+            gov = m.gov if m.gov is not None else gov
+        items = self._list_from(idx, j + 1, toks)
+        each = bool(re.search(r"\beach\b(?! other)", link)) or m.each or m.pseudo != ""
+        mult = self._group_amount(gov) if each else self.mentions[gov].multiplier
+        g = self.mentions[gov]
+        for k in items:
+            d = self.mentions[k]
+            d.gov = gov
+            if d.kind == "small" and gov != i and m.noun is not None and m.noun.has_surface \
+                    and (g.noun is None or not g.noun.has_surface):
+                d.gov = i  # "beanbags around a low table with snacks on it": the snacks go on the table
+            if each or mult > 1:
+                d.multiplier = mult
+            if rel != "_with":
+                self.rels.append(_Rel(k, rel, gov))
+        return {"mult": mult, "items": set(items)} if each or m.pseudo else None
+
+    def _forward(self, i: int, nxt: int, j: int, idx: list[int], toks: list[str], link: str, fwd: re.Match,
+                 head: int | None) -> None:
+        """``X in front of / next to / between ... Y``: a relation from X to the next mention."""
+        m, n = self.mentions[i], self.mentions[nxt]
+        rel = _OBJ_MAP[fwd.group(1)]
+        if rel == "_and":
+            return
+        if rel == "_with":
+            n.gov = i if m.noun is not None else m.gov
+            if m.is_target and head is not None and head != i:
+                n.gov = head
+            return
+        n.is_target = True
+        if re.search(r"\b(?:each|every)\s+(?:[a-z-]+\s+)?$", link) and not (m.explicit_count and m.amount > 1):
+            m.multiplier = max(m.multiplier, self._group_amount(nxt) if n.explicit_count or n.each
+                               else self._referent_amount(nxt))
+        if rel == "middle_of":
+            extra = self._second_target(idx, j + 1, toks)
+            if extra is None and (n.amount >= 2 or self._referent_amount(nxt) >= 2):
+                extra = nxt
+            self.rels.append(_Rel(i, rel, nxt, extra))
+        elif not (rel == "side_of" and fwd.group(1) == "along" and n.kind == "small"):
+            self.rels.append(_Rel(i, rel, nxt))
+
     def _list_from(self, idx: list[int], j0: int, toks: list[str]) -> list[int]:
         """Mentions forming a coordinated list from ``idx[j0]`` on ("a plate, a glass, a fork and a knife")."""
         items = [idx[j0]]
-        first_small = self.mentions[idx[j0]].kind == "small"
         closed = False
         for j in range(j0 + 1, len(idx)):
             a, b = self.mentions[idx[j - 1]], self.mentions[idx[j]]
@@ -644,8 +645,7 @@ class _Parser:
             other2 = [w for w in rel_words if w not in ("and", "or", "plus") and w not in DETERMINERS
                       and _number(w) is None and w not in lx.ATTRIBUTE_WORDS and w not in lx.COLLECTIVES
                       and w != "of"]
-            if closed or (other and other2) or (first_small and b.kind != "small") \
-                    or (not first_small and b.kind != "small"):
+            if closed or (other and other2) or b.kind != "small":
                 break
             if b.definite:
                 break
