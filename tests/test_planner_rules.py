@@ -380,3 +380,19 @@ def test_with_x_in_the_middle_of_a_group():
     assert by["coffee_table"].amount == 1  # "each other" is not "each"
     assert any(r.relation == "middle_of" and r.subject == by["coffee_table"].id and r.target == by["sofa"].id
                for r in plan.relations)
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("A bed. Across from the bed is a dresser.", ("dresser", "face_to", "bed")),
+    ("In the center, there's a kitchen island.", ("kitchen_island", "middle_of_room", None)),
+    ("A TV console on which sits a flat-screen TV, facing a sofa.", ("tv", "on_top", "tv_stand")),
+    ("A fridge, an oven, and a dishwasher, all lined up along one wall.", ("stove", "against_wall", None)),
+    ("A fridge, an oven, and a dishwasher, all lined up along one wall.", ("refrigerator", "against_wall", None)),
+])
+def test_inverted_and_relative_clauses(text, rel):
+    assert rel in _rels(text)
+
+
+def test_parts_of_furniture_are_not_objects():
+    assert {o.name for o in parse("A bed with a wooden headboard, flanked by two nightstands.").objects} == \
+        {"bed", "nightstand"}

@@ -455,6 +455,8 @@ _REV_PHRASES: tuple[tuple[str, str], ...] = (
     ("decorated with", "on_top"), ("with", "_with"), ("has", "_with"), ("have", "_with"), ("having", "_with"),
     ("there is", "_with"), ("there are", "_with"), ("sits", "_with"), ("sit", "_with"), ("featuring", "_with"),
     ("paired with", "_with"), ("accompanied by", "_with"), ("equipped with", "_with"),
+    ("on which", "on_top"), ("on top of which", "on_top"), ("upon which", "on_top"), ("atop which", "on_top"),
+    ("on which there is", "on_top"), ("on which there are", "on_top"),
 )
 
 
@@ -487,6 +489,10 @@ _MIDDLE = re.compile(r"\b(?:in|at|near|into)\s+the\s+(?:very\s+)?(?:middle|cente
                      r"(?:\s+of\s+the\s+(?:room|space|floor|area))?\b|\bcentered in the room\b|\bcentrally placed\b")
 _FRONTED = re.compile(rf"^({_alt(_OBJ_PHRASES)})\s+(?:it|them)\s+(?:is|are|stands|stand|sits|sit|there is|there are|"
                       rf"you find|we have|lies|hangs)\s+{_FREE}$")
+_INVERSION = re.compile(r"^(?:is|are|stands|stand|sits|sit|lies|lie|hangs|hang|rests|there is|there are|"
+                        r"you will find|you find|we find|is placed|are placed)\s+" + _FREE + "$")
+_INVERSION_ROOM = re.compile(r"\b(?:is|are|stands|stand|sits|sit|there is|there are|there's|lies|hangs|you will find)"
+                             r"\s+" + _FREE + "$")
 _SIDE_BY_SIDE = re.compile(r"\bside by side\b|\bnext to each other\b|\bbeside each other\b|\btogether\b")
 
 
@@ -540,6 +546,7 @@ class _Parser:
         fronted = _FRONTED.match(prefix.strip() + " ") if local else None
         if fronted and prev_head is not None and not _OBJ_MAP[fronted.group(1)].startswith("_"):
             self.rels.append(_Rel(base, _OBJ_MAP[fronted.group(1)], prev_head))
+        self._fronted_object(local, base, toks, prefix)
         scope: dict | None = None
         for j, i in enumerate(idx):
             m = self.mentions[i]
@@ -576,12 +583,28 @@ class _Parser:
 
     # -- helpers --
 
+    def _fronted_object(self, local: list[Mention], base: int, toks: list[str], prefix: str) -> None:
+        """"Across from the bed is a dresser", "In the center, there's an island": inverted sentences."""
+        if not local:
+            return
+        lead = _FWD_END.fullmatch(" " + prefix.strip() + " ") if prefix.strip() else None
+        if len(local) >= 2 and lead is not None and not _OBJ_MAP[lead.group(1)].startswith("_"):
+            link = " ".join(toks[local[0].end:local[1].start]) + " "
+            if _INVERSION.match(link):
+                self.rels.append(_Rel(base + 1, _OBJ_MAP[lead.group(1)], base))
+                local[0].is_target = True
+                local[1].definite = False
+                return
+        if prefix.strip() and _INVERSION_ROOM.search(prefix.strip() + " "):
+            self._room_relations(base, prefix + " ", None, toks)
+
     def _reverse(self, i: int, j: int, idx: list[int], toks: list[str], link: str, rel: str,
                  head: int | None) -> dict | None:
         """``X surrounded by / holding / with Y, Z and W``: the list after the link depends on X (or the head)."""
         m = self.mentions[i]
         gov = i if not m.is_target or m.location or m.kind != "small" else (m.gov if m.gov is not None else i)
-        if m.is_target and not m.location and head is not None and head != i and rel in ("_with", "on_top"):
+        if m.is_target and not m.location and head is not None and head != i and rel in ("_with", "on_top") \
+                and "which" not in link:  # "a TV console on which sits a TV": the relative clause is the console's
             gov = head
         if self.mentions[gov].noun is None or (m.kind == "small" and self.mentions[gov].kind != "small"
                                                and m.gov is not None and rel == "_with") \
@@ -795,14 +818,20 @@ class _Parser:
                 found.append("against_wall")
         for rel in found:
             self.rels.append(_Rel(subj, rel))
-            # a coordinated subject with nothing of its own: "a treadmill and a rowing machine ... against one wall"
-            if prev is not None and rel in ("against_wall", "corner_of_room", "middle_of_room", "next_to_window"):
-                p = self.mentions[prev]
-                between = " ".join(toks[p.end:s.start])
-                if subj == i and p.noun and p.kind == s.kind and p.gov is None and not p.is_target \
-                        and re.fullmatch(r"(?:,\s*)?and\s+" + _FREE, between + " ") \
-                        and not any(r.subject == prev for r in self.rels):
-                    self.rels.append(_Rel(prev, rel))
+            # coordinated subjects with nothing of their own: "a treadmill and a rowing machine ... against one
+            # wall", "a fridge, an oven, and a dishwasher, all lined up along one wall"
+            if subj != i or rel not in ("against_wall", "corner_of_room", "middle_of_room", "next_to_window"):
+                continue
+            k, later = i - 1, s
+            while k >= 0 and self.mentions[k].sentence == s.sentence:
+                p = self.mentions[k]
+                between = " ".join(toks[p.end:later.start]) + " "
+                if not (p.noun and p.kind == s.kind and p.gov is None and not p.is_target
+                        and re.fullmatch(r"(?:,\s*)?(?:and\s+|,\s+|,\s*and\s+)" + _FREE, between)
+                        and not any(r.subject == k for r in self.rels)):
+                    break
+                self.rels.append(_Rel(k, rel))
+                k, later = k - 1, p
 
     # -- assembly --
 

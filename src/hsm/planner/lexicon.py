@@ -76,6 +76,8 @@ STRUCTURE_NOUNS = frozenset({
     "level", "levels", "shelves", "drawers", "opposite", "apartment", "house", "home", "studio", "window sill",
     "selection", "collection", "assortment", "series", "trio", "handful", "column", "cluster", "semicircle",
     "circle", "ring", "arc", "u-shape", "formation", "arrangement", "configuration", "pattern",
+    "headboard", "footboard", "frame", "legs", "leg", "armrest", "armrests", "backrest", "base", "tabletop",
+    "handle", "handles", "knob", "knobs", "finish", "surface", "upholstery", "accents", "accent",
 })
 """Nouns that are never objects to place (room structure, quantities, people)."""
 
