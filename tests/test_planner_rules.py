@@ -396,3 +396,18 @@ def test_inverted_and_relative_clauses(text, rel):
 def test_parts_of_furniture_are_not_objects():
     assert {o.name for o in parse("A bed with a wooden headboard, flanked by two nightstands.").objects} == \
         {"bed", "nightstand"}
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("A bookshelf fills the corner.", ("bookshelf", "corner_of_room", None)),
+    ("An island with four stools along one side.", ("stool", "side_of", "kitchen_island")),
+])
+def test_side_and_corner_phrasings(text, rel):
+    assert rel in _rels(text)
+
+
+def test_separated_by_is_between_a_pair():
+    plan = parse("Two twin beds separated by a nightstand.")
+    by = {o.name: o.id for o in plan.objects}
+    assert any(r.subject == by["nightstand"] and r.relation == "middle_of" and r.target == by["bed"]
+               and r.extra_target == by["bed"] for r in plan.relations)

@@ -11,7 +11,8 @@ from hsm.planner.schema import ObjectRequirement, Relation, RequirementPlan
 from hsm.planner.score import load_annotations, match_objects, relation_present, score_scene, summarize
 
 SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "prompts" / "dev_scenes.jsonl"
-HELDOUT = Path(__file__).resolve().parent / "data" / "planner" / "heldout_scenes.jsonl"
+DATA = Path(__file__).resolve().parent / "data" / "planner"
+HELDOUT = [DATA / "heldout_scenes.jsonl", DATA / "heldout2_scenes.jsonl", DATA / "heldout3_scenes.jsonl"]
 
 
 def _plan() -> RequirementPlan:
@@ -55,7 +56,7 @@ def test_arch_relation_to_window_maps_to_next_to_window():
     assert not relation_present(plan, ["eq", "1", "next_to", "desk", "door"])
 
 
-@pytest.mark.parametrize("path", [SHARED, HELDOUT], ids=["dev_scenes", "heldout"])
+@pytest.mark.parametrize("path", [SHARED, *HELDOUT], ids=["dev_scenes", "heldout1", "heldout2", "heldout3"])
 def test_offline_planner_meets_targets(path):
     if not path.exists():
         pytest.skip(f"{path} not available")

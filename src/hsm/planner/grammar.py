@@ -448,6 +448,7 @@ _OBJ_PHRASES: tuple[tuple[str, str], ...] = (
 )
 _REV_PHRASES: tuple[tuple[str, str], ...] = (
     ("surrounded by", "surround"), ("encircled by", "surround"), ("flanked by", "side_of"),
+    ("separated by", "middle_of"), ("split by", "middle_of"),
     ("holding", "on_top"), ("holds", "on_top"), ("hold", "on_top"), ("filled with", "on_top"),
     ("full of", "on_top"), ("topped with", "on_top"), ("containing", "on_top"), ("contains", "on_top"),
     ("stocked with", "on_top"), ("lined with", "on_top"), ("covered with", "on_top"), ("covered in", "on_top"),
@@ -469,7 +470,7 @@ _REV_MAP = dict(_REV_PHRASES)
 _FWD_END = re.compile(rf"(?:^|\s)({_alt(_OBJ_PHRASES)})\s+{_FREE}$")
 _REV_END = re.compile(rf"(?:^|\s)(?:each\s+|that\s+|which\s+|and\s+)?({_alt(_REV_PHRASES)})\s+{_FREE}$")
 _PRON = re.compile(rf"(?:^|\s)({_alt(_OBJ_PHRASES)})\s+(it|them|each other|one another|both)\b")
-_BARE = re.compile(r"(?:^|\s)(on top|on (?:each|either|both|the other|one) (?:long |short |\w+ )?sides?"
+_BARE = re.compile(r"(?:^|\s)(on top|(?:on|along|at) (?:each|either|both|the other|one|the) (?:long |short |\w+ )?sides?"
                    r"|at (?:each|either|both) ends?|on each(?: one)?|on it|on them|around|in front|behind|beside|nearby|"
                    r"(?:on|to) (?:the|its|their) (?:left|right)(?: side)?(?: of it)?)"
                    r"(?=\s*(?:$|[,.;]|and\b|with\b|sits?\b|stands?\b|is\b|are\b|rests?\b|placed\b))")
@@ -477,7 +478,7 @@ _WALL = re.compile(r"\b(?:against|along|flush with|on|onto|across|up on|lining|l
                    r"(?:opposite\s+|far\s+|back\s+|side\s+|long\s+|short\s+|left\s+|right\s+|other\s+|same\s+|"
                    r"main\s+|accent\s+|north\s+|south\s+|east\s+|west\s+|adjacent\s+|entire\s+)?walls?\b"
                    r"|\bwall-mounted\b|\bmounted\b|\bhung\b|\bhanging\b|\bhangs\b")
-_CORNER = re.compile(r"\b(?:in|into|at|tucked in|tucked into|filling)\s+(?:the|a|one|each|another)\s+"
+_CORNER = re.compile(r"\b(?:in|into|at|tucked in|tucked into|filling|fills|fill|occupies|occupying|takes up)\s+(?:the|a|one|each|another)\s+"
                      r"(?:\w+\s+)?corners?\b|\bcorner of the room\b")
 _WINDOW = re.compile(r"\b(?:by|near|under|beneath|below|beside|next to|facing|in front of|at|overlooking|"
                      r"close to|along|toward|towards|against)\s+(?:the|a)\s+(?:\w+\s+)?windows?\b")
@@ -622,7 +623,10 @@ class _Parser:
                 d.gov = i  # "beanbags around a low table with snacks on it": the snacks go on the table
             if each or mult > 1:
                 d.multiplier = mult
-            if rel != "_with":
+            if rel == "middle_of":
+                if g.amount * g.multiplier >= 2:
+                    self.rels.append(_Rel(k, rel, gov, gov))  # "two beds separated by a nightstand"
+            elif rel != "_with":
                 self.rels.append(_Rel(k, rel, gov))
         return {"mult": mult, "items": set(items)} if each or m.pseudo else None
 

@@ -126,6 +126,9 @@ EXTRA_NOUNS: tuple[ExtraNoun, ...] = (
     ExtraNoun("air_conditioner", "wall", (0.9, 0.3, 0.25), ("air conditioner", "ac unit")),
     ExtraNoun("projector_screen", "wall", (2.0, 1.2, 0.05), ("projector screen", "projection screen")),
     ExtraNoun("projector", "ceiling", (0.35, 0.15, 0.3), ("projector",)),
+    ExtraNoun("luggage_rack", "floor", (0.7, 0.55, 0.45), ("luggage rack", "suitcase stand"), has_surface=True),
+    ExtraNoun("wine_rack", "floor", (0.6, 1.0, 0.3), ("wine rack",), against_wall=True),
+    ExtraNoun("plate_rack", "small", (0.45, 0.3, 0.25), ("plate rack", "dish rack", "drying rack")),
 )
 
 MOTIF_PHRASES = (
