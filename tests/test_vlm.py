@@ -380,3 +380,29 @@ def test_a_model_that_insists_on_leaving_an_object_out_is_noted_not_silent():
     assert "misses objects the description names: wardrobe" in seen[2]
     assert [o.name for o in plan.objects] == ["bed"]
     assert any("wardrobe" in n for n in plan.notes)
+
+
+def test_pipeline_runs_on_the_vlm_backend():
+    from hsm.pipeline import generate
+
+    decomp = {"objects": [{"id": 0, "name": "bed", "dimensions": [1.6, 1.0, 2.1], "amount": 1},
+                          {"id": 1, "name": "nightstand", "dimensions": [0.5, 0.55, 0.4], "amount": 2}],
+              "small_objects": [{"id": 2, "name": "table lamp", "dimensions": [0.3, 0.5, 0.3], "amount": 1,
+                                 "parent_object": 1}]}
+    room = {"room_height": 2.5, "room_vertices": [[0, 0], [0, 3.5], [4, 3.5], [4, 0]], "door_location": [3.2, 0],
+            "window_locations": [[2, 3.5]]}
+
+    def handler(request):
+        task = last_user_text(json.loads(request.content)).lower()
+        if "room type" in task and "decompose" not in task and "vertices" not in task:
+            return httpx.Response(200, json=chat_response('{"room_type": "bedroom"}'))
+        if "decompose all objects" in task:
+            return httpx.Response(200, json=chat_response(json.dumps(decomp)))
+        return httpx.Response(200, json=chat_response(json.dumps(room)))
+
+    p = _planner(handler)
+    scene = generate("A bedroom with a bed, two nightstands and a table lamp.", seed=0, planner=p)
+    assert scene.room.vertices == [(0.0, 0.0), (0.0, 3.5), (4.0, 3.5), (4.0, 0.0)] and scene.room.height == 2.5
+    cats_ = sorted(o.category for o in scene.objects)
+    assert cats_.count("nightstand") == 2 and "bed" in cats_
+    assert p.usage.calls == 3 and p.events == []
