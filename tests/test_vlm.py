@@ -282,7 +282,8 @@ def test_every_step_prompt_fills_all_placeholders():
         text = fill(load_prompt(spec.prompt), _values(step, req, spec.response))
         assert not re.search(r"<[A-Z][A-Z_]+>", text), step
         assert '"properties"' in text  # the response schema is in the prompt
-        assert load_prompt(spec.system).strip()
+        system = load_prompt(spec.system)
+        assert system.strip() and not re.search(r"<[A-Z][A-Z_]+>", system), spec.system
 
 
 def test_vlm_backend_without_endpoint_is_a_clear_input_error(monkeypatch):
