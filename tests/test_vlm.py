@@ -407,3 +407,20 @@ def test_pipeline_runs_on_the_vlm_backend():
     cats_ = sorted(o.category for o in scene.objects)
     assert cats_.count("nightstand") == 2 and "bed" in cats_
     assert p.usage.calls == 3 and p.events == []
+
+
+def test_implausible_sizes_for_known_objects_are_fed_back():
+    huge_cup = {"objects": [{"id": 0, "name": "table", "dimensions": [1.2, 0.75, 0.8], "amount": 1}],
+                "small_objects": [{"id": 1, "name": "cup", "dimensions": [5.0, 5.0, 5.0], "amount": 1,
+                                   "parent_object": 0}]}
+    ok = {**huge_cup, "small_objects": [{**huge_cup["small_objects"][0], "dimensions": [0.08, 0.1, 0.08]}]}
+    answers = [json.dumps({"room_type": "kitchen"}), json.dumps(huge_cup), json.dumps(ok)]
+    seen = []
+
+    def handler(request):
+        seen.append(last_user_text(json.loads(request.content)))
+        return httpx.Response(200, json=chat_response(answers[len(seen) - 1]))
+
+    plan = _planner(handler, max_retries=1).decompose("A kitchen with a table and a cup on it.")
+    assert "implausible dimensions" in seen[2] and "cup [5.0, 5.0, 5.0]" in seen[2]
+    assert plan.by_id(1).dimensions == (0.08, 0.1, 0.08)

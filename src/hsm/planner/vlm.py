@@ -458,6 +458,9 @@ class VLMPlanner:
 
         def check(resp: S.DecomposeResponse) -> S.RequirementPlan:
             plan = resp.to_plan(rt)
+            odd = _implausible(plan)
+            if odd:
+                raise ValueError("implausible dimensions (metres, [width, height, depth]): " + "; ".join(odd))
             missing = _missing(text, plan)
             if missing and not asked["missing"] and self.config.max_retries > 0:
                 asked["missing"] = True  # ask once; a model that insists is trusted, and the plan says so
@@ -511,22 +514,51 @@ class VLMPlanner:
 
 
 def _missing(text: str, plan: S.RequirementPlan) -> list[str]:
-    """Objects the text plainly names (known categories) that the model's decomposition lacks."""
+    """Objects the text plainly names (known categories) that the model's decomposition lacks.
+
+    A category counts as present when the model names it, a narrower or a broader one of the same
+    family ("table" for the grammar's "dining table", "office chair" for "chair").
+    """
     from .. import categories as cats
     from .grammar import parse
 
-    have = set()
+    def chain(c) -> set[str]:
+        out: set[str] = set()
+        while c is not None and c.name not in out:
+            out.add(c.name)
+            c = cats._BY_NAME.get(c.parent) if c.parent else None
+        return out
+
+    have = []
     for o in plan.objects:
-        c, _ = cats.lookup(o.name)
-        have.add(c.name if c else cats.normalize(o.name))
-        while c is not None and c.parent:
-            have.add(c.parent)
-            c = cats._BY_NAME.get(c.parent)
+        c = cats.lookup(o.name)[0]
+        have.append((c.name if c else cats.normalize(o.name), chain(c)))
     missing = []
     for o in parse(text).objects:
-        c, how = cats.lookup(o.name)
-        if c is not None and c.name not in have and not any(c.name == p for p in have):
-            kids = {k.name for k in cats.CATEGORIES if k.parent == c.name}
-            if not (kids & have):
-                missing.append(o.name)
+        c, _ = cats.lookup(o.name)
+        if c is None:
+            continue
+        mine = chain(c)
+        if not any(c.name in up or name in mine for name, up in have):
+            missing.append(o.name)
     return sorted(set(missing))
+
+
+PLAUSIBLE_FACTOR = 8.0
+"""A known object's size may differ from its category's typical size by at most this factor per axis
+(sorted axes, so a book lying flat is fine)."""
+
+
+def _implausible(plan: S.RequirementPlan) -> list[str]:
+    """Objects whose size is far from their category's typical size (e.g. centimetres given as metres)."""
+    from .. import categories as cats
+
+    out = []
+    for o in plan.objects:
+        c, how = cats.lookup(o.name)
+        if c is None or how == "head":
+            continue
+        got, typ = sorted(o.dimensions), sorted(c.dims)
+        if any(g > t * PLAUSIBLE_FACTOR or g < t / PLAUSIBLE_FACTOR for g, t in zip(got[1:], typ[1:])):
+            out.append(f"{o.name} {list(o.dimensions)} (typical {list(c.dims)})")
+    return out
