@@ -411,3 +411,11 @@ def test_separated_by_is_between_a_pair():
     by = {o.name: o.id for o in plan.objects}
     assert any(r.subject == by["nightstand"] and r.relation == "middle_of" and r.target == by["bed"]
                and r.extra_target == by["bed"] for r in plan.relations)
+
+
+def test_negation_half_dozen_and_unsupported_lamps():
+    plan = parse("A living room without a TV, with a sofa and half a dozen cushions on it.")
+    assert {o.name: o.amount for o in plan.objects} == {"sofa": 1, "pillow": 6}
+    assert any("no tv" in n for n in plan.notes)
+    assert {o.name: o.kind for o in parse("Add 3 plants, 2 lamps and 1 rug.").objects} == \
+        {"plant": "floor", "floor_lamp": "floor", "rug": "floor"}

@@ -30,6 +30,7 @@ _PUNCT = frozenset(",.;:!?()")
 _SENT_END = frozenset(".;!?")
 DETERMINERS = frozenset({"a", "an", "the", "this", "that", "these", "those", "its", "their", "his", "her", "my",
                          "our", "your", "each", "every", "another", "some", "any", "both", "either"})
+NEGATORS = frozenset({"without", "no", "not", "nor", "except", "excluding", "minus", "never"})
 DEFINITE = frozenset({"the", "this", "that", "these", "those", "its", "their", "his", "her", "my", "our", "your"})
 _BREAK_WORDS = frozenset({"and", "or", "with", "of", "on", "in", "by", "at", "to", "for", "from", "under", "above",
                           "near", "next", "beside", "between", "behind", "around", "against", "holding", "facing",
@@ -118,6 +119,8 @@ class Mention:
     is_target: bool = False
     location: bool = False
     sentence: int = 0
+    negated: bool = False
+    """Named only to be excluded ("a room without a TV")."""
     requested: int = 1
     """The count as written, before capping at ``MAX_AMOUNT``."""
     after: str = ""
@@ -306,7 +309,12 @@ def read_count(tokens: list[str], m: Mention) -> None:
             m.explicit_count = True
             m.desc = " ".join(tokens[k - 1:m.end])
             break
+        if w in NEGATORS:
+            m.negated = True
+            break
         n = _number(w)
+        if w == "dozen" and tokens[max(0, k - 2):k] == ["half", "a"]:
+            n = 6
         if n is not None and w not in ("a", "an", "another", "single"):
             count, m.explicit_count = n, True
             if k >= 1 and tokens[k - 1] == "each":
@@ -325,6 +333,8 @@ def read_count(tokens: list[str], m: Mention) -> None:
             break
         mods.append(w)
         k -= 1
+    if k >= 1 and (tokens[k - 1] in NEGATORS or tokens[max(0, k - 2):k] == ["not", "a"]):
+        m.negated = True  # "without a TV", "no rug", "not a single chair"
     m.attrs = attributes_of(mods[::-1] + m.words[:-1], free=mods[::-1])
     if not m.desc:
         m.desc = " ".join(mods[::-1] + m.words)
@@ -840,18 +850,23 @@ class _Parser:
     # -- assembly --
 
     def _standing_variants(self) -> None:
-        """A bare "lamp"/"plant" placed beside seating (not on anything) is the floor-standing kind."""
+        """A bare "lamp"/"plant" that stands beside floor furniture without a surface, or in a room with no
+        furniture to put it on, is the floor-standing kind."""
         table = _noun_table()
+        no_host = not any(x.noun is not None and x.kind != "small" and x.noun.has_surface and not x.negated
+                          for x in self.mentions)
         for i, m in enumerate(self.mentions):
-            if m.noun is None or m.kind != "small" or cats.singular(m.words[-1]) not in lx.STANDING_VARIANT:
-                continue
-            if len(m.words) > 1:
+            if m.noun is None or m.kind != "small" or len(m.words) > 1 \
+                    or _singular(m.words[-1]) not in lx.STANDING_VARIANT:
                 continue
             beside = [r for r in self.rels if r.subject == i and r.target is not None
                       and r.relation in ("side_of", "next_to", "behind", "in_front_of", "left_of", "right_of")]
-            if beside and all(self.mentions[r.target].noun is not None and self.mentions[r.target].kind == "floor"
-                              and not self.mentions[r.target].noun.has_surface for r in beside):
-                m.noun = table[lx.STANDING_VARIANT[cats.singular(m.words[-1])]]
+            on_floor_furniture = bool(beside) and all(
+                self.mentions[r.target].noun is not None and self.mentions[r.target].kind == "floor"
+                and not self.mentions[r.target].noun.has_surface for r in beside)
+            unsupported = no_host and not any(r.subject == i and r.relation == "on_top" for r in self.rels)
+            if on_floor_furniture or unsupported:
+                m.noun = table[lx.STANDING_VARIANT[_singular(m.words[-1])]]
                 m.dims = m.noun.dims
                 m.gov = None  # it stands on the floor: no list or clause puts it on something
                 self.rels = [r for r in self.rels if not (r.subject == i and r.relation == "on_top")]
@@ -893,6 +908,9 @@ class _Parser:
         ms = self.mentions
         for i, m in enumerate(ms):
             if m.noun is None:
+                continue
+            if m.negated:
+                self.notes.append(f"left out as the text asks: no {m.desc or m.name}")
                 continue
             existing = by_name.get(m.name)
             if existing is not None and m.definite and m.attrs:
