@@ -187,9 +187,18 @@ def test_json_mode_is_dropped_when_the_server_rejects_it():
             return httpx.Response(400, json={"error": "response_format is not supported"})
         return httpx.Response(200, json=chat_response('```json\n{"room_type": "kitchen"}\n```'))
 
-    p = _planner(handler)
+    p = _planner(handler, http_retries=0)  # switching JSON mode off is not a retry
     assert p.room_type(S.RoomTypeRequest(text="a kitchen")).room_type == "kitchen"
     assert "response_format" in bodies[0] and "response_format" not in bodies[1]
+
+
+@pytest.mark.parametrize("body", [b"<html>oops</html>", b"[1, 2]", b'{"choices": []}'])
+def test_malformed_http_bodies_fail_the_step_cleanly(body):
+    def handler(request):
+        return httpx.Response(200, content=body, headers={"Content-Type": "application/json"})
+
+    with pytest.raises(PlannerStepError, match="^room_type: "):
+        _planner(handler).room_type(S.RoomTypeRequest(text="a den"))
 
 
 def test_cache_makes_a_rerun_free(tmp_path):

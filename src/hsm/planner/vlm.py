@@ -321,7 +321,8 @@ class VLMClient:
     def _post(self, body: dict, step: str) -> tuple[dict, dict]:
         cfg = self.config
         last = ""
-        for attempt in range(cfg.http_retries + 1):
+        attempt = 0
+        while attempt <= cfg.http_retries:
             wait = min(cfg.backoff_max_s, cfg.backoff_s * (2 ** attempt))
             try:
                 with self._sem:
@@ -333,14 +334,17 @@ class VLMClient:
             else:
                 if r.status_code == 200:
                     try:
-                        return r.json(), body
+                        data = r.json()
                     except ValueError:
+                        data = None
+                    if not isinstance(data, dict):
                         raise PlannerStepError(f"{step}: the endpoint answered HTTP 200 with a body that is "
-                                               "not JSON") from None
+                                               "not a JSON object")
+                    return data, body
                 if r.status_code == 400 and "response_format" in r.text and "response_format" in body:
                     self._json_mode = False  # JSON mode unsupported: ask without it, the prompt demands JSON
                     body = {k: v for k, v in body.items() if k != "response_format"}
-                    continue
+                    continue  # not a retry: the same attempt without JSON mode
                 if r.status_code not in RETRY_STATUS:
                     raise PlannerStepError(f"{step}: the endpoint refused the request: HTTP {r.status_code} "
                                            f"{' '.join(r.text.split())[:160]}")
@@ -355,6 +359,7 @@ class VLMClient:
                 with self._lock:
                     self.usage.http_retries += 1
                 self.sleep(wait)
+            attempt += 1
         raise PlannerStepError(f"{step}: no answer from the endpoint after {cfg.http_retries + 1} tries ({last})")
 
 
@@ -388,6 +393,9 @@ class VLMPlanner:
     @property
     def usage(self) -> Usage:
         return self.client.usage
+
+    def close(self) -> None:
+        self.client.close()
 
     def reset_usage(self) -> Usage:
         """Start accounting for a new scene; returns the finished scene's usage."""
