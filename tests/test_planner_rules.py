@@ -312,10 +312,12 @@ _WORDS = ["a", "an", "the", "two", "three", "few", "pair", "of", "stack", "with"
           "next", "to", "in", "front", "between", "them", "it", "around", "against", "wall", "corner", "window",
           "bed", "nightstands", "table", "chairs", "sofa", "lamp", "books", "desk", "rug", "under", "above",
           "mirror", "painting", "ceiling", "fan", "harp", "blue", "wooden", "large", ",", ".", "holding", "filled",
-          "flanked", "by", "surrounded", "room", "bedroom", "left", "right", "of", "middle", "100", "0"]
+          "flanked", "by", "surrounded", "room", "bedroom", "left", "right", "of", "middle", "100", "0", "tray",
+          "candles", "without", "no", "which", "there", "is", "behind", "across", "from", "its", "each other",
+          "separated", "half", "dozen", "along", "side by side", "lamp", "shelf", "hanging", "over"]
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
+@settings(max_examples=400, deadline=None, derandomize=True)
 @given(st.lists(st.sampled_from(_WORDS), min_size=1, max_size=40))
 def test_grammar_never_crashes_and_plans_are_valid(words):
     text = " ".join(words)
@@ -419,3 +421,22 @@ def test_negation_half_dozen_and_unsupported_lamps():
     assert any("no tv" in n for n in plan.notes)
     assert {o.name: o.kind for o in parse("Add 3 plants, 2 lamps and 1 rug.").objects} == \
         {"plant": "floor", "floor_lamp": "floor", "rug": "floor"}
+
+
+def test_a_grammar_bug_is_a_one_line_step_error(monkeypatch):
+    from hsm.planner import rules
+    from hsm.planner.base import PlannerStepError
+
+    def broken(text):
+        raise IndexError("list index out of range")
+
+    monkeypatch.setattr(rules, "parse", broken)
+    with pytest.raises(PlannerStepError, match=r"^decompose: the rule grammar failed on this text \(IndexError"):
+        RulePlanner().decompose("a bed")
+
+
+def test_of_phrases_put_contents_on_containers():
+    by = {o.name: o for o in parse("A coffee table with a tray of candles on it.").objects}
+    assert by["candle"].parent == by["tray"].id and by["tray"].parent == by["coffee_table"].id
+    assert {o.name for o in parse("A printer on a small cabinet, next to a bookcase.").objects} == \
+        {"printer", "cabinet", "bookshelf"}

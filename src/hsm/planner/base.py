@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Protocol, runtime_checkable
 
+from ..errors import HSMError
 from ..room import Room
 from .schema import (
     DescribeRoomRequest, ExtraObjects, ExtraObjectsRequest, MotifCall, MotifCallRequest, MotifGrouping,
@@ -20,6 +21,10 @@ from .schema import (
 )
 
 BACKENDS = ("rules", "vlm")
+
+
+class PlannerStepError(HSMError):
+    """A planner step could not produce a valid answer (one-line message naming the step)."""
 
 
 @runtime_checkable

@@ -119,6 +119,8 @@ class Mention:
     is_target: bool = False
     location: bool = False
     sentence: int = 0
+    indefinite: bool = False
+    """Introduced by "a"/"an"/"another": a new object, never a reference to an earlier one."""
     negated: bool = False
     """Named only to be excluded ("a room without a TV")."""
     requested: int = 1
@@ -321,7 +323,7 @@ def read_count(tokens: list[str], m: Mention) -> None:
                 m.each = True
             break
         if w in ("a", "an", "another"):
-            count = 1
+            count, m.indefinite = 1, True
             break
         if w in DEFINITE:
             m.definite = True
@@ -446,7 +448,7 @@ _OBJ_PHRASES: tuple[tuple[str, str], ...] = (
     ("on the right of", "right_of"), ("right of", "right_of"),
     ("next to", "next_to"), ("beside", "next_to"), ("besides", "next_to"), ("alongside", "next_to"),
     ("close to", "next_to"), ("adjacent to", "next_to"), ("near", "next_to"), ("nearby", "next_to"),
-    ("by", "next_to"), ("at", "next_to"), ("with", "_with"), ("and", "_and"),
+    ("by", "next_to"), ("at", "next_to"), ("with", "_with"), ("and", "_and"), ("of", "_of"),
     ("on top of", "on_top"), ("on", "on_top"), ("onto", "on_top"), ("atop", "on_top"), ("upon", "on_top"),
     ("inside of", "on_top"), ("inside", "on_top"), ("in", "on_top"), ("within", "on_top"),
     ("in the middle of", "on_top"), ("in the center of", "on_top"), ("in the centre of", "on_top"),
@@ -647,6 +649,12 @@ class _Parser:
         rel = _OBJ_MAP[fwd.group(1)]
         if rel == "_and":
             return
+        if rel == "_of":  # "a tray of candles", "a shelf of books": the contents sit on the container
+            if m.noun is not None and n.noun is not None and n.kind == "small" and fwd.group(0).strip() == "of" \
+                    and (m.noun.has_surface or m.name in lx.CONTAINERS):
+                n.gov = i
+                self.rels.append(_Rel(nxt, "on_top", i))
+            return
         if rel == "_with":
             n.gov = i if m.noun is not None else m.gov
             if m.is_target and head is not None and head != i:
@@ -728,7 +736,7 @@ class _Parser:
         m = self.mentions[i]
         for pm in _PRON.finditer(link):
             rel = _OBJ_MAP[pm.group(1)]
-            if rel in ("_with", "_and"):
+            if rel.startswith("_"):  # "with it", "and them", "of it": no relation
                 continue
             if pm.group(2) == "them" and rel == "middle_of":
                 pair = self._them_pair(i)
@@ -895,7 +903,8 @@ class _Parser:
             if m.noun is None or m.kind == "wall" or len(m.words) > 1 or head not in lx.WALL_VARIANT:
                 continue
             if re.match(r"^(?:(?:that is|which is|is|are)\s+)?(?:on|onto|mounted on|hung on|hanging on|fixed to)"
-                        r"\s+(?:the|a)\s+walls?\b|^(?:wall-)?mounted\b", m.after.strip()):
+                        r"\s+(?:the|a)\s+walls?\b|^(?:wall-)?mounted\b|^(?:(?:is|are|hangs|hanging)\s+)?(?:above|over)\b",
+                        m.after.strip()):
                 m.noun = table[lx.WALL_VARIANT[head]]
                 m.dims = m.noun.dims
 
@@ -916,12 +925,14 @@ class _Parser:
             if existing is not None and m.definite and m.attrs:
                 same = [o.id for o in objs if o.name == objs[existing].name and set(m.attrs) <= set(o.attributes)]
                 existing = same[-1] if same else existing
-            if existing is None and (m.definite or m.each or m.is_target) and not m.explicit_count:
+            if existing is None and (m.definite or m.each or (m.is_target and not m.indefinite)) \
+                    and not m.explicit_count:
                 existing = _refers_to(m, objs, ms)
             if existing is not None and (m.definite or m.each) and not m.explicit_count:
                 m.obj = existing
                 continue
-            if existing is not None and m.is_target and not m.explicit_count and m.kind != "small":
+            if existing is not None and m.is_target and not m.explicit_count and m.kind != "small" \
+                    and not m.indefinite:
                 m.obj = existing
                 continue
             amount = max(1, min(MAX_AMOUNT, m.amount * m.multiplier))

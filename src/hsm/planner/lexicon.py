@@ -147,7 +147,8 @@ ROOM_TYPES: tuple[tuple[str, tuple[str, ...]], ...] = (
                    "playroom", "play room", "boy's room", "girl's room")),
     ("living room", ("living room", "lounge", "family room", "sitting room", "living area", "living space",
                      "tv room", "salon")),
-    ("bedroom", ("bedroom", "guest room", "master room", "dorm room", "dorm", "sleeping area")),
+    ("bedroom", ("bedroom", "guest room", "master room", "dorm room", "dorm", "sleeping area", "hotel room",
+                 "guest suite", "bedsit")),
     ("dining room", ("dining room", "dining area", "dining hall", "breakfast nook")),
     ("kitchen", ("kitchen", "kitchenette", "pantry")),
     ("bathroom", ("bathroom", "restroom", "washroom", "toilet room", "powder room", "ensuite", "en-suite")),
@@ -207,5 +208,10 @@ WALL_VARIANT = {"shelf": "wall shelf", "shelve": "wall shelf", "cabinet": "wall 
 PHRASE_ALIASES = {"shelf": "bookshelf", "rack": "shelving_unit", "pouffe": "stool", "footrest": "stool",
                   "foot rest": "stool", "telly": "tv", "lounger": "recliner", "wall hanging": "painting",
                   "tapestry": "painting", "settee": "sofa", "chaise": "sofa", "chaise longue": "sofa",
-                  "standing lamp": "floor_lamp", "night light": "table_lamp", "end tables": "side_table"}
+                  "standing lamp": "floor_lamp", "night light": "table_lamp", "end tables": "side_table",
+                  "candelabra": "candle", "mini fridge": "refrigerator", "minifridge": "refrigerator"}
 """Extra phrases for shared categories (the vocabulary itself belongs to :mod:`hsm.categories`)."""
+
+CONTAINERS = frozenset({"tray", "box", "bowl", "plate", "basket", "shelf", "wall_shelf", "bookshelf", "rack",
+                        "shelving_unit", "cabinet", "crate", "bin", "jar", "vase", "cup", "mug", "pot"})
+"""Objects that hold what follows "of" ("a tray of candles")."""

@@ -17,6 +17,7 @@ import numpy as np
 from .. import categories as cats
 from ..room import Room
 from . import lexicon as lx
+from .base import PlannerStepError
 from .grammar import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
@@ -51,7 +52,11 @@ class RulePlanner:
         return RoomTypeResponse(room_type=room_type_of(req.text))
 
     def decompose(self, text: str) -> RequirementPlan:
-        return parse(text)
+        try:
+            return parse(text)
+        except (ValueError, KeyError, IndexError, TypeError, AttributeError) as e:  # a grammar bug, not bad input
+            raise PlannerStepError(f"decompose: the rule grammar failed on this text ({e.__class__.__name__}: "
+                                   f"{' '.join(str(e).split())[:120]})") from e
 
     def propose_room(self, req: RoomBoundaryRequest) -> RoomProposal:
         width, depth, height = fit_rectangle(req.text, req.plan)

@@ -41,13 +41,12 @@ from ..errors import HSMError, InputError
 from ..io import atomic_write_text
 from ..room import Room
 from . import schema as S
+from .base import PlannerStepError
 from .roomfit import proposal_to_room
 
 RETRY_STATUS = frozenset({408, 409, 425, 429, 500, 502, 503, 504})
 
 
-class PlannerStepError(HSMError):
-    """A planner step got no valid answer after its retries (one-line message)."""
 
 
 class VLMConfig(BaseModel):
