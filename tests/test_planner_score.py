@@ -12,7 +12,7 @@ from hsm.planner.score import load_annotations, match_objects, relation_present,
 
 SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "prompts" / "dev_scenes.jsonl"
 DATA = Path(__file__).resolve().parent / "data" / "planner"
-HELDOUT = [DATA / "heldout_scenes.jsonl", DATA / "heldout2_scenes.jsonl", DATA / "heldout3_scenes.jsonl"]
+HELDOUT = [DATA / f"heldout{k}_scenes.jsonl" for k in ("", "2", "3", "4")]
 
 
 def _plan() -> RequirementPlan:
@@ -56,7 +56,7 @@ def test_arch_relation_to_window_maps_to_next_to_window():
     assert not relation_present(plan, ["eq", "1", "next_to", "desk", "door"])
 
 
-@pytest.mark.parametrize("path", [SHARED, *HELDOUT], ids=["dev_scenes", "heldout1", "heldout2", "heldout3"])
+@pytest.mark.parametrize("path", [SHARED, *HELDOUT], ids=["dev_scenes", "heldout1", "heldout2", "heldout3", "heldout4"])
 def test_offline_planner_meets_targets(path):
     if not path.exists():
         pytest.skip(f"{path} not available")

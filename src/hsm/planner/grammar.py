@@ -18,6 +18,7 @@ It is deliberately rule-based and general rather than fitted to any prompt set:
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -141,7 +142,9 @@ class Mention:
 
 
 def tokenize(text: str) -> list[str]:
+    """Lower-case words (accents folded: "café" -> "cafe"), numbers, ``2x2`` and clause punctuation."""
     t = text.lower().replace("’", "'").replace("–", "-").replace("—", ",")
+    t = "".join(ch for ch in unicodedata.normalize("NFKD", t) if not unicodedata.combining(ch))
     t = re.sub(r"\bl\s+shaped\b", "l-shaped", t)
     return _TOKEN.findall(t)
 
