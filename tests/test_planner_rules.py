@@ -440,3 +440,20 @@ def test_of_phrases_put_contents_on_containers():
     assert by["candle"].parent == by["tray"].id and by["tray"].parent == by["coffee_table"].id
     assert {o.name for o in parse("A printer on a small cabinet, next to a bookcase.").objects} == \
         {"printer", "cabinet", "bookshelf"}
+
+
+def test_layout_places_a_motif_in_front_of_its_anchor():
+    verts = [(0.0, 0.0), (0.0, 4.0), (5.0, 4.0), (5.0, 0.0)]
+    motifs = [S.MotifBox(id="table", extents=(1.1, 0.45, 0.6), in_front_of="sofa"),
+              S.MotifBox(id="sofa", extents=(2.2, 0.9, 0.9), against_wall=True)]
+    req = S.PlacementRequest(room_type="living room", room_vertices=verts, door_location=(4.1, 0.0), motifs=motifs)
+    res = {p.id: p for p in P.place_motifs(req).positions}
+    from hsm.conventions import front_vector
+
+    sofa, table = res["sofa"], res["table"]
+    f = front_vector(sofa.rotation)
+    expected = np.asarray(sofa.position) + np.array([f[0], f[2]]) * (0.45 + 0.45 + 0.3)
+    assert np.allclose(table.position, expected, atol=1e-3) and table.rotation == pytest.approx(sofa.rotation)
+    with pytest.raises(ValueError, match="unknown motif 'nope'"):
+        S.PlacementRequest(room_type="x", room_vertices=verts, motifs=[S.MotifBox(id="a", extents=(1, 1, 1),
+                                                                                  facing="nope")])

@@ -348,7 +348,9 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
     walls = room.walls()
     door = np.asarray(req.door_location, dtype=float) if req.door_location is not None else None
     occupied: dict[int, list[tuple[float, float]]] = {w.index: [] for w in walls}
-    order = sorted(range(len(req.motifs)), key=lambda k: -req.motifs[k].extents[0] * req.motifs[k].extents[2])
+    order = sorted(range(len(req.motifs)), key=lambda k: (not req.motifs[k].against_wall,
+                                                           req.motifs[k].in_front_of is not None,
+                                                           -req.motifs[k].extents[0] * req.motifs[k].extents[2]))
     poly = room.polygon()
     c = poly.centroid
     centre = np.array([c.x, c.y])
@@ -382,6 +384,10 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
                                            wall_alignment_id=wall.index, ignore_collision=m.ignore_collision,
                                            rationale=f"against wall {wall.index}")
                 continue
+        anchored = _in_front(m, out, {x.id: x for x in req.motifs}, poly)
+        if anchored is not None:
+            out[m.id] = anchored
+            continue
         p = free_slots[slot % len(free_slots)] if free_slots else centre
         slot += 1
         out[m.id] = MotifPlacement(id=m.id, position=(round(float(p[0]), 3), round(float(p[1]), 3)), rotation=0.0,
@@ -396,6 +402,31 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
 
                 out[m.id] = out[m.id].model_copy(update={"rotation": round(yaw_from_front(float(v[0]), float(v[1])) % 360, 3)})
     return [out[m.id] for m in req.motifs]
+
+
+FRONT_GAP = 0.45
+"""Walking gap (m) between a motif and the one placed in front of it (sofa to coffee table)."""
+
+
+def _in_front(m, placed: dict[str, MotifPlacement], boxes: dict, poly) -> MotifPlacement | None:
+    """The placement of ``m`` in front of its anchor motif (same rotation), if the anchor is placed and it fits."""
+    from shapely.geometry import Polygon as _Poly
+
+    from ..conventions import footprint_corners, front_vector
+
+    a = placed.get(m.in_front_of) if m.in_front_of else None
+    if a is None:
+        return None
+    ad = boxes[m.in_front_of].extents[2]
+    f = front_vector(a.rotation)
+    fx, fz = float(f[0]), float(f[2])
+    dist = ad / 2 + FRONT_GAP + m.extents[2] / 2
+    p = (a.position[0] + fx * dist, a.position[1] + fz * dist)
+    corners = footprint_corners(p, m.extents[0], m.extents[2], a.rotation)
+    if not poly.buffer(1e-6).contains(_Poly(corners)):
+        return None
+    return MotifPlacement(id=m.id, position=(round(p[0], 3), round(p[1], 3)), rotation=round(a.rotation % 360, 3),
+                          ignore_collision=m.ignore_collision, rationale=f"in front of {m.in_front_of}")
 
 
 def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1) -> list[float]:

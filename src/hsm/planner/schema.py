@@ -369,6 +369,8 @@ class MotifBox(_Model):
     ignore_collision: bool = False
     facing: str | None = None
     """Id of another motif this one should face."""
+    in_front_of: str | None = None
+    """Id of a motif whose front this one stands in (a coffee table in front of a sofa)."""
 
 
 class PlacementRequest(_Model):
@@ -381,6 +383,17 @@ class PlacementRequest(_Model):
     motifs: list[MotifBox] = Field(min_length=1)
     image_png: bytes | None = None
     seed: int = 0
+
+    @model_validator(mode="after")
+    def _refs(self) -> PlacementRequest:
+        ids = [m.id for m in self.motifs]
+        if len(set(ids)) != len(ids):
+            raise ValueError(f"motif ids must be unique, got {ids}")
+        for m in self.motifs:
+            for ref in (m.facing, m.in_front_of):
+                if ref is not None and (ref not in ids or ref == m.id):
+                    raise ValueError(f"motif {m.id!r} refers to unknown motif {ref!r}")
+        return self
 
 
 class MotifPlacement(_Model):
