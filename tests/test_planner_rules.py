@@ -457,3 +457,31 @@ def test_layout_places_a_motif_in_front_of_its_anchor():
     with pytest.raises(ValueError, match="unknown motif 'nope'"):
         S.PlacementRequest(room_type="x", room_vertices=verts, motifs=[S.MotifBox(id="a", extents=(1, 1, 1),
                                                                                   facing="nope")])
+
+
+def test_plan_to_layout_end_to_end():
+    from hsm.planner.rules import motif_boxes
+
+    text = ("A living room with a sofa against the wall facing a TV stand, a coffee table in front of the sofa "
+            "and a rug under the coffee table.")
+    plan = P.decompose(text)
+    room = P.room_boundary(text, plan, 0)
+    floor = [o for o in plan.objects if o.kind == "floor"]
+    grouping = P.group_motifs(S.MotifGroupingRequest(text=text, room_type=plan.room_type, objects=floor,
+                                                     relations=plan.relations))
+    boxes = motif_boxes(plan, grouping)
+    by_objects = {tuple(b.objects): b for b in boxes}
+    assert by_objects[("rug",)].ignore_collision and not by_objects[("rug",)].against_wall
+    door = room.walls()[room.doors[0].wall].point_at(room.doors[0].position)
+    req = S.PlacementRequest(room_type=plan.room_type, room_vertices=room.vertices, door_location=tuple(door),
+                             motifs=boxes)
+    res = P.place_motifs(req)
+    S.check_response(req, res)
+    poly = Polygon(room.vertices)
+    assert all(poly.contains(Point(p.position)) for p in res.positions)
+    rug = by_objects[("rug",)]
+    assert rug.under is not None and "coffee_table" in {n for b in boxes if b.id == rug.under for n in b.objects}
+    pos = {p.id: p for p in res.positions}
+    assert pos[rug.id].position == pos[rug.under].position and pos[rug.id].ignore_collision
+    sofa_box = next(b for b in boxes if "sofa" in b.objects)
+    assert sofa_box.facing is not None and "tv_stand" in next(b for b in boxes if b.id == sofa_box.facing).objects

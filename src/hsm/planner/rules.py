@@ -22,7 +22,7 @@ from .grammar import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
     Arrangement, DecomposedObject, DescribeRoomRequest, ExtraObjects, ExtraObjectsRequest, FunctionalZone,
-    HostChoice, MotifCall, MotifCallRequest, MotifGrouping, MotifGroupingRequest, MotifHierarchy,
+    HostChoice, MotifBox, MotifCall, MotifCallRequest, MotifGrouping, MotifGroupingRequest, MotifHierarchy,
     MotifHierarchyRequest, MotifNodeSpec, MotifPlacement, MotifValidation, MotifValidationRequest,
     ObjectRef, ObjectRequirement, PlacementRequest, PlacementResponse, RequirementPlan, RoomBoundaryRequest,
     RoomDescription, RoomProposal, RoomTypeRequest, RoomTypeResponse, SmallDistribution, SmallDistributionRequest,
@@ -101,6 +101,8 @@ class RulePlanner:
                 continue
             if any(_is_flat(objs[k].name) for k in (r.subject, r.target)):
                 continue  # rugs are always a motif of their own
+            if r.relation == "face_to" and not _seat_at_table(objs[r.subject], objs[r.target]):
+                continue  # a sofa facing the TV across the room: a layout relation, not one motif
             a, b = find(r.subject), find(r.target)
             if a != b:
                 parent[a] = b
@@ -260,6 +262,11 @@ _ZONES = {
 }
 
 
+def _seat_at_table(a: ObjectRequirement, b: ObjectRequirement) -> bool:
+    names = {(_category(x.name).name if _category(x.name) else x.name) for x in (a, b)}
+    return bool(names & lx.SEATING) and bool(names & lx.TABLES)
+
+
 def _is_flat(name: str) -> bool:
     c = _category(name)
     return bool(c and c.ignore_collision) or name in ("rug", "play_mat", "yoga_mat")
@@ -350,6 +357,7 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
     occupied: dict[int, list[tuple[float, float]]] = {w.index: [] for w in walls}
     order = sorted(range(len(req.motifs)), key=lambda k: (not req.motifs[k].against_wall,
                                                            req.motifs[k].in_front_of is not None,
+                                                           req.motifs[k].under is not None,
                                                            -req.motifs[k].extents[0] * req.motifs[k].extents[2]))
     poly = room.polygon()
     c = poly.centroid
@@ -384,7 +392,7 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
                                            wall_alignment_id=wall.index, ignore_collision=m.ignore_collision,
                                            rationale=f"against wall {wall.index}")
                 continue
-        anchored = _in_front(m, out, {x.id: x for x in req.motifs}, poly)
+        anchored = _in_front(m, out, {x.id: x for x in req.motifs}, poly) or _under(m, out)
         if anchored is not None:
             out[m.id] = anchored
             continue
@@ -429,6 +437,15 @@ def _in_front(m, placed: dict[str, MotifPlacement], boxes: dict, poly) -> MotifP
                           ignore_collision=m.ignore_collision, rationale=f"in front of {m.in_front_of}")
 
 
+def _under(m, placed: dict[str, MotifPlacement]) -> MotifPlacement | None:
+    """A flat motif centred under the motif it lies under, with the same rotation."""
+    a = placed.get(m.under) if m.under else None
+    if a is None:
+        return None
+    return MotifPlacement(id=m.id, position=a.position, rotation=a.rotation, ignore_collision=True,
+                          rationale=f"under {m.under}")
+
+
 def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1) -> list[float]:
     """Candidate centres ``u`` (m along a wall) of free spans for ``width``: each span's point nearest the
     wall's middle, and its two ends."""
@@ -460,3 +477,32 @@ def _interior_slots(room: Room, n: int) -> list[np.ndarray]:
         a = 2 * math.pi * k / max(1, n - 1)
         pts.append(centre + r * np.array([math.cos(a), math.sin(a)]))
     return pts
+
+
+def motif_boxes(plan: RequirementPlan, grouping: MotifGrouping) -> list[MotifBox]:
+    """Placement boxes for floor motifs: wall alignment from relations or category defaults, ``facing`` and
+    ``in_front_of`` from the plan's relations between motifs, ``ignore_collision`` for flat floor coverings."""
+    owner: dict[int, str] = {}
+    for a in grouping.arrangements:
+        for f in a.furniture:
+            owner.setdefault(f.id, a.id)
+    objs = {o.id: o for o in plan.objects}
+    boxes = []
+    for a in grouping.arrangements:
+        ids = [f.id for f in a.furniture if f.id in objs]
+        rels = [r for r in plan.relations if r.subject in ids]
+        wall = any(r.relation in ("against_wall", "corner_of_room", "next_to_window") for r in rels) or (
+            not any(r.relation == "middle_of_room" for r in rels)
+            and any((_category(objs[i].name) or object()).__dict__.get("against_wall", False) for i in ids
+                    if a.motif_type not in ("surround", "rectangular_perimeter")))
+        facing = next((owner.get(r.target) for r in rels if r.relation == "face_to" and r.target in owner
+                       and owner.get(r.target) != a.id), None)
+        front = next((owner.get(r.target) for r in rels if r.relation == "in_front_of" and r.target in owner
+                      and owner.get(r.target) != a.id), None)
+        flat = all(_is_flat(objs[i].name) for i in ids)
+        under = next((owner.get(r.target) for r in rels if r.relation == "under" and r.target in owner
+                      and owner.get(r.target) != a.id), None) if flat else None
+        boxes.append(MotifBox(id=a.id, extents=a.total_footprint, objects=[objs[i].name for i in ids],
+                              against_wall=wall and not flat and front is None, ignore_collision=flat,
+                              facing=facing, in_front_of=front, under=under))
+    return boxes

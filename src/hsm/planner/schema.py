@@ -371,6 +371,8 @@ class MotifBox(_Model):
     """Id of another motif this one should face."""
     in_front_of: str | None = None
     """Id of a motif whose front this one stands in (a coffee table in front of a sofa)."""
+    under: str | None = None
+    """Id of a motif this one lies under, centred on it (a rug under the coffee table)."""
 
 
 class PlacementRequest(_Model):
@@ -390,7 +392,7 @@ class PlacementRequest(_Model):
         if len(set(ids)) != len(ids):
             raise ValueError(f"motif ids must be unique, got {ids}")
         for m in self.motifs:
-            for ref in (m.facing, m.in_front_of):
+            for ref in (m.facing, m.in_front_of, m.under):
                 if ref is not None and (ref not in ids or ref == m.id):
                     raise ValueError(f"motif {m.id!r} refers to unknown motif {ref!r}")
         return self
