@@ -22,10 +22,13 @@ def _max_penetration(scene, meshes):
 
 
 def _shift(scene, oid, dx=0.0, dy=0.0, dz=0.0):
+    """Move object ``oid`` and the rest of its motif (motifs are rigid units)."""
     s = scene.model_copy(deep=True)
-    o = s.object(oid)
-    p = o.transform.position
-    o.transform = Transform(position=(p[0] + dx, p[1] + dy, p[2] + dz), yaw_deg=o.transform.yaw_deg)
+    motif = s.object(oid).motif_id
+    for o in s.objects:
+        if o.id == oid or (motif is not None and o.motif_id == motif):
+            p = o.transform.position
+            o.transform = Transform(position=(p[0] + dx, p[1] + dy, p[2] + dz), yaw_deg=o.transform.yaw_deg)
     return s
 
 
@@ -48,7 +51,8 @@ def test_valid_scene_is_left_alone(bedroom):
 def test_pushed_together_objects_are_separated(bedroom):
     scene, meshes = bedroom
     floor = [o for o in scene.objects if o.level == "floor"]
-    a, b = floor[0], floor[1]
+    a = floor[0]
+    b = next(o for o in floor if o.motif_id != a.motif_id)
     # move b half way onto a
     d = np.array(a.transform.position) - np.array(b.transform.position)
     bad = _shift(scene, b.id, dx=0.6 * d[0], dz=0.6 * d[2])

@@ -36,9 +36,10 @@ def test_named_furniture_is_placed_inside_without_overlap(text):
         reported = sum(u.requested - u.placed for u in scene.report.unplaced if u.requirement_id == r.id)
         assert placed + reported == r.amount, r.name
         assert placed == r.amount, f"{r.name} not placed: {scene.report.unplaced}"
+    rug_tops = {0.0} | {o.top() for o in floor if o.category in ("rug", "play_mat")}
     for o in floor:
         assert room_poly.contains(_fp(o)), o.id
-        assert o.transform.position[1] == 0.0
+        assert any(abs(o.transform.position[1] - t) < 1e-9 for t in rug_tops), o.id  # on the floor or a rug
     solid = [o for o in floor if not cats.get(o.category).ignore_collision]
     for i, a in enumerate(solid):
         for b in solid[i + 1:]:

@@ -415,7 +415,13 @@ def test_pipeline_runs_on_the_vlm_backend():
     assert scene.room.vertices == [(0.0, 0.0), (0.0, 3.5), (4.0, 3.5), (4.0, 0.0)] and scene.room.height == 2.5
     cats_ = sorted(o.category for o in scene.objects)
     assert cats_.count("nightstand") == 2 and "bed" in cats_
-    assert p.usage.calls == 3 and p.events == []
+    # The fake model answers only the decomposition and room steps. Every later step it fails is retried,
+    # then reported in the scene (never a crash, never silent), and the scene is still built.
+    failed = [step for step in ("group_motifs", "place_motifs", "extra_objects", "small_hosts")
+              if any(step in w for w in scene.report.warnings)]
+    assert "group_motifs" in failed and "place_motifs" in failed
+    assert p.usage.failed_steps == len(failed) + (1 if any("distribute_small" in w
+                                                           for w in scene.report.warnings) else 0)
 
 
 def test_implausible_sizes_for_known_objects_are_fed_back():

@@ -12,6 +12,10 @@ counter-clockwise about +Y seen from above (see ``docs/conventions.md``).
 
 from __future__ import annotations
 
+import logging
+
+logging.getLogger("hsm").addHandler(logging.NullHandler())  # a library logs; the application decides where to
+
 from .errors import HSMError, InputError, RoomError
 from .pipeline import GenerateOptions, generate
 from .room import Room, load_room, room_from_dict

@@ -29,6 +29,8 @@ class ObjectSpec:
     label: str
     dims: Vec3 | None = None
     description: str = ""
+    attributes: tuple[str, ...] = ()
+    """Style words ("round", "oak", "5 shelves") passed on to asset retrieval."""
 
 
 @dataclass
@@ -93,13 +95,14 @@ class Builder:
         return self._leaves[key].copy()
 
     def _resolve(self, label: str, dims: Vec3 | None) -> Leaf:
-        spec = self.objects.get(label)
+        spec = self.objects.get(cats.normalize(label))
         cat, _ = cats.lookup(label)
         want = dims or (spec.dims if spec and spec.dims else None) or (cat.dims if cat else DEFAULT_DIMS)
         if not all(0 < float(v) <= MAX_DIM for v in want):
             raise MotifCallError(f"object {label!r} has an implausible size {tuple(want)} (each extent must be in "
                                  f"(0, {MAX_DIM}] metres)")
-        res = self.assets.resolve(label, tuple(float(v) for v in want), seed=self.seed)
+        res = self.assets.resolve(label, tuple(float(v) for v in want), seed=self.seed,
+                                  attributes=list(spec.attributes) if spec else None)
         if res.substitution and res.substitution not in self.report.substitutions:
             self.report.substitutions.append(res.substitution)
         level = cat.kind if cat else "small"

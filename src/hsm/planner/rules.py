@@ -36,6 +36,16 @@ _PAIR_MOTIF = {"surround": "surround", "side_of": "on_each_side", "face_to": "fa
 _GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {"under"}
 
 
+_IMPLICIT_GROUPS: tuple[tuple[frozenset[str], frozenset[str], str], ...] = (
+    (frozenset({"bed", "bunk_bed"}), frozenset({"nightstand"}), "bed_setup"),
+    (frozenset({"dining_table", "table", "kitchen_table"}), frozenset({"chair", "dining_chair"}), "surround"),
+    (frozenset({"desk", "l_shaped_desk"}), frozenset({"office_chair", "chair"}), "in_front_of"),
+    (frozenset({"sofa", "sectional_sofa", "loveseat"}), frozenset({"coffee_table"}), "in_front_of"),
+    (frozenset({"kitchen_island", "counter"}), frozenset({"bar_stool"}), "in_front_of"),
+)
+"""(anchors, companions, motif) grouped even when the text states no relation between them."""
+
+
 def _category(name: str):
     c, _ = cats.lookup(name)
     return c
@@ -108,6 +118,28 @@ class RulePlanner:
                 parent[a] = b
             typed.setdefault(r.target, _pair_motif(r.relation, objs[r.target], objs[r.subject]))
             typed.setdefault(r.subject, typed[r.target])
+        # implicit functional groups the text leaves unsaid: nightstands beside the bed, chairs at the
+        # table, the chair at the desk, the coffee table in front of the sofa
+        linked = {i for r in req.relations if r.relation in _GROUPING_RELATIONS and r.target in objs
+                  and r.subject in objs for i in (r.subject, r.target)}
+        for comp in sorted(objs):
+            if comp in linked:
+                continue
+            for anchors, companions, mtype in _IMPLICIT_GROUPS:
+                if objs[comp].name not in companions:
+                    continue
+                anchor = next((i for i in sorted(objs) if objs[i].name in anchors and objs[i].amount == 1
+                               and find(i) != find(comp)), None)
+                if anchor is None or (mtype == "bed_setup" and objs[comp].amount > 2):
+                    continue
+                parent[find(comp)] = find(anchor)
+                if mtype == "surround":
+                    round_ = any(a in ("round", "circular", "oval") for a in objs[anchor].attributes)
+                    mtype = "surround" if round_ else "rectangular_perimeter"
+                typed.setdefault(anchor, mtype)
+                typed.setdefault(comp, mtype)
+                linked.add(comp)
+                break
         groups: dict[int, list[int]] = {}
         for i in objs:
             groups.setdefault(find(i), []).append(i)

@@ -1,0 +1,247 @@
+"""Floor level: group floor objects into scene motifs, place them initially, solve, optimise.
+
+Paper Sec. 3.4-3.5: the planner groups the objects of the floor region into
+motifs and proposes initial placements (position, rotation, wall alignment,
+ignore_collision); the DFS solver refines them under hard constraints (inside
+the room, no overlap, back against a wall when asked, door clearance) and soft
+relations between motifs; the spatial optimiser then fixes mesh collisions.
+"""
+
+from __future__ import annotations
+
+import logging
+
+from shapely.geometry import Polygon
+
+from .. import categories as cats
+from ..conventions import pose_matrix
+from ..layout import LayoutItem
+from ..layout.dfs import solve_layout
+from ..layout.problems import floor_problem
+from ..layout.types import Relation as LayoutRelation, SolverConfig
+from ..planner.base import Planner
+from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
+                              ObjectRequirement, PlacementRequest, RequirementPlan)
+from ..scene import SupportRef
+from .compose import BuiltMotif, Member, build_group
+from .options import GenerateOptions
+from .state import SceneState
+
+log = logging.getLogger("hsm.pipeline.floor")
+
+FLAT = ("rug", "play_mat")
+_TO_LAYOUT = {"in_front_of": "in_front_of", "behind": "behind", "face_to": "face_to", "next_to": "near",
+              "side_of": "side_of", "left_of": "left_of", "right_of": "right_of", "surround": "around",
+              "middle_of": "near"}
+
+
+def _single_groups(reqs: list[ObjectRequirement]) -> MotifGrouping:
+    return MotifGrouping(arrangements=[
+        Group(id=f"single_{r.id}", description=r.description or r.name, furniture=[ObjectRef(id=r.id, amount=r.amount)],
+              total_footprint=r.dimensions, motif_type="single") for r in reqs])
+
+
+def group_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], planner: Planner,
+                options: GenerateOptions) -> MotifGrouping:
+    """The planner's motif groups; singles when motifs are off or the planner fails; every unit covered once."""
+    if not options.use_motifs:
+        return _single_groups(reqs)
+    try:
+        grouping = planner.group_motifs(MotifGroupingRequest(text=st.text, room_type=plan.room_type, region="floor",
+                                                             objects=reqs, relations=plan.relations))
+    except Exception as e:  # a planner step failing must not sink the scene
+        st.report.warn(f"floor motif grouping failed ({str(e).splitlines()[0]}); objects placed one by one")
+        return _single_groups(reqs)
+    covered: dict[int, int] = {}
+    for g in grouping.arrangements:
+        for f in g.furniture:
+            covered[f.id] = covered.get(f.id, 0) + f.amount
+    extra = [r.model_copy(update={"amount": r.amount - covered.get(r.id, 0)}) for r in reqs
+             if covered.get(r.id, 0) < r.amount]
+    if extra:
+        st.report.warn(f"motif grouping left out {', '.join(r.name for r in extra)}; placed on their own")
+        grouping = MotifGrouping(arrangements=[*grouping.arrangements, *_single_groups(extra).arrangements])
+    return grouping
+
+
+def build_floor_motifs(st: SceneState, reqs_list: list[ObjectRequirement], grouping: MotifGrouping
+                       ) -> list[BuiltMotif]:
+    reqs = {o.id: o for o in reqs_list}
+    built: list[BuiltMotif] = []
+    for g in grouping.arrangements:
+        members = [Member(reqs[f.id], f.amount) for f in g.furniture if f.id in reqs]
+        if not members:
+            continue
+        # a single type with several copies stays separate pieces unless the planner said how to arrange them
+        if g.motif_type == "single" and len(members) == 1 and members[0].amount > 1:
+            parts = [[Member(members[0].req, 1)] for _ in range(members[0].amount)]
+            for p in parts:
+                bm, _ = build_group("single", p, st.assets, st.seed, description=p[0].req.description)
+                built.extend(bm)
+            continue
+        bm, why = build_group(g.motif_type, members, st.assets, st.seed, description=g.description)
+        if why:
+            st.report.warn(f"motif {g.motif_type} for {g.description!r} could not be built ({why}); "
+                           f"its objects are placed one by one")
+        log.info("floor motif %s: %s", g.id, ", ".join(b.call for b in bm))
+        built.extend(bm)
+    return built
+
+
+def _against_wall(plan: RequirementPlan, bm: BuiltMotif) -> bool:
+    ids = {m.req.id for m in bm.members}
+    rels = [r for r in plan.relations if r.subject in ids]
+    if any(r.relation in ("middle_of_room",) for r in rels):
+        return False
+    if any(r.relation in ("against_wall", "corner_of_room", "next_to_window") for r in rels):
+        return True
+    if bm.arrangement.motif in ("surround", "rectangular_perimeter"):
+        return False
+    anchor = max(bm.members, key=lambda m: m.req.dimensions[0] * m.req.dimensions[2])
+    cat, _ = cats.lookup(anchor.req.name)
+    return bool(cat and cat.against_wall)
+
+
+def _flat(bm: BuiltMotif) -> bool:
+    """Flat floor coverings (rugs) may lie under other motifs."""
+    return all(m.req.name in FLAT for m in bm.members)
+
+
+def _relations(plan: RequirementPlan, motif_of_req: dict[int, list[str]]) -> list[LayoutRelation]:
+    out = []
+    seen = set()
+    for r in plan.relations:
+        kind = _TO_LAYOUT.get(r.relation)
+        if kind is None or r.target is None:
+            continue
+        for s in motif_of_req.get(r.subject, []):
+            for t in motif_of_req.get(r.target, [])[:1]:
+                if s != t and (s, kind, t) not in seen:
+                    seen.add((s, kind, t))
+                    out.append(LayoutRelation(s, kind, t))
+    return out
+
+
+def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], planner: Planner,
+                options: GenerateOptions, required: bool = True) -> list[str]:
+    """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed."""
+    if not reqs:
+        return []
+    grouping = group_floor(st, plan, reqs, planner, options)
+    built = build_floor_motifs(st, reqs, grouping)
+    if not built:
+        return []
+    ids = [f"floor_{len(st.motifs)}_{k}" for k in range(len(built))]
+    motif_of_req: dict[int, list[str]] = {}
+    for mid, bm in zip(ids, built):
+        for m in bm.members:
+            motif_of_req.setdefault(m.req.id, []).append(mid)
+    boxes = [MotifBox(id=mid, extents=tuple(float(v) for v in bm.arrangement.dims),
+                      objects=[m.req.name for m in bm.members], against_wall=_against_wall(plan, bm),
+                      ignore_collision=_flat(bm)) for mid, bm in zip(ids, built)]
+    initial = _initial_placements(st, plan, planner, boxes)
+    items = []
+    for mid, bm, box in zip(ids, built, boxes):
+        p = initial.get(mid)
+        items.append(LayoutItem(id=mid, width=box.extents[0], depth=box.extents[2], against_wall=box.against_wall,
+                                wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
+                                ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
+                                initial_yaw=float(p.rotation) if p else None, required=required))
+    fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and o.category not in FLAT]
+    if options.use_solver:
+        problem = floor_problem(st.room, items, relations=_relations(plan, motif_of_req))
+        problem.obstacles.extend(fixed)
+        # an extra the text did not ask for is left out rather than put in the middle of the room
+        result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
+        placements, unplaced = dict(result.placements), dict(result.unplaced)
+        if not required:
+            for key in [k for k in unplaced if k.endswith("#wall")]:
+                placements.pop(key[:-5], None)
+                unplaced[key[:-5]] = "no free wall span for it"
+                del unplaced[key]
+    else:
+        placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in items}
+        unplaced = {}
+    placed_ids = []
+    for mid, bm, it in zip(ids, built, items):
+        p = placements.get(mid)
+        if p is None:
+            why = unplaced.get(mid, "the solver found no free spot")
+            for m in bm.members:
+                if required:
+                    st.report.add_unplaced(name=m.req.name, requested=m.amount, level="floor", stage="layout",
+                                           reason=why, requirement_id=m.req.id)
+                else:
+                    st.report.warn(f"extra {m.req.name} not added: {why}")
+            continue
+        origin = pose_matrix((p.x, 0.0, p.z), p.yaw_deg)
+        st.add_motif(bm, origin, "floor", SupportRef(region_id="floor"), requested=required)
+        placed_ids.append(mid)
+    for key, why in unplaced.items():
+        if key.endswith("#wall"):
+            st.report.warn(f"{key[:-5]}: {why}")
+    _rest_on_rugs(st)
+    return placed_ids
+
+
+def _initial_placements(st: SceneState, plan: RequirementPlan, planner: Planner, boxes: list[MotifBox]) -> dict:
+    room = st.room
+    door = None
+    if room.doors:
+        a, b = room.opening_segment(room.doors[0])
+        door = tuple(float(v) for v in (a + b) / 2)
+    windows = [tuple(float(v) for v in sum(room.opening_segment(w)) / 2) for w in room.windows]
+    try:
+        resp = planner.place_motifs(PlacementRequest(room_type=plan.room_type, room_vertices=room.vertices,
+                                                     door_location=door, window_locations=windows, motifs=boxes,
+                                                     seed=st.seed))
+    except Exception as e:
+        st.report.warn(f"initial placement failed ({str(e).splitlines()[0]}); the solver starts from the centre")
+        return {}
+    return {p.id: p for p in resp.positions}
+
+
+def _as_placement(item: LayoutItem, p, st: SceneState):
+    """``--no-solver``: the planner's initial placement as it is (or the room centre)."""
+    from ..layout.types import Placement
+
+    if p is None:
+        c = st.room.polygon().representative_point()
+        return Placement(item.id, float(c.x), float(c.y), 0.0)
+    return Placement(item.id, float(p.position[0]), float(p.position[1]), float(p.rotation))
+
+
+def _rest_on_rugs(st: SceneState) -> None:
+    """Objects standing on a rug stand on its top, not inside it (whole motifs are lifted)."""
+    rugs = [o for o in st.objects if o.category in FLAT and o.level == "floor"]
+    if not rugs:
+        return
+    lift: dict[str, float] = {}
+    for o in st.objects:
+        if o.level != "floor" or o.category in FLAT or o.transform.position[1] > 1e-6:
+            continue
+        fp = Polygon(o.footprint())
+        for r in rugs:
+            if fp.intersects(Polygon(r.footprint())) and fp.intersection(Polygon(r.footprint())).area > 1e-4:
+                lift[o.motif_id] = max(lift.get(o.motif_id, 0.0), r.top())
+    if not lift:
+        return
+    objs = []
+    for o in st.objects:
+        dy = lift.get(o.motif_id, 0.0) if o.level == "floor" and o.category not in FLAT else 0.0
+        if dy:
+            x, y, z = o.transform.position
+            o = o.model_copy(update={"transform": o.transform.model_copy(update={"position": (x, y + dy, z)})})
+        objs.append(o)
+    st.objects = objs
+
+
+def floor_occupancy(st: SceneState) -> float:
+    """Fraction of the floor covered by furniture footprints (rugs excluded)."""
+    from shapely.ops import unary_union
+
+    fps = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and o.category not in FLAT]
+    if not fps:
+        return 0.0
+    area = st.room.polygon().area
+    return float(min(1.0, unary_union(fps).intersection(st.room.polygon()).area / area)) if area > 0 else 0.0

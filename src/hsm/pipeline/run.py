@@ -1,0 +1,171 @@
+"""``generate``: the paper's loop, level by level.
+
+room setup -> floor (motifs, initial placement, DFS, optimiser) -> walls ->
+ceiling -> small objects on furniture surfaces -> occupancy-driven extra
+objects (floor: t_occ 0.3, t_iter 2; walls: 0.5, 1) -> Scene.
+"""
+
+from __future__ import annotations
+
+import logging
+
+from ..assets import AssetLibrary
+from ..errors import InputError
+from ..layout.optimizer import optimize_scene
+from ..planner import Planner, get_planner
+from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, RequirementPlan
+from ..regions import ceiling_region, floor_region, wall_regions
+from ..room import Room
+from ..scene import Scene
+from .floor import floor_occupancy, place_floor
+from .options import GenerateOptions, ProgressFn
+from .small import place_small
+from .state import SceneState
+from .walls import place_ceiling, place_walls
+
+log = logging.getLogger("hsm.pipeline")
+
+MAX_TEXT = 20_000
+FLOOR_OCC, FLOOR_ITERS = 0.3, 2
+WALL_OCC, WALL_ITERS = 0.5, 1
+
+
+def validate_text(text: str) -> str:
+    if not isinstance(text, str) or not text.strip():
+        raise InputError("the scene description is empty")
+    if len(text) > MAX_TEXT:
+        raise InputError(f"the scene description is too long ({len(text)} characters, at most {MAX_TEXT})")
+    return text.strip()
+
+
+def generate(text: str, room: Room | None = None, seed: int = 0, options: GenerateOptions | None = None,
+             planner: Planner | None = None, assets: AssetLibrary | None = None,
+             progress: ProgressFn | None = None) -> Scene:
+    """Generate a scene for ``text`` (and optionally a fixed ``room``).
+
+    Deterministic: the same inputs, options and seed give the same scene.
+    ``progress`` is called with the name of each stage as it starts.
+    """
+    text = validate_text(text)
+    options = options or GenerateOptions()
+    planner = planner or get_planner(options.backend)
+    if assets is None:
+        assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()
+    step = progress or (lambda _name: None)
+
+    step("plan")
+    plan = planner.decompose(text)
+    log.info("plan: room type %s, %d requirements: %s", plan.room_type, len(plan.objects),
+             ", ".join(f"{o.name}x{o.amount}[{o.kind}]" for o in plan.objects))
+    for note in getattr(plan, "notes", []) or []:
+        log.info("plan note: %s", note)
+    if room is None:
+        step("room")
+        room = planner.room_boundary(text, plan, seed)
+    log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
+             room.height)
+    st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets)
+    st.add_region(floor_region(room))
+    by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
+
+    step("floor")
+    place_floor(st, plan, by_kind["floor"], planner, options)
+    if options.extra_objects:
+        for it in range(FLOOR_ITERS):
+            occ = floor_occupancy(st)
+            if occ >= FLOOR_OCC:
+                break
+            extra = _extra(st, plan, planner, occ, "floor", it)
+            log.info("floor occupancy %.2f < %.2f: adding %s", occ, FLOOR_OCC, [o.name for o in extra])
+            if not extra:
+                break
+            place_floor(st, plan, extra, planner, options, required=False)
+    _optimise(st, options, "floor")
+
+    if options.wall_and_ceiling:
+        for r in wall_regions(room):
+            st.add_region(r)
+        st.add_region(ceiling_region(room))
+        step("walls")
+        place_walls(st, plan, by_kind["wall"], options)
+        if options.extra_objects and not by_kind["wall"]:
+            place_walls(st, plan, _wall_extras(st, plan, WALL_OCC), options, required=False)
+        _optimise(st, options, "wall")
+        step("ceiling")
+        ceiling = by_kind["ceiling"]
+        if options.extra_objects and not ceiling:
+            ceiling = _ceiling_extras(plan)
+        place_ceiling(st, ceiling, options, required=bool(by_kind["ceiling"]))
+        _optimise(st, options, "ceiling")
+    else:
+        for r in by_kind["wall"] + by_kind["ceiling"]:
+            st.report.add_unplaced(name=r.name, requested=r.amount, level=r.kind, stage="options",
+                                   reason="wall and ceiling levels are disabled (--no-wall-ceiling)",
+                                   requirement_id=r.id)
+    if options.small_objects:
+        step("small objects")
+        place_small(st, plan, planner, options)
+        _optimise(st, options, "small")
+    elif by_kind["small"]:
+        for r in by_kind["small"]:
+            st.report.add_unplaced(name=r.name, requested=r.amount, level="small", stage="options",
+                                   reason="the small-object level is disabled", requirement_id=r.id)
+    for msg in assets.log if hasattr(assets, "log") else []:
+        log.info("assets: %s", msg)
+    for u in st.report.unplaced:
+        log.warning("not placed: %s x%d [%s] %s", u.name, u.requested - u.placed, u.stage, u.reason)
+    for w in st.report.warnings:
+        log.warning("%s", w)
+    scene = st.snapshot()
+    log.info("scene: %d objects, %d not placed", len(scene.objects),
+             sum(u.requested - u.placed for u in scene.report.unplaced))
+    return scene
+
+
+def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
+    if not options.use_optimizer or not any(o.level == level for o in st.objects):
+        return
+    rep = optimize_scene(st.snapshot(), st.meshes, level)
+    st.replace_objects(rep.scene.objects)
+    for mv in rep.moved:
+        dx, dy, dz = mv.delta
+        st.report.moved = [*st.report.moved, f"{mv.motif_id} ({', '.join(mv.object_ids)}): moved "
+                                              f"({dx:+.3f}, {dy:+.3f}, {dz:+.3f}) m, {mv.reason}"]
+    for mid, why in rep.unresolved.items():
+        st.report.warn(f"optimiser could not fix {mid}: {why}")
+    log.info("optimiser [%s]: %d motifs moved, max penetration %.3f -> %.3f m", level, len(rep.moved),
+             rep.max_penetration_before, rep.max_penetration_after)
+
+
+def _extra(st: SceneState, plan: RequirementPlan, planner: Planner, occupancy: float, level: str,
+           iteration: int) -> list[ObjectRequirement]:
+    existing = sorted({o.category for o in st.objects})
+    try:
+        ans = planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
+                                                        occupancy=round(occupancy, 3)))
+    except Exception as e:
+        st.report.warn(f"extra objects step failed ({str(e).splitlines()[0]})")
+        return []
+    base = max((o.id for o in plan.objects), default=-1) + 1 + 100 * (iteration + 1)
+    return [ObjectRequirement(id=base + k, name=o.name, kind="floor", amount=o.amount, dimensions=o.dimensions,
+                              description=o.description or o.name.replace("_", " "), attributes=o.attributes)
+            for k, o in enumerate(ans.objects)]
+
+
+def _wall_extras(st: SceneState, plan: RequirementPlan, threshold: float) -> list[ObjectRequirement]:
+    """One painting when the walls are bare (wall occupancy below ``threshold``; paper t_occ = 0.5)."""
+    from .. import categories as cats
+
+    c = cats.get("painting")
+    base = max((o.id for o in plan.objects), default=-1) + 1000
+    return [ObjectRequirement(id=base, name="painting", kind="wall", amount=1, dimensions=c.dims,
+                              description="a framed painting")]
+
+
+def _ceiling_extras(plan: RequirementPlan) -> list[ObjectRequirement]:
+    from .. import categories as cats
+
+    c = cats.get("ceiling_lamp")
+    base = max((o.id for o in plan.objects), default=-1) + 2000
+    return [ObjectRequirement(id=base, name="ceiling_lamp", kind="ceiling", amount=1, dimensions=c.dims,
+                              description="a ceiling light")]

@@ -1,0 +1,273 @@
+"""Small-object level: objects on every usable surface of the furniture the planner selects.
+
+For each selected piece of furniture (paper Sec. 3.3-3.5):
+
+1. support regions are extracted from its actual mesh (every layer: the top,
+   each shelf, each tier), with their clearance;
+2. the planner spreads the small objects over those layers and surfaces;
+3. on each surface the objects become motifs (a row of books on a shelf, a
+   stack of plates, a lamp) built within the surface's clearance;
+4. the DFS solver places them on a 1 cm grid in the surface's own frame.
+"""
+
+from __future__ import annotations
+
+import logging
+
+from shapely.geometry import Polygon
+
+from .. import categories as cats
+from ..conventions import pose_matrix
+from ..layout import LayoutItem
+from ..layout.dfs import solve_layout
+from ..layout.types import LayoutProblem, SolverConfig
+from ..planner.base import Planner
+from ..planner.schema import (FurnitureInfo, ObjectRequirement, RequirementPlan, SmallDistributionRequest,
+                              SmallHostsRequest, SurfaceInfo)
+from ..regions.extract import extract_support_regions
+from ..scene import SceneObject, SupportRef, SupportRegion
+from .compose import BuiltMotif, Member, build_group
+from .options import GenerateOptions
+from .state import SceneState
+
+log = logging.getLogger("hsm.pipeline.small")
+
+EDGE_MARGIN = 0.01
+"""Small objects keep this far (m) from the edge of their surface."""
+MAX_PER_SURFACE = 8
+"""At most this many copies of one suggested object per surface (books on a shelf)."""
+UPRIGHT_ON_SHELVES = ("book",)
+
+
+def _surfaces(st: SceneState, host: SceneObject, cache: dict) -> list:
+    """Support regions of a host's mesh (asset frame), highest layer first."""
+    key = host.asset.model_dump_json() + repr(host.dimensions)
+    if key not in cache:
+        try:
+            regs = extract_support_regions(st.meshes[host.id])
+        except Exception as e:  # a mesh the extractor cannot read must not sink the scene
+            st.report.warn(f"support regions of {host.id} could not be extracted ({str(e).splitlines()[0]})")
+            regs = []
+        cache[key] = sorted(regs, key=lambda r: (-r.height, r.id))
+    return cache[key]
+
+
+def _layers(regs: list) -> list[tuple[int, int]]:
+    """(layer, surface) index of each region: regions within 2 cm in height share a layer, 0 = highest."""
+    out, layer, last, k = [], -1, None, 0
+    for r in regs:
+        if last is None or abs(r.height - last) > 0.02:
+            layer, k, last = layer + 1, 0, r.height
+        out.append((layer, k))
+        k += 1
+    return out
+
+
+def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options: GenerateOptions) -> None:
+    hosts = [o for o in st.objects if o.level in ("floor", "wall") and o.id in st.meshes
+             and (cats.lookup(o.category)[0] is None or cats.lookup(o.category)[0].has_surface)]
+    planned = _planned_by_host(st, plan, hosts)
+    region_cache: dict = {}
+    host_regs = {h.id: _surfaces(st, h, region_cache) for h in hosts}
+    hosts = [h for h in hosts if host_regs[h.id] or planned.get(h.id)]
+    if not hosts:
+        _report_unhosted(st, plan, planned)
+        return
+    furniture = [FurnitureInfo(id=k, name=h.category, dimensions=h.dimensions, has_surface=bool(host_regs[h.id]))
+                 for k, h in enumerate(hosts)]
+    try:
+        choice = planner.small_hosts(SmallHostsRequest(
+            room_type=plan.room_type, text=st.text, furniture=furniture,
+            planned={k: [r.name for r in planned.get(h.id, [])] for k, h in enumerate(hosts) if planned.get(h.id)}))
+        suggestions = {c.id: c.suggestions for c in choice.hosts}
+    except Exception as e:
+        st.report.warn(f"choosing furniture for small objects failed ({str(e).splitlines()[0]})")
+        suggestions = {}
+    next_id = max((o.id for o in plan.objects), default=-1) + 1
+    for k, host in enumerate(hosts):
+        regs = host_regs[host.id]
+        wanted = list(planned.get(host.id, []))
+        if not regs:
+            for r in wanted:
+                st.report.add_unplaced(name=r.name, requested=r.amount, level="small", stage="regions",
+                                       reason=f"{host.id} has no usable surface", requirement_id=r.id)
+            continue
+        if options.suggested_small and not wanted:
+            for name in suggestions.get(k, []):
+                cat, _ = cats.lookup(name)
+                if cat is None or any(w.name == cat.name for w in wanted):
+                    continue
+                amount = _suggested_amount(cat.name, regs)
+                wanted.append(ObjectRequirement(id=next_id, name=cat.name, kind="small", amount=amount,
+                                                dimensions=cat.dims, description=cat.name.replace("_", " ")))
+                next_id += 1
+        if wanted:
+            _furnish(st, plan, planner, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
+
+
+def _suggested_amount(name: str, regs: list) -> int:
+    if name in ("book",):
+        shelves = [r for r in regs if not r.is_top]
+        return max(1, min(MAX_PER_SURFACE, 6) * max(1, len(shelves)))
+    if name in ("plate",):
+        return 4
+    return 1
+
+
+def _planned_by_host(st: SceneState, plan: RequirementPlan, hosts: list[SceneObject]
+                     ) -> dict[str, list[ObjectRequirement]]:
+    """The text's small objects split over the placed instances of their parent (``a lamp on each nightstand``)."""
+    out: dict[str, list[ObjectRequirement]] = {}
+    for r in plan.objects:
+        if r.kind != "small":
+            continue
+        inst = [h for h in hosts if h.requirement_id == r.parent] if r.parent is not None else []
+        if not inst:
+            inst = [h for h in hosts if h.requirement_id is not None][:1]
+        if not inst:
+            out.setdefault("", []).append(r)
+            continue
+        n = len(inst)
+        for i, h in enumerate(inst):
+            share = r.amount // n + (1 if i < r.amount % n else 0)
+            if share:
+                out.setdefault(h.id, []).append(r.model_copy(update={"amount": share}))
+    return out
+
+
+def _report_unhosted(st: SceneState, plan: RequirementPlan, planned: dict) -> None:
+    for rs in planned.values():
+        for r in rs:
+            st.report.add_unplaced(name=r.name, requested=r.amount, level="small", stage="layout",
+                                   reason="no furniture with a usable surface to put it on", requirement_id=r.id)
+
+
+def _furnish(st: SceneState, plan: RequirementPlan, planner: Planner, host: SceneObject, regs: list,
+             wanted: list[ObjectRequirement], required_ids: set[int]) -> None:
+    layers = _layers(regs)
+    infos = [SurfaceInfo(layer=l, surface=s, height=float(r.height), space_above=max(float(r.clearance), 1e-3),
+                         width=max(_extent(r)[0], 1e-3), depth=max(_extent(r)[1], 1e-3))
+             for r, (l, s) in zip(regs, layers)]
+    try:
+        dist = planner.distribute_small(SmallDistributionRequest(
+            furniture=FurnitureInfo(id=0, name=host.category, dimensions=host.dimensions), room_type=plan.room_type,
+            surfaces=infos, objects=wanted))
+        assignments = dist.assignments
+    except Exception as e:
+        st.report.warn(f"distributing small objects on {host.id} failed ({str(e).splitlines()[0]}); "
+                       f"all go on its top")
+        from ..planner.schema import SurfaceAssignment
+
+        assignments = [SurfaceAssignment(object_id=r.id, layer=0, surface=0, amount=r.amount) for r in wanted]
+    by_id = {r.id: r for r in wanted}
+    per_surface: dict[int, list[tuple[ObjectRequirement, int]]] = {}
+    assigned: dict[int, int] = {}
+    for a in assignments:
+        idx = next((i for i, (l, s) in enumerate(layers) if l == a.layer and s == a.surface), None)
+        r = by_id.get(a.object_id)
+        if idx is None or r is None:
+            continue
+        per_surface.setdefault(idx, []).append((r, a.amount))
+        assigned[r.id] = assigned.get(r.id, 0) + a.amount
+    for r in wanted:
+        missing = r.amount - assigned.get(r.id, 0)
+        if missing > 0:
+            per_surface.setdefault(0, []).append((r, missing))
+    for idx in sorted(per_surface):
+        _place_on_surface(st, host, regs[idx], per_surface[idx], required_ids)
+
+
+def _extent(region) -> tuple[float, float]:
+    xs = [p[0] for p in region.polygon]
+    zs = [p[1] for p in region.polygon]
+    return max(xs) - min(xs), max(zs) - min(zs)
+
+
+def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement, int]]) -> list[tuple[BuiltMotif, ObjectRequirement, int]]:
+    """Motifs for the objects of one surface: a row of upright books on a shelf, stacks of stackables on
+    a top, single pieces otherwise; each must fit under the surface's clearance."""
+    out = []
+    width = _extent(region)[0]
+    for r, n in items:
+        cat, _ = cats.lookup(r.name)
+        stackable = bool(cat and "stackable" in cat.tags)
+        if n > 1 and r.name in UPRIGHT_ON_SHELVES and not region.is_top:
+            per_row = max(1, int((width - 2 * EDGE_MARGIN) / (r.dimensions[2] + 0.004)))
+            chunks = _chunks(n, min(per_row, 12))
+            kinds = ["row"] * len(chunks)
+        elif n > 1 and stackable:
+            chunks = _chunks(n, 4)
+            kinds = ["stack"] * len(chunks)
+        else:
+            chunks = [1] * n
+            kinds = ["single"] * n
+        for c, kind in zip(chunks, kinds):
+            call_kind = kind if c > 1 else "single"
+            built, why = build_group(call_kind, [Member(r, c)], st.assets, st.seed, description=r.description)
+            if why:
+                st.report.warn(f"small motif for {r.name} could not be built ({why})")
+            out.extend((bm, r, bm.arrangement.count()) for bm in built)
+    return out
+
+
+def _chunks(n: int, size: int) -> list[int]:
+    size = max(1, size)
+    return [size] * (n // size) + ([n % size] if n % size else [])
+
+
+def _place_on_surface(st: SceneState, host: SceneObject, region, items: list[tuple[ObjectRequirement, int]],
+                      required_ids: set[int]) -> None:
+    motifs = _surface_motifs(st, region, items)
+    poly = Polygon(region.polygon, [list(h) for h in getattr(region, "holes", [])]).buffer(-EDGE_MARGIN)
+    if poly.is_empty or poly.area <= 0:
+        poly = Polygon(region.polygon)
+    fits, lost = [], []
+    for bm, r, n in motifs:
+        if bm.arrangement.dims[1] > region.clearance + 1e-6:
+            lost.append((r, n, f"{bm.arrangement.dims[1]:.2f} m tall, the surface has {region.clearance:.2f} m "
+                               f"of clearance"))
+        else:
+            fits.append((bm, r, n))
+    placed_ids: set[int] = set()
+    if fits:
+        items_l = [LayoutItem(id=f"s{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2])
+                   for k, (bm, _, _) in enumerate(fits)]
+        orient = (0.0, 90.0, 180.0, -90.0) if region.is_top else (0.0,)
+        try:
+            problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orient)
+            res = solve_layout(problem, SolverConfig(seed=st.seed, time_limit_s=2.0))
+            placements, unplaced = res.placements, res.unplaced
+        except ValueError as e:
+            placements, unplaced = {}, {it.id: str(e) for it in items_l}
+        rid = f"{host.id}/{region.id}"
+        host_m = host.transform.matrix()
+        for it, (bm, r, n) in zip(items_l, fits):
+            p = placements.get(it.id)
+            if p is None:
+                lost.append((r, n, unplaced.get(it.id, "the surface is full")))
+                continue
+            origin = host_m @ pose_matrix((p.x, float(region.height), p.z), p.yaw_deg)
+            st.add_motif(bm, origin, "small", SupportRef(region_id=rid, parent_id=host.id),
+                         requested=r.id in required_ids)
+            placed_ids.add(r.id)
+        if placed_ids:
+            st.add_region(SupportRegion(id=rid, kind="surface", owner_id=host.id, height=float(region.height),
+                                        polygon=[tuple(map(float, q)) for q in region.polygon],
+                                        holes=[[tuple(map(float, q)) for q in h] for h in getattr(region, "holes", [])],
+                                        clearance=float(region.clearance), is_top=bool(region.is_top),
+                                        area=float(region.area)))
+    for r, n, why in lost:
+        if r.id in required_ids:
+            st.report.add_unplaced(name=r.name, requested=n, level="small", stage="layout",
+                                   reason=f"on {host.id}: {why}", requirement_id=r.id)
+        else:
+            log.info("suggested %s x%d not placed on %s: %s", r.name, n, host.id, why)
+
+
+def small_coverage(st: SceneState) -> tuple[int, int]:
+    """(furniture with a usable surface that carries small objects, furniture with a usable surface)."""
+    carriers = {o.support.parent_id for o in st.objects if o.level == "small" and o.support}
+    hosts = [o for o in st.objects if o.level in ("floor", "wall") and (cats.lookup(o.category)[0] and
+                                                                         cats.lookup(o.category)[0].has_surface)]
+    return sum(h.id in carriers for h in hosts), len(hosts)
+

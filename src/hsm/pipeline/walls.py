@@ -1,0 +1,155 @@
+"""Wall and ceiling levels.
+
+Walls: each wall is a support region in its own ``(u, v)`` plane (u along the
+wall from its start vertex, v above the floor). Doors, windows and furniture
+within 1.5 m are projected onto it as blocked spans; wall motifs (a painting, a
+row of frames, a grid of posters) are placed by the same DFS solver on a 0.1 m
+grid. Ceiling: the room polygon, solved the same way.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from shapely.geometry import box as shp_box
+
+from ..conventions import pose_matrix
+from ..layout import LayoutItem
+from ..layout.dfs import solve_layout
+from ..layout.problems import ceiling_problem, wall_problem
+from ..layout.types import SolverConfig
+from ..planner.schema import ObjectRequirement, RequirementPlan
+from ..scene import SupportRef
+from .compose import BuiltMotif, Member, build_group
+from .floor import FLAT
+from .options import GenerateOptions
+from .state import SceneState
+
+WALL_GAP = 0.005
+"""Gap (m) between a wall object's back and its wall."""
+CENTER_HEIGHT = {"tv": 1.3, "mirror": 1.5, "clock": 1.9, "whiteboard": 1.45, "sconce": 1.7, "wall_shelf": 1.5,
+                 "curtain": 1.25, "wall_cabinet": 1.7, "coat_hook": 1.6}
+"""Preferred height (m) of a wall object's centre; 1.55 m (eye level) otherwise."""
+
+
+def _wall_motif(st: SceneState, r: ObjectRequirement, options: GenerateOptions) -> list[BuiltMotif]:
+    if options.use_motifs and r.amount > 1:
+        built, why = build_group("wall_horizontal_row", [Member(r, r.amount)], st.assets, st.seed, wall=True,
+                                 description=r.description)
+        if why:
+            st.report.warn(f"wall motif for {r.name} could not be built ({why}); placed one by one")
+        return built
+    out = []
+    for _ in range(r.amount):
+        out.extend(build_group("single", [Member(r, 1)], st.assets, st.seed, wall=True,
+                               description=r.description)[0])
+    return out
+
+
+def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tuple[int, float, float] | None:
+    """(wall, u, top) of the floor object a wall object should hang above ("a mirror above the sink")."""
+    for rel in plan.relations:
+        if rel.subject != r.id or rel.relation not in ("above", "next_to", "on_top") or rel.target is None:
+            continue
+        for obj in st.objects:
+            if obj.requirement_id != rel.target or obj.level != "floor":
+                continue
+            c = np.array([obj.transform.position[0], obj.transform.position[2]])
+            best = None
+            for w in st.room.walls():
+                n = float((c - w.start) @ w.inward)
+                u = float((c - w.start) @ w.direction)
+                if 0 <= u <= w.length and (best is None or n < best[0]):
+                    best = (n, w.index, u)
+            if best is not None:
+                return best[1], best[2], obj.top() if rel.relation == "above" else 0.0
+    return None
+
+
+def _footprints(st: SceneState) -> list[tuple[np.ndarray, float]]:
+    return [(o.footprint(), o.top()) for o in st.objects if o.level == "floor" and o.category not in FLAT]
+
+
+def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,
+                required: bool = True) -> None:
+    room = st.room
+    walls = room.walls()
+    order = sorted(range(len(walls)), key=lambda i: (-walls[i].length, i))
+    for r in reqs:
+        target = _above_target(st, plan, r)
+        for bm in _wall_motif(st, r, options):
+            w_, h_, d_ = bm.arrangement.dims
+            v_c = CENTER_HEIGHT.get(r.name, 1.55)
+            tries = order
+            init_u = None
+            if target is not None:
+                wi, init_u, top = target
+                v_c = max(v_c, top + 0.15 + h_ / 2)
+                tries = [wi] + [i for i in order if i != wi]
+            v_c = min(v_c, room.height - 0.05 - h_ / 2)
+            spot = None
+            for wi in tries:
+                item = LayoutItem(id="w", width=w_, depth=h_, initial=(init_u if init_u is not None and wi == tries[0]
+                                                                       else walls[wi].length / 2, v_c),
+                                  initial_yaw=0.0, required=required)
+                try:
+                    problem = wall_problem(room, wi, [item], footprints=_footprints(st))
+                except ValueError:
+                    continue
+                problem.obstacles.extend(_wall_objects_on(st, wi))
+                res = solve_layout(problem, SolverConfig(seed=st.seed))
+                if "w" in res.placements:
+                    p = res.placements["w"]
+                    spot = (wi, p.x, p.z)
+                    break
+            if spot is None:
+                for m in bm.members:
+                    if required:
+                        st.report.add_unplaced(name=m.req.name, requested=m.amount, level="wall", stage="layout",
+                                               reason="no free wall span (doors, windows and furniture block "
+                                                      "every wall)", requirement_id=m.req.id)
+                    else:
+                        st.report.warn(f"extra {m.req.name} not added: no free wall span")
+                continue
+            wi, u, v = spot
+            w = walls[wi]
+            base = w.point_at(u) + w.inward * (d_ / 2 + WALL_GAP)
+            origin = pose_matrix((base[0], v - h_ / 2, base[1]), w.facing_yaw)
+            st.add_motif(bm, origin, "wall", SupportRef(region_id=f"wall_{wi}"), requested=required)
+
+
+def _wall_objects_on(st: SceneState, wi: int):
+    """Wall objects already on wall ``wi`` as blocked boxes in its (u, v) plane, 5 cm margin."""
+    w = st.room.walls()[wi]
+    out = []
+    for o in st.objects:
+        if o.level != "wall" or not o.support or o.support.region_id != f"wall_{wi}":
+            continue
+        u = (o.footprint() - w.start) @ w.direction
+        out.append(shp_box(u.min() - 0.05, o.bottom() - 0.05, u.max() + 0.05, o.top() + 0.05))
+    return out
+
+
+def place_ceiling(st: SceneState, reqs: list[ObjectRequirement], options: GenerateOptions,
+                  required: bool = True) -> None:
+    room = st.room
+    built: list[BuiltMotif] = []
+    for r in reqs:
+        for _ in range(r.amount):
+            built.extend(build_group("single", [Member(r, 1)], st.assets, st.seed, description=r.description)[0])
+    if not built:
+        return
+    items = [LayoutItem(id=f"c{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2], required=required)
+             for k, bm in enumerate(built)]
+    res = solve_layout(ceiling_problem(room, items), SolverConfig(seed=st.seed))
+    for it, bm in zip(items, built):
+        p = res.placements.get(it.id)
+        if p is None:
+            for m in bm.members:
+                if required:
+                    st.report.add_unplaced(name=m.req.name, requested=1, level="ceiling", stage="layout",
+                                           reason=res.unplaced.get(it.id, "no room left on the ceiling"),
+                                           requirement_id=m.req.id)
+            continue
+        h = bm.arrangement.dims[1]
+        origin = pose_matrix((p.x, room.height - h, p.z), p.yaw_deg)
+        st.add_motif(bm, origin, "ceiling", SupportRef(region_id="ceiling"), requested=required)
