@@ -32,7 +32,8 @@ def generate(
     out: Path = typer.Option(..., "-o", "--out", help="Output folder (created; existing files are replaced)."),
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same scene."),
     room: Optional[Path] = typer.Option(None, "--room", help="Room JSON: vertices, height, doors, windows."),
-    backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or openai."),
+    backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or vlm/openai "
+                                "(any OpenAI-compatible endpoint, configured by HSM_VLM_* variables)."),
     no_motifs: bool = typer.Option(False, "--no-motifs", help="Ablation: place objects one by one."),
     no_solver: bool = typer.Option(False, "--no-solver", help="Ablation: keep the initial placements."),
     no_optimizer: bool = typer.Option(False, "--no-optimizer", help="Ablation: skip the spatial optimiser."),
@@ -59,12 +60,16 @@ def generate(
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
         library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
+        from .planner import get_planner
+
+        planner = get_planner(backend)
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
                                   extra_objects=not no_extra)
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
-            scene = run(text, room=room_obj, seed=seed, options=options, assets=library, progress=progress)
+            scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
+                        progress=progress)
         paths = write_outputs(scene, out, library,
                               extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:

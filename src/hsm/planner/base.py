@@ -21,6 +21,8 @@ from .schema import (
 )
 
 BACKENDS = ("rules", "vlm")
+ALIASES = {"openai": "vlm"}
+"""``openai`` names the same OpenAI-compatible backend as ``vlm``."""
 
 
 class PlannerStepError(HSMError):
@@ -97,6 +99,7 @@ def get_planner(name: str = "rules", **options) -> Planner:
     ``vlm`` options (see :class:`hsm.planner.vlm.VLMConfig`) come from keyword arguments, else the
     environment (``HSM_VLM_BASE_URL``, ``HSM_VLM_MODEL``, ``HSM_VLM_API_KEY``, ...).
     """
+    name = ALIASES.get(name, name)
     if name == "rules":
         from .rules import RulePlanner
 
