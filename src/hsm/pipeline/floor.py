@@ -136,8 +136,10 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     for mid, bm in zip(ids, built):
         for m in bm.members:
             motif_of_req.setdefault(m.req.id, []).append(mid)
+    # extras the text did not ask for go along the walls and keep the middle of the room walkable
     boxes = [MotifBox(id=mid, extents=tuple(float(v) for v in bm.arrangement.dims),
-                      objects=[m.req.name for m in bm.members], against_wall=_against_wall(plan, bm),
+                      objects=[m.req.name for m in bm.members],
+                      against_wall=(_against_wall(plan, bm) or not required) and not _flat(bm),
                       ignore_collision=_flat(bm)) for mid, bm in zip(ids, built)]
     initial = _initial_placements(st, plan, planner, boxes)
     items = []

@@ -95,7 +95,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
         ceiling = by_kind["ceiling"]
         if options.extra_objects and not ceiling:
             ceiling = _ceiling_extras(plan)
-        place_ceiling(st, ceiling, options, required=bool(by_kind["ceiling"]))
+        place_ceiling(st, plan, ceiling, options, required=bool(by_kind["ceiling"]))
         _optimise(st, options, "ceiling")
     else:
         for r in by_kind["wall"] + by_kind["ceiling"]:

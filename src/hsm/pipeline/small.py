@@ -97,7 +97,7 @@ def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options
                 cat, _ = cats.lookup(name)
                 if cat is None or any(w.name == cat.name for w in wanted):
                     continue
-                amount = _suggested_amount(cat.name, regs)
+                amount = _suggested_amount(cat.name, regs, len(_seats_at(st, host)))
                 wanted.append(ObjectRequirement(id=next_id, name=cat.name, kind="small", amount=amount,
                                                 dimensions=cat.dims, description=cat.name.replace("_", " ")))
                 next_id += 1
@@ -105,13 +105,30 @@ def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options
             _furnish(st, plan, planner, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
 
 
-def _suggested_amount(name: str, regs: list) -> int:
-    if name in ("book",):
+def _suggested_amount(name: str, regs: list, seats: int) -> int:
+    """How many of a suggested object to put on a piece of furniture."""
+    if name == "book":
         shelves = [r for r in regs if not r.is_top]
-        return max(1, min(MAX_PER_SURFACE, 6) * max(1, len(shelves)))
-    if name in ("plate",):
-        return 4
+        return 6 * len(shelves) if shelves else 3
+    if name in ("plate", "glass"):
+        return seats or 2
+    if name in ("pillow", "towel"):
+        return 2
+    if name == "toy":
+        return 3
     return 1
+
+
+def _seats_at(st: SceneState, host: SceneObject) -> list[SceneObject]:
+    """Seats in the host's motif (the chairs around a table), for place settings."""
+    return [o for o in st.objects if o.motif_id == host.motif_id and o.id != host.id and o.level == "floor"
+            and _is_seat(o.category)]
+
+
+def _is_seat(category: str) -> bool:
+    from .compose import _is_seat as is_seat
+
+    return is_seat(category)
 
 
 def _planned_by_host(st: SceneState, plan: RequirementPlan, hosts: list[SceneObject]
@@ -230,8 +247,12 @@ def _place_on_surface(st: SceneState, host: SceneObject, region, items: list[tup
             fits.append((bm, r, n))
     placed_ids: set[int] = set()
     if fits:
-        items_l = [LayoutItem(id=f"s{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2])
-                   for k, (bm, _, _) in enumerate(fits)]
+        settings = _place_settings(st, host, region)
+        items_l = []
+        for k, (bm, r, _) in enumerate(fits):
+            init, yaw = (settings.pop(0) if r.name in SETTING_ITEMS and settings else (None, None))
+            items_l.append(LayoutItem(id=f"s{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2],
+                                      initial=init, initial_yaw=yaw))
         orient = (0.0, 90.0, 180.0, -90.0) if region.is_top else (0.0,)
         try:
             problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orient)
@@ -262,6 +283,37 @@ def _place_on_surface(st: SceneState, host: SceneObject, region, items: list[tup
                                    reason=f"on {host.id}: {why}", requirement_id=r.id)
         else:
             log.info("suggested %s x%d not placed on %s: %s", r.name, n, host.id, why)
+
+
+SETTING_ITEMS = ("plate",)
+
+
+def _place_settings(st: SceneState, host: SceneObject, region) -> list[tuple[tuple[float, float], float]]:
+    """One place setting per seat at the host: a point on the surface in front of the seat (host frame),
+    turned to face the seat."""
+    import numpy as np
+
+    from ..conventions import yaw_from_front
+
+    seats = _seats_at(st, host) if region.is_top else []
+    if not seats:
+        return []
+    inv = np.linalg.inv(host.transform.matrix())
+    poly = Polygon(region.polygon)
+    c = np.array([poly.centroid.x, poly.centroid.y])
+    out = []
+    for seat in sorted(seats, key=lambda o: o.id):
+        p = inv @ np.array([*seat.transform.position, 1.0])
+        d = np.array([p[0], p[2]]) - c
+        n = float(np.linalg.norm(d))
+        if n < 1e-6:
+            continue
+        # 18 cm in from the edge towards the seat
+        minx, minz, maxx, maxz = poly.bounds
+        t = min((maxx - minx) / 2 / max(abs(d[0]) / n, 1e-6), (maxz - minz) / 2 / max(abs(d[1]) / n, 1e-6))
+        q = c + d / n * max(0.0, t - 0.18)
+        out.append(((float(q[0]), float(q[1])), yaw_from_front(float(d[0]), float(d[1]))))
+    return out
 
 
 def small_coverage(st: SceneState) -> tuple[int, int]:

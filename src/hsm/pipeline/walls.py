@@ -45,8 +45,46 @@ def _wall_motif(st: SceneState, r: ObjectRequirement, options: GenerateOptions) 
     return out
 
 
+def _faced_by(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tuple[int, float, float] | None:
+    """(wall, u, 0) where the front ray of the floor object that faces this wall object ("a sofa facing the
+    TV") meets a wall."""
+    for rel in plan.relations:
+        if rel.relation != "face_to":
+            continue
+        other = rel.subject if rel.target == r.id else rel.target if rel.subject == r.id else None
+        for obj in st.objects:
+            if other is None or obj.requirement_id != other or obj.level != "floor":
+                continue
+            hit = _ray_to_wall(st, obj)
+            if hit is not None:
+                return hit[0], hit[1], 0.0
+    return None
+
+
+def _ray_to_wall(st: SceneState, obj) -> tuple[int, float] | None:
+    """First wall (index, u) hit by the ray from an object's centre along its front."""
+    from ..conventions import front_vector
+
+    f = front_vector(obj.transform.yaw_deg)
+    o = np.array([obj.transform.position[0], obj.transform.position[2]])
+    d = np.array([f[0], f[2]])
+    best = None
+    for w in st.room.walls():
+        e = w.end - w.start
+        m = np.array([[d[0], -e[0]], [d[1], -e[1]]])
+        if abs(np.linalg.det(m)) < 1e-9:
+            continue
+        t, s = np.linalg.solve(m, w.start - o)
+        if t > 0 and 0 <= s <= 1 and (best is None or t < best[0]):
+            best = (t, w.index, float(s * w.length))
+    return None if best is None else (best[1], best[2])
+
+
 def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tuple[int, float, float] | None:
     """(wall, u, top) of the floor object a wall object should hang above ("a mirror above the sink")."""
+    faced = _faced_by(st, plan, r)
+    if faced is not None:
+        return faced
     for rel in plan.relations:
         if rel.subject != r.id or rel.relation not in ("above", "next_to", "on_top") or rel.target is None:
             continue
@@ -129,17 +167,40 @@ def _wall_objects_on(st: SceneState, wi: int):
     return out
 
 
-def place_ceiling(st: SceneState, reqs: list[ObjectRequirement], options: GenerateOptions,
+def _hang_over(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> list[tuple[float, float]]:
+    """Floor positions a ceiling object should hang over ("pendant lights above the island"), spread along
+    the target's long side when there are several."""
+    for rel in plan.relations:
+        if rel.subject != r.id or rel.target is None or rel.relation not in ("above", "hang_from_ceiling",
+                                                                             "on_top", "next_to"):
+            continue
+        for obj in st.objects:
+            if obj.requirement_id == rel.target and obj.level == "floor":
+                fp = obj.footprint()
+                c = fp.mean(axis=0)
+                e1, e2 = fp[1] - fp[0], fp[3] - fp[0]
+                axis = e1 if np.linalg.norm(e1) >= np.linalg.norm(e2) else e2
+                n = r.amount
+                return [tuple(c + axis * ((k + 0.5) / n - 0.5)) for k in range(n)]
+    return []
+
+
+def place_ceiling(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,
                   required: bool = True) -> None:
     room = st.room
     built: list[BuiltMotif] = []
+    initial: list[tuple[float, float] | None] = []
     for r in reqs:
-        for _ in range(r.amount):
-            built.extend(build_group("single", [Member(r, 1)], st.assets, st.seed, description=r.description)[0])
+        spots = _hang_over(st, plan, r)
+        for k in range(r.amount):
+            for bm in build_group("single", [Member(r, 1)], st.assets, st.seed, description=r.description)[0]:
+                built.append(bm)
+                initial.append(spots[k] if k < len(spots) else None)
     if not built:
         return
-    items = [LayoutItem(id=f"c{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2], required=required)
-             for k, bm in enumerate(built)]
+    items = [LayoutItem(id=f"c{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2], required=required,
+                        initial=None if init is None else (float(init[0]), float(init[1])))
+             for k, (bm, init) in enumerate(zip(built, initial))]
     res = solve_layout(ceiling_problem(room, items), SolverConfig(seed=st.seed))
     for it, bm in zip(items, built):
         p = res.placements.get(it.id)

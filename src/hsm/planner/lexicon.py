@@ -182,14 +182,19 @@ EXTRA_PRIORS: dict[str, tuple[str, ...]] = {
 """Room type -> floor furniture commonly added when occupancy is low (first unused ones are proposed)."""
 
 SMALL_PRIORS: dict[str, tuple[str, ...]] = {
-    "nightstand": ("table_lamp", "alarm_clock", "book"), "desk": ("desk_lamp", "laptop", "pen_holder", "book"),
-    "coffee_table": ("vase", "book", "remote"), "side_table": ("table_lamp", "book"), "dresser": ("picture_frame",
-                                                                                                 "vase"),
-    "bookshelf": ("book", "vase", "picture_frame"), "shelving_unit": ("box", "book", "toy"),
-    "dining_table": ("vase", "plate"), "kitchen_island": ("fruit_bowl",), "counter": ("kettle", "cutting_board"),
-    "tv_stand": ("tv", "speaker", "game_console"), "sideboard": ("vase", "candle"), "console_table": ("vase",
-                                                                                                     "picture_frame"),
+    "nightstand": ("table_lamp", "alarm_clock", "book"),
+    "desk": ("monitor", "keyboard", "mouse", "desk_lamp", "pen_holder", "book"),
+    "l_shaped_desk": ("monitor", "keyboard", "mouse", "desk_lamp", "laptop", "book"),
+    "coffee_table": ("vase", "book", "remote", "candle"), "side_table": ("table_lamp", "book"),
+    "dresser": ("picture_frame", "vase", "box"), "bookshelf": ("book", "vase", "picture_frame"),
+    "shelving_unit": ("box", "book", "toy"), "dining_table": ("plate", "vase", "glass"),
+    "table": ("vase", "fruit_bowl"), "kitchen_island": ("fruit_bowl", "cutting_board"),
+    "counter": ("kettle", "cutting_board", "coffee_maker", "jar"), "stove": ("pot",),
+    "tv_stand": ("tv", "speaker", "game_console", "book"), "sideboard": ("vase", "candle", "bowl"),
+    "console_table": ("vase", "picture_frame"), "cabinet": ("vase", "box"), "filing_cabinet": ("box", "potted_plant"),
     "sink": ("soap_dispenser", "toothbrush_holder"), "wall_shelf": ("book", "potted_plant"),
+    "bed": ("pillow",), "bench": ("pillow",), "towel_rack": ("towel",), "toy_chest": ("toy",),
+    "shoe_rack": ("box",), "piano": ("picture_frame", "vase"), "wall_cabinet": ("jar",),
 }
 """Furniture -> small objects that commonly sit on it (names), for furniture the text leaves bare."""
 

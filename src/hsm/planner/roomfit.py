@@ -23,8 +23,19 @@ def furniture_footprint(plan: RequirementPlan) -> float:
                      if o.kind == "floor" and o.name not in ("rug", "play_mat", "yoga_mat")))
 
 
+CIRCULATION = 0.5
+"""Walking margin (m) added around each floor object when sizing a room (chairs pulled out, passages)."""
+
+
+def circulation_footprint(plan: RequirementPlan) -> float:
+    """Floor footprint (m²) of the floor objects with a walking margin around each."""
+    return float(sum((o.dimensions[0] + CIRCULATION) * (o.dimensions[2] + CIRCULATION) * o.amount
+                     for o in plan.objects if o.kind == "floor" and o.name not in ("rug", "play_mat", "yoga_mat")))
+
+
 def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:
-    """``(width, depth, height)`` m: an explicit size in the text, else ~3.2× the furniture footprint (≥ 3 × 2.6 m)."""
+    """``(width, depth, height)`` m: an explicit size in the text, else ~3.2× the furniture footprint or 1.6× the
+    footprint with walking margins, whichever is larger (≥ 3 × 2.6 m)."""
     t = text.lower()
     height = 2.7
     hm = re.search(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)\s+(?:high|tall) ceilings?|ceiling height of (\d+(?:\.\d+)?)", t)
@@ -39,7 +50,7 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
             return round(max(w, d), 2), round(min(w, d), 2), height
     scale = 0.8 if re.search(r"\b(small|tiny|compact|cozy|cosy|narrow)\b", t) else 1.25 if re.search(
         r"\b(large|big|spacious|huge|open-plan|open plan|grand)\b", t) else 1.0
-    area = max(9.0, 3.2 * furniture_footprint(plan)) * scale
+    area = max(9.0, 3.2 * furniture_footprint(plan), 1.6 * circulation_footprint(plan)) * scale
     am = _AREA_RE.search(t)
     if am and 4 <= float(am.group(1)) <= 400:
         area = float(am.group(1))
