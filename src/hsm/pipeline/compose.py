@@ -77,8 +77,9 @@ def _unit(m: Member, kind: str = "row") -> str:
     return f'row(obj="{m.label}", count={m.amount}, spacing=0.05)'
 
 
-def compose_call(motif_type: str, members: list[Member], wall: bool = False) -> str:
-    """Motif-library call text for a group (deterministic, rule-based)."""
+def compose_call(motif_type: str, members: list[Member], wall: bool = False, spacing: float | None = None) -> str:
+    """Motif-library call text for a group (deterministic, rule-based); ``spacing`` (m) overrides the gap
+    between the members of a one-type row."""
     if not members:
         raise ValueError("a motif group needs at least one member")
     label_members(members)
@@ -100,7 +101,7 @@ def compose_call(motif_type: str, members: list[Member], wall: bool = False) -> 
             cols = int(round(m.amount ** 0.5))
             if m.amount % cols == 0:
                 return f'grid(obj="{m.label}", rows={m.amount // cols}, cols={cols}, spacing_x=0.1, spacing_z=0.1)'
-        return f'row(obj="{m.label}", count={m.amount}, spacing=0.1)'
+        return f'row(obj="{m.label}", count={m.amount}, spacing={0.1 if spacing is None else spacing})'
     # the anchor: the largest single piece (a table, a bed, a sofa, a desk)
     singles = [m for m in members if m.amount == 1] or members
     anchor = max(singles, key=lambda m: (_footprint(m), -members.index(m)))
@@ -130,12 +131,13 @@ def compose_call(motif_type: str, members: list[Member], wall: bool = False) -> 
 
 
 def build_group(motif_type: str, members: list[Member], assets: AssetLibrary, seed: int,
-                wall: bool = False, description: str = "") -> tuple[list[BuiltMotif], str | None]:
+                wall: bool = False, description: str = "", spacing: float | None = None
+                ) -> tuple[list[BuiltMotif], str | None]:
     """Build a group as one motif, or, when that fails, each member on its own.
 
     Returns the built motifs and the reason for a fallback (``None`` when the group was built whole).
     """
-    call = compose_call(motif_type, members, wall)
+    call = compose_call(motif_type, members, wall, spacing)
     try:
         return [_build(call, members, assets, seed, description)], None
     except (MotifCallError, ValueError) as e:

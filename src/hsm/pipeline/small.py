@@ -37,6 +37,8 @@ EDGE_MARGIN = 0.01
 MAX_PER_SURFACE = 8
 """At most this many copies of one suggested object per surface (books on a shelf)."""
 UPRIGHT_ON_SHELVES = ("book",)
+BOOK_GAP = 0.004
+"""Gap (m) between books standing in a row on a shelf."""
 
 
 def _surfaces(st: SceneState, host: SceneObject, cache: dict) -> list:
@@ -105,10 +107,12 @@ def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options
             _furnish(st, plan, planner, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
 
 
-def _suggested_amount(name: str, regs: list, seats: int) -> int:
-    """How many of a suggested object to put on a piece of furniture."""
+def _suggested_amount(name: str, regs: list, seats: int, filled: bool = False) -> int:
+    """How many of a suggested object to put on a piece of furniture (``filled``: most of every shelf)."""
     if name == "book":
         shelves = [r for r in regs if not r.is_top]
+        if filled and shelves:
+            return sum(max(1, int(0.6 * _extent(r)[0] / (0.03 + BOOK_GAP))) for r in shelves)
         return 6 * len(shelves) if shelves else 3
     if name in ("plate", "glass"):
         return seats or 2
@@ -162,6 +166,10 @@ def _report_unhosted(st: SceneState, plan: RequirementPlan, planned: dict) -> No
 def _furnish(st: SceneState, plan: RequirementPlan, planner: Planner, host: SceneObject, regs: list,
              wanted: list[ObjectRequirement], required_ids: set[int]) -> None:
     layers = _layers(regs)
+    seats = len(_seats_at(st, host))
+    # "a bookshelf filled with books": at least what fills every shelf
+    wanted = [r.model_copy(update={"amount": max(r.amount, _suggested_amount(r.name, regs, seats, filled=True))})
+              if "filled" in r.attributes else r for r in wanted]
     infos = [SurfaceInfo(layer=l, surface=s, height=float(r.height), space_above=max(float(r.clearance), 1e-3),
                          width=max(_extent(r)[0], 1e-3), depth=max(_extent(r)[1], 1e-3))
              for r, (l, s) in zip(regs, layers)]
@@ -191,7 +199,7 @@ def _furnish(st: SceneState, plan: RequirementPlan, planner: Planner, host: Scen
         if missing > 0:
             per_surface.setdefault(0, []).append((r, missing))
     for idx in sorted(per_surface):
-        _place_on_surface(st, host, regs[idx], per_surface[idx], required_ids)
+        _place_on_surface(st, plan, host, regs[idx], per_surface[idx], required_ids)
 
 
 def _extent(region) -> tuple[float, float]:
@@ -200,27 +208,39 @@ def _extent(region) -> tuple[float, float]:
     return max(xs) - min(xs), max(zs) - min(zs)
 
 
-def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement, int]]) -> list[tuple[BuiltMotif, ObjectRequirement, int]]:
+def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement, int]], seats: int = 0
+                    ) -> list[tuple[BuiltMotif, ObjectRequirement, int]]:
     """Motifs for the objects of one surface: a row of upright books on a shelf, stacks of stackables on
-    a top, single pieces otherwise; each must fit under the surface's clearance."""
+    a top (except place settings at a table with seats), single pieces otherwise; each must fit under the
+    surface's clearance."""
     out = []
     width = _extent(region)[0]
     for r, n in items:
         cat, _ = cats.lookup(r.name)
         stackable = bool(cat and "stackable" in cat.tags)
+        spacing = None
+        if r.name in UPRIGHT_ON_SHELVES and not region.is_top:
+            # books stand on a shelf spine out: thickness along the row
+            w, h, d = r.dimensions
+            r = r.model_copy(update={"dimensions": (min(w, d), h, max(w, d))})
         if n > 1 and r.name in UPRIGHT_ON_SHELVES and not region.is_top:
-            per_row = max(1, int((width - 2 * EDGE_MARGIN) / (r.dimensions[2] + 0.004)))
-            chunks = _chunks(n, min(per_row, 12))
+            per_row = max(1, int((width - 2 * EDGE_MARGIN) / (r.dimensions[0] + BOOK_GAP)))
+            chunks = _chunks(n, min(per_row, 30))
             kinds = ["row"] * len(chunks)
-        elif n > 1 and stackable:
+            spacing = BOOK_GAP
+        elif n > 1 and stackable and not (region.is_top and r.name in SETTING_ITEMS and seats):
             chunks = _chunks(n, 4)
             kinds = ["stack"] * len(chunks)
+        elif 1 < n <= 4 and region.is_top and r.name not in SETTING_ITEMS and \
+                n * r.dimensions[0] + 0.05 * (n - 1) <= width - 2 * EDGE_MARGIN:
+            chunks, kinds = [n], ["row"]  # a few of one thing on a top stand side by side
         else:
             chunks = [1] * n
             kinds = ["single"] * n
         for c, kind in zip(chunks, kinds):
             call_kind = kind if c > 1 else "single"
-            built, why = build_group(call_kind, [Member(r, c)], st.assets, st.seed, description=r.description)
+            built, why = build_group(call_kind, [Member(r, c)], st.assets, st.seed, description=r.description,
+                                     spacing=spacing)
             if why:
                 st.report.warn(f"small motif for {r.name} could not be built ({why})")
             out.extend((bm, r, bm.arrangement.count()) for bm in built)
@@ -232,9 +252,10 @@ def _chunks(n: int, size: int) -> list[int]:
     return [size] * (n // size) + ([n % size] if n % size else [])
 
 
-def _place_on_surface(st: SceneState, host: SceneObject, region, items: list[tuple[ObjectRequirement, int]],
+def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, region,
+                      items: list[tuple[ObjectRequirement, int]],
                       required_ids: set[int]) -> None:
-    motifs = _surface_motifs(st, region, items)
+    motifs = _surface_motifs(st, region, items, seats=len(_seats_at(st, host)))
     poly = Polygon(region.polygon, [list(h) for h in getattr(region, "holes", [])]).buffer(-EDGE_MARGIN)
     if poly.is_empty or poly.area <= 0:
         poly = Polygon(region.polygon)
@@ -255,7 +276,8 @@ def _place_on_surface(st: SceneState, host: SceneObject, region, items: list[tup
                                       initial=init, initial_yaw=yaw))
         orient = (0.0, 90.0, 180.0, -90.0) if region.is_top else (0.0,)
         try:
-            problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orient)
+            problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orient,
+                                    relations=_small_relations(plan, [r for _, r, _ in fits], items_l))
             res = solve_layout(problem, SolverConfig(seed=st.seed, time_limit_s=2.0))
             placements, unplaced = res.placements, res.unplaced
         except ValueError as e:
@@ -285,7 +307,36 @@ def _place_on_surface(st: SceneState, host: SceneObject, region, items: list[tup
             log.info("suggested %s x%d not placed on %s: %s", r.name, n, host.id, why)
 
 
-SETTING_ITEMS = ("plate",)
+SETTING_ITEMS = ("plate", "glass")
+_SMALL_RELATIONS = {"in_front_of": "in_front_of", "behind": "behind", "left_of": "left_of", "right_of": "right_of",
+                    "next_to": "near", "side_of": "side_of", "face_to": "face_to"}
+
+
+def _small_relations(plan: RequirementPlan, reqs: list[ObjectRequirement], items: list[LayoutItem]) -> list:
+    """The text's relations between small objects of one surface ("a keyboard in front of the monitors",
+    "a mouse to the right of the keyboard") as soft relations for the surface solver; copies of one object
+    ("two monitors side by side") are kept near each other."""
+    from ..layout.types import Relation as LayoutRelation
+
+    by_req: dict[int, list[str]] = {}
+    for r, it in zip(reqs, items):
+        by_req.setdefault(r.id, []).append(it.id)
+    out, seen = [], set()
+    for rel in plan.relations:
+        kind = _SMALL_RELATIONS.get(rel.relation)
+        if kind is None or rel.target not in by_req or rel.subject not in by_req or rel.target == rel.subject:
+            continue
+        for sid in by_req[rel.subject]:
+            key = (sid, kind, by_req[rel.target][0])
+            if key not in seen:
+                seen.add(key)
+                out.append(LayoutRelation(*key))
+    for ids in by_req.values():
+        for a, b in zip(ids, ids[1:]):
+            if (b, "near", a) not in seen:
+                seen.add((b, "near", a))
+                out.append(LayoutRelation(b, "near", a, weight=0.5))
+    return out
 
 
 def _place_settings(st: SceneState, host: SceneObject, region) -> list[tuple[tuple[float, float], float]]:

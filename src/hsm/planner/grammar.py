@@ -346,8 +346,10 @@ def read_count(tokens: list[str], m: Mention) -> None:
     if count is None:
         if m.plural:
             before = " ".join(tokens[max(0, m.start - 4):m.start])
-            count = lx.FILLED_COUNT if re.search(r"\b(filled with|full of|lined with|covered with|stocked with)\b",
-                                                 before) else (3 if m.kind == "small" else 2)
+            filled = re.search(r"\b(filled with|full of|lined with|covered with|stocked with)\b", before)
+            count = lx.FILLED_COUNT if filled else (3 if m.kind == "small" else 2)
+            if filled and "filled" not in m.attrs:
+                m.attrs = [*m.attrs, "filled"]  # the pipeline fills every surface of the host with it
         else:
             count = 1
     m.requested = int(count)
