@@ -17,6 +17,7 @@ from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, Requirement
 from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room
 from ..scene import Scene
+from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
 from .options import GenerateOptions, ProgressFn
 from .small import place_small
@@ -48,7 +49,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     """
     text = validate_text(text)
     options = options or GenerateOptions()
-    planner = planner or get_planner(options.backend)
+    planner = LoggedPlanner(planner or get_planner(options.backend))
     if assets is None:
         assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()
     step = progress or (lambda _name: None)

@@ -215,6 +215,7 @@ def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement,
     surface's clearance."""
     out = []
     width = _extent(region)[0]
+    grouped = st.options.get("use_motifs", True)
     for r, n in items:
         cat, _ = cats.lookup(r.name)
         stackable = bool(cat and "stackable" in cat.tags)
@@ -223,11 +224,13 @@ def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement,
             # books stand on a shelf spine out: thickness along the row
             w, h, d = r.dimensions
             r = r.model_copy(update={"dimensions": (min(w, d), h, max(w, d))})
-        if n > 1 and r.name in UPRIGHT_ON_SHELVES and not region.is_top:
+        if grouped and n > 1 and r.name in UPRIGHT_ON_SHELVES and not region.is_top:
             per_row = max(1, int((width - 2 * EDGE_MARGIN) / (r.dimensions[0] + BOOK_GAP)))
             chunks = _chunks(n, min(per_row, 30))
             kinds = ["row"] * len(chunks)
             spacing = BOOK_GAP
+        elif not grouped:
+            chunks, kinds = [1] * n, ["single"] * n  # --no-motifs: every object on its own
         elif n > 1 and stackable and not (region.is_top and r.name in SETTING_ITEMS and seats):
             chunks = _chunks(n, 4)
             kinds = ["stack"] * len(chunks)
