@@ -9,11 +9,13 @@ regions they report are exact.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import functools
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import shapely
 import trimesh
 
 from .parts import RGBA
@@ -36,6 +38,8 @@ class AnalyticRegion:
     is_top: bool
     enclosed: bool = False
     """Behind closed doors: a real board, but not reachable from the front."""
+    holes: list[list[tuple[float, float]]] = field(default_factory=list)
+    """Rings cut out of ``polygon`` (a post or a column through the surface), asset XZ."""
 
 
 def rect(x0: float, x1: float, z0: float, z1: float) -> list[tuple[float, float]]:
@@ -173,15 +177,192 @@ STYLE_KEYS: dict[str, tuple[str, ...]] = {}
 
 
 def generator(*names: str, keys: tuple[str, ...] = ()) -> Callable[[Builder], Builder]:
-    """Register a builder for one or more category names."""
+    """Register a builder for one or more category names.
+
+    The registered builder reports the regions :func:`surface_regions` derives
+    from its parts (every usable flat surface, by :data:`SURFACE_RULE`); the
+    regions the builder declares by hand only contribute their ``enclosed``
+    flags. The hand-written builder stays reachable as ``__wrapped__``.
+    """
 
     def deco(fn: Builder) -> Builder:
+        @functools.wraps(fn)
+        def derived(w: float, h: float, d: float, s: Style):
+            parts, declared = fn(w, h, d, s)
+            return parts, surface_regions(parts, declared)
+
         for n in names:
-            GENERATORS[n] = fn
+            GENERATORS[n] = derived
             STYLE_KEYS[n] = ("color", "material", *keys)
-        return fn
+        return derived
 
     return deco
+
+
+# --- analytic support surfaces of a part list ----------------------------------------
+
+@dataclass(frozen=True)
+class SurfaceRule:
+    """Which flat surfaces count as support regions (the same rule as the hand annotations).
+
+    A region is an upward face that is horizontal within ``normal_tol``, holds
+    a ``min_extent`` square (no narrower anywhere), has at least ``min_area``
+    and ``min_clearance`` of free height above it. Lengths metres, areas m².
+    """
+
+    min_extent: float = 0.05
+    min_area: float = 0.01
+    min_clearance: float = 0.05
+    seam: float = 0.009
+    """Gaps narrower than this between coplanar pieces (1 cm exclusive) are closed."""
+    level_tol: float = 0.005
+    """Faces within this height of a level's lowest face join it (a 1 mm cushion on a seat is one
+    surface); the level's height is its highest face."""
+    normal_tol: float = 1e-6
+    """A face is horizontal if its normal's +Y component is at least ``1 - normal_tol``."""
+    top_cover_max: float = 0.3
+    """Covered on at most this share: one top surface; at least ``1 -`` this: one covered surface;
+    in between: a covered part and an open top part."""
+    top_clearance: float = TOP_CLEARANCE
+
+
+SURFACE_RULE = SurfaceRule()
+
+
+@dataclass
+class _Part:
+    lo: np.ndarray
+    hi: np.ndarray
+    footprint: shapely.Geometry
+    """Exact XZ projection of the part (union of its projected triangles)."""
+
+
+def _projection(tris_xz: np.ndarray) -> shapely.Geometry:
+    """Union of triangles ``(n, 3, 2)`` in XZ, zero-area ones left out."""
+    e1, e2 = tris_xz[:, 1] - tris_xz[:, 0], tris_xz[:, 2] - tris_xz[:, 0]
+    keep = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
+    if not keep.any():
+        return shapely.Polygon()
+    return shapely.make_valid(shapely.union_all(shapely.polygons(tris_xz[keep])))
+
+
+def _up_faces(m: trimesh.Trimesh, rule: SurfaceRule) -> list[tuple[float, shapely.Geometry]]:
+    """``(height, XZ polygon)`` of each exactly horizontal, upward face group of one part."""
+    up = np.flatnonzero(m.face_normals[:, 1] >= 1.0 - rule.normal_tol)
+    if len(up) == 0:
+        return []
+    tris = m.triangles[up]
+    ys = tris[:, :, 1].mean(axis=1)
+    out = []
+    for y in np.unique(np.round(ys, 6)):
+        sel = np.abs(ys - y) < 1e-6
+        out.append((float(y), _projection(tris[sel][:, :, [0, 2]])))
+    return out
+
+
+def _polys(g: shapely.Geometry) -> list[shapely.Polygon]:
+    if g.is_empty:
+        return []
+    if isinstance(g, shapely.Polygon):
+        return [g] if g.area > 0 else []
+    return [p for sub in getattr(g, "geoms", []) for p in _polys(sub)]
+
+
+def _usable(g: shapely.Geometry, rule: SurfaceRule) -> list[shapely.Polygon]:
+    """Parts of ``g`` that hold a ``min_extent`` square and have ``min_area`` (an opening, mitred joins)."""
+    r = rule.min_extent / 2
+    opened = g.buffer(-r, join_style="mitre").buffer(r, join_style="mitre").intersection(g)
+    return [p for p in _polys(opened) if p.area >= rule.min_area]
+
+
+def surface_regions(parts: Sequence[trimesh.Trimesh], declared: Sequence[AnalyticRegion] = (),
+                    rule: SurfaceRule = SURFACE_RULE) -> list[AnalyticRegion]:
+    """Every usable flat surface of a part-based asset, from the parts' exact geometry.
+
+    For each part, its horizontal upward faces; coplanar pieces of several
+    parts at one height are one level (seams under ``rule.seam`` closed). A
+    level loses the footprint of every part that rises through it or stands
+    on it (a post, a pillow on a mattress, a duvet sunk into it). Parts wholly
+    above it cover it with a clearance = their bottom minus its height; the
+    covered share decides top / covered / split (``rule.top_cover_max``).
+    Covered parts get the smallest clearance of what covers them; those under
+    ``min_clearance`` are not regions. ``declared`` regions marked
+    ``enclosed`` (behind closed doors) mark the derived regions they overlap.
+    """
+    info = [_Part(p.bounds[0], p.bounds[1], _projection(p.triangles[:, :, [0, 2]])) for p in parts]
+    faces = sorted(((y, i, g) for i, p in enumerate(parts) for y, g in _up_faces(p, rule)), key=lambda t: t[0])
+    levels: list[list[tuple[float, int, shapely.Geometry]]] = []
+    for f in faces:
+        if levels and f[0] - levels[-1][0][0] <= rule.level_tol:
+            levels[-1].append(f)
+        else:
+            levels.append([f])
+    out: list[AnalyticRegion] = []
+    for lv in levels:
+        y = max(f[0] for f in lv)
+        shape = shapely.union_all([f[2] for f in lv])
+        if rule.seam > 0:
+            shape = shape.buffer(rule.seam / 2, join_style="mitre").buffer(-rule.seam / 2, join_style="mitre")
+        blocked, covers = [], []
+        x0, z0, x1, z1 = shape.bounds if not shape.is_empty else (0, 0, 0, 0)
+        for j, q in enumerate(info):
+            if q.hi[1] <= y + 1e-6 or q.hi[0] <= x0 or q.lo[0] >= x1 or q.hi[2] <= z0 or q.lo[2] >= z1:
+                continue  # below the level or beside it
+            gap, foot = _above(parts[j], q, y)
+            if foot.is_empty:
+                continue
+            (blocked.append(foot) if gap < rule.min_clearance else covers.append((gap, foot)))
+        if blocked:
+            shape = shape.difference(shapely.union_all(blocked))
+        for poly in _usable(shape, rule):
+            out += _classify(y, poly, covers, rule)
+    for r in out:
+        r.enclosed = any(e.enclosed and abs(e.height - r.height) <= 2e-3
+                         and shapely.Polygon(e.polygon).intersection(shapely.Polygon(r.polygon)).area
+                         >= 0.5 * shapely.Polygon(r.polygon).area for e in declared)
+    return out
+
+
+def _above(part: trimesh.Trimesh, q: _Part, y: float) -> tuple[float, shapely.Geometry]:
+    """Lowest height above ``y`` (metres, may be negative) and XZ footprint of the part's faces that rise
+    above ``y``: the whole part when it is wholly above, else only its triangles reaching above."""
+    if q.lo[1] >= y:
+        return float(q.lo[1] - y), q.footprint
+    tris = part.triangles
+    sel = tris[:, :, 1].max(axis=1) > y + 1e-6
+    return float(tris[sel][:, :, 1].min() - y), _projection(tris[sel][:, :, [0, 2]])
+
+
+def _classify(y: float, poly: shapely.Polygon, covers: list[tuple[float, shapely.Geometry]],
+              rule: SurfaceRule) -> list[AnalyticRegion]:
+    """Top, covered, or a covered and an open part, by the share of ``poly`` under ``covers``."""
+    over = [(c, poly.intersection(f)) for c, f in covers]
+    over = [(c, g) for c, g in over if g.area > 1e-9]
+    if not over:
+        return [_make(y, poly, rule.top_clearance, True)]
+    cover = shapely.union_all([g for _, g in over])
+    share = cover.area / poly.area
+    if share <= rule.top_cover_max:
+        return [_make(y, poly, rule.top_clearance, True)]
+    if share >= 1 - rule.top_cover_max:
+        clr = min(c for c, _ in over)
+        return [_make(y, poly, clr, False)] if clr >= rule.min_clearance else []
+    res = [_make(y, p, rule.top_clearance, True) for p in _usable(poly.difference(cover), rule)]
+    for p in _usable(poly.intersection(cover), rule):
+        clr = min(c for c, g in over if g.intersection(p).area > 1e-9)
+        if clr >= rule.min_clearance:
+            res.append(_make(y, p, clr, False))
+    return res
+
+
+def _make(y: float, poly: shapely.Polygon, clearance: float, is_top: bool) -> AnalyticRegion:
+    poly = shapely.geometry.polygon.orient(poly.simplify(1e-7), 1.0)
+
+    def ring(r) -> list[tuple[float, float]]:
+        return [(float(x), float(z)) for x, z in np.asarray(r.coords)[:-1]]
+
+    return AnalyticRegion(float(y), ring(poly.exterior), float(clearance), bool(is_top),
+                          holes=[ring(r) for r in poly.interiors])
 
 
 METAL: RGBA = (160, 160, 165, 255)

@@ -102,9 +102,12 @@ def generate(category: str, dims: tuple[float, float, float], seed: int = 0, **s
     parts, regions = builder(w, h, d, Style(rng=rng, category=category, values=clean))
     mesh = assemble(parts)
     mesh, shift, scale = _fit_to_dims(mesh, (w, h, d))
-    regions = [AnalyticRegion((r.height + shift[1]) * scale[1],
-                              [((x + shift[0]) * scale[0], (z + shift[2]) * scale[2]) for x, z in r.polygon],
-                              r.clearance if r.is_top else r.clearance * scale[1], r.is_top, r.enclosed)
+    def fit(ring):
+        return [((x + shift[0]) * scale[0], (z + shift[2]) * scale[2]) for x, z in ring]
+
+    regions = [AnalyticRegion((r.height + shift[1]) * scale[1], fit(r.polygon),
+                              r.clearance if r.is_top else r.clearance * scale[1], r.is_top, r.enclosed,
+                              [fit(h) for h in r.holes])
                for r in regions]
     try:
         synonyms = cats.get(category).synonyms

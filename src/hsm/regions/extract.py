@@ -174,11 +174,8 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
                                              reason=f"too small ({area * 1e4:.0f} cm², minimum "
                                                     f"{config.min_area * 1e4:.0f} cm²)"))
             continue
-        shape = _level_shape(m, lv, config)
-        # undersides from 1 mm below (coplanar contact; not the board's own underside) to contact_tol above
-        resting = [d.faces for d in downs if h - 1e-3 <= d.height <= top_y + config.contact_tol]
-        if resting:
-            shape = shape.difference(shapely.union_all([_tri_shapes(m, f) for f in resting]))
+        shape = _level_shape(m, lv, downs, top_y, config)
+        shape = _cut_low_cover(m, shape, h, top_y, config, dropped)
         for poly in _parts(shape):
             _keep_or_drop(poly, h, top_y, config, dropped, out)
     return out
@@ -200,16 +197,71 @@ def _parts(g: shapely.Geometry) -> list[shapely.Polygon]:
     return [p for p in parts if not p.is_empty and p.area > 0]
 
 
-def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], config: RegionConfig) -> shapely.Geometry:
-    """Union of a level's clusters in XZ; seams closed when several clusters meet."""
-    if len(lv) == 1:
-        return _tri_shapes(m, lv[0].faces)
+def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], downs: list[Cluster], top_y: float,
+                 config: RegionConfig) -> shapely.Geometry:
+    """Union of a level's clusters in XZ minus what rests on them; seams closed when several clusters meet.
+
+    Undersides from 0.5 mm below a cluster (coplanar contact; not the board's own
+    underside) to ``contact_tol`` above the level's top rest on it: their
+    footprint is cut out of that cluster only, so a thin cushion on a seat or
+    a basin on a tub floor keeps its own top while the walls standing on the
+    floor are cut out.
+    """
+    lo = min(c.height for c in lv)
+    resting = [d for d in downs if lo - 1e-3 <= d.height <= top_y + config.contact_tol]
+    if not resting:
+        if len(lv) == 1:
+            return _tri_shapes(m, lv[0].faces)
+        return _close(_union_clusters(m, lv), config.seam_gap)
+    groups: dict[int, list[Cluster]] = {}
+    for c in lv:  # clusters cut by the same undersides share one cut
+        key = sum(1 << k for k, d in enumerate(resting) if d.height >= c.height - 5e-4)
+        groups.setdefault(key, []).append(c)
+    cut_cache: dict[int, shapely.Geometry] = {}
+    pieces = []
+    for key, cs in groups.items():
+        u = _tri_shapes(m, cs[0].faces) if len(cs) == 1 else _union_clusters(m, cs)
+        ds = [d for k, d in enumerate(resting) if key >> k & 1]
+        if ds:
+            if key not in cut_cache:
+                cut_cache[key] = shapely.union_all([_tri_shapes(m, d.faces) for d in ds])
+            u = u.difference(cut_cache[key])
+        pieces.append(u)
+    u = pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
+    return u if len(lv) == 1 else _close(u, config.seam_gap)
+
+
+def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
     faces = [c.faces for c in lv]
     if sum(len(f) for f in faces) <= 64:  # few triangles: one plain union is cheapest
-        u = _tri_shapes(m, np.concatenate(faces), coverage=False)
-    else:
-        u = shapely.union_all([_tri_shapes(m, f) for f in faces])
-    return _close(u, config.seam_gap)
+        return _tri_shapes(m, np.concatenate(faces), coverage=False)
+    return shapely.union_all([_tri_shapes(m, f) for f in faces])
+
+
+def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y: float, config: RegionConfig,
+                   dropped: list[DroppedRegion]) -> shapely.Geometry:
+    """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
+
+    Whatever lies less than ``t_clear`` above a surface (a pillow on a
+    mattress, a duvet sunk into it) leaves no room there; vertical faces have
+    no footprint, and faces that only touch the layer's bottom are left out.
+    """
+    if shape.is_empty or config.t_clear <= 0:
+        return shape
+    tri = m.triangles
+    ys = tri[:, :, 1]
+    x0, z0, x1, z1 = shape.bounds
+    xs, zs = tri[:, :, 0], tri[:, :, 2]
+    sel = ((ys.max(axis=1) > top_y + RAY_EPS) & (ys.min(axis=1) < top_y + config.t_clear)
+           & (xs.max(axis=1) > x0) & (xs.min(axis=1) < x1) & (zs.max(axis=1) > z0) & (zs.min(axis=1) < z1)
+           & (np.abs(m.face_normals[:, 1]) > 1e-3))
+    if not sel.any():
+        return shape
+    out = shape.difference(_tri_shapes(m, np.flatnonzero(sel), coverage=False))
+    for gone in _parts(shape.difference(out)):
+        _note(dropped, gone, h, f"clearance below {config.t_clear * 100:.0f} cm (geometry less than "
+                                f"{config.t_clear * 100:.0f} cm above it)")
+    return out
 
 
 def _close(g: shapely.Geometry, gap: float) -> shapely.Geometry:
