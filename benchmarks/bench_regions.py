@@ -61,7 +61,8 @@ def procedural_cases(seeds: int):
             jit = np.random.default_rng(1000 + s).uniform(0.85, 1.15, 3) if s else np.ones(3)
             dims = tuple(float(v) for v in np.asarray(c.dims) * jit)
             a = generate(name, dims, seed=s)
-            yield f"{name}#{s}", a.mesh, [_R(r.height, r.polygon, r.clearance, r.is_top) for r in a.regions]
+            yield f"{name}#{s}", a.mesh, [_R(r.height, r.polygon, r.clearance, r.is_top, r.holes)
+                                           for r in a.regions if not r.enclosed]
 
 
 def external_cases(heldout: bool | None = None):

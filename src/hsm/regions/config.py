@@ -50,7 +50,7 @@ class RegionConfig(BaseModel):
     """Regions smaller than this (m²) are dropped (ours, 10 cm × 10 cm; the official code uses 0.02)."""
 
     # --- ours: details the paper leaves open ----------------------------------
-    level_tol: float = Field(0.01, ge=0)
+    level_tol: float = Field(0.005, ge=0)
     """Upward clusters whose heights differ by less than this merge into one level (metres)."""
     seam_gap: float = Field(0.005, ge=0)
     """Gaps narrower than this (metres) inside one level are closed (modelling seams, T-junctions; ours)."""
