@@ -238,6 +238,15 @@ def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
     return shapely.union_all([_tri_shapes(m, f) for f in faces])
 
 
+def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
+    """Per-face axis-aligned bounds ``(lo, hi)``, each ``(n, 3)`` metres (cached on the mesh)."""
+    key = "_hsm_face_boxes"
+    if key not in m._cache.cache:
+        tri = m.triangles
+        m._cache.cache[key] = (tri.min(axis=1), tri.max(axis=1))
+    return m._cache.cache[key]
+
+
 def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y: float, config: RegionConfig,
                    dropped: list[DroppedRegion]) -> shapely.Geometry:
     """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
@@ -248,16 +257,21 @@ def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y:
     """
     if shape.is_empty or config.t_clear <= 0:
         return shape
-    tri = m.triangles
-    ys = tri[:, :, 1]
+    lo, hi = _face_boxes(m)
     x0, z0, x1, z1 = shape.bounds
-    xs, zs = tri[:, :, 0], tri[:, :, 2]
-    sel = ((ys.max(axis=1) > top_y + RAY_EPS) & (ys.min(axis=1) < top_y + config.t_clear)
-           & (xs.max(axis=1) > x0) & (xs.min(axis=1) < x1) & (zs.max(axis=1) > z0) & (zs.min(axis=1) < z1)
-           & (np.abs(m.face_normals[:, 1]) > 1e-3))
-    if not sel.any():
+    sel = np.flatnonzero((hi[:, 1] > top_y + RAY_EPS) & (lo[:, 1] < top_y + config.t_clear)
+                         & (hi[:, 0] > x0) & (lo[:, 0] < x1) & (hi[:, 2] > z0) & (lo[:, 2] < z1))
+    if len(sel) == 0:
         return shape
-    out = shape.difference(_tri_shapes(m, np.flatnonzero(sel), coverage=False))
+    sel = sel[np.abs(m.face_normals[sel, 1]) > 1e-3]
+    if len(sel) == 0:
+        return shape
+    xz = m.triangles[sel][:, :, [0, 2]]
+    shapely.prepare(shape)
+    sel = sel[shapely.intersects(shape, shapely.polygons(xz))]
+    if len(sel) == 0:
+        return shape
+    out = shape.difference(_tri_shapes(m, sel, coverage=False))
     for gone in _parts(shape.difference(out)):
         _note(dropped, gone, h, f"clearance below {config.t_clear * 100:.0f} cm (geometry less than "
                                 f"{config.t_clear * 100:.0f} cm above it)")
