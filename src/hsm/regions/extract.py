@@ -157,6 +157,8 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
     """Connected upward surfaces per height level, minus what rests on them."""
     ups = sorted(clusters.of("up"), key=lambda c: (c.height, c.index))
     downs = clusters.of("down")
+    face_label = np.empty(len(m.faces), dtype=np.int64)
+    face_label[clusters.order] = np.repeat(np.arange(len(clusters)), np.diff(clusters.bounds))
     levels: list[list[Cluster]] = []
     for c in ups:
         if levels and c.height - levels[-1][0].height <= config.level_tol:  # no chaining of small steps
@@ -175,7 +177,7 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
                                                     f"{config.min_area * 1e4:.0f} cm²)"))
             continue
         shape = _level_shape(m, lv, downs, top_y, config)
-        shape = _cut_low_cover(m, shape, h, top_y, config, dropped)
+        shape = _cut_low_cover(m, shape, h, top_y, config, dropped, face_label)
         for poly in _parts(shape):
             _keep_or_drop(poly, h, top_y, config, dropped, out)
     return out
@@ -238,6 +240,17 @@ def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
     return shapely.union_all([_tri_shapes(m, f) for f in faces])
 
 
+def _union_by_cluster(m: trimesh.Trimesh, faces: np.ndarray, labels: np.ndarray) -> shapely.Geometry:
+    """XZ union of ``faces``: per planar cluster first (a cheap coverage union), then of the pieces."""
+    if len(faces) <= 8:
+        return _tri_shapes(m, faces, coverage=False)
+    order = np.argsort(labels, kind="stable")
+    faces, labels = faces[order], labels[order]
+    cuts = np.flatnonzero(np.diff(labels)) + 1
+    pieces = [_tri_shapes(m, f) for f in np.split(faces, cuts)]
+    return pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
+
+
 def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     """Per-face axis-aligned bounds ``(lo, hi)``, each ``(n, 3)`` metres (cached on the mesh)."""
     key = "_hsm_face_boxes"
@@ -248,7 +261,7 @@ def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y: float, config: RegionConfig,
-                   dropped: list[DroppedRegion]) -> shapely.Geometry:
+                   dropped: list[DroppedRegion], face_label: np.ndarray) -> shapely.Geometry:
     """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
 
     Whatever lies less than ``t_clear`` above a surface (a pillow on a
@@ -271,7 +284,7 @@ def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y:
     sel = sel[shapely.intersects(shape, shapely.polygons(xz))]
     if len(sel) == 0:
         return shape
-    out = shape.difference(_tri_shapes(m, sel, coverage=False))
+    out = shape.difference(_union_by_cluster(m, sel, face_label[sel]))
     for gone in _parts(shape.difference(out)):
         _note(dropped, gone, h, f"clearance below {config.t_clear * 100:.0f} cm (geometry less than "
                                 f"{config.t_clear * 100:.0f} cm above it)")
