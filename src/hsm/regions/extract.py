@@ -240,14 +240,28 @@ def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
     return shapely.union_all([_tri_shapes(m, f) for f in faces])
 
 
-def _union_by_cluster(m: trimesh.Trimesh, faces: np.ndarray, labels: np.ndarray) -> shapely.Geometry:
-    """XZ union of ``faces``: per planar cluster first (a cheap coverage union), then of the pieces."""
-    if len(faces) <= 8:
-        return _tri_shapes(m, faces, coverage=False)
+def _union_by_cluster(polys: np.ndarray, labels: np.ndarray) -> shapely.Geometry:
+    """Union of triangles ``polys``: per planar cluster ``labels`` first (a cheap coverage union, checked
+    by area), then of the pieces."""
+    if len(polys) <= 8:
+        return shapely.make_valid(shapely.union_all(polys))
     order = np.argsort(labels, kind="stable")
-    faces, labels = faces[order], labels[order]
+    polys, labels = polys[order], labels[order]
     cuts = np.flatnonzero(np.diff(labels)) + 1
-    pieces = [_tri_shapes(m, f) for f in np.split(faces, cuts)]
+    pieces = []
+    for group in np.split(polys, cuts):
+        if len(group) == 1:
+            pieces.append(group[0])
+            continue
+        total = float(shapely.area(group).sum())
+        try:
+            u = shapely.coverage_union_all(group)
+            if u.is_valid and abs(u.area - total) <= 1e-9 + 1e-6 * total:
+                pieces.append(u)
+                continue
+        except shapely.errors.GEOSException:
+            pass
+        pieces.append(shapely.make_valid(shapely.union_all(group)))
     return pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
 
 
@@ -280,11 +294,15 @@ def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y:
     if len(sel) == 0:
         return shape
     xz = m.triangles[sel][:, :, [0, 2]]
+    e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
+    ok = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
+    polys = shapely.polygons(xz[ok])
+    sel = sel[ok]
     shapely.prepare(shape)
-    sel = sel[shapely.intersects(shape, shapely.polygons(xz))]
-    if len(sel) == 0:
+    hit = shapely.intersects(shape, polys)
+    if not hit.any():
         return shape
-    out = shape.difference(_union_by_cluster(m, sel, face_label[sel]))
+    out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
     for gone in _parts(shape.difference(out)):
         _note(dropped, gone, h, f"clearance below {config.t_clear * 100:.0f} cm (geometry less than "
                                 f"{config.t_clear * 100:.0f} cm above it)")

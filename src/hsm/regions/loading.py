@@ -178,7 +178,11 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     sheet = np.abs(vol) / 6 <= 1e-6 * area ** 1.5
     inv = np.where(sheet, up < 0, vol < 0)[part]
     f[inv] = f[inv][:, ::-1]
+    # flipping windings keeps which faces share which edges: keep the adjacency trimesh already built
+    kept = {k: m._cache.cache[k] for k in ("face_adjacency", "face_adjacency_edges") if k in m._cache.cache}
     m.faces = f
+    m._cache.verify()
+    m._cache.cache.update(kept)
 
 
 def _runs(faces: np.ndarray, edges: np.ndarray) -> np.ndarray:
