@@ -158,3 +158,34 @@ def test_no_usable_surface_is_missing(name):
     missed = int((wide & ~found).sum())
     # pieces under the area rule (a 9 cm post top) may hold a few such points; a missing surface holds many
     assert missed * s * s < SURFACE_RULE.min_area, (name, missed)
+
+
+def _declared_and_derived(name: str):
+    """The builder's hand-written regions and the derived ones, for the same parts (builder frame)."""
+    from hsm.assets.base import Style, surface_regions
+    from hsm.assets.procedural import generator_for, style_seed
+
+    _, builder = generator_for(name)
+    w, h, d = cats.get(name).dims
+    style = Style(rng=np.random.default_rng(style_seed(name, 0)), category=name, values={})
+    parts, declared = builder.__wrapped__(w, h, d, style)
+    return declared, surface_regions(parts, declared)
+
+
+@pytest.mark.parametrize("name", cats.names())
+def test_hand_declared_regions_are_among_the_derived_ones(name):
+    """Where a builder states regions by hand, the derivation from its parts finds each of them."""
+    from hsm.assets.procedural import generator_for
+
+    if not hasattr(generator_for(name)[1], "__wrapped__"):
+        pytest.skip("no part-based builder")
+    declared, derived = _declared_and_derived(name)
+    for r in declared:
+        if r.enclosed:
+            continue
+        p = shapely.Polygon(r.polygon)
+        best = max((shapely.Polygon(q.polygon, q.holes).intersection(p).area
+                    / shapely.Polygon(q.polygon, q.holes).union(p).area
+                    for q in derived if abs(q.height - r.height) <= LEVEL and q.is_top == r.is_top
+                    and (r.is_top or abs(q.clearance - r.clearance) <= LEVEL)), default=0.0)
+        assert best >= 0.9, (name, r.height, r.is_top, best)

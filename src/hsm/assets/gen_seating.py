@@ -209,8 +209,10 @@ def bed(w, h, d, s: Style):
         parts.append(box_span((x - 0.035, 0, d / 2 - 0.07), (x + 0.035, leg_h, d / 2), wood, "leg"))
     if s.flag("footboard", False):
         parts.append(box_span((-w / 2, 0, d / 2 - 0.04), (w / 2, frame_h + mat_h + 0.12, d / 2), wood, "footboard"))
-    y = frame_h + mat_h
-    return parts, [top(y, rect(-w / 2 + 0.03, w / 2 - 0.03, -d / 2 + head_t + 0.02, d / 2 - 0.03))]
+    # the duvet's top; the strip of mattress between headboard and duvet, minus the pillows' footprints
+    # (a pillow is not flat), is found by the derivation from the parts (base.surface_regions)
+    y = frame_h + mat_h + 0.02
+    return parts, [top(y, rect(-w / 2 + 0.02, w / 2 - 0.02, -d / 2 + head_t + 0.5, d / 2 - 0.01))]
 
 
 @generator("bunk_bed", keys=())
