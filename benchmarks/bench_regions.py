@@ -6,7 +6,8 @@ Run from the repository root:
 
 (a) procedural library: every category of ``hsm.categories.names()`` with
     several seeds (size jittered ±15 % per seed) against the generators'
-    analytic regions;
+    analytic regions (derived exactly from the parts with the rule of
+    ``tests/data/regions/README.md``; regions behind closed doors left out);
 (b) hand-annotated external assets (``tests/data/regions/annotations.json``,
     meshes from ``../shared/assets_external``; skipped when absent).
 
