@@ -120,8 +120,10 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     f = f[np.isfinite(v[f]).all(axis=(1, 2))]
     if len(f) == 0:
         raise InputError("mesh has no faces with finite vertices")
-    used, f = np.unique(f, return_inverse=True)
-    m = trimesh.Trimesh(vertices=v[used], faces=f.reshape(-1, 3), process=False)
+    used = np.zeros(len(v), dtype=bool)
+    used[f] = True
+    rank = np.cumsum(used) - 1  # as np.unique(f, return_inverse=True), without the sort
+    m = trimesh.Trimesh(vertices=v[used], faces=rank[f], process=False)
     m.merge_vertices(merge_tex=True, merge_norm=True)
     m.update_faces(m.nondegenerate_faces(height=1e-9))
     m.update_faces(m.unique_faces())
@@ -147,8 +149,15 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     f = m.faces.copy()
     n = len(f)
     adj, edges = m.face_adjacency, m.face_adjacency_edges
+    agree = _runs(f[adj[:, 0]], edges) != _runs(f[adj[:, 1]], edges) if len(adj) else np.ones(0, dtype=bool)
+    if len(adj) and agree.all():
+        # already consistent (the common case): the parts are the components of the face graph itself
+        # (labelled in order of their lowest face, as below) and no face flips
+        part = connected_components(coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)),
+                                    directed=False)[1]
+        _outward(m, f, part)
+        return
     if len(adj):
-        agree = _runs(f[adj[:, 0]], edges) != _runs(f[adj[:, 1]], edges)
         a, b = adj[:, 0], adj[:, 1]
         src = np.concatenate([a, a + n, a, a + n])
         dst = np.concatenate([b, b + n, b + n, b])
@@ -165,6 +174,11 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     root[part[order[first]]] = order[first]  # lowest face index of each part
     flip = (lab2[np.arange(n) + n] == lab2[root[part]]) & (lab2[np.arange(n)] != lab2[root[part]])
     f[flip] = f[flip][:, ::-1]
+    _outward(m, f, part)
+
+
+def _outward(m: trimesh.Trimesh, f: np.ndarray, part: np.ndarray) -> None:
+    """Turn parts (labels ``part``, consistently wound faces ``f``) of negative volume inside out; sheets up."""
     tri = m.vertices[f]
     fc = (tri[:, 0] + tri[:, 1] + tri[:, 2]) / 3.0
     centre = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
