@@ -185,7 +185,7 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
 
 def _centroid(m: trimesh.Trimesh, lv: list[Cluster]) -> Vec2:
     f = np.concatenate([c.faces for c in lv])
-    c = m.triangles_center[f][:, [0, 2]].mean(axis=0)
+    c = m.triangles[f][:, :, [0, 2]].mean(axis=(0, 1))
     return (float(c[0]), float(c[1]))
 
 
@@ -269,8 +269,8 @@ def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     """Per-face axis-aligned bounds ``(lo, hi)``, each ``(n, 3)`` metres (cached on the mesh)."""
     key = "_hsm_face_boxes"
     if key not in m._cache.cache:
-        tri = m.triangles
-        m._cache.cache[key] = (tri.min(axis=1), tri.max(axis=1))
+        a, b, c = m.triangles[:, 0], m.triangles[:, 1], m.triangles[:, 2]
+        m._cache.cache[key] = (np.minimum(np.minimum(a, b), c), np.maximum(np.maximum(a, b), c))
     return m._cache.cache[key]
 
 
