@@ -459,6 +459,16 @@ def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, f
     return pts, step
 
 
+def _above(m: trimesh.Trimesh, y: float) -> trimesh.Trimesh:
+    """The faces of ``m`` reaching above height ``y`` (metres): all that rays starting at or above ``y``
+    can hit, and a smaller ray scene is quicker to build (table legs, bed frames)."""
+    lo, hi = _face_boxes(m)
+    keep = hi[:, 1] > y
+    if keep.all():
+        return m
+    return trimesh.Trimesh(vertices=m.vertices, faces=m.faces[keep], process=False, validate=False)
+
+
 def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray) -> np.ndarray:
     """Distance along each ray to the first hit (``inf`` when it escapes)."""
     dist = np.full(len(origins), np.inf)
@@ -485,7 +495,8 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
     grids = [_samples(c.shape, config) for c in cands]
     origins = np.concatenate([np.column_stack([p[:, 0], np.full(len(p), c.top_y + RAY_EPS), p[:, 1]])
                               for (p, _), c in zip(grids, cands)])
-    dist = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
+    rm = _above(m, min(c.top_y for c in cands))  # every ray below starts at or above its lowest surface
+    dist = _first_hits(rm, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
     splits = np.cumsum([len(p) for p, _ in grids])[:-1]
     out: list[tuple[_Candidate, float, bool]] = []
     pending: list[tuple[_Candidate, np.ndarray, float]] = []
@@ -505,7 +516,7 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
                 _covered(part, p[inside], d[inside], config, dropped, pending)
             out += [(part, config.top_clearance, True) for part in open_]
     if config.drop_enclosed and pending:
-        for (c, _, clr), ok in zip(pending, _open_sides(m, pending, config)):
+        for (c, _, clr), ok in zip(pending, _open_sides(rm, pending, config)):
             if ok:
                 out.append((c, clr, False))
             else:
