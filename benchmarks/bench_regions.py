@@ -154,12 +154,13 @@ def main() -> int:
         print_table(f"(a) procedural library, {len(per_cat)} categories × {a.seeds} seeds", rows)
         with_gt = {k: v for k, v in per_cat.items() if any(s.n_true for s in v)}
         sub = {"ours": [s for v in with_gt.values() for s in v]}
-        print_table(f"(a') procedural, only the {len(with_gt)} categories whose generator declares regions", sub)
+        print_table(f"(a') procedural, only the {len(with_gt)} categories with at least one analytic region", sub)
         surf = [k for k in per_cat if cats.get(k).has_surface]
         print_table(f"(a'') procedural, the {len(surf)} categories marked has_surface in hsm.categories",
                     {"ours": [s for k in surf for s in per_cat[k]]})
         empty = sorted(k for k in surf if not any(s.n_true for s in per_cat[k]))
-        print(f"\nhas_surface categories whose generator declares no region: {', '.join(empty) or 'none'}")
+        print(f"\nhas_surface categories without an analytic region (no flat surface meets the rule): "
+              f"{', '.join(empty) or 'none'}")
         rows_b, _ = score(external_cases(), a.verbose)
         if rows_b["ours"]:
             print_table("(b) hand-annotated external assets (all)", rows_b)
