@@ -7,8 +7,11 @@ Steps, all in the mesh's own frame (metres, +Y up):
 2. Planar clustering (Algorithm 1) and an upright-vs-unconstrained OBB plane
    fit per cluster; clusters are classified up / down / vertical / other.
 3. Upward clusters at one height (``level_tol``) are unioned in XZ and split
-   into connected surfaces. Footprints of downward faces resting on a surface
-   (``contact_tol``) are cut out (a mattress on a bed frame, a divider on a shelf).
+   into connected surfaces. Footprints of downward faces resting on a cluster
+   (``contact_tol``) are cut out of that cluster (a mattress on a bed frame, a
+   divider on a shelf, but not a 1 mm cushion's own top), and so is the
+   footprint of any face reaching into the ``t_clear`` layer just above the
+   level (pillows on a mattress, a duvet sunk into it), reported as dropped.
 4. Vertical surfaces standing on a surface and spanning ``t_seg`` of its
    extent along their own direction cut it into compartments (both axes, any yaw).
 5. Clearance per region from the geometry above it: upward rays on a grid
