@@ -397,3 +397,27 @@ def test_single_sided_board_facing_down_is_turned_up():
     quad.invert()  # now facing down, as some exporters leave single-sided planes
     regs = extract_support_regions(quad)
     assert [(round(r.height, 3), round(r.area, 3), r.is_top) for r in regs] == [(0.6, 0.24, True)]
+
+
+def test_thin_cushion_keeps_its_top_and_walls_are_cut_from_the_floor_only():
+    """A 1 mm cushion on a seat is one surface with the seat; posts standing on the seat are cut out."""
+    seat = box((0.5, 0.03, 0.5), (0, 0.435, 0))
+    cushion = box((0.4, 0.001, 0.4), (0, 0.4505, 0))
+    posts = [box((0.04, 0.4, 0.04), (sx * 0.23, 0.65, -0.23)) for sx in (-1, 1)]
+    (r,) = extract_support_regions(trimesh.util.concatenate([seat, cushion, *posts]))
+    assert r.height == pytest.approx(0.45, abs=1e-3) and r.is_top
+    assert r.area == pytest.approx(0.25 - 2 * 0.04 * 0.04, rel=1e-6)
+
+
+def test_what_lies_within_5cm_above_is_cut_out_and_reported():
+    """Pillows resting on a mattress: the region is the mattress minus their footprints."""
+    mattress = box((1.6, 0.2, 2.0), (0, 0.4, 0))
+    pillow = trimesh.creation.icosphere(subdivisions=3, radius=1.0)
+    pillow.apply_scale([0.3, 0.06, 0.15])
+    pillow.apply_translation([0, 0.56, -0.7])
+    res = extract_regions_report(trimesh.util.concatenate([mattress, pillow]))
+    (r,) = [x for x in res.regions if abs(x.height - 0.5) < 1e-6]
+    ellipse = np.pi * 0.3 * 0.15
+    assert r.area == pytest.approx(1.6 * 2.0 - ellipse, rel=0.01)
+    assert not r.shape().contains(shapely.Point(0, -0.7))
+    assert any("clearance below 5 cm" in d.reason and abs(d.height - 0.5) < 1e-6 for d in res.dropped)
