@@ -7,8 +7,11 @@ Steps, all in the mesh's own frame (metres, +Y up):
 2. Planar clustering (Algorithm 1) and an upright-vs-unconstrained OBB plane
    fit per cluster; clusters are classified up / down / vertical / other.
 3. Upward clusters at one height (``level_tol``) are unioned in XZ and split
-   into connected surfaces. Footprints of downward faces resting on a surface
-   (``contact_tol``) are cut out (a mattress on a bed frame, a divider on a shelf).
+   into connected surfaces. Footprints of downward faces resting on a cluster
+   (``contact_tol``) are cut out of that cluster (a mattress on a bed frame, a
+   divider on a shelf, but not a 1 mm cushion's own top), and so is the
+   footprint of any face reaching into the ``t_clear`` layer just above the
+   level (pillows on a mattress, a duvet sunk into it), reported as dropped.
 4. Vertical surfaces standing on a surface and spanning ``t_seg`` of its
    extent along their own direction cut it into compartments (both axes, any yaw).
 5. Clearance per region from the geometry above it: upward rays on a grid
@@ -157,6 +160,8 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
     """Connected upward surfaces per height level, minus what rests on them."""
     ups = sorted(clusters.of("up"), key=lambda c: (c.height, c.index))
     downs = clusters.of("down")
+    face_label = np.empty(len(m.faces), dtype=np.int64)
+    face_label[clusters.order] = np.repeat(np.arange(len(clusters)), np.diff(clusters.bounds))
     levels: list[list[Cluster]] = []
     for c in ups:
         if levels and c.height - levels[-1][0].height <= config.level_tol:  # no chaining of small steps
@@ -174,11 +179,8 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
                                              reason=f"too small ({area * 1e4:.0f} cm², minimum "
                                                     f"{config.min_area * 1e4:.0f} cm²)"))
             continue
-        shape = _level_shape(m, lv, config)
-        # undersides from 1 mm below (coplanar contact; not the board's own underside) to contact_tol above
-        resting = [d.faces for d in downs if h - 1e-3 <= d.height <= top_y + config.contact_tol]
-        if resting:
-            shape = shape.difference(shapely.union_all([_tri_shapes(m, f) for f in resting]))
+        shape = _level_shape(m, lv, downs, top_y, config)
+        shape = _cut_low_cover(m, shape, h, top_y, config, dropped, face_label)
         for poly in _parts(shape):
             _keep_or_drop(poly, h, top_y, config, dropped, out)
     return out
@@ -186,7 +188,7 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
 
 def _centroid(m: trimesh.Trimesh, lv: list[Cluster]) -> Vec2:
     f = np.concatenate([c.faces for c in lv])
-    c = m.triangles_center[f][:, [0, 2]].mean(axis=0)
+    c = m.triangles[f][:, :, [0, 2]].mean(axis=(0, 1))
     return (float(c[0]), float(c[1]))
 
 
@@ -200,16 +202,114 @@ def _parts(g: shapely.Geometry) -> list[shapely.Polygon]:
     return [p for p in parts if not p.is_empty and p.area > 0]
 
 
-def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], config: RegionConfig) -> shapely.Geometry:
-    """Union of a level's clusters in XZ; seams closed when several clusters meet."""
-    if len(lv) == 1:
-        return _tri_shapes(m, lv[0].faces)
+def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], downs: list[Cluster], top_y: float,
+                 config: RegionConfig) -> shapely.Geometry:
+    """Union of a level's clusters in XZ minus what rests on them; seams closed when several clusters meet.
+
+    Undersides from 0.5 mm below a cluster (coplanar contact; not the board's own
+    underside) to ``contact_tol`` above the level's top rest on it: their
+    footprint is cut out of that cluster only, so a thin cushion on a seat or
+    a basin on a tub floor keeps its own top while the walls standing on the
+    floor are cut out.
+    """
+    lo = min(c.height for c in lv)
+    resting = [d for d in downs if lo - 1e-3 <= d.height <= top_y + config.contact_tol]
+    if not resting:
+        if len(lv) == 1:
+            return _tri_shapes(m, lv[0].faces)
+        return _close(_union_clusters(m, lv), config.seam_gap)
+    groups: dict[int, list[Cluster]] = {}
+    for c in lv:  # clusters cut by the same undersides share one cut
+        key = sum(1 << k for k, d in enumerate(resting) if d.height >= c.height - 5e-4)
+        groups.setdefault(key, []).append(c)
+    cut_cache: dict[int, shapely.Geometry] = {}
+    pieces = []
+    for key, cs in groups.items():
+        u = _tri_shapes(m, cs[0].faces) if len(cs) == 1 else _union_clusters(m, cs)
+        ds = [d for k, d in enumerate(resting) if key >> k & 1]
+        if ds:
+            if key not in cut_cache:
+                cut_cache[key] = shapely.union_all([_tri_shapes(m, d.faces) for d in ds])
+            u = u.difference(cut_cache[key])
+        pieces.append(u)
+    u = pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
+    return u if len(lv) == 1 else _close(u, config.seam_gap)
+
+
+def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
     faces = [c.faces for c in lv]
     if sum(len(f) for f in faces) <= 64:  # few triangles: one plain union is cheapest
-        u = _tri_shapes(m, np.concatenate(faces), coverage=False)
-    else:
-        u = shapely.union_all([_tri_shapes(m, f) for f in faces])
-    return _close(u, config.seam_gap)
+        return _tri_shapes(m, np.concatenate(faces), coverage=False)
+    return shapely.union_all([_tri_shapes(m, f) for f in faces])
+
+
+def _union_by_cluster(polys: np.ndarray, labels: np.ndarray) -> shapely.Geometry:
+    """Union of triangles ``polys``: per planar cluster ``labels`` first (a cheap coverage union, checked
+    by area), then of the pieces."""
+    if len(polys) <= 8:
+        return shapely.make_valid(shapely.union_all(polys))
+    order = np.argsort(labels, kind="stable")
+    polys, labels = polys[order], labels[order]
+    cuts = np.flatnonzero(np.diff(labels)) + 1
+    pieces = []
+    for group in np.split(polys, cuts):
+        if len(group) == 1:
+            pieces.append(group[0])
+            continue
+        total = float(shapely.area(group).sum())
+        try:
+            u = shapely.coverage_union_all(group)
+            if u.is_valid and abs(u.area - total) <= 1e-9 + 1e-6 * total:
+                pieces.append(u)
+                continue
+        except shapely.errors.GEOSException:
+            pass
+        pieces.append(shapely.make_valid(shapely.union_all(group)))
+    return pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
+
+
+def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
+    """Per-face axis-aligned bounds ``(lo, hi)``, each ``(n, 3)`` metres (cached on the mesh)."""
+    key = "_hsm_face_boxes"
+    if key not in m._cache.cache:
+        a, b, c = m.triangles[:, 0], m.triangles[:, 1], m.triangles[:, 2]
+        m._cache.cache[key] = (np.minimum(np.minimum(a, b), c), np.maximum(np.maximum(a, b), c))
+    return m._cache.cache[key]
+
+
+def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y: float, config: RegionConfig,
+                   dropped: list[DroppedRegion], face_label: np.ndarray) -> shapely.Geometry:
+    """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
+
+    Whatever lies less than ``t_clear`` above a surface (a pillow on a
+    mattress, a duvet sunk into it) leaves no room there; vertical faces have
+    no footprint, and faces that only touch the layer's bottom are left out.
+    """
+    if shape.is_empty or config.t_clear <= 0:
+        return shape
+    lo, hi = _face_boxes(m)
+    x0, z0, x1, z1 = shape.bounds
+    sel = np.flatnonzero((hi[:, 1] > top_y + RAY_EPS) & (lo[:, 1] < top_y + config.t_clear)
+                         & (hi[:, 0] > x0) & (lo[:, 0] < x1) & (hi[:, 2] > z0) & (lo[:, 2] < z1))
+    if len(sel) == 0:
+        return shape
+    sel = sel[np.abs(m.face_normals[sel, 1]) > 1e-3]
+    if len(sel) == 0:
+        return shape
+    xz = m.triangles[sel][:, :, [0, 2]]
+    e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
+    ok = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
+    polys = shapely.polygons(xz[ok])
+    sel = sel[ok]
+    shapely.prepare(shape)
+    hit = shapely.intersects(shape, polys)
+    if not hit.any():
+        return shape
+    out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
+    for gone in _parts(shape.difference(out)):
+        _note(dropped, gone, h, f"clearance below {config.t_clear * 100:.0f} cm (geometry less than "
+                                f"{config.t_clear * 100:.0f} cm above it)")
+    return out
 
 
 def _close(g: shapely.Geometry, gap: float) -> shapely.Geometry:
@@ -362,6 +462,16 @@ def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, f
     return pts, step
 
 
+def _above(m: trimesh.Trimesh, y: float) -> trimesh.Trimesh:
+    """The faces of ``m`` reaching above height ``y`` (metres): all that rays starting at or above ``y``
+    can hit, and a smaller ray scene is quicker to build (table legs, bed frames)."""
+    lo, hi = _face_boxes(m)
+    keep = hi[:, 1] > y
+    if keep.all():
+        return m
+    return trimesh.Trimesh(vertices=m.vertices, faces=m.faces[keep], process=False, validate=False)
+
+
 def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray) -> np.ndarray:
     """Distance along each ray to the first hit (``inf`` when it escapes)."""
     dist = np.full(len(origins), np.inf)
@@ -388,7 +498,8 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
     grids = [_samples(c.shape, config) for c in cands]
     origins = np.concatenate([np.column_stack([p[:, 0], np.full(len(p), c.top_y + RAY_EPS), p[:, 1]])
                               for (p, _), c in zip(grids, cands)])
-    dist = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
+    rm = _above(m, min(c.top_y for c in cands))  # every ray below starts at or above its lowest surface
+    dist = _first_hits(rm, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
     splits = np.cumsum([len(p) for p, _ in grids])[:-1]
     out: list[tuple[_Candidate, float, bool]] = []
     pending: list[tuple[_Candidate, np.ndarray, float]] = []
@@ -408,7 +519,7 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
                 _covered(part, p[inside], d[inside], config, dropped, pending)
             out += [(part, config.top_clearance, True) for part in open_]
     if config.drop_enclosed and pending:
-        for (c, _, clr), ok in zip(pending, _open_sides(m, pending, config)):
+        for (c, _, clr), ok in zip(pending, _open_sides(rm, pending, config)):
             if ok:
                 out.append((c, clr, False))
             else:
