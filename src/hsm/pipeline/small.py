@@ -34,7 +34,9 @@ log = logging.getLogger("hsm.pipeline.small")
 
 EDGE_MARGIN = 0.01
 """Small objects keep this far (m) from the edge of their surface."""
-MAX_PER_SURFACE = 8
+MIN_SURFACE_EXTENT = 0.12
+MIN_SURFACE_AREA = 0.03
+"""Surfaces narrower (m) or smaller (m²) than this carry no small objects (a headboard's top edge)."""
 """At most this many copies of one suggested object per surface (books on a shelf)."""
 UPRIGHT_ON_SHELVES = ("book",)
 BOOK_GAP = 0.004
@@ -50,7 +52,8 @@ def _surfaces(st: SceneState, host: SceneObject, cache: dict) -> list:
         except Exception as e:  # a mesh the extractor cannot read must not sink the scene
             st.report.warn(f"support regions of {host.id} could not be extracted ({str(e).splitlines()[0]})")
             regs = []
-        cache[key] = sorted(regs, key=lambda r: (-r.height, r.id))
+        usable = [r for r in regs if min(_extent(r)) >= MIN_SURFACE_EXTENT and r.area >= MIN_SURFACE_AREA]
+        cache[key] = sorted(usable, key=lambda r: (-r.height, r.id))
     return cache[key]
 
 
