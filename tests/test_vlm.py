@@ -420,8 +420,7 @@ def test_pipeline_runs_on_the_vlm_backend():
     failed = [step for step in ("group_motifs", "place_motifs", "extra_objects", "small_hosts")
               if any(step in w for w in scene.report.warnings)]
     assert "group_motifs" in failed and "place_motifs" in failed
-    assert p.usage.failed_steps == len(failed) + (1 if any("distribute_small" in w
-                                                           for w in scene.report.warnings) else 0)
+    assert p.usage.failed_steps == sum("no valid answer" in w for w in scene.report.warnings)
 
 
 def test_implausible_sizes_for_known_objects_are_fed_back():
@@ -439,3 +438,28 @@ def test_implausible_sizes_for_known_objects_are_fed_back():
     plan = _planner(handler, max_retries=1).decompose("A kitchen with a table and a cup on it.")
     assert "implausible dimensions" in seen[2] and "cup [5.0, 5.0, 5.0]" in seen[2]
     assert plan.by_id(1).dimensions == (0.08, 0.1, 0.08)
+
+
+def test_motif_call_answers_are_parsed_safely_and_fed_back():
+    from hsm.planner.schema import MotifCallRequest, MotifObject
+
+    answers = [
+        json.dumps({"motif_type": "surround", "call": "__import__('os').system('echo pwned')"}),
+        json.dumps({"motif_type": "surround", "call": 'surround(center="table", item="chair", count=99999)'}),
+        json.dumps({"motif_type": "surround", "call": 'surround(center="table", item="chair", count=4)'}),
+    ]
+    seen = []
+
+    def handler(request):
+        seen.append(last_user_text(json.loads(request.content)))
+        return httpx.Response(200, json=chat_response(answers[len(seen) - 1]))
+
+    p = _planner(handler, max_retries=2)
+    req = MotifCallRequest(motif_type="surround", description="four chairs around a table",
+                           objects=[MotifObject(name="table", amount=1), MotifObject(name="chair", amount=4)])
+    out = p.motif_call(req)
+    assert out.call == 'surround(center="table", item="chair", count=4)'
+    assert len(seen) == 3
+    assert "surround(" in seen[0] and "wall_grid(" in seen[0]  # the library's signatures are in the prompt
+    assert "only plain motif names may be called" in seen[1]  # the injection was rejected, not run
+    assert "'count'" in seen[2] and "less than or equal to 50" in seen[2]  # the range error was fed back

@@ -76,13 +76,9 @@ def build_floor_motifs(st: SceneState, reqs_list: list[ObjectRequirement], group
         if g.motif_type == "single" and len(members) == 1 and members[0].amount > 1:
             parts = [[Member(members[0].req, 1)] for _ in range(members[0].amount)]
             for p in parts:
-                bm, _ = build_group("single", p, st.assets, st.seed, description=p[0].req.description)
-                built.extend(bm)
+                built.extend(build_group(st, "single", p, description=p[0].req.description))
             continue
-        bm, why = build_group(g.motif_type, members, st.assets, st.seed, description=g.description)
-        if why:
-            st.report.warn(f"motif {g.motif_type} for {g.description!r} could not be built ({why}); "
-                           f"its objects are placed one by one")
+        bm = build_group(st, g.motif_type, members, description=g.description)
         log.info("floor motif %s: %s", g.id, ", ".join(b.call for b in bm))
         built.extend(bm)
     return built

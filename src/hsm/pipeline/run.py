@@ -65,7 +65,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
         room = planner.room_boundary(text, plan, seed)
     log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
              room.height)
-    st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets)
+    st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
     st.add_region(floor_region(room))
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 

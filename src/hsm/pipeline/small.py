@@ -133,7 +133,7 @@ def _seats_at(st: SceneState, host: SceneObject) -> list[SceneObject]:
 
 
 def _is_seat(category: str) -> bool:
-    from .compose import _is_seat as is_seat
+    from ..planner.motif_calls import is_seat
 
     return is_seat(category)
 
@@ -245,10 +245,7 @@ def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement,
             kinds = ["single"] * n
         for c, kind in zip(chunks, kinds):
             call_kind = kind if c > 1 else "single"
-            built, why = build_group(call_kind, [Member(r, c)], st.assets, st.seed, description=r.description,
-                                     spacing=spacing)
-            if why:
-                st.report.warn(f"small motif for {r.name} could not be built ({why})")
+            built = build_group(st, call_kind, [Member(r, c)], description=r.description, spacing=spacing)
             out.extend((bm, r, bm.arrangement.count()) for bm in built)
     return out
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import trimesh
@@ -33,6 +34,8 @@ class SceneState:
     options: dict
     room: Room
     assets: AssetLibrary
+    planner: Any = None
+    """The planner of the run (every reasoning step goes through it)."""
     report: Report = field(default_factory=Report)
     objects: list[SceneObject] = field(default_factory=list)
     motifs: list[MotifNode] = field(default_factory=list)

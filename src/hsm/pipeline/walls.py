@@ -33,15 +33,10 @@ CENTER_HEIGHT = {"tv": 1.3, "mirror": 1.5, "clock": 1.9, "whiteboard": 1.45, "sc
 
 def _wall_motif(st: SceneState, r: ObjectRequirement, options: GenerateOptions) -> list[BuiltMotif]:
     if options.use_motifs and r.amount > 1:
-        built, why = build_group("wall_horizontal_row", [Member(r, r.amount)], st.assets, st.seed, wall=True,
-                                 description=r.description)
-        if why:
-            st.report.warn(f"wall motif for {r.name} could not be built ({why}); placed one by one")
-        return built
+        return build_group(st, "wall_horizontal_row", [Member(r, r.amount)], wall=True, description=r.description)
     out = []
     for _ in range(r.amount):
-        out.extend(build_group("single", [Member(r, 1)], st.assets, st.seed, wall=True,
-                               description=r.description)[0])
+        out.extend(build_group(st, "single", [Member(r, 1)], wall=True, description=r.description))
     return out
 
 
@@ -193,7 +188,7 @@ def place_ceiling(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequir
     for r in reqs:
         spots = _hang_over(st, plan, r)
         for k in range(r.amount):
-            for bm in build_group("single", [Member(r, 1)], st.assets, st.seed, description=r.description)[0]:
+            for bm in build_group(st, "single", [Member(r, 1)], description=r.description):
                 built.append(bm)
                 initial.append(spots[k] if k < len(spots) else None)
     if not built:

@@ -203,7 +203,10 @@ class RulePlanner:
         elif len(o) >= 2:
             args.update(primary=o[0].name, secondary=o[1].name,
                         distance=round(dims[0][2] / 2 + dims[1][2] / 2 + 0.1, 3))
-        return MotifCall(motif_type=t, arguments=args)
+        from .motif_calls import compose_call
+
+        return MotifCall(motif_type=t, arguments=args,
+                         call=compose_call(t, list(o), wall=req.wall, spacing=req.spacing))
 
     def validate_motif(self, req: MotifValidationRequest) -> MotifValidation:
         return MotifValidation(valid=True, checked=False,

@@ -329,6 +329,11 @@ class MotifCallRequest(_Model):
     motif_type: MotifType
     description: str
     objects: list[MotifObject] = Field(min_length=1)
+    """The group's objects; their names are the labels the call must use."""
+    wall: bool = False
+    """The group hangs on a wall (use the wall motifs)."""
+    spacing: float | None = Field(None, ge=0, le=5)
+    """Preferred gap (m) between the members of a one-type row."""
 
 
 ArgValue = str | int | float | bool | list[float] | list[str] | None
@@ -339,6 +344,10 @@ class MotifCall(_Model):
 
     motif_type: MotifType
     arguments: dict[str, ArgValue] = Field(default_factory=dict)
+    call: str | None = Field(None, max_length=4000)
+    """The motif-library call that builds the group, e.g. ``surround(center="table", item="chair", count=4)``
+    (nested calls allowed as arguments). Parsed with ``ast`` and checked against the motif's typed
+    signature (:func:`hsm.motifs.calls.parse_call`), never executed."""
 
 
 class ViewImage(_Model):

@@ -225,6 +225,10 @@ def _values(step: str, req: BaseModel, response: type[BaseModel]) -> dict[str, A
     if isinstance(req, S.RoomBoundaryRequest):
         vals["OBJECTS"] = [{"name": o.name, "dimensions": list(o.dimensions), "amount": o.amount}
                            for o in req.plan.objects if o.kind == "floor"]
+    if isinstance(req, S.MotifCallRequest):
+        from ..motifs.registry import describe_library
+
+        vals["MOTIF_LIBRARY"] = describe_library()
     vals["RESPONSE_SCHEMA"] = json.dumps(response.model_json_schema(), separators=(",", ":"))
     return vals
 
@@ -499,7 +503,15 @@ class VLMPlanner:
         return self._run("motif_hierarchy", req, lambda: self._fallback.motif_hierarchy(req))
 
     def motif_call(self, req: S.MotifCallRequest) -> S.MotifCall:
-        return self._run("motif_call", req, lambda: self._fallback.motif_call(req))
+        def check(resp: S.MotifCall) -> None:
+            # the call must parse and match a motif's typed signature; the error is fed back for a retry
+            from ..motifs.calls import parse_call
+
+            if not resp.call:
+                raise ValueError("give the motif-library call in the 'call' field")
+            parse_call(resp.call, [o.name for o in req.objects])
+
+        return self._run("motif_call", req, lambda: self._fallback.motif_call(req), check)
 
     def validate_motif(self, req: S.MotifValidationRequest) -> S.MotifValidation:
         return self._run("validate_motif", req, lambda: self._fallback.validate_motif(req))
