@@ -193,7 +193,7 @@ SMALL_PRIORS: dict[str, tuple[str, ...]] = {
     "tv_stand": ("tv", "speaker", "game_console", "book"), "sideboard": ("vase", "candle", "bowl"),
     "console_table": ("vase", "picture_frame"), "cabinet": ("vase", "box"), "filing_cabinet": ("box", "potted_plant"),
     "sink": ("soap_dispenser", "toothbrush_holder"), "wall_shelf": ("book", "potted_plant"),
-    "bed": ("pillow",), "bench": ("pillow",), "towel_rack": ("towel",), "toy_chest": ("toy",),
+    "bed": ("pillow",), "towel_rack": ("towel",), "toy_chest": ("toy",),
     "shoe_rack": ("box",), "piano": ("picture_frame", "vase"), "wall_cabinet": ("jar",),
 }
 """Furniture -> small objects that commonly sit on it (names), for furniture the text leaves bare."""
