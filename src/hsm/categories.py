@@ -119,7 +119,7 @@ CATEGORIES: tuple[Category, ...] = (
     _c("dishwasher", "floor", (0.6, 0.85, 0.6), ("dish washer",), against_wall=True),
     _c("washing_machine", "floor", (0.6, 0.85, 0.6), ("washing machine", "washer", "dryer"), against_wall=True),
     # --- floor misc -----------------------------------------------------------
-    _c("rug", "floor", (2.0, 0.01, 1.4), ("carpet", "area rug", "mat"), ignore_collision=True),
+    _c("rug", "floor", (2.0, 0.004, 1.4), ("carpet", "area rug", "mat"), ignore_collision=True),
     _c("floor_lamp", "floor", (0.4, 1.6, 0.4), ("floor lamp", "standing lamp", "standard lamp"), parent="lamp"),
     _c("plant", "floor", (0.45, 1.1, 0.45), ("potted plant", "house plant", "houseplant", "floor plant", "tree",
                                              "fern", "ficus"), tags=("decor",)),
@@ -131,7 +131,7 @@ CATEGORIES: tuple[Category, ...] = (
        has_surface=True, parent="table"),
     _c("ping_pong_table", "floor", (2.74, 0.76, 1.52), ("ping pong table", "table tennis table"),
        has_surface=True, parent="table"),
-    _c("play_mat", "floor", (1.5, 0.02, 1.5), ("play mat", "playmat", "foam mat"), ignore_collision=True,
+    _c("play_mat", "floor", (1.5, 0.004, 1.5), ("play mat", "playmat", "foam mat"), ignore_collision=True,
        parent="rug"),
     _c("play_tent", "floor", (1.0, 1.2, 1.0), ("play tent", "teepee", "tipi")),
     _c("bean_bag", "floor", (0.8, 0.6, 0.8), ("bean bag", "beanbag", "bean bag chair"), parent="chair"),

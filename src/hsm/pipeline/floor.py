@@ -30,6 +30,8 @@ from .state import SceneState
 log = logging.getLogger("hsm.pipeline.floor")
 
 FLAT = ("rug", "play_mat")
+RUG_HEIGHT = 0.004
+"""Thickness (m) of rugs and mats; furniture on a rug stands on its top, this little above the floor."""
 _TO_LAYOUT = {"in_front_of": "in_front_of", "behind": "behind", "face_to": "face_to", "next_to": "near",
               "side_of": "side_of", "left_of": "left_of", "right_of": "right_of", "surround": "around",
               "middle_of": "near"}
@@ -123,6 +125,9 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed."""
     if not reqs:
         return []
+    # rugs stay thin enough that what stands on them also rests on the floor around them
+    reqs = [r.model_copy(update={"dimensions": (r.dimensions[0], min(r.dimensions[1], RUG_HEIGHT), r.dimensions[2])})
+            if r.name in FLAT else r for r in reqs]
     grouping = group_floor(st, plan, reqs, planner, options)
     built = build_floor_motifs(st, reqs, grouping)
     if not built:
