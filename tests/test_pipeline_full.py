@@ -148,3 +148,16 @@ def test_log_records_every_planner_exchange(tmp_path):
     for step in ("decompose", "room_boundary", "group_motifs", "place_motifs", "small_hosts", "distribute_small"):
         assert f"rules.{step} (" in log, step
     assert "optimiser [floor]" in log
+
+
+def test_furniture_on_a_thin_rug_rests_on_it_and_near_the_floor():
+    s = hsm.generate("a living room with a large rug, a sofa on the rug and a coffee table on the rug", seed=0)
+    rug = next(o for o in s.objects if o.category == "rug")
+    assert rug.dimensions[1] <= 0.005  # SceneEval counts a contact within 1 cm after a 5 mm lift
+    on_rug = [o for o in s.objects if o.level == "floor" and o.category != "rug"
+              and Polygon(o.footprint()).intersection(Polygon(rug.footprint())).area > 1e-4]
+    assert on_rug
+    for o in on_rug:
+        assert o.bottom() == pytest.approx(rug.top(), abs=1e-9), o.id
+    depth, pair = max_penetration(s, _meshes(s))
+    assert depth <= 0.003, pair
