@@ -463,3 +463,35 @@ def test_motif_call_answers_are_parsed_safely_and_fed_back():
     assert "surround(" in seen[0] and "wall_grid(" in seen[0]  # the library's signatures are in the prompt
     assert "only plain motif names may be called" in seen[1]  # the injection was rejected, not run
     assert "'count'" in seen[2] and "less than or equal to 50" in seen[2]  # the range error was fed back
+
+
+def test_motif_generation_runs_through_the_vlm_seat():
+    """``hsm motif --backend vlm``: hierarchy, motif call and visual check are asked of the model."""
+    from hsm.motifs.generate import generate_motif
+    from hsm.planner.motif_seat import PlannerMotifSeat
+
+    hierarchy = {"primary": {"motif_type": "stack", "description": "a stack of five books",
+                             "objects": [{"name": "book", "amount": 5}]},
+                 "composition": {"motif_type": "stack", "description": "a stack of five books",
+                                 "objects": [{"name": "book", "amount": 5}]},
+                 "valid": True, "reason": "one stack"}
+    steps = []
+
+    def handler(request):
+        task = last_user_text(json.loads(request.content))
+        if "hierarchy of motifs" in task:
+            steps.append("hierarchy")
+            return httpx.Response(200, json=chat_response(json.dumps(hierarchy)))
+        if "motif program" in task:
+            steps.append("call")
+            return httpx.Response(200, json=chat_response(json.dumps(
+                {"motif_type": "stack", "call": 'stack(obj="book", count=5)'})))
+        steps.append("validate")
+        return httpx.Response(200, json=chat_response(json.dumps({"valid": True, "reason": "five books stacked"})))
+
+    seat = PlannerMotifSeat(_planner(handler))
+    result = generate_motif("a stack of five books", planner=seat, seed=0)
+    assert result.record.call == 'stack(obj="book", count=5)'
+    assert len(result.record.objects) == 5 and result.record.planner == "vlm"
+    assert steps[:2] == ["hierarchy", "call"] and "validate" in steps
+    assert result.record.visual_validation.passed

@@ -160,15 +160,19 @@ def motif(
     text: str = typer.Argument(..., help="Motif description, e.g. 'a stack of five books'."),
     out: Path = typer.Option(..., "-o", "--out", help="Output folder (created; existing files are replaced)."),
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same motif."),
+    backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or vlm/openai."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
 ) -> None:
     """Build one scene motif and write OUT/motif.json, OUT/motif.glb and OUT/views.png."""
     from .io import check_output_dir
     from .motifs.generate import generate_motif, write_motif_outputs
+    from .planner import get_planner
+    from .planner.motif_seat import PlannerMotifSeat
 
     try:
         check_output_dir(out)
-        result = generate_motif(text, seed=seed)
+        seat = None if backend == "rules" else PlannerMotifSeat(get_planner(backend))
+        result = generate_motif(text, planner=seat, seed=seed)
         paths = write_motif_outputs(result, out)
     except HSMError as e:
         _fail(str(e))
