@@ -161,3 +161,21 @@ def test_furniture_on_a_thin_rug_rests_on_it_and_near_the_floor():
         assert o.bottom() == pytest.approx(rug.top(), abs=1e-9), o.id
     depth, pair = max_penetration(s, _meshes(s))
     assert depth <= 0.003, pair
+
+
+def test_small_objects_whose_furniture_was_not_placed_are_reported():
+    from hsm.planner.rules import RulePlanner
+    from hsm.planner.schema import ObjectRequirement, RequirementPlan
+    from hsm.room import rectangle_room
+
+    class HugeTable(RulePlanner):
+        def decompose(self, text):
+            return RequirementPlan(room_type="living room", objects=[
+                ObjectRequirement(id=0, name="dining_table", kind="floor", dimensions=(9.0, 0.75, 9.0)),
+                ObjectRequirement(id=1, name="vase", kind="small", amount=2, parent=0, dimensions=(0.14, 0.3, 0.14))])
+
+    scene = hsm.generate("a huge table with two vases", room=rectangle_room(4.0, 4.0), planner=HugeTable())
+    assert not any(o.category == "dining_table" for o in scene.objects)
+    vases = sum(o.requirement_id == 1 for o in scene.objects)
+    reported = sum(u.requested - u.placed for u in scene.report.unplaced if u.requirement_id == 1)
+    assert vases + reported == 2

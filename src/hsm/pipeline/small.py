@@ -21,7 +21,7 @@ from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.types import LayoutProblem, SolverConfig
-from ..planner.base import Planner
+from ..planner.motif_calls import is_seat
 from ..planner.schema import (FurnitureInfo, ObjectRequirement, RequirementPlan, SmallDistributionRequest,
                               SmallHostsRequest, SurfaceInfo)
 from ..regions.extract import extract_support_regions
@@ -68,7 +68,7 @@ def _layers(regs: list) -> list[tuple[int, int]]:
     return out
 
 
-def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options: GenerateOptions) -> None:
+def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions) -> None:
     hosts = [o for o in st.objects if o.level in ("floor", "wall") and o.id in st.meshes
              and (cats.lookup(o.category)[0] is None or cats.lookup(o.category)[0].has_surface)]
     planned = _planned_by_host(st, plan, hosts)
@@ -76,12 +76,13 @@ def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options
     host_regs = {h.id: _surfaces(st, h, region_cache) for h in hosts}
     hosts = [h for h in hosts if host_regs[h.id] or planned.get(h.id)]
     if not hosts:
-        _report_unhosted(st, plan, planned)
+        _report_unhosted(st, [r for rs in planned.values() for r in rs])
         return
+    _report_unhosted(st, planned.get("", []))
     furniture = [FurnitureInfo(id=k, name=h.category, dimensions=h.dimensions, has_surface=bool(host_regs[h.id]))
                  for k, h in enumerate(hosts)]
     try:
-        choice = planner.small_hosts(SmallHostsRequest(
+        choice = st.planner.small_hosts(SmallHostsRequest(
             room_type=plan.room_type, text=st.text, furniture=furniture,
             planned={k: [r.name for r in planned.get(h.id, [])] for k, h in enumerate(hosts) if planned.get(h.id)}))
         suggestions = {c.id: c.suggestions for c in choice.hosts}
@@ -107,7 +108,7 @@ def place_small(st: SceneState, plan: RequirementPlan, planner: Planner, options
                                                 dimensions=cat.dims, description=cat.name.replace("_", " ")))
                 next_id += 1
         if wanted:
-            _furnish(st, plan, planner, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
+            _furnish(st, plan, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
 
 
 def _suggested_amount(name: str, regs: list, seats: int, filled: bool = False) -> int:
@@ -129,13 +130,7 @@ def _suggested_amount(name: str, regs: list, seats: int, filled: bool = False) -
 def _seats_at(st: SceneState, host: SceneObject) -> list[SceneObject]:
     """Seats in the host's motif (the chairs around a table), for place settings."""
     return [o for o in st.objects if o.motif_id == host.motif_id and o.id != host.id and o.level == "floor"
-            and _is_seat(o.category)]
-
-
-def _is_seat(category: str) -> bool:
-    from ..planner.motif_calls import is_seat
-
-    return is_seat(category)
+            and is_seat(o.category)]
 
 
 def _planned_by_host(st: SceneState, plan: RequirementPlan, hosts: list[SceneObject]
@@ -159,14 +154,13 @@ def _planned_by_host(st: SceneState, plan: RequirementPlan, hosts: list[SceneObj
     return out
 
 
-def _report_unhosted(st: SceneState, plan: RequirementPlan, planned: dict) -> None:
-    for rs in planned.values():
-        for r in rs:
-            st.report.add_unplaced(name=r.name, requested=r.amount, level="small", stage="layout",
-                                   reason="no furniture with a usable surface to put it on", requirement_id=r.id)
+def _report_unhosted(st: SceneState, reqs: list[ObjectRequirement]) -> None:
+    for r in reqs:
+        st.report.add_unplaced(name=r.name, requested=r.amount, level="small", stage="layout",
+                               reason="no furniture with a usable surface to put it on", requirement_id=r.id)
 
 
-def _furnish(st: SceneState, plan: RequirementPlan, planner: Planner, host: SceneObject, regs: list,
+def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: list,
              wanted: list[ObjectRequirement], required_ids: set[int]) -> None:
     layers = _layers(regs)
     seats = len(_seats_at(st, host))
@@ -177,7 +171,7 @@ def _furnish(st: SceneState, plan: RequirementPlan, planner: Planner, host: Scen
                          width=max(_extent(r)[0], 1e-3), depth=max(_extent(r)[1], 1e-3))
              for r, (l, s) in zip(regs, layers)]
     try:
-        dist = planner.distribute_small(SmallDistributionRequest(
+        dist = st.planner.distribute_small(SmallDistributionRequest(
             furniture=FurnitureInfo(id=0, name=host.category, dimensions=host.dimensions), room_type=plan.room_type,
             surfaces=infos, objects=wanted))
         assignments = dist.assignments
@@ -368,12 +362,3 @@ def _place_settings(st: SceneState, host: SceneObject, region) -> list[tuple[tup
         q = c + d / n * max(0.0, t - 0.18)
         out.append(((float(q[0]), float(q[1])), yaw_from_front(float(d[0]), float(d[1]))))
     return out
-
-
-def small_coverage(st: SceneState) -> tuple[int, int]:
-    """(furniture with a usable surface that carries small objects, furniture with a usable surface)."""
-    carriers = {o.support.parent_id for o in st.objects if o.level == "small" and o.support}
-    hosts = [o for o in st.objects if o.level in ("floor", "wall") and (cats.lookup(o.category)[0] and
-                                                                         cats.lookup(o.category)[0].has_surface)]
-    return sum(h.id in carriers for h in hosts), len(hosts)
-
