@@ -268,6 +268,12 @@ def _alias_table() -> dict[str, str]:
     return table
 
 
+def is_floor_covering(name: str) -> bool:
+    """A flat floor covering (rug, mat) that other furniture may stand on."""
+    cat, _ = lookup(name)
+    return bool(cat and cat.ignore_collision)
+
+
 def lookup(text: str) -> tuple[Category | None, str]:
     """Closest category for a free-form name, and how it was matched.
 

@@ -6,7 +6,7 @@ of the motif library (text such as ``surround(center="dining_table",
 item="chair", count=6)``), which :func:`hsm.motifs.calls.parse_call` validates
 against the motif's typed signature before :class:`hsm.motifs.build.Builder`
 builds it. Nothing is ever executed. When a call cannot be built, the group falls back to its members
-placed one by one, and the reason is returned so the caller can report it.
+placed one by one, and the reason goes into the scene report.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from ..motifs.calls import MotifCallError, parse_call
 from ..planner.motif_calls import compose_call
 from ..planner.schema import MOTIF_TYPES, MotifCallRequest, MotifObject, ObjectRequirement
 from .state import LeafInfo
+
 
 @dataclass
 class Member:

@@ -19,7 +19,6 @@ from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
 from ..layout.types import Relation as LayoutRelation, SolverConfig
-from ..planner.base import Planner
 from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
                               ObjectRequirement, PlacementRequest, RequirementPlan)
 from ..scene import SupportRef
@@ -29,7 +28,6 @@ from .state import SceneState
 
 log = logging.getLogger("hsm.pipeline.floor")
 
-FLAT = ("rug", "play_mat")
 RUG_HEIGHT = 0.004
 """Thickness (m) of rugs and mats; furniture on a rug stands on its top, this little above the floor."""
 _TO_LAYOUT = {"in_front_of": "in_front_of", "behind": "behind", "face_to": "face_to", "next_to": "near",
@@ -43,13 +41,13 @@ def _single_groups(reqs: list[ObjectRequirement]) -> MotifGrouping:
               total_footprint=r.dimensions, motif_type="single") for r in reqs])
 
 
-def group_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], planner: Planner,
+def group_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement],
                 options: GenerateOptions) -> MotifGrouping:
     """The planner's motif groups; singles when motifs are off or the planner fails; every unit covered once."""
     if not options.use_motifs:
         return _single_groups(reqs)
     try:
-        grouping = planner.group_motifs(MotifGroupingRequest(text=st.text, room_type=plan.room_type, region="floor",
+        grouping = st.planner.group_motifs(MotifGroupingRequest(text=st.text, room_type=plan.room_type, region="floor",
                                                              objects=reqs, relations=plan.relations))
     except Exception as e:  # a planner step failing must not sink the scene
         st.report.warn(f"floor motif grouping failed ({str(e).splitlines()[0]}); objects placed one by one")
@@ -102,7 +100,7 @@ def _against_wall(plan: RequirementPlan, bm: BuiltMotif) -> bool:
 
 def _flat(bm: BuiltMotif) -> bool:
     """Flat floor coverings (rugs) may lie under other motifs."""
-    return all(m.req.name in FLAT for m in bm.members)
+    return all(cats.is_floor_covering(m.req.name) for m in bm.members)
 
 
 def _relations(plan: RequirementPlan, motif_of_req: dict[int, list[str]]) -> list[LayoutRelation]:
@@ -120,15 +118,15 @@ def _relations(plan: RequirementPlan, motif_of_req: dict[int, list[str]]) -> lis
     return out
 
 
-def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], planner: Planner,
-                options: GenerateOptions, required: bool = True) -> list[str]:
+def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,
+                required: bool = True) -> list[str]:
     """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed."""
     if not reqs:
         return []
     # rugs stay thin enough that what stands on them also rests on the floor around them
     reqs = [r.model_copy(update={"dimensions": (r.dimensions[0], min(r.dimensions[1], RUG_HEIGHT), r.dimensions[2])})
-            if r.name in FLAT else r for r in reqs]
-    grouping = group_floor(st, plan, reqs, planner, options)
+            if cats.is_floor_covering(r.name) else r for r in reqs]
+    grouping = group_floor(st, plan, reqs, options)
     built = build_floor_motifs(st, reqs, grouping)
     if not built:
         return []
@@ -142,7 +140,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                       objects=[m.req.name for m in bm.members],
                       against_wall=(_against_wall(plan, bm) or not required) and not _flat(bm),
                       ignore_collision=_flat(bm)) for mid, bm in zip(ids, built)]
-    initial = _initial_placements(st, plan, planner, boxes)
+    initial = _initial_placements(st, plan, boxes)
     items = []
     for mid, bm, box in zip(ids, built, boxes):
         p = initial.get(mid)
@@ -150,7 +148,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                 wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
                                 ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
                                 initial_yaw=float(p.rotation) if p else None, required=required))
-    fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and o.category not in FLAT]
+    fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
     if options.use_solver:
         problem = floor_problem(st.room, items, relations=_relations(plan, motif_of_req))
         problem.obstacles.extend(fixed)
@@ -187,7 +185,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     return placed_ids
 
 
-def _initial_placements(st: SceneState, plan: RequirementPlan, planner: Planner, boxes: list[MotifBox]) -> dict:
+def _initial_placements(st: SceneState, plan: RequirementPlan, boxes: list[MotifBox]) -> dict:
     room = st.room
     door = None
     if room.doors:
@@ -195,9 +193,9 @@ def _initial_placements(st: SceneState, plan: RequirementPlan, planner: Planner,
         door = tuple(float(v) for v in (a + b) / 2)
     windows = [tuple(float(v) for v in sum(room.opening_segment(w)) / 2) for w in room.windows]
     try:
-        resp = planner.place_motifs(PlacementRequest(room_type=plan.room_type, room_vertices=room.vertices,
-                                                     door_location=door, window_locations=windows, motifs=boxes,
-                                                     seed=st.seed))
+        resp = st.planner.place_motifs(PlacementRequest(room_type=plan.room_type, room_vertices=room.vertices,
+                                                        door_location=door, window_locations=windows, motifs=boxes,
+                                                        seed=st.seed))
     except Exception as e:
         st.report.warn(f"initial placement failed ({str(e).splitlines()[0]}); the solver starts from the centre")
         return {}
@@ -216,22 +214,23 @@ def _as_placement(item: LayoutItem, p, st: SceneState):
 
 def _rest_on_rugs(st: SceneState) -> None:
     """Objects standing on a rug stand on its top, not inside it (whole motifs are lifted)."""
-    rugs = [o for o in st.objects if o.category in FLAT and o.level == "floor"]
+    rugs = [(Polygon(o.footprint()), o.top()) for o in st.objects
+            if o.level == "floor" and cats.is_floor_covering(o.category)]
     if not rugs:
         return
     lift: dict[str, float] = {}
     for o in st.objects:
-        if o.level != "floor" or o.category in FLAT or o.transform.position[1] > 1e-6:
+        if o.level != "floor" or cats.is_floor_covering(o.category) or o.transform.position[1] > 1e-6:
             continue
         fp = Polygon(o.footprint())
-        for r in rugs:
-            if fp.intersects(Polygon(r.footprint())) and fp.intersection(Polygon(r.footprint())).area > 1e-4:
-                lift[o.motif_id] = max(lift.get(o.motif_id, 0.0), r.top())
+        for rug, top in rugs:
+            if fp.intersection(rug).area > 1e-4:
+                lift[o.motif_id] = max(lift.get(o.motif_id, 0.0), top)
     if not lift:
         return
     objs = []
     for o in st.objects:
-        dy = lift.get(o.motif_id, 0.0) if o.level == "floor" and o.category not in FLAT else 0.0
+        dy = lift.get(o.motif_id, 0.0) if o.level == "floor" and not cats.is_floor_covering(o.category) else 0.0
         if dy:
             x, y, z = o.transform.position
             o = o.model_copy(update={"transform": o.transform.model_copy(update={"position": (x, y + dy, z)})})
@@ -243,7 +242,7 @@ def floor_occupancy(st: SceneState) -> float:
     """Fraction of the floor covered by furniture footprints (rugs excluded)."""
     from shapely.ops import unary_union
 
-    fps = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and o.category not in FLAT]
+    fps = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
     if not fps:
         return 0.0
     area = st.room.polygon().area

@@ -1,8 +1,9 @@
 """``generate``: the paper's loop, level by level.
 
 room setup -> floor (motifs, initial placement, DFS, optimiser) -> walls ->
-ceiling -> small objects on furniture surfaces -> occupancy-driven extra
-objects (floor: t_occ 0.3, t_iter 2; walls: 0.5, 1) -> Scene.
+ceiling -> small objects on furniture surfaces -> Scene. Extra objects: on the
+floor driven by occupancy (t_occ 0.3, t_iter 2, as in the paper); on walls and
+ceiling one default piece (a painting, a ceiling light) when the text names none.
 """
 
 from __future__ import annotations
@@ -28,7 +29,6 @@ log = logging.getLogger("hsm.pipeline")
 
 MAX_TEXT = 20_000
 FLOOR_OCC, FLOOR_ITERS = 0.3, 2
-WALL_OCC, WALL_ITERS = 0.5, 1
 
 
 def validate_text(text: str) -> str:
@@ -70,17 +70,17 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 
     step("floor")
-    place_floor(st, plan, by_kind["floor"], planner, options)
+    place_floor(st, plan, by_kind["floor"], options)
     if options.extra_objects:
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)
             if occ >= FLOOR_OCC:
                 break
-            extra = _extra(st, plan, planner, occ, "floor", it)
+            extra = _extra(st, plan, occ, it)
             log.info("floor occupancy %.2f < %.2f: adding %s", occ, FLOOR_OCC, [o.name for o in extra])
             if not extra:
                 break
-            place_floor(st, plan, extra, planner, options, required=False)
+            place_floor(st, plan, extra, options, required=False)
     _optimise(st, options, "floor")
 
     if options.wall_and_ceiling:
@@ -90,12 +90,13 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
         step("walls")
         place_walls(st, plan, by_kind["wall"], options)
         if options.extra_objects and not by_kind["wall"]:
-            place_walls(st, plan, _wall_extras(st, plan, WALL_OCC), options, required=False)
+            place_walls(st, plan, _default_extra(plan, "painting", "wall", "a framed painting"), options,
+                        required=False)
         _optimise(st, options, "wall")
         step("ceiling")
         ceiling = by_kind["ceiling"]
         if options.extra_objects and not ceiling:
-            ceiling = _ceiling_extras(plan)
+            ceiling = _default_extra(plan, "ceiling_lamp", "ceiling", "a ceiling light")
         place_ceiling(st, plan, ceiling, options, required=bool(by_kind["ceiling"]))
         _optimise(st, options, "ceiling")
     else:
@@ -105,7 +106,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
                                    requirement_id=r.id)
     if options.small_objects:
         step("small objects")
-        place_small(st, plan, planner, options)
+        place_small(st, plan, options)
         _optimise(st, options, "small")
     elif by_kind["small"]:
         for r in by_kind["small"]:
@@ -138,11 +139,10 @@ def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
              rep.max_penetration_before, rep.max_penetration_after)
 
 
-def _extra(st: SceneState, plan: RequirementPlan, planner: Planner, occupancy: float, level: str,
-           iteration: int) -> list[ObjectRequirement]:
+def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int) -> list[ObjectRequirement]:
     existing = sorted({o.category for o in st.objects})
     try:
-        ans = planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
+        ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
     except Exception as e:
         st.report.warn(f"extra objects step failed ({str(e).splitlines()[0]})")
@@ -153,20 +153,10 @@ def _extra(st: SceneState, plan: RequirementPlan, planner: Planner, occupancy: f
             for k, o in enumerate(ans.objects)]
 
 
-def _wall_extras(st: SceneState, plan: RequirementPlan, threshold: float) -> list[ObjectRequirement]:
-    """One painting when the walls are bare (wall occupancy below ``threshold``; paper t_occ = 0.5)."""
+def _default_extra(plan: RequirementPlan, name: str, kind: str, description: str) -> list[ObjectRequirement]:
+    """One ``name`` the text did not ask for, for a level the text leaves bare."""
     from .. import categories as cats
 
-    c = cats.get("painting")
-    base = max((o.id for o in plan.objects), default=-1) + 1000
-    return [ObjectRequirement(id=base, name="painting", kind="wall", amount=1, dimensions=c.dims,
-                              description="a framed painting")]
-
-
-def _ceiling_extras(plan: RequirementPlan) -> list[ObjectRequirement]:
-    from .. import categories as cats
-
-    c = cats.get("ceiling_lamp")
-    base = max((o.id for o in plan.objects), default=-1) + 2000
-    return [ObjectRequirement(id=base, name="ceiling_lamp", kind="ceiling", amount=1, dimensions=c.dims,
-                              description="a ceiling light")]
+    base = max((o.id for o in plan.objects), default=-1) + (1000 if kind == "wall" else 2000)
+    return [ObjectRequirement(id=base, name=name, kind=kind, amount=1, dimensions=cats.get(name).dims,
+                              description=description)]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 from shapely.geometry import box as shp_box
 
+from .. import categories as cats
 from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
@@ -20,7 +21,6 @@ from ..layout.types import SolverConfig
 from ..planner.schema import ObjectRequirement, RequirementPlan
 from ..scene import SupportRef
 from .compose import BuiltMotif, Member, build_group
-from .floor import FLAT
 from .options import GenerateOptions
 from .state import SceneState
 
@@ -99,7 +99,7 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
 
 
 def _footprints(st: SceneState) -> list[tuple[np.ndarray, float]]:
-    return [(o.footprint(), o.top()) for o in st.objects if o.level == "floor" and o.category not in FLAT]
+    return [(o.footprint(), o.top()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
 
 
 def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,

@@ -7,6 +7,7 @@ import re
 
 import numpy as np
 
+from .. import categories as cats
 from ..errors import RoomError
 from ..room import Opening, Room
 from .schema import RequirementPlan, RoomProposal
@@ -17,10 +18,14 @@ _SIZE_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)?\s*(?:by|x|×)\s
 _AREA_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:square meters|square metres|sq m|m2|m²|sqm)")
 
 
+def _blocking(plan: RequirementPlan) -> list:
+    """The floor objects that block the floor (rugs and mats excluded)."""
+    return [o for o in plan.objects if o.kind == "floor" and not cats.is_floor_covering(o.name)]
+
+
 def furniture_footprint(plan: RequirementPlan) -> float:
     """Total floor footprint (m²) of the floor objects that block the floor (rugs excluded)."""
-    return float(sum(o.dimensions[0] * o.dimensions[2] * o.amount for o in plan.objects
-                     if o.kind == "floor" and o.name not in ("rug", "play_mat", "yoga_mat")))
+    return float(sum(o.dimensions[0] * o.dimensions[2] * o.amount for o in _blocking(plan)))
 
 
 CIRCULATION = 0.5
@@ -30,7 +35,7 @@ CIRCULATION = 0.5
 def circulation_footprint(plan: RequirementPlan) -> float:
     """Floor footprint (m²) of the floor objects with a walking margin around each."""
     return float(sum((o.dimensions[0] + CIRCULATION) * (o.dimensions[2] + CIRCULATION) * o.amount
-                     for o in plan.objects if o.kind == "floor" and o.name not in ("rug", "play_mat", "yoga_mat")))
+                     for o in _blocking(plan)))
 
 
 def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:

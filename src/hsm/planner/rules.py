@@ -303,8 +303,7 @@ def _seat_at_table(a: ObjectRequirement, b: ObjectRequirement) -> bool:
 
 
 def _is_flat(name: str) -> bool:
-    c = _category(name)
-    return bool(c and c.ignore_collision) or name in ("rug", "play_mat", "yoga_mat")
+    return cats.is_floor_covering(name)
 
 
 def _pair_motif(relation: str, target: ObjectRequirement, subject: ObjectRequirement) -> str:
