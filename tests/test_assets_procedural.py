@@ -56,8 +56,8 @@ def test_every_category_builds_a_clean_mesh_of_exact_size(name):
         assert part.is_winding_consistent, (name, m.metadata["parts"][i])
         assert part.volume > 0, (name, m.metadata["parts"][i])
     assert a.description and a.category == name
-    if cats.get(name).kind == "floor" and name not in ("rug", "play_mat", "bean_bag", "trash_can",
-                                                       "laundry_basket"):
+    if cats.get(name).kind == "floor" and not cats.get(name).ignore_collision and name not in (
+            "bean_bag", "trash_can", "laundry_basket"):
         assert len(m.metadata["parts"]) >= 3, f"{name} looks like a box"
 
 

@@ -1,4 +1,4 @@
-"""The shared category vocabulary: lookup, singular, normalize, hierarchy."""
+"""The category view of the knowledge base: lookup by head noun, singular, normalize, hierarchy."""
 
 from __future__ import annotations
 
@@ -7,18 +7,36 @@ import pytest
 from hsm import categories as cats
 
 
-@pytest.mark.parametrize("text,expected,how", [
-    ("bed", "bed", "exact"), ("Bookcases", "bookshelf", "exact"), ("couch", "sofa", "exact"),
-    ("nightstand_2", "nightstand", "exact"), ("a large oak dining table", "dining_table", "contains"),
-    ("fluffy white throw pillows", "pillow", "contains"), ("l-shaped desk", "l_shaped_desk", "exact"),
-])
+@pytest.mark.parametrize(
+    "text,expected,how",
+    [
+        ("bed", "bed", "exact"),
+        ("Bookcases", "bookshelf", "exact"),
+        ("couch", "sofa", "exact"),
+        ("nightstand_2", "nightstand", "exact"),
+        ("a large oak dining table", "dining_table", "head"),
+        ("fluffy white throw pillows", "pillow", "head"),
+        ("l-shaped desk", "l_shaped_desk", "exact"),
+        ("cookbooks", "book", "head"),
+        ("picture books", "book", "head"),
+    ],
+)
 def test_lookup(text, expected, how):
     c, got = cats.lookup(text)
     assert c is not None and c.name == expected and got == how
 
 
-def test_unknown_name():
-    assert cats.lookup("flux capacitor") == (None, "unknown")
+@pytest.mark.parametrize("text", ["flux capacitor", "peripherals", "cohesive design"])
+def test_unknown_name(text):
+    assert cats.lookup(text) == (None, "unknown")
+
+
+@pytest.mark.parametrize(
+    "text,not_this", [("sewing machine", "washing_machine"), ("bar cart", "bar_stool"), ("typewriter", "keyboard")]
+)
+def test_the_head_noun_decides(text, not_this):
+    c, _ = cats.lookup(text)
+    assert c is None or c.name != not_this
 
 
 def test_singular_and_normalize():

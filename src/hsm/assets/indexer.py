@@ -36,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import categories as cats
+from .. import knowledge
 from ..errors import InputError
 from .catalog import Catalog, CatalogEntry, inside
 from .meshio import MODEL_SUFFIXES, read_model
@@ -91,6 +92,9 @@ def map_category(raw: str, name: str) -> tuple[str, bool]:
         c, _ = cats.lookup(text)
         if c is not None:
             return c.name, True
+        inside = knowledge.current().contained_lookup(text)
+        if inside is not None:
+            return inside, True
     label = clean_label(raw) or split_name(name) or "object"
     return label.replace(" ", "_"), False
 

@@ -28,6 +28,7 @@ import numpy as np
 import trimesh
 
 from .. import categories as cats
+from .. import knowledge
 from . import gen_fixtures, gen_seating, gen_small, gen_storage, gen_tables  # noqa: F401  (register builders)
 from .base import GENERATORS, STYLE_KEYS, TOP_CLEARANCE, AnalyticRegion, Builder, Style
 from .parts import assemble, box
@@ -53,17 +54,13 @@ def _fallback(w, h, d, s: Style):
 
 
 def generator_for(category: str) -> tuple[str, Builder]:
-    """Builder for a category, walking up its ancestors; a box when none is registered."""
-    name: str | None = category
-    seen = set()
-    while name and name not in seen:
-        seen.add(name)
-        if name in GENERATORS:
-            return name, GENERATORS[name]
-        try:
-            name = cats.get(name).parent
-        except KeyError:
-            break
+    """Builder for a category: its knowledge-base shape family, else its nearest ancestor's; a box last."""
+    kb = knowledge.current()
+    for name in kb.ancestors(category) or [category]:
+        fam = kb.objects[name].shape.family if name in kb.objects else name
+        for key in (fam, name):
+            if key in GENERATORS:
+                return key, GENERATORS[key]
     return "plain_box", _fallback
 
 

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from .. import categories as cats
+from .. import knowledge
 from . import lexicon as lx
 from .schema import MAX_AMOUNT, ObjectRequirement, Relation, RequirementPlan
 
@@ -60,8 +61,8 @@ def _noun_table() -> dict[str, Noun]:
     for phrase, name in lx.PHRASE_ALIASES.items():
         c = cats.get(name)
         table[cats.normalize(phrase)] = Noun(c.name, c.kind, c.dims, c.has_surface, c.against_wall)
-    for alias, name in cats._alias_table().items():
-        c = cats.get(name)
+    for alias, name in knowledge.current().aliases.items():
+        c = cats.get(knowledge.current().objects[name].prefer or name)
         table.setdefault(alias, Noun(c.name, c.kind, c.dims, c.has_surface, c.against_wall))
     return table
 
@@ -1081,11 +1082,11 @@ def _refers_to(m: Mention, objs: list[ObjectRequirement], ms: list[Mention]) -> 
     for o in objs:
         if o.kind == "small" and m.kind != "small":
             continue
-        c = cats._BY_NAME.get(o.name)
+        c = cats.find(o.name)
         chain = set()
         while c is not None and c.name not in chain:
             chain.add(c.name)
-            c = cats._BY_NAME.get(c.parent) if c.parent else None
+            c = cats.find(c.parent) if c.parent else None
         words = o.description.split()
         if m.name in chain or (words and cats.singular(words[-1]) == head):
             return o.id

@@ -545,7 +545,7 @@ def _missing(text: str, plan: S.RequirementPlan) -> list[str]:
         out: set[str] = set()
         while c is not None and c.name not in out:
             out.add(c.name)
-            c = cats._BY_NAME.get(c.parent) if c.parent else None
+            c = cats.find(c.parent) if c.parent else None
         return out
 
     have = []

@@ -1,0 +1,244 @@
+"""The knowledge base: object types, room types and the lexicon, with the indexes every module uses.
+
+A :class:`KnowledgeBase` is immutable once built. :mod:`hsm.knowledge.load` builds it from the
+package's YAML files and any user folders merged over them (``--knowledge DIR``).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from ..errors import InputError
+from .models import Lexicon, ObjectType, RoomType
+from .words import normalize, phrase_plural, phrase_singular, singular
+
+_Object = ObjectType
+
+
+class KnowledgeError(InputError):
+    """The knowledge base files are invalid (a bad record, a dangling reference)."""
+
+
+@dataclass(frozen=True, eq=False)
+class KnowledgeBase:
+    """Object types, room types and lexicon (compared and hashed by identity)."""
+
+    objects: dict[str, _Object]
+    rooms: dict[str, RoomType]
+    lexicon: Lexicon
+    sources: tuple[str, ...] = field(default=())
+    """The folders it was loaded from, built-in first."""
+
+    # --- checks -------------------------------------------------------------------------------
+
+    def check(self) -> None:
+        """Raise :class:`KnowledgeError` on dangling references or unknown roles."""
+        roles = {r.name for r in self.lexicon.roles}
+        problems: list[str] = []
+        for o in self.objects.values():
+            if o.parent is not None and o.parent not in self.objects:
+                problems.append(f"object {o.name}: unknown parent {o.parent!r}")
+            if o.prefer is not None and (o.prefer not in self.objects or self.objects[o.prefer].prefer):
+                problems.append(f"object {o.name}: prefer names {o.prefer!r}, which is unknown or generic itself")
+            for c in o.companions:
+                if c.category not in self.objects:
+                    problems.append(f"object {o.name}: unknown companion {c.category!r}")
+            for r in o.roles:
+                if roles and r not in roles:
+                    problems.append(f"object {o.name}: unknown role {r!r}")
+            for s in o.surfaces:
+                key = s.removeprefix("role:")
+                if (s.startswith("role:") and roles and key not in roles) or (
+                    not s.startswith("role:") and s not in self.objects
+                ):
+                    problems.append(f"object {o.name}: unknown surface {s!r}")
+        for rt in self.rooms.values():
+            for ro in (*rt.essential, *rt.optional):
+                if ro.category not in self.objects:
+                    problems.append(f"room {rt.name}: unknown object {ro.category!r}")
+            for t in rt.templates:
+                for cat in t.objects:
+                    if cat not in self.objects:
+                        problems.append(f"room {rt.name}: template {t.arrangement} names unknown object {cat!r}")
+        if self.lexicon.default_room_type not in self.rooms:
+            problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
+        seen: dict[str, str] = {}
+        for o in self.objects.values():
+            for alias in sorted(self._declared_names(o)):
+                other = seen.setdefault(alias, o.name)
+                if other != o.name:
+                    problems.append(f"name {alias!r} is declared by both {other} and {o.name}")
+        if problems:
+            raise KnowledgeError(
+                "invalid knowledge base: "
+                + "; ".join(problems[:12])
+                + (f" (and {len(problems) - 12} more)" if len(problems) > 12 else "")
+            )
+
+    # --- object types ---------------------------------------------------------------------------
+
+    def object(self, name: str) -> _Object:
+        """The object type with this canonical name (``KeyError`` otherwise)."""
+        return self.objects[name]
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.objects
+
+    def __iter__(self) -> Iterator[_Object]:
+        return iter(self.objects.values())
+
+    def ancestors(self, name: str) -> list[str]:
+        """``name`` and its parents, nearest first."""
+        out: list[str] = []
+        cur: str | None = name
+        while cur is not None and cur in self.objects and cur not in out:
+            out.append(cur)
+            cur = self.objects[cur].parent
+        return out
+
+    def is_a(self, name: str, ancestor: str) -> bool:
+        return ancestor in self.ancestors(name)
+
+    def has_role(self, name: str, role: str) -> bool:
+        """True when the object type, or one of its ancestors, has ``role``."""
+        return any(role in self.objects[a].roles for a in self.ancestors(name))
+
+    def with_role(self, role: str) -> list[str]:
+        return [o.name for o in self.objects.values() if self.has_role(o.name, role)]
+
+    @staticmethod
+    def _declared_names(o: _Object) -> set[str]:
+        return {normalize(o.name), *(normalize(s) for s in o.synonyms)}
+
+    @staticmethod
+    def _aliases_of(o: _Object) -> Iterable[str]:
+        for n in (o.name.replace("_", " "), *o.synonyms):
+            a = normalize(n)
+            yield a
+            yield normalize(phrase_plural(a))
+        for p in o.plurals:
+            yield normalize(p)
+
+    @cached_property
+    def aliases(self) -> dict[str, str]:
+        """Every normalised name, synonym and plural -> canonical object name.
+
+        Declared names win over derived plurals; earlier files win over later ones for a
+        phrase two types both derive.
+        """
+        table: dict[str, str] = {}
+        for o in self.objects.values():
+            for a in self._declared_names(o):
+                table.setdefault(a, o.name)
+        for o in self.objects.values():
+            for a in self._aliases_of(o):
+                table.setdefault(a, o.name)
+        return table
+
+    @cached_property
+    def max_alias_words(self) -> int:
+        return max(len(a.split()) for a in self.aliases)
+
+    def lookup(self, phrase: str) -> str | None:
+        """The object type a noun phrase names exactly (name, synonym or plural), or ``None``.
+
+        >>> from hsm.knowledge import current
+        >>> current().lookup("Coffee Tables"), current().lookup("bookshelves")
+        ('coffee_table', 'bookshelf')
+        """
+        name = self._lookup(phrase)
+        if name is not None and self.objects[name].prefer:
+            return self.objects[name].prefer
+        return name
+
+    def _lookup(self, phrase: str) -> str | None:
+        t = normalize(phrase)
+        table = self.aliases
+        if t in table:
+            return table[t]
+        s = phrase_singular(t)
+        if s in table:
+            return table[s]
+        words = t.split()
+        if len(words) > 1:
+            alls = " ".join(singular(w) for w in words)
+            return table.get(alls)
+        return None
+
+    def head_lookup(self, phrase: str) -> tuple[str | None, str]:
+        """The longest known tail of a noun phrase: ``("red coffee table")`` -> ``coffee_table``.
+
+        Returns ``(name, matched tail)``; the head noun decides, modifiers before it do not
+        ("cookbooks" is a book, "peripherals" is not a mouse). ``(None, "")`` when even the last
+        word is unknown.
+        """
+        words = normalize(phrase).split()
+        for k in range(len(words)):
+            tail = " ".join(words[k:])
+            name = self.lookup(tail)
+            if name is not None:
+                return name, tail
+        return None, ""
+
+    def contained_lookup(self, phrase: str) -> str | None:
+        """The longest known name contained in ``phrase`` as whole words, anywhere in it.
+
+        For labels of asset packs ("lounge sofa corner" -> ``sofa``); user text goes through
+        :meth:`head_lookup`, where the head noun decides.
+        """
+        words = [singular(w) for w in normalize(phrase).split()]
+        best: tuple[int, int, str] | None = None
+        for n in range(min(len(words), self.max_alias_words), 0, -1):
+            for i in range(len(words) - n + 1):
+                name = self.lookup(" ".join(words[i : i + n]))
+                if name is not None and (best is None or (n, i) > best[:2]):
+                    best = (n, i, name)
+            if best is not None:
+                return best[2]
+        return None
+
+    # --- room types -----------------------------------------------------------------------------
+
+    def room(self, name: str) -> RoomType:
+        return self.rooms[name]
+
+    @cached_property
+    def room_aliases(self) -> dict[str, str]:
+        table: dict[str, str] = {}
+        for r in self.rooms.values():
+            for n in (r.name, *r.synonyms):
+                a = normalize(n)
+                table.setdefault(a, r.name)
+                table.setdefault(normalize(phrase_plural(a)), r.name)
+        return table
+
+    def find_room(self, text: str) -> tuple[str, int, int] | None:
+        """The room type named earliest in ``text`` (longest name at that place).
+
+        Returns ``(room type, start, end)`` as character offsets into ``normalize(text)``, or ``None``.
+        """
+        t = " " + re.sub(r"[^a-z0-9' ]+", " ", normalize(text)) + " "
+        t = re.sub(r" +", " ", t)
+        best: tuple[int, int, str] | None = None
+        for alias, name in self.room_aliases.items():
+            for mt in re.finditer(rf"(?<= ){re.escape(alias)}(?= )", t):
+                cand = (mt.start(), -len(alias), name)
+                if best is None or cand < best:
+                    best = cand
+        if best is None:
+            return None
+        return best[2], best[0] - 1, best[0] - 1 - best[1]
+
+    # --- lexicon --------------------------------------------------------------------------------
+
+    @cached_property
+    def attribute_words(self) -> dict[str, str]:
+        """Attribute word -> its class (size, shape, material, colour, style, type)."""
+        return {w: cls for cls, words in self.lexicon.attribute_words.items() for w in words}
+
+    @cached_property
+    def non_objects(self) -> frozenset[str]:
+        return frozenset(self.lexicon.non_objects)

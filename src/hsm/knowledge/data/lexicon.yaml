@@ -1,0 +1,153 @@
+# Words of the built-in knowledge base that are not object or room names: see docs/knowledge.md.
+number_words:
+  a: 1
+  an: 1
+  one: 1
+  single: 1
+  two: 2
+  three: 3
+  four: 4
+  five: 5
+  six: 6
+  seven: 7
+  eight: 8
+  nine: 9
+  ten: 10
+  eleven: 11
+  twelve: 12
+  fifteen: 15
+  twenty: 20
+  both: 2
+  several: 4
+  few: 3
+  many: 6
+  multiple: 3
+  some: 3
+  numerous: 8
+  dozen: 12
+  another: 1
+collectives:
+  pair: 2
+  couple: 2
+  few: 3
+  stack: 3
+  pile: 3
+  row: 3
+  set: 4
+  bunch: 5
+  collection: 5
+  line: 3
+  group: 3
+  cluster: 3
+  column: 3
+  grid: 4
+  bouquet: 1
+  handful: 3
+  lot: 6
+  lots: 6
+  variety: 4
+  assortment: 4
+  selection: 4
+  series: 3
+  dozen: 12
+  trio: 3
+collective_motifs:
+  stack: stack
+  pile: pile
+  row: row
+  line: row
+  column: wall_vertical_column
+  grid: grid
+  pyramid: pyramid
+filled_count: 8
+attribute_words:
+  size: [small, large, big, tall, short, low, high, long, wide, narrow, tiny, huge, compact, oversized, mini, slim,
+    deep, shallow, medium, little, giant]
+  shape: [round, square, rectangular, oval, circular, l-shaped, u-shaped, curved, hexagonal, octagonal, triangular,
+    cylindrical, corner]
+  material: [wooden, wood, oak, walnut, pine, teak, maple, birch, cherry, mahogany, bamboo, metal, steel, iron,
+    brass, copper, chrome, aluminum, aluminium, glass, leather, fabric, velvet, linen, cotton, wool, woolen, marble,
+    granite, stone, concrete, plastic, wicker, rattan, ceramic, porcelain, upholstered, acrylic, cane, jute, suede,
+    tufted, woven, knitted, silk]
+  colour: [white, black, grey, gray, brown, red, blue, green, yellow, beige, pink, purple, orange, navy, cream,
+    ivory, gold, golden, silver, teal, turquoise, olive, charcoal, tan, mustard, burgundy, maroon, colorful, colourful,
+    pastel, dark, light, natural, walnut-colored, striped, patterned, floral, plaid]
+  style: [modern, vintage, rustic, minimalist, cozy, industrial, scandinavian, mid-century, contemporary, traditional,
+    classic, antique, retro, bohemian, elegant, luxurious, farmhouse, coastal, victorian, art-deco, sleek, simple,
+    decorative, ornate, framed, freestanding, free-standing, built-in, wall-mounted, floating, adjustable, folding,
+    foldable, reclining, swivel, padded, cushioned, open, glass-front, standing, electric, potted, fluffy, soft,
+    plush, leafy, abstract, empty, matching, comfortable, comfy, sturdy, stylish, ergonomic, cute]
+  type: [single, double, queen, king, twin, bunk, queen-size, king-size, queen-sized, king-sized, full-size, three-seat,
+    two-seat, 3-seat, 2-seat, three-seater, two-seater, sectional, picture, folded, hardcover, paperback, grand,
+    upright, baby]
+compound_suffixes: [shaped, seat, seater, size, sized, level, tier, tiered, door, drawer, person, shelf, legged,
+  top, topped, back, backed, style, styled, panel, piece, arm, armed]
+feature_nouns: [compartment, compartments, cushion, cushions, door, doors, drawer, drawers, leg, legs, level, levels,
+  panel, panels, seat, seats, shelf, shelves, tier, tiers]
+non_objects: [accent, accents, apartment, arc, area, armrest, armrests, arrangement, assortment, atmosphere, back,
+  backrest, base, bit, bottom, bright, bunch, busy, calm, ceiling, center, centerpiece, centre, child, children,
+  circle, clean, clearance, cluster, cm, coffee, collection, color, colour, column, comfortable, configuration,
+  cool, corner, corners, couple, cozy, dedicated, deep, depth, distance, door, doors, doorway, drawers, each, edge,
+  end, entire, entrance, family, feel, few, finish, first, floor, flowers, focus, food, foot, footboard, formation,
+  frame, front, fruit, functional, gap, good, great, grid, group, guest, guests, handful, handle, handles, head,
+  headboard, height, high, home, host, house, inviting, it, kid, kids, kind, knob, knobs, last, layout, left, leg,
+  legs, length, level, levels, light, lighting, line, little, long, look, lot, lots, m, main, meter, meters, metre,
+  metres, middle, mix, modern, more, most, much, new, next, nice, nook, number, old, one, open, opposite, other,
+  pair, part, pattern, people, perfect, person, pile, place, plan, plenty, quiet, quite, range, relaxing, right,
+  ring, room, row, rows, same, seat, seats, second, selection, semicircle, sense, separate, series, set, setting,
+  settings, shape, shared, shelves, side, sides, simple, size, space, spacious, spot, stack, studio, style, such,
+  sunlight, surface, tabletop, tall, tea, teenager, them, theme, third, tidy, tone, top, total, touch, trio, type,
+  u-shape, upholstery, user, users, variety, very, view, wall, walls, warm, water, way, well, whole, wide, width,
+  window, window sill, windows, wine, x, zone]
+group_nouns:
+  place setting: setting
+  table setting: setting
+  setting: setting
+  seat: seat
+  place: seat
+  person: seat
+  guest: seat
+standing_variants:
+  # an object type that stands on furniture, and its floor-standing kind, used when the text puts it on the floor
+  lamp: floor_lamp
+  table_lamp: floor_lamp
+  potted_plant: plant
+wall_variants:
+  # an object type and its wall-mounted kind, used when the text puts it on a wall
+  bookshelf: wall_shelf
+  shelving_unit: wall_shelf
+  cabinet: wall_cabinet
+  lamp: sconce
+  table_lamp: sconce
+  floor_lamp: sconce
+default_room_type: living room
+people_nouns: [people, person, persons, pupil, pupils, student, students, child, children, kid, kids, guest, guests,
+  diner, diners, seat, seats, seater, employee, employees, worker, workers, attendee, attendees, participant,
+  participants, customer, customers, patient, patients, user, users, learner, learners, member, members,
+  player, players, visitor, visitors, staff, colleague, colleagues, occupant, occupants, resident, residents]
+roles:
+- {name: seat, description: "something people sit on"}
+- {name: table_like, description: "a table or desk people sit or work at"}
+- {name: storage, description: "furniture that stores things (cabinets, shelves, racks)"}
+- {name: container, description: "holds other objects (trays, boxes, bowls, baskets)"}
+- {name: stackable, description: "copies can be stacked on each other"}
+- {name: appliance, description: "an electric household or commercial appliance"}
+- {name: electronics, description: "an electronic device"}
+- {name: decor, description: "decoration"}
+- {name: lighting, description: "a light source"}
+- {name: bed, description: "something to sleep on"}
+- {name: floor_covering, description: "a flat covering others may stand on"}
+- {name: plant, description: "a living plant"}
+- {name: plumbing, description: "a fixture connected to water"}
+- {name: textile, description: "soft goods (towels, pillows, blankets, curtains)"}
+- {name: toy, description: "a toy or game"}
+- {name: exercise, description: "exercise equipment"}
+- {name: tableware, description: "plates, cups, cutlery"}
+- {name: wall_display, description: "something hung on a wall to be looked at"}
+- {name: display_surface, description: "a surface to show goods on (shop tables, display cases)"}
+- {name: machine, description: "a machine or large tool on a stand"}
+- {name: instrument, description: "a musical instrument"}
+- {name: office_supply, description: "small office items"}
+- {name: kitchenware, description: "cookware and kitchen utensils"}
+- {name: medical, description: "medical equipment"}
+- {name: counter, description: "a service or sales counter"}

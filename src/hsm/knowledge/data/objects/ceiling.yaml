@@ -1,0 +1,54 @@
+# Object types of the built-in knowledge base (ceiling): see docs/knowledge.md for the format.
+objects:
+- name: pendant_light
+  kind: ceiling
+  synonyms: [pendant, pendant lamp, hanging lamp, hanging light]
+  size:
+    min: [0.28, 0.35, 0.28]
+    typical: [0.4, 0.5, 0.4]
+    max: [0.56, 0.7, 0.56]
+  roles: [lighting]
+  parent: ceiling_lamp
+  shape: {family: pendant_light}
+- name: chandelier
+  kind: ceiling
+  size:
+    min: [0.49, 0.42, 0.49]
+    typical: [0.7, 0.6, 0.7]
+    max: [0.98, 0.84, 0.98]
+  roles: [lighting]
+  parent: ceiling_lamp
+  shape: {family: chandelier}
+- name: ceiling_fan
+  kind: ceiling
+  synonyms: [ceiling fan, fan]
+  size:
+    min: [0.84, 0.28, 0.84]
+    typical: [1.2, 0.4, 1.2]
+    max: [1.68, 0.56, 1.68]
+  shape: {family: ceiling_fan}
+- name: ceiling_lamp
+  kind: ceiling
+  synonyms: [ceiling lamp, ceiling light, light fixture, overhead light, flush mount light]
+  size:
+    min: [0.315, 0.105, 0.315]
+    typical: [0.45, 0.15, 0.45]
+    max: [0.63, 0.21, 0.63]
+  roles: [lighting]
+  shape: {family: ceiling_lamp}
+- name: punching_bag
+  kind: ceiling
+  synonyms: [boxing bag]
+  size:
+    min: [0.245, 0.84, 0.245]
+    typical: [0.35, 1.2, 0.35]
+    max: [0.49, 1.68, 0.49]
+  roles: [exercise]
+  shape: {family: floor_lamp}
+- name: projector
+  kind: ceiling
+  size:
+    min: [0.245, 0.105, 0.21]
+    typical: [0.35, 0.15, 0.3]
+    max: [0.49, 0.21, 0.42]
+  shape: {family: box}

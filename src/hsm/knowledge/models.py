@@ -1,0 +1,248 @@
+"""Typed records of the knowledge base: object types, room types and the lexicon.
+
+Every record is validated by pydantic when the YAML files are loaded
+(:mod:`hsm.knowledge.load`); cross-references (a parent, a companion, a room's
+objects) are checked by :meth:`KnowledgeBase.check`. Units: metres, square
+metres, people.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+Kind = Literal["floor", "wall", "ceiling", "small"]
+"""Where an object goes: on the floor, on a wall, hanging from the ceiling, or on furniture (``small``)."""
+
+Dims = tuple[float, float, float]
+"""``(width, height, depth)`` in metres: extent along the object's own X, Y (up) and Z (front)."""
+
+Arrangement = Literal[
+    "rows_facing_front",
+    "grid",
+    "along_walls",
+    "islands",
+    "tables_with_chairs",
+    "reception_by_door",
+    "center",
+    "corner",
+    "front_wall",
+    "u_shape",
+    "circle",
+]
+"""Arrangement templates a room type may ask for (see ``docs/knowledge.md``)."""
+
+Domain = Literal[
+    "home",
+    "office",
+    "retail",
+    "education",
+    "food",
+    "health",
+    "lab",
+    "workshop",
+    "hospitality",
+    "leisure",
+    "sport",
+    "public",
+    "transport",
+]
+
+
+class _Record(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _dims_ok(v: Dims, what: str) -> Dims:
+    if not all(math.isfinite(x) and 0 < x <= 30.0 for x in v):
+        raise ValueError(f"{what} must be three sizes in (0, 30] m, got {list(v)}")
+    return v
+
+
+class SizePrior(_Record):
+    """The sizes an object type comes in, metres ``(w, h, d)``: ``min <= typical <= max`` per axis."""
+
+    min: Dims
+    typical: Dims
+    max: Dims
+
+    @model_validator(mode="after")
+    def _ordered(self) -> SizePrior:
+        for name in ("min", "typical", "max"):
+            _dims_ok(getattr(self, name), f"size.{name}")
+        if not all(a <= b <= c for a, b, c in zip(self.min, self.typical, self.max, strict=True)):
+            raise ValueError(
+                f"size prior must satisfy min <= typical <= max on each axis, got "
+                f"{list(self.min)} / {list(self.typical)} / {list(self.max)}"
+            )
+        return self
+
+
+class ShapeSpec(_Record):
+    """How the procedural library builds the object: a shape family and its parameters."""
+
+    family: str = Field(min_length=1)
+    params: dict[str, Any] = Field(default_factory=dict)
+
+
+class Companion(_Record):
+    """An object that usually comes with another one (small objects on it, a chair at a desk)."""
+
+    category: str
+    motif: str | None = None
+    """How they are arranged together when the text does not say (``bed_setup``, ``surround``, ...);
+    ``None`` for small objects that stand on the host."""
+    count: int = Field(1, ge=1, le=50)
+
+
+class ObjectType(_Record):
+    """One kind of indoor object."""
+
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
+    """Canonical category name (snake case)."""
+    kind: Kind
+    size: SizePrior
+    synonyms: list[str] = Field(default_factory=list)
+    """Other names for exactly this kind of object (true synonyms only)."""
+    plurals: list[str] = Field(default_factory=list)
+    """Irregular plural forms of the name or its synonyms (regular ones are derived)."""
+    against_wall: bool = False
+    """Usually stands with its back to a wall."""
+    has_surface: bool = False
+    """Offers a usable surface (top or shelves) for small objects."""
+    floor_covering: bool = False
+    """A flat covering (rug, mat) that other furniture may stand on."""
+    surfaces: list[str] = Field(default_factory=list)
+    """For small objects: categories or roles (``role:table_like``) it usually stands on."""
+    roles: list[str] = Field(default_factory=list)
+    """Tags from the lexicon's ``roles`` vocabulary (seat, table_like, storage, ...)."""
+    front: Literal["+z", "none"] = "+z"
+    """The object's front in its own frame, or ``none`` for objects without one (a round stool)."""
+    companions: list[Companion] = Field(default_factory=list)
+    shape: ShapeSpec
+    parent: str | None = None
+    """A broader object type (``dining_chair`` -> ``chair``)."""
+    prefer: str | None = None
+    """For a generic type: the more specific type a text that names it gets ("lamp" -> ``table_lamp``)."""
+    description: str = ""
+
+    @field_validator("synonyms", "plurals")
+    @classmethod
+    def _lower(cls, v: list[str]) -> list[str]:
+        bad = [s for s in v if not s or s != s.strip().lower()]
+        if bad:
+            raise ValueError(f"names must be lower-case and trimmed, got {bad}")
+        return v
+
+
+class RoomObject(_Record):
+    """An object a room type holds, with how many."""
+
+    category: str
+    count: int | None = Field(None, ge=0, le=500)
+    """A fixed count; ``None`` with neither rate: one."""
+    per_person: float | None = Field(None, gt=0)
+    """Instances per person the room is for ("a classroom for 24 pupils": 24 desks at 1.0)."""
+    per_area: float | None = Field(None, gt=0)
+    """Instances per square metre of floor."""
+    min: int = Field(1, ge=0)
+    max: int = Field(300, ge=1)
+    attributes: list[str] = Field(default_factory=list)
+
+    @model_validator(mode="after")
+    def _one_rule(self) -> RoomObject:
+        if sum(x is not None for x in (self.count, self.per_person, self.per_area)) > 1:
+            raise ValueError(f"{self.category}: give at most one of count, per_person, per_area")
+        if self.min > self.max:
+            raise ValueError(f"{self.category}: min {self.min} > max {self.max}")
+        return self
+
+    def amount(self, area: float, people: int | None) -> int:
+        """How many for a floor of ``area`` m² and ``people`` people (``None``: unknown)."""
+        if self.count is not None:
+            return self.count
+        if self.per_person is not None and people:
+            n = round(self.per_person * people)
+        elif self.per_area is not None:
+            n = math.floor(self.per_area * area)
+        elif self.per_person is not None:
+            n = 0
+        else:
+            return 1
+        return int(min(self.max, max(self.min, n)))
+
+
+class Template(_Record):
+    """An arrangement of some of a room's objects."""
+
+    arrangement: Arrangement
+    objects: list[str] = Field(min_length=1)
+    """The categories it arranges, the anchor first (the teacher's desk for ``rows_facing_front``)."""
+    params: dict[str, Any] = Field(default_factory=dict)
+
+
+class Zone(_Record):
+    name: str
+    location: str
+
+
+class AreaPrior(_Record):
+    min: float = Field(gt=0)
+    typical: float = Field(gt=0)
+    max: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _ordered(self) -> AreaPrior:
+        if not self.min <= self.typical <= self.max:
+            raise ValueError(f"area prior must satisfy min <= typical <= max, got {self.min}/{self.typical}/{self.max}")
+        return self
+
+
+class RoomType(_Record):
+    """A kind of room: what it must hold, what it may hold, and how it is arranged."""
+
+    name: str = Field(min_length=1)
+    """Canonical name, lower case with spaces ("living room")."""
+    synonyms: list[str] = Field(default_factory=list)
+    domain: Domain
+    area: AreaPrior
+    """Floor area in square metres."""
+    height: float = Field(2.7, gt=1.8, le=12.0)
+    people: int | None = Field(None, ge=1)
+    """Typical number of people it is for (used when the text names none)."""
+    essential: list[RoomObject] = Field(default_factory=list)
+    optional: list[RoomObject] = Field(default_factory=list)
+    templates: list[Template] = Field(default_factory=list)
+    zones: list[Zone] = Field(default_factory=list)
+
+
+class Role(_Record):
+    name: str = Field(pattern=r"^[a-z][a-z_]*$")
+    description: str
+
+
+class Lexicon(_Record):
+    """Words that are not object or room names."""
+
+    number_words: dict[str, int]
+    collectives: dict[str, int]
+    """``a <collective> of X``: the default count."""
+    collective_motifs: dict[str, str]
+    filled_count: int = Field(ge=1)
+    attribute_words: dict[str, list[str]]
+    """Adjectives by class: size, shape, material, colour, style, type."""
+    compound_suffixes: list[str]
+    feature_nouns: list[str]
+    """Parts of an object named as its features ("a bookshelf with five shelves")."""
+    non_objects: list[str]
+    """Nouns that are never objects to place (room structure, quantities, people, abstractions)."""
+    group_nouns: dict[str, str]
+    """Nouns that govern an ``each ...`` list without being objects ("place settings", "each seat")."""
+    standing_variants: dict[str, str]
+    wall_variants: dict[str, str]
+    roles: list[Role] = Field(default_factory=list)
+    people_nouns: list[str] = Field(default_factory=list)
+    """Nouns that count the people a room is for ("pupils", "guests", "seats")."""
+    default_room_type: str = "living room"
