@@ -10,7 +10,7 @@ from shapely.geometry import Point, Polygon
 
 from hsm.planner import get_planner
 from hsm.planner import schema as S
-from hsm.planner.grammar import parse, room_type_of
+from hsm.planner.parse import NotUnderstood, parse, room_type_of
 from hsm.planner.rules import RulePlanner
 
 P = RulePlanner()
@@ -303,7 +303,9 @@ def test_capped_counts_and_empty_plans_are_reported():
     plan = parse("A hall with 5000 chairs.")
     assert plan.objects[0].amount == S.MAX_AMOUNT
     assert any("5000 requested, capped at 200" in n for n in plan.notes)
-    assert parse("A quiet and calm place.").notes == ["no objects recognised in the description"]
+    with pytest.raises(NotUnderstood, match="names no object and no room type"):
+        parse("A quiet and calm place.")
+    assert parse("A bedroom.").notes == ["no objects recognised in the description"]
 
 
 from hypothesis import given, settings, strategies as st  # noqa: E402
@@ -321,7 +323,10 @@ _WORDS = ["a", "an", "the", "two", "three", "few", "pair", "of", "stack", "with"
 @given(st.lists(st.sampled_from(_WORDS), min_size=1, max_size=40))
 def test_grammar_never_crashes_and_plans_are_valid(words):
     text = " ".join(words)
-    plan = parse(text)
+    try:
+        plan = parse(text)
+    except NotUnderstood:
+        return  # a clean "error:" for text that names nothing
     S.RequirementPlan.model_validate(plan.model_dump())
     assert parse(text) == plan  # deterministic
     for o in plan.objects:

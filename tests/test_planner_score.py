@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from hsm.planner.grammar import parse
+from hsm.planner.parse import parse
 from hsm.planner.schema import ObjectRequirement, Relation, RequirementPlan
 from hsm.planner.score import load_annotations, match_objects, relation_present, score_scene, summarize
 

@@ -8,7 +8,6 @@ is the one source; this module holds no table of its own.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -96,12 +95,10 @@ def lookup(text: str) -> tuple[Category | None, str]:
     head, _ = kb.head_lookup(t)
     if head is not None:
         return view[head], "head"
-    # a closed compound whose last part is known ("cookbooks": book); the first part must be a word
+    # a closed compound whose last part is known ("cookbooks": book)
     words = t.split()
     if words:
-        last = singular(words[-1])
-        for k in range(3, len(last) - 3):
-            tail = kb.lookup(last[k:])
-            if tail is not None and re.fullmatch(r"[a-z]{3,}", last[:k]):
-                return view[tail], "head"
+        tail, _ = kb.compound_lookup(words[-1])
+        if tail is not None:
+            return view[tail], "head"
     return None, "unknown"

@@ -168,6 +168,22 @@ class KnowledgeBase:
             return table.get(alls)
         return None
 
+    def compound_lookup(self, word: str) -> tuple[str | None, str]:
+        """A closed compound whose last part is a known noun: ``"cookbooks"`` -> ``("book", "cook")``.
+
+        The tail must be at least four letters and the first part at least three. The head noun
+        decides, as in an open compound ("picture book" is a book). Returns ``(name, first part)``
+        or ``(None, "")``.
+        """
+        w = singular(normalize(word))
+        if " " in w or not w.isalpha():
+            return None, ""
+        for k in range(3, len(w) - 3):
+            name = self.lookup(w[k:])
+            if name is not None:
+                return name, w[:k]
+        return None, ""
+
     def head_lookup(self, phrase: str) -> tuple[str | None, str]:
         """The longest known tail of a noun phrase: ``("red coffee table")`` -> ``coffee_table``.
 
@@ -241,4 +257,4 @@ class KnowledgeBase:
 
     @cached_property
     def non_objects(self) -> frozenset[str]:
-        return frozenset(self.lexicon.non_objects)
+        return frozenset(self.lexicon.non_objects) | frozenset(self.lexicon.non_objects_abstract)

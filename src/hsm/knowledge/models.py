@@ -124,6 +124,9 @@ class ObjectType(_Record):
     shape: ShapeSpec
     parent: str | None = None
     """A broader object type (``dining_chair`` -> ``chair``)."""
+    variants: dict[str, tuple[float | None, float | None, float | None]] = Field(default_factory=dict)
+    """Sizes named by an attribute word (``single: [1.0, null, 2.05]`` for a bed), metres; ``null``
+    keeps the typical size on that axis."""
     prefer: str | None = None
     """For a generic type: the more specific type a text that names it gets ("lamp" -> ``table_lamp``)."""
     description: str = ""
@@ -237,11 +240,18 @@ class Lexicon(_Record):
     feature_nouns: list[str]
     """Parts of an object named as its features ("a bookshelf with five shelves")."""
     non_objects: list[str]
-    """Nouns that are never objects to place (room structure, quantities, people, abstractions)."""
+    """Nouns that are never objects to place (room structure, quantities, people)."""
+    non_objects_abstract: list[str] = Field(default_factory=list)
+    """Abstract nouns and words of conversation that are never objects ("design", "vibe", "hello")."""
     group_nouns: dict[str, str]
     """Nouns that govern an ``each ...`` list without being objects ("place settings", "each seat")."""
+    motif_phrases: dict[str, str] = Field(default_factory=dict)
+    """Words of a motif description and the motif they name ("stack" -> ``stack``, "around" -> ``surround``);
+    checked in file order."""
     standing_variants: dict[str, str]
     wall_variants: dict[str, str]
+    size_scales: dict[str, tuple[float, float, float]] = Field(default_factory=dict)
+    """Size words and the factors they apply to the typical size ``(w, h, d)`` ("large", "tall")."""
     roles: list[Role] = Field(default_factory=list)
     people_nouns: list[str] = Field(default_factory=list)
     """Nouns that count the people a room is for ("pupils", "guests", "seats")."""

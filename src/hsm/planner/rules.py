@@ -1,6 +1,6 @@
 """Offline rule planner (the default): answers every typed planner request without a model.
 
-Text understanding lives in :mod:`hsm.planner.grammar`; this module adds the rule answers of the
+Text understanding lives in :mod:`hsm.planner.parse`; this module adds the rule answers of the
 other steps: room sizing, motif grouping and hierarchy by relation phrases ("chairs around a round
 table" -> ``surround``, "a stack of books" -> ``stack``, "nightstands on each side of the bed" ->
 ``bed_setup``), motif call arguments, wall-aligned layout of motifs with functional zones and facing
@@ -15,10 +15,10 @@ import re
 import numpy as np
 
 from .. import categories as cats
+from .. import knowledge
 from ..room import Room
-from . import lexicon as lx
 from .base import PlannerStepError
-from .grammar import parse, room_type_of
+from .parse import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
     Arrangement, DecomposedObject, DescribeRoomRequest, ExtraObjects, ExtraObjectsRequest, FunctionalZone,
@@ -36,14 +36,19 @@ _PAIR_MOTIF = {"surround": "surround", "side_of": "on_each_side", "face_to": "fa
 _GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {"under"}
 
 
-_IMPLICIT_GROUPS: tuple[tuple[frozenset[str], frozenset[str], str], ...] = (
-    (frozenset({"bed", "bunk_bed"}), frozenset({"nightstand"}), "bed_setup"),
-    (frozenset({"dining_table", "table", "kitchen_table"}), frozenset({"chair", "dining_chair"}), "surround"),
-    (frozenset({"desk", "l_shaped_desk"}), frozenset({"office_chair", "chair"}), "in_front_of"),
-    (frozenset({"sofa", "sectional_sofa", "loveseat"}), frozenset({"coffee_table"}), "in_front_of"),
-    (frozenset({"kitchen_island", "counter"}), frozenset({"bar_stool"}), "in_front_of"),
-)
-"""(anchors, companions, motif) grouped even when the text states no relation between them."""
+def _implicit_motif(anchor: str, companion: str) -> str | None:
+    """The motif an anchor and a companion form when the text states no relation between them
+    (nightstands beside the bed, chairs at the table): the anchor's knowledge-base companions, whose
+    category is the companion's or one of its ancestors."""
+    kb = knowledge.current()
+    if anchor not in kb or companion not in kb:
+        return None
+    chain = kb.ancestors(companion)
+    for a in kb.ancestors(anchor):
+        for c in kb.object(a).companions:
+            if c.motif is not None and c.category in chain:
+                return c.motif
+    return None
 
 
 def _category(name: str):
@@ -52,7 +57,7 @@ def _category(name: str):
 
 
 class RulePlanner:
-    """Offline planner: English grammar plus layout rules."""
+    """Offline planner: the spaCy parser plus layout rules, all knowledge from :mod:`hsm.knowledge`."""
 
     name = "rules"
 
@@ -62,11 +67,8 @@ class RulePlanner:
         return RoomTypeResponse(room_type=room_type_of(req.text))
 
     def decompose(self, text: str) -> RequirementPlan:
-        try:
-            return parse(text)
-        except (ValueError, KeyError, IndexError, TypeError, AttributeError) as e:  # a grammar bug, not bad input
-            raise PlannerStepError(f"decompose: the rule grammar failed on this text ({e.__class__.__name__}: "
-                                   f"{' '.join(str(e).split())[:120]})") from e
+        """The text's requirements (:mod:`hsm.planner.parse`); text that names nothing is an input error."""
+        return parse(text)
 
     def propose_room(self, req: RoomBoundaryRequest) -> RoomProposal:
         width, depth, height = fit_rectangle(req.text, req.plan)
@@ -84,7 +86,7 @@ class RulePlanner:
     def describe_room(self, req: DescribeRoomRequest) -> RoomDescription:
         v = np.asarray(req.room_vertices, dtype=float)
         w, d = float(np.ptp(v[:, 0])), float(np.ptp(v[:, 1]))
-        zones = [FunctionalZone(name=z, location=loc) for z, loc in _ZONES.get(req.room_type, _ZONES["living room"])]
+        zones = [FunctionalZone(name=z.name, location=z.location) for z in _zones(req.room_type)]
         text = (f"A {req.room_type} of about {w:.2f} × {d:.2f} m ({len(v)} walls) with the door at "
                 f"{list(req.door_location) if req.door_location else 'an unknown place'} and "
                 f"{len(req.window_locations)} window(s). Zones: "
@@ -125,13 +127,13 @@ class RulePlanner:
         for comp in sorted(objs):
             if comp in linked:
                 continue
-            for anchors, companions, mtype in _IMPLICIT_GROUPS:
-                if objs[comp].name not in companions:
+            for anchor in sorted(objs):
+                if objs[anchor].amount != 1 or find(anchor) == find(comp) or anchor == comp:
                     continue
-                anchor = next((i for i in sorted(objs) if objs[i].name in anchors and objs[i].amount == 1
-                               and find(i) != find(comp)), None)
-                if anchor is None or (mtype == "bed_setup" and objs[comp].amount > 2):
+                found = _implicit_motif(objs[anchor].name, objs[comp].name)
+                if found is None or (found == "bed_setup" and objs[comp].amount > 2):
                     continue
+                mtype = found
                 parent[find(comp)] = find(anchor)
                 if mtype == "surround":
                     round_ = any(a in ("round", "circular", "oval") for a in objs[anchor].attributes)
@@ -217,7 +219,7 @@ class RulePlanner:
 
     def extra_objects(self, req: ExtraObjectsRequest) -> ExtraObjects:
         have = {cats.lookup(n)[0].name if cats.lookup(n)[0] else n for n in req.existing}
-        priors = lx.EXTRA_PRIORS.get(req.room_type) or lx.EXTRA_PRIORS.get(room_type_of(req.room_type), ())
+        priors = room_priors(req.room_type)
         n_new = min(req.max_new, 3 if req.occupancy < 0.2 else 2 if req.occupancy < 0.35 else 1)
         out = []
         for name in priors:
@@ -239,8 +241,8 @@ class RulePlanner:
             key = c.name if c else f.name
             if f.id in req.planned:
                 hosts.append(HostChoice(id=f.id, suggestions=list(req.planned[f.id])))
-            elif key in lx.SMALL_PRIORS:
-                hosts.append(HostChoice(id=f.id, suggestions=list(lx.SMALL_PRIORS[key])))
+            elif small_companions(key):
+                hosts.append(HostChoice(id=f.id, suggestions=small_companions(key)))
         return SmallHosts(hosts=hosts)
 
     def distribute_small(self, req: SmallDistributionRequest) -> SmallDistribution:
@@ -285,21 +287,47 @@ class RulePlanner:
 
 # --- helpers ---------------------------------------------------------------------------------------
 
-_ZONES = {
-    "bedroom": (("sleeping", "bed against the wall opposite the door"), ("storage", "along a side wall"),
-                ("dressing", "near the door")),
-    "living room": (("seating", "sofa against the longest wall facing the media wall"),
-                    ("media", "on the wall opposite the sofa"), ("reading", "in a corner by the window")),
-    "dining room": (("dining", "table in the middle of the room"), ("serving", "sideboard against a wall")),
-    "kitchen": (("cooking", "counters along the walls"), ("eating", "table or island in the middle")),
-    "office": (("work", "desk by the window"), ("storage", "shelves against a wall"), ("meeting", "open middle")),
-    "bathroom": (("bathing", "tub or shower along the far wall"), ("washing", "sink near the door")),
-}
+def _zones(room_type: str) -> list:
+    """The functional zones of a room type (knowledge base), else those of the default room type."""
+    kb = knowledge.current()
+    rt = kb.rooms.get(room_type) or kb.rooms.get(room_type_of(room_type))
+    if rt is None or not rt.zones:
+        rt = kb.rooms[kb.lexicon.default_room_type]
+    return list(rt.zones)
+
+
+def room_priors(room_type: str) -> list[str]:
+    """Floor furniture a room of this type usually holds, essential first, from the knowledge base."""
+    kb = knowledge.current()
+    rt = kb.rooms.get(room_type) or kb.rooms.get(room_type_of(room_type))
+    if rt is None:
+        return []
+    out: list[str] = []
+    for ro in (*rt.essential, *rt.optional):
+        if ro.category in kb and kb.object(ro.category).kind == "floor" and ro.category not in out:
+            out.append(ro.category)
+    return out
+
+
+def small_companions(name: str) -> list[str]:
+    """Small objects that usually stand on furniture of this category (its knowledge-base companions)."""
+    kb = knowledge.current()
+    for a in kb.ancestors(name):
+        found = [c.category for c in kb.object(a).companions
+                 if c.motif is None and c.category in kb and kb.object(c.category).kind == "small"]
+        if found:
+            return found
+    return []
 
 
 def _seat_at_table(a: ObjectRequirement, b: ObjectRequirement) -> bool:
-    names = {(_category(x.name).name if _category(x.name) else x.name) for x in (a, b)}
-    return bool(names & lx.SEATING) and bool(names & lx.TABLES)
+    return any(_has_role(x.name, "seat") for x in (a, b)) and any(_has_role(x.name, "table_like") for x in (a, b))
+
+
+def _has_role(name: str, role: str) -> bool:
+    kb = knowledge.current()
+    c = _category(name)
+    return c is not None and kb.has_role(c.name, role)
 
 
 def _is_flat(name: str) -> bool:
@@ -309,7 +337,7 @@ def _is_flat(name: str) -> bool:
 def _pair_motif(relation: str, target: ObjectRequirement, subject: ObjectRequirement) -> str:
     if relation == "side_of" and target.name in ("bed", "bunk_bed", "crib"):
         return "bed_setup"
-    if relation in ("surround", "side_of") and target.name in lx.TABLES:
+    if relation in ("surround", "side_of") and _has_role(target.name, "table_like"):
         round_ = any(a in ("round", "circular", "oval") for a in target.attributes)
         return "surround" if round_ else "rectangular_perimeter"
     return _PAIR_MOTIF.get(relation, "next_to")
@@ -326,7 +354,7 @@ def _single_motif(o: ObjectRequirement, region: str) -> str:
 
 def _phrase_motif(desc: str, n_types: int, amount: int) -> str:
     """Motif named by the phrase ("a stack of", "around", "on each side"); a row by default."""
-    for phrase, motif in lx.MOTIF_PHRASES:
+    for phrase, motif in knowledge.current().lexicon.motif_phrases.items():
         if phrase in desc:
             single = motif in ("stack", "pile", "row", "grid", "pyramid", "wall_vertical_column")
             if (n_types == 1) == single:
@@ -339,8 +367,8 @@ def _phrase_motif(desc: str, n_types: int, amount: int) -> str:
 
 
 def _spreads(name: str) -> bool:
-    c = _category(name)
-    return bool(c and ("stackable" in c.tags or c.name in ("box", "toy", "book", "towel", "plate", "bowl")))
+    """Copies spread over several shelves (books, boxes, towels): the stackable role."""
+    return _has_role(name, "stackable")
 
 
 def _describe(members: list[int], objs: dict[int, ObjectRequirement], mtype: str) -> str:

@@ -84,6 +84,8 @@ class ObjectRequirement(_Model):
     """``(width, height, depth)`` metres."""
     description: str = ""
     attributes: list[str] = Field(default_factory=list)
+    exact: bool = True
+    """The count is exact ("two chairs"); ``False`` for "at least two", "several", a bare plural."""
 
     _sane_dims = field_validator("dimensions")(classmethod(lambda cls, v: _check_dims(v)))
 

@@ -539,7 +539,7 @@ def _missing(text: str, plan: S.RequirementPlan) -> list[str]:
     family ("table" for the grammar's "dining table", "office chair" for "chair").
     """
     from .. import categories as cats
-    from .grammar import parse
+    from .parse import parse
 
     def chain(c) -> set[str]:
         out: set[str] = set()

@@ -82,8 +82,18 @@ attribute_words:
     upright, baby]
 compound_suffixes: [shaped, seat, seater, size, sized, level, tier, tiered, door, drawer, person, shelf, legged,
   top, topped, back, backed, style, styled, panel, piece, arm, armed]
-feature_nouns: [compartment, compartments, cushion, cushions, door, doors, drawer, drawers, leg, legs, level, levels,
+feature_nouns: [compartment, compartments, door, doors, drawer, drawers, leg, legs, level, levels,
   panel, panels, seat, seats, shelf, shelves, tier, tiers]
+non_objects_abstract: [design, experience, vibe, vibes, feel, feeling, aesthetic, aesthetics, mood, ambiance, ambience,
+  comfort, warmth, charm, character, personality, elegance, luxury, function, balance, harmony, contrast, texture,
+  palette, scheme, flow, privacy, relaxation, productivity, fun, entertainment, play, sleep, rest, taste, quality,
+  option, options, choice, choices, need, needs, idea, ideas, concept, approach, environment, aura, glow, energy,
+  spirit, air, sound, audio, noise, purpose, use, usage, storage space, seating area, vision, inspiration, emphasis,
+  hello, hi, hey, thanks, thank, please, okay, "ok", "yes", "no", something, anything, everything, nothing, stuff, thing,
+  things, item, items, object, objects, furniture, decoration, decorations, essentials, amenities, equipment,
+  supplies, accessories, appliances, fixtures, elements, pieces, piece, detail, details, feature, features, colors,
+  colours, shades, tones, hues, materials, finishes, wood, metal, fabric, leather, glass surfaces, plenty, abundance,
+  overview, sense of space, openness, cosiness, coziness, minimalism, clutter, order, organization, organisation]
 non_objects: [accent, accents, apartment, arc, area, armrest, armrests, arrangement, assortment, atmosphere, back,
   backrest, base, bit, bottom, bright, bunch, busy, calm, ceiling, center, centerpiece, centre, child, children,
   circle, clean, clearance, cluster, cm, coffee, collection, color, colour, column, comfortable, configuration,
@@ -107,6 +117,32 @@ group_nouns:
   place: seat
   person: seat
   guest: seat
+motif_phrases:
+  # words of a motif description and the motif program they name, checked in this order
+  around: surround
+  surround: surround
+  surrounded: surround
+  encircl: surround
+  on each side: on_each_side
+  on either side: on_each_side
+  on both sides: on_each_side
+  flanked: on_each_side
+  stack: stack
+  pile: pile
+  heap: pile
+  row: row
+  line: row
+  grid: grid
+  pyramid: pyramid
+  column: wall_vertical_column
+  in front of: in_front_of
+  facing: face_to_face
+  opposite: face_to_face
+  next to: next_to
+  beside: next_to
+  side by side: row
+  left of: left_of
+  on top of: on_top
 standing_variants:
   # an object type that stands on furniture, and its floor-standing kind, used when the text puts it on the floor
   lamp: floor_lamp
@@ -121,6 +157,23 @@ wall_variants:
   table_lamp: sconce
   floor_lamp: sconce
 default_room_type: living room
+size_scales:
+  small: [0.8, 0.85, 0.8]
+  tiny: [0.6, 0.7, 0.6]
+  compact: [0.8, 0.9, 0.8]
+  mini: [0.6, 0.7, 0.6]
+  little: [0.8, 0.85, 0.8]
+  large: [1.25, 1.05, 1.2]
+  big: [1.25, 1.05, 1.2]
+  huge: [1.5, 1.1, 1.4]
+  oversized: [1.4, 1.05, 1.3]
+  tall: [1.0, 1.3, 1.0]
+  short: [1.0, 0.75, 1.0]
+  low: [1.0, 0.7, 1.0]
+  long: [1.4, 1.0, 1.0]
+  wide: [1.3, 1.0, 1.0]
+  narrow: [0.75, 1.0, 0.85]
+  slim: [0.85, 1.0, 0.8]
 people_nouns: [people, person, persons, pupil, pupils, student, students, child, children, kid, kids, guest, guests,
   diner, diners, seat, seats, seater, employee, employees, worker, workers, attendee, attendees, participant,
   participants, customer, customers, patient, patients, user, users, learner, learners, member, members,

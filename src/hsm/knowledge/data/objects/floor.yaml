@@ -13,6 +13,17 @@ objects:
   companions:
   - {category: pillow}
   - {category: nightstand, motif: bed_setup}
+  variants:
+    single: [1.0, null, 2.05]
+    twin: [1.0, null, 2.05]
+    double: [1.45, null, 2.05]
+    full-size: [1.4, null, 2.05]
+    queen: [1.6, null, 2.1]
+    queen-size: [1.6, null, 2.1]
+    queen-sized: [1.6, null, 2.1]
+    king: [1.95, null, 2.1]
+    king-size: [1.95, null, 2.1]
+    king-sized: [1.95, null, 2.1]
   shape: {family: bed}
 - name: bunk_bed
   kind: floor
@@ -511,7 +522,7 @@ objects:
   shape: {family: toilet}
 - name: sink
   kind: floor
-  synonyms: [vanity, washbasin, wash basin, basin, bathroom sink, sink vanity]
+  synonyms: [washbasin, wash basin, basin, bathroom sink]
   size:
     min: [0.42, 0.595, 0.336]
     typical: [0.6, 0.85, 0.48]
@@ -520,6 +531,21 @@ objects:
   has_surface: true
   roles: [plumbing]
   companions:
+  - {category: soap_dispenser}
+  - {category: toothbrush_holder}
+  shape: {family: sink}
+- name: vanity
+  kind: floor
+  synonyms: [vanity unit, bathroom vanity, vanity cabinet, sink vanity, sink cabinet]
+  size:
+    min: [0.6, 0.8, 0.45]
+    typical: [1.2, 0.85, 0.55]
+    max: [2.0, 0.95, 0.65]
+  against_wall: true
+  has_surface: true
+  roles: [plumbing, storage]
+  companions:
+  - {category: sink}
   - {category: soap_dispenser}
   - {category: toothbrush_holder}
   shape: {family: sink}

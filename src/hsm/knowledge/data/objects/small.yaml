@@ -247,7 +247,7 @@ objects:
     min: [0.21, 0.042, 0.175]
     typical: [0.3, 0.06, 0.25]
     max: [0.42, 0.084, 0.35]
-  roles: [textile]
+  roles: [stackable, textile]
   shape: {family: towel}
 - name: pillow
   kind: small
@@ -265,7 +265,7 @@ objects:
     min: [0.21, 0.14, 0.175]
     typical: [0.3, 0.2, 0.25]
     max: [0.42, 0.28, 0.35]
-  roles: [container]
+  roles: [container, stackable]
   shape: {family: box}
 - name: toy
   kind: small
@@ -274,7 +274,7 @@ objects:
     min: [0.105, 0.105, 0.105]
     typical: [0.15, 0.15, 0.15]
     max: [0.21, 0.21, 0.21]
-  roles: [toy]
+  roles: [stackable, toy]
   shape: {family: toy}
 - name: speaker
   kind: small
