@@ -143,6 +143,20 @@ class Room(BaseModel):
         return tuple(self.polygon().bounds)  # type: ignore[return-value]
 
 
+def grow_room(room: Room, factor: float) -> Room:
+    """The room scaled by ``factor`` in plan about the origin (doors and windows keep their widths and
+    their place along each wall, relative to its length)."""
+    if not (factor > 0):
+        raise ValueError(f"grow factor must be positive, got {factor}")
+    verts = [(round(x * factor, 4), round(z * factor, 4)) for x, z in room.vertices]
+
+    def scaled(o: Opening) -> Opening:
+        return o.model_copy(update={"position": round(o.position * factor, 4)})
+
+    return room.model_copy(update={"vertices": verts, "doors": [scaled(d) for d in room.doors],
+                                   "windows": [scaled(w) for w in room.windows]})
+
+
 def validate_room(room: Room) -> None:
     """Raise :class:`RoomError` (one line) when the room is geometrically invalid."""
     v = room.vertices

@@ -18,9 +18,18 @@ from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
-from ..layout.types import Relation as LayoutRelation, SolverConfig
-from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
-                              ObjectRequirement, PlacementRequest, RequirementPlan)
+from ..layout.types import Relation as LayoutRelation
+from ..layout.types import SolverConfig
+from ..planner.schema import Arrangement as Group
+from ..planner.schema import (
+    MotifBox,
+    MotifGrouping,
+    MotifGroupingRequest,
+    ObjectRef,
+    ObjectRequirement,
+    PlacementRequest,
+    RequirementPlan,
+)
 from ..scene import SupportRef
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
@@ -119,14 +128,19 @@ def _relations(plan: RequirementPlan, motif_of_req: dict[int, list[str]]) -> lis
 
 
 def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,
-                required: bool = True) -> list[str]:
-    """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed."""
+                required: bool = True, split: bool = False) -> list[str]:
+    """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed.
+
+    A motif of requested objects that fits nowhere is split: its members are placed one by one,
+    their relations kept as soft constraints (``split=True`` is that second round). Only what still
+    does not fit is reported.
+    """
     if not reqs:
         return []
     # rugs stay thin enough that what stands on them also rests on the floor around them
     reqs = [r.model_copy(update={"dimensions": (r.dimensions[0], min(r.dimensions[1], RUG_HEIGHT), r.dimensions[2])})
             if cats.is_floor_covering(r.name) else r for r in reqs]
-    grouping = group_floor(st, plan, reqs, options)
+    grouping = _single_groups(reqs) if split else group_floor(st, plan, reqs, options)
     built = build_floor_motifs(st, reqs, grouping)
     if not built:
         return []
@@ -164,10 +178,19 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in items}
         unplaced = {}
     placed_ids = []
+    retry: dict[int, ObjectRequirement] = {}
     for mid, bm, it in zip(ids, built, items):
         p = placements.get(mid)
         if p is None:
             why = unplaced.get(mid, "the solver found no free spot")
+            if required and not split and (len(bm.members) > 1 or bm.members[0].amount > 1):
+                for m in bm.members:  # the group does not fit: its members try one by one
+                    prev = retry.get(m.req.id)
+                    retry[m.req.id] = m.req.model_copy(update={"amount": m.amount + (prev.amount if prev else 0)})
+                st.report.warn(f"motif {mid} ({', '.join(m.req.name for m in bm.members)}, "
+                               f"{it.width:.2f} × {it.depth:.2f} m) did not fit ({why}); its members are placed "
+                               f"one by one")
+                continue
             for m in bm.members:
                 if required:
                     st.report.add_unplaced(name=m.req.name, requested=m.amount, level="floor", stage="layout",
@@ -182,6 +205,8 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         if key.endswith("#wall"):
             st.report.warn(f"{key[:-5]}: {why}")
     _rest_on_rugs(st)
+    if retry:
+        placed_ids += place_floor(st, plan, sorted(retry.values(), key=lambda r: r.id), options, required, split=True)
     return placed_ids
 
 

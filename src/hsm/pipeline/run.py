@@ -16,12 +16,12 @@ from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
 from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, RequirementPlan
 from ..regions import ceiling_region, floor_region, wall_regions
-from ..room import Room
+from ..room import Room, grow_room
 from ..scene import Scene
 from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
 from .options import GenerateOptions, ProgressFn
-from .small import place_small
+from .small import place_small, requested_category
 from .state import SceneState
 from .walls import place_ceiling, place_walls
 
@@ -29,6 +29,9 @@ log = logging.getLogger("hsm.pipeline")
 
 MAX_TEXT = 20_000
 FLOOR_OCC, FLOOR_ITERS = 0.3, 2
+ROOM_GROWTH, ROOM_GROWTH_TRIES = 1.15, 4
+"""An auto-sized room that cannot hold every requested floor object grows by this linear factor, at most
+this many times."""
 
 
 def validate_text(text: str) -> str:
@@ -60,17 +63,31 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
              ", ".join(f"{o.name}x{o.amount}[{o.kind}]" for o in plan.objects))
     for note in getattr(plan, "notes", []) or []:
         log.info("plan note: %s", note)
+    auto_room = room is None
     if room is None:
         step("room")
         room = planner.room_boundary(text, plan, seed)
-    log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
-             room.height)
-    st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
-    st.add_region(floor_region(room))
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 
     step("floor")
-    place_floor(st, plan, by_kind["floor"], options)
+    grown = 0
+    while True:
+        log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
+                 room.height)
+        st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
+        st.add_region(floor_region(room))
+        place_floor(st, plan, by_kind["floor"], options)
+        lost = [u.name for u in st.report.unplaced if u.level == "floor"]
+        if not (auto_room and lost) or grown >= ROOM_GROWTH_TRIES:
+            break
+        # a room the planner sized must hold everything asked for: grow it and solve again
+        grown += 1
+        room = grow_room(room, ROOM_GROWTH)
+        log.info("room grown by %.0f %% (try %d) so that %s fit", (ROOM_GROWTH ** 2 - 1) * 100, grown,
+                 ", ".join(lost))
+    if grown:
+        st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
+                       f"area so that every requested floor object fits")
     if options.extra_objects:
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)
@@ -140,7 +157,8 @@ def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
 
 
 def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int) -> list[ObjectRequirement]:
-    existing = sorted({o.category for o in st.objects})
+    # what is placed and everything the text asked for, placed or not: an extra never adds to a count
+    existing = sorted({o.category for o in st.objects} | {o.name for o in plan.objects})
     try:
         ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
@@ -148,6 +166,7 @@ def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: i
         st.report.warn(f"extra objects step failed ({str(e).splitlines()[0]})")
         return []
     base = max((o.id for o in plan.objects), default=-1) + 1 + 100 * (iteration + 1)
+    ans.objects = [o for o in ans.objects if not requested_category(plan, o.name)]
     return [ObjectRequirement(id=base + k, name=o.name, kind="floor", amount=o.amount, dimensions=o.dimensions,
                               description=o.description or o.name.replace("_", " "), attributes=o.attributes)
             for k, o in enumerate(ans.objects)]

@@ -17,13 +17,20 @@ import logging
 from shapely.geometry import Polygon
 
 from .. import categories as cats
+from .. import knowledge
 from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.types import LayoutProblem, SolverConfig
 from ..planner.motif_calls import is_seat
-from ..planner.schema import (FurnitureInfo, ObjectRequirement, RequirementPlan, SmallDistributionRequest,
-                              SmallHostsRequest, SurfaceInfo)
+from ..planner.schema import (
+    FurnitureInfo,
+    ObjectRequirement,
+    RequirementPlan,
+    SmallDistributionRequest,
+    SmallHostsRequest,
+    SurfaceInfo,
+)
 from ..regions.extract import extract_support_regions
 from ..scene import SceneObject, SupportRef, SupportRegion
 from .compose import BuiltMotif, Member, build_group
@@ -101,14 +108,23 @@ def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions)
         if options.suggested_small and not wanted:
             for name in suggestions.get(k, []):
                 cat, _ = cats.lookup(name)
-                if cat is None or any(w.name == cat.name for w in wanted):
-                    continue
+                if cat is None or any(w.name == cat.name for w in wanted) or requested_category(plan, cat.name):
+                    continue  # an extra never adds to a count the text gave
                 amount = _suggested_amount(cat.name, regs, len(_seats_at(st, host)))
                 wanted.append(ObjectRequirement(id=next_id, name=cat.name, kind="small", amount=amount,
                                                 dimensions=cat.dims, description=cat.name.replace("_", " ")))
                 next_id += 1
         if wanted:
             _furnish(st, plan, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
+
+
+def requested_category(plan: RequirementPlan, name: str) -> bool:
+    """The text asked for objects of this category, a broader or a narrower one (extras leave it alone)."""
+    kb = knowledge.current()
+    for o in plan.objects:
+        if o.name == name or (name in kb and o.name in kb and (kb.is_a(name, o.name) or kb.is_a(o.name, name))):
+            return True
+    return False
 
 
 def _suggested_amount(name: str, regs: list, seats: int, filled: bool = False) -> int:

@@ -17,16 +17,45 @@ import numpy as np
 from .. import categories as cats
 from .. import knowledge
 from ..room import Room
-from .base import PlannerStepError
 from .parse import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
-    Arrangement, DecomposedObject, DescribeRoomRequest, ExtraObjects, ExtraObjectsRequest, FunctionalZone,
-    HostChoice, MotifBox, MotifCall, MotifCallRequest, MotifGrouping, MotifGroupingRequest, MotifHierarchy,
-    MotifHierarchyRequest, MotifNodeSpec, MotifPlacement, MotifValidation, MotifValidationRequest,
-    ObjectRef, ObjectRequirement, PlacementRequest, PlacementResponse, RequirementPlan, RoomBoundaryRequest,
-    RoomDescription, RoomProposal, RoomTypeRequest, RoomTypeResponse, SmallDistribution, SmallDistributionRequest,
-    SmallHosts, SmallHostsRequest, SmallPlacement, SmallPlacementRequest, SmallPlacementResponse, SurfaceAssignment,
+    Arrangement,
+    DecomposedObject,
+    DescribeRoomRequest,
+    ExtraObjects,
+    ExtraObjectsRequest,
+    FunctionalZone,
+    HostChoice,
+    MotifBox,
+    MotifCall,
+    MotifCallRequest,
+    MotifGrouping,
+    MotifGroupingRequest,
+    MotifHierarchy,
+    MotifHierarchyRequest,
+    MotifNodeSpec,
+    MotifPlacement,
+    MotifValidation,
+    MotifValidationRequest,
+    ObjectRef,
+    ObjectRequirement,
+    PlacementRequest,
+    PlacementResponse,
+    RequirementPlan,
+    RoomBoundaryRequest,
+    RoomDescription,
+    RoomProposal,
+    RoomTypeRequest,
+    RoomTypeResponse,
+    SmallDistribution,
+    SmallDistributionRequest,
+    SmallHosts,
+    SmallHostsRequest,
+    SmallPlacement,
+    SmallPlacementRequest,
+    SmallPlacementResponse,
+    SurfaceAssignment,
 )
 
 WALL_MOTIFS = {"row": "wall_horizontal_row", "grid": "wall_grid", "wall_vertical_column": "wall_vertical_column"}
