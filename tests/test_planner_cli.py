@@ -20,7 +20,8 @@ def test_plan_json_contract():
     assert set(d) == {"room_type", "objects", "relations"} and isinstance(d["room_type"], str)
     ids = {o["id"] for o in d["objects"]}
     for o in d["objects"]:
-        assert set(o) == {"id", "name", "kind", "amount", "parent", "dimensions", "description", "attributes", "exact"}
+        assert set(o) == {"id", "name", "kind", "amount", "parent", "dimensions", "description", "attributes", "exact",
+                          "arrangement"}
         assert o["kind"] in ("floor", "wall", "ceiling", "small") and o["amount"] >= 1
         assert len(o["dimensions"]) == 3 and all(v > 0 for v in o["dimensions"])
         assert (o["parent"] in ids) if o["kind"] == "small" else o["parent"] is None

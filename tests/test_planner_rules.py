@@ -428,15 +428,14 @@ def test_negation_half_dozen_and_unsupported_lamps():
         {"plant": "floor", "floor_lamp": "floor", "rug": "floor"}
 
 
-def test_a_grammar_bug_is_a_one_line_step_error(monkeypatch):
+def test_a_parser_bug_surfaces(monkeypatch):
     from hsm.planner import rules
-    from hsm.planner.base import PlannerStepError
 
     def broken(text):
         raise IndexError("list index out of range")
 
     monkeypatch.setattr(rules, "parse", broken)
-    with pytest.raises(PlannerStepError, match=r"^decompose: the rule grammar failed on this text \(IndexError"):
+    with pytest.raises(IndexError):  # a programming error is a crash, never a report entry
         RulePlanner().decompose("a bed")
 
 

@@ -245,6 +245,9 @@ class Lexicon(_Record):
     """Abstract nouns and words of conversation that are never objects ("design", "vibe", "hello")."""
     group_nouns: dict[str, str]
     """Nouns that govern an ``each ...`` list without being objects ("place settings", "each seat")."""
+    arrangement_phrases: dict[str, str] = Field(default_factory=dict)
+    """Phrases after an object that arrange its copies ("in rows" -> ``grid``, "in a circle" -> ``circle``);
+    numbers are read around them ("in 8 rows", "in a 4 by 6 grid")."""
     motif_phrases: dict[str, str] = Field(default_factory=dict)
     """Words of a motif description and the motif they name ("stack" -> ``stack``, "around" -> ``surround``);
     checked in file order."""

@@ -70,6 +70,17 @@ def _finite(v: Vec2) -> Vec2:
 
 # --- requirement decomposition (``hsm plan``) -------------------------------------------------
 
+ArrangementKind = Literal["grid", "row", "circle", "u_shape", "back_to_back", "along_walls"]
+
+
+class ArrangementSpec(_Model):
+    """How the text arranges the copies of one object ("200 chairs in 10 rows", "desks in a 4 by 6 grid")."""
+
+    kind: ArrangementKind
+    rows: int | None = Field(None, ge=1, le=50)
+    cols: int | None = Field(None, ge=1, le=50)
+
+
 class ObjectRequirement(_Model):
     """One kind of object the text asks for."""
 
@@ -86,6 +97,8 @@ class ObjectRequirement(_Model):
     attributes: list[str] = Field(default_factory=list)
     exact: bool = True
     """The count is exact ("two chairs"); ``False`` for "at least two", "several", a bare plural."""
+    arrangement: ArrangementSpec | None = None
+    """How the text arranges its copies, when it says ("in rows", "in a grid", "in a circle")."""
 
     _sane_dims = field_validator("dimensions")(classmethod(lambda cls, v: _check_dims(v)))
 

@@ -113,10 +113,38 @@ group_nouns:
   place setting: setting
   table setting: setting
   setting: setting
-  seat: seat
   place: seat
   person: seat
   guest: seat
+arrangement_phrases:
+  # phrases after an object that arrange its copies (grid, row, circle, u_shape, back_to_back, along_walls)
+  in rows: grid
+  in neat rows: grid
+  in straight rows: grid
+  in parallel rows: grid
+  in a grid: grid
+  in a grid pattern: grid
+  arranged in rows: grid
+  lined up in rows: grid
+  in a row: row
+  in a line: row
+  in a straight line: row
+  lined up: row
+  in a circle: circle
+  in a ring: circle
+  in a semicircle: circle
+  in a semi-circle: circle
+  in a half circle: circle
+  in a u: u_shape
+  in a u shape: u_shape
+  in a u-shape: u_shape
+  in a horseshoe: u_shape
+  back to back: back_to_back
+  along the walls: along_walls
+  along all walls: along_walls
+  around the walls: along_walls
+  lining the walls: along_walls
+  against the walls: along_walls
 motif_phrases:
   # words of a motif description and the motif program they name, checked in this order
   around: surround

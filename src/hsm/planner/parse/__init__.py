@@ -23,6 +23,7 @@ from .parser import (
     choose_variants,
     find_mentions,
     people_count,
+    read_arrangements,
     read_attributes,
     read_quantities,
     read_relations,
@@ -149,6 +150,7 @@ def _parse(text: str, kb: KnowledgeBase) -> Parse:
     p.room_tokens = room_spans(kb, doc)
     find_mentions(p)
     read_quantities(p)
+    read_arrangements(p)
     read_attributes(p)
     read_relations(p)
     unknown_kinds(p)

@@ -168,6 +168,8 @@ class Mention:
     measured: dict[int, float] = field(default_factory=dict)
     """Sizes the text states, metres by axis (0 width, 1 height, 2 depth): "a desk 1.8 m wide"."""
     kind: str = "floor"
+    arrangement: dict[str, Any] | None = None
+    """How the text arranges the copies ("in 8 rows"): ``{"kind", "rows", "cols"}``."""
     motif_hint: str = ""
     """A collective's arrangement ("a stack of", "a row of")."""
     gov: int | None = None

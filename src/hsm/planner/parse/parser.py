@@ -30,7 +30,7 @@ from typing import Any
 from ... import relations as R
 from ...knowledge import KnowledgeBase
 from ...knowledge.words import singular
-from ..schema import MAX_AMOUNT, ObjectRequirement, Relation, RequirementPlan
+from ..schema import MAX_AMOUNT, ArrangementSpec, ObjectRequirement, Relation, RequirementPlan
 from .mentions import Mention, find_group_nouns, find_known, find_unknown
 from .vocabulary import KEEP_IN_PATH, ROOM_NOUNS, STRUCTURE_NOUNS
 
@@ -164,7 +164,7 @@ def find_mentions(p: Parse) -> None:
         for t in s:
             p.sent_of[t.i] = k
     known = find_known(p.kb, doc, p.sent_of)
-    known = [m for m in known if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m)]
+    known = [m for m in known if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known)]
     unknown = find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens)
     taken = set(p.room_tokens)
     for m in (*known, *unknown):
@@ -180,18 +180,21 @@ def find_mentions(p: Parse) -> None:
             m.dims = o.size.typical
 
 
-def _feature(p: Parse, m: Mention) -> bool:
+def _feature(p: Parse, m: Mention, known: list[Mention]) -> bool:
     """A part named as a feature of the object before it ("a bookshelf with four *shelves*")."""
     head = p.doc[m.head]
     if singular(head.lower_) not in p.kb.lexicon.feature_nouns:
         return False
     prep = head.head if head.dep_ in ("pobj", "dobj") else None
-    return bool(
-        prep is not None
-        and prep.lower_ in ("with", "of", "has", "have", "having", "featuring")
-        and prep.head.pos_ in ("NOUN", "PROPN")
-        and prep.head.i < head.i
-    )
+    if prep is None or prep.lower_ not in ("with", "of", "has", "have", "having", "featuring"):
+        return False
+    owner = prep.head
+    if owner.i < head.i and owner.pos_ in ("NOUN", "PROPN") and owner.i not in p.room_tokens and (
+            p.kb.lookup(owner.lower_) is not None or p.kb.compound_lookup(owner.lower_)[0] is not None):
+        return True
+    # the parse attached the phrase to the room: the object named right before it owns it
+    before = [x for x in known if x.end <= prep.i and x.sentence == m.sentence]
+    return bool(before) and before[-1].end == prep.i
 
 
 def room_spans(kb: KnowledgeBase, doc: Any) -> set[int]:
@@ -376,6 +379,61 @@ def _per(p: Parse, k: int) -> None:
             if other is not None and other != k:
                 p.distributive[k] = other
             return
+
+
+# --- 2b. arrangements ----------------------------------------------------------------------------
+
+_ROWS = re.compile(r"^in (\w+) (?:long |neat |straight |parallel )?rows?(?: of (\w+))?\b")
+_GRID = re.compile(r"^in an? (\w+) ?(?:x|by) ?(\w+) grid\b|^in a grid of (\w+) ?(?:x|by) ?(\w+)\b")
+
+
+def read_arrangements(p: Parse) -> None:
+    """ "200 chairs in 10 rows", "desks in a 4 by 6 grid", "chairs in a circle", "sofas back to back"."""
+    kb = p.kb
+    phrases = sorted(kb.lexicon.arrangement_phrases.items(), key=lambda kv: -len(kv[0]))
+    for k, m in enumerate(p.mentions):
+        if m.group:
+            continue
+        nxt = next((x.start for x in p.mentions[k + 1 :] if x.sentence == m.sentence), len(p.doc))
+        words = [t.lower_ for t in p.doc[m.end : nxt] if not t.is_punct][:10]
+        # "arranged", "placed", "set out" may come first
+        while words and words[0] in ("arranged", "placed", "set", "out", "laid", "standing", "which", "are"):
+            words = words[1:]
+        text = " ".join(words)
+        rows = cols = None
+        kind = None
+        g = _GRID.match(text)
+        if g:
+            a, b = (g.group(1), g.group(2)) if g.group(1) else (g.group(3), g.group(4))
+            rows, cols = _word_number(kb, a), _word_number(kb, b)
+            kind = "grid"
+        r = _ROWS.match(text) if kind is None else None
+        if r and _word_number(kb, r.group(1)):
+            kind, rows = "grid", _word_number(kb, r.group(1))
+            if r.group(2) and _word_number(kb, r.group(2)):
+                cols = _word_number(kb, r.group(2))
+        if kind is None:
+            for phrase, arr in phrases:
+                if text == phrase or text.startswith(phrase + " "):
+                    kind = arr
+                    break
+        if kind is None:
+            continue
+        if kind == "grid" and rows and rows > m.amount:
+            rows = None
+        m.arrangement = {
+            "kind": kind,
+            "rows": rows if rows and rows <= 50 else None,
+            "cols": cols if cols and cols <= 50 else None,
+        }
+        if kind == "along_walls":
+            p.add(k, "against_wall" if m.kind != "wall" else "on_wall")
+
+
+def _word_number(kb: KnowledgeBase, w: str) -> int | None:
+    if w.isdigit():
+        return int(w)
+    return kb.lexicon.number_words.get(w)
 
 
 # --- 3. attributes --------------------------------------------------------------------------------
@@ -581,6 +639,8 @@ def _nearest_coordinated(p: Parse, k: int, before: int) -> int:
             chain = chain.head
         if linked:
             best = j
+        elif m.end == before and m.kind == p.mentions[k].kind and j == k + 1 and h.dep_ in ("conj", "appos"):
+            best = j  # the phrase follows it directly: "a fork on the left and a knife on the right"
     return best
 
 
@@ -697,6 +757,19 @@ def _room_phrases_in_text(p: Parse) -> None:
                 break
             words.append(t.lower_)
         seg = R.normalize(" ".join(words))
+        bm = R.match_at(seg)
+        if (
+            bm is not None
+            and bm.bare
+            and not R.info(bm.rel).is_room
+            and (bm.end == len(seg) or seg[bm.end :].startswith((" and", " with", " on ", " next", " facing")))
+        ):
+            if not any(r.subject == k and r.target is not None for r in p.rels):
+                ant = _bare_antecedent(p, k)
+                if ant is not None and ant != k:
+                    p.add(k, bm.rel.value, ant)
+        if any(r.subject == k and r.target is None for r in p.rels):
+            continue
         for pm in R.find_phrases(seg):
             if pm.start == 0 and R.info(pm.rel).is_room and not pm.bare:
                 rel = pm.rel.value
@@ -924,11 +997,7 @@ def _list_from(p: Parse, k: int, same_kind: bool = False) -> list[int]:
         h = doc[m.head]
         linked = h.dep_ in ("conj", "appos") and _chain_reaches(p, h, out)
         between = _list_words(
-            [
-                t.lower_
-                for t in doc[p.mentions[cur].end : _phrase_start(doc, m)]
-                if t.pos_ != "DET" or t.lower_ in ("each", "every")
-            ]
+            [t.lower_ for t in doc[p.mentions[cur].end : _phrase_start(doc, m)] if t.lower_ not in ("a", "an")]
         )
         if between is None and not linked:
             break
@@ -1080,14 +1149,15 @@ def _companion_verb(p: Parse, verb: Any) -> None:
 def _verb_relation(p: Parse, verb: Any) -> None:
     """ "two sofas face each other", "bookshelves line the walls", "a bed flanked by", "holding a lamp"."""
     subj = None
-    if verb.dep_ in ("acl", "relcl") and p.at.get(verb.head.i) is not None:
+    for c in verb.children:
+        if c.dep_ in ("nsubj", "nsubjpass") and p.at.get(c.i) is not None:
+            subj = p.at[c.i]
+        elif c.dep_ in ("nsubj", "nsubjpass") and c.i in p.each_of:
+            subj = p.each_of[c.i]  # "two nightstands each holding a lamp"
+    if subj is None and verb.dep_ in ("acl", "relcl") and p.at.get(verb.head.i) is not None:
         subj = p.at[verb.head.i]
-    else:
-        for c in verb.children:
-            if c.dep_ in ("nsubj", "nsubjpass") and p.at.get(c.i) is not None:
-                subj = p.at[c.i]
-        if subj is None:
-            subj = _subject_of(p, verb, verb.i)
+    if subj is None:
+        subj = _subject_of(p, verb, verb.i)
     if subj is None:
         return
     lemma = verb.lemma_
@@ -1124,7 +1194,7 @@ def _verb_relation(p: Parse, verb: Any) -> None:
         elif lemma in _HOLDING_VERBS and k is not None and p.mentions[k].kind == "small":
             host = _surface_host(p, subj)
             each = any(c.dep_ in ("nsubj", "nsubjpass") and c.i in p.each_of for c in verb.children)
-            for t in _list_from(p, k):
+            for t in _list_from(p, k, same_kind=True):
                 p.mentions[t].gov = host
                 p.add(t, "on_top", host)
                 if each:
@@ -1354,7 +1424,7 @@ def _total(p: Parse, k: int, seen: frozenset[int] = frozenset()) -> int:
     mult = 1
     d = p.distributive.get(k)
     if d is not None and d != k:
-        mult = _total(p, d, seen)
+        mult = _total(p, _referent(p, d), seen)
     elif m.gov is not None and m.gov != k:
         g = p.mentions[m.gov]
         if g.group:
@@ -1423,7 +1493,13 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
         if existing is not None and m.definite and m.attrs:
             same = [o.id for o in objs if o.name == objs[existing].name and set(m.attrs) <= set(o.attributes)]
             existing = same[-1] if same else existing
-        refer = m.definite or m.each or (not m.indefinite and not m.explicit and any(r.target == k for r in p.rels))
+        after_per = m.start > 0 and p.doc[m.start - 1].lower_ in ("per", "each", "every")
+        refer = (
+            m.definite
+            or m.each
+            or after_per
+            or (not m.indefinite and not m.explicit and any(r.target == k for r in p.rels))
+        )
         if existing is None and refer and not m.explicit:
             existing = _refers_to(p, k, objs)
         if existing is not None and refer and not m.explicit:
@@ -1443,6 +1519,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
                 f"'{m.desc or name.replace('_', ' ')}' is not in the knowledge base: placed as an approximate shape"
             )
         rid = len(objs)
+        arrangement = ArrangementSpec.model_validate(m.arrangement) if m.arrangement else None
         objs.append(
             ObjectRequirement(
                 id=rid,
@@ -1453,6 +1530,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
                 description=m.desc,
                 attributes=m.attrs,
                 exact=m.exact,
+                arrangement=arrangement,
             )
         )
         m.obj = rid
@@ -1504,8 +1582,19 @@ def _host_of(p: Parse, k: int, objs: list[ObjectRequirement], seen: frozenset[in
                     None,
                 )
             return host
-        if gm.kind != "small" or surface(g):
+        if surface(g):
             return g
+        if gm.kind != "small":
+            # "each seat has a plate": on the table the seat is at
+            at = next(
+                (
+                    r.target
+                    for r in p.rels
+                    if r.subject == _referent(p, g) and r.target is not None and surface(r.target)
+                ),
+                None,
+            )
+            return at if at is not None else g
         g = gm.gov
     for j in range(k - 1, -1, -1):
         x = ms[j]

@@ -236,7 +236,7 @@ objects:
   shape: {family: counter}
 - name: chair
   kind: floor
-  synonyms: [side chair]
+  synonyms: [side chair, seat]
   size:
     min: [0.336, 0.63, 0.364]
     typical: [0.48, 0.9, 0.52]
