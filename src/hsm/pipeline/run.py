@@ -10,16 +10,19 @@ from __future__ import annotations
 
 import logging
 
+from .. import knowledge
 from ..assets import AssetLibrary
 from ..errors import InputError
 from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
+from ..planner.parse import people_of
 from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, RequirementPlan
 from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room, grow_room
 from ..scene import Scene
 from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
+from .complete import complete, essentials
 from .options import GenerateOptions, ProgressFn
 from .small import place_small, requested_category
 from .state import SceneState
@@ -63,6 +66,12 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
              ", ".join(f"{o.name}x{o.amount}[{o.kind}]" for o in plan.objects))
     for note in getattr(plan, "notes", []) or []:
         log.info("plan note: %s", note)
+    kb = knowledge.current()
+    people = people_of(text, kb)
+    named_objects = bool(plan.objects)
+    plan = complete(kb, plan, room.polygon().area if room is not None else None, people)
+    if not named_objects and plan.objects:
+        log.info("plan completed from the room type: %s", plan.notes[-1])
     auto_room = room is None
     if room is None:
         step("room")
@@ -88,6 +97,15 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
                        f"area so that every requested floor object fits")
+    rt = kb.rooms.get(plan.room_type)
+    missing = essentials(kb, rt, room.polygon().area, people, plan,
+                         start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None
+    if options.extra_objects and missing is not None and missing.objects:
+        # the room type's essentials the text did not name, after everything it asked for
+        floor_missing = [o for o in missing.objects if o.kind == "floor"]
+        log.info("room-type essentials not named in the text: %s", [f"{o.name}x{o.amount}" for o in floor_missing])
+        place_floor(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), floor_missing,
+                    options, required=False)
     if options.extra_objects:
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)
