@@ -12,7 +12,7 @@ import trimesh
 from PIL import Image
 
 from hsm.assets.procedural import generate
-from hsm.conventions import (FRONT, RIGHT, UP, front_vector, normalize_yaw, pose_matrix, rotate_xz, yaw_from_front,
+from hsm.conventions import (FRONT, UP, front_vector, normalize_yaw, pose_matrix, rotate_xz, yaw_from_front,
                              yaw_matrix, yup_to_zup)
 
 
@@ -20,8 +20,14 @@ def test_axes_are_right_handed_y_up():
     x, y, z = np.eye(3)
     assert np.allclose(np.cross(x, y), z)
     assert np.allclose(UP, y) and np.allclose(FRONT, z)
-    # an object facing +Z with +Y up has its right hand at -X
-    assert np.allclose(np.cross(FRONT, UP), RIGHT)
+    # sides are named as seen by someone facing the object's front (hsm.relations.sides): that viewer
+    # faces -Z, so their left hand -- the object's "left" -- is at -X (the object's own right hand)
+    from hsm.relations import Side, side_vector
+
+    viewer_front = -FRONT
+    viewer_left = np.cross(UP, viewer_front)
+    assert np.allclose(side_vector(Side.LEFT), viewer_left) and np.allclose(side_vector(Side.RIGHT), -viewer_left)
+    assert np.allclose(side_vector(Side.FRONT), FRONT) and np.allclose(side_vector(Side.TOP), UP)
 
 
 @pytest.mark.parametrize("yaw", [-170.0, -90.0, -12.5, 0.0, 33.0, 90.0, 180.0])

@@ -11,6 +11,7 @@ from hsm.evaluate.attributes import judge
 from hsm.evaluate.fixtures import box_object, box_room, box_scene
 from hsm.evaluate import predicates as P
 from hsm.room import Opening
+from hsm.scene import AssetRef
 
 
 def es_of(*objects, room=None):
@@ -54,12 +55,18 @@ def test_count_uses_ancestors_only_without_a_closer_target():
     assert [x.satisfied for x in r.cnt] == [True, True, True]   # dining_table counts as a table
 
 
-def test_synonym_targets_and_substitutions():
+def test_synonym_targets_count_and_substitutes_do_not():
     book = box_object("b0", "bookshelf", (1, 0, 0.3), (0.9, 1.8, 0.32))
     box = box_object("x0", "box", (2, 0, 2), (0.5, 0.5, 0.5))
     box = box.model_copy(update={"asset": box.asset.model_copy(update={"substituted_from": "toy chest"})})
+    # CNT judges what was placed: a box standing in for a toy chest is no toy chest
     r = evaluate_fidelity(es_of(book, box), ann(counts=[["eq", "1", "bookcase"], ["eq", "1", "toy_chest"]]))
-    assert [x.satisfied for x in r.cnt] == [True, True]
+    assert [x.satisfied for x in r.cnt] == [True, False]
+    assert r.matching == {"b0": "bookcase", "x0": None}
+    stand_in = box_object("s0", "storage_box", (2, 0, 2), (0.5, 0.5, 0.5))
+    stand_in = stand_in.model_copy(update={"asset": stand_in.asset.model_copy(update={"substituted_from": "toy chest"})})
+    r = evaluate_fidelity(es_of(stand_in), ann(counts=[["eq", "1", "toy_chest"], ["eq", "1", "storage_box"]]))
+    assert [x.satisfied for x in r.cnt] == [False, True]
 
 
 # --- ATR ---------------------------------------------------------------------------------
@@ -82,11 +89,18 @@ def test_shape_colour_and_unknown_words():
     table = es_of(box_object("t", "dining_table", (2, 0, 2), (1.6, 0.75, 0.9))).objects[0]
     assert judge(table, "rectangular") == (True, "shape")
     assert judge(table, "round")[0] is False
+    # shape comes from the mesh: a plain box labelled l_shaped_desk is not L-shaped, the real asset is
     desk = es_of(box_object("d", "l_shaped_desk", (2, 0, 2), (1.6, 0.75, 1.4))).objects[0]
-    assert judge(desk, "L-shaped")[0]
+    assert judge(desk, "L-shaped") == (False, "shape")
+    real = box_object("d", "l_shaped_desk", (2, 0, 2), (1.6, 0.75, 1.4))
+    real = real.model_copy(update={"asset": AssetRef(source="procedural", id="l_shaped_desk", params={"seed": 0})})
+    assert judge(es_of(real).objects[0], "L-shaped") == (True, "shape")
+    # colour comes from the mesh's materials, not from the asset's parameters
     rug = box_object("r", "rug", (2, 0, 2), (2, 0.01, 1.4), attributes=["fluffy"])
     rug = rug.model_copy(update={"asset": rug.asset.model_copy(update={"params": {"color": "red"}})})
     o = es_of(rug).objects[0]
+    assert judge(o, "red") == (False, "colour")
+    o.mesh.visual.face_colors = [190, 40, 40, 255]
     assert judge(o, "red") == (True, "colour") and judge(o, "blue")[0] is False
     assert judge(o, "fluffy") == (True, "metadata") and judge(o, "velvet") == (False, "metadata")
 
@@ -105,7 +119,7 @@ def test_atr_counts_instances():
 def test_object_relations():
     desk = box_object("desk", "desk", (2.0, 0, 0.35), (1.3, 0.75, 0.65))            # faces +Z
     facing = box_object("chair", "chair", (2.0, 0, 1.1), (0.5, 0.9, 0.5), yaw=180.0)  # faces -Z, to the desk
-    away = box_object("chair2", "chair", (3.2, 0, 1.5), (0.5, 0.9, 0.5), yaw=0.0)
+    away = box_object("chair2", "chair", (3.2, 0, 1.7), (0.5, 0.9, 0.5), yaw=0.0)
     laptop = box_object("laptop", "laptop", (2.0, 0.75, 0.35), (0.34, 0.02, 0.24), level="small")
     lamp = box_object("lamp", "lamp", (3.0, 0, 0.3), (0.3, 1.5, 0.3))
     es = es_of(desk, facing, away, laptop, lamp)
@@ -113,7 +127,9 @@ def test_object_relations():
     assert P.face_to(o["chair"], o["desk"]) and not P.face_to(o["chair2"], o["desk"])
     assert P.on_top(o["laptop"], o["desk"]) and not P.on_top(o["chair"], o["desk"])
     assert P.in_front_of(o["chair"], o["desk"]) and not P.in_front_of(o["lamp"], o["desk"])
-    assert P.next_to(o["lamp"], o["desk"]) and not P.next_to(o["lamp"], o["chair"])
+    # SceneEval's next_to: box distance in [0, 0.5] m, a Gaussian (sigma 0.25) outside, above 0.5 below 0.794 m
+    assert P.next_to(o["lamp"], o["desk"]) and P.next_to(o["lamp"], o["chair"]) and not P.next_to(o["lamp"],
+                                                                                                   o["chair2"])
     assert P.right_of(o["lamp"], o["desk"]) and not P.left_of(o["lamp"], o["desk"])
     r = evaluate_fidelity(es, ann(counts=[["eq", "2", "chair"], ["eq", "1", "desk"]], object_relations=[
         ["eq", "1", "face_to", "chair", "desk"], ["eq", "2", "face_to", "chair", "desk"],
@@ -155,12 +171,14 @@ def test_arch_relations():
     o = {x.id: x for x in es.objects}
     assert P.against_wall(o["bed"], es) and not P.against_wall(o["isl"], es)
     assert P.corner_of_room(o["bed"], es) and not P.corner_of_room(o["d"], es)
-    assert P.middle_of_room(o["isl"], es) and not P.middle_of_room(o["bed"], es)
-    assert P.on_wall(o["m"], es) and not P.on_wall(o["bed"], es)
+    # SceneEval's middle_of_room widens with the object: a 2.1 m bed in a 4 m room's corner still counts
+    assert P.middle_of_room(o["isl"], es) and P.middle_of_room(o["bed"], es) and not P.middle_of_room(o["m"], es)
+    # SceneEval's on_wall: in front of a wall and within 1 cm of it, at any height (the bed touching one counts)
+    assert P.on_wall(o["m"], es) and P.on_wall(o["bed"], es) and not P.on_wall(o["isl"], es)
     assert P.hang_from_ceiling(o["p"], es) and not P.hang_from_ceiling(o["isl"], es)
     assert P.arch_next_to(o["d"], es, "window") and not P.arch_next_to(o["bed"], es, "window")
     r = evaluate_fidelity(es, ann(counts=[["eq", "1", "bed"]], arch_relations=[
-        ["eq", "1", "against_wall", "bed"], ["eq", "1", "middle_of_room", "bed"],
+        ["eq", "1", "against_wall", "bed"], ["eq", "1", "middle_of_room", "m"],
         ["eq", "1", "next_to", "desk", "window"], ["eq", "1", "on_wall", "mirror"], ["eq", "1", "hover", "bed"]]))
     assert [x.satisfied for x in r.oar] == [True, False, True, True, False]
     assert r.summary()["OAR"] == pytest.approx(3 / 5)
@@ -168,8 +186,8 @@ def test_arch_relations():
 
 def test_scene_without_specs_has_no_values_not_nan():
     r = evaluate_fidelity(es_of(), ann())
-    assert r.summary() == {"CNT": None, "ATR": None, "OOR": None, "OAR": None,
-                           "n_specs": {"CNT": 0, "ATR": 0, "OOR": 0, "OAR": 0}}
+    assert r.summary() == {"CNT": None, "ATR": None, "OOR": None, "OAR": None, "ATR_meta": None,
+                           "n_specs": {"CNT": 0, "ATR": 0, "OOR": 0, "OAR": 0, "ATR_meta": 0}}
 
 
 def test_generic_object_matches_the_single_narrower_target():

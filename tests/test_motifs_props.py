@@ -10,7 +10,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from trimesh.collision import CollisionManager
 
-from hsm.conventions import RIGHT, front_vector
+from hsm.conventions import front_vector
+from hsm.relations import Side, side_vector
 from hsm.motifs import registry
 from hsm.motifs.arrangement import Arrangement
 from hsm.motifs.build import Builder, estimate_objects
@@ -169,7 +170,7 @@ def _rel(arr: Arrangement, a: int, b: int) -> np.ndarray:
     return np.linalg.inv(mats[a])[:3, :] @ np.append(mats[b][:3, 3], 1.0)
 
 
-LEFT = -RIGHT  # an object's own left when it faces +Z
+LEFT = side_vector(Side.LEFT)  # left as seen facing the object's front: its local -X
 
 
 @PROPS

@@ -23,8 +23,6 @@ import numpy as np
 
 UP = np.array([0.0, 1.0, 0.0])
 FRONT = np.array([0.0, 0.0, 1.0])
-RIGHT = np.array([-1.0, 0.0, 0.0])
-"""An object's own right-hand side when it faces +Z (its left is +X)."""
 
 
 def yaw_matrix(yaw_deg: float) -> np.ndarray:

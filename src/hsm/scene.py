@@ -173,6 +173,27 @@ class Substitution(_Model):
     reason: str
 
 
+class RelationCheck(_Model):
+    """One relation of the plan, judged on the finished scene (:mod:`hsm.pipeline.relation_report`)."""
+
+    subject: str
+    """The subject requirement: ``"<name> #<id>"``."""
+    relation: str
+    """A name of :class:`hsm.relations.Rel`."""
+    target: str | None = None
+    """The reference requirement (``None``: the room)."""
+    extra_target: str | None = None
+    objects: list[str] = Field(default_factory=list)
+    """Placed objects of the subject."""
+    satisfied: int = 0
+    """How many of them satisfy the relation (a group relation: all of them, or none)."""
+    holds: bool = False
+    """Every placed subject object satisfies it (and there is one)."""
+    across_motifs: bool = False
+    """Subject and reference lie in different motifs: the layout, not one motif program, had to realise it."""
+    note: str = ""
+
+
 class Report(_Model):
     """What the pipeline could not do, so nothing is dropped silently."""
 
@@ -181,6 +202,8 @@ class Report(_Model):
     warnings: list[str] = Field(default_factory=list)
     moved: list[str] = Field(default_factory=list)
     """Objects the spatial optimiser had to move, with how far."""
+    relations: list[RelationCheck] = Field(default_factory=list)
+    """Each relation of the plan and whether the finished scene satisfies it (SceneEval's definitions)."""
 
     def add_unplaced(self, **kw: Any) -> None:
         self.unplaced = [*self.unplaced, UnplacedItem(**kw)]

@@ -1,26 +1,30 @@
-"""Fidelity metrics after SceneEval (``sceneeval_format.md`` §3.2): CNT, ATR, OOR, OAR.
+"""Fidelity metrics after SceneEval (``sceneeval_format.md`` §3.2): CNT, ATR, OOR, OAR — judged on the scene.
 
-Every object is first matched to at most one annotated target category
-(:func:`.judges.match_category`; the targets are the categories of the
-``counts`` specs plus any other category a spec names). Then, per spec:
+Every object is first matched to at most one annotated target category by what was placed
+(:func:`.judges.match_category`: the placed asset's category, never the name that was asked
+for; the targets are the categories of the ``counts`` specs plus any other category a spec
+names). Then, per spec:
 
 CNT ``[q, n, cat]``
     the number of objects matched to ``cat`` satisfies ``q n``.
 ATR ``[q, n, cat, attr...]``
     the number of ``cat`` objects for which every attribute word holds
-    (:func:`.attributes.judge`) satisfies ``q n``; no ``cat`` object → fails.
+    (:func:`.attributes.judge`, from the object's box, mesh and materials) satisfies ``q n``; no
+    ``cat`` object → fails. A spec with a word that can only be read from metadata (the planner's
+    description, asset parameters) is not an ATR spec: it is reported apart, as ``ATR_meta``,
+    and never counted in ATR.
 OOR ``[q, n, relation, subject, ref...]``
-    fails when the subject or any reference category has no matched object;
-    otherwise the number of subject objects for which some choice of distinct
-    reference objects satisfies the predicate (:mod:`.predicates`) satisfies
-    ``q n``. ``surround`` counts the subjects next to one reference object when
-    they are at least 3 and leave no angular gap above 200° around it
-    (else 0). A relation with no geometric predicate is *not* counted as
-    satisfied (SceneEval counts an unmapped relation as satisfied); it fails
-    and is listed under ``unjudged``.
+    fails when the subject or any reference category has no matched object; otherwise the
+    number of subject objects for which some choice of distinct reference objects satisfies the
+    relation (:mod:`.predicates`, i.e. :mod:`hsm.relations` with SceneEval's definitions)
+    satisfies ``q n``. ``surround`` counts the subjects next to one reference when SceneEval's
+    surround score of that ring is above 0.5; ``on_each_side`` the subjects beside one reference
+    with at least one on each side; ``middle_of`` with two references is ``between``. A relation
+    with no geometric definition is *not* counted as satisfied (SceneEval counts an unmapped
+    relation as satisfied); it fails and is listed under ``unjudged``.
 OAR ``[q, n, relation, subject, (arch_ref)]``
-    the number of subject objects satisfying the object–architecture predicate
-    satisfies ``q n``; no subject object → fails.
+    the number of subject objects satisfying the object–room relation (to the named wall, door
+    or window for next_to / near / across_from / far) satisfies ``q n``; no subject object → fails.
 
 Each metric is the share of satisfied specs: ``micro`` pools the specs of all
 scenes, ``macro`` averages the per-scene shares over scenes that have such
@@ -30,7 +34,6 @@ specs. A scene without specs of a kind has no value for it (``None``), never NaN
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,12 +42,12 @@ from .annotations import Annotation, Spec
 from .attributes import judge
 from .geometry import EvalObject, EvalScene
 from .judges import match_category
-from .predicates import ARCH_PREDICATES, OBJECT_PREDICATES, TERNARY_PREDICATES, next_to
+from ..relations import Rel, info
+from .attributes import METADATA, word_kind
+from .predicates import between, holds, on_each_side_count, read_relation, room_holds, surround_count
 
 MAX_GROUPS = 20_000
-SURROUND_GAP = math.radians(200.0)
-"""Largest angular gap (radians) left by surrounding objects (two facing rows pass, one row fails)."""
-"""Cap on reference combinations tried per subject (middle_of over many candidates)."""
+"""Cap on reference combinations tried per subject (between over many candidates)."""
 
 
 @dataclass
@@ -64,6 +67,8 @@ class FidelityResult:
     matching: dict[str, str | None] = field(default_factory=dict)
     cnt: list[SpecResult] = field(default_factory=list)
     atr: list[SpecResult] = field(default_factory=list)
+    atr_metadata: list[SpecResult] = field(default_factory=list)
+    """Attribute specs with a word that only metadata can answer: reported, never counted in ATR."""
     oor: list[SpecResult] = field(default_factory=list)
     oar: list[SpecResult] = field(default_factory=list)
     unjudged: list[str] = field(default_factory=list)
@@ -74,12 +79,13 @@ class FidelityResult:
 
     def summary(self) -> dict:
         return {"CNT": self._share(self.cnt), "ATR": self._share(self.atr), "OOR": self._share(self.oor),
-                "OAR": self._share(self.oar),
-                "n_specs": {"CNT": len(self.cnt), "ATR": len(self.atr), "OOR": len(self.oor), "OAR": len(self.oar)}}
+                "OAR": self._share(self.oar), "ATR_meta": self._share(self.atr_metadata),
+                "n_specs": {"CNT": len(self.cnt), "ATR": len(self.atr), "OOR": len(self.oor), "OAR": len(self.oar),
+                            "ATR_meta": len(self.atr_metadata)}}
 
     def details(self) -> dict:
         return {"annotation_id": self.annotation_id, "matching": self.matching,
-                **{k: [r.as_dict() for r in getattr(self, k)] for k in ("cnt", "atr", "oor", "oar")},
+                **{k: [r.as_dict() for r in getattr(self, k)] for k in ("cnt", "atr", "atr_metadata", "oor", "oar")},
                 "unjudged": self.unjudged}
 
 
@@ -116,39 +122,26 @@ def _group(es: EvalScene, matching: dict[str, str | None]) -> dict[str, list[Eva
     return out
 
 
-def _rel_key(rel: str) -> str:
-    return rel.strip().lower().replace(" ", "_").replace("-", "_")
-
-
-def _surround_count(subjects: list[EvalObject], refs: list[EvalObject]) -> int:
-    best = 0
-    for b in refs:
-        around = [a for a in subjects if a is not b and next_to(a, b)]
-        if len(around) < 3:
-            continue
-        c = b.center[[0, 2]]
-        ang = np.sort([math.atan2(a.center[2] - c[1], a.center[0] - c[0]) for a in around])
-        gaps = np.diff(np.append(ang, ang[0] + 2 * math.pi))
-        if gaps.max() <= SURROUND_GAP:
-            best = max(best, len(around))
-    return best
-
-
 def _oor(spec: Spec, groups: dict[str, list[EvalObject]]) -> SpecResult:
-    rel, subj, *refs = spec.fields
+    name, subj, *refs = spec.fields
     refs = [r.split(":")[0] for r in refs]
-    key = _rel_key(rel)
     label = spec.label()
+    rel = read_relation(name)
+    if rel is None or info(rel).is_room:
+        return SpecResult(label, False, 0, f"unjudged relation {name!r}")
     missing = [c for c in (subj, *refs) if not groups.get(c)]
-    known = key in OBJECT_PREDICATES or key in TERNARY_PREDICATES or key in ("surround", "surrounding")
-    if not known:
-        return SpecResult(label, False, 0, f"unjudged relation {rel!r}")
     if missing:
         return SpecResult(label, False, 0, f"no matched object for {', '.join(sorted(set(missing)))}")
     subjects = groups[subj]
-    if key in ("surround", "surrounding"):
-        n = _surround_count(subjects, groups[refs[0]])
+    if rel == Rel.SURROUND:
+        n = surround_count(subjects, groups[refs[0]])
         return SpecResult(label, spec.holds(n), n)
+    if rel == Rel.ON_EACH_SIDE:
+        n = on_each_side_count(subjects, groups[refs[0]])
+        return SpecResult(label, spec.holds(n), n)
+    ternary = rel == Rel.BETWEEN or (rel == Rel.MIDDLE_OF and len(refs) >= 2)
+    if ternary and len(refs) < 2:
+        return SpecResult(label, False, 0, f"{name!r} needs two references")
     count = 0
     for a in subjects:
         pools = [[b for b in groups[r] if b is not a] for r in refs]
@@ -158,11 +151,7 @@ def _oor(spec: Spec, groups: dict[str, list[EvalObject]]) -> SpecResult:
                 break
             if len({id(x) for x in combo}) < len(combo):
                 continue
-            if key in TERNARY_PREDICATES:
-                if len(combo) >= 2 and TERNARY_PREDICATES[key](a, combo[0], combo[1]):
-                    ok = True
-            elif all(OBJECT_PREDICATES[key](a, b) for b in combo):
-                ok = True
+            ok = between(a, combo[0], combo[1]) if ternary else all(holds(rel, a, b) for b in combo)
             if ok:
                 break
         count += ok
@@ -170,16 +159,16 @@ def _oor(spec: Spec, groups: dict[str, list[EvalObject]]) -> SpecResult:
 
 
 def _oar(spec: Spec, groups: dict[str, list[EvalObject]], es: EvalScene) -> SpecResult:
-    rel, subj, *rest = spec.fields
-    key = _rel_key(rel)
+    name, subj, *rest = spec.fields
     label = spec.label()
-    if key not in ARCH_PREDICATES:
-        return SpecResult(label, False, 0, f"unjudged relation {rel!r}")
+    rel = read_relation(name, room=True)
+    if rel is None:
+        return SpecResult(label, False, 0, f"unjudged relation {name!r}")
     subjects = groups.get(subj, [])
     if not subjects:
         return SpecResult(label, False, 0, f"no matched object for {subj}")
     ref = rest[0] if rest else None
-    n = sum(bool(ARCH_PREDICATES[key](a, es, ref)) for a in subjects)
+    n = sum(room_holds(rel, a, es, ref) for a in subjects)
     return SpecResult(label, spec.holds(n), n)
 
 
@@ -197,6 +186,12 @@ def _atr(spec: Spec, groups: dict[str, list[EvalObject]], es: EvalScene) -> Spec
     return SpecResult(label, spec.holds(n), n, "; ".join(notes))
 
 
+def _metadata_only(spec: Spec) -> bool:
+    """A spec with a word no rule judges from the scene."""
+    _, *words = spec.fields
+    return any(word_kind(w) == METADATA for w in words)
+
+
 def evaluate_fidelity(es: EvalScene, ann: Annotation) -> FidelityResult:
     matching = match_objects(es, ann)
     groups = _group(es, matching)
@@ -204,7 +199,8 @@ def evaluate_fidelity(es: EvalScene, ann: Annotation) -> FidelityResult:
     for s in ann.counts:
         n = len(groups.get(s.fields[-1], []))
         res.cnt.append(SpecResult(s.label(), s.holds(n), n))
-    res.atr = [_atr(s, groups, es) for s in ann.attributes]
+    for s in ann.attributes:
+        (res.atr_metadata if _metadata_only(s) else res.atr).append(_atr(s, groups, es))
     res.oor = [_oor(s, groups) for s in ann.object_relations]
     res.oar = [_oar(s, groups, es) for s in ann.arch_relations]
     res.unjudged = [r.spec for r in res.oor + res.oar if r.note.startswith("unjudged")]

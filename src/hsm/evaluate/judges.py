@@ -13,9 +13,11 @@ not GPT-4o-comparable):
   (front = the asset front; "left" = local −X and "right" = local +X, i.e. as
   seen by someone facing the object's front).
 * :func:`match_category` — which annotated target category an object is (CNT
-  and everything built on it), through category names, synonyms, ancestors
-  (``dining_chair`` counts as a ``chair``) and the requested name of a
-  substituted asset.
+  and everything built on it), from the *placed* asset's category only: its
+  name, synonyms and ancestors (``dining_chair`` counts as a ``chair``). What
+  was asked for does not count: an asset substituted for a missing category
+  is its own category, and a plain box standing in for an unknown name is a
+  box, not what it stands in for.
 """
 
 from __future__ import annotations
@@ -92,33 +94,21 @@ def target_category(target: str) -> str:
 
 
 def match_category(obj: SceneObject, targets: list[str]) -> str | None:
-    """The annotated target an object counts as, or ``None``.
+    """The annotated target an object counts as, or ``None``: judged by what was placed.
 
-    Preference: the exact requested name (a substituted asset keeps the name it
-    was asked for), then the target named exactly like the object's category,
-    then a target of the object's category family named in its description,
-    then the target whose canonical category is the object's own, then the
-    nearest ancestor (a ``dining_chair`` counts as ``chair`` only when no
-    closer target exists), and last a single narrower target (a ``table`` counts
-    as the ``dining_table`` when that is the only kind of table asked for).
-    Ties go to the target listed first.
+    The placed asset's category decides: the target named exactly like it (or a synonym), else
+    the target of its nearest ancestor (a ``dining_chair`` counts as ``chair`` only when no closer
+    target exists), and last a single narrower target (a ``table`` counts as the ``dining_table``
+    when that is the only kind of table asked for). A substitute is judged as the category it is: a
+    plain ``box`` standing in for a "toy chest" no category knows is a box, not a toy chest, and the
+    nearest category used for an unknown name is that category. Ties go to the target listed first.
     """
     if not targets:
         return None
     norm = {t: cats.normalize(t).replace(" ", "_") for t in targets}
-    wanted = obj.asset.substituted_from
-    if wanted:
-        w = cats.normalize(wanted).replace(" ", "_")
-        for t in targets:
-            if norm[t] == w:
-                return t
     chain = ancestors(obj.category)
-    desc = " " + cats.normalize(obj.description) + " "
     for t in targets:
         if norm[t] == obj.category:
-            return t
-    for t in targets:
-        if target_category(t) in chain and f" {norm[t].replace('_', ' ')} " in desc:
             return t
     for name in chain:
         for t in targets:

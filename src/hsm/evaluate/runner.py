@@ -9,6 +9,9 @@ Aggregates (percentages unless noted; every value is defined for empty inputs, n
 * ``ACC`` — pooled over objects that have functional sides, in [0, 1] (1 when none have).
 * ``CNT``, ``ATR``, ``OOR``, ``OAR`` — pooled share of satisfied specs over the annotated
   scenes (``None`` where no scene has a spec of that kind); macro = mean of per-scene shares.
+  All four are judged on the scene (placed categories, geometry, meshes).
+* ``ATR_meta`` — attribute specs with a word only metadata can answer (the planner's description,
+  asset parameters): reported in their own column, never part of ATR.
 * ``objects_per_scene`` — mean object count.
 * ``furnished_surfaces`` — share of furniture with a usable surface (a category with
   ``has_surface``, on the floor or a wall) that carries at least one object
@@ -101,7 +104,7 @@ class EvalReport:
         }
         fs = [s.fidelity for s in self.scenes if s.fidelity is not None]
         out["annotated_scenes"] = len(fs)
-        for key, attr in (("CNT", "cnt"), ("ATR", "atr"), ("OOR", "oor"), ("OAR", "oar")):
+        for key, attr in (("CNT", "cnt"), ("ATR", "atr"), ("OOR", "oor"), ("OAR", "oar"), ("ATR_meta", "atr_metadata")):
             items = [r for f in fs for r in getattr(f, attr)]
             out[key] = 100.0 * sum(r.satisfied for r in items) / len(items) if items else None
             per = [100.0 * sum(r.satisfied for r in getattr(f, attr)) / len(getattr(f, attr))
@@ -168,21 +171,23 @@ def _fmt(v, pct: bool = True) -> str:
 
 def format_table(report: EvalReport) -> str:
     """A plain-text table: one row per scene and the aggregate."""
-    cols = ["scene", "#obj", "COL_ob", "COL_sc", "SUP", "NAV", "ACC", "OOB", "CNT", "ATR", "OOR", "OAR"]
+    cols = ["scene", "#obj", "COL_ob", "COL_sc", "SUP", "NAV", "ACC", "OOB", "CNT", "ATR", "OOR", "OAR",
+            "| ATR_meta"]
     rows = []
     for s in report.scenes:
         p = s.plausibility.summary()
         f = s.fidelity.summary() if s.fidelity else {}
         rows.append([Path(s.name).name or s.name, str(p["n_objects"]), _fmt(100 * p["COL_ob"]), _fmt(p["COL_sc"]),
                      _fmt(100 * p["SUP"]), _fmt(p["NAV"], False), _fmt(p["ACC"], False), _fmt(100 * p["OOB"]),
-                     *[_fmt(None if f.get(k) is None else 100 * f[k]) for k in ("CNT", "ATR", "OOR", "OAR")]])
+                     *[_fmt(None if f.get(k) is None else 100 * f[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")]])
     a = report.aggregate()
     rows.append(["ALL", f"{a['objects_per_scene']:.1f}", _fmt(a["COL_ob"]), _fmt(a["COL_sc"]), _fmt(a["SUP"]),
                  _fmt(a["NAV"], False), _fmt(a["ACC"], False), _fmt(a["OOB"]),
-                 *[_fmt(a[k]) for k in ("CNT", "ATR", "OOR", "OAR")]])
+                 *[_fmt(a[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")]])
     widths = [max(len(c), *(len(r[i]) for r in rows)) for i, c in enumerate(cols)]
     line = lambda r: "  ".join(x.rjust(w) if i else x.ljust(w) for i, (x, w) in enumerate(zip(r, widths)))  # noqa: E731
     out = [f"# {LABEL}; percentages except NAV/ACC (0-1); ALL = pooled over objects/specs, #obj = mean",
+           "# CNT/ATR/OOR/OAR judged on the scene; ATR_meta: attribute specs only metadata can answer (not in ATR)",
            line(cols), line(["-" * w for w in widths])]
     out += [line(r) for r in rows[:-1]]
     out += [line(["-" * w for w in widths]), line(rows[-1])]

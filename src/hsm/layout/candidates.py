@@ -14,11 +14,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .geometry import FreeSpace, is_axis_yaw, rect_half_aabb, rects_overlap_any
+from ..relations import Rel
 from .relations import relation_score
 from .types import LayoutItem, LayoutProblem, SolverConfig, WallSpec
 
 AXIS_YAWS = (0.0, 90.0, 180.0, -90.0)
-ALIGNING = frozenset({"center_aligned"})
+ALIGNING = frozenset({Rel.CENTER_ALIGNED})
 """Relations whose optimum lies on a line through the other motif's centre, off the grid (extra candidates
 there); the band-shaped ones (in front of, side of, ...) are met on the grid itself."""
 
@@ -105,7 +106,7 @@ class CandidateGenerator:
         self._block_arrays: tuple | None = None
         self.items: list[Item] = []
         self.unplaced: dict[str, str] = {}
-        self.rel_by_item: dict[int, list[tuple[int, int, str, float]]] = {}
+        self.rel_by_item: dict[int, list[tuple[int, int, Rel, float, tuple[float, float, float] | None]]] = {}
         self._XZ = np.meshgrid(self.xs, self.zs, indexing="ij")
         self._static_cache: dict[tuple[float, float], np.ndarray] = {}
         self._flush_cache: dict[tuple, Cands] = {}
@@ -139,8 +140,8 @@ class CandidateGenerator:
         index = {it.item.id: k for k, it in enumerate(self.items)}
         for r in self.p.relations:
             s, t = index[r.subject], index[r.target]
-            self.rel_by_item.setdefault(s, []).append((s, t, r.kind, r.weight))
-            self.rel_by_item.setdefault(t, []).append((s, t, r.kind, r.weight))
+            self.rel_by_item.setdefault(s, []).append((s, t, r.kind, r.weight, r.distance_range))
+            self.rel_by_item.setdefault(t, []).append((s, t, r.kind, r.weight, r.distance_range))
 
     def _grid_stack(self, rec: Item) -> np.ndarray:
         """Static masks of ``rec`` (computed on first use), stacked ``(n_yaws, nx, nz)``."""
@@ -273,7 +274,7 @@ class CandidateGenerator:
         """Poses off the grid: the initial pose and lines aligned with related motifs' centres."""
         parts = []
         related = [q for q in placed if any(q.idx in (s, t) and kind in ALIGNING
-                                            for (s, t, kind, _) in self.rel_by_item.get(k, []))]
+                                            for (s, t, kind, *_) in self.rel_by_item.get(k, []))]
         if rec.wall_mode:
             if related:
                 extra_u: dict[int, list[float]] = {}
@@ -325,6 +326,8 @@ class CandidateGenerator:
             s = alpha * np.clip(1.0 - d / cfg.d_init, 0.0, None)
         if wall_aligned:
             s = s + cfg.beta * max(0.0, 1.0 - cfg.wall_gap / cfg.d_wall)
+        if cfg.yaw_weight and rec.item.initial_yaw is not None:
+            s = s + cfg.yaw_weight * (np.abs(np.mod(c.yaw - rec.item.initial_yaw + 180.0, 360.0) - 180.0) < 1e-6)
         s = s + self._relation_terms(c, rec, k, placed)
         return s
 
@@ -334,15 +337,14 @@ class CandidateGenerator:
         n = len(c)
         ex, ez, _ = c.half(rec)
         mine = (c.x, c.z, c.yaw, np.full(n, rec.hw), np.full(n, rec.hd), ex, ez)
-        for (s, t, kind, w) in self.rel_by_item.get(k, []):
+        for (s, t, kind, w, rng) in self.rel_by_item.get(k, []):
             other = t if s == k else s
             q = by_idx.get(other)
             if q is None:
                 continue
             qr = self.items[other]
             theirs = tuple(np.array([v]) for v in (q.x, q.z, q.yaw, qr.hw, qr.hd, *half_aabb(q.yaw, qr.hw, qr.hd)))
-            sc = relation_score(kind, mine, theirs, self.cfg.near_distance, self.cfg.align_tol) if s == k else \
-                relation_score(kind, theirs, mine, self.cfg.near_distance, self.cfg.align_tol)
+            sc = relation_score(kind, mine, theirs, rng) if s == k else relation_score(kind, theirs, mine, rng)
             out += self.cfg.relation_weight * w * np.broadcast_to(sc, out.shape)
         return out
 

@@ -60,7 +60,7 @@ def placement_order(solver: CandidateGenerator) -> list[int]:
     key = {k: (-solver.items[k].item.area, solver.items[k].item.id) for k in range(n)}
     deps = {k: set() for k in range(n)}
     for rels in solver.rel_by_item.values():
-        for (s, t, _, _) in rels:
+        for (s, t, *_) in rels:
             deps[s].add(t)
     done: list[int] = []
     left = set(range(n))
@@ -228,5 +228,5 @@ def _final_relation_scores(solver: CandidateGenerator, placed: list[Placed]) -> 
             continue
         sp = tuple(np.array([v]) for v in (s.x, s.z, s.yaw, solver.items[s.idx].hw, solver.items[s.idx].hd))
         tp = tuple(np.array([v]) for v in (t.x, t.z, t.yaw, solver.items[t.idx].hw, solver.items[t.idx].hd))
-        out[key] = float(relation_score(r.kind, sp, tp, solver.cfg.near_distance, solver.cfg.align_tol)[0])
+        out[key] = float(relation_score(r.kind, sp, tp, r.distance_range)[0])
     return out

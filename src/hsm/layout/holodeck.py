@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import difflib
 import json
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,7 +22,10 @@ from pathlib import Path
 import numpy as np
 from shapely.geometry import LineString, Point, Polygon, box
 
+from ..conventions import front_vector
 from ..errors import InputError
+from ..relations import Boxes, Rel, Side, side_axis
+from ..relations.geometry import to_local
 from .dfs import solve_layout
 from .types import LayoutItem, LayoutProblem, LayoutResult, Relation, SolverConfig, WallSpec
 
@@ -116,10 +120,17 @@ def load_problem(path: str | Path) -> HolodeckProblem:
 
 # --- solving -------------------------------------------------------------------------
 
-_REL_MAP = {"near": ["near"], "far": ["far"], "in front of": ["in_front_of"], "behind": ["behind"],
-            # Holodeck's "left of" (x < min x at rotation 0) is the target's own right in our convention
-            "left of": ["right_of"], "right of": ["left_of"], "side of": ["side_of"], "face to": ["face_to"],
-            "face same as": ["face_same_as"], "center aligned": ["center_aligned"]}
+_EDGE = 0.02
+"""Fall-off (m) of Holodeck's distance thresholds in the solver's score (its judge is a hard threshold)."""
+_REL_MAP: dict[str, list[tuple[Rel, tuple[float, float, float] | None]]] = {
+    # Holodeck's own distance thresholds (centimetres in its code): near < 150 cm, far >= 150 cm
+    "near": [(Rel.NEAR, (-1.0, 1.5 - _EDGE, _EDGE))], "far": [(Rel.FAR, (1.5 + _EDGE, math.inf, _EDGE))],
+    "in front of": [(Rel.IN_FRONT_OF, None)], "behind": [(Rel.BEHIND, None)],
+    # Holodeck's "left of" (x < min x at rotation 0) is the target's local -X: hsm's left_of
+    "left of": [(Rel.LEFT_OF, None)], "right of": [(Rel.RIGHT_OF, None)], "side of": [(Rel.SIDE_OF, None)],
+    "face to": [(Rel.FACE_TO, None)], "face same as": [(Rel.FACE_SAME_AS, None)],
+    "center aligned": [(Rel.CENTER_ALIGNED, None)],
+}
 
 
 def to_layout_problem(hp: HolodeckProblem) -> LayoutProblem:
@@ -142,8 +153,8 @@ def to_layout_problem(hp: HolodeckProblem) -> LayoutProblem:
         for c in cons:
             if c.target is None:
                 continue
-            for k in _REL_MAP[c.name if c.name in _REL_MAP else "center aligned"]:
-                rels.append(Relation(name, k, c.target))
+            for k, rng in _REL_MAP[c.name if c.name in _REL_MAP else "center aligned"]:
+                rels.append(Relation(name, k, c.target, distance_range=rng))
     doors = [Polygon([(x / 100.0, z / 100.0) for x, z in dv]) for dv in hp.doors_cm]
     return LayoutProblem(region=region, items=items, walls=walls, obstacles=doors, relations=rels, kind="floor")
 
@@ -161,6 +172,7 @@ class _Obj:
     rotation: int
     poly: Polygon
     half_depth: float
+    half_width: float = 0.0
 
 
 def _objects_cm(hp: HolodeckProblem, result: LayoutResult) -> dict[str, _Obj]:
@@ -171,17 +183,19 @@ def _objects_cm(hp: HolodeckProblem, result: LayoutResult) -> dict[str, _Obj]:
         rot = int(round(p.yaw_deg / 90.0)) * 90 % 360
         cx, cz = p.x * 100.0, p.z * 100.0
         hx, hz = (w / 2, d / 2) if rot in (0, 180) else (d / 2, w / 2)
-        out[name] = _Obj((cx, cz), rot, box(cx - hx, cz - hz, cx + hx, cz + hz), d / 2)
+        out[name] = _Obj((cx, cz), rot, box(cx - hx, cz - hz, cx + hx, cz + hz), d / 2, w / 2)
     return out
 
 
-_FRONT = {0: (0.0, 1.0), 90: (1.0, 0.0), 180: (0.0, -1.0), 270: (-1.0, 0.0)}
+def _front(rotation: int) -> tuple[float, float]:
+    f = front_vector(float(rotation))
+    return float(round(f[0], 12)), float(round(f[2], 12))
 
 
 def holds(c: Constraint, o: _Obj, t: _Obj | None, room: Polygon, grid: float) -> bool:
     """One Holodeck predicate for object ``o`` (and target ``t``)."""
     if c.name == "edge":
-        f = _FRONT[o.rotation]
+        f = _front(o.rotation)
         back = Point(o.center[0] - f[0] * o.half_depth, o.center[1] - f[1] * o.half_depth)
         return room.boundary.distance(back) <= 10.0
     assert t is not None
@@ -193,24 +207,25 @@ def holds(c: Constraint, o: _Obj, t: _Obj | None, room: Polygon, grid: float) ->
         return abs(x - t.center[0]) < 5 or abs(z - t.center[1]) < 5
     if c.kind == "direction":
         if c.name == "face to":
-            f = _FRONT[o.rotation]
+            f = _front(o.rotation)
             return LineString([(x, z), (x + 1e6 * f[0], z + 1e6 * f[1])]).intersects(t.poly)
         if c.name == "face same as":
             return o.rotation == t.rotation
         return o.rotation == (t.rotation + 180) % 360
-    min_x, min_z, max_x, max_z = t.poly.bounds
-    mx, mz = (min_x + max_x) / 2, (min_z + max_z) / 2
-    r = t.rotation
-    inz, inx = min_z <= z <= max_z, min_x <= x <= max_x
-    table = {
-        "left of": {0: x < min_x and inz, 90: z > max_z and inx, 180: x > max_x and inz, 270: z < min_z and inx},
-        "right of": {0: x > max_x and inz, 90: z < min_z and inx, 180: x < min_x and inz, 270: z > max_z and inx},
-        "in front of": {0: z > max_z and mx - grid < x < mx + grid, 90: x > max_x and mz - grid < z < mz + grid,
-                        180: z < min_z and mx - grid < x < mx + grid, 270: x < min_x and mz - grid < z < mz + grid},
-        "behind": {0: z < min_z and inx, 90: x < min_x and inz, 180: z > max_z and inx, 270: x > max_x and inz},
-        "side of": {0: inz, 90: inx, 180: inz, 270: inx},
-    }
-    return bool(table[c.name][r])
+    # relative: the subject's centre against the target's sides, in the target's frame (hsm.relations.sides)
+    ref = Boxes.of(t.center[0], t.center[1], float(t.rotation), t.half_width, t.half_depth)
+    u, v = (float(a[0]) for a in to_local(ref, x, z))
+    if c.name == "side of":
+        return abs(v) <= t.half_depth + 1e-6
+    axis, sign = side_axis(_HOLODECK_SIDE[c.name])
+    along, across = (u, v) if axis == 0 else (v, u)
+    h_along, h_across = (t.half_width, t.half_depth) if axis == 0 else (t.half_depth, t.half_width)
+    if c.name == "in front of":  # Holodeck: centred on the target within one grid cell
+        return bool(sign * along > h_along + 1e-6 and abs(across) < grid)
+    return bool(sign * along > h_along + 1e-6 and abs(across) <= h_across + 1e-6)
+
+
+_HOLODECK_SIDE = {"left of": Side.LEFT, "right of": Side.RIGHT, "in front of": Side.FRONT, "behind": Side.BACK}
 
 
 def judge(hp: HolodeckProblem, result: LayoutResult) -> tuple[int, int]:

@@ -15,11 +15,14 @@ import numpy as np
 from shapely.geometry import MultiPolygon, Polygon
 
 from ..conventions import footprint_corners
+from ..relations import Rel, parse_name
 
-RelationKind = Literal["near", "far", "in_front_of", "behind", "left_of", "right_of", "side_of", "face_to",
-                       "face_same_as", "center_aligned", "around"]
-RELATION_KINDS: tuple[str, ...] = ("near", "far", "in_front_of", "behind", "left_of", "right_of", "side_of",
-                                   "face_to", "face_same_as", "center_aligned", "around")
+SOLVER_RELATIONS: frozenset[Rel] = frozenset({
+    Rel.NEXT_TO, Rel.NEAR, Rel.FAR, Rel.ACROSS_FROM, Rel.LEFT_OF, Rel.RIGHT_OF, Rel.IN_FRONT_OF, Rel.BEHIND,
+    Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.FACE_TO, Rel.FACE_SAME_AS, Rel.CENTER_ALIGNED, Rel.MIDDLE_OF, Rel.SURROUND,
+})
+"""Relations between two footprints the solver scores (:func:`hsm.relations.score`); the rest need
+heights (above, on_top, ...) or the room, and are realised elsewhere."""
 
 
 @dataclass
@@ -55,25 +58,29 @@ class LayoutItem:
 class Relation:
     """A soft relation between two motifs: ``subject`` <kind> ``target``.
 
-    Semantics (target frame: its own X is lateral, its +Z is its front):
-
-    * ``near`` / ``far``: footprint gap below / at least :attr:`SolverConfig.near_distance`.
-    * ``in_front_of``: subject centre beyond the target's front face, laterally within the target's width.
-    * ``behind``: beyond the back face. ``left_of`` / ``right_of``: beyond the target's own left (+X) / right (-X)
-      side, within its depth band. ``side_of``: either side.
-    * ``face_to``: the subject's front ray hits the target footprint. ``face_same_as``: same yaw.
-    * ``center_aligned``: centres aligned (within 5 cm) along one of the target's axes.
-    * ``around``: near and face_to.
+    ``kind`` is a relation of :mod:`hsm.relations` (a name or alias: ``"around"`` is ``surround``),
+    scored on the two footprints by :func:`hsm.relations.score`, the definition the evaluator
+    judges with: ``left_of`` is the target's local −X side as seen facing its front, ``next_to``
+    a gap up to 0.5 m, ``face_to`` the subject's front rays hitting the target, and so on.
+    ``distance_range`` ``(lo, hi, sigma)`` replaces the range of a distance relation (Holodeck's
+    "near" is a gap below 1.5 m).
     """
 
     subject: str
-    kind: str
+    kind: Rel
     target: str
     weight: float = 1.0
+    distance_range: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
-        if self.kind not in RELATION_KINDS:
-            raise ValueError(f"unknown relation {self.kind!r} (known: {', '.join(RELATION_KINDS)})")
+        try:
+            kind = parse_name(str(self.kind))
+        except KeyError:
+            kind = None
+        if kind not in SOLVER_RELATIONS:
+            raise ValueError(f"unknown relation {self.kind!r} for the layout solver "
+                             f"(known: {', '.join(sorted(SOLVER_RELATIONS))})")
+        object.__setattr__(self, "kind", kind)
         if self.subject == self.target:
             raise ValueError(f"relation {self.kind!r} of {self.subject!r} with itself")
 
@@ -152,13 +159,13 @@ class SolverConfig:
     """Replaces ``alpha`` for motifs without an initial position: a weak pull to the region centroid."""
     relation_weight: float = 2.0
     """Score of one fully satisfied soft relation (times the relation's own weight)."""
-    near_distance: float = 1.5
-    """Footprint gap (m) below which ``near`` holds; ``far`` holds at or above it."""
-    align_tol: float = 0.05
     wall_gap: float = 0.01
     """Gap (m) left between a wall-aligned motif's back and its wall."""
     relax_wall_alignment: bool = True
     """When a wall-aligned motif fits along no wall, place it freely and say so (key ``<id>#wall``)."""
+    yaw_weight: float = 0.0
+    """Score for keeping an item's ``initial_yaw`` (breaks ties between orientations that score the same,
+    e.g. a fork beside its plate turned either way; 0: no preference)."""
     seed: int = 0
     """Only breaks exact score ties (deterministic for a given seed)."""
 

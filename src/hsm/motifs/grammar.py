@@ -17,7 +17,9 @@ import math
 import re
 
 from .. import categories as cats
+from .. import relations as rels
 from ..errors import InputError
+from ..relations import Rel
 from .hierarchy import HierarchyNode
 
 NUMBERS = {"a": 1, "an": 1, "one": 1, "single": 1, "two": 2, "pair of": 2, "a pair of": 2, "three": 3, "four": 4,
@@ -89,38 +91,26 @@ def _strip_wall(t: str) -> str:
 
 # --- phrases -----------------------------------------------------------------------------
 
-_ATTACH = [
-    (r"(?:circularly )?(?:around|surrounding) (?:it|them)", "around"),
-    (r"on (?:each|either|both) sides?(?: of (?:it|them))?", "each_side"),
-    (r"in front(?: of (?:it|them))?", "front"),
-    (r"behind(?: (?:it|them))?|at the back", "behind"),
-    (r"on top(?: of (?:it|them))?", "top"),
-    (r"(?:to|on) the left(?: of (?:it|them))?|on its left", "left"),
-    (r"(?:to|on) the right(?: of (?:it|them))?|on its right", "right"),
-    (r"next to (?:it|them)|beside (?:it|them)|nearby|alongside", "next"),
-]
-_ATTACH_OF = [
-    (r"on (?:each|either|both) sides? of", "each_side"),
-    (r"(?:circularly )?(?:around|surrounding)", "around"),
-    (r"in front of", "front"),
-    (r"behind", "behind"),
-    (r"on top of", "top"),
-    (r"(?:to|on) the left of|left of", "left"),
-    (r"(?:to|on) the right of|right of", "right"),
-    (r"next to|beside", "next"),
-]
-_BINARY = [
-    (r" on each side of | on either side of | on both sides of ", "each_side_of"),
-    (r" circularly surrounding | surrounding | around ", "around"),
-    (r" on top of ", "top"),
-    (r" (?:to the )?left of ", "left"),
-    (r" (?:to the )?right of ", "right"),
-    (r" in front of ", "front"),
-    (r" behind ", "behind"),
-    (r" next to | beside ", "next"),
-    (r" facing ", "facing"),
-    (r" on ", "top"),
-]
+def _alts(phrases) -> str:
+    """One regex alternation of literal phrases, longest first."""
+    return "|".join(re.escape(p) for p in sorted(set(phrases), key=lambda x: (-len(x), x)))
+
+
+_TAKES_OBJECT = (Rel.ON_EACH_SIDE, Rel.SURROUND, Rel.IN_FRONT_OF, Rel.BEHIND, Rel.ON_TOP, Rel.LEFT_OF, Rel.RIGHT_OF,
+                 Rel.NEXT_TO)
+"""Relations an attachment ("... with a lamp on the left") can name, in the order they are tried."""
+def _attach_pattern(r: Rel) -> str:
+    """The phrases of ``r`` whose reference is implied: bare ones, and the others followed by it/them."""
+    named = tuple(f"{p} {w}" for p in rels.phrases(r) if p != "on" for w in ("it", "them"))
+    return f"(?:{_alts(rels.phrases(r, bare=True) + named)})"
+
+
+_ATTACH = [(_attach_pattern(r), r) for r in _TAKES_OBJECT] + [(_attach_pattern(Rel.NEAR), Rel.NEXT_TO)]
+_ATTACH_OF = [(_alts(p for p in rels.phrases(r) if p != "on"), r) for r in _TAKES_OBJECT]
+_BINARY = [(f" (?:{_alts(p for p in rels.phrases(r) if p != 'on')}) ", r)
+           for r in (Rel.ON_EACH_SIDE, Rel.SURROUND, Rel.ON_TOP, Rel.LEFT_OF, Rel.RIGHT_OF, Rel.IN_FRONT_OF,
+                     Rel.BEHIND, Rel.NEXT_TO, Rel.FACE_TO)] + [(" on ", Rel.ON_TOP)]
+"""``X <phrase> Y`` patterns in the order they are tried ("on" last: "on top of", "on the left of" first)."""
 
 
 def _phrase(t: str, wall: bool) -> HierarchyNode:
@@ -141,7 +131,7 @@ def _phrase(t: str, wall: bool) -> HierarchyNode:
         if parts:
             node = _phrase(head, wall)
             for rel, what in parts:  # "with a lamp on the left and a chair in front": nest in order
-                sides = re.split(r" and ", what) if rel == "each_side" else [what]
+                sides = re.split(r" and ", what) if rel == Rel.ON_EACH_SIDE else [what]
                 other = _phrase(what, wall) if len(sides) == 1 else [_objects(x) for x in sides]
                 node = _relate(rel, node, other, t)
             return node
@@ -183,24 +173,23 @@ def _replace_object(node: HierarchyNode, label: str, make) -> bool:
     return False
 
 
-def _binary(rel: str, left: str, right: str, t: str, wall: bool) -> HierarchyNode:
-    if rel == "each_side_of":
+def _binary(rel: Rel, left: str, right: str, t: str, wall: bool) -> HierarchyNode:
+    if rel == Rel.ON_EACH_SIDE:
         parts = re.split(r" and ", left)
         center = _phrase(right, wall)
         sides = [_objects(p) for p in parts]
-        return _relate("each_side", center, sides[0] if len(sides) == 1 else sides, t)
+        return _relate(Rel.ON_EACH_SIDE, center, sides[0] if len(sides) == 1 else sides, t)
     a, b = _phrase(left, wall), _phrase(right, wall)
-    return _relate({"top": "top", "left": "left", "right": "right", "front": "front", "behind": "behind",
-                    "next": "next", "facing": "facing", "around": "around"}[rel], b, a, t)
+    return _relate(rel, b, a, t)
 
 
-def _relate(rel: str, ref: HierarchyNode, other, t: str) -> HierarchyNode:
+def _relate(rel: Rel, ref: HierarchyNode, other, t: str) -> HierarchyNode:
     """Motif for ``other`` placed by relation ``rel`` relative to ``ref`` (the primary)."""
     if isinstance(other, list):
         if len(other) > 2:
             raise InputError(f"on_each_side takes at most two side objects, got {len(other)} in {t!r}")
         return HierarchyNode(type="on_each_side", description=t, elements=[ref, *other])
-    if rel == "around":
+    if rel == Rel.SURROUND:
         cat = _category(ref)
         rect = cat is not None and (cat.name in ("dining_table", "rug", "bed", "coffee_table", "desk", "counter",
                                                  "pool_table", "ping_pong_table", "kitchen_island"))
@@ -213,24 +202,24 @@ def _relate(rel: str, ref: HierarchyNode, other, t: str) -> HierarchyNode:
             other = other.model_copy(update={"amount": 4})
         return HierarchyNode(type="rectangular_perimeter" if rect else "surround", description=t,
                              elements=[_obj_only(ref), other])
-    if rel == "each_side":
+    if rel == Rel.ON_EACH_SIDE:
         cat = _category(ref)
         if cat is not None and cat.name in ("bed", "bunk_bed") and other.type == "object":
             return HierarchyNode(type="bed_setup", description=t, elements=[ref, other])
         if other.type == "object" and (other.amount or 1) > 2:
             raise InputError(f"'on each side' places one or two objects, got {other.amount} in {t!r}")
         return HierarchyNode(type="on_each_side", description=t, elements=[ref, _one(other)])
-    if rel == "top":
+    if rel == Rel.ON_TOP:
         return HierarchyNode(type="on_top", description=t, elements=[ref, other])
-    if rel == "left":
+    if rel == Rel.LEFT_OF:  # other on ref's left
         return HierarchyNode(type="left_of", description=t, elements=[ref, other])
-    if rel == "right":
+    if rel == Rel.RIGHT_OF:  # other on ref's right: ref on other's left (both face the same way)
         return HierarchyNode(type="left_of", description=t, elements=[other, ref])
-    if rel == "behind":
+    if rel == Rel.BEHIND:
         return HierarchyNode(type="in_front_of", description=t, elements=[other, ref])
-    if rel == "facing":
+    if rel == Rel.FACE_TO:
         return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
-    if rel == "front":
+    if rel == Rel.IN_FRONT_OF:
         rc, oc = _category(_first_object(ref)), _category(other)
         if rc is not None and oc is not None and rc.name in _TABLES and oc.name in _SEATING:
             return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])

@@ -19,7 +19,7 @@ from ..motifs.arrangement import Arrangement
 from ..motifs.build import Builder, ObjectSpec
 from ..motifs.calls import MotifCallError, parse_call
 from ..planner.motif_calls import compose_call
-from ..planner.schema import MOTIF_TYPES, MotifCallRequest, MotifObject, ObjectRequirement
+from ..planner.schema import MOTIF_TYPES, MotifCallRequest, MotifObject, MotifRelation, ObjectRequirement, Relation
 from .state import LeafInfo
 
 
@@ -52,27 +52,38 @@ def label_members(members: list[Member]) -> None:
         m.label = base if k == 0 else f"{base}_{chr(ord('a') + k)}"
 
 
+def _member_relations(members: list[Member], relations: list[Relation]) -> list[MotifRelation]:
+    """The plan's relations between two members of the group, by member label."""
+    label: dict[int, str] = {}
+    for m in members:
+        label.setdefault(m.req.id, m.label)
+    return [MotifRelation(subject=label[r.subject], relation=r.relation, target=label[r.target])
+            for r in relations if r.target is not None and r.subject in label and r.target in label
+            and r.subject != r.target]
+
+
 def _request(motif_type: str, members: list[Member], wall: bool, description: str,
-             spacing: float | None) -> MotifCallRequest:
+             spacing: float | None, relations: list[Relation] | None = None) -> MotifCallRequest:
     return MotifCallRequest(
         motif_type=motif_type if motif_type in MOTIF_TYPES else "single",
         description=description or ", ".join(f"{m.amount} {m.req.name}" for m in members),
         objects=[MotifObject(name=m.label, amount=m.amount, dimensions=tuple(m.req.dimensions)) for m in members],
-        wall=wall, spacing=spacing)
+        wall=wall, spacing=spacing, relations=_member_relations(members, relations or []))
 
 
 def build_group(st, motif_type: str, members: list[Member], wall: bool = False, description: str = "",
-                spacing: float | None = None) -> list[BuiltMotif]:
+                spacing: float | None = None, relations: list[Relation] | None = None) -> list[BuiltMotif]:
     """Build a group as one motif, or, when that fails, each member on its own (said in the report).
 
-    The planner writes the motif call (``motif_call`` step); the call is parsed and validated against
+    The planner writes the motif call (``motif_call`` step), told the plan's ``relations`` between
+    the members ("the nightstand to the left of the bed"); the call is parsed and validated against
     the motif's typed signature before anything is built.
     """
     label_members(members)
-    req = _request(motif_type, members, wall, description, spacing)
+    req = _request(motif_type, members, wall, description, spacing, relations)
     try:
         answer = st.planner.motif_call(req)
-        call = answer.call or compose_call(req.motif_type, req.objects, wall, spacing)
+        call = answer.call or compose_call(req.motif_type, req.objects, wall, spacing, req.relations)
         return [_build(call, members, st.assets, st.seed, description)]
     except (MotifCallError, ValueError, HSMError) as e:
         why = str(e).splitlines()[0]

@@ -18,9 +18,10 @@ from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
-from ..layout.types import Relation as LayoutRelation, SolverConfig
+from ..layout.types import SOLVER_RELATIONS, Relation as LayoutRelation, SolverConfig
 from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
                               ObjectRequirement, PlacementRequest, RequirementPlan)
+from ..relations import Rel
 from ..scene import SupportRef
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
@@ -30,9 +31,6 @@ log = logging.getLogger("hsm.pipeline.floor")
 
 RUG_HEIGHT = 0.004
 """Thickness (m) of rugs and mats; furniture on a rug stands on its top, this little above the floor."""
-_TO_LAYOUT = {"in_front_of": "in_front_of", "behind": "behind", "face_to": "face_to", "next_to": "near",
-              "side_of": "side_of", "left_of": "left_of", "right_of": "right_of", "surround": "around",
-              "middle_of": "near"}
 
 
 def _single_groups(reqs: list[ObjectRequirement]) -> MotifGrouping:
@@ -64,8 +62,8 @@ def group_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     return grouping
 
 
-def build_floor_motifs(st: SceneState, reqs_list: list[ObjectRequirement], grouping: MotifGrouping
-                       ) -> list[BuiltMotif]:
+def build_floor_motifs(st: SceneState, reqs_list: list[ObjectRequirement], grouping: MotifGrouping,
+                       relations: list | None = None) -> list[BuiltMotif]:
     reqs = {o.id: o for o in reqs_list}
     built: list[BuiltMotif] = []
     for g in grouping.arrangements:
@@ -78,7 +76,7 @@ def build_floor_motifs(st: SceneState, reqs_list: list[ObjectRequirement], group
             for p in parts:
                 built.extend(build_group(st, "single", p, description=p[0].req.description))
             continue
-        bm = build_group(st, g.motif_type, members, description=g.description)
+        bm = build_group(st, g.motif_type, members, description=g.description, relations=relations)
         log.info("floor motif %s: %s", g.id, ", ".join(b.call for b in bm))
         built.extend(bm)
     return built
@@ -87,9 +85,9 @@ def build_floor_motifs(st: SceneState, reqs_list: list[ObjectRequirement], group
 def _against_wall(plan: RequirementPlan, bm: BuiltMotif) -> bool:
     ids = {m.req.id for m in bm.members}
     rels = [r for r in plan.relations if r.subject in ids]
-    if any(r.relation in ("middle_of_room",) for r in rels):
+    if any(r.relation == Rel.MIDDLE_OF_ROOM for r in rels):
         return False
-    if any(r.relation in ("against_wall", "corner_of_room", "next_to_window") for r in rels):
+    if any(r.relation in (Rel.AGAINST_WALL, Rel.CORNER_OF_ROOM, Rel.NEXT_TO_WINDOW) for r in rels):
         return True
     if bm.arrangement.motif in ("surround", "rectangular_perimeter"):
         return False
@@ -104,11 +102,13 @@ def _flat(bm: BuiltMotif) -> bool:
 
 
 def _relations(plan: RequirementPlan, motif_of_req: dict[int, list[str]]) -> list[LayoutRelation]:
+    """The plan's relations between objects of different motifs, as the solver's soft relations (the same
+    definitions, :func:`hsm.relations.score`, on the motifs' footprints)."""
     out = []
     seen = set()
     for r in plan.relations:
-        kind = _TO_LAYOUT.get(r.relation)
-        if kind is None or r.target is None:
+        kind = Rel(r.relation)
+        if kind not in SOLVER_RELATIONS or r.target is None or r.extra_target is not None:
             continue
         for s in motif_of_req.get(r.subject, []):
             for t in motif_of_req.get(r.target, [])[:1]:
@@ -127,7 +127,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     reqs = [r.model_copy(update={"dimensions": (r.dimensions[0], min(r.dimensions[1], RUG_HEIGHT), r.dimensions[2])})
             if cats.is_floor_covering(r.name) else r for r in reqs]
     grouping = group_floor(st, plan, reqs, options)
-    built = build_floor_motifs(st, reqs, grouping)
+    built = build_floor_motifs(st, reqs, grouping, plan.relations)
     if not built:
         return []
     ids = [f"floor_{len(st.motifs)}_{k}" for k in range(len(built))]

@@ -21,6 +21,7 @@ from ..scene import Scene
 from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
 from .options import GenerateOptions, ProgressFn
+from .relation_report import check_relations
 from .small import place_small
 from .state import SceneState
 from .walls import place_ceiling, place_walls
@@ -114,6 +115,10 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
                                    reason="the small-object level is disabled", requirement_id=r.id)
     for msg in assets.log if hasattr(assets, "log") else []:
         log.info("assets: %s", msg)
+    st.report.relations = check_relations(plan, st.objects, st.room, st.motifs)
+    for c in st.report.relations:
+        log.info("relation %s %s %s: %d/%d hold%s%s", c.subject, c.relation, c.target or "room", c.satisfied,
+                 len(c.objects), " (across motifs)" if c.across_motifs else "", f" ({c.note})" if c.note else "")
     for u in st.report.unplaced:
         log.warning("not placed: %s x%d [%s] %s", u.name, u.requested - u.placed, u.stage, u.reason)
     for w in st.report.warnings:

@@ -20,11 +20,12 @@ from .. import categories as cats
 from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
-from ..layout.types import LayoutProblem, SolverConfig
+from ..layout.types import SOLVER_RELATIONS, LayoutProblem, SolverConfig
 from ..planner.motif_calls import is_seat
 from ..planner.schema import (FurnitureInfo, ObjectRequirement, RequirementPlan, SmallDistributionRequest,
                               SmallHostsRequest, SurfaceInfo)
 from ..regions.extract import extract_support_regions
+from ..relations import Rel
 from ..scene import SceneObject, SupportRef, SupportRegion
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
@@ -205,11 +206,12 @@ def _extent(region) -> tuple[float, float]:
     return max(xs) - min(xs), max(zs) - min(zs)
 
 
-def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement, int]], seats: int = 0
-                    ) -> list[tuple[BuiltMotif, ObjectRequirement, int]]:
+def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement, int]], seats: int = 0,
+                    related: frozenset[int] = frozenset()) -> list[tuple[BuiltMotif, ObjectRequirement, int]]:
     """Motifs for the objects of one surface: a row of upright books on a shelf, stacks of stackables on
     a top (except place settings at a table with seats), single pieces otherwise; each must fit under the
-    surface's clearance."""
+    surface's clearance. Requirements in ``related`` (a stated relation to another object of the surface:
+    "a fork to the left of each plate") stay single pieces, so each copy can keep its relation."""
     out = []
     width = _extent(region)[0]
     grouped = st.options.get("use_motifs", True)
@@ -226,8 +228,8 @@ def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement,
             chunks = _chunks(n, min(per_row, 30))
             kinds = ["row"] * len(chunks)
             spacing = BOOK_GAP
-        elif not grouped:
-            chunks, kinds = [1] * n, ["single"] * n  # --no-motifs: every object on its own
+        elif not grouped or r.id in related:
+            chunks, kinds = [1] * n, ["single"] * n  # --no-motifs, or a relation per copy: each on its own
         elif n > 1 and stackable and not (region.is_top and r.name in SETTING_ITEMS and seats):
             chunks = _chunks(n, 4)
             kinds = ["stack"] * len(chunks)
@@ -252,7 +254,11 @@ def _chunks(n: int, size: int) -> list[int]:
 def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, region,
                       items: list[tuple[ObjectRequirement, int]],
                       required_ids: set[int]) -> None:
-    motifs = _surface_motifs(st, region, items, seats=len(_seats_at(st, host)))
+    ids = {r.id for r, _ in items}
+    related = frozenset(i for rel in plan.relations if rel.target in ids and rel.subject in ids
+                        and rel.subject != rel.target and Rel(rel.relation) in SOLVER_RELATIONS
+                        for i in (rel.subject, rel.target))
+    motifs = _surface_motifs(st, region, items, seats=len(_seats_at(st, host)), related=related)
     poly = Polygon(region.polygon, [list(h) for h in getattr(region, "holes", [])]).buffer(-EDGE_MARGIN)
     if poly.is_empty or poly.area <= 0:
         poly = Polygon(region.polygon)
@@ -266,19 +272,30 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
     placed_ids: set[int] = set()
     if fits:
         settings = _place_settings(st, host, region)
+        user = _user_yaw(st, host) if region.is_top else None
         items_l = []
         for k, (bm, r, _) in enumerate(fits):
-            init, yaw = (settings.pop(0) if r.name in SETTING_ITEMS and settings else (None, None))
+            init, yaw = (settings.pop(0) if r.name in SETTING_ITEMS and settings else (None, user))
             items_l.append(LayoutItem(id=f"s{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2],
                                       initial=init, initial_yaw=yaw))
+        reqs_l = [r for _, r, _ in fits]
+        rels = _small_relations(plan, reqs_l, items_l)
+        items_l = _follow_references(items_l, rels)
         orient = (0.0, 90.0, 180.0, -90.0) if region.is_top else (0.0,)
-        try:
-            problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orient,
-                                    relations=_small_relations(plan, [r for _, r, _ in fits], items_l))
-            res = solve_layout(problem, SolverConfig(seed=st.seed, time_limit_s=2.0))
-            placements, unplaced = res.placements, res.unplaced
-        except ValueError as e:
-            placements, unplaced = {}, {it.id: str(e) for it in items_l}
+        # objects face the surface's user (a desk's front, the seat at it): "the mouse to the right of the
+        # keyboard" is then on the user's right; other turns only when something does not fit that way
+        tries = [(user,), orient] if user is not None else [orient]
+        placements, unplaced = {}, {}
+        for orientations in tries:
+            try:
+                problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orientations,
+                                        relations=rels)
+                res = solve_layout(problem, SolverConfig(seed=st.seed, time_limit_s=2.0, yaw_weight=0.05))
+                placements, unplaced = res.placements, res.unplaced
+            except ValueError as e:
+                placements, unplaced = {}, {it.id: str(e) for it in items_l}
+            if len(placements) == len(items_l):
+                break
         rid = f"{host.id}/{region.id}"
         host_m = host.transform.matrix()
         for it, (bm, r, n) in zip(items_l, fits):
@@ -305,14 +322,48 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
 
 
 SETTING_ITEMS = ("plate", "glass")
-_SMALL_RELATIONS = {"in_front_of": "in_front_of", "behind": "behind", "left_of": "left_of", "right_of": "right_of",
-                    "next_to": "near", "side_of": "side_of", "face_to": "face_to"}
+
+
+def _user_yaw(st: SceneState, host: SceneObject) -> float | None:
+    """Yaw (host frame) that faces the one user of a host's top: towards the single seat of its motif (a desk's
+    chair), else the host's front (a dresser, a counter); ``None`` for a table with several seats (each place
+    setting faces its own seat)."""
+    from ..conventions import yaw_from_front
+
+    seats = _seats_at(st, host)
+    if len(seats) > 1:
+        return None
+    if seats:
+        import numpy as np
+
+        p = np.linalg.inv(host.transform.matrix()) @ np.array([*seats[0].transform.position, 1.0])
+        if abs(p[0]) + abs(p[2]) > 1e-6:
+            y = yaw_from_front(float(p[0]), float(p[2]))
+            return float(round(y / 90.0) * 90.0) % 360.0 if abs(y - round(y / 90.0) * 90.0) < 20.0 else y
+    return 0.0
+
+
+def _follow_references(items: list[LayoutItem], rels: list) -> list[LayoutItem]:
+    """An object placed beside a place setting ("a fork to the left of the plate") takes its reference's
+    orientation and starts next to it."""
+    by_id = {it.id: it for it in items}
+    out = []
+    for it in items:
+        ref = next((by_id[r.target] for r in rels if r.subject == it.id and r.weight >= 1.0
+                    and by_id[r.target].initial is not None and by_id[r.target].initial_yaw is not None), None)
+        if ref is not None and it.initial is None:
+            it = LayoutItem(id=it.id, width=it.width, depth=it.depth, initial=ref.initial,
+                            initial_yaw=ref.initial_yaw, required=it.required)
+        out.append(it)
+    return out
 
 
 def _small_relations(plan: RequirementPlan, reqs: list[ObjectRequirement], items: list[LayoutItem]) -> list:
     """The text's relations between small objects of one surface ("a keyboard in front of the monitors",
-    "a mouse to the right of the keyboard") as soft relations for the surface solver; copies of one object
-    ("two monitors side by side") are kept near each other."""
+    "a mouse to the right of the keyboard") as soft relations for the surface solver (the evaluator's
+    definitions, :mod:`hsm.relations`); the k-th copy of the subject relates to the k-th copy of the
+    reference when they are as many (a fork beside each plate), else to the first. Copies of one object
+    ("two monitors side by side") are kept next to each other."""
     from ..layout.types import Relation as LayoutRelation
 
     by_req: dict[int, list[str]] = {}
@@ -320,19 +371,24 @@ def _small_relations(plan: RequirementPlan, reqs: list[ObjectRequirement], items
         by_req.setdefault(r.id, []).append(it.id)
     out, seen = [], set()
     for rel in plan.relations:
-        kind = _SMALL_RELATIONS.get(rel.relation)
-        if kind is None or rel.target not in by_req or rel.subject not in by_req or rel.target == rel.subject:
+        kind = Rel(rel.relation)
+        if kind not in SOLVER_RELATIONS or rel.target not in by_req or rel.subject not in by_req \
+                or rel.target == rel.subject or rel.extra_target is not None:
             continue
-        for sid in by_req[rel.subject]:
-            key = (sid, kind, by_req[rel.target][0])
+        subs, tars = by_req[rel.subject], by_req[rel.target]
+        for k, sid in enumerate(subs):
+            key = (sid, kind, tars[k] if len(tars) == len(subs) else tars[0])
             if key not in seen:
                 seen.add(key)
                 out.append(LayoutRelation(*key))
+    paired = {i for rel in out for i in (rel.subject, rel.target)}
     for ids in by_req.values():
+        if any(i in paired for i in ids):
+            continue  # copies each tied to their own reference (place settings) stay apart
         for a, b in zip(ids, ids[1:]):
-            if (b, "near", a) not in seen:
-                seen.add((b, "near", a))
-                out.append(LayoutRelation(b, "near", a, weight=0.5))
+            if (b, Rel.NEXT_TO, a) not in seen:
+                seen.add((b, Rel.NEXT_TO, a))
+                out.append(LayoutRelation(b, Rel.NEXT_TO, a, weight=0.5))
     return out
 
 

@@ -19,6 +19,7 @@ from ..layout.dfs import solve_layout
 from ..layout.problems import ceiling_problem, wall_problem
 from ..layout.types import SolverConfig
 from ..planner.schema import ObjectRequirement, RequirementPlan
+from ..relations import Rel
 from ..scene import SupportRef
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
@@ -43,8 +44,14 @@ def _wall_motif(st: SceneState, r: ObjectRequirement, options: GenerateOptions) 
 def _faced_by(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tuple[int, float, float] | None:
     """(wall, u, 0) where the front ray of the floor object that faces this wall object ("a sofa facing the
     TV") meets a wall."""
+    found = _facing_object(st, plan, r)
+    return None if found is None else (found[0], found[1], 0.0)
+
+
+def _facing_object(st: SceneState, plan: RequirementPlan, r: ObjectRequirement):
+    """(wall, u, floor object) for a face_to relation between this wall object and a floor object."""
     for rel in plan.relations:
-        if rel.relation != "face_to":
+        if rel.relation != Rel.FACE_TO:
             continue
         other = rel.subject if rel.target == r.id else rel.target if rel.subject == r.id else None
         for obj in st.objects:
@@ -52,8 +59,14 @@ def _faced_by(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tu
                 continue
             hit = _ray_to_wall(st, obj)
             if hit is not None:
-                return hit[0], hit[1], 0.0
+                return hit[0], hit[1], obj
     return None
+
+
+FACING_OVERLAP = 0.1
+"""A wall object facing a floor object ("a TV facing the sofa") hangs with its bottom this far (m) below the
+floor object's top: their heights overlap, so each one's front rays reach the other (SceneEval's face_to casts
+them horizontally) -- a seated viewer's TV height."""
 
 
 def _ray_to_wall(st: SceneState, obj) -> tuple[int, float] | None:
@@ -81,7 +94,7 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
     if faced is not None:
         return faced
     for rel in plan.relations:
-        if rel.subject != r.id or rel.relation not in ("above", "next_to", "on_top") or rel.target is None:
+        if rel.subject != r.id or rel.relation not in (Rel.ABOVE, Rel.NEXT_TO, Rel.ON_TOP) or rel.target is None:
             continue
         for obj in st.objects:
             if obj.requirement_id != rel.target or obj.level != "floor":
@@ -94,7 +107,7 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
                 if 0 <= u <= w.length and (best is None or n < best[0]):
                     best = (n, w.index, u)
             if best is not None:
-                return best[1], best[2], obj.top() if rel.relation == "above" else 0.0
+                return best[1], best[2], obj.top() if rel.relation == Rel.ABOVE else 0.0
     return None
 
 
@@ -109,9 +122,12 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     order = sorted(range(len(walls)), key=lambda i: (-walls[i].length, i))
     for r in reqs:
         target = _above_target(st, plan, r)
+        facing = _facing_object(st, plan, r)
         for bm in _wall_motif(st, r, options):
             w_, h_, d_ = bm.arrangement.dims
             v_c = CENTER_HEIGHT.get(r.name, 1.55)
+            if facing is not None:
+                v_c = min(v_c, max(facing[2].top() - FACING_OVERLAP + h_ / 2, h_ / 2 + 0.05))
             tries = order
             init_u = None
             if target is not None:
@@ -166,8 +182,8 @@ def _hang_over(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> l
     """Floor positions a ceiling object should hang over ("pendant lights above the island"), spread along
     the target's long side when there are several."""
     for rel in plan.relations:
-        if rel.subject != r.id or rel.target is None or rel.relation not in ("above", "hang_from_ceiling",
-                                                                             "on_top", "next_to"):
+        if rel.subject != r.id or rel.target is None or rel.relation not in (Rel.ABOVE, Rel.HANG_FROM_CEILING,
+                                                                             Rel.ON_TOP, Rel.NEXT_TO):
             continue
         for obj in st.objects:
             if obj.requirement_id == rel.target and obj.level == "floor":

@@ -10,7 +10,8 @@ typed signature, exactly as it checks a model's answer.
 from __future__ import annotations
 
 from .. import categories as cats
-from .schema import MotifObject
+from ..relations import Rel, Side, info, opposite
+from .schema import MotifObject, MotifRelation
 
 SEAT_ROOTS = ("chair", "stool", "sofa", "bench")
 
@@ -36,13 +37,31 @@ def _unit(o: MotifObject) -> str:
     return f'"{o.name}"' if o.amount == 1 else f'row(obj="{o.name}", count={o.amount}, spacing=0.05)'
 
 
+def side_between(relations: list[MotifRelation], subject: str, reference: str) -> Side | None:
+    """The side of ``reference`` that ``subject`` is on by the stated left/right relations, if any.
+
+    "The nightstand to the left of the bed" puts it on the bed's left; "the bed to the right of the
+    nightstand" too, for objects facing the same way (one motif).
+    """
+    for r in relations:
+        side = info(r.relation).side
+        if side is not None and r.relation in (Rel.LEFT_OF, Rel.RIGHT_OF):
+            if (r.subject, r.target) == (subject, reference):
+                return side
+            if (r.subject, r.target) == (reference, subject):
+                return opposite(side)
+    return None
+
+
 def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False,
-                 spacing: float | None = None) -> str:
+                 spacing: float | None = None, relations: list[MotifRelation] | None = None) -> str:
     """Motif-library call text for a group; ``spacing`` (m) overrides the gap of a one-type row.
 
     The object names are the labels the call uses; the anchor of a multi-type group is its largest
-    single piece (a table, a bed, a desk), and further types are added ``next_to`` it.
+    single piece (a table, a bed, a desk), and further types are added ``next_to`` it, on the side the
+    group's ``relations`` state (left and right as seen facing the anchor's front).
     """
+    rels = list(relations or [])
     if not objects:
         raise ValueError("a motif group needs at least one object")
     if len(objects) == 1:
@@ -70,7 +89,9 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
     if motif_type in ("surround", "rectangular_perimeter") and anchor.amount == 1:
         call = f'{motif_type}(center={a}, item="{first.name}", count={first.amount}, clearance=0.05)'
     elif motif_type == "bed_setup" and anchor.amount == 1 and first.amount <= 2:
-        call = f'bed_setup(bed={a}, side="{first.name}", count={first.amount}, gap=0.05)'
+        side = side_between(rels, first.name, anchor.name) if first.amount == 1 else None
+        which = f', which="{side.value}"' if side is not None else ""
+        call = f'bed_setup(bed={a}, side="{first.name}", count={first.amount}{which}, gap=0.05)'
     elif motif_type == "on_each_side" and first.amount == 2:
         call = f'on_each_side(primary={a}, secondary="{first.name}", gap=0.05)'
     elif is_seat(first.name) and not is_seat(anchor.name):
@@ -80,10 +101,16 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
         call = f'face_to_face(primary={a}, secondary={_unit(first)}, gap=1.0)'
     elif motif_type == "in_front_of" or (is_seat(anchor.name) and "table" in first.name):
         call = f'in_front_of(primary={a}, secondary={_unit(first)}, gap=0.4)'
-    elif motif_type == "left_of":
-        call = f'left_of(primary={a}, secondary={_unit(first)}, gap=0.1)'
     else:
-        call = f'next_to(primary={a}, secondary={_unit(first)}, gap=0.1)'
+        call = _beside(a, first, anchor.name, rels, motif_type)
     for o in rest:
-        call = f'next_to(primary={call}, secondary={_unit(o)}, gap=0.1)'
+        call = _beside(call, o, anchor.name, rels, "next_to")
     return call
+
+
+def _beside(primary: str, o: MotifObject, anchor: str, rels: list[MotifRelation], motif_type: str) -> str:
+    """``o`` beside ``primary`` on the side the relations give (a ``left_of`` group: the left), else the right."""
+    side = side_between(rels, o.name, anchor) or (Side.LEFT if motif_type == "left_of" else None)
+    if side is None:
+        return f'next_to(primary={primary}, secondary={_unit(o)}, gap=0.1)'
+    return f'next_to(primary={primary}, secondary={_unit(o)}, side="{side.value}", gap=0.1)'

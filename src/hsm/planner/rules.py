@@ -15,6 +15,7 @@ import re
 import numpy as np
 
 from .. import categories as cats
+from ..relations import Rel
 from ..room import Room
 from . import lexicon as lx
 from .base import PlannerStepError
@@ -30,10 +31,15 @@ from .schema import (
 )
 
 WALL_MOTIFS = {"row": "wall_horizontal_row", "grid": "wall_grid", "wall_vertical_column": "wall_vertical_column"}
-_PAIR_MOTIF = {"surround": "surround", "side_of": "on_each_side", "face_to": "face_to_face",
-               "in_front_of": "in_front_of", "behind": "in_front_of", "next_to": "next_to", "left_of": "left_of",
-               "right_of": "left_of", "on_top": "on_top", "middle_of": "next_to", "under": "on_top"}
-_GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {"under"}
+_PAIR_MOTIF: dict[Rel, str] = {
+    Rel.SURROUND: "surround", Rel.SIDE_OF: "on_each_side", Rel.ON_EACH_SIDE: "on_each_side",
+    Rel.FACE_TO: "face_to_face", Rel.IN_FRONT_OF: "in_front_of", Rel.BEHIND: "in_front_of", Rel.NEXT_TO: "next_to",
+    # the side goes into the call (next_to(side=...), bed_setup(which=...)) from the group's relations
+    Rel.LEFT_OF: "next_to", Rel.RIGHT_OF: "next_to", Rel.ON_TOP: "on_top", Rel.MIDDLE_OF: "next_to",
+    Rel.BETWEEN: "next_to", Rel.UNDER: "on_top",
+}
+"""The motif program that realises a relation between two objects grouped into one motif."""
+_GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {Rel.UNDER}
 
 
 _IMPLICIT_GROUPS: tuple[tuple[frozenset[str], frozenset[str], str], ...] = (
@@ -111,7 +117,7 @@ class RulePlanner:
                 continue
             if any(_is_flat(objs[k].name) for k in (r.subject, r.target)):
                 continue  # rugs are always a motif of their own
-            if r.relation == "face_to" and not _seat_at_table(objs[r.subject], objs[r.target]):
+            if r.relation == Rel.FACE_TO and not _seat_at_table(objs[r.subject], objs[r.target]):
                 continue  # a sofa facing the TV across the room: a layout relation, not one motif
             a, b = find(r.subject), find(r.target)
             if a != b:
@@ -206,7 +212,7 @@ class RulePlanner:
         from .motif_calls import compose_call
 
         return MotifCall(motif_type=t, arguments=args,
-                         call=compose_call(t, list(o), wall=req.wall, spacing=req.spacing))
+                         call=compose_call(t, list(o), wall=req.wall, spacing=req.spacing, relations=req.relations))
 
     def validate_motif(self, req: MotifValidationRequest) -> MotifValidation:
         return MotifValidation(valid=True, checked=False,
@@ -306,10 +312,11 @@ def _is_flat(name: str) -> bool:
     return cats.is_floor_covering(name)
 
 
-def _pair_motif(relation: str, target: ObjectRequirement, subject: ObjectRequirement) -> str:
-    if relation == "side_of" and target.name in ("bed", "bunk_bed", "crib"):
+def _pair_motif(relation: Rel, target: ObjectRequirement, subject: ObjectRequirement) -> str:
+    if relation in (Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.LEFT_OF, Rel.RIGHT_OF) and target.name in ("bed", "bunk_bed",
+                                                                                                 "crib"):
         return "bed_setup"
-    if relation in ("surround", "side_of") and target.name in lx.TABLES:
+    if relation in (Rel.SURROUND, Rel.SIDE_OF) and target.name in lx.TABLES:
         round_ = any(a in ("round", "circular", "oval") for a in target.attributes)
         return "surround" if round_ else "rectangular_perimeter"
     return _PAIR_MOTIF.get(relation, "next_to")

@@ -16,20 +16,14 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from ..relations import Rel, parse_name, room_relations
+
 ObjectKind = Literal["floor", "wall", "ceiling", "small"]
 
-RELATIONS = (
-    "in_front_of", "behind", "face_to", "next_to", "side_of", "left_of", "right_of", "on_top", "under",
-    "above", "surround", "middle_of", "against_wall", "on_wall", "corner_of_room", "middle_of_room",
-    "next_to_window", "next_to_door", "hang_from_ceiling",
-)
-RelationName = Literal[
-    "in_front_of", "behind", "face_to", "next_to", "side_of", "left_of", "right_of", "on_top", "under",
-    "above", "surround", "middle_of", "against_wall", "on_wall", "corner_of_room", "middle_of_room",
-    "next_to_window", "next_to_door", "hang_from_ceiling",
-]
-ROOM_RELATIONS = frozenset({"against_wall", "on_wall", "corner_of_room", "middle_of_room", "next_to_window",
-                            "next_to_door", "hang_from_ceiling"})
+RELATIONS: tuple[str, ...] = tuple(r.value for r in Rel)
+"""Every relation name a plan may use (:class:`hsm.relations.Rel`)."""
+RelationName = Rel
+ROOM_RELATIONS: frozenset[str] = frozenset(r.value for r in room_relations())
 """Relations whose target is the room itself (``target`` is ``None``)."""
 
 MOTIF_TYPES = (
@@ -91,10 +85,21 @@ class ObjectRequirement(_Model):
 class Relation(_Model):
     subject: int
     relation: RelationName
+    """A name of :class:`hsm.relations.Rel` (aliases such as ``"left"`` or ``"facing"`` are read as it)."""
     target: int | None = None
     """Requirement id of the reference object; ``None`` for relations to the room."""
     extra_target: int | None = None
     """Second reference for ternary relations (``middle_of`` A and B)."""
+
+    @field_validator("relation", mode="before")
+    @classmethod
+    def _alias(cls, v: object) -> object:
+        if isinstance(v, str) and v not in RELATIONS:
+            try:
+                return parse_name(v)
+            except KeyError:
+                return v  # pydantic reports the unknown name
+        return v
 
 
 class RequirementPlan(_Model):
@@ -325,6 +330,14 @@ class MotifHierarchy(_Model):
     reason: str = ""
 
 
+class MotifRelation(_Model):
+    """A stated relation between two objects of one motif group, by their labels."""
+
+    subject: str
+    relation: Rel
+    target: str
+
+
 class MotifCallRequest(_Model):
     motif_type: MotifType
     description: str
@@ -334,6 +347,9 @@ class MotifCallRequest(_Model):
     """The group hangs on a wall (use the wall motifs)."""
     spacing: float | None = Field(None, ge=0, le=5)
     """Preferred gap (m) between the members of a one-type row."""
+    relations: list[MotifRelation] = Field(default_factory=list)
+    """The text's relations between the group's objects ("the nightstand to the left of the bed"); left and
+    right as seen facing the reference's front (:mod:`hsm.relations.sides`)."""
 
 
 ArgValue = str | int | float | bool | list[float] | list[str] | None
