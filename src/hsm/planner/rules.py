@@ -532,16 +532,16 @@ def motif_boxes(plan: RequirementPlan, grouping: MotifGrouping) -> list[MotifBox
     for a in grouping.arrangements:
         ids = [f.id for f in a.furniture if f.id in objs]
         rels = [r for r in plan.relations if r.subject in ids]
-        wall = any(r.relation in ("against_wall", "corner_of_room", "next_to_window") for r in rels) or (
-            not any(r.relation == "middle_of_room" for r in rels)
+        wall = any(r.relation in (Rel.AGAINST_WALL, Rel.CORNER_OF_ROOM, Rel.NEXT_TO_WINDOW) for r in rels) or (
+            not any(r.relation == Rel.MIDDLE_OF_ROOM for r in rels)
             and any((_category(objs[i].name) or object()).__dict__.get("against_wall", False) for i in ids
                     if a.motif_type not in ("surround", "rectangular_perimeter")))
-        facing = next((owner.get(r.target) for r in rels if r.relation == "face_to" and r.target in owner
+        facing = next((owner.get(r.target) for r in rels if r.relation == Rel.FACE_TO and r.target in owner
                        and owner.get(r.target) != a.id), None)
-        front = next((owner.get(r.target) for r in rels if r.relation == "in_front_of" and r.target in owner
+        front = next((owner.get(r.target) for r in rels if r.relation == Rel.IN_FRONT_OF and r.target in owner
                       and owner.get(r.target) != a.id), None)
         flat = all(_is_flat(objs[i].name) for i in ids)
-        under = next((owner.get(r.target) for r in rels if r.relation == "under" and r.target in owner
+        under = next((owner.get(r.target) for r in rels if r.relation == Rel.UNDER and r.target in owner
                       and owner.get(r.target) != a.id), None) if flat else None
         boxes.append(MotifBox(id=a.id, extents=a.total_footprint, objects=[objs[i].name for i in ids],
                               against_wall=wall and not flat and front is None, ignore_collision=flat,

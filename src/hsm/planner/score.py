@@ -5,9 +5,9 @@ Each annotated scene lists ``counts`` ``[op, n, category]``, ``attributes`` ``[o
 ``[op, n, relation, subject(, window|door)]`` with ``op`` in ``eq``/``ge``. A category is matched
 by exact name first, then by shared category (synonym) through :func:`hsm.categories.lookup`, and
 only when neither finds anything by a narrower category whose parent chain reaches it ("swivel
-chair" is an office chair is a chair). Relation names outside the plan vocabulary are mapped to
-the nearest one (``across_from`` -> ``face_to``, ``inside_of`` -> ``on_top``); ``next_to`` is
-symmetric, and the two targets of ``middle_of`` are unordered.
+chair" is an office chair is a chair). Relation names are read by :func:`hsm.relations.parse_name`;
+the ones the rule planner writes as another relation are mapped to it (:data:`NEAREST_IN_PLAN`);
+symmetric relations (``next_to``) match either way, and the two targets of ``middle_of`` are unordered.
 """
 
 from __future__ import annotations
@@ -17,10 +17,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import categories as cats
+from ..relations import Rel, info, parse_name, room_variant
 from .schema import RequirementPlan
 
-RELATION_ALIASES = {"across_from": "face_to", "inside_of": "on_top", "on": "on_top", "facing": "face_to"}
-SYMMETRIC = frozenset({"next_to"})
+NEAREST_IN_PLAN: dict[Rel, Rel] = {Rel.ACROSS_FROM: Rel.FACE_TO, Rel.INSIDE_OF: Rel.ON_TOP}
+"""Annotated relations the rule planner writes as another one ("across from" it plans as face_to)."""
 
 
 def _norm(s: str) -> str:
@@ -80,10 +81,14 @@ def score_scene(plan: RequirementPlan, ann: dict) -> SceneScore:
 
 
 def relation_present(plan: RequirementPlan, rel: list) -> bool:
-    name, subj, targets = rel[2], rel[3], list(rel[4:])
-    name = RELATION_ALIASES.get(name, name)
-    if targets and targets[0] in ("window", "door") and name in ("next_to", "face_to"):
-        name, targets = f"next_to_{targets[0]}", []
+    subj, targets = rel[3], list(rel[4:])
+    try:
+        name = parse_name(rel[2])
+    except KeyError:
+        return False
+    name = NEAREST_IN_PLAN.get(name, name)
+    if targets and targets[0] in ("window", "door") and name in (Rel.NEXT_TO, Rel.FACE_TO):
+        name, targets = room_variant(Rel.NEXT_TO, targets[0]) or name, []
     subs = set(match_objects(plan, subj))
     tsets = [set(match_objects(plan, t)) for t in targets]
     for r in plan.relations:
@@ -95,7 +100,7 @@ def relation_present(plan: RequirementPlan, rel: list) -> bool:
             continue
         got = [x for x in (r.target, r.extra_target) if x is not None]
         pairs = [(r.subject, got)]
-        if name in SYMMETRIC and r.target is not None:
+        if info(name).symmetric and r.target is not None:
             pairs.append((r.target, [r.subject]))
         for s_, g in pairs:
             if s_ not in subs or len(g) < len(tsets):

@@ -46,6 +46,7 @@ from .vocabulary import (
     phrase_entries,
     phrases,
     room_relations,
+    room_variant,
     side_relations,
     vocabulary,
 )
@@ -74,6 +75,7 @@ __all__ = [
     "phrases",
     "room_holds",
     "room_relations",
+    "room_variant",
     "room_score",
     "score",
     "side_axis",

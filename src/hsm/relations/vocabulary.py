@@ -85,6 +85,9 @@ class RelationInfo(BaseModel):
     side: Side | None = None
     inverse: Rel | None = None
     element: Element | None = None
+    base: Rel | None = None
+    """Room relations to one element: the object relation it is (``next_to_window``: ``next_to`` a window)."""
+    symmetric: bool = False
     aliases: tuple[str, ...] = ()
     phrases: tuple[str, ...] = ()
     """Expanded phrases that take the reference after them, lower case; a leading ``~`` marks a reversed one."""
@@ -301,6 +304,15 @@ def parse_name(name: str, room: bool = False) -> Rel:
 def room_relations() -> frozenset[Rel]:
     """Relations whose reference is the room (a wall, the floor, the ceiling, a door or a window)."""
     return frozenset(r for r, i in _load().infos.items() if i.is_room)
+
+
+def room_variant(rel: Rel | str, element: str) -> Rel | None:
+    """The room relation that is ``rel`` to an ``element`` (``next_to`` + ``window`` -> ``next_to_window``)."""
+    r = Rel(rel)
+    for name, inf in _load().infos.items():
+        if inf.base == r and inf.element == element:
+            return name
+    return None
 
 
 def side_relations() -> dict[Rel, Side]:

@@ -12,6 +12,8 @@
 #             someone facing its front; front = its local +Z; top = +Y).
 #   inverse   the relation that holds with subject and reference swapped, when there is one.
 #   element   room relations only: the architectural element (wall, door, window, floor, ceiling).
+#   base      room relations only: the object relation it is to that element (next_to_window: next_to).
+#   symmetric "A rel B" implies "B rel A" (distance relations).
 #   aliases   identifier spellings accepted for the name (annotation files, model answers).
 #   phrases   English phrases that name the relation and take the reference after them, lower case
 #             ("to the left of" the bed). "(a|b)" expands to each choice. A phrase prefixed "~" is
@@ -25,6 +27,7 @@ relations:
   # --- distance --------------------------------------------------------------------------------
   next_to:
     kind: object
+    symmetric: true
     aliases: [beside, adjacent_to, next, by]
     phrases: ["next to", "right next to", "beside", "besides", "right beside", "alongside", "adjacent to",
               "close to", "by", "side by side with", "at the side of", "to the side of"]
@@ -32,17 +35,20 @@ relations:
     summary: "distance between the two boxes up to 0.5 m (SceneEval next_to; verdict below 0.794 m)"
   near:
     kind: object
+    symmetric: true
     aliases: [nearby, close]
     phrases: ["near", "near to", "not far from", "in the vicinity of", "within reach of"]
     bare: ["nearby", "close by"]
     summary: "box distance 0.5-1.5 m (SceneEval near; verdict 0.206-1.794 m)"
   far:
     kind: object
+    symmetric: true
     aliases: [far_from, away_from, distant]
     phrases: ["far from", "far away from", "away from", "distant from", "at a distance from"]
     summary: "box distance at least 4 m (SceneEval far; verdict above 3.706 m)"
   across_from:
     kind: object
+    symmetric: true
     aliases: [opposite, across, opposite_of, opposite_to]
     phrases: ["across from", "across the room from", "opposite", "opposite to", "opposite of",
               "on the opposite side of", "on the other side of"]
@@ -202,6 +208,7 @@ relations:
   next_to_window:
     kind: room
     element: window
+    base: next_to
     aliases: [by_window, near_window, next_to_the_window]
     phrases: ["(by|next to|near|beside|under|below|in front of|close to|at) the window",
               "(by|next to|near|beside|under|below|in front of|close to|at) a window", "by the windows"]
@@ -209,6 +216,7 @@ relations:
   next_to_door:
     kind: room
     element: door
+    base: next_to
     aliases: [by_door, near_door, next_to_the_door]
     phrases: ["(by|next to|near|beside|close to|at) the door", "(by|next to|near|beside|close to|at) the entrance",
               "(by|next to|near|beside|close to) the doorway"]
