@@ -134,6 +134,9 @@ class CandidateGenerator:
             rec = Item(it, it.width / 2, it.depth / 2, tuple(yaws), (float(p0[0]), float(p0[1])))
             if it.against_wall:
                 rec.wall_static = self._wall_candidates(rec)
+                if it.corner:
+                    corner = self._in_corners(rec.wall_static, rec)
+                    rec.wall_static = corner if len(corner) else rec.wall_static
                 rec.wall_mode = len(rec.wall_static) > 0
                 rec.relaxed = not rec.wall_mode
             self.items.append(rec)
@@ -231,6 +234,16 @@ class CandidateGenerator:
         c = Cands(a[:, 0] + d[:, 0] * u + n[:, 0] * off, a[:, 1] + d[:, 1] * u + n[:, 1] * off,
                    self._wall_yaw[wi], wi)
         return c.take(np.nonzero(self._static_ok(c, rec))[0])
+
+    def _in_corners(self, c: Cands, rec: Item) -> Cands:
+        """The wall poses whose side is within ``corner_reach`` of an end of their wall."""
+        if not len(c):
+            return c
+        a, d = self._wall_start[c.wall], self._wall_dir[c.wall]
+        u = (c.x - a[:, 0]) * d[:, 0] + (c.z - a[:, 1]) * d[:, 1]
+        length = np.array([self._wall_len[int(w)] for w in c.wall])
+        reach = self.cfg.corner_reach + 1e-9
+        return c.take(np.nonzero((u - rec.hw <= reach) | (length - u - rec.hw <= reach))[0])
 
     def _static_ok(self, c: Cands, rec: Item) -> np.ndarray:
         ok = np.zeros(len(c), dtype=bool)

@@ -35,6 +35,9 @@ class LayoutItem:
     against_wall: bool = False
     wall_id: int | None = None
     """When set (with ``against_wall``), the wall (index into ``LayoutProblem.walls``) it must stand against."""
+    corner: bool = False
+    """With ``against_wall``: stand in a corner of the region (against a wall, by the end of it), when one is
+    free; else anywhere along a wall."""
     ignore_collision: bool = False
     """Rugs and the like: may overlap other motifs (still inside the region and clear of fixed obstacles)."""
     initial: tuple[float, float] | None = None
@@ -159,6 +162,8 @@ class SolverConfig:
     """Replaces ``alpha`` for motifs without an initial position: a weak pull to the region centroid."""
     relation_weight: float = 2.0
     """Score of one fully satisfied soft relation (times the relation's own weight)."""
+    corner_reach: float = 0.4
+    """A ``corner`` item's side stays at most this far (m) from the end of its wall."""
     wall_gap: float = 0.01
     """Gap (m) left between a wall-aligned motif's back and its wall."""
     relax_wall_alignment: bool = True

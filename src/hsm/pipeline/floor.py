@@ -144,7 +144,10 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     items = []
     for mid, bm, box in zip(ids, built, boxes):
         p = initial.get(mid)
+        ids_in = {m.req.id for m in bm.members}
+        corner = any(r.relation == Rel.CORNER_OF_ROOM and r.subject in ids_in for r in plan.relations)
         items.append(LayoutItem(id=mid, width=box.extents[0], depth=box.extents[2], against_wall=box.against_wall,
+                                corner=corner,
                                 wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
                                 ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
                                 initial_yaw=float(p.rotation) if p else None, required=required))

@@ -19,7 +19,7 @@ from ..layout.dfs import solve_layout
 from ..layout.problems import ceiling_problem, wall_problem
 from ..layout.types import SolverConfig
 from ..planner.schema import ObjectRequirement, RequirementPlan
-from ..relations import Rel
+from ..relations import Rel, Side, info, world_side_vector
 from ..scene import SupportRef
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
@@ -111,6 +111,42 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
     return None
 
 
+def _side_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement, width: float
+                 ) -> tuple[int, float, float | None] | None:
+    """(wall, u, centre height or ``None``) for a wall object on one side of a placed object ("a clock to the
+    left of the mirror"): beside the reference's side (:mod:`hsm.relations.sides`) on the reference's wall (a
+    wall object, at its height) or on the wall nearest to it (a floor object)."""
+    for rel in plan.relations:
+        side = info(rel.relation).side
+        if rel.subject != r.id or rel.target is None or side not in (Side.LEFT, Side.RIGHT):
+            continue
+        for obj in st.objects:
+            if obj.requirement_id != rel.target or obj.level not in ("wall", "floor"):
+                continue
+            c = np.array([obj.transform.position[0], obj.transform.position[2]])
+            d = world_side_vector(side, obj.transform.yaw_deg)[[0, 2]]
+            p = c + d * (obj.dimensions[0] / 2 + SIDE_GAP + width / 2)
+            walls = st.room.walls()
+            if obj.level == "wall" and obj.support is not None and obj.support.region_id.startswith("wall_"):
+                w = walls[int(obj.support.region_id.split("_")[1])]
+                return w.index, float((p - w.start) @ w.direction), obj.bottom() + obj.dimensions[1] / 2
+            best = min(walls, key=lambda w: float((c - w.start) @ w.inward))
+            return best.index, float((p - best.start) @ best.direction), None
+    return None
+
+
+SIDE_GAP = 0.1
+"""Gap (m) between a wall object and the object it hangs beside."""
+
+
+def _wall_order(plan: RequirementPlan, reqs: list[ObjectRequirement]) -> list[ObjectRequirement]:
+    """References first: a wall object placed beside another wall object comes after it."""
+    ids = {r.id for r in reqs}
+    after = {rel.subject for rel in plan.relations if rel.target in ids and rel.subject in ids
+             and info(rel.relation).side in (Side.LEFT, Side.RIGHT)}
+    return sorted(reqs, key=lambda r: r.id in after)
+
+
 def _footprints(st: SceneState) -> list[tuple[np.ndarray, float]]:
     return [(o.footprint(), o.top()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
 
@@ -120,7 +156,7 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     room = st.room
     walls = room.walls()
     order = sorted(range(len(walls)), key=lambda i: (-walls[i].length, i))
-    for r in reqs:
+    for r in _wall_order(plan, reqs):
         target = _above_target(st, plan, r)
         facing = _facing_object(st, plan, r)
         for bm in _wall_motif(st, r, options):
@@ -130,7 +166,12 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                 v_c = min(v_c, max(facing[2].top() - FACING_OVERLAP + h_ / 2, h_ / 2 + 0.05))
             tries = order
             init_u = None
-            if target is not None:
+            beside = _side_target(st, plan, r, w_)
+            if beside is not None:
+                wi, init_u, v_side = beside
+                v_c = v_side if v_side is not None else v_c
+                tries = [wi] + [i for i in order if i != wi]
+            elif target is not None:
                 wi, init_u, top = target
                 v_c = max(v_c, top + 0.15 + h_ / 2)
                 tries = [wi] + [i for i in order if i != wi]

@@ -99,6 +99,8 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
         call = f'in_front_of(primary={a}, secondary={_unit(first)}, gap=0.05, face_primary=True)'
     elif motif_type == "face_to_face":
         call = f'face_to_face(primary={a}, secondary={_unit(first)}, gap=1.0)'
+    elif any(r.subject == first.name and r.target == anchor.name and r.relation == Rel.BEHIND for r in rels):
+        call = f'in_front_of(primary={_unit(first)}, secondary={a}, gap=0.3)'
     elif motif_type == "in_front_of" or (is_seat(anchor.name) and "table" in first.name):
         call = f'in_front_of(primary={a}, secondary={_unit(first)}, gap=0.4)'
     else:
@@ -109,7 +111,15 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
 
 
 def _beside(primary: str, o: MotifObject, anchor: str, rels: list[MotifRelation], motif_type: str) -> str:
-    """``o`` beside ``primary`` on the side the relations give (a ``left_of`` group: the left), else the right."""
+    """``o`` added to ``primary``: in front of it when a relation says so ("a bench at the foot of the bed"),
+    one on each side ("a lamp on each side of the sofa"), else beside it on the side the relations give (a
+    ``left_of`` group: the left), else on the right."""
+    said = {r.relation for r in rels if r.subject == o.name and r.target == anchor}
+    if Rel.IN_FRONT_OF in said:
+        face = ", face_primary=True" if is_seat(o.name) else ""
+        return f'in_front_of(primary={primary}, secondary={_unit(o)}, gap=0.3{face})'
+    if said & {Rel.SIDE_OF, Rel.ON_EACH_SIDE} and o.amount == 2:
+        return f'on_each_side(primary={primary}, secondary="{o.name}", gap=0.1)'
     side = side_between(rels, o.name, anchor) or (Side.LEFT if motif_type == "left_of" else None)
     if side is None:
         return f'next_to(primary={primary}, secondary={_unit(o)}, gap=0.1)'
