@@ -5,7 +5,7 @@ judge relations through this package, so "left of the bed" means the same thing 
 the bed's local −X side, as seen by someone facing the bed's front (SceneEval's definition;
 see :mod:`.sides` and ``docs/conventions.md``).
 
-* :mod:`.vocabulary` — :class:`Rel` (canonical names) and the phrases that name them
+* :mod:`.names` — :class:`Rel` (canonical names) and the phrases that name them
   (``knowledge/data/relations.yaml``): :func:`vocabulary`, :func:`find_phrases`,
   :func:`match_at`, :func:`parse_name`, :func:`info`.
 * :mod:`.sides` — :class:`Side` and the direction of each side in an object's frame.
@@ -33,7 +33,7 @@ from .sides import (
     side_vector_xz,
     world_side_vector,
 )
-from .vocabulary import (
+from .names import (
     Phrase,
     PhraseMatch,
     Rel,

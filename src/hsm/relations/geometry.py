@@ -188,7 +188,7 @@ def region_share(subj: Boxes, ref: Boxes, u: tuple, v: tuple, y: tuple | None = 
     if y is not None and not subj.flat and not ref.flat:
         assert subj.cy is not None and subj.hy is not None
         share = share * _interval_share(subj.cy - subj.hy, subj.cy + subj.hy, np.asarray(y[0]), np.asarray(y[1]))
-    return share
+    return np.clip(share, 0.0, 1.0)
 
 
 def side_share(subj: Boxes, ref: Boxes, side: Side | str, margin: float, no_contain: bool = True) -> Array:

@@ -35,7 +35,7 @@ from . import thresholds as T
 from .geometry import Boxes, box_gap, side_share
 from .score import DISTANCE_RANGES, range_scores
 from .sides import Side
-from .vocabulary import Rel, info
+from .names import Rel, info
 
 WALL_THICKNESS = 0.001
 

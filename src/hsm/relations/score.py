@@ -54,7 +54,7 @@ from .geometry import (
     to_local,
 )
 from .sides import Side
-from .vocabulary import Rel, info
+from .names import Rel, info
 
 DISTANCE_RANGES: dict[Rel, tuple[float, float]] = {
     Rel.NEXT_TO: T.NEXT_TO,

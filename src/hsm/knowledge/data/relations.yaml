@@ -1,7 +1,7 @@
 # The relation vocabulary of hsm: every spatial relation the planner, the motifs, the layout solver
 # and the evaluator know, and the English phrases that name it.
 #
-# Loaded and validated by hsm.relations.vocabulary (pydantic); the geometry of each relation is
+# Loaded and validated by hsm.relations.names (pydantic); the geometry of each relation is
 # hsm.relations.geometry and docs/conventions.md ("Spatial relations").
 #
 # Per relation:
