@@ -169,8 +169,8 @@ def test_scores_broadcast_over_candidates():
 # --- one definition: motif programs and the solver satisfy what the evaluator checks -----------------------
 
 def _leaf_boxes(call: str):
-    from hsm.motifs.calls import parse_call
     from hsm.motifs.build import Builder, ObjectSpec
+    from hsm.motifs.calls import parse_call
 
     parsed = parse_call(call)
     labels = sorted({a for a in call.split('"')[1::2] if a not in ("left", "right", "back", "center", "front")})

@@ -158,11 +158,13 @@ def _pair_scene(yaw):
 
 PAIRS = [  # (subject, predicate, known answer)
     ("left", "left_of", True), ("left", "right_of", False), ("right", "right_of", True), ("right", "left_of", False),
-    ("front", "in_front_of", True), ("front", "behind", False), ("back", "behind", True), ("back", "in_front_of", False),
+    ("front", "in_front_of", True), ("front", "behind", False), ("back", "behind", True),
+    ("back", "in_front_of", False),
     ("top", "on_top", True), ("left", "on_top", False), ("top", "above", True), ("front", "above", False),
     ("left", "next_to", True), ("front", "next_to", True), ("far", "next_to", False), ("far", "far", True),
     ("left", "far", False), ("far", "face_to", True), ("front", "face_to", False), ("mid", "middle_of", True),
-    ("left", "middle_of", False), ("mid", "inside_of", True), ("top", "inside_of", False), ("left", "inside_of", False),
+    ("left", "middle_of", False), ("mid", "inside_of", True), ("top", "inside_of", False),
+    ("left", "inside_of", False),
 ]
 
 
@@ -343,7 +345,8 @@ def se_supported(meshes, room, k, kind, yaw=0.0):
 def test_col_sup_oob_agree_on_the_export(tmp_path):
     room = box_room(4.0, 4.0, 2.7)
     objs = [box_object("a", "box", (1.0, 0, 1.0), (1, 1, 1)), box_object("b", "box", (1.5, 0, 1.0), (1, 1, 1)),
-            box_object("c", "box", (3.0, 0, 1.0), (0.5, 0.5, 0.5)), box_object("d", "box", (3.5, 0, 1.0), (0.5, 0.5, 0.5)),
+            box_object("c", "box", (3.0, 0, 1.0), (0.5, 0.5, 0.5)),
+            box_object("d", "box", (3.5, 0, 1.0), (0.5, 0.5, 0.5)),
             box_object("table", "table", (2.0, 0, 3.0), (1.0, 0.7, 1.0)),
             box_object("cup", "cup", (2.0, 0.7, 3.0), (0.1, 0.1, 0.1), level="small"),
             box_object("over", "box", (2.7, 0.7, 2.8), (0.6, 0.1, 0.2), level="small"),

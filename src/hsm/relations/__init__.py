@@ -21,18 +21,6 @@ from __future__ import annotations
 
 from . import thresholds
 from .geometry import Boxes, footprint_gap, surface_distance
-from .room import RoomFrame, element_score, room_holds, room_score
-from .score import between_score, face_score, holds, score, surround_score
-from .sides import (
-    HORIZONTAL,
-    Side,
-    opposite,
-    side_axis,
-    side_facing_yaw,
-    side_vector,
-    side_vector_xz,
-    world_side_vector,
-)
 from .names import (
     Phrase,
     PhraseMatch,
@@ -49,6 +37,18 @@ from .names import (
     room_variant,
     side_relations,
     vocabulary,
+)
+from .room import RoomFrame, element_score, room_holds, room_score
+from .score import between_score, face_score, holds, score, surround_score
+from .sides import (
+    HORIZONTAL,
+    Side,
+    opposite,
+    side_axis,
+    side_facing_yaw,
+    side_vector,
+    side_vector_xz,
+    world_side_vector,
 )
 
 __all__ = [

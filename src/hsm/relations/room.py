@@ -33,9 +33,9 @@ from shapely.geometry import Point, Polygon
 
 from . import thresholds as T
 from .geometry import Boxes, box_gap, side_share
+from .names import Rel, info
 from .score import DISTANCE_RANGES, range_scores
 from .sides import Side
-from .names import Rel, info
 
 WALL_THICKNESS = 0.001
 

@@ -53,8 +53,8 @@ from .geometry import (
     surface_distance,
     to_local,
 )
-from .sides import Side
 from .names import Rel, info
+from .sides import Side
 
 DISTANCE_RANGES: dict[Rel, tuple[float, float]] = {
     Rel.NEXT_TO: T.NEXT_TO,

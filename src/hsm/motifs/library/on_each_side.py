@@ -26,5 +26,6 @@ def on_each_side(primary: Item, secondary: Item, tertiary: Item | None = None, g
     xr = primary.dims[0] / 2 + gap + right.dims[0] / 2
     lx, _ = side_vector_xz(Side.LEFT)
     rx, _ = side_vector_xz(Side.RIGHT)
-    members = [place(primary, (0.0, 0.0, 0.0)), place(secondary, (lx * xl, 0.0, 0.0)), place(right, (rx * xr, 0.0, 0.0))]
+    members = [place(primary, (0.0, 0.0, 0.0)), place(secondary, (lx * xl, 0.0, 0.0)),
+               place(right, (rx * xr, 0.0, 0.0))]
     return Arrangement("on_each_side", members)

@@ -6,7 +6,7 @@ from pydantic import Field
 
 from ...relations import HORIZONTAL, Side, side_facing_yaw, side_vector_xz
 from ..arrangement import Arrangement, place
-from ..registry import Count, Gap, Item, MAX_COUNT, motif
+from ..registry import MAX_COUNT, Count, Gap, Item, motif
 
 PerSide = Annotated[list[Annotated[int, Field(ge=0, le=MAX_COUNT)]], Field(min_length=4, max_length=4)]
 
@@ -46,7 +46,7 @@ def rectangular_perimeter(center: Item, item: Item, count: Count = 4, clearance:
                          f"(got {per_side}, sum {sum(per_side)})")
     n = list(per_side) if per_side is not None else split_count(count, cw, cd)
     members = [place(center, (0.0, 0.0, 0.0))]
-    for side, k in zip(HORIZONTAL, n):
+    for side, k in zip(HORIZONTAL, n, strict=True):
         if k == 0:
             continue
         nx, nz = side_vector_xz(side)
