@@ -162,13 +162,13 @@ def is_round(o: EvalObject) -> bool:
 
 
 def is_l_shaped(o: EvalObject) -> bool:
-    """One corner quadrant of the footprint box is less than a quarter full while the other three are over
-    three quarters full."""
+    """One corner quadrant of the footprint box is less than a quarter full while the other three are at least
+    60 % full."""
     mask = silhouette(o)
     h = mask.shape[0] // 2
     quads = [mask[:h, :h].mean(), mask[:h, h:].mean(), mask[h:, :h].mean(), mask[h:, h:].mean()]
     empty = [q < 0.25 for q in quads]
-    return sum(empty) == 1 and all(q > 0.75 for q, e in zip(quads, empty, strict=True) if not e)
+    return sum(empty) == 1 and all(q >= 0.6 for q, e in zip(quads, empty, strict=True) if not e)
 
 
 def shelf_levels(o: EvalObject, min_share: float = 0.3) -> int:

@@ -10,8 +10,8 @@ not GPT-4o-comparable):
   pendant lights, fans, ceiling lamps → ceiling; everything else → ground).
 * :func:`functional_sides` — the sides of an object that must stay reachable
   (ACC), a subset of ``front, back, left, right`` in SceneEval's default pose
-  (front = the asset front; "left" = local −X and "right" = local +X, i.e. as
-  seen by someone facing the object's front).
+  (front = the asset front; left and right as :mod:`hsm.relations.sides` names
+  them, i.e. as seen by someone facing the object's front).
 * :func:`match_category` — which annotated target category an object is (CNT
   and everything built on it), from the *placed* asset's category only: its
   name, synonyms and ancestors (``dining_chair`` counts as a ``chair``). What

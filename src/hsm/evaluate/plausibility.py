@@ -56,6 +56,7 @@ import trimesh
 from scipy import ndimage
 from shapely.geometry import Point, Polygon
 
+from ..relations import side_vector_xz
 from .geometry import EvalObject, EvalScene
 from .judges import functional_sides, support_type
 from .raster import floor_mask, raster_for
@@ -198,12 +199,10 @@ def navigability(es: EvalScene, robot_width: float = ROBOT_WIDTH) -> tuple[float
     return float(sizes.max() / free.sum()), int(n)
 
 
-_SIDE_DIR = {"front": (0.0, 1.0), "back": (0.0, -1.0), "left": (-1.0, 0.0), "right": (1.0, 0.0)}
-
-
 def side_strip(o: EvalObject, side: str, width: float = ACC_WIDTH, offset: float = ACC_OFFSET):
-    """(world XZ centre, (size along local x, size along local z)) of one side's access strip."""
-    dx, dz = _SIDE_DIR[side]
+    """(world XZ centre, (size along local x, size along local z)) of one side's access strip (sides as
+    :mod:`hsm.relations.sides` names them: left is the object's local -X, as seen facing its front)."""
+    dx, dz = side_vector_xz(side)
     (x0, _, z0), (x1, _, z1) = o.local_bounds
     cx, cz = (x0 + x1) / 2, (z0 + z1) / 2
     if dz:

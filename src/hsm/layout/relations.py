@@ -6,7 +6,9 @@ side may hold ``N`` candidates; the other broadcasts.
 
 The definitions are :func:`hsm.relations.score` on footprints — the very code the evaluator
 judges the finished scene with — so a relation the solver satisfies (score above 0.5, see
-:func:`relation_holds`) is one the evaluator counts, heights aside.
+:func:`relation_holds`) is one the evaluator counts, heights aside. For speed over thousands of
+candidates the solver measures a box turned by other than a multiple of 90° relative to its
+reference by its bounding rectangle (``exact=False``) and casts one face_to ray, from the centre.
 """
 
 from __future__ import annotations
@@ -27,7 +29,8 @@ def relation_score(
     kind: Rel | str, subj: Pose, targ: Pose, distance_range: tuple[float, float, float] | None = None
 ) -> np.ndarray:
     """Score in ``[0, 1]`` of ``subject <kind> target`` for broadcast poses (footprints)."""
-    return rel.score(rel.parse_name(str(kind)), _boxes(subj), _boxes(targ), distance_range=distance_range)
+    return rel.score(rel.parse_name(str(kind)), _boxes(subj), _boxes(targ), distance_range=distance_range,
+                     face_samples=1, exact=False)
 
 
 def footprint_gap(a: Pose, b: Pose) -> np.ndarray:

@@ -99,6 +99,23 @@ class Boxes:
         return self.cx[..., None] + c * u + s * v, self.cz[..., None] - s * u + c * v
 
 
+def _broadcast(a: Boxes, b: Boxes) -> tuple[Boxes, Boxes]:
+    """Both boxes' fields broadcast to one shape (to take the same subset of each)."""
+    shape = np.broadcast_shapes(a.cx.shape, b.cx.shape)
+
+    def one(x: Boxes) -> Boxes:
+        f = {k: (None if getattr(x, k) is None else np.broadcast_to(getattr(x, k), shape))
+             for k in ("cx", "cz", "yaw", "hx", "hz", "cy", "hy")}
+        return Boxes(**f)
+
+    return one(a), one(b)
+
+
+def _take(x: Boxes, mask: Array) -> Boxes:
+    return Boxes(*(None if getattr(x, k) is None else getattr(x, k)[mask]
+                   for k in ("cx", "cz", "yaw", "hx", "hz", "cy", "hy")))
+
+
 def to_local(ref: Boxes, x, z) -> tuple[Array, Array]:
     """World XZ points in ``ref``'s frame: ``u`` along its X (its right, seen facing it), ``v`` along its front."""
     t = np.radians(ref.yaw)
@@ -172,17 +189,41 @@ def _aligned_local(subj: Boxes, ref: Boxes) -> tuple[Array, tuple[Array, Array, 
     return np.broadcast_to(aligned, np.broadcast_shapes(aligned.shape, lu.shape)), (lu, lv, ex, ez)
 
 
-def region_share(subj: Boxes, ref: Boxes, u: tuple, v: tuple, y: tuple | None = None) -> Array:
+def region_share(subj: Boxes, ref: Boxes, u: tuple, v: tuple, y: tuple | None = None, exact: bool = True) -> Array:
     """Share of ``subj``'s volume in the region ``u0 <= u <= u1, v0 <= v <= v1`` of ``ref``'s local frame
-    and, when both have heights and ``y`` is given, ``y0 <= y <= y1`` (world heights)."""
+    and, when both have heights and ``y`` is given, ``y0 <= y <= y1`` (world heights).
+
+    ``exact=False`` (the layout solver's many candidates) takes a turned box's bounding rectangle in
+    ``ref``'s frame; boxes turned by multiples of 90° relative to ``ref`` are exact either way."""
     aligned, (lu, lv, ex, ez) = _aligned_local(subj, ref)
     total = 4.0 * subj.hx * subj.hz
     ou = np.clip(np.minimum(lu + ex, u[1]) - np.maximum(lu - ex, u[0]), 0.0, None)
     ov = np.clip(np.minimum(lv + ez, v[1]) - np.maximum(lv - ez, v[0]), 0.0, None)
     area = ou * ov
-    if not aligned.all():
-        cu, cv = corners_in(subj, ref)
-        area = np.where(aligned, area, clipped_area(cu, cv, u[0], u[1], v[0], v[1]))
+    if not exact and not aligned.all():
+        t = np.radians(subj.yaw - ref.yaw)
+        c, s_ = np.abs(np.cos(t)), np.abs(np.sin(t))
+        bx, bz = c * subj.hx + s_ * subj.hz, s_ * subj.hx + c * subj.hz
+        ou = np.clip(np.minimum(lu + bx, u[1]) - np.maximum(lu - bx, u[0]), 0.0, None)
+        ov = np.clip(np.minimum(lv + bz, v[1]) - np.maximum(lv - bz, v[0]), 0.0, None)
+        area = np.where(aligned, area, ou * ov * total / np.maximum(4.0 * bx * bz, 1e-12))
+    elif not aligned.all():
+        # turned boxes: exact from the bounding box where it lies wholly inside or outside the region,
+        # clipped where it straddles the region's edge
+        t = np.radians(subj.yaw - ref.yaw)
+        c, s_ = np.abs(np.cos(t)), np.abs(np.sin(t))
+        bx, bz = c * subj.hx + s_ * subj.hz, s_ * subj.hx + c * subj.hz
+        u0, u1, v0, v1 = (np.broadcast_to(np.asarray(q, dtype=float), area.shape) for q in (*u, *v))
+        outside = (lu + bx <= u0) | (lu - bx >= u1) | (lv + bz <= v0) | (lv - bz >= v1)
+        inside = (lu - bx >= u0) & (lu + bx <= u1) & (lv - bz >= v0) & (lv + bz <= v1)
+        area = np.where(aligned, area, np.where(outside, 0.0, np.where(inside, np.broadcast_to(total, area.shape),
+                                                                         area)))
+        cut = ~aligned & ~outside & ~inside
+        if cut.any():
+            sb, rb = _broadcast(subj, ref)
+            cu, cv = corners_in(_take(sb, cut), _take(rb, cut))
+            area = np.array(area, dtype=float)
+            area[cut] = clipped_area(cu, cv, u0[cut], u1[cut], v0[cut], v1[cut])
     with np.errstate(invalid="ignore", divide="ignore"):
         share = np.where(total > 1e-12, area / np.where(total > 1e-12, total, 1.0), 0.0)
     if y is not None and not subj.flat and not ref.flat:
@@ -191,7 +232,8 @@ def region_share(subj: Boxes, ref: Boxes, u: tuple, v: tuple, y: tuple | None = 
     return np.clip(share, 0.0, 1.0)
 
 
-def side_share(subj: Boxes, ref: Boxes, side: Side | str, margin: float, no_contain: bool = True) -> Array:
+def side_share(subj: Boxes, ref: Boxes, side: Side | str, margin: float, no_contain: bool = True,
+               exact: bool = True) -> Array:
     """Share of ``subj`` at ``side`` of ``ref`` (SceneEval ``at_side``): beyond that face (``no_contain``;
     else beyond the centre plane), and within ``1 + margin`` times ``ref``'s half size along the other
     two axes (``margin < 0``: no such limit)."""
@@ -212,20 +254,20 @@ def side_share(subj: Boxes, ref: Boxes, side: Side | str, margin: float, no_cont
             u = band
         else:
             v = band
-        return region_share(subj, ref, u, v, ybounds)
+        return region_share(subj, ref, u, v, ybounds, exact)
     if ref.flat or subj.flat:
         raise ValueError(f"side {side} needs heights")
     assert ref.cy is not None and ref.hy is not None
     face_y = ref.hy if no_contain else 0.0 * ref.hy
     ybounds = (ref.cy + face_y - EPSILON, inf) if sign > 0 else (-inf, ref.cy - face_y + EPSILON)
-    return region_share(subj, ref, u, v, ybounds)
+    return region_share(subj, ref, u, v, ybounds, exact)
 
 
-def inside_share(subj: Boxes, ref: Boxes) -> Array:
+def inside_share(subj: Boxes, ref: Boxes, exact: bool = True) -> Array:
     """Share of ``subj``'s volume inside ``ref``'s box (SceneEval ``overlaps``)."""
     e = EPSILON
     y = None if ref.flat else (ref.bottom - e, ref.top + e)
-    return region_share(subj, ref, (-ref.hx - e, ref.hx + e), (-ref.hz - e, ref.hz + e), y)
+    return region_share(subj, ref, (-ref.hx - e, ref.hx + e), (-ref.hz - e, ref.hz + e), y, exact)
 
 
 def _point_segment(px: Array, pz: Array, ax: Array, az: Array, bx: Array, bz: Array) -> Array:
@@ -254,12 +296,33 @@ def _radius(box: Boxes, nx: Array, nz: Array) -> Array:
     return box.hx * np.abs(np.cos(t) * nx - np.sin(t) * nz) + box.hz * np.abs(np.sin(t) * nx + np.cos(t) * nz)
 
 
-def footprint_gap(a: Boxes, b: Boxes) -> Array:
-    """Shortest distance (m) between two footprints, 0 where they overlap (exact for any yaws)."""
+def footprint_gap(a: Boxes, b: Boxes, exact: bool = True) -> Array:
+    """Shortest distance (m) between two footprints, 0 where they overlap (exact for any yaws up to
+    :data:`FAR_EXACT`)."""
     aligned, (lu, lv, ex, ez) = _aligned_local(a, b)
     fast = np.hypot(np.maximum(np.abs(lu) - ex - b.hx, 0.0), np.maximum(np.abs(lv) - ez - b.hz, 0.0))
     if aligned.all():
         return fast
+    t = np.radians(a.yaw - b.yaw)
+    c, s_ = np.abs(np.cos(t)), np.abs(np.sin(t))
+    bound = np.hypot(np.maximum(np.abs(lu) - (c * a.hx + s_ * a.hz) - b.hx, 0.0),
+                     np.maximum(np.abs(lv) - (s_ * a.hx + c * a.hz) - b.hz, 0.0))
+    # beyond FAR_EXACT the bounding-box gap (a lower bound) stands in: every distance score has settled there
+    todo = ~aligned & (bound <= FAR_EXACT) & exact
+    out = np.where(aligned, fast, bound)
+    if not todo.any():
+        return out
+    out = np.array(out, dtype=float)
+    sa, sb = _broadcast(a, b)
+    out[todo] = _polygon_gap(_take(sa, todo), _take(sb, todo))
+    return out
+
+
+FAR_EXACT = 6.0
+"""Footprint gaps (m) are exact up to here (every distance score has settled beyond it)."""
+
+
+def _polygon_gap(a: Boxes, b: Boxes) -> Array:
     ax, az = a.corners_xz()
     bx, bz = b.corners_xz()
     ax, bx = np.broadcast_arrays(ax, bx)
@@ -271,7 +334,7 @@ def footprint_gap(a: Boxes, b: Boxes) -> Array:
             px[..., :, None], pz[..., :, None], qx[..., None, :], qz[..., None, :], qx2[..., None, :], qz2[..., None, :]
         )
         best = np.minimum(best, d.min(axis=(-2, -1)))
-    return np.where(aligned, fast, np.where(_separated(a, b), best, 0.0))
+    return np.where(_separated(a, b), best, 0.0)
 
 
 def vertical_gap(a: Boxes, b: Boxes) -> Array:
@@ -280,9 +343,9 @@ def vertical_gap(a: Boxes, b: Boxes) -> Array:
     return np.maximum(0.0, np.maximum(a.bottom - b.top, b.bottom - a.top))
 
 
-def box_gap(a: Boxes, b: Boxes) -> Array:
+def box_gap(a: Boxes, b: Boxes, exact: bool = True) -> Array:
     """Shortest distance (m) between two boxes (prisms: footprint gap and height gap combine exactly)."""
-    return np.hypot(footprint_gap(a, b), vertical_gap(a, b))
+    return np.hypot(footprint_gap(a, b, exact), vertical_gap(a, b))
 
 
 def _inner_distance(inner: Boxes, outer: Boxes) -> Array:
@@ -295,22 +358,29 @@ def _inner_distance(inner: Boxes, outer: Boxes) -> Array:
     return np.maximum(d, 0.0)
 
 
-def surface_distance(a: Boxes, b: Boxes) -> Array:
+def surface_distance(a: Boxes, b: Boxes, exact: bool = True) -> Array:
     """SceneEval's object distance: from the points of the smaller box to the surface of the other.
 
     Disjoint boxes: their gap; one box inside the other: how far the inner one stays from the
     outer one's faces; partly overlapping boxes: 0 (the surface passes through the smaller one).
     SceneEval measures to the other object's *mesh*; here both are boxes.
     """
-    gap = box_gap(a, b)
+    gap = box_gap(a, b, exact)
+    touching = gap <= 0
+    if not touching.any():
+        return gap
+    sa, sb = _broadcast(a, b)
+    a, b = _take(sa, touching), _take(sb, touching)
     a_small = a.volume <= b.volume
-    inside_ab = inside_share(a, b) >= 1.0 - 1e-9
-    inside_ba = inside_share(b, a) >= 1.0 - 1e-9
+    inside_ab = inside_share(a, b, exact) >= 1.0 - 1e-9
+    inside_ba = inside_share(b, a, exact) >= 1.0 - 1e-9
     inner = np.where(
         a_small & inside_ab, _inner_distance(a, b), np.where(~a_small & inside_ba, _inner_distance(b, a), 0.0)
     )
     contained = (a_small & inside_ab) | (~a_small & inside_ba)
-    return np.where(gap > 0, gap, np.where(contained, inner, 0.0))
+    out = np.array(gap, dtype=float)
+    out[touching] = np.where(contained, inner, 0.0)
+    return out
 
 
 def centre_distance_xz(a: Boxes, b: Boxes) -> Array:

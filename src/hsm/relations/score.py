@@ -88,22 +88,25 @@ def score(
     ref: Boxes,
     distance_range: tuple[float, float, float] | None = None,
     face_samples: int = 4,
+    exact: bool = True,
 ) -> Array:
     """Score in ``[0, 1]`` of ``subject <rel> reference`` for broadcast boxes (holds above 0.5).
 
     Footprints (boxes without heights) drop the height bands; ``above``, ``under``, ``on_top``
-    and ``inside_of`` need heights.
+    and ``inside_of`` need heights. ``exact=False`` (the layout solver) measures a box turned by other
+    than a multiple of 90° relative to the reference by its bounding rectangle in the reference's frame.
     """
     rel = Rel(rel)
     side = info(rel).side
     if side is not None:
-        return side_share(subj, ref, side, T.SIDE_MARGIN)
+        return side_share(subj, ref, side, T.SIDE_MARGIN, exact=exact)
     if rel in DISTANCE_RANGES:
         lo, hi, sigma = distance_range or (*DISTANCE_RANGES[rel], T.DISTANCE_SIGMA)
-        return range_scores(surface_distance(subj, ref), lo, hi, sigma)
+        return range_scores(surface_distance(subj, ref, exact), lo, hi, sigma)
     if rel in (Rel.SIDE_OF, Rel.ON_EACH_SIDE):
         return np.maximum(
-            side_share(subj, ref, Side.LEFT, T.SIDE_MARGIN), side_share(subj, ref, Side.RIGHT, T.SIDE_MARGIN)
+            side_share(subj, ref, Side.LEFT, T.SIDE_MARGIN, exact=exact),
+            side_share(subj, ref, Side.RIGHT, T.SIDE_MARGIN, exact=exact),
         )
     if rel == Rel.ON_TOP:
         top = side_share(subj, ref, Side.TOP, T.ON_TOP_MARGIN)
@@ -123,7 +126,7 @@ def score(
         u, v = to_local(ref, subj.cx, subj.cz)
         return ((np.abs(u) < ALIGN_TOL) | (np.abs(v) < ALIGN_TOL)).astype(float)
     if rel == Rel.SURROUND:
-        return 0.5 * score(Rel.NEXT_TO, subj, ref) + 0.5 * face_score(subj, ref, face_samples)
+        return 0.5 * score(Rel.NEXT_TO, subj, ref, exact=exact) + 0.5 * face_score(subj, ref, face_samples)
     raise ValueError(f"{rel} is not a relation between two objects")
 
 
