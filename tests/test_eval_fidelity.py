@@ -190,9 +190,12 @@ def test_scene_without_specs_has_no_values_not_nan():
                            "n_specs": {"CNT": 0, "ATR": 0, "OOR": 0, "OAR": 0, "ATR_meta": 0}}
 
 
-def test_generic_object_matches_the_single_narrower_target():
+def test_generic_object_is_not_a_narrower_target():
+    # judged by what was placed: a generic table is a table, not the dining table the text asked for
     table = box_object("t", "table", (2, 0, 2), (1.6, 0.75, 0.9))
     r = evaluate_fidelity(es_of(table), ann(counts=[["eq", "1", "dining_table"], ["eq", "0", "chair"]]))
-    assert r.matching == {"t": "dining_table"}
+    assert r.matching == {"t": None}
+    r = evaluate_fidelity(es_of(table), ann(counts=[["eq", "1", "table"], ["eq", "1", "dining_table"]]))
+    assert r.matching == {"t": "table"}
     r = evaluate_fidelity(es_of(table), ann(counts=[["eq", "1", "dining_table"], ["eq", "1", "coffee_table"]]))
     assert r.matching == {"t": None}   # ambiguous: not counted for either

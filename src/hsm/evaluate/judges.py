@@ -98,8 +98,8 @@ def match_category(obj: SceneObject, targets: list[str]) -> str | None:
 
     The placed asset's category decides: the target named exactly like it (or a synonym), else
     the target of its nearest ancestor (a ``dining_chair`` counts as ``chair`` only when no closer
-    target exists), and last a single narrower target (a ``table`` counts as the ``dining_table``
-    when that is the only kind of table asked for). A substitute is judged as the category it is: a
+    target exists). A broader category is not a narrower target (a ``counter`` is no
+    ``kitchen_island``, a generic ``table`` no ``dining_table``). A substitute is judged as the category it is: a
     plain ``box`` standing in for a "toy chest" no category knows is a box, not a toy chest, and the
     nearest category used for an unknown name is that category. Ties go to the target listed first.
     """
@@ -114,6 +114,4 @@ def match_category(obj: SceneObject, targets: list[str]) -> str | None:
         for t in targets:
             if target_category(t) == name:
                 return t
-    # a generic object (``table``) is the one target it is the broader category of (``dining_table``)
-    narrower = [t for t in targets if obj.category in ancestors(target_category(t))[1:]]
-    return narrower[0] if len(narrower) == 1 else None
+    return None

@@ -65,13 +65,15 @@ def _centre(o: EvalObject) -> tuple[float, float, float]:
 
 
 def on_each_side_count(subjects: list[EvalObject], refs: list[EvalObject]) -> int:
-    """Subjects beside one reference, when at least one is on its left and one on its right (else 0)."""
+    """Subjects on two opposite sides of one reference (left and right, or front and back), when both sides
+    have one (else 0)."""
     best = 0
     for b in refs:
-        left = [a for a in subjects if a is not b and holds(Rel.LEFT_OF, a, b)]
-        right = [a for a in subjects if a is not b and holds(Rel.RIGHT_OF, a, b)]
-        if left and right:
-            best = max(best, len(left) + len(right))
+        for one, other in ((Rel.LEFT_OF, Rel.RIGHT_OF), (Rel.IN_FRONT_OF, Rel.BEHIND)):
+            first = [a for a in subjects if a is not b and holds(one, a, b)]
+            second = [a for a in subjects if a is not b and holds(other, a, b)]
+            if first and second:
+                best = max(best, len(first) + len(second))
     return best
 
 

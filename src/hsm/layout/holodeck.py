@@ -127,7 +127,8 @@ _REL_MAP: dict[str, list[tuple[Rel, tuple[float, float, float] | None]]] = {
     "near": [(Rel.NEAR, (-1.0, 1.5 - _EDGE, _EDGE))], "far": [(Rel.FAR, (1.5 + _EDGE, math.inf, _EDGE))],
     "in front of": [(Rel.IN_FRONT_OF, None)], "behind": [(Rel.BEHIND, None)],
     # Holodeck's "left of" (x < min x at rotation 0) is the target's local -X: hsm's left_of
-    "left of": [(Rel.LEFT_OF, None)], "right of": [(Rel.RIGHT_OF, None)], "side of": [(Rel.SIDE_OF, None)],
+    # Holodeck's "side of" is the target's left or right: one subject of on_each_side
+    "left of": [(Rel.LEFT_OF, None)], "right of": [(Rel.RIGHT_OF, None)], "side of": [(Rel.ON_EACH_SIDE, None)],
     "face to": [(Rel.FACE_TO, None)], "face same as": [(Rel.FACE_SAME_AS, None)],
     "center aligned": [(Rel.CENTER_ALIGNED, None)],
 }

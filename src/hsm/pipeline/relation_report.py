@@ -80,10 +80,11 @@ def check_relation(
     elif rel == Rel.ON_EACH_SIDE:
         n = 0
         for b in refs:
-            left = [a for a in subj if _holds(Rel.LEFT_OF, a, b)]
-            right = [a for a in subj if _holds(Rel.RIGHT_OF, a, b)]
-            if left and right:
-                n = max(n, len(left) + len(right))
+            for one, other in ((Rel.LEFT_OF, Rel.RIGHT_OF), (Rel.IN_FRONT_OF, Rel.BEHIND)):
+                first = [a for a in subj if _holds(one, a, b)]
+                second = [a for a in subj if _holds(other, a, b)]
+                if first and second:
+                    n = max(n, len(first) + len(second))
     elif rel == Rel.BETWEEN or (rel == Rel.MIDDLE_OF and r.extra_target is not None):
         pool = extra if r.extra_target is not None and r.extra_target != r.target else refs
         n = sum(

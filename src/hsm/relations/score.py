@@ -13,8 +13,8 @@ cannot disagree. The definitions, in the reference's frame (:mod:`.sides`):
 ``in_front_of``    ``side_of``; right +X, front +Z, back −Z likewise)
 ``behind``
 ``above``/``under``  share above its top / below its bottom, within 1.25× its half width and depth
-``side_of``        the larger of left_of and right_of
-``on_each_side``   one subject: side_of (the pair is checked as a group)
+``side_of``        the largest of left_of, right_of, in_front_of and behind (any side in the floor plane)
+``on_each_side``   one subject: left_of or right_of (a group: one on each of two opposite sides)
 ``on_top``         share above its top within its footprint (SceneEval ``on_top``), or, for a
                    subject resting on an inner shelf (bottom 2 cm above the reference's), the
                    share inside its box
@@ -54,7 +54,7 @@ from .geometry import (
     to_local,
 )
 from .names import Rel, info
-from .sides import Side
+from .sides import HORIZONTAL, Side
 
 DISTANCE_RANGES: dict[Rel, tuple[float, float]] = {
     Rel.NEXT_TO: T.NEXT_TO,
@@ -103,7 +103,9 @@ def score(
     if rel in DISTANCE_RANGES:
         lo, hi, sigma = distance_range or (*DISTANCE_RANGES[rel], T.DISTANCE_SIGMA)
         return range_scores(surface_distance(subj, ref, exact), lo, hi, sigma)
-    if rel in (Rel.SIDE_OF, Rel.ON_EACH_SIDE):
+    if rel == Rel.SIDE_OF:
+        return np.max([side_share(subj, ref, s, T.SIDE_MARGIN, exact=exact) for s in HORIZONTAL], axis=0)
+    if rel == Rel.ON_EACH_SIDE:
         return np.maximum(
             side_share(subj, ref, Side.LEFT, T.SIDE_MARGIN, exact=exact),
             side_share(subj, ref, Side.RIGHT, T.SIDE_MARGIN, exact=exact),

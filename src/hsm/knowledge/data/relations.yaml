@@ -96,14 +96,14 @@ relations:
     aliases: [side, at_side_of, beside_of]
     phrases: ["on the side of", "on one side of", "along one side of", "along the side of", "along each side of",
               "on each long side of", "on the long side of", "on the short side of", "along", "at one end of"]
-    summary: "left_of or right_of (SceneEval side_of with side left or right)"
+    summary: "at one of the reference's four sides in the floor plane: left_of, right_of, in_front_of or behind (SceneEval side_of, the side chosen)"
   on_each_side:
     kind: object
     aliases: [each_side, either_side, flanking, both_sides]
     phrases: ["on each side of", "on either side of", "on both sides of", "at each end of", "at either end of",
               "either side of", "flanking", "~flanked by"]
     bare: ["on each side", "on either side", "on both sides", "at each end", "at either end"]
-    summary: "two subjects, one left_of and one right_of the reference"
+    summary: "subjects on two opposite sides of the reference: left and right (one subject: left_of or right_of), or front and back"
 
   # --- vertical ---------------------------------------------------------------------------------
   on_top:
