@@ -29,8 +29,14 @@ def relation_score(
     kind: Rel | str, subj: Pose, targ: Pose, distance_range: tuple[float, float, float] | None = None
 ) -> np.ndarray:
     """Score in ``[0, 1]`` of ``subject <kind> target`` for broadcast poses (footprints)."""
-    return rel.score(rel.parse_name(str(kind)), _boxes(subj), _boxes(targ), distance_range=distance_range,
-                     face_samples=1, exact=False)
+    return rel.score(
+        rel.parse_name(str(kind)),
+        _boxes(subj),
+        _boxes(targ),
+        distance_range=distance_range,
+        face_samples=1,
+        exact=False,
+    )
 
 
 def footprint_gap(a: Pose, b: Pose) -> np.ndarray:

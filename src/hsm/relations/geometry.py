@@ -99,21 +99,27 @@ class Boxes:
         return self.cx[..., None] + c * u + s * v, self.cz[..., None] - s * u + c * v
 
 
+def _map(x: Boxes, f) -> Boxes:
+    """``x`` with ``f`` applied to every field (heights only when present)."""
+    return Boxes(
+        f(x.cx),
+        f(x.cz),
+        f(x.yaw),
+        f(x.hx),
+        f(x.hz),
+        None if x.cy is None else f(x.cy),
+        None if x.hy is None else f(x.hy),
+    )
+
+
 def _broadcast(a: Boxes, b: Boxes) -> tuple[Boxes, Boxes]:
     """Both boxes' fields broadcast to one shape (to take the same subset of each)."""
     shape = np.broadcast_shapes(a.cx.shape, b.cx.shape)
-
-    def one(x: Boxes) -> Boxes:
-        f = {k: (None if getattr(x, k) is None else np.broadcast_to(getattr(x, k), shape))
-             for k in ("cx", "cz", "yaw", "hx", "hz", "cy", "hy")}
-        return Boxes(**f)
-
-    return one(a), one(b)
+    return _map(a, lambda v: np.broadcast_to(v, shape)), _map(b, lambda v: np.broadcast_to(v, shape))
 
 
 def _take(x: Boxes, mask: Array) -> Boxes:
-    return Boxes(*(None if getattr(x, k) is None else getattr(x, k)[mask]
-                   for k in ("cx", "cz", "yaw", "hx", "hz", "cy", "hy")))
+    return _map(x, lambda v: v[mask])
 
 
 def to_local(ref: Boxes, x, z) -> tuple[Array, Array]:
@@ -216,8 +222,9 @@ def region_share(subj: Boxes, ref: Boxes, u: tuple, v: tuple, y: tuple | None = 
         u0, u1, v0, v1 = (np.broadcast_to(np.asarray(q, dtype=float), area.shape) for q in (*u, *v))
         outside = (lu + bx <= u0) | (lu - bx >= u1) | (lv + bz <= v0) | (lv - bz >= v1)
         inside = (lu - bx >= u0) & (lu + bx <= u1) & (lv - bz >= v0) & (lv + bz <= v1)
-        area = np.where(aligned, area, np.where(outside, 0.0, np.where(inside, np.broadcast_to(total, area.shape),
-                                                                         area)))
+        area = np.where(
+            aligned, area, np.where(outside, 0.0, np.where(inside, np.broadcast_to(total, area.shape), area))
+        )
         cut = ~aligned & ~outside & ~inside
         if cut.any():
             sb, rb = _broadcast(subj, ref)
@@ -232,8 +239,9 @@ def region_share(subj: Boxes, ref: Boxes, u: tuple, v: tuple, y: tuple | None = 
     return np.clip(share, 0.0, 1.0)
 
 
-def side_share(subj: Boxes, ref: Boxes, side: Side | str, margin: float, no_contain: bool = True,
-               exact: bool = True) -> Array:
+def side_share(
+    subj: Boxes, ref: Boxes, side: Side | str, margin: float, no_contain: bool = True, exact: bool = True
+) -> Array:
     """Share of ``subj`` at ``side`` of ``ref`` (SceneEval ``at_side``): beyond that face (``no_contain``;
     else beyond the centre plane), and within ``1 + margin`` times ``ref``'s half size along the other
     two axes (``margin < 0``: no such limit)."""
@@ -305,8 +313,10 @@ def footprint_gap(a: Boxes, b: Boxes, exact: bool = True) -> Array:
         return fast
     t = np.radians(a.yaw - b.yaw)
     c, s_ = np.abs(np.cos(t)), np.abs(np.sin(t))
-    bound = np.hypot(np.maximum(np.abs(lu) - (c * a.hx + s_ * a.hz) - b.hx, 0.0),
-                     np.maximum(np.abs(lv) - (s_ * a.hx + c * a.hz) - b.hz, 0.0))
+    bound = np.hypot(
+        np.maximum(np.abs(lu) - (c * a.hx + s_ * a.hz) - b.hx, 0.0),
+        np.maximum(np.abs(lv) - (s_ * a.hx + c * a.hz) - b.hz, 0.0),
+    )
     # beyond FAR_EXACT the bounding-box gap (a lower bound) stands in: every distance score has settled there
     todo = ~aligned & (bound <= FAR_EXACT) & exact
     out = np.where(aligned, fast, bound)
