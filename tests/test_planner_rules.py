@@ -90,8 +90,8 @@ def test_size_words_change_default_dimensions():
     ("A plant behind the sofa.", ("plant", "behind", "sofa")),
     ("Four chairs around a round table.", ("chair", "surround", "table")),
     ("A table surrounded by four chairs.", ("chair", "surround", "table")),
-    ("A bed flanked by two nightstands.", ("nightstand", "side_of", "bed")),
-    ("Two lamps on each side of the sofa.", ("floor_lamp", "side_of", "sofa")),
+    ("A bed flanked by two nightstands.", ("nightstand", "on_each_side", "bed")),
+    ("Two lamps on each side of the sofa.", ("floor_lamp", "on_each_side", "sofa")),
     ("An armchair to the left of the sofa.", ("armchair", "left_of", "sofa")),
     ("A floor lamp to the right of the armchair.", ("floor_lamp", "right_of", "armchair")),
     ("A rug under the coffee table.", ("rug", "under", "coffee_table")),
@@ -114,7 +114,7 @@ def test_explicit_relations(text, rel):
 
 def test_between_gives_two_targets():
     plan = parse("A sofa facing a TV stand, with a coffee table between them.")
-    mid = [r for r in plan.relations if r.relation == "middle_of"]
+    mid = [r for r in plan.relations if r.relation == "between"]
     names = {o.id: o.name for o in plan.objects}
     assert len(mid) == 1 and names[mid[0].subject] == "coffee_table"
     assert {names[mid[0].target], names[mid[0].extra_target]} == {"sofa", "tv_stand"}
@@ -385,7 +385,7 @@ def test_with_x_in_the_middle_of_a_group():
     plan = parse("Two sofas face each other with a coffee table in the middle.")
     by = {o.name: o for o in plan.objects}
     assert by["coffee_table"].amount == 1  # "each other" is not "each"
-    assert any(r.relation == "middle_of" and r.subject == by["coffee_table"].id and r.target == by["sofa"].id
+    assert any(r.relation == "between" and r.subject == by["coffee_table"].id and r.target == by["sofa"].id
                for r in plan.relations)
 
 
@@ -416,7 +416,7 @@ def test_side_and_corner_phrasings(text, rel):
 def test_separated_by_is_between_a_pair():
     plan = parse("Two twin beds separated by a nightstand.")
     by = {o.name: o.id for o in plan.objects}
-    assert any(r.subject == by["nightstand"] and r.relation == "middle_of" and r.target == by["bed"]
+    assert any(r.subject == by["nightstand"] and r.relation == "between" and r.target == by["bed"]
                and r.extra_target == by["bed"] for r in plan.relations)
 
 

@@ -19,6 +19,7 @@ from ..layout.dfs import solve_layout
 from ..layout.problems import ceiling_problem, wall_problem
 from ..layout.types import SolverConfig
 from ..planner.schema import ObjectRequirement, RequirementPlan
+from ..relations import Rel, Side, info, world_side_vector
 from ..scene import SupportRef
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
@@ -43,8 +44,14 @@ def _wall_motif(st: SceneState, r: ObjectRequirement, options: GenerateOptions) 
 def _faced_by(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tuple[int, float, float] | None:
     """(wall, u, 0) where the front ray of the floor object that faces this wall object ("a sofa facing the
     TV") meets a wall."""
+    found = _facing_object(st, plan, r)
+    return None if found is None else (found[0], found[1], 0.0)
+
+
+def _facing_object(st: SceneState, plan: RequirementPlan, r: ObjectRequirement):
+    """(wall, u, floor object) for a face_to relation between this wall object and a floor object."""
     for rel in plan.relations:
-        if rel.relation != "face_to":
+        if rel.relation != Rel.FACE_TO:
             continue
         other = rel.subject if rel.target == r.id else rel.target if rel.subject == r.id else None
         for obj in st.objects:
@@ -52,8 +59,14 @@ def _faced_by(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tu
                 continue
             hit = _ray_to_wall(st, obj)
             if hit is not None:
-                return hit[0], hit[1], 0.0
+                return hit[0], hit[1], obj
     return None
+
+
+FACING_OVERLAP = 0.1
+"""A wall object facing a floor object ("a TV facing the sofa") hangs with its bottom this far (m) below the
+floor object's top: their heights overlap, so each one's front rays reach the other (SceneEval's face_to casts
+them horizontally) -- a seated viewer's TV height."""
 
 
 def _ray_to_wall(st: SceneState, obj) -> tuple[int, float] | None:
@@ -81,7 +94,7 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
     if faced is not None:
         return faced
     for rel in plan.relations:
-        if rel.subject != r.id or rel.relation not in ("above", "next_to", "on_top") or rel.target is None:
+        if rel.subject != r.id or rel.relation not in (Rel.ABOVE, Rel.NEXT_TO, Rel.ON_TOP) or rel.target is None:
             continue
         for obj in st.objects:
             if obj.requirement_id != rel.target or obj.level != "floor":
@@ -94,8 +107,44 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
                 if 0 <= u <= w.length and (best is None or n < best[0]):
                     best = (n, w.index, u)
             if best is not None:
-                return best[1], best[2], obj.top() if rel.relation == "above" else 0.0
+                return best[1], best[2], obj.top() if rel.relation == Rel.ABOVE else 0.0
     return None
+
+
+def _side_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement, width: float
+                 ) -> tuple[int, float, float | None] | None:
+    """(wall, u, centre height or ``None``) for a wall object on one side of a placed object ("a clock to the
+    left of the mirror"): beside the reference's side (:mod:`hsm.relations.sides`) on the reference's wall (a
+    wall object, at its height) or on the wall nearest to it (a floor object)."""
+    for rel in plan.relations:
+        side = info(rel.relation).side
+        if rel.subject != r.id or rel.target is None or side not in (Side.LEFT, Side.RIGHT):
+            continue
+        for obj in st.objects:
+            if obj.requirement_id != rel.target or obj.level not in ("wall", "floor"):
+                continue
+            c = np.array([obj.transform.position[0], obj.transform.position[2]])
+            d = world_side_vector(side, obj.transform.yaw_deg)[[0, 2]]
+            p = c + d * (obj.dimensions[0] / 2 + SIDE_GAP + width / 2)
+            walls = st.room.walls()
+            if obj.level == "wall" and obj.support is not None and obj.support.region_id.startswith("wall_"):
+                w = walls[int(obj.support.region_id.split("_")[1])]
+                return w.index, float((p - w.start) @ w.direction), obj.bottom() + obj.dimensions[1] / 2
+            best = min(walls, key=lambda w: float((c - w.start) @ w.inward))
+            return best.index, float((p - best.start) @ best.direction), None
+    return None
+
+
+SIDE_GAP = 0.1
+"""Gap (m) between a wall object and the object it hangs beside."""
+
+
+def _wall_order(plan: RequirementPlan, reqs: list[ObjectRequirement]) -> list[ObjectRequirement]:
+    """References first: a wall object placed beside another wall object comes after it."""
+    ids = {r.id for r in reqs}
+    after = {rel.subject for rel in plan.relations if rel.target in ids and rel.subject in ids
+             and info(rel.relation).side in (Side.LEFT, Side.RIGHT)}
+    return sorted(reqs, key=lambda r: r.id in after)
 
 
 def _footprints(st: SceneState) -> list[tuple[np.ndarray, float]]:
@@ -107,14 +156,22 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     room = st.room
     walls = room.walls()
     order = sorted(range(len(walls)), key=lambda i: (-walls[i].length, i))
-    for r in reqs:
+    for r in _wall_order(plan, reqs):
         target = _above_target(st, plan, r)
+        facing = _facing_object(st, plan, r)
         for bm in _wall_motif(st, r, options):
             w_, h_, d_ = bm.arrangement.dims
             v_c = CENTER_HEIGHT.get(r.name, 1.55)
+            if facing is not None:
+                v_c = min(v_c, max(facing[2].top() - FACING_OVERLAP + h_ / 2, h_ / 2 + 0.05))
             tries = order
             init_u = None
-            if target is not None:
+            beside = _side_target(st, plan, r, w_)
+            if beside is not None:
+                wi, init_u, v_side = beside
+                v_c = v_side if v_side is not None else v_c
+                tries = [wi] + [i for i in order if i != wi]
+            elif target is not None:
                 wi, init_u, top = target
                 v_c = max(v_c, top + 0.15 + h_ / 2)
                 tries = [wi] + [i for i in order if i != wi]
@@ -166,8 +223,8 @@ def _hang_over(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> l
     """Floor positions a ceiling object should hang over ("pendant lights above the island"), spread along
     the target's long side when there are several."""
     for rel in plan.relations:
-        if rel.subject != r.id or rel.target is None or rel.relation not in ("above", "hang_from_ceiling",
-                                                                             "on_top", "next_to"):
+        if rel.subject != r.id or rel.target is None or rel.relation not in (Rel.ABOVE, Rel.HANG_FROM_CEILING,
+                                                                             Rel.ON_TOP, Rel.NEXT_TO):
             continue
         for obj in st.objects:
             if obj.requirement_id == rel.target and obj.level == "floor":

@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import categories as cats
 from .. import knowledge
+from ..relations import Rel
 from ..room import Room
 from .parse import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
@@ -59,10 +60,15 @@ from .schema import (
 )
 
 WALL_MOTIFS = {"row": "wall_horizontal_row", "grid": "wall_grid", "wall_vertical_column": "wall_vertical_column"}
-_PAIR_MOTIF = {"surround": "surround", "side_of": "on_each_side", "face_to": "face_to_face",
-               "in_front_of": "in_front_of", "behind": "in_front_of", "next_to": "next_to", "left_of": "left_of",
-               "right_of": "left_of", "on_top": "on_top", "middle_of": "next_to", "under": "on_top"}
-_GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {"under"}
+_PAIR_MOTIF: dict[Rel, str] = {
+    Rel.SURROUND: "surround", Rel.SIDE_OF: "on_each_side", Rel.ON_EACH_SIDE: "on_each_side",
+    Rel.FACE_TO: "face_to_face", Rel.IN_FRONT_OF: "in_front_of", Rel.BEHIND: "in_front_of", Rel.NEXT_TO: "next_to",
+    # the side goes into the call (next_to(side=...), bed_setup(which=...)) from the group's relations
+    Rel.LEFT_OF: "next_to", Rel.RIGHT_OF: "next_to", Rel.ON_TOP: "on_top", Rel.MIDDLE_OF: "next_to",
+    Rel.BETWEEN: "next_to", Rel.UNDER: "on_top",
+}
+"""The motif program that realises a relation between two objects grouped into one motif."""
+_GROUPING_RELATIONS = frozenset(_PAIR_MOTIF) - {Rel.UNDER}
 
 
 def _implicit_motif(anchor: str, companion: str) -> str | None:
@@ -142,7 +148,7 @@ class RulePlanner:
                 continue
             if any(_is_flat(objs[k].name) for k in (r.subject, r.target)):
                 continue  # rugs are always a motif of their own
-            if r.relation == "face_to" and not _seat_at_table(objs[r.subject], objs[r.target]):
+            if r.relation == Rel.FACE_TO and not _seat_at_table(objs[r.subject], objs[r.target]):
                 continue  # a sofa facing the TV across the room: a layout relation, not one motif
             a, b = find(r.subject), find(r.target)
             if a != b:
@@ -237,7 +243,7 @@ class RulePlanner:
         from .motif_calls import compose_call
 
         return MotifCall(motif_type=t, arguments=args,
-                         call=compose_call(t, list(o), wall=req.wall, spacing=req.spacing))
+                         call=compose_call(t, list(o), wall=req.wall, spacing=req.spacing, relations=req.relations))
 
     def validate_motif(self, req: MotifValidationRequest) -> MotifValidation:
         return MotifValidation(valid=True, checked=False,
@@ -363,10 +369,10 @@ def _is_flat(name: str) -> bool:
     return cats.is_floor_covering(name)
 
 
-def _pair_motif(relation: str, target: ObjectRequirement, subject: ObjectRequirement) -> str:
-    if relation == "side_of" and target.name in ("bed", "bunk_bed", "crib"):
+def _pair_motif(relation: Rel, target: ObjectRequirement, subject: ObjectRequirement) -> str:
+    if relation in (Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.LEFT_OF, Rel.RIGHT_OF) and _has_role(target.name, "bed"):
         return "bed_setup"
-    if relation in ("surround", "side_of") and _has_role(target.name, "table_like"):
+    if relation in (Rel.SURROUND, Rel.SIDE_OF) and _has_role(target.name, "table_like"):
         round_ = any(a in ("round", "circular", "oval") for a in target.attributes)
         return "surround" if round_ else "rectangular_perimeter"
     return _PAIR_MOTIF.get(relation, "next_to")
@@ -582,16 +588,16 @@ def motif_boxes(plan: RequirementPlan, grouping: MotifGrouping) -> list[MotifBox
     for a in grouping.arrangements:
         ids = [f.id for f in a.furniture if f.id in objs]
         rels = [r for r in plan.relations if r.subject in ids]
-        wall = any(r.relation in ("against_wall", "corner_of_room", "next_to_window") for r in rels) or (
-            not any(r.relation == "middle_of_room" for r in rels)
+        wall = any(r.relation in (Rel.AGAINST_WALL, Rel.CORNER_OF_ROOM, Rel.NEXT_TO_WINDOW) for r in rels) or (
+            not any(r.relation == Rel.MIDDLE_OF_ROOM for r in rels)
             and any((_category(objs[i].name) or object()).__dict__.get("against_wall", False) for i in ids
                     if a.motif_type not in ("surround", "rectangular_perimeter")))
-        facing = next((owner.get(r.target) for r in rels if r.relation == "face_to" and r.target in owner
+        facing = next((owner.get(r.target) for r in rels if r.relation == Rel.FACE_TO and r.target in owner
                        and owner.get(r.target) != a.id), None)
-        front = next((owner.get(r.target) for r in rels if r.relation == "in_front_of" and r.target in owner
+        front = next((owner.get(r.target) for r in rels if r.relation == Rel.IN_FRONT_OF and r.target in owner
                       and owner.get(r.target) != a.id), None)
         flat = all(_is_flat(objs[i].name) for i in ids)
-        under = next((owner.get(r.target) for r in rels if r.relation == "under" and r.target in owner
+        under = next((owner.get(r.target) for r in rels if r.relation == Rel.UNDER and r.target in owner
                       and owner.get(r.target) != a.id), None) if flat else None
         boxes.append(MotifBox(id=a.id, extents=a.total_footprint, objects=[objs[i].name for i in ids],
                               against_wall=wall and not flat and front is None, ignore_collision=flat,

@@ -5,9 +5,9 @@ Each annotated scene lists ``counts`` ``[op, n, category]``, ``attributes`` ``[o
 ``[op, n, relation, subject(, window|door)]`` with ``op`` in ``eq``/``ge``. A category is matched
 by exact name first, then by shared category (synonym) through :func:`hsm.categories.lookup`, and
 only when neither finds anything by a narrower category whose parent chain reaches it ("swivel
-chair" is an office chair is a chair). Relation names outside the plan vocabulary are mapped to
-the nearest one (``across_from`` -> ``face_to``, ``inside_of`` -> ``on_top``); ``next_to`` is
-symmetric, and the two targets of ``middle_of`` are unordered.
+chair" is an office chair is a chair). Relation names are read by :func:`hsm.relations.parse_name`;
+a more specific planned relation satisfies a broader annotated one (:data:`SATISFIED_BY`);
+symmetric relations (``next_to``) match either way, and the two targets of ``middle_of`` are unordered.
 """
 
 from __future__ import annotations
@@ -17,10 +17,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import categories as cats
+from ..relations import Rel, info, parse_name, room_variant
 from .schema import RequirementPlan
 
-RELATION_ALIASES = {"across_from": "face_to", "inside_of": "on_top", "on": "on_top", "facing": "face_to"}
-SYMMETRIC = frozenset({"next_to"})
+SATISFIED_BY: dict[Rel, frozenset[Rel]] = {
+    Rel.SIDE_OF: frozenset({Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.LEFT_OF, Rel.RIGHT_OF}),
+    Rel.MIDDLE_OF: frozenset({Rel.MIDDLE_OF, Rel.BETWEEN}),
+    Rel.BETWEEN: frozenset({Rel.MIDDLE_OF, Rel.BETWEEN}),
+    Rel.ACROSS_FROM: frozenset({Rel.ACROSS_FROM, Rel.FACE_TO}),
+    Rel.INSIDE_OF: frozenset({Rel.INSIDE_OF, Rel.ON_TOP}),
+    Rel.ON_TOP: frozenset({Rel.ON_TOP, Rel.INSIDE_OF}),
+}
+"""Annotated relations a more specific planned one states: "on each side of" is a side_of, "between" a
+middle_of, "across from (and facing)" an across_from; an object on a shelf is on_top and inside_of."""
 
 
 def _norm(s: str) -> str:
@@ -80,14 +89,18 @@ def score_scene(plan: RequirementPlan, ann: dict) -> SceneScore:
 
 
 def relation_present(plan: RequirementPlan, rel: list) -> bool:
-    name, subj, targets = rel[2], rel[3], list(rel[4:])
-    name = RELATION_ALIASES.get(name, name)
-    if targets and targets[0] in ("window", "door") and name in ("next_to", "face_to"):
-        name, targets = f"next_to_{targets[0]}", []
+    subj, targets = rel[3], list(rel[4:])
+    try:
+        name = parse_name(rel[2])
+    except KeyError:
+        return False
+    if targets and targets[0] in ("window", "door") and name in (Rel.NEXT_TO, Rel.FACE_TO):
+        name, targets = room_variant(Rel.NEXT_TO, targets[0]) or name, []
+    accepted = SATISFIED_BY.get(name, frozenset({name}))
     subs = set(match_objects(plan, subj))
     tsets = [set(match_objects(plan, t)) for t in targets]
     for r in plan.relations:
-        if r.relation != name:
+        if r.relation not in accepted:
             continue
         if not targets:
             if r.subject in subs:
@@ -95,7 +108,7 @@ def relation_present(plan: RequirementPlan, rel: list) -> bool:
             continue
         got = [x for x in (r.target, r.extra_target) if x is not None]
         pairs = [(r.subject, got)]
-        if name in SYMMETRIC and r.target is not None:
+        if info(name).symmetric and r.target is not None:
             pairs.append((r.target, [r.subject]))
         for s_, g in pairs:
             if s_ not in subs or len(g) < len(tsets):

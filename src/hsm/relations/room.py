@@ -33,9 +33,9 @@ from shapely.geometry import Point, Polygon
 
 from . import thresholds as T
 from .geometry import Boxes, box_gap, side_share
+from .names import Rel, info
 from .score import DISTANCE_RANGES, range_scores
 from .sides import Side
-from .vocabulary import Rel, info
 
 WALL_THICKNESS = 0.001
 
@@ -74,8 +74,15 @@ class RoomFrame:
             n = np.asarray(w.inward, dtype=float)
             yaw = float(np.degrees(np.arctan2(n[0], n[1])))
             m = (a + b) / 2.0
-            box = Boxes.of(m[0], m[1], yaw, float(np.linalg.norm(b - a)) / 2.0, WALL_THICKNESS / 2.0,
-                           room.height / 2.0, room.height / 2.0)
+            box = Boxes.of(
+                m[0],
+                m[1],
+                yaw,
+                float(np.linalg.norm(b - a)) / 2.0,
+                WALL_THICKNESS / 2.0,
+                room.height / 2.0,
+                room.height / 2.0,
+            )
             walls.append(WallFrame(tuple(a), tuple(b), tuple(n), box))
         openings: dict[str, list[Boxes]] = {"door": [], "window": []}
         for kind, items in (("door", room.doors), ("window", room.windows)):
@@ -84,9 +91,17 @@ class RoomFrame:
                 d = q - p
                 n = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-12)
                 c = (p + q) / 2.0
-                openings[kind].append(Boxes.of(c[0], c[1], float(np.degrees(np.arctan2(n[0], n[1]))),
-                                               float(np.linalg.norm(d)) / 2.0, WALL_THICKNESS / 2.0,
-                                               floor_y + o.sill + o.height / 2.0, o.height / 2.0))
+                openings[kind].append(
+                    Boxes.of(
+                        c[0],
+                        c[1],
+                        float(np.degrees(np.arctan2(n[0], n[1]))),
+                        float(np.linalg.norm(d)) / 2.0,
+                        WALL_THICKNESS / 2.0,
+                        floor_y + o.sill + o.height / 2.0,
+                        o.height / 2.0,
+                    )
+                )
         return cls(room.polygon(), walls, floor_y + room.height, floor_y, openings)
 
 
@@ -110,16 +125,21 @@ def _wall_score(b: Boxes, room: RoomFrame, lo: float, hi: float, sigma: float) -
 def inside_room_score(b: Boxes, room: RoomFrame) -> float:
     x, z = b.corners_xz()
     fp = Polygon(np.stack([x.ravel(), z.ravel()], axis=1))
-    return float(fp.intersection(room.floor).area / fp.area) if fp.area > 0 else float(
-        room.floor.covers(Point(float(b.cx[0]), float(b.cz[0]))))
+    return (
+        float(fp.intersection(room.floor).area / fp.area)
+        if fp.area > 0
+        else float(room.floor.covers(Point(float(b.cx[0]), float(b.cz[0]))))
+    )
 
 
 def _corner_score(b: Boxes, room: RoomFrame) -> float:
     if inside_room_score(b, room) < T.HOLDS_ABOVE:
         return 0.0
-    walls = [w for w in room.walls
-             if room.floor.covers(Point(float(w.box.cx[0] + 0.05 * w.inward[0]),
-                                        float(w.box.cz[0] + 0.05 * w.inward[1])))]
+    walls = [
+        w
+        for w in room.walls
+        if room.floor.covers(Point(float(w.box.cx[0] + 0.05 * w.inward[0]), float(w.box.cz[0] + 0.05 * w.inward[1])))
+    ]
     if len(walls) < 2:
         return 0.0
     g = (np.arange(4) + 0.5) / 4 * 2 - 1
@@ -146,8 +166,9 @@ def _middle_score(b: Boxes, room: RoomFrame) -> float:
     d = float(np.hypot(b.cx[0] - (x0 + x1) / 2.0, b.cz[0] - (z0 + z1) / 2.0))
     room_size = ((x1 - x0) + (z1 - z0)) / 2.0
     obj_size = float(2.0 * max(b.hx[0], b.hz[0]))
-    sd = T.MIDDLE_OF_ROOM_BASE_STD * (T.MIDDLE_OF_ROOM_SIZE_WEIGHT * obj_size
-                                      + T.MIDDLE_OF_ROOM_RATIO_WEIGHT * (1.0 - obj_size / room_size))
+    sd = T.MIDDLE_OF_ROOM_BASE_STD * (
+        T.MIDDLE_OF_ROOM_SIZE_WEIGHT * obj_size + T.MIDDLE_OF_ROOM_RATIO_WEIGHT * (1.0 - obj_size / room_size)
+    )
     return float(np.exp(-(d**2) / (2.0 * sd**2))) if abs(sd) > 1e-12 else float(d < 1e-9)
 
 

@@ -13,8 +13,8 @@ cannot disagree. The definitions, in the reference's frame (:mod:`.sides`):
 ``in_front_of``    ``side_of``; right +X, front +Z, back −Z likewise)
 ``behind``
 ``above``/``under``  share above its top / below its bottom, within 1.25× its half width and depth
-``side_of``        the larger of left_of and right_of
-``on_each_side``   one subject: side_of (the pair is checked as a group)
+``side_of``        the largest of left_of, right_of, in_front_of and behind (any side in the floor plane)
+``on_each_side``   one subject: left_of or right_of (a group: one on each of two opposite sides)
 ``on_top``         share above its top within its footprint (SceneEval ``on_top``), or, for a
                    subject resting on an inner shelf (bottom 2 cm above the reference's), the
                    share inside its box
@@ -44,13 +44,23 @@ import numpy as np
 
 from . import thresholds as T
 from .geometry import (
-    Array, Boxes, centre_distance_xz, face_deviation, inside_share, side_share, surface_distance, to_local,
+    Array,
+    Boxes,
+    centre_distance_xz,
+    face_deviation,
+    inside_share,
+    side_share,
+    surface_distance,
+    to_local,
 )
-from .sides import Side
-from .vocabulary import Rel, info
+from .names import Rel, info
+from .sides import HORIZONTAL, Side
 
 DISTANCE_RANGES: dict[Rel, tuple[float, float]] = {
-    Rel.NEXT_TO: T.NEXT_TO, Rel.NEAR: T.NEAR, Rel.ACROSS_FROM: T.ACROSS_FROM, Rel.FAR: T.FAR,
+    Rel.NEXT_TO: T.NEXT_TO,
+    Rel.NEAR: T.NEAR,
+    Rel.ACROSS_FROM: T.ACROSS_FROM,
+    Rel.FAR: T.FAR,
 }
 SHELF_STEP = 0.02
 """A subject whose bottom is at least this far (m) above the reference's bottom rests on an inner shelf."""
@@ -72,23 +82,34 @@ def face_score(subj: Boxes, ref: Boxes, samples: int = 4) -> Array:
     return np.clip(1.0 - face_deviation(subj, ref, samples) / T.FACE_MAX_DEVIATION_DEG, 0.0, 1.0)
 
 
-def score(rel: Rel | str, subj: Boxes, ref: Boxes, distance_range: tuple[float, float, float] | None = None,
-          face_samples: int = 4) -> Array:
+def score(
+    rel: Rel | str,
+    subj: Boxes,
+    ref: Boxes,
+    distance_range: tuple[float, float, float] | None = None,
+    face_samples: int = 4,
+    exact: bool = True,
+) -> Array:
     """Score in ``[0, 1]`` of ``subject <rel> reference`` for broadcast boxes (holds above 0.5).
 
     Footprints (boxes without heights) drop the height bands; ``above``, ``under``, ``on_top``
-    and ``inside_of`` need heights.
+    and ``inside_of`` need heights. ``exact=False`` (the layout solver) measures a box turned by other
+    than a multiple of 90° relative to the reference by its bounding rectangle in the reference's frame.
     """
     rel = Rel(rel)
     side = info(rel).side
     if side is not None:
-        return side_share(subj, ref, side, T.SIDE_MARGIN)
+        return side_share(subj, ref, side, T.SIDE_MARGIN, exact=exact)
     if rel in DISTANCE_RANGES:
         lo, hi, sigma = distance_range or (*DISTANCE_RANGES[rel], T.DISTANCE_SIGMA)
-        return range_scores(surface_distance(subj, ref), lo, hi, sigma)
-    if rel in (Rel.SIDE_OF, Rel.ON_EACH_SIDE):
-        return np.maximum(side_share(subj, ref, Side.LEFT, T.SIDE_MARGIN), side_share(subj, ref, Side.RIGHT,
-                                                                                       T.SIDE_MARGIN))
+        return range_scores(surface_distance(subj, ref, exact), lo, hi, sigma)
+    if rel == Rel.SIDE_OF:
+        return np.max([side_share(subj, ref, s, T.SIDE_MARGIN, exact=exact) for s in HORIZONTAL], axis=0)
+    if rel == Rel.ON_EACH_SIDE:
+        return np.maximum(
+            side_share(subj, ref, Side.LEFT, T.SIDE_MARGIN, exact=exact),
+            side_share(subj, ref, Side.RIGHT, T.SIDE_MARGIN, exact=exact),
+        )
     if rel == Rel.ON_TOP:
         top = side_share(subj, ref, Side.TOP, T.ON_TOP_MARGIN)
         shelf = np.where(subj.bottom >= ref.bottom + SHELF_STEP, inside_share(subj, ref), 0.0)
@@ -107,7 +128,7 @@ def score(rel: Rel | str, subj: Boxes, ref: Boxes, distance_range: tuple[float, 
         u, v = to_local(ref, subj.cx, subj.cz)
         return ((np.abs(u) < ALIGN_TOL) | (np.abs(v) < ALIGN_TOL)).astype(float)
     if rel == Rel.SURROUND:
-        return 0.5 * score(Rel.NEXT_TO, subj, ref) + 0.5 * face_score(subj, ref, face_samples)
+        return 0.5 * score(Rel.NEXT_TO, subj, ref, exact=exact) + 0.5 * face_score(subj, ref, face_samples)
     raise ValueError(f"{rel} is not a relation between two objects")
 
 

@@ -52,8 +52,14 @@ _AXIS: dict[Side, tuple[int, float]] = {
     Side.TOP: (1, 1.0),
     Side.BOTTOM: (1, -1.0),
 }
-_OPPOSITE = {Side.LEFT: Side.RIGHT, Side.RIGHT: Side.LEFT, Side.FRONT: Side.BACK, Side.BACK: Side.FRONT,
-             Side.TOP: Side.BOTTOM, Side.BOTTOM: Side.TOP}
+_OPPOSITE = {
+    Side.LEFT: Side.RIGHT,
+    Side.RIGHT: Side.LEFT,
+    Side.FRONT: Side.BACK,
+    Side.BACK: Side.FRONT,
+    Side.TOP: Side.BOTTOM,
+    Side.BOTTOM: Side.TOP,
+}
 HORIZONTAL = (Side.FRONT, Side.BACK, Side.LEFT, Side.RIGHT)
 """The four sides in the floor plane, in this order wherever a per-side list is used."""
 

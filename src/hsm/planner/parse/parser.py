@@ -189,8 +189,12 @@ def _feature(p: Parse, m: Mention, known: list[Mention]) -> bool:
     if prep is None or prep.lower_ not in ("with", "of", "has", "have", "having", "featuring"):
         return False
     owner = prep.head
-    if owner.i < head.i and owner.pos_ in ("NOUN", "PROPN") and owner.i not in p.room_tokens and (
-            p.kb.lookup(owner.lower_) is not None or p.kb.compound_lookup(owner.lower_)[0] is not None):
+    if (
+        owner.i < head.i
+        and owner.pos_ in ("NOUN", "PROPN")
+        and owner.i not in p.room_tokens
+        and (p.kb.lookup(owner.lower_) is not None or p.kb.compound_lookup(owner.lower_)[0] is not None)
+    ):
         return True
     # the parse attached the phrase to the room: the object named right before it owns it
     before = [x for x in known if x.end <= prep.i and x.sentence == m.sentence]
@@ -257,6 +261,17 @@ def read_quantities(p: Parse) -> None:
                 count, m.explicit = n, True
                 if w in ("several", "few", "many", "some", "multiple", "numerous"):
                     m.exact = False
+        if count is None and not pre:
+            # a number the parse attached elsewhere ("four/nsubj dining chairs"): the words right before
+            j = m.start - 1
+            while j >= 0 and j >= m.start - 4 and not doc[j].is_punct:
+                n = _number(kb, doc[j])
+                if n is not None and doc[j].lower_ not in ("a", "an", "another", "single"):
+                    count, m.explicit = n, True
+                    break
+                if doc[j].pos_ not in ("ADJ", "NOUN", "ADV") or p.at.get(doc[j].i) is not None:
+                    break
+                j -= 1
         if any(t.lower_ == "dozen" for t in pre):
             half = any(t.lower_ == "half" for t in pre)
             mult = next((_number(kb, t) for t in pre if _number(kb, t) not in (None, 1, 12)), None)
@@ -787,6 +802,20 @@ def _prep_relation(p: Parse, prep: Any) -> None:
     if obj is None:
         return
     gov = prep.head
+    if p.at.get(obj.i) is None and singular(obj.lower_) in p.kb.lexicon.collectives:
+        # "with a stack of diapers": the phrase governs the collective's contents
+        inner = next(
+            (
+                g
+                for c in obj.children
+                if c.dep_ == "prep" and c.lower_ == "of"
+                for g in c.children
+                if g.dep_ == "pobj" and p.at.get(g.i) is not None
+            ),
+            None,
+        )
+        if inner is not None:
+            obj = inner
     # participles and relative clauses: "surrounded by", "filled with", "on which sits"
     part = gov if gov.pos_ == "VERB" and gov.dep_ in ("acl", "relcl", "advcl", "ROOT", "conj") else None
     reversed_words = [gov.lower_, *words] if part is not None else None
@@ -879,6 +908,21 @@ def _prep_relation(p: Parse, prep: Any) -> None:
                 p.distributive[k] = host
         if host is None or host > target_k:
             return  # a companion comes after the object it belongs to
+        items = _list_from(p, target_k)
+        owner = next(
+            (
+                r.subject
+                for r in p.rels
+                if r.target == host and r.subject < host and p.mentions[r.subject].sentence == p.mentions[host].sentence
+            ),
+            None,
+        )
+        if (
+            owner is not None
+            and _has_surface(p, owner)
+            and all(p.mentions[k].kind == "small" or not p.mentions[k].known for k in items)
+        ):
+            host = owner  # "a coffee table in front of the sofa with a vase on it": the vase is the table's
         for k in _list_from(p, target_k):
             if p.mentions[k].gov is None and k != host:
                 p.mentions[k].gov = host
@@ -1363,19 +1407,6 @@ def _become(p: Parse, k: int, name: str) -> None:
 
 # --- 6. the plan ---------------------------------------------------------------------------------
 
-_LEGACY = {
-    "on_each_side": "side_of",
-    "between": "middle_of",
-    "across_from": "face_to",
-    "inside_of": "on_top",
-    "near": "next_to",
-    "face_same_as": None,
-    "center_aligned": None,
-    "far": None,
-    "inside_room": None,
-}
-"""Relations the downstream modules do not know yet, written as the nearest one they know."""
-
 
 def _refers_to(p: Parse, k: int, objs: list[ObjectRequirement]) -> int | None:
     """An earlier object a definite mention names by its category, a broader one or its head noun."""
@@ -1674,10 +1705,11 @@ def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
             continue  # one support per small object: its parent
         if so.kind != "small" and t is not None and objs[t].kind == "small":
             continue  # furniture is not placed relative to a cup
-        rel = _LEGACY.get(rel, rel) if rel in _LEGACY else rel
         add(s, rel, t, x)
         if rel == "in_front_of" and t is not None and seat(so) and table(objs[t]):
             add(s, "face_to", t)
+        if rel == "across_from" and t is not None and so.kind in ("floor", "wall") and objs[t].kind == "floor":
+            add(s, "face_to", t)  # furniture across from another faces it ("a dresser opposite the bed", a TV)
     # seating in a table's companion list: one seat faces it, several sit next to it
     for m in ms:
         if m.obj is None or m.gov is None or ms[m.gov].obj is None:

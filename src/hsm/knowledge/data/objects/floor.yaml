@@ -548,6 +548,7 @@ objects:
   - {category: sink}
   - {category: soap_dispenser}
   - {category: toothbrush_holder}
+  parent: sink
   shape: {family: sink}
 - name: refrigerator
   kind: floor
