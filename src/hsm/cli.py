@@ -26,6 +26,17 @@ def _fail(msg: str) -> None:
     raise typer.Exit(EXIT_INPUT)
 
 
+def _knowledge_folders(folders: list[Path]) -> tuple[str, ...]:
+    """Knowledge folders as given, checked now so that a bad one is a clear error before any work."""
+    from . import knowledge as kb
+
+    out = tuple(str(Path(f).resolve()) for f in folders)
+    if out:
+        with kb.using(out):
+            pass
+    return out
+
+
 @app.command()
 def generate(
     text: str = typer.Argument(..., help="Scene description, e.g. 'a bedroom with a bed and two nightstands'."),
@@ -42,6 +53,8 @@ def generate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
     assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
                                           "its models are used first, procedural assets fill in the rest."),
+    knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder (object types, room types, "
+                                         "words) merged over the built-in one; repeatable. See docs/knowledge.md."),
 ) -> None:
     """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
     from .export import write_outputs
@@ -66,21 +79,25 @@ def generate(
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
-                                  extra_objects=not no_extra)
+                                  extra_objects=not no_extra, knowledge=_knowledge_folders(knowledge))
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
             scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
                         progress=progress)
+        if not scene.objects:
+            reasons = "; ".join(f"{u.name}: {u.reason}" for u in scene.report.unplaced[:3])
+            typer.echo(f"error: nothing could be placed ({reasons or 'no objects'}); nothing written", err=True)
+            raise typer.Exit(1)
         paths = write_outputs(scene, out, library,
                               extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:
         _fail(str(e))
         return
+    for u in scene.report.unplaced:  # what was left out, and why, also on stderr
+        typer.echo(f"not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}", err=True)
     if not quiet:
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
                    f"({scene.room.room_type}); wrote {', '.join(str(p) for p in paths.values())}")
-        for u in scene.report.unplaced:
-            typer.echo(f"  not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}")
 
 
 @app.command()
@@ -91,14 +108,17 @@ def plan(
     vlm_config: Optional[Path] = typer.Option(None, "--vlm-config",
                                               help="JSON config of the vlm backend (else HSM_VLM_* variables)."),
     usage: bool = typer.Option(False, "--usage", help="With --backend vlm: print token/cost usage on stderr."),
+    knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder merged over the built-in one."),
 ) -> None:
     """Decompose a description into required objects and relations (no geometry)."""
+    from . import knowledge as kb
     from .pipeline import validate_text
     from .planner import get_planner
 
     try:
         planner = get_planner(backend, config_path=vlm_config) if backend == "vlm" else get_planner(backend)
-        p = planner.decompose(validate_text(text))
+        with kb.using(_knowledge_folders(knowledge)):
+            p = planner.decompose(validate_text(text))
     except HSMError as e:
         _fail(str(e))
         return

@@ -36,7 +36,7 @@ import re
 import numpy as np
 import trimesh
 
-from .. import categories as cats
+from .. import knowledge
 from .geometry import EvalObject, EvalScene
 
 COLOURS = {
@@ -59,35 +59,30 @@ COLOURS = {
     "gold": (200, 165, 60),
 }
 WOOD_COLOURS = ("brown", "beige")
-_NUMBERS = {
-    "one": 1,
-    "two": 2,
-    "three": 3,
-    "four": 4,
-    "five": 5,
-    "six": 6,
-    "seven": 7,
-    "eight": 8,
-    "single": 1,
-    "double": 2,
-    "triple": 3,
-}
-PRIOR_MIN, PRIOR_MAX = 0.8, 1.25
-"""Until the knowledge base carries them: a category's min / max size as factors of its typical size."""
+
+
+def _number_word(w: str) -> int | None:
+    """A number word of the knowledge base's lexicon ("three"), or digits."""
+    if w.isdigit():
+        return int(w)
+    return knowledge.current().lexicon.number_words.get(w)
+
+
 METADATA = "metadata"
 
 
 def size_prior(category: str) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """``(min, typical, max)`` extents ``(w, h, d)`` in metres of a category, ``None`` when unknown.
 
-    The one place the size prior comes from: today the category's default dimensions
-    (:mod:`hsm.categories`) as the typical size, with min and max as fixed factors of it.
+    The one place the size prior comes from: the knowledge base's size prior of the category
+    (:mod:`hsm.knowledge`), never the sizes the planner happened to choose.
     """
-    cat, _ = cats.lookup(category.replace("_", " "))
-    if cat is None:
+    kb = knowledge.current()
+    name = category if category in kb else kb.lookup(category.replace("_", " "))
+    if name is None:
         return None
-    typical = np.asarray(cat.dims, dtype=float)
-    return PRIOR_MIN * typical, typical, PRIOR_MAX * typical
+    size = kb.object(name).size
+    return (np.asarray(size.min, dtype=float), np.asarray(size.typical, dtype=float), np.asarray(size.max, dtype=float))
 
 
 def _area2(dims: np.ndarray) -> float:
@@ -228,7 +223,7 @@ def word_kind(word: str) -> str:
     if w in _BIGGER or w in _SMALLER or w in ("tall", "high", "short", "low", "long", "wide", "narrow") or w in _BEDS:
         return "size"
     m = _LEVEL_WORD.fullmatch(w)
-    if m and (m.group(1) in _NUMBERS or m.group(1).isdigit()):
+    if m and (_number_word(m.group(1)) is not None):
         return "size" if m.group(2) in ("seat", "seater") else METADATA if m.group(2) == "drawer" else "shape"
     if w in ("round", "circular", "oval", "rectangular", "square", "l-shaped", "l-shape", "l"):
         return "shape"
@@ -253,7 +248,7 @@ def judge(o: EvalObject, word: str, es: EvalScene | None = None) -> tuple[bool, 
             return bool("bed" in o.category and lo <= dims[0] <= hi), how
         m = _LEVEL_WORD.fullmatch(w)
         if m:
-            n = _NUMBERS.get(m.group(1)) or int(m.group(1))
+            n = _number_word(m.group(1)) or 0
             return round((dims[0] - 0.3) / 0.6) == n, how
         prior = size_prior(o.category)
         if prior is None:
@@ -273,7 +268,7 @@ def judge(o: EvalObject, word: str, es: EvalScene | None = None) -> tuple[bool, 
     if how == "shape":
         m = _LEVEL_WORD.fullmatch(w)
         if m:
-            return shelf_levels(o) == (_NUMBERS.get(m.group(1)) or int(m.group(1))), how
+            return shelf_levels(o) == (_number_word(m.group(1)) or 0), how
         if w in ("round", "circular", "oval"):
             return is_round(o), how
         if w in ("rectangular", "square"):
@@ -297,7 +292,7 @@ def judge(o: EvalObject, word: str, es: EvalScene | None = None) -> tuple[bool, 
         return d > 0.05, how
     m = _LEVEL_WORD.fullmatch(w)
     if m and m.group(2) == "drawer":
-        n = _NUMBERS.get(m.group(1)) or int(m.group(1))
+        n = _number_word(m.group(1)) or 0
         return int(o.obj.asset.params.get("drawers", -1)) == n, METADATA
     text = _metadata_words(o)
     plain = " " + re.sub(r"[^a-z0-9]+", " ", w) + " "

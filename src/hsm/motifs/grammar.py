@@ -17,22 +17,40 @@ import math
 import re
 
 from .. import categories as cats
+from .. import knowledge
 from .. import relations as rels
 from ..errors import InputError
 from ..relations import Rel
 from .hierarchy import HierarchyNode
 
-NUMBERS = {"a": 1, "an": 1, "one": 1, "single": 1, "two": 2, "pair of": 2, "a pair of": 2, "three": 3, "four": 4,
-           "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12,
-           "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "twenty": 20, "several": 3,
-           "some": 3, "a few": 3}
-_NUM = r"(?:\d+|a pair of|pair of|a few|" + "|".join(sorted((k for k in NUMBERS if " " not in k), key=len, reverse=True)) + r")"
+
+def numbers() -> dict[str, int]:
+    """Number words of the knowledge base's lexicon, with "a pair of" and "a few" as counts."""
+    lex = knowledge.current().lexicon
+    out = dict(lex.number_words)
+    out.update({"pair of": 2, "a pair of": 2, "a few": lex.collectives.get("few", 3)})
+    return out
+
+
+def _num() -> str:
+    """A regex alternative of a number: digits or a number word."""
+    words = sorted((k for k in numbers() if " " not in k), key=len, reverse=True)
+    return r"(?:\d+|a pair of|pair of|a few|" + "|".join(map(re.escape, words)) + r")"
+
+
 _SHAPES = {"round", "circular", "rectangular", "rectangle", "square", "oval", "large", "small", "big", "little",
            "tall", "short", "long"}
-_SEATING = {"chair", "dining_chair", "office_chair", "armchair", "stool", "bar_stool", "sofa", "bench", "recliner",
-            "loveseat"}
-_TABLES = {"desk", "table", "dining_table", "coffee_table", "side_table", "console_table", "kitchen_island",
-           "l_shaped_desk", "piano", "tv_stand"}
+
+
+def _seat(name: str) -> bool:
+    kb = knowledge.current()
+    return name in kb and kb.has_role(name, "seat")
+
+
+def _table(name: str) -> bool:
+    kb = knowledge.current()
+    return name in kb and kb.has_role(name, "table_like")
+
 
 FONT = {  # 5 rows x 3 columns, "#" = object
     "A": [".#.", "#.#", "###", "#.#", "#.#"], "B": ["##.", "#.#", "##.", "#.#", "##."],
@@ -221,7 +239,7 @@ def _relate(rel: Rel, ref: HierarchyNode, other, t: str) -> HierarchyNode:
         return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
     if rel == Rel.IN_FRONT_OF:
         rc, oc = _category(_first_object(ref)), _category(other)
-        if rc is not None and oc is not None and rc.name in _TABLES and oc.name in _SEATING:
+        if rc is not None and oc is not None and _table(rc.name) and _seat(oc.name):
             return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
         return HierarchyNode(type="in_front_of", description=t, elements=[ref, other])
     return HierarchyNode(type="next_to", description=t, elements=[ref, other])
@@ -251,7 +269,7 @@ def _category(n: HierarchyNode):
 _SINGLE = re.compile(
     rf"^(?:a |an )?(?:(?P<orient>horizontal|vertical) )?(?:(?P<r>\d+) ?x ?(?P<c>\d+) )?"
     rf"(?:(?P<shape>rectangle|rectangular|square) )?(?P<kind>stack|pile|row|line|column|pyramid|grid)"
-    rf" of (?:(?P<n>{_NUM}) )?(?P<what>.+)$")
+    rf" of (?:(?P<n>{_num()}) )?(?P<what>.+)$")
 
 
 def _single(t: str, wall: bool) -> HierarchyNode | None:
@@ -262,7 +280,7 @@ def _single(t: str, wall: bool) -> HierarchyNode | None:
         n = sum(r.count("#") for r in mask)
         return HierarchyNode(type="grid", description=t, elements=[obj.model_copy(update={"amount": n})],
                              params={"rows": len(mask), "cols": len(mask[0]), "mask": mask})
-    m = re.fullmatch(rf"(?P<n>{_NUM}) (?P<what>.+?) (?P<kind>stacked(?: up)?(?: on top of each other)?|"
+    m = re.fullmatch(rf"(?P<n>{_num()}) (?P<what>.+?) (?P<kind>stacked(?: up)?(?: on top of each other)?|"
                      rf"in a (?:horizontal |vertical )?(?:row|line|column|pile|stack|grid)|piled(?: up)?|"
                      rf"vertically aligned|side by side)", t)
     if m:
@@ -314,12 +332,12 @@ def _objects(t: str) -> HierarchyNode:
     """One object phrase: optional count word, adjectives, a (plural) noun."""
     t = _strip_wall(t.strip())
     t = re.sub(r"^(?:the|some of the)\s+", "", t)
-    m = re.match(rf"^({_NUM})\s+(.+)$", t)
+    m = re.match(rf"^({_num()})\s+(.+)$", t)
     amount, rest = 1, t
     plural = False
     if m:
         word = m.group(1)
-        amount = int(word) if word.isdigit() else NUMBERS[word]
+        amount = int(word) if word.isdigit() else numbers()[word]
         rest = m.group(2)
     rest = re.sub(r"\b(of|made of)\b.*$", "", rest).strip() if not re.search(r"\bcup of\b", rest) else rest
     words = [w for w in re.split(r"\s+", rest) if w]

@@ -67,7 +67,8 @@ def _request(motif_type: str, members: list[Member], wall: bool, description: st
     return MotifCallRequest(
         motif_type=motif_type if motif_type in MOTIF_TYPES else "single",
         description=description or ", ".join(f"{m.amount} {m.req.name}" for m in members),
-        objects=[MotifObject(name=m.label, amount=m.amount, dimensions=tuple(m.req.dimensions)) for m in members],
+        objects=[MotifObject(name=m.label, amount=m.amount, dimensions=tuple(m.req.dimensions),
+                             arrangement=m.req.arrangement) for m in members],
         wall=wall, spacing=spacing, relations=_member_relations(members, relations or []))
 
 

@@ -31,6 +31,8 @@ class GenerateOptions:
     small_objects: bool = True
     suggested_small: bool = True
     """Also place small objects the planner suggests for furniture (beyond the ones the text names)."""
+    knowledge: tuple[str, ...] = ()
+    """Knowledge folders merged over the built-in knowledge base, in order (``--knowledge DIR``)."""
 
     def as_dict(self) -> dict:
         return asdict(self)

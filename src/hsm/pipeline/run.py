@@ -56,6 +56,12 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     """
     text = validate_text(text)
     options = options or GenerateOptions()
+    with knowledge.using(options.knowledge):
+        return _generate(text, room, seed, options, planner, assets, progress)
+
+
+def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions, planner: Planner | None,
+              assets: AssetLibrary | None, progress: ProgressFn | None) -> Scene:
     planner = LoggedPlanner(planner or get_planner(options.backend))
     if assets is None:
         assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()

@@ -9,28 +9,115 @@ typed signature, exactly as it checks a model's answer.
 
 from __future__ import annotations
 
-from .. import categories as cats
-from ..relations import Rel, Side, info, opposite
-from .schema import MotifObject, MotifRelation
+import math
 
-SEAT_ROOTS = ("chair", "stool", "sofa", "bench")
+from .. import categories as cats
+from .. import knowledge
+from ..relations import Rel, Side, info, opposite
+from .schema import ArrangementSpec, MotifObject, MotifRelation
 
 
 def is_seat(name: str) -> bool:
-    """A chair, stool, sofa or bench (or a kind of one)."""
+    """Something people sit on (the knowledge base's ``seat`` role, of the category or an ancestor)."""
     c, _ = cats.lookup(name)
-    seen = set()
-    while c is not None and c.name not in seen:
-        if c.name in SEAT_ROOTS:
-            return True
-        seen.add(c.name)
-        c = cats.get(c.parent) if c.parent else None
-    return False
+    kb = knowledge.current()
+    return c is not None and kb.has_role(c.name, "seat")
 
 
 def _footprint(o: MotifObject) -> float:
     d = o.dimensions or (cats.lookup(o.name)[0].dims if cats.lookup(o.name)[0] else (0.3, 0.3, 0.3))
     return d[0] * d[2]
+
+
+def _dims(o: MotifObject) -> tuple[float, float, float]:
+    if o.dimensions:
+        return o.dimensions
+    c, _ = cats.lookup(o.name)
+    return c.dims if c else (0.5, 0.5, 0.5)
+
+
+AISLE_EVERY = 8
+"""Rows of seats get an aisle (one empty column) after every this many seats."""
+UNIT_GAP = 0.9
+"""Free gap (m) between repeated units of a grid (tables with their chairs, desks with theirs): a walkway."""
+SEAT_ROW_GAP = 0.45
+"""Free gap (m) between rows of seats (leg room)."""
+
+
+def grid_shape(n: int, spec: ArrangementSpec | None = None, aspect: float = 1.6) -> tuple[int, int]:
+    """``(rows, cols)`` for ``n`` copies: the text's rows or columns, else about ``aspect`` times as wide as deep."""
+    rows = spec.rows if spec is not None and spec.rows else None
+    cols = spec.cols if spec is not None and spec.cols else None
+    if rows and cols and rows * cols >= n:
+        return rows, cols
+    if rows:
+        return rows, min(50, math.ceil(n / rows))
+    if cols:
+        return min(50, math.ceil(n / cols)), cols
+    rows = max(1, round(math.sqrt(n / aspect)))
+    cols = math.ceil(n / rows)
+    while cols > 50:
+        rows += 1
+        cols = math.ceil(n / rows)
+    return min(rows, 50), cols
+
+
+def grid_layout(n: int, dims: tuple[float, float, float], seat: bool = False, unit: bool = False,
+                spec: ArrangementSpec | None = None) -> tuple[int, int, float, float, list[str] | None]:
+    """Rows, columns, gaps (x, z) and the mask (``None``: every cell) of a grid of ``n`` copies.
+
+    Seats get leg room between rows and an aisle column every :data:`AISLE_EVERY` seats; repeated units
+    (a table with its chairs) get a walkway of :data:`UNIT_GAP` all round; the last row may be short.
+    """
+    rows, cols = grid_shape(n, spec, aspect=1.0 if unit else 1.6)
+    gx, gz = (UNIT_GAP, UNIT_GAP) if unit else ((0.05, SEAT_ROW_GAP) if seat else (0.1, 0.1))
+    aisles = (cols - 1) // AISLE_EVERY if seat and not unit else 0
+    while cols + aisles > 50 and aisles:
+        aisles -= 1
+    total_cols = cols + aisles
+    if rows * cols == n and not aisles:
+        return rows, cols, gx, gz, None
+    mask = []
+    left = n
+    for _ in range(rows):
+        row = []
+        placed = 0
+        for c in range(total_cols):
+            aisle = aisles and (c + 1) % (AISLE_EVERY + 1) == 0
+            if aisle or placed >= cols or left <= 0:
+                row.append(".")
+            else:
+                row.append("#")
+                placed += 1
+                left -= 1
+        mask.append("".join(row))
+    return rows, total_cols, gx, gz, mask
+
+
+def grid_call(obj: str, n: int, dims: tuple[float, float, float], seat: bool = False, unit: bool = False,
+              spec: ArrangementSpec | None = None) -> str:
+    """A ``grid`` call of ``n`` copies of ``obj`` (a label in quotes, or a nested call)."""
+    rows, cols, gx, gz, mask = grid_layout(n, dims, seat, unit, spec)
+    m = f", mask={mask!r}".replace("'", '"') if mask else ""
+    return f"grid(obj={obj}, rows={rows}, cols={cols}, spacing_x={gx}, spacing_z={gz}{m})"
+
+
+def _repeated(motif_type: str, objects: list[MotifObject], rels: list) -> str | None:
+    """A group whose anchor comes in several copies, each with the same companions ("25 tables with four
+    chairs each", "30 desks each with a chair"): one unit built once, repeated in a grid with walkways."""
+    anchor = max(objects, key=lambda o: (_footprint(o), -objects.index(o)))
+    n = anchor.amount
+    if n < 2 or any(o.amount % n for o in objects):
+        return None
+    unit = [o.model_copy(update={"amount": o.amount // n, "arrangement": None}) for o in objects]
+    seats = [o for o in unit if is_seat(o.name)]
+    if len(unit) == 2 and len(seats) == 1 and seats[0].amount == 1 and not is_seat(anchor.name):
+        # a seat at a desk: the seat first, the desk in front of it facing it, so the unit looks ahead (+Z)
+        call = f'in_front_of(primary="{seats[0].name}", secondary="{anchor.name}", gap=0.05, face_primary=True)'
+    else:
+        call = compose_call(motif_type, unit, relations=rels)
+    spec = anchor.arrangement or next((o.arrangement for o in objects if o.arrangement is not None), None)
+    return grid_call(call, n, _dims(anchor), unit=True, spec=spec)
 
 
 def _unit(o: MotifObject) -> str:
@@ -76,11 +163,12 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
             return f'wall_horizontal_row(obj="{o.name}", count={o.amount}, spacing=0.15)'
         if motif_type in ("stack", "pile", "pyramid"):
             return f'{motif_type}(obj="{o.name}", count={o.amount})'
-        if motif_type == "grid" and o.amount >= 4:
-            cols = int(round(o.amount ** 0.5))
-            if o.amount % cols == 0:
-                return f'grid(obj="{o.name}", rows={o.amount // cols}, cols={cols}, spacing_x=0.1, spacing_z=0.1)'
+        if (motif_type == "grid" or (o.arrangement is not None and o.arrangement.kind == "grid")) and o.amount >= 2:
+            return grid_call(f'"{o.name}"', o.amount, _dims(o), seat=is_seat(o.name), spec=o.arrangement)
         return f'row(obj="{o.name}", count={o.amount}, spacing={0.1 if spacing is None else spacing})'
+    repeated = _repeated(motif_type, objects, rels)
+    if repeated is not None:
+        return repeated
     singles = [o for o in objects if o.amount == 1] or objects
     anchor = max(singles, key=lambda o: (_footprint(o), -objects.index(o)))
     others = [o for o in objects if o is not anchor]

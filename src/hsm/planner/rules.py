@@ -18,6 +18,7 @@ from .. import categories as cats
 from .. import knowledge
 from ..relations import Rel
 from ..room import Room
+from .motif_calls import grid_layout, is_seat
 from .parse import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
@@ -381,6 +382,11 @@ def _pair_motif(relation: Rel, target: ObjectRequirement, subject: ObjectRequire
 def _single_motif(o: ObjectRequirement, region: str) -> str:
     if o.amount == 1:
         return "single"
+    arr = o.arrangement.kind if o.arrangement is not None else None
+    if arr == "along_walls":
+        return "single"  # each copy on its own, against a wall
+    if arr in ("grid", "row") and o.kind != "wall" and not region.startswith("wall"):
+        return arr
     mt = _phrase_motif(o.description.lower(), 1, o.amount)
     if region.startswith("wall") or o.kind == "wall":
         return WALL_MOTIFS.get(mt, "wall_horizontal_row")
@@ -422,8 +428,9 @@ def _footprint(members: list[int], objs: dict[int, ObjectRequirement], mtype: st
         if mtype in ("row", "wall_horizontal_row"):
             return (min(20.0, (w + 0.05) * n), h, d)
         if mtype in ("grid", "wall_grid"):
-            cols = math.ceil(math.sqrt(n))
-            return (min(20.0, (w + 0.1) * cols), h, min(20.0, (d + 0.1) * math.ceil(n / cols)))
+            o = objs[main]
+            rows, cols, gx, gz, _ = grid_layout(n, o.dimensions, seat=is_seat(o.name), spec=o.arrangement)
+            return (min(30.0, cols * (w + gx) - gx), h, min(30.0, rows * (d + gz) - gz))
         return (w, h, d)
     W, D, H = w, d, h
     for i in members:

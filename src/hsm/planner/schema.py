@@ -310,6 +310,8 @@ class MotifObject(_Model):
     name: str = Field(min_length=1)
     amount: int = Field(1, ge=1, le=MAX_AMOUNT)
     dimensions: Dims | None = None
+    arrangement: ArrangementSpec | None = None
+    """How the text arranges its copies ("in 8 rows"), when it says."""
 
 
 class MotifHierarchyRequest(_Model):

@@ -1710,6 +1710,13 @@ def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
             add(s, "face_to", t)
         if rel == "across_from" and t is not None and so.kind in ("floor", "wall") and objs[t].kind == "floor":
             add(s, "face_to", t)  # furniture across from another faces it ("a dresser opposite the bed", a TV)
+    # "four chairs per table", "a desk for each pupil": the copies belong to the other object's copies
+    for k, d in p.distributive.items():
+        s_, t_ = ms[k].obj, ms[_referent(p, d)].obj
+        if s_ is None or t_ is None or s_ == t_ or any(o[0] == s_ and o[2] == t_ for o in out):
+            continue
+        if objs[s_].kind == "floor" and objs[t_].kind == "floor":
+            add(s_, "surround" if seat(objs[s_]) and table(objs[t_]) else "next_to", t_)
     # seating in a table's companion list: one seat faces it, several sit next to it
     for m in ms:
         if m.obj is None or m.gov is None or ms[m.gov].obj is None:
