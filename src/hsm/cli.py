@@ -1,4 +1,4 @@
-"""Command-line interface: ``hsm generate``, ``hsm plan``.
+"""Command-line interface: ``hsm generate``, ``hsm plan``, ``hsm render``, ``hsm view``, ...
 
 Every deliberate error prints one line ``error: ...`` on stderr and exits
 with status 2, before anything is written.
@@ -42,8 +42,9 @@ def generate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
     assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
                                           "its models are used first, procedural assets fill in the rest."),
+    no_views: bool = typer.Option(False, "--no-views", help="Skip the shaded views.png (faster)."),
 ) -> None:
-    """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
+    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
     from .export import write_outputs
     from .io import check_output_dir
     from .logs import capture_log
@@ -70,8 +71,9 @@ def generate(
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
             scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
                         progress=progress)
-        paths = write_outputs(scene, out, library,
-                              extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
+            views = {} if no_views else _render_views(scene, library, progress)  # logged into hsm.log
+        paths = write_outputs(scene, out, library, views=False,
+                              extra_files={**views, "hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:
         _fail(str(e))
         return
@@ -81,6 +83,13 @@ def generate(
                    f"({scene.room.room_type}); wrote {', '.join(str(p) for p in paths.values())}")
         for u in scene.report.unplaced:
             typer.echo(f"  not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}")
+
+
+def _render_views(scene, library, progress) -> dict[str, bytes]:
+    from .render import views_png
+
+    progress("views")
+    return {"views.png": views_png(scene, library)}
 
 
 @app.command()
@@ -405,6 +414,120 @@ def regions(
         typer.echo(f"  ({len(res.dropped) - len(big)} dropped candidates under 50 cm² not listed)")
     if plot is not None:
         typer.echo(f"wrote {plot}")
+
+
+# --- hsm render / view / export-usd: seeing and exporting a generated scene -------------------
+
+
+@app.command()
+def render(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="PNG to write (default SCENE_DIR/views.png)."),
+    views: str = typer.Option("corner,corner2,top", "--views", help="Comma-separated: corner, corner2, top, front."),
+    size: str = typer.Option("800x600", "--size", help="Size of each view, WIDTHxHEIGHT (the top view is square)."),
+    labels: bool = typer.Option(False, "--labels", help="Write object ids on the floor, wall and ceiling objects."),
+    renderer: str = typer.Option("auto", "--renderer", help="auto (OpenGL through EGL, else the embree ray cast), "
+                                 "gl or raycast."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Shaded perspective views of a scene (near walls and ceiling cut away), headless."""
+    from .export.source import library_for, load_scene_dir
+    from .io import atomic_write_bytes
+    from .render import parse_size, parse_views, render_scene
+
+    try:
+        view_names, wh = parse_views(views), parse_size(size)
+        if renderer not in ("auto", "gl", "raycast"):
+            raise InputError(f"--renderer must be auto, gl or raycast, got {renderer!r}")
+        target = out if out is not None else scene_dir / "views.png"
+        if target.suffix.lower() != ".png" or target.is_dir():
+            raise InputError(f"the output is a PNG file; give a name ending in .png, not {target}")
+        scene = load_scene_dir(scene_dir)
+        library, warnings = library_for(scene, assets)
+        for w in warnings:
+            typer.echo(f"warning: {w}", err=True)
+        result = render_scene(scene, library, view_names, wh, labels=labels, renderer=renderer)  # type: ignore[arg-type]
+        atomic_write_bytes(target, result.png())
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"wrote {target} ({result.image.width}x{result.image.height} px, {result.renderer}, "
+               f"{result.seconds:.2f} s)")
+
+
+@app.command()
+def view(
+    path: Path = typer.Argument(..., help="A scene folder (scene.json, scene.glb) or a batch folder of them."),
+    port: Optional[int] = typer.Option(None, "--port", help="Port on 127.0.0.1 (default 8765, else any free one; "
+                                       "0: any free port)."),
+    no_browser: bool = typer.Option(False, "--no-browser", help="Only serve; do not open a browser."),
+) -> None:
+    """Serve an interactive three.js viewer on http://127.0.0.1 (Ctrl-C to stop)."""
+    from .viewer import ViewerServer
+
+    try:
+        if port is not None and not (0 <= port <= 65535):
+            raise InputError(f"--port must be 0..65535, got {port}")
+        try:
+            server = ViewerServer(path, 8765 if port is None else port)
+        except InputError:
+            if port is not None:
+                raise
+            server = ViewerServer(path, 0)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"hsm viewer: {server.url}  ({len(server.scenes)} scene{'s' if len(server.scenes) != 1 else ''}"
+               f" from {path}; Ctrl-C to stop)")
+    sys.stdout.flush()
+    if not no_browser:
+        import webbrowser
+
+        webbrowser.open(server.url)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.close()
+
+
+@app.command("export-usd")
+def export_usd(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="USD file to write: .usda (text) or .usdc (binary)."),
+    up_axis: str = typer.Option("Z", "--up-axis", help="Z (Isaac Sim's default) or Y."),
+    dynamic: str = typer.Option("small", "--dynamic", help="Rigid bodies: small (objects on furniture), none or all; "
+                                "the rest are static colliders."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Export a scene as USD with materials, colliders and masses (metres, Z-up by default)."""
+    from .export.source import library_for, load_scene_dir
+    from .export.usd import write_usd
+
+    try:
+        axis = up_axis.upper()
+        if axis not in ("Y", "Z"):
+            raise InputError(f"--up-axis must be Y or Z, got {up_axis!r}")
+        if dynamic not in ("small", "none", "all"):
+            raise InputError(f"--dynamic must be small, none or all, got {dynamic!r}")
+        if out.suffix.lower() not in (".usda", ".usdc", ".usd"):
+            raise InputError(f"the USD file must end in .usda, .usdc or .usd, not {out.name!r}")
+        scene = load_scene_dir(scene_dir)
+        library, warnings = library_for(scene, assets)
+        for w in warnings:
+            typer.echo(f"warning: {w}", err=True)
+        summary = write_usd(scene, out, library, up_axis=axis, dynamic=dynamic)  # type: ignore[arg-type]
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
+               f"{summary.dynamic} dynamic, {summary.materials} materials ({axis}-up, metres)")
 
 
 def main() -> None:

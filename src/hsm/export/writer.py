@@ -16,9 +16,10 @@ from .topdown import render_top_down
 
 
 def write_outputs(scene: Scene, out_dir: str | Path, assets: AssetLibrary | None = None,
-                  extra_files: dict[str, bytes] | None = None) -> dict[str, Path]:
-    """Write ``scene.json``, ``scene.glb``, ``top.png`` (and ``extra_files``) into ``out_dir``.
+                  extra_files: dict[str, bytes] | None = None, views: bool = True) -> dict[str, Path]:
+    """Write ``scene.json``, ``scene.glb``, ``top.png``, ``views.png`` (and ``extra_files``) into ``out_dir``.
 
+    ``views=False`` skips the shaded ``views.png`` (so does a ``views.png`` among ``extra_files``).
     Returns the written paths by file name.
     """
     out = check_output_dir(out_dir)
@@ -28,5 +29,9 @@ def write_outputs(scene: Scene, out_dir: str | Path, assets: AssetLibrary | None
         "top.png": render_top_down(scene),
         **(extra_files or {}),
     }
+    if views and "views.png" not in blobs:
+        from ..render import views_png  # late: hsm.render builds on hsm.export.glb
+
+        blobs["views.png"] = views_png(scene, assets)
     out.mkdir(parents=True, exist_ok=True)
     return {name: atomic_write_bytes(out / name, data) for name, data in blobs.items()}

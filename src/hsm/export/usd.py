@@ -1,0 +1,253 @@
+"""USD export (``usd-core``): a stage Isaac Sim / Omniverse open as it is.
+
+Layout of the stage (``/World`` is the default prim)::
+
+    /World/PhysicsScene            UsdPhysics.Scene, gravity 9.81 m/s² down the up axis
+    /World/Looks/<colour>          one UsdPreviewSurface material per distinct face colour
+    /World/Room/floor, wall_<i>_<k> the room shell: static colliders
+    /World/Objects/<id>            one Xform per object (translate, orient, scale), with
+        hsm:id, hsm:category, hsm:description, hsm:level, hsm:supportParent, hsm:supportRegion,
+        MassAPI (mass from a density prior), RigidBodyAPI when dynamic
+      visual                       Mesh: points, flat normals, displayColor, GeomSubsets per material
+      collision/hull_<k>           convex Meshes with CollisionAPI + MeshCollisionAPI(convexHull),
+                                   purpose "guide" (not rendered)
+
+Units are metres (``metersPerUnit = 1``, ``kilogramsPerUnit = 1``). With ``up_axis="Z"``
+(Isaac Sim's default) the project's +Y-up frame is turned by +90° about X:
+``(x, y, z) -> (x, -z, y)``, so yaw about +Y becomes a rotation about +Z and an object's
+local frame is Z-up too. ``dynamic`` picks the rigid bodies: ``small`` (default: objects
+on furniture), ``none`` or ``all``; everything else is a static collider.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import trimesh
+
+from ..assets import AssetLibrary
+from ..errors import InputError
+from ..scene import Scene, SceneObject
+from .glb import room_meshes
+from .physics import object_physics
+
+UpAxis = Literal["Y", "Z"]
+Dynamic = Literal["small", "none", "all"]
+
+Y_TO_Z = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+"""Rotation taking the project's +Y-up coordinates to +Z-up ones (+90° about X)."""
+GRAVITY = 9.81
+
+
+@dataclass
+class UsdSummary:
+    path: Path
+    objects: int
+    colliders: int
+    dynamic: int
+    materials: int
+
+
+def _frame(up_axis: UpAxis) -> np.ndarray:
+    return Y_TO_Z if up_axis == "Z" else np.eye(3)
+
+
+def prim_name(object_id: str, taken: set[str]) -> str:
+    """A valid, unique USD prim name for an object id (``bed_0`` stays ``bed_0``)."""
+    name = re.sub(r"[^A-Za-z0-9_]", "_", object_id) or "object"
+    if name[0].isdigit():
+        name = "_" + name
+    base, k = name, 1
+    while name in taken:
+        name, k = f"{base}_{k}", k + 1
+    taken.add(name)
+    return name
+
+
+def _linear(srgb: np.ndarray) -> np.ndarray:
+    """sRGB 0..1 to linear (UsdPreviewSurface colours are linear)."""
+    c = np.asarray(srgb, dtype=float)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+class _Writer:
+    def __init__(self, up_axis: UpAxis) -> None:
+        from pxr import Sdf, Usd, UsdGeom, UsdPhysics
+
+        self.C = _frame(up_axis)
+        self.stage = Usd.Stage.CreateInMemory()
+        UsdGeom.SetStageUpAxis(self.stage, UsdGeom.Tokens.z if up_axis == "Z" else UsdGeom.Tokens.y)
+        UsdGeom.SetStageMetersPerUnit(self.stage, 1.0)
+        UsdPhysics.SetStageKilogramsPerUnit(self.stage, 1.0)
+        world = UsdGeom.Xform.Define(self.stage, "/World")
+        self.stage.SetDefaultPrim(world.GetPrim())
+        scene = UsdPhysics.Scene.Define(self.stage, "/World/PhysicsScene")
+        down = -self.C @ np.array([0.0, 1.0, 0.0])
+        scene.CreateGravityDirectionAttr().Set(tuple(float(x) for x in down))
+        scene.CreateGravityMagnitudeAttr().Set(GRAVITY)
+        UsdGeom.Scope.Define(self.stage, "/World/Looks")
+        self.materials: dict[tuple[int, int, int], Sdf.Path] = {}
+
+    def material(self, rgb: tuple[int, int, int]) -> object:
+        from pxr import Gf, Sdf, UsdShade
+
+        if rgb not in self.materials:
+            path = Sdf.Path(f"/World/Looks/C_{rgb[0]:02x}{rgb[1]:02x}{rgb[2]:02x}")
+            mat = UsdShade.Material.Define(self.stage, path)
+            shader = UsdShade.Shader.Define(self.stage, path.AppendChild("PreviewSurface"))
+            shader.CreateIdAttr("UsdPreviewSurface")
+            lin = _linear(np.asarray(rgb) / 255.0)
+            shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).Set(Gf.Vec3f(*map(float, lin)))
+            shader.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(0.6)
+            shader.CreateInput("metallic", Sdf.ValueTypeNames.Float).Set(0.0)
+            mat.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
+            self.materials[rgb] = path
+        return UsdShade.Material.Get(self.stage, self.materials[rgb])
+
+    def mesh(self, path: str, mesh: trimesh.Trimesh, with_materials: bool) -> object:
+        """A flat-shaded Mesh prim of ``mesh`` (already in the stage frame) with its face colours."""
+        from pxr import UsdGeom, UsdShade, Vt
+
+        m = UsdGeom.Mesh.Define(self.stage, path)
+        v = np.asarray(mesh.vertices, dtype=float)
+        f = np.asarray(mesh.faces, dtype=np.int64)
+        m.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(v.astype(np.float32)))
+        m.CreateFaceVertexCountsAttr(Vt.IntArray.FromNumpy(np.full(len(f), 3, dtype=np.int32)))
+        m.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(f.ravel().astype(np.int32)))
+        m.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
+        lo, hi = v.min(axis=0), v.max(axis=0)
+        m.CreateExtentAttr(Vt.Vec3fArray.FromNumpy(np.stack([lo, hi]).astype(np.float32)))
+        if not with_materials:
+            return m
+        tri = v[f]
+        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+        normals = m.CreateNormalsAttr(Vt.Vec3fArray.FromNumpy(np.repeat(n, 3, axis=0).astype(np.float32)))
+        m.SetNormalsInterpolation(UsdGeom.Tokens.faceVarying)
+        del normals
+        colors = np.asarray(mesh.visual.face_colors, dtype=np.uint8)[:, :3] if mesh.visual.kind else \
+            np.full((len(f), 3), 170, dtype=np.uint8)
+        dc = m.CreateDisplayColorPrimvar(UsdGeom.Tokens.uniform)
+        dc.Set(Vt.Vec3fArray.FromNumpy(_linear(colors / 255.0).astype(np.float32)))
+        unique, inverse = np.unique(colors, axis=0, return_inverse=True)
+        inverse = inverse.ravel()
+        binding = UsdShade.MaterialBindingAPI.Apply(m.GetPrim())
+        if len(unique) == 1:
+            binding.Bind(self.material(tuple(int(x) for x in unique[0])))
+            return m
+        for k, rgb in enumerate(unique):
+            subset = binding.CreateMaterialBindSubset(f"mat_{k}", Vt.IntArray.FromNumpy(
+                np.nonzero(inverse == k)[0].astype(np.int32)), UsdGeom.Tokens.face)
+            UsdShade.MaterialBindingAPI.Apply(subset.GetPrim()).Bind(self.material(tuple(int(x) for x in rgb)))
+        binding.SetMaterialBindSubsetsFamilyType(UsdGeom.Tokens.partition)
+        return m
+
+    def collider(self, path: str, mesh: trimesh.Trimesh, approximation: str) -> None:
+        from pxr import UsdGeom, UsdPhysics
+
+        m = self.mesh(path, mesh, with_materials=False)
+        m.CreatePurposeAttr(UsdGeom.Tokens.guide)  # type: ignore[attr-defined]
+        UsdPhysics.CollisionAPI.Apply(m.GetPrim())  # type: ignore[attr-defined]
+        UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approximation)  # type: ignore
+
+    def to_stage(self, mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+        out = mesh.copy()
+        out.vertices = np.asarray(mesh.vertices, dtype=float) @ self.C.T
+        return out
+
+
+def _is_dynamic(obj: SceneObject, dynamic: Dynamic) -> bool:
+    return dynamic == "all" or (dynamic == "small" and obj.level == "small")
+
+
+def build_stage(scene: Scene, assets: AssetLibrary | None = None, up_axis: UpAxis = "Z",
+                dynamic: Dynamic = "small") -> tuple[object, UsdSummary]:
+    """The in-memory ``Usd.Stage`` of ``scene`` and counts of what it holds."""
+    from pxr import Gf, Sdf, UsdGeom, UsdPhysics
+
+    if up_axis not in ("Y", "Z"):
+        raise InputError(f"--up-axis must be Y or Z, got {up_axis!r}")
+    if dynamic not in ("small", "none", "all"):
+        raise InputError(f"--dynamic must be small, none or all, got {dynamic!r}")
+    assets = assets or AssetLibrary()
+    w = _Writer(up_axis)
+    stage = w.stage
+    stage.SetMetadataByDictKey("customLayerData", "hsm:text", scene.text)
+    stage.SetMetadataByDictKey("customLayerData", "hsm:seed", scene.seed)
+    UsdGeom.Xform.Define(stage, "/World/Room")
+    n_colliders = 0
+    for name, mesh in room_meshes(scene).items():
+        prim_path = "/World/Room/" + name.split("/", 1)[1]
+        m = w.mesh(prim_path, w.to_stage(mesh), with_materials=True)
+        UsdPhysics.CollisionAPI.Apply(m.GetPrim())  # type: ignore[attr-defined]
+        # the floor polygon may be concave: a static triangle-mesh collider; wall pieces are boxes
+        approx = "none" if name == "room/floor" else "convexHull"
+        UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approx)  # type: ignore
+        n_colliders += 1
+    UsdGeom.Xform.Define(stage, "/World/Objects")
+    taken: set[str] = set()
+    n_dynamic = 0
+    for obj in scene.objects:
+        path = f"/World/Objects/{prim_name(obj.id, taken)}"
+        x = UsdGeom.Xform.Define(stage, path)
+        t = w.C @ np.asarray(obj.transform.position, dtype=float)
+        sx, sy, sz = obj.transform.scale
+        half = math.radians(obj.transform.yaw_deg) / 2
+        axis = w.C @ np.array([0.0, 1.0, 0.0])
+        x.AddTranslateOp().Set(Gf.Vec3d(*map(float, t)))
+        x.AddOrientOp().Set(Gf.Quatf(math.cos(half), *map(float, axis * math.sin(half))))
+        scale = np.abs(w.C @ np.array([sx, sy, sz]))
+        x.AddScaleOp().Set(Gf.Vec3f(*map(float, scale)))
+        prim = x.GetPrim()
+        attrs = {"hsm:id": obj.id, "hsm:category": obj.category, "hsm:description": obj.description,
+                 "hsm:level": obj.level, "hsm:supportParent": (obj.support.parent_id or "") if obj.support else "",
+                 "hsm:supportRegion": obj.support.region_id if obj.support else "",
+                 "hsm:motif": obj.motif_id or ""}
+        for key, value in attrs.items():
+            prim.CreateAttribute(key, Sdf.ValueTypeNames.String, custom=True).Set(value)
+        mesh = assets.mesh_for(obj.asset, obj.dimensions)
+        w.mesh(f"{path}/visual", w.to_stage(mesh), with_materials=True)
+        phys = object_physics(mesh, obj.category)
+        UsdGeom.Scope.Define(stage, f"{path}/collision")
+        for k, hull in enumerate(phys.hulls):
+            w.collider(f"{path}/collision/hull_{k}", w.to_stage(hull), "convexHull")
+        n_colliders += len(phys.hulls)
+        mass_api = UsdPhysics.MassAPI.Apply(prim)  # type: ignore[attr-defined]
+        mass_api.CreateMassAttr(phys.mass)
+        prim.CreateAttribute("hsm:density", Sdf.ValueTypeNames.Float, custom=True).Set(phys.density)
+        if _is_dynamic(obj, dynamic):
+            UsdPhysics.RigidBodyAPI.Apply(prim)  # type: ignore[attr-defined]
+            n_dynamic += 1
+    return stage, UsdSummary(path=Path(), objects=len(scene.objects), colliders=n_colliders, dynamic=n_dynamic,
+                             materials=len(w.materials))
+
+
+def write_usd(scene: Scene, path: str | Path, assets: AssetLibrary | None = None, up_axis: UpAxis = "Z",
+              dynamic: Dynamic = "small") -> UsdSummary:
+    """Write ``scene`` as ``.usda`` (text) or ``.usdc`` (binary), atomically."""
+    p = Path(path)
+    if p.suffix.lower() not in (".usda", ".usdc", ".usd"):
+        raise InputError(f"the USD file must end in .usda, .usdc or .usd, not {p.name!r}")
+    if p.exists() and p.is_dir():
+        raise InputError(f"output {p} is a folder; give a file name such as {p / 'scene.usda'}")
+    stage, summary = build_stage(scene, assets, up_axis, dynamic)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.stem}.", suffix=p.suffix, dir=p.parent)
+    os.close(fd)
+    try:
+        if not stage.GetRootLayer().Export(tmp):  # type: ignore[attr-defined]
+            raise InputError(f"USD could not write {p}")
+        os.replace(tmp, p)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    summary.path = p
+    return summary
