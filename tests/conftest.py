@@ -21,3 +21,13 @@ def bedroom_scene():
 
     return hsm.generate("A bedroom with a double bed against the wall, two nightstands, a wardrobe, a desk with "
                         "an office chair, a rug, a painting, a ceiling lamp and a table lamp on the desk.", seed=3)
+
+
+@pytest.fixture(scope="session")
+def bedroom_dir(bedroom_scene, tmp_path_factory) -> Path:
+    """``bedroom_scene`` written as ``hsm generate`` writes it (scene.json, scene.glb, top.png, views.png)."""
+    from hsm.export import write_outputs
+
+    out = tmp_path_factory.mktemp("bedroom")
+    write_outputs(bedroom_scene, out)
+    return out

@@ -30,8 +30,10 @@ def test_generate_happy_path_subprocess(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "hsm.cli", "generate", TEXT, "-o", str(out), "--seed", "2"],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["hsm.log", "scene.glb", "scene.json", "top.png"]
-    assert "plan: room type living room" in (out / "hsm.log").read_text()
+    assert sorted(p.name for p in out.iterdir()) == ["hsm.log", "scene.glb", "scene.json", "top.png", "views.png"]
+    log = (out / "hsm.log").read_text()
+    assert "plan: room type living room" in log
+    assert "hsm.render: rendered corner,corner2,top" in log  # the renderer used is named in the log
     scene = Scene.load(out / "scene.json")
     cats = {o.category for o in scene.objects}
     assert {"sofa", "coffee_table", "tv_stand", "floor_lamp"} <= cats

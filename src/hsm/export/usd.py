@@ -27,13 +27,14 @@ import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 import trimesh
 
 from ..assets import AssetLibrary
 from ..errors import InputError
+from ..render.geometry import face_colors
 from ..scene import Scene, SceneObject
 from .glb import room_meshes
 from .physics import object_physics
@@ -71,6 +72,10 @@ def prim_name(object_id: str, taken: set[str]) -> str:
     return name
 
 
+def _rgb(c: np.ndarray) -> tuple[int, int, int]:
+    return int(c[0]), int(c[1]), int(c[2])
+
+
 def _linear(srgb: np.ndarray) -> np.ndarray:
     """sRGB 0..1 to linear (UsdPreviewSurface colours are linear)."""
     c = np.asarray(srgb, dtype=float)
@@ -95,7 +100,7 @@ class _Writer:
         UsdGeom.Scope.Define(self.stage, "/World/Looks")
         self.materials: dict[tuple[int, int, int], Sdf.Path] = {}
 
-    def material(self, rgb: tuple[int, int, int]) -> object:
+    def material(self, rgb: tuple[int, int, int]) -> Any:
         from pxr import Gf, Sdf, UsdShade
 
         if rgb not in self.materials:
@@ -111,7 +116,7 @@ class _Writer:
             self.materials[rgb] = path
         return UsdShade.Material.Get(self.stage, self.materials[rgb])
 
-    def mesh(self, path: str, mesh: trimesh.Trimesh, with_materials: bool) -> object:
+    def mesh(self, path: str, mesh: trimesh.Trimesh, with_materials: bool) -> Any:
         """A flat-shaded Mesh prim of ``mesh`` (already in the stage frame) with its face colours."""
         from pxr import UsdGeom, UsdShade, Vt
 
@@ -129,23 +134,22 @@ class _Writer:
         tri = v[f]
         n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
-        normals = m.CreateNormalsAttr(Vt.Vec3fArray.FromNumpy(np.repeat(n, 3, axis=0).astype(np.float32)))
+        m.CreateNormalsAttr(Vt.Vec3fArray.FromNumpy(np.repeat(n, 3, axis=0).astype(np.float32)))
         m.SetNormalsInterpolation(UsdGeom.Tokens.faceVarying)
-        del normals
-        colors = np.asarray(mesh.visual.face_colors, dtype=np.uint8)[:, :3] if mesh.visual.kind else \
-            np.full((len(f), 3), 170, dtype=np.uint8)
+        colors = face_colors(mesh)
         dc = m.CreateDisplayColorPrimvar(UsdGeom.Tokens.uniform)
         dc.Set(Vt.Vec3fArray.FromNumpy(_linear(colors / 255.0).astype(np.float32)))
         unique, inverse = np.unique(colors, axis=0, return_inverse=True)
         inverse = inverse.ravel()
         binding = UsdShade.MaterialBindingAPI.Apply(m.GetPrim())
         if len(unique) == 1:
-            binding.Bind(self.material(tuple(int(x) for x in unique[0])))
+            binding.Bind(self.material(_rgb(unique[0])))
             return m
         for k, rgb in enumerate(unique):
-            subset = binding.CreateMaterialBindSubset(f"mat_{k}", Vt.IntArray.FromNumpy(
-                np.nonzero(inverse == k)[0].astype(np.int32)), UsdGeom.Tokens.face)
-            UsdShade.MaterialBindingAPI.Apply(subset.GetPrim()).Bind(self.material(tuple(int(x) for x in rgb)))
+            subset = binding.CreateMaterialBindSubset(
+                f"mat_{k}", Vt.IntArray.FromNumpy(np.nonzero(inverse == k)[0].astype(np.int32)), UsdGeom.Tokens.face
+            )
+            UsdShade.MaterialBindingAPI.Apply(subset.GetPrim()).Bind(self.material(_rgb(rgb)))
         binding.SetMaterialBindSubsetsFamilyType(UsdGeom.Tokens.partition)
         return m
 
@@ -153,9 +157,9 @@ class _Writer:
         from pxr import UsdGeom, UsdPhysics
 
         m = self.mesh(path, mesh, with_materials=False)
-        m.CreatePurposeAttr(UsdGeom.Tokens.guide)  # type: ignore[attr-defined]
-        UsdPhysics.CollisionAPI.Apply(m.GetPrim())  # type: ignore[attr-defined]
-        UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approximation)  # type: ignore
+        m.CreatePurposeAttr(UsdGeom.Tokens.guide)
+        UsdPhysics.CollisionAPI.Apply(m.GetPrim())
+        UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approximation)
 
     def to_stage(self, mesh: trimesh.Trimesh) -> trimesh.Trimesh:
         out = mesh.copy()
@@ -167,8 +171,9 @@ def _is_dynamic(obj: SceneObject, dynamic: Dynamic) -> bool:
     return dynamic == "all" or (dynamic == "small" and obj.level == "small")
 
 
-def build_stage(scene: Scene, assets: AssetLibrary | None = None, up_axis: UpAxis = "Z",
-                dynamic: Dynamic = "small") -> tuple[object, UsdSummary]:
+def build_stage(
+    scene: Scene, assets: AssetLibrary | None = None, up_axis: UpAxis = "Z", dynamic: Dynamic = "small"
+) -> tuple[Any, UsdSummary]:
     """The in-memory ``Usd.Stage`` of ``scene`` and counts of what it holds."""
     from pxr import Gf, Sdf, UsdGeom, UsdPhysics
 
@@ -186,10 +191,10 @@ def build_stage(scene: Scene, assets: AssetLibrary | None = None, up_axis: UpAxi
     for name, mesh in room_meshes(scene).items():
         prim_path = "/World/Room/" + name.split("/", 1)[1]
         m = w.mesh(prim_path, w.to_stage(mesh), with_materials=True)
-        UsdPhysics.CollisionAPI.Apply(m.GetPrim())  # type: ignore[attr-defined]
+        UsdPhysics.CollisionAPI.Apply(m.GetPrim())
         # the floor polygon may be concave: a static triangle-mesh collider; wall pieces are boxes
         approx = "none" if name == "room/floor" else "convexHull"
-        UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approx)  # type: ignore
+        UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approx)
         n_colliders += 1
     UsdGeom.Xform.Define(stage, "/World/Objects")
     taken: set[str] = set()
@@ -206,10 +211,15 @@ def build_stage(scene: Scene, assets: AssetLibrary | None = None, up_axis: UpAxi
         scale = np.abs(w.C @ np.array([sx, sy, sz]))
         x.AddScaleOp().Set(Gf.Vec3f(*map(float, scale)))
         prim = x.GetPrim()
-        attrs = {"hsm:id": obj.id, "hsm:category": obj.category, "hsm:description": obj.description,
-                 "hsm:level": obj.level, "hsm:supportParent": (obj.support.parent_id or "") if obj.support else "",
-                 "hsm:supportRegion": obj.support.region_id if obj.support else "",
-                 "hsm:motif": obj.motif_id or ""}
+        attrs = {
+            "hsm:id": obj.id,
+            "hsm:category": obj.category,
+            "hsm:description": obj.description,
+            "hsm:level": obj.level,
+            "hsm:supportParent": (obj.support.parent_id or "") if obj.support else "",
+            "hsm:supportRegion": obj.support.region_id if obj.support else "",
+            "hsm:motif": obj.motif_id or "",
+        }
         for key, value in attrs.items():
             prim.CreateAttribute(key, Sdf.ValueTypeNames.String, custom=True).Set(value)
         mesh = assets.mesh_for(obj.asset, obj.dimensions)
@@ -219,18 +229,24 @@ def build_stage(scene: Scene, assets: AssetLibrary | None = None, up_axis: UpAxi
         for k, hull in enumerate(phys.hulls):
             w.collider(f"{path}/collision/hull_{k}", w.to_stage(hull), "convexHull")
         n_colliders += len(phys.hulls)
-        mass_api = UsdPhysics.MassAPI.Apply(prim)  # type: ignore[attr-defined]
+        mass_api = UsdPhysics.MassAPI.Apply(prim)
         mass_api.CreateMassAttr(phys.mass)
         prim.CreateAttribute("hsm:density", Sdf.ValueTypeNames.Float, custom=True).Set(phys.density)
         if _is_dynamic(obj, dynamic):
-            UsdPhysics.RigidBodyAPI.Apply(prim)  # type: ignore[attr-defined]
+            UsdPhysics.RigidBodyAPI.Apply(prim)
             n_dynamic += 1
-    return stage, UsdSummary(path=Path(), objects=len(scene.objects), colliders=n_colliders, dynamic=n_dynamic,
-                             materials=len(w.materials))
+    return stage, UsdSummary(
+        path=Path(), objects=len(scene.objects), colliders=n_colliders, dynamic=n_dynamic, materials=len(w.materials)
+    )
 
 
-def write_usd(scene: Scene, path: str | Path, assets: AssetLibrary | None = None, up_axis: UpAxis = "Z",
-              dynamic: Dynamic = "small") -> UsdSummary:
+def write_usd(
+    scene: Scene,
+    path: str | Path,
+    assets: AssetLibrary | None = None,
+    up_axis: UpAxis = "Z",
+    dynamic: Dynamic = "small",
+) -> UsdSummary:
     """Write ``scene`` as ``.usda`` (text) or ``.usdc`` (binary), atomically."""
     p = Path(path)
     if p.suffix.lower() not in (".usda", ".usdc", ".usd"):
@@ -242,7 +258,7 @@ def write_usd(scene: Scene, path: str | Path, assets: AssetLibrary | None = None
     fd, tmp = tempfile.mkstemp(prefix=f".{p.stem}.", suffix=p.suffix, dir=p.parent)
     os.close(fd)
     try:
-        if not stage.GetRootLayer().Export(tmp):  # type: ignore[attr-defined]
+        if not stage.GetRootLayer().Export(tmp):
             raise InputError(f"USD could not write {p}")
         os.replace(tmp, p)
     except BaseException:

@@ -7,5 +7,13 @@ OpenGL (moderngl, headless EGL) draws them when it can, the embree ray cast othe
 from .cameras import VIEW_NAMES
 from .sheet import DEFAULT_SIZE, DEFAULT_VIEWS, RenderResult, parse_size, parse_views, render_scene, views_png
 
-__all__ = ["VIEW_NAMES", "DEFAULT_SIZE", "DEFAULT_VIEWS", "RenderResult", "parse_size", "parse_views",
-           "render_scene", "views_png"]
+__all__ = [
+    "VIEW_NAMES",
+    "DEFAULT_SIZE",
+    "DEFAULT_VIEWS",
+    "RenderResult",
+    "parse_size",
+    "parse_views",
+    "render_scene",
+    "views_png",
+]

@@ -24,8 +24,12 @@ MARGIN = 0.05
 _AZIMUTH = {"corner": (1.0, 1.0), "corner2": (-1.0, -1.0), "front": (0.0, 1.0)}
 """Horizontal direction (x, z) from the room towards the camera, before normalisation."""
 _ELEVATION_DEG = {"corner": 45.0, "corner2": 45.0, "front": 30.0}
-CAPTIONS = {"corner": "corner view (from +X +Z)", "corner2": "corner view (from -X -Z)",
-            "top": "top view (+X right, +Z down)", "front": "front view (from +Z)"}
+CAPTIONS = {
+    "corner": "corner view (from +X +Z)",
+    "corner2": "corner view (from -X -Z)",
+    "top": "top view (+X right, +Z down)",
+    "front": "front view (from +Z)",
+}
 
 
 @dataclass(frozen=True)
@@ -86,7 +90,7 @@ class Camera:
 
     def rays(self, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
         """Origins and unit directions ``(height * width, 3)`` through the pixel centres, row by row."""
-        xs = ((np.arange(width) + 0.5) / width * 2 - 1)
+        xs = (np.arange(width) + 0.5) / width * 2 - 1
         ys = 1 - (np.arange(height) + 0.5) / height * 2
         gx, gy = np.meshgrid(xs, ys)
         gx, gy = gx.ravel()[:, None], gy.ravel()[:, None]
@@ -131,8 +135,9 @@ def fit_camera(name: str, room: Room, points: np.ndarray, aspect: float) -> Came
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         half_h = max((hi[2] - lo[2]) / 2, (hi[0] - lo[0]) / 2 / aspect, 0.1) / (1 - MARGIN)
         eye = np.array([(lo[0] + hi[0]) / 2, hi[1] + 1.0, (lo[2] + hi[2]) / 2])
-        return Camera(eye=eye, forward=fwd, up=up, aspect=aspect, near=0.5, far=hi[1] - lo[1] + 1.5,
-                      ortho_half_height=half_h)
+        return Camera(
+            eye=eye, forward=fwd, up=up, aspect=aspect, near=0.5, far=hi[1] - lo[1] + 1.5, ortho_half_height=half_h
+        )
     fwd = -direction
     right = np.cross(fwd, [0.0, 1.0, 0.0])
     right /= np.linalg.norm(right)
@@ -148,5 +153,12 @@ def fit_camera(name: str, room: Room, points: np.ndarray, aspect: float) -> Came
     ex, ey = (a_x - b_x) / 2, (a_y - b_y) / 2
     eye = ex * right + ey * up + ez * fwd
     depth = pz - ez
-    return Camera(eye=eye, forward=fwd, up=up, aspect=aspect, near=max(0.05, float(depth.min()) * 0.8),
-                  far=float(depth.max()) * 1.2 + 0.1, fov_y_deg=FOV_Y_DEG)
+    return Camera(
+        eye=eye,
+        forward=fwd,
+        up=up,
+        aspect=aspect,
+        near=max(0.05, float(depth.min()) * 0.8),
+        far=float(depth.max()) * 1.2 + 0.1,
+        fov_y_deg=FOV_Y_DEG,
+    )

@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Collection
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import trimesh
@@ -68,8 +69,9 @@ class RenderMesh:
         return np.stack([p.min(axis=0), p.max(axis=0)])
 
 
-def _face_colors(mesh: trimesh.Trimesh) -> np.ndarray:
-    vis = mesh.visual
+def face_colors(mesh: trimesh.Trimesh) -> np.ndarray:
+    """``(F, 3)`` uint8 sRGB colour of every face (textures sampled to colours, grey when there are none)."""
+    vis: Any = mesh.visual
     if vis is not None and vis.kind == "texture":
         vis = vis.to_color()
     if vis is None or vis.kind is None:
@@ -83,7 +85,7 @@ def _wall_of(scene: Scene) -> dict[str, int]:
     out: dict[str, int] = {}
     for o in scene.objects:
         if o.support is not None and o.support.region_id in region_wall:
-            out[o.id] = int(region_wall[o.support.region_id])  # type: ignore[arg-type]
+            out[o.id] = int(region_wall[o.support.region_id])
     return out
 
 
@@ -107,7 +109,7 @@ def build_render_mesh(scene: Scene, assets: AssetLibrary | None = None) -> Rende
         keep = length > 1e-12
         pos.append(tris[keep])
         nrm.append(n[keep] / length[keep, None])
-        col.append(_face_colors(mesh)[keep])
+        col.append(face_colors(mesh)[keep])
         idx.append(np.full(int(keep.sum()), k, dtype=np.int32))
         return k
 
@@ -130,17 +132,25 @@ def build_render_mesh(scene: Scene, assets: AssetLibrary | None = None) -> Rende
             stub_idx.append(np.full(int(keep.sum()), k, dtype=np.int32))
     for obj in scene.objects:
         mesh = assets.mesh_for(obj.asset, obj.dimensions)
-        add(mesh, obj.transform.matrix(),
-            Item(name=obj.id, kind="object", level=obj.level, wall=walls.get(obj.id), category=obj.category))
+        add(
+            mesh,
+            obj.transform.matrix(),
+            Item(name=obj.id, kind="object", level=obj.level, wall=walls.get(obj.id), category=obj.category),
+        )
 
     def cat(parts: list[np.ndarray], shape: tuple[int, ...], dtype: type) -> np.ndarray:
         return np.concatenate(parts).astype(dtype) if parts else np.zeros(shape, dtype=dtype)
 
     return RenderMesh(
-        positions=cat(pos, (0, 3, 3), np.float32), normals=cat(nrm, (0, 3), np.float32),
-        colors=cat(col, (0, 3), np.uint8), item=cat(idx, (0,), np.int32), items=items,
-        stub_positions=cat(stub_pos, (0, 3, 3), np.float32), stub_normals=cat(stub_nrm, (0, 3), np.float32),
-        stub_item=cat(stub_idx, (0,), np.int32))
+        positions=cat(pos, (0, 3, 3), np.float32),
+        normals=cat(nrm, (0, 3), np.float32),
+        colors=cat(col, (0, 3), np.uint8),
+        item=cat(idx, (0,), np.int32),
+        items=items,
+        stub_positions=cat(stub_pos, (0, 3, 3), np.float32),
+        stub_normals=cat(stub_nrm, (0, 3), np.float32),
+        stub_item=cat(stub_idx, (0,), np.int32),
+    )
 
 
 @dataclass
@@ -154,18 +164,24 @@ class ViewGeometry:
     """Item index per triangle; stubs carry the index of the wall piece they replace."""
 
 
-def select(rm: RenderMesh, cut_walls: set[int], hide_levels: Collection[str] = (), stubs: bool = True,
-           shell: bool = True) -> ViewGeometry:
+def select(
+    rm: RenderMesh, cut_walls: set[int], hide_levels: Collection[str] = (), stubs: bool = True, shell: bool = True
+) -> ViewGeometry:
     """Triangles of ``rm`` for one view.
 
     Walls in ``cut_walls`` are left out (lowered to stubs when ``stubs``), with the objects hanging
     on them; objects of ``hide_levels`` are left out; ``shell=False`` leaves out the whole room shell
     (floor, walls and stubs), as shadow casters do.
     """
-    drop = np.array([(it.kind != "object" and not shell) or (it.kind == "wall" and it.wall in cut_walls)
-                     or (it.kind == "object" and (it.level in hide_levels
-                                                  or (it.level == "wall" and it.wall in cut_walls)))
-                     for it in rm.items], dtype=bool)
+    drop = np.array(
+        [
+            (it.kind != "object" and not shell)
+            or (it.kind == "wall" and it.wall in cut_walls)
+            or (it.kind == "object" and (it.level in hide_levels or (it.level == "wall" and it.wall in cut_walls)))
+            for it in rm.items
+        ],
+        dtype=bool,
+    )
     keep = ~drop[rm.item] if len(rm.items) else np.zeros(0, dtype=bool)
     stub_keep = np.array([shell and stubs and rm.items[i].wall in cut_walls for i in rm.stub_item], dtype=bool)
     stub_col = np.tile(np.asarray(STUB_COLOR, dtype=np.uint8), (int(stub_keep.sum()), 1))
@@ -173,4 +189,5 @@ def select(rm: RenderMesh, cut_walls: set[int], hide_levels: Collection[str] = (
         positions=np.concatenate([rm.positions[keep], rm.stub_positions[stub_keep]]),
         normals=np.concatenate([rm.normals[keep], rm.stub_normals[stub_keep]]),
         colors=np.concatenate([rm.colors[keep], stub_col]),
-        item=np.concatenate([rm.item[keep], rm.stub_item[stub_keep]]))
+        item=np.concatenate([rm.item[keep], rm.stub_item[stub_keep]]),
+    )

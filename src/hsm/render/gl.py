@@ -35,42 +35,67 @@ void main() {}
 
 def _shade_shaders(nsky: int) -> tuple[str, str]:
     """Vertex and fragment shader of the shading pass for ``nsky`` sky lights (loops unrolled)."""
-    vs = ["#version 410", "uniform mat4 mvp;", f"uniform mat4 sky_mats[{nsky}];", "uniform mat4 key_mat;",
-          "uniform vec3 eye;", "uniform vec3 view_dir;", "uniform int ortho;",
-          "in vec3 in_pos;", "in vec3 in_nrm;", "in vec3 in_col;", "in float in_item;",
-          "out vec3 v_nrm;", "out vec3 v_col;", "flat out float v_item;", "out vec3 v_key;",
-          *[f"out vec3 v_sky{i};" for i in range(nsky)],
-          "void main() {",
-          "  vec3 n = in_nrm;",
-          "  vec3 to_eye = ortho == 1 ? -view_dir : normalize(eye - in_pos);",
-          "  if (dot(n, to_eye) < 0.0) n = -n;",
-          f"  vec4 p = vec4(in_pos + n * {NORMAL_OFFSET}, 1.0);",
-          "  v_nrm = n; v_col = in_col; v_item = in_item;",
-          "  vec4 q = key_mat * p; v_key = q.xyz * 0.5 + 0.5;",
-          *[f"  q = sky_mats[{i}] * p; v_sky{i} = q.xyz * 0.5 + 0.5;" for i in range(nsky)],
-          "  gl_Position = mvp * vec4(in_pos, 1.0);",
-          "}"]
-    fs = ["#version 410", *[f"uniform sampler2DShadow sky{i};" for i in range(nsky)],
-          f"uniform vec3 sky_dirs[{nsky}];", "uniform sampler2DShadow key_map;", "uniform vec3 key_dir;",
-          "uniform vec3 weights;",
-          "in vec3 v_nrm;", "in vec3 v_col;", "flat in float v_item;", "in vec3 v_key;",
-          *[f"in vec3 v_sky{i};" for i in range(nsky)],
-          "layout(location = 0) out vec4 f_color;", "layout(location = 1) out float f_item;",
-          "void main() {",
-          "  vec3 n = normalize(v_nrm);",
-          "  float sky = 0.0;",
-          "  float total = 0.0;",
-          "  float d;",
-          *[f"  d = dot(n, sky_dirs[{i}]); if (d > 0.0) {{ total += d; sky += d * texture(sky{i}, "
-            f"vec3(v_sky{i}.xy, v_sky{i}.z - 0.001)); }}" for i in range(nsky)],
-          "  sky = total > 0.0 ? sky / total : 0.0;",
-          "  float key = max(dot(n, key_dir), 0.0) * texture(key_map, vec3(v_key.xy, v_key.z - 0.0005));",
-          "  float fill = 0.5 + 0.5 * n.y;",
-          "  vec3 albedo = pow(v_col, vec3(2.2));",
-          "  vec3 lin = albedo * (weights.x * sky + weights.y * key + weights.z * fill);",
-          "  f_color = vec4(pow(clamp(lin, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);",
-          "  f_item = v_item + 1.0;",
-          "}"]
+    vs = [
+        "#version 410",
+        "uniform mat4 mvp;",
+        f"uniform mat4 sky_mats[{nsky}];",
+        "uniform mat4 key_mat;",
+        "uniform vec3 eye;",
+        "uniform vec3 view_dir;",
+        "uniform int ortho;",
+        "in vec3 in_pos;",
+        "in vec3 in_nrm;",
+        "in vec3 in_col;",
+        "in float in_item;",
+        "out vec3 v_nrm;",
+        "out vec3 v_col;",
+        "flat out float v_item;",
+        "out vec3 v_key;",
+        *[f"out vec3 v_sky{i};" for i in range(nsky)],
+        "void main() {",
+        "  vec3 n = in_nrm;",
+        "  vec3 to_eye = ortho == 1 ? -view_dir : normalize(eye - in_pos);",
+        "  if (dot(n, to_eye) < 0.0) n = -n;",
+        f"  vec4 p = vec4(in_pos + n * {NORMAL_OFFSET}, 1.0);",
+        "  v_nrm = n; v_col = in_col; v_item = in_item;",
+        "  vec4 q = key_mat * p; v_key = q.xyz * 0.5 + 0.5;",
+        *[f"  q = sky_mats[{i}] * p; v_sky{i} = q.xyz * 0.5 + 0.5;" for i in range(nsky)],
+        "  gl_Position = mvp * vec4(in_pos, 1.0);",
+        "}",
+    ]
+    fs = [
+        "#version 410",
+        *[f"uniform sampler2DShadow sky{i};" for i in range(nsky)],
+        f"uniform vec3 sky_dirs[{nsky}];",
+        "uniform sampler2DShadow key_map;",
+        "uniform vec3 key_dir;",
+        "uniform vec3 weights;",
+        "in vec3 v_nrm;",
+        "in vec3 v_col;",
+        "flat in float v_item;",
+        "in vec3 v_key;",
+        *[f"in vec3 v_sky{i};" for i in range(nsky)],
+        "layout(location = 0) out vec4 f_color;",
+        "layout(location = 1) out float f_item;",
+        "void main() {",
+        "  vec3 n = normalize(v_nrm);",
+        "  float sky = 0.0;",
+        "  float total = 0.0;",
+        "  float d;",
+        *[
+            f"  d = dot(n, sky_dirs[{i}]); if (d > 0.0) {{ total += d; sky += d * texture(sky{i}, "
+            f"vec3(v_sky{i}.xy, v_sky{i}.z - 0.001)); }}"
+            for i in range(nsky)
+        ],
+        "  sky = total > 0.0 ? sky / total : 0.0;",
+        "  float key = max(dot(n, key_dir), 0.0) * texture(key_map, vec3(v_key.xy, v_key.z - 0.0005));",
+        "  float fill = 0.5 + 0.5 * n.y;",
+        "  vec3 albedo = pow(v_col, vec3(2.2));",
+        "  vec3 lin = albedo * (weights.x * sky + weights.y * key + weights.z * fill);",
+        "  f_color = vec4(pow(clamp(lin, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);",
+        "  f_item = v_item + 1.0;",
+        "}",
+    ]
     return "\n".join(vs), "\n".join(fs)
 
 
@@ -92,7 +117,8 @@ def context() -> Any:
             _STATE["error"] = f"moderngl is not installed ({e})"
         else:
             try:
-                _STATE["ctx"] = moderngl.create_standalone_context(backend="egl", require=410)
+                make: Any = moderngl.create_standalone_context
+                _STATE["ctx"] = make(backend="egl", require=410)
                 return _STATE["ctx"]
             except Exception as e:  # glcontext raises a bare Exception when EGL or a driver is missing
                 first = str(e).strip().splitlines()[0] if str(e).strip() else e.__class__.__name__
@@ -104,15 +130,17 @@ def describe() -> str:
     """Renderer name for logs, e.g. ``moderngl 5.13.0, EGL, llvmpipe (LLVM 15.0.6, 256 bits)``."""
     import moderngl
 
-    return f"moderngl {moderngl.__version__}, EGL, {context().info['GL_RENDERER']}"
+    return f"moderngl {getattr(moderngl, '__version__', '?')}, EGL, {context().info['GL_RENDERER']}"
 
 
 def _programs(ctx: Any, nsky: int) -> tuple[Any, Any]:
     key = f"programs{nsky}"
     if key not in _STATE:
         vs, fs = _shade_shaders(nsky)
-        _STATE[key] = (ctx.program(vertex_shader=_DEPTH_VS, fragment_shader=_DEPTH_FS),
-                       ctx.program(vertex_shader=vs, fragment_shader=fs))
+        _STATE[key] = (
+            ctx.program(vertex_shader=_DEPTH_VS, fragment_shader=_DEPTH_FS),
+            ctx.program(vertex_shader=vs, fragment_shader=fs),
+        )
     return _STATE[key]
 
 
@@ -182,8 +210,9 @@ class Session:
             ctx.polygon_offset = 0.0, 0.0
         return tex, mat
 
-    def render(self, geom: ViewGeometry, key_casters: ViewGeometry, cam: Camera, key_dir: np.ndarray, width: int,
-               height: int) -> tuple[np.ndarray, np.ndarray]:
+    def render(
+        self, geom: ViewGeometry, key_casters: ViewGeometry, cam: Camera, key_dir: np.ndarray, width: int, height: int
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Colour ``(height, width, 3)`` uint8 and item index ``(height, width)`` int32 (-1: background)."""
         mgl, ctx, prog = self._mgl, self.ctx, self.shade_prog
         key_tex, key_mat = self._shadow_map(*self._buffer(key_casters), key_dir, KEY_MAP)

@@ -3,8 +3,9 @@
 Sky: :data:`SKY_DIRECTIONS` unit vectors spread over the upper hemisphere, each
 casting its own shadow; the sky term of a surface is the cosine-weighted fraction
 of those directions it sees (ambient occlusion), so every unoccluded surface gets
-the same sky light, whatever way it faces, and corners and contact areas darken. Key: one directional light above and beside the camera,
-so the faces the camera sees are lit whichever way the view looks. Directions
+the same sky light, whatever way it faces, and corners and contact areas darken.
+Key: one directional light above and beside the camera, so the faces the camera
+sees are lit whichever way the view looks. Directions
 point from a surface towards the light.
 """
 

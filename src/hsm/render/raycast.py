@@ -50,8 +50,9 @@ class Session:
     def __exit__(self, *exc: object) -> None:
         return None
 
-    def render(self, geom: ViewGeometry, key_casters: ViewGeometry, cam: Camera, key_dir: np.ndarray, width: int,
-               height: int) -> tuple[np.ndarray, np.ndarray]:
+    def render(
+        self, geom: ViewGeometry, key_casters: ViewGeometry, cam: Camera, key_dir: np.ndarray, width: int, height: int
+    ) -> tuple[np.ndarray, np.ndarray]:
         rgb = np.zeros((height * width, 3), dtype=np.uint8)
         ids = np.full(height * width, -1, dtype=np.int32)
         if not len(geom.positions):

@@ -87,8 +87,9 @@ def parse_size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def _session(renderer: Renderer, casters: ViewGeometry, center: np.ndarray,
-             radius: float) -> gl.Session | raycast.Session:
+def _session(
+    renderer: Renderer, casters: ViewGeometry, center: np.ndarray, radius: float
+) -> gl.Session | raycast.Session:
     if renderer == "raycast":
         return raycast.Session(casters, center, radius)
     try:
@@ -102,7 +103,8 @@ def _session(renderer: Renderer, casters: ViewGeometry, center: np.ndarray,
 
 def _outline_keys(items: list[Item]) -> np.ndarray:
     """Per item, the key whose changes draw an outline: all pieces of one wall share one."""
-    keys, walls = [], {}
+    keys: list[int] = []
+    walls: dict[int | None, int] = {}
     for k, it in enumerate(items):
         if it.kind == "wall":
             keys.append(walls.setdefault(it.wall, -(len(walls) + 10)))
@@ -136,9 +138,14 @@ def _finish(rgb: np.ndarray, item: np.ndarray, factor: int, keys: np.ndarray) ->
     return col.astype(np.uint8), np.ascontiguousarray(item)
 
 
-def render_views(scene: Scene, assets: AssetLibrary | None = None, views: tuple[str, ...] = DEFAULT_VIEWS,
-                 size: tuple[int, int] = DEFAULT_SIZE, renderer: Renderer | None = None,
-                 mesh: RenderMesh | None = None) -> tuple[list[ViewImage], list[Item], str]:
+def render_views(
+    scene: Scene,
+    assets: AssetLibrary | None = None,
+    views: tuple[str, ...] = DEFAULT_VIEWS,
+    size: tuple[int, int] = DEFAULT_SIZE,
+    renderer: Renderer | None = None,
+    mesh: RenderMesh | None = None,
+) -> tuple[list[ViewImage], list[Item], str]:
     """Render each named view at ``size`` (the top view is square, ``size[1]`` pixels).
 
     ``renderer`` defaults to ``$HSM_RENDERER`` or ``auto`` (OpenGL, else the ray cast).
@@ -178,8 +185,10 @@ def _labels(img: Image.Image, view: ViewImage, items: list[Item]) -> None:
     draw = ImageDraw.Draw(img)
     font = _font(12)
     counts = np.bincount(view.item[view.item >= 0].ravel(), minlength=len(items))
-    order = sorted((k for k, it in enumerate(items) if it.kind == "object" and it.level != "small" and counts[k] > 30),
-                   key=lambda k: (-counts[k], items[k].name))
+    order = sorted(
+        (k for k, it in enumerate(items) if it.kind == "object" and it.level != "small" and counts[k] > 30),
+        key=lambda k: (-counts[k], items[k].name),
+    )
     taken: list[tuple[float, float, float, float]] = []
     for k in order:
         ys, xs = np.nonzero(view.item == k)
@@ -215,9 +224,14 @@ def compose(views: list[ViewImage], items: list[Item], labels: bool = False) -> 
     return sheet
 
 
-def render_scene(scene: Scene, assets: AssetLibrary | None = None, views: tuple[str, ...] = DEFAULT_VIEWS,
-                 size: tuple[int, int] = DEFAULT_SIZE, labels: bool = False,
-                 renderer: Renderer | None = None) -> RenderResult:
+def render_scene(
+    scene: Scene,
+    assets: AssetLibrary | None = None,
+    views: tuple[str, ...] = DEFAULT_VIEWS,
+    size: tuple[int, int] = DEFAULT_SIZE,
+    labels: bool = False,
+    renderer: Renderer | None = None,
+) -> RenderResult:
     """The image sheet of ``views`` (see :func:`render_views`), logged with the renderer used."""
     t0 = time.perf_counter()
     rendered, items, name = render_views(scene, assets, views, size, renderer)

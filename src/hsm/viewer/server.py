@@ -27,8 +27,12 @@ from ..errors import InputError
 
 THREE_VERSION = "0.187.0"
 HOST = "127.0.0.1"
-SCENE_FILES = {"scene.json": "application/json", "scene.glb": "model/gltf-binary", "views.png": "image/png",
-               "top.png": "image/png"}
+SCENE_FILES = {
+    "scene.json": "application/json",
+    "scene.glb": "model/gltf-binary",
+    "views.png": "image/png",
+    "top.png": "image/png",
+}
 
 
 def _static_root() -> Path:
@@ -37,16 +41,18 @@ def _static_root() -> Path:
 
 def _summary(name: str, folder: Path) -> dict[str, Any]:
     """What the scene list shows for one scene folder."""
-    info: dict[str, Any] = {"name": name, "objects": None, "room_type": None, "text": "",
-                            "thumbnail": None}
+    info: dict[str, Any] = {"name": name, "objects": None, "room_type": None, "text": "", "thumbnail": None}
     for thumb in ("views.png", "top.png"):
         if (folder / thumb).is_file():
             info["thumbnail"] = f"/scene/{name}/{thumb}"
             break
     try:
         data = json.loads((folder / "scene.json").read_text(encoding="utf-8"))
-        info.update(objects=len(data.get("objects", [])), room_type=data.get("room", {}).get("room_type"),
-                    text=str(data.get("text", ""))[:300])
+        info.update(
+            objects=len(data.get("objects", [])),
+            room_type=data.get("room", {}).get("room_type"),
+            text=str(data.get("text", ""))[:300],
+        )
     except (OSError, ValueError):
         info["error"] = "scene.json could not be read"
     return info
@@ -77,8 +83,9 @@ class ViewerServer:
         try:
             self.httpd = ThreadingHTTPServer((HOST, port), handler)
         except OSError as e:
-            raise InputError(f"cannot listen on {HOST}:{port} ({e.strerror or e}); try --port 0 for a free port") \
-                from None
+            raise InputError(
+                f"cannot listen on {HOST}:{port} ({e.strerror or e}); try --port 0 for a free port"
+            ) from None
         self.httpd.daemon_threads = True
         self._thread: threading.Thread | None = None
 
@@ -96,8 +103,12 @@ class ViewerServer:
                 self.scenes = find_scenes(self.root)
             except InputError:
                 pass
-        return {"mode": self.mode, "root": str(self.root), "three": THREE_VERSION,
-                "scenes": [_summary(n, d) for n, d in self.scenes.items()]}
+        return {
+            "mode": self.mode,
+            "root": str(self.root),
+            "three": THREE_VERSION,
+            "scenes": [_summary(n, d) for n, d in self.scenes.items()],
+        }
 
     def serve_forever(self) -> None:
         self.httpd.serve_forever(poll_interval=0.2)
@@ -155,7 +166,7 @@ def _make_handler(server: ViewerServer) -> type[BaseHTTPRequestHandler]:
                 body = json.dumps(server.scene_list()).encode("utf-8")
                 return self._send(HTTPStatus.OK, body, "application/json")
             if path.startswith("/static/"):
-                target = (static / path[len("/static/"):]).resolve()
+                target = (static / path[len("/static/") :]).resolve()
                 if not target.is_relative_to(static):
                     return self._not_found()
                 return self._file(target)
@@ -168,9 +179,9 @@ def _make_handler(server: ViewerServer) -> type[BaseHTTPRequestHandler]:
             if not target.is_file():
                 return self._not_found()
             if ctype is None:
-                ctype = {".js": "text/javascript", ".css": "text/css", ".html": "text/html",
-                         ".md": "text/plain"}.get(target.suffix, mimetypes.guess_type(target.name)[0] or
-                                                  "application/octet-stream")
+                ctype = {".js": "text/javascript", ".css": "text/css", ".html": "text/html", ".md": "text/plain"}.get(
+                    target.suffix, mimetypes.guess_type(target.name)[0] or "application/octet-stream"
+                )
                 if ctype.startswith("text/"):
                     ctype += "; charset=utf-8"
             try:

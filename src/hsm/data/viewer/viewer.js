@@ -29,11 +29,12 @@ const hemi = new THREE.HemisphereLight(0xffffff, 0xbab3a6, 2.2);
 world.add(hemi);
 const sun = new THREE.DirectionalLight(0xffffff, 1.6);
 sun.castShadow = true;
-sun.shadow.mapSize.set(2048, 2048);
+sun.shadow.mapSize.set(1024, 1024);
 sun.shadow.bias = -0.0005;
 sun.shadow.normalBias = 0.02;
 world.add(sun, sun.target);
 
+let dirty = true; // a frame is due (see frame())
 const state = {
   list: null, name: null, data: null, root: null,
   objects: new Map(),      // id -> {data, node, materials, wall: wall index it hangs on or null}
@@ -41,7 +42,7 @@ const state = {
   walls: [],               // {a: [x, z], inward: [x, z]}
   levels: Object.fromEntries(LEVELS.map((l) => [l, true])),
   shellOn: true, cutaway: true, selected: null, box: null, bounds: null,
-  walk: null, ready: false, error: null,
+  walk: null, ready: false, error: null, frames: 0,
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -176,6 +177,7 @@ function applyVisibility() {
     rec.node.visible = !!state.levels[rec.data.level] && !(state.shellOn && wallCut(rec.wall));
   }
   for (const s of state.shell) s.node.visible = state.shellOn && !wallCut(s.wall);
+  invalidate();
 }
 
 function setLevel(level, on) {
@@ -336,6 +338,7 @@ function select(id) {
     world.add(state.box);
   }
   showInfo(state.selected);
+  invalidate();
   return state.selected ? describe(state.selected) : null;
 }
 
@@ -396,6 +399,7 @@ function resize() {
   renderer.setSize(w, h, false);
   camera.aspect = w / h;
   camera.updateProjectionMatrix();
+  invalidate();
 }
 new ResizeObserver(resize).observe(canvas);
 
@@ -435,10 +439,17 @@ document.getElementById('side').addEventListener('click', (e) => {
   if (a) select(a.dataset.id);
 });
 
+// Frames are drawn on demand (after a change), so an idle viewer costs nothing.
+function invalidate() { dirty = true; }
+
 function frame(now) {
-  if (state.walk) walkStep(now);
-  if (state.box) state.box.update();
-  renderer.render(world, camera);
+  if (state.walk) { walkStep(now); dirty = true; }
+  if (dirty) {
+    dirty = false;
+    if (state.box) state.box.update();
+    renderer.render(world, camera);
+    state.frames += 1;
+  }
   requestAnimationFrame(frame);
 }
 
@@ -513,4 +524,6 @@ window.hsmViewer = {
   setView, startWalk, stopWalk,
   get levels() { return { ...state.levels }; },
   get selected() { return state.selected; },
+  /** frames drawn so far (frames are drawn on demand) */
+  get frames() { return state.frames; },
 };
