@@ -179,6 +179,18 @@ def test_viewer_in_headless_chromium(bedroom_dir, batch_dir):
             assert page.evaluate("window.hsmViewer.selected") == "bed_0"
             assert "bed_0" in page.locator("#info").inner_text()
             assert page.evaluate("hsmViewer.pick(2, 2)") is None  # background
+            # first-person walk: eye height, W moves forward
+            page.evaluate("hsmViewer.startWalk()")
+            before = page.evaluate("hsmViewer.camera()")
+            assert before["walking"] and abs(before["position"][1] - 1.6) < 1e-6
+            page.keyboard.down("w")
+            page.wait_for_timeout(400)
+            page.keyboard.up("w")
+            after = page.evaluate("hsmViewer.camera()")
+            step = np.subtract(after["position"], before["position"])
+            assert np.linalg.norm(step) > 0.05 and float(np.dot(step, before["direction"])) > 0
+            page.keyboard.press("Escape")
+            assert not page.evaluate("hsmViewer.camera()")["walking"]
             page.evaluate("hsmViewer.setShell(false)")
             assert page.evaluate("hsmViewer.levels") == {"floor": True, "wall": True, "ceiling": False, "small": False}
 

@@ -25,9 +25,9 @@ const controls = new OrbitControls(camera, canvas);
 controls.enableDamping = false;
 controls.screenSpacePanning = true;
 
-const hemi = new THREE.HemisphereLight(0xffffff, 0xbab3a6, 2.2);
+const hemi = new THREE.HemisphereLight(0xffffff, 0xc8c2b6, 2.4);
 world.add(hemi);
-const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+const sun = new THREE.DirectionalLight(0xffffff, 1.4);
 sun.castShadow = true;
 sun.shadow.mapSize.set(1024, 1024);
 sun.shadow.bias = -0.0005;
@@ -133,6 +133,7 @@ async function loadScene(name) {
       const o = byId.get(orig);
       const wall = o.support && regionWall.has(o.support.region_id) ? regionWall.get(o.support.region_id) : null;
       state.objects.set(orig, { data: o, node, materials, wall });
+      if (o.level === 'ceiling') node.traverse((m) => { if (m.isMesh) m.castShadow = false; });
     } else if (orig.startsWith('room/')) {
       const m = orig.match(/^room\/wall_(\d+)_\d+$/);
       state.shell.push({ node, wall: m ? Number(m[1]) : null });
@@ -145,8 +146,6 @@ async function loadScene(name) {
   state.bounds = box;
   const c = box.getCenter(new THREE.Vector3()), s = box.getSize(new THREE.Vector3());
   const r = s.length() / 2;
-  sun.position.set(c.x + r * 0.6, c.y + r * 1.8, c.z + r * 0.9);
-  sun.target.position.copy(c);
   Object.assign(sun.shadow.camera, { left: -r, right: r, top: r, bottom: -r, near: 0.1, far: r * 5 });
   sun.shadow.camera.updateProjectionMatrix();
   document.getElementById('title').textContent =
@@ -172,7 +171,22 @@ function wallCut(i) {
   return (eye.x - w.a[0]) * w.inward[0] + (eye.z - w.a[1]) * w.inward[1] < 0;
 }
 
+function placeSun() {
+  // the key light stands above and beside the camera, so the faces in view are lit
+  if (!state.bounds) return;
+  const c = state.bounds.getCenter(new THREE.Vector3());
+  const r = state.bounds.getSize(new THREE.Vector3()).length() / 2;
+  const h = new THREE.Vector2(camera.position.x - c.x, camera.position.z - c.z);
+  if (h.lengthSq() < 1e-6) h.set(0.5, 1);
+  h.normalize().rotateAround(new THREE.Vector2(0, 0), THREE.MathUtils.degToRad(35));
+  const el = THREE.MathUtils.degToRad(state.walk ? 70 : 55);
+  sun.position.set(c.x + h.x * Math.cos(el) * r * 2, c.y + Math.sin(el) * r * 2, c.z + h.y * Math.cos(el) * r * 2);
+  sun.target.position.copy(c);
+  sun.target.updateMatrixWorld();
+}
+
 function applyVisibility() {
+  placeSun();
   for (const rec of state.objects.values()) {
     rec.node.visible = !!state.levels[rec.data.level] && !(state.shellOn && wallCut(rec.wall));
   }
@@ -200,8 +214,6 @@ function setView(name) {
   if (!box) return;
   const c = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3());
   const target = new THREE.Vector3(c.x, Math.min(size.y * 0.25, 0.8), c.z);
-  const r = Math.max(size.x, size.z, 1) * 0.62 + size.y * 0.3;
-  const dist = r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * (camera.aspect < 1 ? 1 / camera.aspect : 1);
   let dir;
   if (name === 'top') dir = new THREE.Vector3(0, 1, 1e-4);
   else if (name === 'front') dir = new THREE.Vector3(0, Math.sin(Math.PI / 6), Math.cos(Math.PI / 6));
@@ -211,7 +223,25 @@ function setView(name) {
     dir = new THREE.Vector3(h.x * Math.SQRT1_2, Math.SQRT1_2, h.y * Math.SQRT1_2);
   }
   if (name === 'top') target.set(c.x, 0, c.z);
-  camera.position.copy(target).addScaledVector(dir.normalize(), name === 'top' ? dist * 0.85 : dist);
+  dir.normalize();
+  // the nearest distance at which every corner of the scene's box is inside 92% of the frame
+  const corners = [];
+  for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z]) {
+    corners.push(new THREE.Vector3(x, y, z));
+  }
+  const fits = (d) => {
+    camera.position.copy(target).addScaledVector(dir, d);
+    camera.up.set(0, 1, 0);
+    camera.lookAt(target);
+    camera.updateMatrixWorld();
+    return corners.every((p) => {
+      const q = p.clone().project(camera);
+      return Math.abs(q.x) <= 0.92 && Math.abs(q.y) <= 0.92 && q.z < 1;
+    });
+  };
+  let lo = 0.5, hi = 200;
+  for (let i = 0; i < 40; i++) { const mid = (lo + hi) / 2; if (fits(mid)) hi = mid; else lo = mid; }
+  camera.position.copy(target).addScaledVector(dir, hi);
   camera.up.set(0, 1, 0);
   controls.target.copy(target);
   controls.update();
@@ -222,6 +252,7 @@ function setView(name) {
 
 function startWalk() {
   if (!state.bounds) return;
+  if (state.walk) return;
   const c = state.bounds.getCenter(new THREE.Vector3());
   state.walk = { yaw: Math.PI, pitch: -0.1, keys: new Set(), last: performance.now() };
   controls.enabled = false;
@@ -243,6 +274,7 @@ function walkLook() {
   const w = state.walk;
   const d = new THREE.Vector3(Math.sin(w.yaw) * Math.cos(w.pitch), Math.sin(w.pitch), Math.cos(w.yaw) * Math.cos(w.pitch));
   camera.lookAt(camera.position.clone().add(d));
+  invalidate();
 }
 
 function walkStep(now) {
@@ -443,7 +475,7 @@ document.getElementById('side').addEventListener('click', (e) => {
 function invalidate() { dirty = true; }
 
 function frame(now) {
-  if (state.walk) { walkStep(now); dirty = true; }
+  if (state.walk) walkStep(now); // moves (and invalidates) only while a key is held
   if (dirty) {
     dirty = false;
     if (state.box) state.box.update();
@@ -522,6 +554,11 @@ window.hsmViewer = {
   setLevel, setShell,
   setCutaway(on) { state.cutaway = !!on; document.getElementById('cutaway').checked = !!on; applyVisibility(); },
   setView, startWalk, stopWalk,
+  /** camera position and viewing direction, world frame (metres, +Y up) */
+  camera() {
+    const d = camera.getWorldDirection(new THREE.Vector3());
+    return { position: camera.position.toArray(), direction: d.toArray(), walking: !!state.walk };
+  },
   get levels() { return { ...state.levels }; },
   get selected() { return state.selected; },
   /** frames drawn so far (frames are drawn on demand) */
