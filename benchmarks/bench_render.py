@@ -1,4 +1,4 @@
-"""Render, viewer-free export and USD timings on a ~100-object scene (this machine, CPU only).
+"""Render and USD-export timings on a scene of about a hundred objects (this machine, CPU only).
 
     .venv/bin/python benchmarks/bench_render.py [--repeats N]
 
