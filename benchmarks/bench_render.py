@@ -24,9 +24,11 @@ from hsm.render import render_scene
 from hsm.render.geometry import build_render_mesh
 from hsm.room import rectangle_room
 
-TEXT = ("A living room with a large sofa, two armchairs, a coffee table with books and a vase, a bookshelf full "
-        "of books, a TV stand with a TV, a dining table with four chairs, plates and cups on the table, a floor "
-        "lamp, a rug, two plants, a painting and a ceiling lamp.")
+TEXT = (
+    "A living room with a large sofa, two armchairs, a coffee table with books and a vase, a bookshelf full "
+    "of books, a TV stand with a TV, a dining table with four chairs, plates and cups on the table, a floor "
+    "lamp, a rug, two plants, a painting and a ceiling lamp."
+)
 
 
 def _median(fn, repeats: int) -> tuple[float, object]:
@@ -54,14 +56,17 @@ def main() -> None:
     rows.append(("views.png, OpenGL", t, res.renderer))  # type: ignore[attr-defined]
     t, res = _median(lambda: render_scene(scene, lib, renderer="raycast"), max(1, args.repeats // 2))
     rows.append(("views.png, embree ray cast", t, res.renderer))  # type: ignore[attr-defined]
-    t, res = _median(lambda: render_scene(scene, lib, views=("corner",), size=(1600, 1200), renderer="gl"),
-                     args.repeats)
+    t, res = _median(
+        lambda: render_scene(scene, lib, views=("corner",), size=(1600, 1200), renderer="gl"), args.repeats
+    )
     rows.append(("corner 1600x1200, OpenGL", t, res.renderer))  # type: ignore[attr-defined]
     with tempfile.TemporaryDirectory() as d:
         t, _ = _median(lambda: write_usd(scene, Path(d) / "scene.usdc", lib), max(1, args.repeats // 2))
     rows.append(("USD export (.usdc, colliders, masses)", t, ""))
-    print(f"scene: {n} objects ({small} small), {tris} triangles; load average {os.getloadavg()[0]:.1f} "
-          f"on {os.cpu_count()} CPUs; median of {args.repeats} (ray cast and USD: {max(1, args.repeats // 2)})")
+    print(
+        f"scene: {n} objects ({small} small), {tris} triangles; load average {os.getloadavg()[0]:.1f} "
+        f"on {os.cpu_count()} CPUs; median of {args.repeats} (ray cast and USD: {max(1, args.repeats // 2)})"
+    )
     print(f"| {'step':40s} | {'median s':>8s} | renderer")
     print(f"|{'-' * 42}|{'-' * 10}|{'-' * 40}")
     for name, sec, who in rows:
