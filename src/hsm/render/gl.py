@@ -16,10 +16,13 @@ import numpy as np
 from . import lights
 from .cameras import Camera
 from .geometry import ViewGeometry
+from .post import finish
 
 SKY_MAP = 512
 """Sky shadow-map size (texels); soft light needs no more."""
 KEY_MAP = 1536
+SUPERSAMPLE = 2
+"""Views are shaded at this many times their size and box-filtered down."""
 NORMAL_OFFSET = 0.012
 """Metres a shadow lookup is pushed off its surface along the normal (against self-shadowing)."""
 
@@ -211,9 +214,23 @@ class Session:
         return tex, mat
 
     def render(
-        self, geom: ViewGeometry, key_casters: ViewGeometry, cam: Camera, key_dir: np.ndarray, width: int, height: int
+        self,
+        geom: ViewGeometry,
+        key_casters: ViewGeometry,
+        cam: Camera,
+        key_dir: np.ndarray,
+        width: int,
+        height: int,
+        keys: np.ndarray,
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Colour ``(height, width, 3)`` uint8 and item index ``(height, width)`` int32 (-1: background)."""
+        """Finished colour ``(height, width, 3)`` uint8 and item index ``(height, width)`` int32 (-1: background).
+
+        Shaded at :data:`SUPERSAMPLE` times the size, then finished (background, outlines from
+        ``keys``, box filter) by :func:`hsm.render.post.finish`, which is faster in numpy than in a
+        second llvmpipe pass.
+        """
+        final_w, final_h = width, height
+        width, height = width * SUPERSAMPLE, height * SUPERSAMPLE
         mgl, ctx, prog = self._mgl, self.ctx, self.shade_prog
         key_tex, key_mat = self._shadow_map(*self._buffer(key_casters), key_dir, KEY_MAP)
         vbo, n = self._buffer(geom)
@@ -248,4 +265,7 @@ class Session:
             ctx.depth_func = "<"
         rgba = np.frombuffer(color.read(), dtype=np.uint8).reshape(height, width, 4)[::-1]
         ids = np.frombuffer(item.read(), dtype=np.float32).reshape(height, width)[::-1]
-        return np.ascontiguousarray(rgba[:, :, :3]), np.rint(ids).astype(np.int32) - 1
+        rgb, item_ids = np.ascontiguousarray(rgba[:, :, :3]), np.rint(ids).astype(np.int32) - 1
+        rgb, item_ids = finish(rgb, item_ids, keys, SUPERSAMPLE)
+        assert rgb.shape[:2] == (final_h, final_w)
+        return rgb, item_ids

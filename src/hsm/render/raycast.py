@@ -16,6 +16,7 @@ import trimesh
 from . import lights
 from .cameras import Camera
 from .geometry import ViewGeometry
+from .post import finish
 
 SKY_STRIDE = 3
 """Use every ``SKY_STRIDE``-th sky direction (shadow rays are the cost here)."""
@@ -99,9 +100,17 @@ class Session:
         return None
 
     def render(
-        self, geom: ViewGeometry, key_casters: ViewGeometry, cam: Camera, key_dir: np.ndarray, width: int, height: int
+        self,
+        geom: ViewGeometry,
+        key_casters: ViewGeometry,
+        cam: Camera,
+        key_dir: np.ndarray,
+        width: int,
+        height: int,
+        keys: np.ndarray,
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Colour ``(height, width, 3)`` uint8 and item index ``(height, width)`` int32 (-1: background).
+        """Finished colour ``(height, width, 3)`` uint8 and item index ``(height, width)`` int32 (-1: background);
+        ``keys`` are the outline keys by item index (:func:`hsm.render.post.outline_keys`).
 
         The sky casters stand in for the view's ``key_casters`` (they differ only by the objects on
         cut-away walls), which saves building an acceleration structure per view.
@@ -113,7 +122,7 @@ class Session:
         ray = np.nonzero(tri >= 0)[0]
         tri = tri[ray]
         if not len(tri):
-            return rgb.reshape(height, width, 3), ids.reshape(height, width)
+            return finish(rgb.reshape(height, width, 3), ids.reshape(height, width), keys)
         loc = origins[ray] + dirs[ray] * dist[ray, None]
         n = geom.normals[tri].astype(float)
         flip = np.einsum("ij,ij->i", n, dirs[ray]) > 0
@@ -136,4 +145,4 @@ class Session:
         lin = np.clip(albedo * light[:, None], 0.0, 1.0)
         rgb[ray] = np.rint(lin ** (1 / 2.2) * 255).astype(np.uint8)
         ids[ray] = geom.item[tri]
-        return rgb.reshape(height, width, 3), ids.reshape(height, width)
+        return finish(rgb.reshape(height, width, 3), ids.reshape(height, width), keys)

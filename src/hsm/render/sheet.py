@@ -25,18 +25,16 @@ from ..scene import Scene
 from . import gl, lights, raycast
 from .cameras import CAPTIONS, VIEW_NAMES, Camera, cut_walls, fit_camera, view_direction
 from .geometry import Item, RenderMesh, ViewGeometry, build_render_mesh, select
+from .post import outline_keys
 
 log = logging.getLogger("hsm.render")
 
 Renderer = Literal["auto", "gl", "raycast"]
-BACKGROUND = (247, 247, 244)
 DEFAULT_VIEWS = ("corner", "corner2", "top")
 DEFAULT_SIZE = (800, 600)
 MAX_SIZE = 4096
 CAPTION_H = 22
 GAP = 8
-OUTLINE = 0.6
-"""Factor applied to the colour of outline pixels."""
 
 
 @dataclass
@@ -101,43 +99,6 @@ def _session(
         return raycast.Session(casters, center, radius)
 
 
-def _outline_keys(items: list[Item]) -> np.ndarray:
-    """Per item, the key whose changes draw an outline: all pieces of one wall share one."""
-    keys: list[int] = []
-    walls: dict[int | None, int] = {}
-    for k, it in enumerate(items):
-        if it.kind == "wall":
-            keys.append(walls.setdefault(it.wall, -(len(walls) + 10)))
-        else:
-            keys.append(k)
-    return np.asarray(keys + [-1], dtype=np.int64)  # the extra entry is the background (item -1)
-
-
-def _finish(rgb: np.ndarray, item: np.ndarray, factor: int, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Background, outlines and the ``factor``× downsample of one view."""
-    bg = item < 0
-    col = np.where(bg[:, :, None], np.asarray(BACKGROUND, dtype=np.uint8), rgb)
-    k = keys.astype(np.int32)[item]
-    edge = np.zeros(item.shape, dtype=bool)
-    dx = k[:, 1:] != k[:, :-1]
-    dy = k[1:, :] != k[:-1, :]
-    edge[:, 1:] |= dx
-    edge[:, :-1] |= dx
-    edge[1:, :] |= dy
-    edge[:-1, :] |= dy
-    scale = np.where(edge, np.uint16(round(OUTLINE * 256)), np.uint16(256))
-    col = (col.astype(np.uint16) * scale[:, :, None]) >> 8
-    if factor > 1:
-        h, w = item.shape[0] // factor, item.shape[1] // factor
-        acc = np.zeros((h, w, 3), dtype=np.uint16)
-        for dy_ in range(factor):
-            for dx_ in range(factor):
-                acc += col[dy_ : h * factor : factor, dx_ : w * factor : factor]
-        col = (acc + factor * factor // 2) // (factor * factor)
-        item = item[factor // 2 :: factor, factor // 2 :: factor][:h, :w]
-    return col.astype(np.uint8), np.ascontiguousarray(item)
-
-
 def render_views(
     scene: Scene,
     assets: AssetLibrary | None = None,
@@ -158,10 +119,9 @@ def render_views(
     casters = select(rm, cut_walls=set(), hide_levels={"ceiling"}, shell=False)
     b = rm.bounds
     center, radius = (b[0] + b[1]) / 2, float(np.linalg.norm(b[1] - b[0])) / 2 + 0.05
-    keys = _outline_keys(rm.items)
+    keys = outline_keys(rm.items)
     out = []
     with _session(chosen, casters, center, radius) as session:  # type: ignore[arg-type]
-        factor = 2 if session.name == "gl" else 1
         name_of = gl.describe() if session.name == "gl" else raycast.describe()
         for name in views:
             direction = view_direction(name, scene.room)
@@ -170,8 +130,7 @@ def render_views(
             key_casters = select(rm, cut, hide | {"ceiling"}, shell=False)
             w, h = (size[1], size[1]) if name == "top" else size
             cam = fit_camera(name, scene.room, geom.positions if len(geom.positions) else b, w / h)
-            rgb, item = session.render(geom, key_casters, cam, lights.key_direction(direction), w * factor, h * factor)
-            rgb, item = _finish(rgb, item, factor, keys)
+            rgb, item = session.render(geom, key_casters, cam, lights.key_direction(direction), w, h, keys)
             out.append(ViewImage(name=name, rgb=rgb, item=item, camera=cam))
     return out, rm.items, name_of
 

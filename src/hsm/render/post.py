@@ -1,0 +1,50 @@
+"""Finishing a view: background, a thin outline where one object meets another, the downsample.
+
+The OpenGL renderer does the same on the GPU (:mod:`hsm.render.gl`); this numpy version serves the
+ray cast. Outline keys come from :func:`outline_keys`: one per object, one per wall (so the pieces
+a wall is split into around doors and windows show no seam), 0 for the background.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .geometry import Item
+
+BACKGROUND = (247, 247, 244)
+OUTLINE = 0.6
+"""Factor applied to the colour of outline pixels."""
+
+
+def outline_keys(items: list[Item]) -> np.ndarray:
+    """``(len(items) + 1,)`` int32 outline key per item index, the last entry (item -1) the background's 0."""
+    keys: list[int] = []
+    walls: dict[int | None, int] = {}
+    for k, it in enumerate(items):
+        keys.append(walls.setdefault(it.wall, len(items) + 1 + len(walls)) if it.kind == "wall" else k + 1)
+    return np.asarray([*keys, 0], dtype=np.int32)
+
+
+def finish(rgb: np.ndarray, item: np.ndarray, keys: np.ndarray, factor: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Background, outlines and the ``factor``× box downsample of one view (uint8 RGB, int32 items)."""
+    bg = item < 0
+    col = np.where(bg[:, :, None], np.asarray(BACKGROUND, dtype=np.uint8), rgb)
+    k = keys[item]
+    edge = np.zeros(item.shape, dtype=bool)
+    dx = k[:, 1:] != k[:, :-1]
+    dy = k[1:, :] != k[:-1, :]
+    edge[:, 1:] |= dx
+    edge[:, :-1] |= dx
+    edge[1:, :] |= dy
+    edge[:-1, :] |= dy
+    scale = np.where(edge, np.uint16(round(OUTLINE * 256)), np.uint16(256))
+    col = (col.astype(np.uint16) * scale[:, :, None]) >> 8
+    if factor > 1:
+        h, w = item.shape[0] // factor, item.shape[1] // factor
+        acc = np.zeros((h, w, 3), dtype=np.uint16)
+        for oy in range(factor):
+            for ox in range(factor):
+                acc += col[oy : h * factor : factor, ox : w * factor : factor]
+        col = (acc + factor * factor // 2) // (factor * factor)
+        item = item[factor // 2 :: factor, factor // 2 :: factor][:h, :w]
+    return col.astype(np.uint8), np.ascontiguousarray(item)
