@@ -130,3 +130,21 @@ def test_generate_no_views(tmp_path):
     )
     assert r.exit_code == 0, r.output
     assert sorted(p.name for p in out.iterdir()) == ["hsm.log", "scene.glb", "scene.json", "top.png"]
+
+
+def test_forked_child_of_a_gl_process_ray_casts(bedroom_scene):
+    """A process pool forked after this process drew with GL must not hang on the inherited context."""
+    import multiprocessing
+
+    _gl_or_skip()
+    render_scene(bedroom_scene, views=("top",), size=(64, 48))  # this process now holds a context
+    ctx = multiprocessing.get_context("fork")
+    with ctx.Pool(1) as pool:
+        name = pool.apply_async(_child_renderer, (bedroom_scene.to_json(),)).get(timeout=120)
+    assert name.startswith("embree ray cast")
+
+
+def _child_renderer(scene_json: str) -> str:
+    from hsm.scene import Scene
+
+    return render_scene(Scene.from_json(scene_json), views=("top",), size=(64, 48)).renderer

@@ -9,6 +9,7 @@ Deterministic for a given driver: no time, no randomness, fixed sample positions
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import numpy as np
@@ -103,6 +104,17 @@ def _shade_shaders(nsky: int) -> tuple[str, str]:
 
 
 _STATE: dict[str, Any] = {}
+
+
+def _after_fork_in_child() -> None:
+    # llvmpipe's worker threads do not survive fork(): a context (or any Mesa state) inherited from
+    # the parent would hang the child's first draw, so a forked child of a GL process ray-casts.
+    if "ctx" in _STATE:
+        _STATE.clear()
+        _STATE["error"] = "forked from a process that holds an OpenGL context (its driver threads are gone)"
+
+
+os.register_at_fork(after_in_child=_after_fork_in_child)
 
 
 class GLUnavailable(RuntimeError):
