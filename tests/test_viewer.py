@@ -184,11 +184,15 @@ def test_viewer_in_headless_chromium(bedroom_dir, batch_dir):
             before = page.evaluate("hsmViewer.camera()")
             assert before["walking"] and abs(before["position"][1] - 1.6) < 1e-6
             page.keyboard.down("w")
-            page.wait_for_timeout(400)
+            page.wait_for_function(  # held down until it has walked 10 cm (frame rate varies in CI)
+                "([x, z]) => Math.hypot(hsmViewer.camera().position[0] - x, hsmViewer.camera().position[2] - z) > 0.1",
+                arg=[before["position"][0], before["position"][2]],
+                timeout=30_000,
+            )
             page.keyboard.up("w")
             after = page.evaluate("hsmViewer.camera()")
             step = np.subtract(after["position"], before["position"])
-            assert np.linalg.norm(step) > 0.05 and float(np.dot(step, before["direction"])) > 0
+            assert abs(step[1]) < 1e-9 and float(np.dot(step, before["direction"])) > 0.05  # forward, at eye height
             page.keyboard.press("Escape")
             assert not page.evaluate("hsmViewer.camera()")["walking"]
             page.evaluate("hsmViewer.setShell(false)")

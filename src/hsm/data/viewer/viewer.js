@@ -279,7 +279,7 @@ function walkLook() {
 
 function walkStep(now) {
   const w = state.walk;
-  const dt = Math.min((now - w.last) / 1000, 0.1);
+  const dt = Math.min((now - w.last) / 1000, 0.25);
   w.last = now;
   let f = 0, s = 0;
   if (w.keys.has('w') || w.keys.has('arrowup')) f += 1;
