@@ -31,13 +31,15 @@ TEXT = (
 )
 
 
-def _median(fn, repeats: int) -> tuple[float, object]:
-    times, out = [], None
+def _median(fn, repeats: int) -> tuple[tuple[float, float], object]:
+    """Median wall and process CPU seconds (all threads, llvmpipe's included) of ``repeats`` calls."""
+    wall, cpu, out = [], [], None
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), out
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return (statistics.median(wall), statistics.median(cpu)), out
 
 
 def main() -> None:
@@ -67,10 +69,11 @@ def main() -> None:
         f"scene: {n} objects ({small} small), {tris} triangles; load average {os.getloadavg()[0]:.1f} "
         f"on {os.cpu_count()} CPUs; median of {args.repeats} (ray cast and USD: {max(1, args.repeats // 2)})"
     )
-    print(f"| {'step':40s} | {'median s':>8s} | renderer")
-    print(f"|{'-' * 42}|{'-' * 10}|{'-' * 40}")
-    for name, sec, who in rows:
-        print(f"| {name:40s} | {sec:8.2f} | {who}")
+    print("(CPU s: process CPU time over all threads; on a shared machine the wall time follows the load)")
+    print(f"| {'step':40s} | {'wall s':>7s} | {'CPU s':>6s} | renderer")
+    print(f"|{'-' * 42}|{'-' * 9}|{'-' * 8}|{'-' * 40}")
+    for name, (wall, cpu), who in rows:
+        print(f"| {name:40s} | {wall:7.2f} | {cpu:6.2f} | {who}")
 
 
 if __name__ == "__main__":
