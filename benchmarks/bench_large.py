@@ -26,10 +26,16 @@ ROOT = HERE.parent
 SCENES = [
     ("lecture_hall", "A lecture hall with 120 seats in 8 rows facing a lectern and a projection screen."),
     ("restaurant", "A restaurant with 25 tables and four chairs per table."),
-    ("library", "A public library with 12 bookshelves in rows, six study tables with four chairs each and a "
-                "librarian's desk by the entrance."),
-    ("supermarket", "A supermarket with 16 gondola shelves in rows, three checkout counters by the door and "
-                    "refrigerated displays along the walls."),
+    (
+        "library",
+        "A public library with 12 bookshelves in rows, six study tables with four chairs each and a "
+        "librarian's desk by the entrance.",
+    ),
+    (
+        "supermarket",
+        "A supermarket with 16 gondola shelves in rows, three checkout counters by the door and "
+        "refrigerated displays along the walls.",
+    ),
     ("open_office", "An open-plan office with 30 desks in a grid, each with an office chair and a monitor."),
 ]
 
@@ -41,8 +47,12 @@ def _hsm() -> str:
 
 def run_one(text: str, out: Path) -> dict:
     t0 = time.perf_counter()
-    proc = subprocess.Popen([_hsm(), "generate", text, "-o", str(out), "--seed", "0"], cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    proc = subprocess.Popen(
+        [_hsm(), "generate", text, "-o", str(out), "--seed", "0"],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+    )
     _, status, usage = os.wait4(proc.pid, 0)
     dt = time.perf_counter() - t0
     log = proc.stdout.read().decode() if proc.stdout else ""
@@ -65,15 +75,19 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--docs", action="store_true", help="copy the top views to docs/large/")
     args = ap.parse_args(argv)
     base = args.out or Path(tempfile.mkdtemp(prefix="hsm-large-"))
-    print(f"{'scene':14} {'room type':18} {'objects':>7} {'floor':>5} {'unplaced':>8} {'wall s':>6} {'cpu s':>6} "
-          f"{'peak MB':>7}")
+    print(
+        f"{'scene':14} {'room type':18} {'objects':>7} {'floor':>5} {'unplaced':>8} {'wall s':>6} {'cpu s':>6} "
+        f"{'peak MB':>7}"
+    )
     for sid, text in SCENES:
         row = run_one(text, base / sid)
         if row["rc"] != 0:
             print(f"{sid:14} FAILED rc={row['rc']}: {row['error'][0]}")
             continue
-        print(f"{sid:14} {row['room'][:18]:18} {row['objects']:7d} {row['floor']:5d} {row['unplaced']:8d} "
-              f"{row['seconds']:6.1f} {row['cpu_s']:6.1f} {row['peak_mb']:7.0f}")
+        print(
+            f"{sid:14} {row['room'][:18]:18} {row['objects']:7d} {row['floor']:5d} {row['unplaced']:8d} "
+            f"{row['seconds']:6.1f} {row['cpu_s']:6.1f} {row['peak_mb']:7.0f}"
+        )
         if args.docs:
             dest = ROOT / "docs" / "large"
             dest.mkdir(parents=True, exist_ok=True)

@@ -70,11 +70,23 @@ def run(rooms: list[dict], out: Path | None) -> list[dict]:
         subst = [o.id for o in scene.objects if o.asset.substituted_from]
         approx = sorted({o.category for o in scene.objects if o.category not in kb})
         named = kb.rooms.get(scene.room_type) is not None and (
-            scene.room_type == r["room_type"] or kb.room_aliases.get(r["room_type"]) == scene.room_type)
-        rows.append({"id": r["id"], "room_type": scene.room_type, "type_ok": named,
-                     "kinds": sum(kinds) / len(kinds), "missing": [n for n, ok in zip(r["expected"], kinds) if not ok],
-                     "box": len(box), "subst": len(subst), "approx": approx, "objects": len(scene.objects),
-                     "unplaced": sum(u.requested - u.placed for u in scene.report.unplaced), "seconds": dt})
+            scene.room_type == r["room_type"] or kb.room_aliases.get(r["room_type"]) == scene.room_type
+        )
+        rows.append(
+            {
+                "id": r["id"],
+                "room_type": scene.room_type,
+                "type_ok": named,
+                "kinds": sum(kinds) / len(kinds),
+                "missing": [n for n, ok in zip(r["expected"], kinds, strict=False) if not ok],
+                "box": len(box),
+                "subst": len(subst),
+                "approx": approx,
+                "objects": len(scene.objects),
+                "unplaced": sum(u.requested - u.placed for u in scene.report.unplaced),
+                "seconds": dt,
+            }
+        )
         if out is not None:
             d = out / r["id"]
             d.mkdir(parents=True, exist_ok=True)
@@ -103,20 +115,27 @@ def main(argv: list[str]) -> int:
         keep = set(args.only.split(","))
         rooms = [r for r in rooms if r["id"] in keep]
     rows = run(rooms, args.out)
-    print(f"{'id':4} {'room type':18} {'ok':2} {'kinds':>5} {'box':>3} {'sub':>3} {'obj':>4} {'s':>5}  missing / approx")
+    print(
+        f"{'id':4} {'room type':18} {'ok':2} {'kinds':>5} {'box':>3} {'sub':>3} {'obj':>4} {'s':>5}  missing / approx"
+    )
     for x in rows:
         extra = ", ".join(x["missing"]) + (f" | approx: {', '.join(x['approx'])}" if x["approx"] else "")
-        print(f"{x['id']:4} {x['room_type'][:18]:18} {'y' if x['type_ok'] else 'n':2} {x['kinds']:5.0%} "
-              f"{x['box']:3d} {x['subst']:3d} {x['objects']:4d} {x['seconds']:5.1f}  {extra}")
+        print(
+            f"{x['id']:4} {x['room_type'][:18]:18} {'y' if x['type_ok'] else 'n':2} {x['kinds']:5.0%} "
+            f"{x['box']:3d} {x['subst']:3d} {x['objects']:4d} {x['seconds']:5.1f}  {extra}"
+        )
     ok = [x for x in rows if x["type_ok"] and x["kinds"] >= 0.7 and not x["box"] and not x["subst"]]
-    print(f"\nrooms meeting every target: {len(ok)}/{len(rows)}; type named right {sum(x['type_ok'] for x in rows)}"
-          f"/{len(rows)}; mean kinds {statistics.mean(x['kinds'] for x in rows):.0%}; rooms with >=70 % kinds "
-          f"{sum(x['kinds'] >= 0.7 for x in rows)}; boxes {sum(x['box'] for x in rows)}; substitutes "
-          f"{sum(x['subst'] for x in rows)}; median {statistics.median(x['seconds'] for x in rows):.1f} s per room")
+    print(
+        f"\nrooms meeting every target: {len(ok)}/{len(rows)}; type named right {sum(x['type_ok'] for x in rows)}"
+        f"/{len(rows)}; mean kinds {statistics.mean(x['kinds'] for x in rows):.0%}; rooms with >=70 % kinds "
+        f"{sum(x['kinds'] >= 0.7 for x in rows)}; boxes {sum(x['box'] for x in rows)}; substitutes "
+        f"{sum(x['subst'] for x in rows)}; median {statistics.median(x['seconds'] for x in rows):.1f} s per room"
+    )
     st = stability()
-    print(f"\nplanner stability: {st['exact']}/{st['phrasings']} phrasings of one request give exactly "
-          f"{PHRASING_TARGET}")
-    for t, p in zip(PHRASINGS, st["plans"]):
+    print(
+        f"\nplanner stability: {st['exact']}/{st['phrasings']} phrasings of one request give exactly {PHRASING_TARGET}"
+    )
+    for t, p in zip(PHRASINGS, st["plans"], strict=False):
         if p != PHRASING_TARGET:
             print(f"  differs: {t!r} -> {p}")
     return 0

@@ -36,8 +36,9 @@ def _requested(kb: KnowledgeBase, plan: RequirementPlan, name: str) -> bool:
     return False
 
 
-def essentials(kb: KnowledgeBase, rt: RoomType, area: float, people: int | None, plan: RequirementPlan,
-               start_id: int) -> RequirementPlan:
+def essentials(
+    kb: KnowledgeBase, rt: RoomType, area: float, people: int | None, plan: RequirementPlan, start_id: int
+) -> RequirementPlan:
     """The room type's essential objects the plan does not already ask for, as requirements with the
     room type's arrangements; ids from ``start_id`` on."""
     people = people or rt.people
@@ -53,9 +54,18 @@ def essentials(kb: KnowledgeBase, rt: RoomType, area: float, people: int | None,
         o = kb.object(ro.category)
         rid = start_id + len(objs)
         by_name[o.name] = rid
-        objs.append(ObjectRequirement(id=rid, name=o.name, kind=o.kind, amount=min(n, 200),
-                                      dimensions=o.size.typical, description=o.name.replace("_", " "),
-                                      attributes=list(ro.attributes), exact=True))
+        objs.append(
+            ObjectRequirement(
+                id=rid,
+                name=o.name,
+                kind=o.kind,
+                amount=min(n, 200),
+                dimensions=o.size.typical,
+                description=o.name.replace("_", " "),
+                attributes=list(ro.attributes),
+                exact=True,
+            )
+        )
     for t in rt.templates:
         present = [by_name[c] for c in t.objects if c in by_name]
         if not present:
@@ -70,7 +80,9 @@ def essentials(kb: KnowledgeBase, rt: RoomType, area: float, people: int | None,
             rows = t.params.get("rows")
             targets = rest if t.arrangement == "rows_facing_front" else [by_name[c] for c in t.objects if c in by_name]
             for rid in targets:
-                _arrange(objs, rid, ArrangementSpec(kind="grid", rows=rows if isinstance(rows, int) else None))
+                _arrange(
+                    objs, rid, ArrangementSpec(kind="grid", rows=rows if isinstance(rows, int) else None, cols=None)
+                )
                 if t.arrangement == "rows_facing_front" and anchor is not None:
                     rels.append(Relation(subject=rid, relation=Rel.FACE_TO.value, target=anchor))  # type: ignore[arg-type]
             if t.arrangement == "rows_facing_front" and anchor is not None:
@@ -93,7 +105,14 @@ def complete(kb: KnowledgeBase, plan: RequirementPlan, area: float | None, peopl
     if plan.objects or rt is None:
         return plan
     extra = essentials(kb, rt, area if area is not None else rt.area.typical, people, plan, 0)
-    note = (f"the text names no objects: a complete {rt.name} from the knowledge base "
-            f"({', '.join(f'{o.amount} {o.name}' for o in extra.objects)})")
-    return plan.model_copy(update={"objects": extra.objects, "relations": extra.relations,
-                                   "notes": [*[n for n in plan.notes if not n.startswith("no objects")], note]})
+    note = (
+        f"the text names no objects: a complete {rt.name} from the knowledge base "
+        f"({', '.join(f'{o.amount} {o.name}' for o in extra.objects)})"
+    )
+    return plan.model_copy(
+        update={
+            "objects": extra.objects,
+            "relations": extra.relations,
+            "notes": [*[n for n in plan.notes if not n.startswith("no objects")], note],
+        }
+    )

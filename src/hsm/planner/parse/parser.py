@@ -822,7 +822,7 @@ def _prep_relation(p: Parse, prep: Any) -> None:
     target_k = p.at.get(obj.i)
     subj = _subject_of(p, gov, prep.i)
     # a reversed participle: the list after it relates to the noun before
-    if reversed_words is not None and target_k is not None:
+    if part is not None and reversed_words is not None and target_k is not None:
         rev = _match(reversed_words)
         if rev is not None and rev.reversed:
             host = p.at.get(part.head.i) if part.dep_ in ("acl", "relcl") else subj
@@ -1438,8 +1438,8 @@ def _size_scaled(p: Parse, m: Mention) -> tuple[float, float, float]:
     if ("round" in m.attrs or "circular" in m.attrs or "square" in m.attrs) and m.kind != "wall":
         w = d = max(w, d)
     dims = [w, h, d]
-    for ax, v in m.measured.items():
-        dims[ax] = v
+    for ax, length in m.measured.items():
+        dims[ax] = length
     w, h, d = dims
     return (round(min(w, 20.0), 3), round(min(h, 20.0), 3), round(min(d, 20.0), 3))
 
@@ -1555,8 +1555,8 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             ObjectRequirement(
                 id=rid,
                 name=name,
-                kind=m.kind,
-                amount=amount,  # type: ignore[arg-type]
+                kind=m.kind,  # type: ignore[arg-type]
+                amount=amount,
                 dimensions=_size_scaled(p, m),
                 description=m.desc,
                 attributes=m.attrs,
