@@ -38,7 +38,19 @@ from hsm import categories as cats  # noqa: E402
 from hsm.assets.procedural import generate  # noqa: E402
 from hsm.regions.extract import extract_support_regions  # noqa: E402
 from hsm.regions.loading import load_mesh_file  # noqa: E402
+from hsm.regions.config import RegionConfig  # noqa: E402
 from hsm.regions.metrics import aggregate, score_object, top_only  # noqa: E402
+from hsm.regions.extract import open_gaps  # noqa: E402
+from hsm.regions.loading import prepare_mesh  # noqa: E402
+from hsm.regions.rule import apply_rule  # noqa: E402
+
+RULE = RegionConfig()
+
+
+def open_test(mesh: trimesh.Trimesh):
+    """The rule's gap test on a procedural mesh: nothing rises through a gap (hsm.regions.extract.open_gaps)."""
+    m = prepare_mesh(mesh)
+    return lambda gaps, y: open_gaps(m, gaps, y, RULE)
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO / ".." / "shared"
@@ -62,8 +74,8 @@ def procedural_cases(seeds: int):
             jit = np.random.default_rng(1000 + s).uniform(0.85, 1.15, 3) if s else np.ones(3)
             dims = tuple(float(v) for v in np.asarray(c.dims) * jit)
             a = generate(name, dims, seed=s)
-            yield f"{name}#{s}", a.mesh, [_R(r.height, r.polygon, r.clearance, r.is_top, r.holes)
-                                           for r in a.regions if not r.enclosed]
+            usable, _ = apply_rule([r for r in a.regions if not r.enclosed], a.mesh.bounds, RULE, open_test(a.mesh))
+            yield f"{name}#{s}", a.mesh, [_R(r.height, r.polygon, r.clearance, r.is_top, r.holes) for r in usable]
 
 
 def external_cases(heldout: bool | None = None):

@@ -48,7 +48,9 @@ def _sig(regions) -> list[tuple]:
 def test_config_defaults_are_the_papers():
     c = RegionConfig()
     assert (c.t_norm, c.t_adj, c.obb_tol, c.r_plane, c.t_hzn, c.t_vert) == (0.9, 0.95, 0.01, 0.1, 0.95, 0.05)
-    assert (c.t_clear, c.top_clearance, c.t_seg, c.min_extent) == (0.05, 0.5, 0.8, 0.05)
+    assert (c.t_clear, c.top_clearance, c.t_seg) == (0.05, 0.5, 0.8)
+    # ours (docs/support_regions.md): what a usable surface is
+    assert (c.min_width, c.fragment_area, c.gap_merge, c.min_face_cover, c.low_step) == (0.15, 0.004, 0.02, 0.9, 0.15)
     with pytest.raises(Exception):
         RegionConfig(t_norm=1.5)
 
@@ -145,20 +147,20 @@ def test_region_polygon_is_in_file_frame_without_recentring():
 
 
 def test_dividers_split_along_both_axes():
-    regs = extract_support_regions(shelf_unit(levels=2, divider_x=0.1, divider_z=0.05, back=False))
+    regs = extract_support_regions(shelf_unit(levels=2, divider_x=0.1, divider_z=0.0, back=False))
     inner = [r for r in regs if not r.is_top]
     # open at the front and the back: on each level the x and z dividers make four compartments
     assert len(inner) == 8
     for r in inner:
         x0, z0, x1, z1 = r.shape().bounds
         assert x1 <= 0.1 - 0.01 + 1e-6 or x0 >= 0.1 + 0.01 - 1e-6
-        assert z1 <= 0.05 - 0.01 + 1e-6 or z0 >= 0.05 + 0.01 - 1e-6
+        assert z1 <= 0.0 - 0.01 + 1e-6 or z0 >= 0.0 + 0.01 - 1e-6
     assert sum(r.area for r in inner) == pytest.approx(2 * (0.76 * 0.38 - 0.02 * 0.38 - 0.74 * 0.02), rel=1e-3)
 
 
 def test_short_divider_does_not_split():
     """A vertical board spanning under t_seg = 80 % of the depth leaves the shelf whole."""
-    base = shelf_unit(levels=1)
+    base = shelf_unit(levels=1, d=0.6)  # 18 and 20 cm of shelf behind and in front of the stub: wide enough
     stub = box((0.02, 0.3, 0.2), (0.0, 0.02 + 0.15, 0.0))  # 0.2 of 0.38 m depth
     regs = extract_support_regions(trimesh.util.concatenate([base, stub]))
     assert len([r for r in regs if not r.is_top]) == 1
@@ -169,7 +171,8 @@ def test_clearance_is_per_region_not_per_layer():
     left = box((0.5, 0.02, 0.4), (-0.4, 0.49, 0))
     right = box((0.5, 0.02, 0.4), (0.4, 0.49, 0))
     above_left = box((0.5, 0.02, 0.4), (-0.4, 0.81, 0))
-    regs = extract_support_regions(trimesh.util.concatenate([left, right, above_left]))
+    post = box((0.04, 0.48, 0.04), (0.4, 0.24, 0))  # stands on the floor: the boards are no low steps
+    regs = extract_support_regions(trimesh.util.concatenate([left, right, above_left, post]))
     low = sorted((r for r in regs if r.height < 0.6), key=lambda r: r.shape().centroid.x)
     assert len(low) == 2
     assert not low[0].is_top and low[0].clearance == pytest.approx(0.30, abs=2e-3)
@@ -182,8 +185,9 @@ def test_low_clearance_and_tiny_regions_dropped_with_reasons():
     strip = box((0.04, 0.02, 0.5), (1.0, 0.3, 0))  # 4 cm wide
     res = extract_regions_report(trimesh.util.concatenate([board, lid, strip]))
     assert [r.height for r in res.regions] == [pytest.approx(0.55)]
-    reasons = " | ".join(d.reason for d in res.dropped)
-    assert "clearance" in reasons and "narrower than 5 cm" in reasons
+    by_height = {round(d.height, 2): d for d in res.dropped if d.area > 0.01}
+    assert by_height[0.51].reason == "covered" and "less than 5 cm above" in by_height[0.51].detail
+    assert by_height[0.31].reason == "narrow" and "widest about 4.0 cm" in by_height[0.31].detail
 
 
 def test_holes_are_kept():
@@ -211,7 +215,7 @@ def test_tray_inside_and_enclosed_cabinet():
     closed = trimesh.util.concatenate([shelf_unit(levels=2), box((0.8, 1.2, 0.02), (0, 0.6, 0.21))])  # doors
     res = extract_regions_report(closed)
     assert all(r.is_top for r in res.regions)
-    assert sum("enclosed" in d.reason for d in res.dropped) == 2
+    assert sum(d.reason == "covered" and "enclosed" in d.detail for d in res.dropped) == 2
     kept = extract_support_regions(closed, RegionConfig(drop_enclosed=False))
     assert len(kept) == 3
 
@@ -404,7 +408,8 @@ def test_thin_cushion_keeps_its_top_and_walls_are_cut_from_the_floor_only():
     seat = box((0.5, 0.03, 0.5), (0, 0.435, 0))
     cushion = box((0.4, 0.001, 0.4), (0, 0.4505, 0))
     posts = [box((0.04, 0.4, 0.04), (sx * 0.23, 0.65, -0.23)) for sx in (-1, 1)]
-    (r,) = extract_support_regions(trimesh.util.concatenate([seat, cushion, *posts]))
+    legs = [box((0.04, 0.42, 0.04), (sx * 0.23, 0.21, sz * 0.23)) for sx in (-1, 1) for sz in (-1, 1)]
+    (r,) = extract_support_regions(trimesh.util.concatenate([seat, cushion, *posts, *legs]))
     assert r.height == pytest.approx(0.45, abs=1e-3) and r.is_top
     assert r.area == pytest.approx(0.25 - 2 * 0.04 * 0.04, rel=1e-6)
 
@@ -420,4 +425,4 @@ def test_what_lies_within_5cm_above_is_cut_out_and_reported():
     ellipse = np.pi * 0.3 * 0.15
     assert r.area == pytest.approx(1.6 * 2.0 - ellipse, rel=0.01)
     assert not r.shape().contains(shapely.Point(0, -0.7))
-    assert any("clearance below 5 cm" in d.reason and abs(d.height - 0.5) < 1e-6 for d in res.dropped)
+    assert any(d.reason == "covered" and abs(d.height - 0.5) < 1e-6 and d.area > 0.1 for d in res.dropped)

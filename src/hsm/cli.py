@@ -364,8 +364,16 @@ def layout_bench(
 def regions(
     mesh_file: Path = typer.Argument(..., help="Furniture mesh: glb, gltf, obj, ply or stl."),
     as_json: bool = typer.Option(False, "--json", help="Print exactly one JSON object with the regions."),
-    plot: Optional[Path] = typer.Option(None, "--plot", help="Write a PNG with each level and its regions."),
+    plot: Optional[Path] = typer.Option(
+        None, "--plot", help="Write a PNG with each level, its regions and its rejected candidates (grey)."
+    ),
     up: str = typer.Option("auto", "--up", help="Up axis of the file: auto, y or z (glTF is always y)."),
+    show_all: bool = typer.Option(
+        False,
+        "--all",
+        help="Also list every rejected candidate with its reason (narrow, low_step, fragment, seen_through_gap, "
+        "covered, object_on_surface); with --json under the key 'rejected'.",
+    ),
 ) -> None:
     """Extract the support regions of a furniture mesh (file frame, metres, +Y up)."""
     from .regions.extract import extract_regions_report
@@ -386,23 +394,29 @@ def regions(
         _fail(str(e))
         return
     if as_json:
-        typer.echo(json.dumps({"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
-                                            "holes": [[list(p) for p in h] for h in r.holes],
-                                            "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
-                                           for r in res.regions]}))
+        out: dict = {"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
+                                  "holes": [[list(p) for p in h] for h in r.holes],
+                                  "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
+                                 for r in res.regions]}
+        if show_all:
+            out["rejected"] = [{"height": d.height, "area": d.area, "centroid": list(d.centroid), "reason": d.reason,
+                                "detail": d.detail, "polygon": [list(p) for p in d.polygon],
+                                "holes": [[list(p) for p in h] for h in d.holes]} for d in res.dropped]
+        typer.echo(json.dumps(out))
         return
-    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates dropped "
+    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates rejected "
                f"({res.n_faces} faces, {res.n_clusters} clusters)")
     for r in res.regions:
         x = [p[0] for p in r.polygon]
         z = [p[1] for p in r.polygon]
         typer.echo(f"  {r.id}: y={r.height:.3f} m, {r.area:.3f} m², clearance {r.clearance:.3f} m"
                    f"{' (top)' if r.is_top else ''}, x {min(x):.3f}..{max(x):.3f}, z {min(z):.3f}..{max(z):.3f}")
-    big = [d for d in res.dropped if d.area >= 0.005]
-    for d in big:
-        typer.echo(f"  dropped at y={d.height:.3f} m ({d.area:.3f} m²): {d.reason}")
-    if len(big) < len(res.dropped):
-        typer.echo(f"  ({len(res.dropped) - len(big)} dropped candidates under 50 cm² not listed)")
+    shown = res.dropped if show_all else [d for d in res.dropped if d.area >= 0.005]
+    for d in shown:
+        typer.echo(f"  rejected at y={d.height:.3f} m ({d.area * 1e4:.0f} cm², near x={d.centroid[0]:.3f}, "
+                   f"z={d.centroid[1]:.3f}): {d.reason}: {d.detail}")
+    if len(shown) < len(res.dropped):
+        typer.echo(f"  ({len(res.dropped) - len(shown)} rejected candidates under 50 cm² not listed; --all lists them)")
     if plot is not None:
         typer.echo(f"wrote {plot}")
 

@@ -27,8 +27,9 @@ from .config import RegionConfig
 Orientation = Literal["up", "down", "vertical", "other"]
 
 
-def planar_clusters(normals: np.ndarray, areas: np.ndarray, adjacency: np.ndarray, t_norm: float,
-                    t_adj: float) -> np.ndarray:
+def planar_clusters(
+    normals: np.ndarray, areas: np.ndarray, adjacency: np.ndarray, t_norm: float, t_adj: float
+) -> np.ndarray:
     """Cluster label per face (``(n,)`` int, labels ``0..k-1`` in seed order by area).
 
     ``normals`` ``(n, 3)`` unit face normals, ``areas`` ``(n,)`` m², ``adjacency``
@@ -60,8 +61,15 @@ def _components(n: int, edges: np.ndarray) -> np.ndarray:
     return connected_components(g, directed=False)[1]
 
 
-def _split_curved(labels: np.ndarray, faces: np.ndarray, normals: np.ndarray, areas: np.ndarray,
-                  edges: np.ndarray, t_norm: float, next_label: int) -> None:
+def _split_curved(
+    labels: np.ndarray,
+    faces: np.ndarray,
+    normals: np.ndarray,
+    areas: np.ndarray,
+    edges: np.ndarray,
+    t_norm: float,
+    next_label: int,
+) -> None:
     """Run the seed loop of Algorithm 1 on the faces of non-planar components (in place).
 
     All such components advance together: each round seeds every component
@@ -101,15 +109,23 @@ def _split_curved(labels: np.ndarray, faces: np.ndarray, normals: np.ndarray, ar
         todo &= ~grab
 
 
-def _seed_loop(labels: np.ndarray, todo: np.ndarray, normals: np.ndarray, areas: np.ndarray, edges: np.ndarray,
-               t_norm: float, next_label: int) -> None:
+def _seed_loop(
+    labels: np.ndarray,
+    todo: np.ndarray,
+    normals: np.ndarray,
+    areas: np.ndarray,
+    edges: np.ndarray,
+    t_norm: float,
+    next_label: int,
+) -> None:
     """Algorithm 1's seed loop, one seed at a time, on the faces still ``todo`` (in place)."""
     from scipy.sparse import csr_matrix
 
     n = len(labels)
     e = edges[todo[edges[:, 0]] & todo[edges[:, 1]]]
-    g = csr_matrix((np.ones(2 * len(e), dtype=np.int8), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
-                   shape=(n, n))
+    g = csr_matrix(
+        (np.ones(2 * len(e), dtype=np.int8), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
+    )
     indptr, indices = g.indptr.tolist(), g.indices.tolist()
     idx = np.flatnonzero(todo)
     free = todo.tolist()
@@ -123,7 +139,7 @@ def _seed_loop(labels: np.ndarray, todo: np.ndarray, normals: np.ndarray, areas:
         stack = [seed]
         while stack:
             f = stack.pop()
-            for h in indices[indptr[f]:indptr[f + 1]]:
+            for h in indices[indptr[f] : indptr[f + 1]]:
                 if free[h]:
                     nx, ny, nz = nrm[h]
                     if nx * sx + ny * sy + nz * sz >= t_norm:
@@ -172,13 +188,13 @@ class Cluster:
 class ClusterSet:
     """All clusters of a mesh as arrays (``k`` clusters); :meth:`of` lists one orientation."""
 
-    order: np.ndarray      # faces sorted by cluster
-    bounds: np.ndarray     # (k+1,) slices of ``order``
-    area: np.ndarray       # (k,) m²
-    normal: np.ndarray     # (k, 3)
-    dims: np.ndarray       # (k, 3) sorted OBB sides, metres
-    planar: np.ndarray     # (k,) bool
-    code: np.ndarray       # (k,) index into ORIENTATIONS
+    order: np.ndarray  # faces sorted by cluster
+    bounds: np.ndarray  # (k+1,) slices of ``order``
+    area: np.ndarray  # (k,) m²
+    normal: np.ndarray  # (k, 3)
+    dims: np.ndarray  # (k, 3) sorted OBB sides, metres
+    planar: np.ndarray  # (k,) bool
+    code: np.ndarray  # (k,) index into ORIENTATIONS
     ymin: np.ndarray
     ymax: np.ndarray
     height: np.ndarray
@@ -187,14 +203,23 @@ class ClusterSet:
         return len(self.area)
 
     def faces(self, c: int) -> np.ndarray:
-        return self.order[self.bounds[c]:self.bounds[c + 1]]
+        return self.order[self.bounds[c] : self.bounds[c + 1]]
 
     def get(self, c: int) -> Cluster:
-        return Cluster(int(c), self.faces(c), float(self.area[c]), self.normal[c], self.dims[c], bool(self.planar[c]),
-                       ORIENTATIONS[self.code[c]], (float(self.ymin[c]), float(self.ymax[c])), float(self.height[c]))
+        return Cluster(
+            int(c),
+            self.faces(c),
+            float(self.area[c]),
+            self.normal[c],
+            self.dims[c],
+            bool(self.planar[c]),
+            ORIENTATIONS[self.code[c]],
+            (float(self.ymin[c]), float(self.ymax[c])),
+            float(self.height[c]),
+        )
 
     def of(self, orientation: Orientation) -> list[Cluster]:
-        return [self.get(c) for c in np.flatnonzero(self.code == ORIENTATIONS.index(orientation))]
+        return [self.get(int(c)) for c in np.flatnonzero(self.code == ORIENTATIONS.index(orientation))]
 
 
 def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig) -> ClusterSet:
@@ -213,7 +238,7 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
     count = np.diff(bounds)
     tot_area = np.bincount(labels, weights=areas, minlength=k)
     mean_n = np.stack([np.bincount(labels, weights=areas * normals[:, j], minlength=k) for j in range(3)], axis=1)
-    mean_n /= np.maximum(np.linalg.norm(mean_n, axis=1, keepdims=True), 1e-300)
+    mean_n = mean_n / np.maximum(np.linalg.norm(mean_n, axis=1, keepdims=True), 1e-300)
     cy = (tri[:, 0, 1] + tri[:, 1, 1] + tri[:, 2, 1]) / 3.0
     height = np.bincount(labels, weights=areas * cy, minlength=k) / np.maximum(tot_area, 1e-300)
     starts = bounds[:-1]
@@ -225,22 +250,30 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
     if len(multi):  # batched fit of the clusters with several faces only
         sel = order[~single[labels[order]]]
         sub_starts = np.r_[0, np.cumsum(count[multi])[:-1]]
-        normal[multi], dims[multi], agree[multi] = _batched_fit(tri[sel].reshape(-1, 3), 3 * sub_starts,
-                                                                count[multi], mean_n[multi], config)
+        normal[multi], dims[multi], agree[multi] = _batched_fit(
+            tri[sel].reshape(-1, 3), 3 * sub_starts, count[multi], mean_n[multi], config
+        )
     if single.any():  # a triangle is its own plane
         f = order[bounds[:-1][single]]
         normal[single] = normals[f]
         dims[single] = _triangle_dims(tri[f])
-    exact = (~single) & (tot_area >= config.exact_fit_area) & (
-        (np.abs(mean_n[:, 1]) >= 0.8) | (np.abs(mean_n[:, 1]) <= 0.3)) & ~agree
+    exact = (
+        (~single)
+        & (tot_area >= config.exact_fit_area)
+        & ((np.abs(mean_n[:, 1]) >= 0.8) | (np.abs(mean_n[:, 1]) <= 0.3))
+        & ~agree
+    )
     for c in np.flatnonzero(exact):
-        faces = order[bounds[c]:bounds[c + 1]]
+        faces = order[bounds[c] : bounds[c + 1]]
         normal[c], dims[c] = _fit_plane(mesh.vertices[np.unique(mesh.faces[faces])], mean_n[c], config)
     normal *= np.where(np.einsum("ij,ij->i", normal, mean_n) < 0, -1.0, 1.0)[:, None]
     planar = dims[:, 0] <= config.r_plane * dims[:, 1] + 1e-12
     ny = normal[:, 1]
-    code = np.where(~planar, 0, np.where(ny >= config.t_hzn, 1, np.where(ny <= -config.t_hzn, 2,
-                                                                          np.where(np.abs(ny) < config.t_vert, 3, 0))))
+    code = np.where(
+        ~planar,
+        0,
+        np.where(ny >= config.t_hzn, 1, np.where(ny <= -config.t_hzn, 2, np.where(np.abs(ny) < config.t_vert, 3, 0))),
+    )
     return ClusterSet(order, bounds, tot_area, normal, dims, planar, code, ymin, ymax, height)
 
 
@@ -249,8 +282,9 @@ def _ptp_by(values: np.ndarray, starts: np.ndarray) -> np.ndarray:
     return np.maximum.reduceat(values, starts, axis=0) - np.minimum.reduceat(values, starts, axis=0)
 
 
-def _batched_fit(pts: np.ndarray, starts: np.ndarray, count: np.ndarray, mean_n: np.ndarray,
-                 config: RegionConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _batched_fit(
+    pts: np.ndarray, starts: np.ndarray, count: np.ndarray, mean_n: np.ndarray, config: RegionConfig
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Vectorised plane fit of all clusters: upright vs principal-axes box.
 
     ``pts`` are the face corners grouped by cluster (group ``c`` starts at
@@ -307,8 +341,9 @@ def _triangle_dims(t: np.ndarray) -> np.ndarray:
     return np.column_stack([np.zeros(len(t)), np.minimum(longest, 2 * area / np.maximum(longest, 1e-300)), longest])
 
 
-def _fit_plane(pts: np.ndarray, mean_normal: np.ndarray,
-               config: RegionConfig) -> tuple[np.ndarray, tuple[float, float, float]]:
+def _fit_plane(
+    pts: np.ndarray, mean_normal: np.ndarray, config: RegionConfig
+) -> tuple[np.ndarray, tuple[float, float, float]]:
     """Plane normal and sorted OBB sides from the upright-vs-unconstrained OBB rule."""
     up_vol, up_dims, up_normal = _upright_obb(pts)
     if up_vol <= config.upright_eps:
@@ -360,7 +395,7 @@ def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[fl
     """
     c = pts - pts.mean(axis=0)
     _, _, vh = np.linalg.svd(c, full_matrices=False)
-    best = None
+    best: tuple[float, tuple[float, float, float], np.ndarray] | None = None
     bases = [(vh[2], vh[0], vh[1])] if len(vh) == 3 else []
     bases.append(_basis(mean_normal / max(np.linalg.norm(mean_normal), 1e-300)))
     for n, a, b in bases:
@@ -373,7 +408,9 @@ def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[fl
             s1, s2 = float(r.length), 0.0
         vol = thick * s1 * s2
         if best is None or vol < best[0]:
-            best = (vol, tuple(sorted((thick, s1, s2))), n)
+            t0, t1, t2 = sorted((thick, s1, s2))
+            best = (vol, (t0, t1, t2), n)
+    assert best is not None
     vol, dims, n = best
     if dims[0] != float(np.ptp(c @ n)) and len(vh) == 3:  # a strip: the plane normal is not the thin side
         n = vh[-1]

@@ -1,4 +1,4 @@
-"""Support regions of any furniture mesh (paper Sec. 3.3, Algorithm 1).
+"""Support regions of any furniture mesh (paper Sec. 3.3, Algorithm 1), usable ones only.
 
 Steps, all in the mesh's own frame (metres, +Y up):
 
@@ -6,22 +6,35 @@ Steps, all in the mesh's own frame (metres, +Y up):
    fix the winding.
 2. Planar clustering (Algorithm 1) and an upright-vs-unconstrained OBB plane
    fit per cluster; clusters are classified up / down / vertical / other.
-3. Upward clusters at one height (``level_tol``) are unioned in XZ and split
-   into connected surfaces. Footprints of downward faces resting on a cluster
+3. Separable parts (connected components) that rest on an upward surface of
+   another part, cover less than ``object_share`` of it and are free-standing
+   are objects on that surface (books on a shelf): their tops are no regions
+   (``object_on_surface``) and their footprints are cut out of the surface.
+4. Upward clusters at one height (``level_tol``) are unioned in XZ; gaps of
+   at most ``gap_merge`` with nothing rising through them are closed (planks,
+   slats, seams). Footprints of downward faces resting on a cluster
    (``contact_tol``) are cut out of that cluster (a mattress on a bed frame, a
    divider on a shelf, but not a 1 mm cushion's own top), and so is the
    footprint of any face reaching into the ``t_clear`` layer just above the
-   level (pillows on a mattress, a duvet sunk into it), reported as dropped.
-4. Vertical surfaces standing on a surface and spanning ``t_seg`` of its
+   level (pillows on a mattress, the planks over a table's frame); what is
+   left visible only through the planks' gaps is ``seen_through_gap``.
+5. Each connected surface keeps the parts that hold a ``min_width`` square
+   (an opening); a part covered by actual upward faces on less than
+   ``min_face_cover`` falls back to its faces alone (see :mod:`hsm.regions.rule`).
+6. Vertical surfaces standing on a surface and spanning ``t_seg`` of its
    extent along their own direction cut it into compartments (both axes, any yaw).
-5. Clearance per region from the geometry above it: upward rays on a grid
+7. Clearance per region from the geometry above it: upward rays on a grid
    over the region; a region mostly open to the sky is a top surface and gets
    ``top_clearance``; a mostly covered one gets a low quantile of the free
    heights; a half-covered one (a counter under a hutch) is split in two.
-6. Surfaces too small (narrower than ``min_extent`` anywhere, or under
-   ``min_area``), too low, or boxed in on every side (inside closed cabinets
-   and drawers) are dropped, each with its reason (slivers under 1 cm² are
-   not listed).
+   Surfaces too low or boxed in on every side (inside closed cabinets and
+   drawers) are ``covered``.
+8. Surfaces near the object's bottom that are not a bottom shelf are
+   ``low_step`` s (pedestal and trestle feet).
+
+Every candidate that is not a region is reported with one reason code of
+:data:`hsm.regions.rule.REASONS` and a sentence (slivers under 1 cm² are not
+listed).
 
 Deviation from the paper, for speed: the unconstrained OBB of a cluster is
 the better of two minimum-area-rectangle boxes (principal axis, mean normal),
@@ -38,15 +51,21 @@ import numpy as np
 import shapely
 import trimesh
 from pydantic import BaseModel, ConfigDict
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
 from ..scene import SupportRegion
 from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
 from .config import RegionConfig
 from .loading import prepare_mesh
+from .rule import Reason, close, gap_fill, low_step_flags, polygons, usable_parts
 
 Vec2 = tuple[float, float]
 RAY_EPS = 1e-3
 """Rays start this far (metres) above a surface so they do not hit it."""
+LISTED_AREA = 1e-4
+"""Rejected candidates at least this large (m², 1 cm²) are listed."""
+DEFAULT_CONFIG = RegionConfig()
 
 
 class ExtractedRegion(BaseModel):
@@ -73,23 +92,44 @@ class ExtractedRegion(BaseModel):
 
     def to_support_region(self, owner_id: str) -> SupportRegion:
         """This region as a scene :class:`~hsm.scene.SupportRegion` (``kind="surface"``, asset frame)."""
-        return SupportRegion(id=f"{owner_id}/{self.id}", kind="surface", owner_id=owner_id, height=self.height,
-                             polygon=self.polygon, holes=self.holes, clearance=self.clearance, is_top=self.is_top,
-                             area=self.area)
+        return SupportRegion(
+            id=f"{owner_id}/{self.id}",
+            kind="surface",
+            owner_id=owner_id,
+            height=self.height,
+            polygon=self.polygon,
+            holes=self.holes,
+            clearance=self.clearance,
+            is_top=self.is_top,
+            area=self.area,
+        )
 
 
 class DroppedRegion(BaseModel):
-    """A candidate surface that is not a region, with the reason."""
+    """A candidate surface that is not a region: where it is, why (a code of
+    :data:`hsm.regions.rule.REASONS`) and a sentence for people."""
+
+    model_config = ConfigDict(frozen=True)
 
     height: float
+    """Metres, +Y."""
     area: float
+    """m²."""
     centroid: Vec2
-    reason: str
+    """A point inside the candidate (x, z), metres."""
+    reason: Reason
+    detail: str
+    polygon: list[Vec2] = []
+    """Outline in XZ (metres), counter-clockwise, not closed."""
+    holes: list[list[Vec2]] = []
+
+    def shape(self) -> shapely.Polygon:
+        return shapely.Polygon(self.polygon, self.holes)
 
 
 @dataclass
 class RegionExtraction:
-    """Everything :func:`extract_regions_report` found: regions, drops, and counts."""
+    """Everything :func:`extract_regions_report` found: regions, rejected candidates, and counts."""
 
     regions: list[ExtractedRegion]
     dropped: list[DroppedRegion] = field(default_factory=list)
@@ -102,31 +142,264 @@ class _Candidate:
     height: float
     shape: shapely.Polygon
     top_y: float
+    faces: shapely.Geometry | None = None
+    """The level's actual upward faces, when gaps were merged (for the face-cover rule)."""
 
 
-def extract_support_regions(mesh: trimesh.Trimesh | trimesh.Scene,
-                            config: RegionConfig = RegionConfig()) -> list[ExtractedRegion]:
-    """Support regions of a furniture mesh (see :func:`extract_regions_report` for drops)."""
+def extract_support_regions(
+    mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig = DEFAULT_CONFIG
+) -> list[ExtractedRegion]:
+    """Support regions of a furniture mesh (see :func:`extract_regions_report` for the rejected ones)."""
     return extract_regions_report(mesh, config).regions
 
 
-def extract_regions_report(mesh: trimesh.Trimesh | trimesh.Scene,
-                           config: RegionConfig = RegionConfig()) -> RegionExtraction:
-    """Regions plus every dropped candidate with its reason. Raises ``InputError`` on unusable meshes."""
+def extract_regions_report(
+    mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig = DEFAULT_CONFIG
+) -> RegionExtraction:
+    """Regions plus every rejected candidate with its reason. Raises ``InputError`` on unusable meshes."""
     m = prepare_mesh(mesh)
     labels = planar_clusters(m.face_normals, m.area_faces, m.face_adjacency, config.t_norm, config.t_adj)
     clusters = fit_clusters(m, labels, config)
     dropped: list[DroppedRegion] = []
-    candidates = _surfaces(m, clusters, config, dropped)
+    objects = _objects_on_surfaces(m, clusters, config)
+    candidates = _surfaces(m, clusters, objects, config, dropped)
     candidates = _cut_dividers(m, candidates, clusters.of("vertical"), config, dropped)
     regions = _clearances(m, candidates, config, dropped)
-    regions.sort(key=lambda r: (round(r[0].height, 4), round(r[0].shape.centroid.y, 4), round(r[0].shape.centroid.x, 4)))
+    regions = _drop_low_steps(m, regions, objects, config, dropped)
+    regions.sort(
+        key=lambda r: (round(r[0].height, 4), round(r[0].shape.centroid.y, 4), round(r[0].shape.centroid.x, 4))
+    )
     out = [_region(f"s{k}", c, clr, top) for k, (c, clr, top) in enumerate(regions)]
-    dropped.sort(key=lambda d: (round(d.height, 4), d.centroid[1], d.centroid[0], d.reason))
+    dropped.sort(key=lambda d: (round(d.height, 4), round(d.centroid[1], 4), round(d.centroid[0], 4), d.reason))
     return RegionExtraction(out, dropped, n_faces=len(m.faces), n_clusters=len(clusters))
 
 
+# --- rejected candidates -------------------------------------------------------
+
+
+def _ring(r: shapely.LinearRing) -> list[Vec2]:
+    return [(float(x), float(z)) for x, z in np.asarray(r.coords)[:-1]]
+
+
+def _note(dropped: list[DroppedRegion], g: shapely.Geometry, h: float, reason: Reason, detail: str) -> None:
+    """List every polygon of ``g`` a person would call a surface (at least ``LISTED_AREA``)."""
+    for p in polygons(g):
+        if p.area < LISTED_AREA:
+            continue
+        p = shapely.geometry.polygon.orient(p, 1.0)
+        c = p.representative_point()
+        dropped.append(
+            DroppedRegion(
+                height=float(h),
+                area=float(p.area),
+                centroid=(float(c.x), float(c.y)),
+                reason=reason,
+                detail=detail,
+                polygon=_ring(p.exterior),
+                holes=[_ring(r) for r in p.interiors],
+            )
+        )
+
+
+def _why(reason: Reason, poly: shapely.Geometry, config: RegionConfig) -> str:
+    if reason == "fragment":
+        return f"a fragment of {poly.area * 1e4:.0f} cm² (under {config.fragment_area * 1e4:.0f} cm²)"
+    if reason == "narrow":
+        r = shapely.maximum_inscribed_circle(poly, 2e-3).length if isinstance(poly, shapely.Polygon) else 0.0
+        return f"no {config.min_width * 100:.0f} cm square fits (widest about {2 * r * 100:.1f} cm)"
+    return reason
+
+
+# --- separable objects resting on surfaces -----------------------------------------
+
+
+@dataclass
+class _Objects:
+    """Connected components of the mesh that are objects resting on a surface of another part."""
+
+    comp: np.ndarray
+    """Component label per face."""
+    is_object: np.ndarray
+    """Per component."""
+    feet: list[tuple[float, shapely.Geometry]] = field(default_factory=list)
+    """(height of the surface it rests on, XZ footprint) of each object."""
+    lo: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    """Per component box, metres."""
+    hi: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    _foot: dict[int, shapely.Geometry] = field(default_factory=dict)
+
+    def owns(self, c: Cluster) -> bool:
+        return bool(self.is_object[self.comp[c.faces[0]]])
+
+    def resting_on(
+        self, m: trimesh.Trimesh, lv: list[Cluster], top_y: float, area: float, config: RegionConfig
+    ) -> list[shapely.Geometry]:
+        """Footprints of the parts resting on a level (objects, and any other part whose bottom is
+        within ``rest_tol`` of it and whose footprint is under ``object_share`` of the level's
+        ``area``: a pillow on a mattress, with its bulge), other than the level's own parts."""
+        out = [g for y, g in self.feet if lv[0].height - config.rest_tol <= y <= top_y + config.rest_tol]
+        if len(self.lo) < 2:
+            return out
+        own = {int(self.comp[c.faces[0]]) for c in lv}
+        f = np.concatenate([c.faces for c in lv])
+        x0, z0 = m.triangles[f][:, :, [0, 2]].reshape(-1, 2).min(axis=0)
+        x1, z1 = m.triangles[f][:, :, [0, 2]].reshape(-1, 2).max(axis=0)
+        lo, hi = self.lo, self.hi
+        near = np.flatnonzero(
+            (np.abs(lo[:, 1] - top_y) <= config.rest_tol)
+            & (hi[:, 1] > top_y + RAY_EPS)
+            & (hi[:, 0] > x0)
+            & (lo[:, 0] < x1)
+            & (hi[:, 2] > z0)
+            & (lo[:, 2] < z1)
+            & ~self.is_object
+        )
+        for c in near.tolist():
+            if c in own:
+                continue
+            if c not in self._foot:
+                self._foot[c] = _footprint(m, self.comp == c)
+            if self._foot[c].area < config.object_share * area:
+                out.append(self._foot[c])
+        return out
+
+
+def _components(m: trimesh.Trimesh) -> np.ndarray:
+    n = len(m.faces)
+    adj = m.face_adjacency
+    g = coo_matrix((np.ones(len(adj), dtype=np.int8), (adj[:, 0], adj[:, 1])), shape=(n, n))
+    return connected_components(g, directed=False)[1]
+
+
+def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig) -> _Objects:
+    """Which separable parts are objects on a surface of another part (see the module docstring).
+
+    A part is a candidate if it has an upward cluster, is at least ``rest_tol`` and at most
+    ``top_clearance`` tall, and does not stand on the object's bottom. It rests on the upward
+    clusters of other parts whose height is within ``rest_tol`` of its bottom and whose XZ box
+    overlaps half of its own. A candidate resting on the furniture is an object if it is
+    free-standing (:func:`_free_standing`), its footprint is under ``object_max_area`` and under
+    ``object_share`` of the largest cluster it rests on, and all candidates resting on that cluster
+    together cover less than ``object_cover_max`` of it (seat cushions filling a sofa's deck, or a
+    mattress, are the surface, not objects on it).
+    A candidate resting on an object is an object (a stack of books); one resting on another
+    candidate that is no object is tested like one resting on the furniture (a pillow on a cushion).
+    Last, an object that carries a part which is no object is structure (a divider under a shelf).
+    """
+    comp = _components(m)
+    k = int(comp.max()) + 1 if len(comp) else 0
+    lo, hi = _face_boxes(m)
+    clo = np.full((k, 3), np.inf)
+    chi = np.full((k, 3), -np.inf)
+    np.minimum.at(clo, comp, lo)
+    np.maximum.at(chi, comp, hi)
+    out = _Objects(comp, np.zeros(k, dtype=bool), lo=clo, hi=chi)
+    ups = np.flatnonzero(clusters.code == 1)
+    if k < 2 or len(ups) < 2:
+        return out
+    starts = clusters.bounds[:-1]
+    ulo = np.minimum.reduceat(lo[clusters.order], starts, axis=0)[ups]
+    uhi = np.maximum.reduceat(hi[clusters.order], starts, axis=0)[ups]
+    ucomp = comp[clusters.order[starts[ups]]]
+    uh = clusters.height[ups]
+    uarea = clusters.area[ups]
+    bottom = float(m.bounds[0][1])
+    tall = chi[:, 1] - clo[:, 1]
+    cand = np.zeros(k, dtype=bool)
+    cand[ucomp] = True
+    cand &= (tall >= config.rest_tol) & (tall <= config.top_clearance) & (clo[:, 1] > bottom + config.rest_tol)
+    idx = np.flatnonzero(cand)
+    if len(idx) == 0:
+        return out
+    order: list[int] = idx[np.argsort(clo[idx, 1], kind="stable")].tolist()
+    allowed = set(order)
+    rests: dict[int, np.ndarray] = {}  # candidate -> indices (into ups) of the clusters it rests on
+    small: dict[int, bool] = {}  # free-standing and under object_share of its main support
+    hull: dict[int, shapely.Geometry] = {}
+    for c in order:
+        sx0, sz0, sx1, sz1 = clo[c, 0], clo[c, 2], chi[c, 0], chi[c, 2]
+        own = max((sx1 - sx0) * (sz1 - sz0), 1e-12)
+        ox = np.clip(np.minimum(uhi[:, 0], sx1) - np.maximum(ulo[:, 0], sx0), 0, None)
+        oz = np.clip(np.minimum(uhi[:, 2], sz1) - np.maximum(ulo[:, 2], sz0), 0, None)
+        sup = np.flatnonzero((ucomp != c) & (np.abs(uh - clo[c, 1]) <= config.rest_tol) & (ox * oz >= 0.5 * own))
+        if len(sup) == 0:
+            continue
+        rests[c] = sup
+        hull[c] = _footprint(m, comp == c)
+        a = hull[c].area
+        small[c] = (
+            a < config.object_max_area
+            and a < config.object_share * float(uarea[sup].max())
+            and _free_standing(m, comp, c, clo[c], chi[c], allowed | set(ucomp[sup].tolist()), config)
+        )
+    on_furniture = [c for c in rests if not cand[ucomp[rests[c]]].any()]
+    covered: dict[int, float] = {}
+    for c in on_furniture:
+        main = int(rests[c][np.argmax(uarea[rests[c]])])
+        covered[main] = covered.get(main, 0.0) + hull[c].area
+    for c in on_furniture:
+        if small[c]:
+            main = int(rests[c][np.argmax(uarea[rests[c]])])
+            out.is_object[c] = covered[main] < config.object_cover_max * float(uarea[main])
+    for c in order:  # the rest bottom up: stacks, and parts resting on candidates
+        if c not in rests or c in on_furniture:
+            continue
+        out.is_object[c] = bool(out.is_object[ucomp[rests[c]]].any()) or small[c]
+    changed = True
+    while changed:  # an object carrying something that is no object is structure (a divider under a shelf)
+        changed = False
+        for c in np.flatnonzero(out.is_object).tolist():
+            on_top = (
+                (np.abs(clo[:, 1] - chi[c, 1]) <= config.rest_tol)
+                & (np.minimum(chi[:, 0], chi[c, 0]) > np.maximum(clo[:, 0], clo[c, 0]))
+                & (np.minimum(chi[:, 2], chi[c, 2]) > np.maximum(clo[:, 2], clo[c, 2]))
+                & ~out.is_object
+            )
+            on_top[c] = False
+            if on_top.any():
+                out.is_object[c] = False
+                changed = True
+    out.feet = [(float(clo[c, 1]), hull[c]) for c in order if out.is_object[c]]
+    return out
+
+
+def _free_standing(
+    m: trimesh.Trimesh,
+    comp: np.ndarray,
+    c: int,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    allowed: set[int],
+    config: RegionConfig,
+) -> bool:
+    """Whether part ``c`` (box ``lo..hi``) touches no other part above its bottom band, except the
+    ``allowed`` ones (what it rests on, other objects): no vertex of another part lies within 2 mm
+    of its box above ``lo_y + rest_tol`` (a backrest held by a chair's posts is not free-standing)."""
+    key = "_hsm_vertex_comp"
+    if key not in m._cache.cache:
+        vc = np.full(len(m.vertices), -1, dtype=np.int64)
+        vc[m.faces.ravel()] = np.repeat(comp, 3)
+        m._cache.cache[key] = vc
+    vcomp = m._cache.cache[key]
+    pad = 2e-3
+    v = m.vertices
+    a = np.array([lo[0] - pad, lo[1] + config.rest_tol, lo[2] - pad])
+    b = hi + pad
+    inside = np.all((v > a) & (v < b), axis=1)
+    others = set(np.unique(vcomp[inside]).tolist()) - {c, -1} - allowed
+    return not others
+
+
+def _footprint(m: trimesh.Trimesh, faces: np.ndarray) -> shapely.Geometry:
+    """The XZ footprint of a part (``faces``, a mask or indices): the convex hull of its projection
+    (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper than the
+    union of its triangles)."""
+    pts = m.vertices[np.unique(m.faces[faces])][:, [0, 2]]
+    return shapely.MultiPoint(pts).convex_hull
+
+
 # --- surfaces ---------------------------------------------------------------
+
 
 def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) -> shapely.Geometry:
     """Union of the XZ projections of ``faces``.
@@ -155,10 +428,21 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) ->
     return shapely.make_valid(shapely.union_all(polys))
 
 
-def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
-              dropped: list[DroppedRegion]) -> list[_Candidate]:
+def _surfaces(
+    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[DroppedRegion]
+) -> list[_Candidate]:
     """Connected upward surfaces per height level, minus what rests on them."""
-    ups = sorted(clusters.of("up"), key=lambda c: (c.height, c.index))
+    all_ups = clusters.of("up")
+    for c in all_ups:
+        if objects.owns(c) and c.area >= LISTED_AREA:
+            _note(
+                dropped,
+                _tri_shapes(m, c.faces),
+                c.height,
+                "object_on_surface",
+                "the top of a separate part resting on a surface (an object on it, not the furniture)",
+            )
+    ups = sorted((c for c in all_ups if not objects.owns(c)), key=lambda c: (c.height, c.index))
     downs = clusters.of("down")
     face_label = np.empty(len(m.faces), dtype=np.int64)
     face_label[clusters.order] = np.repeat(np.arange(len(clusters)), np.diff(clusters.bounds))
@@ -168,72 +452,129 @@ def _surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: RegionConfig,
             levels[-1].append(c)
         else:
             levels.append([c])
-    out = []
+    out: list[_Candidate] = []
+    smallest = max(config.min_area, config.min_width**2 * (1 - 1e-9), config.fragment_area)
     for lv in levels:
         area = sum(c.area for c in lv)
         h = sum(c.height * c.area for c in lv) / area
         top_y = max(c.y_range[1] for c in lv)
-        if area < config.min_area:  # cannot hold a region: skip the polygon work
-            if area >= 1e-4:
-                dropped.append(DroppedRegion(height=h, area=area, centroid=_centroid(m, lv),
-                                             reason=f"too small ({area * 1e4:.0f} cm², minimum "
-                                                    f"{config.min_area * 1e4:.0f} cm²)"))
+        if area < smallest:  # cannot hold a region: skip the polygon work
+            if area >= LISTED_AREA:
+                g = _tri_shapes(m, lv[0].faces) if len(lv) == 1 else _union_clusters(m, lv)
+                for p in polygons(g):
+                    why: Reason = "fragment" if p.area < config.fragment_area else "narrow"
+                    _note(dropped, p, h, why, _why(why, p, config))
             continue
-        shape = _level_shape(m, lv, downs, top_y, config)
+        faces, shape, merged = _level_shape(m, lv, downs, top_y, objects, config, dropped)
         shape = _cut_low_cover(m, shape, h, top_y, config, dropped, face_label)
-        for poly in _parts(shape):
-            _keep_or_drop(poly, h, top_y, config, dropped, out)
+        for poly in polygons(shape):
+            _keep_or_drop(poly, h, top_y, faces if merged else None, config, dropped, out)
     return out
 
 
-def _centroid(m: trimesh.Trimesh, lv: list[Cluster]) -> Vec2:
-    f = np.concatenate([c.faces for c in lv])
-    c = m.triangles[f][:, :, [0, 2]].mean(axis=(0, 1))
-    return (float(c[0]), float(c[1]))
+def _level_shape(
+    m: trimesh.Trimesh,
+    lv: list[Cluster],
+    downs: list[Cluster],
+    top_y: float,
+    objects: _Objects,
+    config: RegionConfig,
+    dropped: list[DroppedRegion],
+) -> tuple[shapely.Geometry, shapely.Geometry, bool]:
+    """The level's upward faces in XZ, and its surface: minus what rests on it, gaps closed.
 
-
-def _parts(g: shapely.Geometry) -> list[shapely.Polygon]:
-    if g.is_empty:
-        return []
-    parts = [p for p in getattr(g, "geoms", [g]) if isinstance(p, shapely.Polygon)]
-    for p in getattr(g, "geoms", []):
-        if isinstance(p, (shapely.MultiPolygon, shapely.GeometryCollection)):
-            parts += _parts(p)
-    return [p for p in parts if not p.is_empty and p.area > 0]
-
-
-def _level_shape(m: trimesh.Trimesh, lv: list[Cluster], downs: list[Cluster], top_y: float,
-                 config: RegionConfig) -> shapely.Geometry:
-    """Union of a level's clusters in XZ minus what rests on them; seams closed when several clusters meet.
-
-    Undersides from 0.5 mm below a cluster (coplanar contact; not the board's own
-    underside) to ``contact_tol`` above the level's top rest on it: their
-    footprint is cut out of that cluster only, so a thin cushion on a seat or
-    a basin on a tub floor keeps its own top while the walls standing on the
-    floor are cut out.
+    Returns ``(faces, surface, merged)``; ``merged`` tells whether gaps were filled. Undersides from
+    0.5 mm below a cluster (coplanar contact; not the board's own underside) to ``contact_tol``
+    above the level's top rest on it: their footprint is cut out of that cluster only, so a thin
+    cushion on a seat or a basin on a tub floor keeps its own top while the walls standing on the
+    floor are cut out. Parts resting on the level (:meth:`_Objects.resting_on`) are cut out too.
+    Then gaps of at most ``gap_merge`` are filled where nothing rises through them (:func:`_gap_fill`).
     """
     lo = min(c.height for c in lv)
+    faces = _tri_shapes(m, lv[0].faces) if len(lv) == 1 else _union_clusters(m, lv)
     resting = [d for d in downs if lo - 1e-3 <= d.height <= top_y + config.contact_tol]
-    if not resting:
-        if len(lv) == 1:
-            return _tri_shapes(m, lv[0].faces)
-        return _close(_union_clusters(m, lv), config.seam_gap)
-    groups: dict[int, list[Cluster]] = {}
-    for c in lv:  # clusters cut by the same undersides share one cut
-        key = sum(1 << k for k, d in enumerate(resting) if d.height >= c.height - 5e-4)
-        groups.setdefault(key, []).append(c)
-    cut_cache: dict[int, shapely.Geometry] = {}
-    pieces = []
-    for key, cs in groups.items():
-        u = _tri_shapes(m, cs[0].faces) if len(cs) == 1 else _union_clusters(m, cs)
-        ds = [d for k, d in enumerate(resting) if key >> k & 1]
-        if ds:
-            if key not in cut_cache:
-                cut_cache[key] = shapely.union_all([_tri_shapes(m, d.faces) for d in ds])
-            u = u.difference(cut_cache[key])
-        pieces.append(u)
-    u = pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
-    return u if len(lv) == 1 else _close(u, config.seam_gap)
+    feet = objects.resting_on(m, lv, top_y, faces.area, config)
+    shape = faces
+    if resting:
+        groups: dict[int, list[Cluster]] = {}
+        for c in lv:  # clusters cut by the same undersides share one cut
+            key = sum(1 << k for k, d in enumerate(resting) if d.height >= c.height - 5e-4)
+            groups.setdefault(key, []).append(c)
+        if len(groups) == 1:
+            ds = [d for k, d in enumerate(resting) if next(iter(groups)) >> k & 1]
+            if ds:
+                shape = faces.difference(shapely.union_all([_tri_shapes(m, d.faces) for d in ds]))
+        else:
+            pieces = []
+            for key, cs in groups.items():
+                u = _tri_shapes(m, cs[0].faces) if len(cs) == 1 else _union_clusters(m, cs)
+                ds = [d for k, d in enumerate(resting) if key >> k & 1]
+                if ds:
+                    u = u.difference(shapely.union_all([_tri_shapes(m, d.faces) for d in ds]))
+                pieces.append(u)
+            shape = shapely.union_all(pieces)
+    if feet:
+        kept = shape.difference(shapely.union_all(feet))
+        _note(dropped, shape.difference(kept), lv[0].height, "covered", "a separate part rests on it")
+        shape = kept
+    fill = _gap_fill(m, shape, faces, top_y, config)
+    if not fill.is_empty:
+        shape = shapely.union_all([shape, fill])
+    return faces, shape, not fill.is_empty
+
+
+def _gap_fill(
+    m: trimesh.Trimesh, shape: shapely.Geometry, faces: shapely.Geometry, top_y: float, config: RegionConfig
+) -> shapely.Geometry:
+    """The gaps of at most ``gap_merge`` in ``shape`` outside ``faces`` that are open air
+    (:func:`hsm.regions.rule.gap_fill` with :func:`open_gaps`)."""
+    return gap_fill(shape, config.gap_merge, lambda gaps: open_gaps(m, gaps, top_y, config), faces)
+
+
+def open_gaps(
+    m: trimesh.Trimesh, gaps: list[shapely.Polygon], y: float, config: RegionConfig
+) -> list[shapely.Geometry]:
+    """The part of each gap (XZ polygon) above height ``y`` (metres) through which nothing of ``m`` rises
+    in the ``t_clear`` above it: away from every face crossing the height ``y + t_clear / 2`` (by
+    ``gap_merge``: a board standing in the gap, a cushion at its end), and, per remaining piece, a
+    vertical ray from inside it meets nothing within ``t_clear`` and does not start inside a part.
+    Gaps under 1 cm² (seams, corners) are open without a test."""
+    tiny = [g.area < LISTED_AREA for g in gaps]  # under 1 cm² (seams, corners): nothing to stand in them
+    if all(tiny):
+        return list(gaps)
+    plane = y + config.t_clear / 2
+    lo, hi = _face_boxes(m)
+    x0, z0, x1, z1 = (
+        shapely.union_all([g for g, t in zip(gaps, tiny, strict=True) if not t]).buffer(config.gap_merge + 1e-3).bounds
+    )
+    sel = np.flatnonzero(
+        (lo[:, 1] < plane) & (hi[:, 1] > plane) & (hi[:, 0] > x0) & (lo[:, 0] < x1) & (hi[:, 2] > z0) & (lo[:, 2] < z1)
+    )
+    pieces = list(gaps)
+    if len(sel):
+        segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, plane, 0.0], local_faces=sel)
+        if len(segs):
+            lines = shapely.linestrings(segs[:, :, [0, 2]])
+            tree = shapely.STRtree(lines)
+            for k, g in enumerate(gaps):
+                if tiny[k]:
+                    continue
+                near = tree.query(g, predicate="dwithin", distance=config.gap_merge)
+                if len(near):
+                    zone = shapely.union_all(shapely.buffer(lines[near], config.gap_merge, quad_segs=2))
+                    pieces[k] = g.difference(zone)
+    flat = [(k, p) for k, g in enumerate(pieces) if not tiny[k] for p in polygons(g) if p.area > 1e-8]
+    out: list[list[shapely.Geometry]] = [[g] if t else [] for g, t in zip(gaps, tiny, strict=True)]
+    if not flat:
+        return [shapely.union_all(o) if o else shapely.Polygon() for o in out]
+    pts = np.array([[q.x, q.y] for q in (p.representative_point() for _, p in flat)])
+    origins = np.column_stack([pts[:, 0], np.full(len(pts), y + RAY_EPS), pts[:, 1]])
+    d, f = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(pts), 1)), faces=True)
+    ok = (d >= config.t_clear) & ~((f >= 0) & (m.face_normals[np.maximum(f, 0), 1] > 0))
+    for (k, p), good in zip(flat, ok, strict=True):
+        if good:
+            out[k].append(p)
+    return [shapely.union_all(o) if o else shapely.Polygon() for o in out]
 
 
 def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
@@ -277,20 +618,43 @@ def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     return m._cache.cache[key]
 
 
-def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y: float, config: RegionConfig,
-                   dropped: list[DroppedRegion], face_label: np.ndarray) -> shapely.Geometry:
+def _cut_low_cover(
+    m: trimesh.Trimesh,
+    shape: shapely.Geometry,
+    h: float,
+    top_y: float,
+    config: RegionConfig,
+    dropped: list[DroppedRegion],
+    face_label: np.ndarray,
+) -> shapely.Geometry:
     """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
 
-    Whatever lies less than ``t_clear`` above a surface (a pillow on a
-    mattress, a duvet sunk into it) leaves no room there; vertical faces have
-    no footprint, and faces that only touch the layer's bottom are left out.
+    Whatever lies less than ``t_clear`` above a surface (a pillow on a mattress, a duvet sunk into
+    it, the planks over a table's frame) leaves no room there (``covered``); vertical faces have no
+    footprint, and faces that only touch the layer's bottom are left out. What is left inside the
+    gaps (at most ``gap_merge``) between upward faces in that layer is ``seen_through_gap``.
     """
     if shape.is_empty or config.t_clear <= 0:
         return shape
+    # only where a region could be (a piece that holds a min_width square): the section is not cheap
+    alive = [p for p in polygons(shape) if p.area >= config.min_area and _holds_square(p, config.min_width)]
+    solid = _rising_solids(m, shapely.union_all(alive), top_y) if alive else shapely.Polygon()
+    if not solid.is_empty:
+        cut = shape.difference(solid)
+        _note(dropped, shape.difference(cut), h, "covered", "a solid part rises through it")
+        shape = cut
+        if shape.is_empty:
+            return shape
     lo, hi = _face_boxes(m)
     x0, z0, x1, z1 = shape.bounds
-    sel = np.flatnonzero((hi[:, 1] > top_y + RAY_EPS) & (lo[:, 1] < top_y + config.t_clear)
-                         & (hi[:, 0] > x0) & (lo[:, 0] < x1) & (hi[:, 2] > z0) & (lo[:, 2] < z1))
+    sel = np.flatnonzero(
+        (hi[:, 1] > top_y + RAY_EPS)
+        & (lo[:, 1] < top_y + config.t_clear)
+        & (hi[:, 0] > x0)
+        & (lo[:, 0] < x1)
+        & (hi[:, 2] > z0)
+        & (lo[:, 2] < z1)
+    )
     if len(sel) == 0:
         return shape
     sel = sel[np.abs(m.face_normals[sel, 1]) > 1e-3]
@@ -306,79 +670,121 @@ def _cut_low_cover(m: trimesh.Trimesh, shape: shapely.Geometry, h: float, top_y:
     if not hit.any():
         return shape
     out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
-    for gone in _parts(shape.difference(out)):
-        _note(dropped, gone, h, f"clearance below {config.t_clear * 100:.0f} cm (geometry less than "
-                                f"{config.t_clear * 100:.0f} cm above it)")
-    return out
+    _note(
+        dropped,
+        shape.difference(out),
+        h,
+        "covered",
+        f"geometry less than {config.t_clear * 100:.0f} cm above it",
+    )
+    up = hit & (m.face_normals[sel, 1] >= config.t_hzn)
+    if not up.any() or config.gap_merge <= 0:
+        return out
+    planks = _union_by_cluster(polys[up], face_label[sel[up]])
+    closed = close(planks, config.gap_merge, force=True)
+    keep = []
+    for p in polygons(out):
+        if p.difference(closed).area <= 0.1 * p.area:
+            dy = float(np.median(m.triangles[sel[up]][:, :, 1])) - h
+            _note(
+                dropped,
+                p,
+                h,
+                "seen_through_gap",
+                f"seen only through gaps of at most {config.gap_merge * 100:.0f} cm in the surface "
+                f"{dy * 100:.1f} cm above it",
+            )
+        else:
+            keep.append(p)
+    return shapely.union_all(keep) if keep else shapely.Polygon()
 
 
-def _close(g: shapely.Geometry, gap: float) -> shapely.Geometry:
-    """Morphological closing: fill gaps, slits and notches narrower than ``gap`` (metres).
+def _holds_square(p: shapely.Polygon, width: float) -> bool:
+    """Whether a ``width`` square fits somewhere in ``p`` (an erosion by half of it, mitred)."""
+    return width <= 0 or not p.buffer(-width / 2, join_style="mitre").is_empty
 
-    A single polygon without holes has no gap between pieces to close; its
-    notches are left (they are real, or removed later by the size opening).
+
+def _rising_solids(m: trimesh.Trimesh, shape: shapely.Geometry, top_y: float) -> shapely.Geometry:
+    """XZ cross-section, 2 mm above a surface, of the solid parts that rise through it (a stool's post
+    through its foot plate, a back wall a shelf runs into; vertical faces have no footprint).
+
+    The section of the faces near the surface (within 5 cm of its box) is cut into cells, and a cell
+    that reaches inside the surface counts if a ray up from inside it crosses the mesh an odd number
+    of times. Only sections reaching inside with at least 4 cm of outline (not walls along its
+    boundary, nor the bumps of a worn top) are looked at. Open or single-sided parts give no closed
+    cell; parts larger than the margin are not cut.
     """
-    if gap <= 0 or g.is_empty or (isinstance(g, shapely.Polygon) and not g.interiors):
-        return g
-    return g.buffer(gap / 2, join_style="mitre").buffer(-gap / 2, join_style="mitre")
+    y = top_y + 2 * RAY_EPS
+    lo, hi = _face_boxes(m)
+    x0, z0, x1, z1 = shape.bounds
+    pad = 0.05
+    sel = np.flatnonzero(
+        (lo[:, 1] < y)
+        & (hi[:, 1] > y)
+        & (hi[:, 0] > x0 - pad)
+        & (lo[:, 0] < x1 + pad)
+        & (hi[:, 2] > z0 - pad)
+        & (lo[:, 2] < z1 + pad)
+    )
+    if len(sel) < 3:
+        return shapely.Polygon()
+    segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, y, 0.0], local_faces=sel)
+    if len(segs) < 3:
+        return shapely.Polygon()
+    inner = shape.buffer(-1e-3)
+    if inner.is_empty:
+        return shapely.Polygon()
+    shapely.prepare(inner)
+    xz = np.round(segs[:, :, [0, 2]], 7)  # snapped, so the pieces of a section meet
+    ends = xz.reshape(-1, 2)
+    inside = shapely.contains_xy(inner, ends[:, 0], ends[:, 1]).reshape(-1, 2).all(axis=1)
+    if np.linalg.norm(xz[inside, 1] - xz[inside, 0], axis=1).sum() < 0.04:
+        return shapely.Polygon()
+    noded = shapely.union_all(shapely.linestrings(xz))
+    cells = [c for c in polygons(shapely.polygonize(list(getattr(noded, "geoms", [noded])))) if c.area > 1e-8]
+    cells = [c for c in cells if inner.intersects(c)]
+    if not cells:
+        return shapely.Polygon()
+    pts = np.array([[q.x, q.y] for q in (c.representative_point() for c in cells)])
+    origins = np.column_stack([pts[:, 0], np.full(len(pts), y), pts[:, 1]])
+    _, ray, _ = m.ray.intersects_location(origins, np.tile([0.0, 1.0, 0.0], (len(pts), 1)), multiple_hits=True)
+    odd = np.bincount(ray, minlength=len(pts)) % 2 == 1
+    solid = [c for c, ok in zip(cells, odd, strict=True) if ok]
+    return shapely.union_all(solid) if solid else shapely.Polygon()
 
 
-def _keep_or_drop(poly: shapely.Polygon, h: float, top_y: float, config: RegionConfig,
-                  dropped: list[DroppedRegion], out: list[_Candidate]) -> None:
-    """Keep the parts of ``poly`` that can hold a ``min_extent`` square; report the rest.
-
-    An opening by ``min_extent`` removes strips too narrow to hold anything
-    (board edges, rims, a bed frame around its mattress) while keeping
-    rectangles exact (mitred joins).
-    """
-    r = config.min_extent / 2
-    rect = poly.minimum_rotated_rectangle
-    if len(poly.interiors) == 0 and poly.area >= (1 - 1e-9) * rect.area:  # a rectangle: opening is a no-op
-        parts = [poly] if _extents(poly)[0] >= config.min_extent else []
-    else:
-        opened = poly.buffer(-r, join_style="mitre").buffer(r, join_style="mitre") if r > 0 else poly
-        opened = opened.intersection(poly) if not opened.is_empty else opened
-        parts = _parts(opened)
-    kept = 0.0
+def _keep_or_drop(
+    poly: shapely.Polygon,
+    h: float,
+    top_y: float,
+    faces: shapely.Geometry | None,
+    config: RegionConfig,
+    dropped: list[DroppedRegion],
+    out: list[_Candidate],
+) -> None:
+    """Keep the usable parts of ``poly`` (:func:`hsm.regions.rule.usable_parts`); report it when it has none."""
+    parts, why = usable_parts(poly, config, faces)
+    if why is not None:
+        _note(dropped, poly, h, why, _why(why, poly, config))
+        return
     for part in parts:
         part = part.simplify(1e-5)
-        if part.area < config.min_area:
-            _note(dropped, part, h, f"too small ({part.area * 1e4:.0f} cm², minimum {config.min_area * 1e4:.0f} cm²)")
-            continue
-        kept += part.area
-        out.append(_Candidate(h, part if part.is_valid else shapely.make_valid(part), top_y))
-    if not parts:
-        _note(dropped, poly, h, f"narrower than {config.min_extent * 100:.0f} cm everywhere")
-
-
-def _note(dropped: list[DroppedRegion], poly: shapely.Geometry, h: float, reason: str) -> None:
-    if poly.area >= 1e-4:  # report anything a person would call a surface
-        c = poly.representative_point()
-        dropped.append(DroppedRegion(height=h, area=poly.area, centroid=(c.x, c.y), reason=reason))
-
-
-def _extents(poly: shapely.Geometry) -> tuple[float, float]:
-    """Sides of the minimum rotated rectangle, ascending (metres)."""
-    r = poly.minimum_rotated_rectangle
-    if not isinstance(r, shapely.Polygon):
-        return (0.0, float(r.length))
-    c = np.asarray(r.exterior.coords)
-    a, b = float(np.linalg.norm(c[1] - c[0])), float(np.linalg.norm(c[2] - c[1]))
-    return (min(a, b), max(a, b))
+        out.append(_Candidate(h, part if part.is_valid else shapely.make_valid(part), top_y, faces))
 
 
 # --- dividers ---------------------------------------------------------------
+
 
 @dataclass
 class _Dividers:
     """Vertical planar surfaces as arrays (``k`` of them), in XZ."""
 
-    u: np.ndarray       # (k, 2) unit in-plane horizontal direction
-    n: np.ndarray       # (k, 2) unit plane normal
+    u: np.ndarray  # (k, 2) unit in-plane horizontal direction
+    n: np.ndarray  # (k, 2) unit plane normal
     offset: np.ndarray  # (k,) plane position along n, metres
-    s0: np.ndarray      # (k,) extent along u, metres
+    s0: np.ndarray  # (k,) extent along u, metres
     s1: np.ndarray
-    y0: np.ndarray      # (k,) vertical extent, metres
+    y0: np.ndarray  # (k,) vertical extent, metres
     y1: np.ndarray
 
 
@@ -399,12 +805,18 @@ def _dividers(m: trimesh.Trimesh, verticals: list[Cluster]) -> _Dividers:
     np.minimum.at(s0, lab, su)
     np.maximum.at(s1, lab, su)
     off = np.bincount(lab, weights=np.einsum("ij,ij->i", pts, n[lab]), minlength=k) / np.bincount(lab, minlength=k)
-    return _Dividers(u, n, off, s0, s1, np.array([c.y_range[0] for c in verticals]),
-                     np.array([c.y_range[1] for c in verticals]))
+    return _Dividers(
+        u, n, off, s0, s1, np.array([c.y_range[0] for c in verticals]), np.array([c.y_range[1] for c in verticals])
+    )
 
 
-def _cut_dividers(m: trimesh.Trimesh, cands: list[_Candidate], verticals: list[Cluster], config: RegionConfig,
-                  dropped: list[DroppedRegion]) -> list[_Candidate]:
+def _cut_dividers(
+    m: trimesh.Trimesh,
+    cands: list[_Candidate],
+    verticals: list[Cluster],
+    config: RegionConfig,
+    dropped: list[DroppedRegion],
+) -> list[_Candidate]:
     """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
     d = _dividers(m, verticals)
     out: list[_Candidate] = []
@@ -416,8 +828,8 @@ def _cut_dividers(m: trimesh.Trimesh, cands: list[_Candidate], verticals: list[C
             out.append(cand)
             continue
         pieces: list[_Candidate] = []
-        for poly in _parts(cand.shape.difference(shapely.union_all(cuts))):
-            _keep_or_drop(poly, cand.height, cand.top_y, config, dropped, pieces)
+        for poly in polygons(cand.shape.difference(shapely.union_all(cuts))):
+            _keep_or_drop(poly, cand.height, cand.top_y, cand.faces, config, dropped, pieces)
         todo += [(p, depth + 1) for p in pieces]
     return out
 
@@ -447,6 +859,7 @@ def _cut_lines(cand: _Candidate, d: _Dividers, config: RegionConfig) -> list[sha
 
 # --- clearance --------------------------------------------------------------
 
+
 def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, float]:
     """Grid points (x, z) inside ``poly``, at most about ``max_samples``, and the grid step (metres)."""
     x0, z0, x1, z1 = poly.bounds
@@ -467,24 +880,28 @@ def _above(m: trimesh.Trimesh, y: float) -> trimesh.Trimesh:
     can hit, and a smaller ray scene is quicker to build (table legs, bed frames)."""
     lo, hi = _face_boxes(m)
     keep = hi[:, 1] > y
-    if keep.all():
+    cache = getattr(getattr(m, "ray", None), "_cache", None)
+    if keep.all() or (cache is not None and "_scene" in cache.cache):  # the whole mesh's scene is built already
         return m
     return trimesh.Trimesh(vertices=m.vertices, faces=m.faces[keep], process=False, validate=False)
 
 
-def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray) -> np.ndarray:
-    """Distance along each ray to the first hit (``inf`` when it escapes)."""
+def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray, faces: bool = False):
+    """Distance along each ray to the first hit (``inf`` when it escapes), and with ``faces`` the
+    face hit (-1 when none)."""
     dist = np.full(len(origins), np.inf)
-    if len(origins) == 0:
-        return dist
-    loc, idx, _ = m.ray.intersects_location(origins, dirs, multiple_hits=False)
-    if len(idx):
-        dist[idx] = np.einsum("ij,ij->i", loc - origins[idx], dirs[idx])
-    return dist
+    hit = np.full(len(origins), -1, dtype=np.int64)
+    if len(origins):
+        loc, idx, tri = m.ray.intersects_location(origins, dirs, multiple_hits=False)
+        if len(idx):
+            dist[idx] = np.einsum("ij,ij->i", loc - origins[idx], dirs[idx])
+            hit[idx] = tri
+    return (dist, hit) if faces else dist
 
 
-def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig,
-                dropped: list[DroppedRegion]) -> list[tuple[_Candidate, float, bool]]:
+def _clearances(
+    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[DroppedRegion]
+) -> list[tuple[_Candidate, float, bool]]:
     """Per-region clearance from upward rays; split half-covered surfaces; drop low and enclosed ones.
 
     A surface whose area is covered from above by at most ``top_cover_max`` is
@@ -496,14 +913,18 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
     if not cands:
         return []
     grids = [_samples(c.shape, config) for c in cands]
-    origins = np.concatenate([np.column_stack([p[:, 0], np.full(len(p), c.top_y + RAY_EPS), p[:, 1]])
-                              for (p, _), c in zip(grids, cands)])
+    origins = np.concatenate(
+        [
+            np.column_stack([p[:, 0], np.full(len(p), c.top_y + RAY_EPS), p[:, 1]])
+            for (p, _), c in zip(grids, cands, strict=True)
+        ]
+    )
     rm = _above(m, min(c.top_y for c in cands))  # every ray below starts at or above its lowest surface
     dist = _first_hits(rm, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
     splits = np.cumsum([len(p) for p, _ in grids])[:-1]
     out: list[tuple[_Candidate, float, bool]] = []
     pending: list[tuple[_Candidate, np.ndarray, float]] = []
-    for c, (p, step), d in zip(cands, grids, np.split(dist, splits)):
+    for c, (p, step), d in zip(cands, grids, np.split(dist, splits), strict=True):
         covered = np.isfinite(d)
         share = covered.mean()
         if share <= config.top_cover_max:
@@ -519,48 +940,68 @@ def _clearances(m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfi
                 _covered(part, p[inside], d[inside], config, dropped, pending)
             out += [(part, config.top_clearance, True) for part in open_]
     if config.drop_enclosed and pending:
-        for (c, _, clr), ok in zip(pending, _open_sides(rm, pending, config)):
+        for (c, _, clr), ok in zip(pending, _open_sides(rm, pending, config), strict=True):
             if ok:
                 out.append((c, clr, False))
             else:
-                _drop(dropped, c, "enclosed on every side (inside a closed cabinet or drawer)")
+                _note(
+                    dropped,
+                    c.shape,
+                    c.height,
+                    "covered",
+                    "enclosed on every side (inside a closed cabinet or drawer)",
+                )
     else:
         out += [(c, clr, False) for c, _, clr in pending]
     return out
 
 
-def _covered(c: _Candidate, p: np.ndarray, d: np.ndarray, config: RegionConfig, dropped: list[DroppedRegion],
-             pending: list[tuple[_Candidate, np.ndarray, float]]) -> None:
+def _covered(
+    c: _Candidate,
+    p: np.ndarray,
+    d: np.ndarray,
+    config: RegionConfig,
+    dropped: list[DroppedRegion],
+    pending: list[tuple[_Candidate, np.ndarray, float]],
+) -> None:
     """Clearance of a covered surface from its free heights ``d`` (metres); drop it when too low."""
     clr = float(np.quantile(d[np.isfinite(d)], config.clearance_quantile)) + RAY_EPS + (c.top_y - c.height)
     if clr < config.t_clear:
-        _drop(dropped, c, f"clearance {clr * 100:.1f} cm below {config.t_clear * 100:.0f} cm")
+        _note(
+            dropped,
+            c.shape,
+            c.height,
+            "covered",
+            f"clearance {clr * 100:.1f} cm below {config.t_clear * 100:.0f} cm",
+        )
     else:
         pending.append((c, p, clr))
 
 
-def _split_by_cover(c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig,
-                    dropped: list[DroppedRegion]) -> tuple[list[_Candidate], list[_Candidate]]:
+def _split_by_cover(
+    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[DroppedRegion]
+) -> tuple[list[_Candidate], list[_Candidate]]:
     """Covered and open parts of a surface from the grid cells of its covered rays."""
     h = step / 2
     cells = shapely.box(covered_pts[:, 0] - h, covered_pts[:, 1] - h, covered_pts[:, 0] + h, covered_pts[:, 1] + h)
     cover = shapely.coverage_union_all(cells)
     under: list[_Candidate] = []
     open_: list[_Candidate] = []
-    for g in _parts(c.shape.intersection(cover)):
-        _keep_or_drop(g, c.height, c.top_y, config, dropped, under)
-    for g in _parts(c.shape.difference(cover)):
-        _keep_or_drop(g, c.height, c.top_y, config, dropped, open_)
+    for g in polygons(c.shape.intersection(cover)):
+        _keep_or_drop(g, c.height, c.top_y, c.faces, config, dropped, under)
+    for g in polygons(c.shape.difference(cover)):
+        _keep_or_drop(g, c.height, c.top_y, c.faces, config, dropped, open_)
     return under, open_
 
 
-def _open_sides(m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]],
-                config: RegionConfig) -> list[bool]:
+def _open_sides(
+    m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]], config: RegionConfig
+) -> list[bool]:
     """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape."""
     dirs4 = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 0, 1.0], [0, 0, -1.0]])
     origins, dirs, owner = [], [], []
     for k, (c, p, clr) in enumerate(pending):
-        sel = p[::max(1, len(p) // 48)]
+        sel = p[:: max(1, len(p) // 48)]
         y = c.top_y + min(clr / 2, 0.1)
         o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
         for j in range(4):
@@ -568,21 +1009,70 @@ def _open_sides(m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, 
             dirs.append(np.tile(dirs4[j], (len(o), 1)))
             owner.append(np.full(len(o), 4 * k + j))
     d = _first_hits(m, np.concatenate(origins), np.concatenate(dirs))
-    owner = np.concatenate(owner)
-    esc = np.bincount(owner, weights=np.isinf(d), minlength=4 * len(pending))
-    tot = np.bincount(owner, minlength=4 * len(pending))
+    who = np.concatenate(owner)
+    esc = np.bincount(who, weights=np.isinf(d), minlength=4 * len(pending))
+    tot = np.bincount(who, minlength=4 * len(pending))
     share = (esc / np.maximum(tot, 1)).reshape(-1, 4)
-    return list((share >= config.open_share).any(axis=1))
+    ok = np.asarray(share >= config.open_share).any(axis=1)
+    return [bool(v) for v in np.atleast_1d(ok).tolist()]
 
 
-def _drop(dropped: list[DroppedRegion], c: _Candidate, reason: str) -> None:
-    p = c.shape.representative_point()
-    dropped.append(DroppedRegion(height=c.height, area=c.shape.area, centroid=(p.x, p.y), reason=reason))
+def _drop_low_steps(
+    m: trimesh.Trimesh,
+    regions: list[tuple[_Candidate, float, bool]],
+    objects: _Objects,
+    config: RegionConfig,
+    dropped: list[DroppedRegion],
+) -> list[tuple[_Candidate, float, bool]]:
+    """Drop the ``low_step`` s among the regions (:func:`hsm.regions.rule.low_step_flags`). The
+    object's footprint box, per region, is that of the parts whose boxes meet the region's (so
+    stray bits elsewhere in the file do not count)."""
+    (_, y0, _), (_, y1, _) = m.bounds
+    feet = []
+    for c, _, _ in regions:
+        x0, z0, x1, z1 = c.shape.bounds
+        lo, hi = objects.lo, objects.hi
+        near = (hi[:, 0] >= x0) & (lo[:, 0] <= x1) & (hi[:, 2] >= z0) & (lo[:, 2] <= z1)
+        if not near.any():
+            near[:] = True
+        a, b = lo[near].min(axis=0), hi[near].max(axis=0)
+        feet.append(float((b[0] - a[0]) * (b[2] - a[2])))
+    flags = low_step_flags(
+        [c.height for c, _, _ in regions],
+        [c.shape.area for c, _, _ in regions],
+        [top for _, _, top in regions],
+        float(y0),
+        float(y1),
+        feet,
+        config,
+    )
+    out = []
+    for r, low in zip(regions, flags, strict=True):
+        if low:
+            c = r[0]
+            _note(
+                dropped,
+                c.shape,
+                c.height,
+                "low_step",
+                f"{(c.height - y0) * 100:.0f} cm above the object's bottom (under "
+                f"{config.low_step * 100:.0f} cm) and not a bottom shelf",
+            )
+        else:
+            out.append(r)
+    return out
 
 
 def _region(rid: str, c: _Candidate, clearance: float, is_top: bool) -> ExtractedRegion:
     poly = shapely.geometry.polygon.orient(c.shape, 1.0)
-    ext = [(float(x), float(z)) for x, z in np.asarray(poly.exterior.coords)[:-1]]
-    holes = [[(float(x), float(z)) for x, z in np.asarray(r.coords)[:-1]] for r in poly.interiors]
-    return ExtractedRegion(id=rid, height=float(c.height), polygon=ext, holes=holes, area=float(poly.area),
-                           clearance=float(clearance), is_top=bool(is_top))
+    ext = _ring(poly.exterior)
+    holes = [_ring(r) for r in poly.interiors]
+    return ExtractedRegion(
+        id=rid,
+        height=float(c.height),
+        polygon=ext,
+        holes=holes,
+        area=float(poly.area),
+        clearance=float(clearance),
+        is_top=bool(is_top),
+    )

@@ -38,13 +38,17 @@ def load_mesh_file(path: str | Path, up: UpAxis = "auto") -> trimesh.Trimesh:
     if not p.is_file():
         raise InputError(f"mesh file not found: {p}")
     if p.suffix.lower() not in MESH_SUFFIXES:
-        raise InputError(f"unsupported mesh format {p.suffix or '(none)'!r}; use one of "
-                         f"{', '.join(sorted(MESH_SUFFIXES))}")
+        raise InputError(
+            f"unsupported mesh format {p.suffix or '(none)'!r}; use one of {', '.join(sorted(MESH_SUFFIXES))}"
+        )
     try:
         loaded = trimesh.load(str(p), force="scene", process=False)
     except Exception as e:  # noqa: BLE001 - any parser failure is bad input
-        raise InputError(f"cannot read mesh file {p.name}: {type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}"
-                         ) from None
+        raise InputError(
+            f"cannot read mesh file {p.name}: {type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}"
+        ) from None
+    if not isinstance(loaded, trimesh.Scene):
+        loaded = trimesh.Scene(loaded)
     mesh = as_trimesh(loaded)
     if up == "auto":
         up = "y" if p.suffix.lower() in Y_UP_FORMATS else guess_up_axis(mesh)
@@ -56,8 +60,9 @@ def load_mesh_file(path: str | Path, up: UpAxis = "auto") -> trimesh.Trimesh:
 def as_trimesh(obj: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     """One triangle mesh from a mesh or a scene (node transforms applied; points and paths skipped)."""
     if isinstance(obj, trimesh.Trimesh):
-        return trimesh.Trimesh(vertices=np.asarray(obj.vertices, dtype=float), faces=np.asarray(obj.faces),
-                               process=False)
+        return trimesh.Trimesh(
+            vertices=np.asarray(obj.vertices, dtype=float), faces=np.asarray(obj.faces), process=False
+        )
     if not isinstance(obj, trimesh.Scene):
         raise InputError(f"expected a triangle mesh or scene, got {type(obj).__name__}")
     verts, faces, off = [], [], 0
@@ -153,8 +158,9 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     if len(adj) and agree.all():
         # already consistent (the common case): the parts are the components of the face graph itself
         # (labelled in order of their lowest face, as below) and no face flips
-        part = connected_components(coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)),
-                                    directed=False)[1]
+        part = connected_components(
+            coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)), directed=False
+        )[1]
         _outward(m, f, part)
         return
     if len(adj):
@@ -162,8 +168,9 @@ def orient_outward(m: trimesh.Trimesh) -> None:
         src = np.concatenate([a, a + n, a, a + n])
         dst = np.concatenate([b, b + n, b + n, b])
         keep = np.concatenate([agree, agree, ~agree, ~agree])
-        lab2 = connected_components(coo_matrix((np.ones(keep.sum()), (src[keep], dst[keep])), shape=(2 * n, 2 * n)),
-                                    directed=False)[1]
+        lab2 = connected_components(
+            coo_matrix((np.ones(keep.sum()), (src[keep], dst[keep])), shape=(2 * n, 2 * n)), directed=False
+        )[1]
     else:
         lab2 = np.arange(2 * n)
     # every face of a part has the same pair {comp(f, 0), comp(f, 1)}: its smaller label names the part
@@ -181,15 +188,15 @@ def _outward(m: trimesh.Trimesh, f: np.ndarray, part: np.ndarray) -> None:
     """Turn parts (labels ``part``, consistently wound faces ``f``) of negative volume inside out; sheets up."""
     tri = m.vertices[f]
     fc = (tri[:, 0] + tri[:, 1] + tri[:, 2]) / 3.0
-    centre = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
-    centre /= np.bincount(part)[:, None]
+    sums = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
+    centre = sums / np.bincount(part)[:, None]
     t = tri - centre[part][:, None, :]
     cr = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])  # 2 × area × normal, after the flips
     vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])))
     area = np.bincount(part, weights=np.linalg.norm(cr, axis=1)) / 2
     up = np.bincount(part, weights=cr[:, 1]) / 2
     # a sheet (no enclosed volume: a single-sided board) has no outside; face it upwards
-    sheet = np.abs(vol) / 6 <= 1e-6 * area ** 1.5
+    sheet = np.abs(vol) / 6 <= 1e-6 * area**1.5
     inv = np.where(sheet, up < 0, vol < 0)[part]
     f[inv] = f[inv][:, ::-1]
     # flipping windings keeps which faces share which edges: keep the adjacency trimesh already built

@@ -48,14 +48,15 @@ def _span(r: RegionLike, top_clearance: float) -> tuple[float, float]:
     return float(r.height), float(r.height) + float(c)
 
 
-def iou_matrix(pred: Sequence[RegionLike], true: Sequence[RegionLike], t_d: float = T_D,
-               top_clearance: float = TOP_EVAL_CLEARANCE) -> np.ndarray:
+def iou_matrix(
+    pred: Sequence[RegionLike], true: Sequence[RegionLike], t_d: float = T_D, top_clearance: float = TOP_EVAL_CLEARANCE
+) -> np.ndarray:
     """Volume IoU ``(len(pred), len(true))`` of every predicted / true pair."""
     ps, ts = [_shape(r) for r in pred], [_shape(r) for r in true]
     pv, tv = [_span(r, top_clearance) for r in pred], [_span(r, top_clearance) for r in true]
     out = np.zeros((len(pred), len(true)))
-    for i, (a, (a0, a1)) in enumerate(zip(ps, pv)):
-        for j, (b, (b0, b1)) in enumerate(zip(ts, tv)):
+    for i, (a, (a0, a1)) in enumerate(zip(ps, pv, strict=True)):
+        for j, (b, (b0, b1)) in enumerate(zip(ts, tv, strict=True)):
             if abs(a0 - b0) > t_d:
                 continue
             dz = min(a1, b1) - max(a0, b0)
@@ -82,8 +83,9 @@ class ObjectScore:
         return 1.0 if n == 0 else self.iou_sum / n
 
 
-def score_object(pred: Sequence[RegionLike], true: Sequence[RegionLike], t_d: float = T_D,
-                 top_clearance: float = TOP_EVAL_CLEARANCE) -> ObjectScore:
+def score_object(
+    pred: Sequence[RegionLike], true: Sequence[RegionLike], t_d: float = T_D, top_clearance: float = TOP_EVAL_CLEARANCE
+) -> ObjectScore:
     """Hungarian matching of ``pred`` to ``true`` on volume IoU."""
     if not pred or not true:
         return ObjectScore(0.0, 0, len(pred), len(true))
