@@ -6,10 +6,12 @@ import json
 from pathlib import Path
 
 import pytest
+import shapely
 import trimesh
 from typer.testing import CliRunner
 
 from hsm.cli import app
+from hsm.regions import REASONS
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO / ".." / "shared"
@@ -60,36 +62,87 @@ def test_cli_errors_are_one_line_exit_2(tmp_path, args):
     assert err.strip().startswith("error:") and len(err.strip().splitlines()) == 1
 
 
+def test_cli_all_lists_rejected_candidates_with_reasons(tmp_path):
+    shelf = tmp_path / "shelf_rail.glb"
+    rail = trimesh.creation.box(extents=(0.8, 0.02, 0.04))
+    rail.apply_translation([1.0, 0.1, 0.25])  # a 4 cm rail in front of the shelf
+    parts = [trimesh.load(_shelf(tmp_path), force="mesh"), rail]
+    trimesh.Scene(trimesh.util.concatenate(parts)).export(shelf)
+    r = CliRunner().invoke(app, ["regions", str(shelf), "--json", "--all"])
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert list(data) == ["regions", "rejected"]
+    assert data["rejected"] and {d["reason"] for d in data["rejected"]} <= set(REASONS)
+    for d in data["rejected"]:
+        assert {"height", "area", "centroid", "reason", "detail", "polygon"} <= set(d) and len(d["polygon"]) >= 3
+    text = CliRunner().invoke(app, ["regions", str(shelf), "--all"]).stdout
+    assert "rejected at y=0.110 m" in text and "narrow: no 15 cm square fits (widest about 4.0 cm)" in text
+
+
 def test_annotations_file_is_well_formed():
     data = json.loads(ANN.read_text())
     objs = data["objects"]
-    assert len(objs) >= 20
+    assert len(objs) >= 30
     kinds = " ".join(o["kind"] for o in objs)
-    for word in ("hutch", "TV stand", "stretcher", "stool", "doors", "shelves"):
-        assert word in kinds
+    for word in ("hutch", "TV stand", "stretcher", "rails", "stool", "doors", "shelves", "plank", "books",
+                 "backrest", "pedestal", "caps"):
+        assert word in kinds, word
+    # every false-region kind of the rule is annotated somewhere, with the reason the rule gives
+    assert {r["reason"] for o in objs for r in o["rejected"]} == set(REASONS)
+    shelves = sorted(r["height"] for o in objs for r in o["regions"] if not r["is_top"])
+    assert shelves[0] < 0.15 and shelves[-1] > 2.0  # shelves of all heights, bottom shelves included
     for o in objs:
+        png = ANN.parent / o["preview"]
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", o["preview"]
         for r in o["regions"]:
+            p = shapely.Polygon(r["polygon"], r["holes"])
             assert len(r["polygon"]) >= 3 and r["clearance"] >= 0.05 and isinstance(r["is_top"], bool)
+            assert p.area >= 0.01 and not p.buffer(-0.075 + 1e-4, join_style="mitre").is_empty  # holds 15 cm
+        for rj in o["rejected"]:
+            assert rj["reason"] in REASONS and len(rj["window"]) == 4
 
 
-@pytest.mark.skipif(not (SHARED / "assets_external").is_dir(), reason="../shared/assets_external not available")
-def test_external_set_meets_targets():
-    from hsm.regions import extract_support_regions, load_mesh_file
-    from hsm.regions.metrics import aggregate, score_object
+class _G:
+    def __init__(self, r):
+        self.height, self.polygon, self.holes = r["height"], r["polygon"], r.get("holes", [])
+        self.clearance, self.is_top = r["clearance"], r["is_top"]
 
-    class G:
-        def __init__(self, r):
-            self.height, self.polygon, self.holes = r["height"], r["polygon"], r.get("holes", [])
-            self.clearance, self.is_top = r["clearance"], r["is_top"]
 
-    scores = []
+@pytest.fixture(scope="module")
+def external():
+    """(annotation, extraction report) of every annotated object (about 20 s)."""
+    if not (SHARED / "assets_external").is_dir():
+        pytest.skip("../shared/assets_external not available")
+    from hsm.regions import extract_regions_report, load_mesh_file
+
+    out = []
     for o in json.loads(ANN.read_text())["objects"]:
         p = SHARED / "assets_external" / o["file"]
         if p.is_file():
-            scores.append(score_object(extract_support_regions(load_mesh_file(p)), [G(r) for r in o["regions"]]))
-    assert len(scores) >= 20
-    a = aggregate(scores)
-    assert a.mean_iou >= 0.85 and a.f1 >= 0.85
+            out.append((o, extract_regions_report(load_mesh_file(p))))
+    return out
+
+
+def test_external_set_meets_targets(external):
+    """Precision >= 0.90, recall >= 0.95, mean volume IoU >= 0.85 (the paper's metric) on the annotated set."""
+    from hsm.regions.metrics import aggregate, score_object
+
+    assert len(external) >= 30
+    a = aggregate([score_object(res.regions, [_G(r) for r in o["regions"]]) for o, res in external])
+    assert a.precision >= 0.90 and a.recall >= 0.95 and a.mean_iou >= 0.85, a
+
+
+def test_every_annotated_rejection_is_explained(external):
+    """Each candidate the annotators rejected is no region, and is listed with the annotated reason."""
+    for o, res in external:
+        for rj in o["rejected"]:
+            x0, x1, z0, z1 = rj["window"]
+            win = shapely.box(x0, z0, x1, z1)
+            for r in res.regions:
+                if abs(r.height - rj["y"]) <= 0.01:
+                    assert r.shape().intersection(win).area <= 0.1 * win.area, (o["file"], rj, r.id)
+            why = [d for d in res.dropped if abs(d.height - rj["y"]) <= 0.015 and d.shape().intersects(win)]
+            assert rj["reason"] in {d.reason for d in why}, (o["file"], rj, sorted({d.reason for d in why}))
 
 
 @pytest.mark.slow

@@ -701,18 +701,19 @@ def _cut_low_cover(
 
 def _holds_square(p: shapely.Polygon, width: float) -> bool:
     """Whether a ``width`` square fits somewhere in ``p`` (an erosion by half of it, mitred)."""
-    return width <= 0 or not p.buffer(-width / 2, join_style="mitre").is_empty
+    with np.errstate(divide="ignore", invalid="ignore"):  # GEOS on slivers: harmless float flags
+        return width <= 0 or not p.buffer(-width / 2, join_style="mitre").is_empty
 
 
 def _rising_solids(m: trimesh.Trimesh, shape: shapely.Geometry, top_y: float) -> shapely.Geometry:
-    """XZ cross-section, 2 mm above a surface, of the solid parts that rise through it (a stool's post
-    through its foot plate, a back wall a shelf runs into; vertical faces have no footprint).
+    """XZ cross-section, 2 mm above a surface, of the solid parts that rise through its inside (a
+    stool's post through its foot plate; vertical faces have no footprint).
 
     The section of the faces near the surface (within 5 cm of its box) is cut into cells, and a cell
-    that reaches inside the surface counts if a ray up from inside it crosses the mesh an odd number
-    of times. Only sections reaching inside with at least 4 cm of outline (not walls along its
-    boundary, nor the bumps of a worn top) are looked at. Open or single-sided parts give no closed
-    cell; parts larger than the margin are not cut.
+    wholly inside the surface counts if it lies inside an odd number of the section's loops
+    (even-odd, in the plane). Walls along or across the surface's edge are left to the other cuts.
+    Only sections reaching inside with at least 4 cm of outline (not the bumps of a worn top) are
+    looked at. Open or single-sided parts give no closed cell and are not cut.
     """
     y = top_y + 2 * RAY_EPS
     lo, hi = _face_boxes(m)
@@ -742,13 +743,15 @@ def _rising_solids(m: trimesh.Trimesh, shape: shapely.Geometry, top_y: float) ->
         return shapely.Polygon()
     noded = shapely.union_all(shapely.linestrings(xz))
     cells = [c for c in polygons(shapely.polygonize(list(getattr(noded, "geoms", [noded])))) if c.area > 1e-8]
-    cells = [c for c in cells if inner.intersects(c)]
+    cells = [c for c in cells if inner.contains(c)]  # wholly inside: a post, not a wall at the edge
     if not cells:
         return shapely.Polygon()
     pts = np.array([[q.x, q.y] for q in (c.representative_point() for c in cells)])
-    origins = np.column_stack([pts[:, 0], np.full(len(pts), y), pts[:, 1]])
-    _, ray, _ = m.ray.intersects_location(origins, np.tile([0.0, 1.0, 0.0], (len(pts), 1)), multiple_hits=True)
-    odd = np.bincount(ray, minlength=len(pts)) % 2 == 1
+    a, b = xz[:, 0], xz[:, 1]  # even-odd in the plane: a ray towards +x crosses the section's loops
+    crosses = (a[None, :, 1] > pts[:, None, 1]) != (b[None, :, 1] > pts[:, None, 1])
+    dz = np.where(np.abs(b[:, 1] - a[:, 1]) > 1e-15, b[:, 1] - a[:, 1], 1e-15)
+    x_at = a[None, :, 0] + (pts[:, None, 1] - a[None, :, 1]) * ((b[:, 0] - a[:, 0]) / dz)[None, :]
+    odd = ((crosses & (x_at > pts[:, None, 0])).sum(axis=1) % 2) == 1
     solid = [c for c, ok in zip(cells, odd, strict=True) if ok]
     return shapely.union_all(solid) if solid else shapely.Polygon()
 
@@ -765,7 +768,17 @@ def _keep_or_drop(
     """Keep the usable parts of ``poly`` (:func:`hsm.regions.rule.usable_parts`); report it when it has none."""
     parts, why = usable_parts(poly, config, faces)
     if why is not None:
-        _note(dropped, poly, h, why, _why(why, poly, config))
+        if faces is not None and why == "narrow":  # a merge across gaps that was undone: report the pieces
+            for piece in polygons(poly.intersection(faces)):
+                _note(
+                    dropped,
+                    piece,
+                    h,
+                    "fragment" if piece.area < config.fragment_area else "narrow",
+                    _why("fragment" if piece.area < config.fragment_area else "narrow", piece, config),
+                )
+        else:
+            _note(dropped, poly, h, why, _why(why, poly, config))
         return
     for part in parts:
         part = part.simplify(1e-5)

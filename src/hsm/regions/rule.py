@@ -65,10 +65,11 @@ def opening(poly: shapely.Polygon, width: float) -> list[shapely.Polygon]:
     if is_rectangle(poly):  # the opening of a rectangle is itself or nothing
         return [poly] if rectangle_sides(poly)[0] >= width - 1e-9 else []
     r = width / 2
-    inner = poly.buffer(-r, join_style="mitre")
-    if inner.is_empty:
-        return []
-    return polygons(inner.buffer(r, join_style="mitre").intersection(poly))
+    with np.errstate(divide="ignore", invalid="ignore"):  # GEOS on slivers: harmless float flags
+        inner = poly.buffer(-r, join_style="mitre")
+        if inner.is_empty:
+            return []
+        return polygons(inner.buffer(r, join_style="mitre").intersection(poly))
 
 
 def close(g: shapely.Geometry, gap: float, force: bool = False) -> shapely.Geometry:
