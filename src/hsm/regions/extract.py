@@ -63,8 +63,8 @@ from .rule import Reason, close, gap_fill, low_step_flags, polygons, usable_part
 Vec2 = tuple[float, float]
 RAY_EPS = 1e-3
 """Rays start this far (metres) above a surface so they do not hit it."""
-LISTED_AREA = 1e-4
-"""Rejected candidates at least this large (m², 1 cm²) are listed."""
+LISTED_AREA = 5e-4
+"""Rejected candidates at least this large (m², 5 cm²) are listed; smaller slivers are not."""
 DEFAULT_CONFIG = RegionConfig()
 
 
@@ -158,9 +158,9 @@ def extract_regions_report(
 ) -> RegionExtraction:
     """Regions plus every rejected candidate with its reason. Raises ``InputError`` on unusable meshes."""
     m = prepare_mesh(mesh)
-    labels = planar_clusters(m.face_normals, m.area_faces, m.face_adjacency, config.t_norm, config.t_adj)
+    labels = planar_clusters(_arr(m, "face_normals"), m.area_faces, m.face_adjacency, config.t_norm, config.t_adj)
     clusters = fit_clusters(m, labels, config)
-    dropped: list[DroppedRegion] = []
+    dropped: list[_Drop] = []
     objects = _objects_on_surfaces(m, clusters, config)
     candidates = _surfaces(m, clusters, objects, config, dropped)
     candidates = _cut_dividers(m, candidates, clusters.of("vertical"), config, dropped)
@@ -170,44 +170,65 @@ def extract_regions_report(
         key=lambda r: (round(r[0].height, 4), round(r[0].shape.centroid.y, 4), round(r[0].shape.centroid.x, 4))
     )
     out = [_region(f"s{k}", c, clr, top) for k, (c, clr, top) in enumerate(regions)]
-    dropped.sort(key=lambda d: (round(d.height, 4), round(d.centroid[1], 4), round(d.centroid[0], 4), d.reason))
-    return RegionExtraction(out, dropped, n_faces=len(m.faces), n_clusters=len(clusters))
+    return RegionExtraction(out, _finish(dropped, config), n_faces=len(m.faces), n_clusters=len(clusters))
 
 
 # --- rejected candidates -------------------------------------------------------
 
 
+@dataclass
+class _Drop:
+    """A rejected candidate while extracting; made a :class:`DroppedRegion` at the end (cheaply, once)."""
+
+    height: float
+    poly: shapely.Polygon
+    reason: Reason
+    detail: str | None
+    """``None``: the standard sentence for the reason (the widest part of a narrow one is measured last)."""
+
+
 def _ring(r: shapely.LinearRing) -> list[Vec2]:
-    return [(float(x), float(z)) for x, z in np.asarray(r.coords)[:-1]]
+    return [(x, z) for x, z in shapely.get_coordinates(r)[:-1].tolist()]
 
 
-def _note(dropped: list[DroppedRegion], g: shapely.Geometry, h: float, reason: Reason, detail: str) -> None:
+def _note(dropped: list[_Drop], g: shapely.Geometry, h: float, reason: Reason, detail: str | None) -> None:
     """List every polygon of ``g`` a person would call a surface (at least ``LISTED_AREA``)."""
     for p in polygons(g):
-        if p.area < LISTED_AREA:
-            continue
-        p = shapely.geometry.polygon.orient(p, 1.0)
+        if p.area >= LISTED_AREA:
+            dropped.append(_Drop(float(h), p, reason, detail))
+
+
+def _why(reason: Reason, poly: shapely.Geometry, config: RegionConfig) -> str | None:
+    if reason == "fragment":
+        return f"a fragment of {poly.area * 1e4:.0f} cm² (under {config.fragment_area * 1e4:.0f} cm²)"
+    return None if reason == "narrow" else reason
+
+
+def _finish(drops: list[_Drop], config: RegionConfig) -> list[DroppedRegion]:
+    """The rejected candidates as :class:`DroppedRegion` s, sorted by height, then z, then x."""
+    out = []
+    for d in drops:
+        p = shapely.geometry.polygon.orient(d.poly, 1.0)
         c = p.representative_point()
-        dropped.append(
-            DroppedRegion(
-                height=float(h),
+        detail = d.detail
+        if detail is None:  # narrow
+            detail = f"no {config.min_width * 100:.0f} cm square fits"
+            if p.area >= 0.005:  # how wide it is, for the ones a person would look at (50 cm² and up)
+                r = shapely.maximum_inscribed_circle(p, 2e-3).length
+                detail += f" (widest about {2 * r * 100:.1f} cm)"
+        out.append(
+            DroppedRegion.model_construct(
+                height=d.height,
                 area=float(p.area),
                 centroid=(float(c.x), float(c.y)),
-                reason=reason,
+                reason=d.reason,
                 detail=detail,
                 polygon=_ring(p.exterior),
                 holes=[_ring(r) for r in p.interiors],
             )
         )
-
-
-def _why(reason: Reason, poly: shapely.Geometry, config: RegionConfig) -> str:
-    if reason == "fragment":
-        return f"a fragment of {poly.area * 1e4:.0f} cm² (under {config.fragment_area * 1e4:.0f} cm²)"
-    if reason == "narrow":
-        r = shapely.maximum_inscribed_circle(poly, 2e-3).length if isinstance(poly, shapely.Polygon) else 0.0
-        return f"no {config.min_width * 100:.0f} cm square fits (widest about {2 * r * 100:.1f} cm)"
-    return reason
+    out.sort(key=lambda d: (round(d.height, 4), round(d.centroid[1], 4), round(d.centroid[0], 4), d.reason))
+    return out
 
 
 # --- separable objects resting on surfaces -----------------------------------------
@@ -242,8 +263,8 @@ class _Objects:
             return out
         own = {int(self.comp[c.faces[0]]) for c in lv}
         f = np.concatenate([c.faces for c in lv])
-        x0, z0 = m.triangles[f][:, :, [0, 2]].reshape(-1, 2).min(axis=0)
-        x1, z1 = m.triangles[f][:, :, [0, 2]].reshape(-1, 2).max(axis=0)
+        x0, z0 = _arr(m, "triangles")[f][:, :, [0, 2]].reshape(-1, 2).min(axis=0)
+        x1, z1 = _arr(m, "triangles")[f][:, :, [0, 2]].reshape(-1, 2).max(axis=0)
         lo, hi = self.lo, self.hi
         near = np.flatnonzero(
             (np.abs(lo[:, 1] - top_y) <= config.rest_tol)
@@ -258,7 +279,7 @@ class _Objects:
             if c in own:
                 continue
             if c not in self._foot:
-                self._foot[c] = _footprint(m, self.comp == c)
+                self._foot[c] = _footprint(m, self.comp, c)
             if self._foot[c].area < config.object_share * area:
                 out.append(self._foot[c])
         return out
@@ -315,7 +336,7 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
     allowed = set(order)
     rests: dict[int, np.ndarray] = {}  # candidate -> indices (into ups) of the clusters it rests on
     small: dict[int, bool] = {}  # free-standing and under object_share of its main support
-    hull: dict[int, shapely.Geometry] = {}
+    box: dict[int, float] = {}
     for c in order:
         sx0, sz0, sx1, sz1 = clo[c, 0], clo[c, 2], chi[c, 0], chi[c, 2]
         own = max((sx1 - sx0) * (sz1 - sz0), 1e-12)
@@ -325,8 +346,8 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
         if len(sup) == 0:
             continue
         rests[c] = sup
-        hull[c] = _footprint(m, comp == c)
-        a = hull[c].area
+        a = own  # the part's box in XZ: an upper bound of its footprint (books lie square to their shelf)
+        box[c] = a
         small[c] = (
             a < config.object_max_area
             and a < config.object_share * float(uarea[sup].max())
@@ -336,7 +357,7 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
     covered: dict[int, float] = {}
     for c in on_furniture:
         main = int(rests[c][np.argmax(uarea[rests[c]])])
-        covered[main] = covered.get(main, 0.0) + hull[c].area
+        covered[main] = covered.get(main, 0.0) + box[c]
     for c in on_furniture:
         if small[c]:
             main = int(rests[c][np.argmax(uarea[rests[c]])])
@@ -359,7 +380,7 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
             if on_top.any():
                 out.is_object[c] = False
                 changed = True
-    out.feet = [(float(clo[c, 1]), hull[c]) for c in order if out.is_object[c]]
+    out.feet = [(float(clo[c, 1]), _footprint(m, comp, c)) for c in order if out.is_object[c]]
     return out
 
 
@@ -379,22 +400,38 @@ def _free_standing(
     if key not in m._cache.cache:
         vc = np.full(len(m.vertices), -1, dtype=np.int64)
         vc[m.faces.ravel()] = np.repeat(comp, 3)
-        m._cache.cache[key] = vc
-    vcomp = m._cache.cache[key]
+        order = np.argsort(m.vertices[:, 0], kind="stable")  # vertices by x, to look at a box's slab only
+        m._cache.cache[key] = (vc, order, m.vertices[order, 0])
+    vcomp, order, xs = m._cache.cache[key]
     pad = 2e-3
-    v = m.vertices
+    i0, i1 = np.searchsorted(xs, [lo[0] - pad, hi[0] + pad])
+    idx = order[i0:i1]
+    v = m.vertices[idx]
     a = np.array([lo[0] - pad, lo[1] + config.rest_tol, lo[2] - pad])
     b = hi + pad
     inside = np.all((v > a) & (v < b), axis=1)
-    others = set(np.unique(vcomp[inside]).tolist()) - {c, -1} - allowed
+    others = set(np.unique(vcomp[idx[inside]]).tolist()) - {c, -1} - allowed
     return not others
 
 
-def _footprint(m: trimesh.Trimesh, faces: np.ndarray) -> shapely.Geometry:
-    """The XZ footprint of a part (``faces``, a mask or indices): the convex hull of its projection
+def _footprint(m: trimesh.Trimesh, comp: np.ndarray, c: int) -> shapely.Geometry:
+    """The XZ footprint of part ``c`` (``comp``: part per face): the convex hull of its projection
     (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper than the
     union of its triangles)."""
-    pts = m.vertices[np.unique(m.faces[faces])][:, [0, 2]]
+    key = "_hsm_part_faces"
+    if key not in m._cache.cache:
+        order = np.argsort(comp, kind="stable")
+        m._cache.cache[key] = (order, np.searchsorted(comp[order], np.arange(int(comp.max()) + 2)))
+    order, bounds = m._cache.cache[key]
+    faces = order[bounds[c] : bounds[c + 1]]
+    pts = np.asarray(m.vertices)[np.asarray(m.faces)[faces].ravel()][:, [0, 2]]
+    if len(pts) >= 3:
+        from scipy.spatial import ConvexHull, QhullError
+
+        try:
+            return shapely.Polygon(pts[ConvexHull(pts).vertices])
+        except QhullError:  # all on a line: no area
+            pass
     return shapely.MultiPoint(pts).convex_hull
 
 
@@ -407,7 +444,7 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) ->
     A planar cluster's triangles form a coverage, whose union is cheap; if the
     result does not keep the summed area (overlaps), the general union is used.
     """
-    xz = m.triangles[faces][:, :, [0, 2]]
+    xz = _arr(m, "triangles")[faces][:, :, [0, 2]]
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     a2 = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
     xz = xz[a2 > 1e-14]
@@ -429,7 +466,7 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) ->
 
 
 def _surfaces(
-    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[DroppedRegion]
+    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[_Drop]
 ) -> list[_Candidate]:
     """Connected upward surfaces per height level, minus what rests on them."""
     all_ups = clusters.of("up")
@@ -479,7 +516,7 @@ def _level_shape(
     top_y: float,
     objects: _Objects,
     config: RegionConfig,
-    dropped: list[DroppedRegion],
+    dropped: list[_Drop],
 ) -> tuple[shapely.Geometry, shapely.Geometry, bool]:
     """The level's upward faces in XZ, and its surface: minus what rests on it, gaps closed.
 
@@ -535,46 +572,56 @@ def open_gaps(
     m: trimesh.Trimesh, gaps: list[shapely.Polygon], y: float, config: RegionConfig
 ) -> list[shapely.Geometry]:
     """The part of each gap (XZ polygon) above height ``y`` (metres) through which nothing of ``m`` rises
-    in the ``t_clear`` above it: away from every face crossing the height ``y + t_clear / 2`` (by
-    ``gap_merge``: a board standing in the gap, a cushion at its end), and, per remaining piece, a
-    vertical ray from inside it meets nothing within ``t_clear`` and does not start inside a part.
-    Gaps under 1 cm² (seams, corners) are open without a test."""
-    tiny = [g.area < LISTED_AREA for g in gaps]  # under 1 cm² (seams, corners): nothing to stand in them
-    if all(tiny):
-        return list(gaps)
+    in the ``t_clear`` above it: a vertical ray from inside it meets nothing within ``t_clear`` and does
+    not start inside a part, and it keeps ``gap_merge`` away from every face crossing the height
+    ``y + t_clear / 2`` (a board standing in the gap, a cushion at its end; the pieces left are tested
+    by a ray again). Gaps under 1 cm² (seams, corners) are open without a test."""
+    out: list[shapely.Geometry] = [g if g.area < 1e-4 else shapely.Polygon() for g in gaps]
+    todo = [k for k, g in enumerate(gaps) if g.area >= 1e-4]
+    if not todo:
+        return out
+    ok = _open_rays(m, [gaps[k] for k in todo], y, config)
+    todo = [k for k, good in zip(todo, ok, strict=True) if good]
+    if not todo:
+        return out
     plane = y + config.t_clear / 2
     lo, hi = _face_boxes(m)
-    x0, z0, x1, z1 = (
-        shapely.union_all([g for g, t in zip(gaps, tiny, strict=True) if not t]).buffer(config.gap_merge + 1e-3).bounds
-    )
+    x0, z0, x1, z1 = shapely.union_all([gaps[k] for k in todo]).buffer(config.gap_merge + 1e-3).bounds
     sel = np.flatnonzero(
         (lo[:, 1] < plane) & (hi[:, 1] > plane) & (hi[:, 0] > x0) & (lo[:, 0] < x1) & (hi[:, 2] > z0) & (lo[:, 2] < z1)
     )
-    pieces = list(gaps)
+    segs = np.zeros((0, 2, 3))
     if len(sel):
         segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, plane, 0.0], local_faces=sel)
-        if len(segs):
-            lines = shapely.linestrings(segs[:, :, [0, 2]])
-            tree = shapely.STRtree(lines)
-            for k, g in enumerate(gaps):
-                if tiny[k]:
-                    continue
-                near = tree.query(g, predicate="dwithin", distance=config.gap_merge)
-                if len(near):
-                    zone = shapely.union_all(shapely.buffer(lines[near], config.gap_merge, quad_segs=2))
-                    pieces[k] = g.difference(zone)
-    flat = [(k, p) for k, g in enumerate(pieces) if not tiny[k] for p in polygons(g) if p.area > 1e-8]
-    out: list[list[shapely.Geometry]] = [[g] if t else [] for g, t in zip(gaps, tiny, strict=True)]
-    if not flat:
-        return [shapely.union_all(o) if o else shapely.Polygon() for o in out]
-    pts = np.array([[q.x, q.y] for q in (p.representative_point() for _, p in flat)])
+    if len(segs) == 0:
+        for k in todo:
+            out[k] = gaps[k]
+        return out
+    lines = shapely.linestrings(segs[:, :, [0, 2]])
+    tree = shapely.STRtree(lines)
+    recheck: list[tuple[int, shapely.Polygon]] = []
+    for k in todo:
+        near = tree.query(gaps[k], predicate="dwithin", distance=config.gap_merge)
+        if not len(near):
+            out[k] = gaps[k]
+            continue
+        zone = shapely.union_all(shapely.buffer(lines[near], config.gap_merge, quad_segs=2))
+        recheck += [(k, p) for p in polygons(gaps[k].difference(zone)) if p.area > 1e-8]
+    if recheck:
+        good = _open_rays(m, [p for _, p in recheck], y, config)
+        for (k, p), g in zip(recheck, good, strict=True):
+            if g:
+                out[k] = p if out[k].is_empty else shapely.union_all([out[k], p])
+    return out
+
+
+def _open_rays(m: trimesh.Trimesh, pieces: list[shapely.Polygon], y: float, config: RegionConfig) -> np.ndarray:
+    """Whether a vertical ray from inside each piece, just above ``y``, meets nothing within ``t_clear``
+    and does not start inside a part (its first hit is no face seen from behind)."""
+    pts = np.array([[q.x, q.y] for q in (p.representative_point() for p in pieces)])
     origins = np.column_stack([pts[:, 0], np.full(len(pts), y + RAY_EPS), pts[:, 1]])
     d, f = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(pts), 1)), faces=True)
-    ok = (d >= config.t_clear) & ~((f >= 0) & (m.face_normals[np.maximum(f, 0), 1] > 0))
-    for (k, p), good in zip(flat, ok, strict=True):
-        if good:
-            out[k].append(p)
-    return [shapely.union_all(o) if o else shapely.Polygon() for o in out]
+    return np.asarray((d >= config.t_clear) & ~((f >= 0) & (_arr(m, "face_normals")[np.maximum(f, 0), 1] > 0)))
 
 
 def _union_clusters(m: trimesh.Trimesh, lv: list[Cluster]) -> shapely.Geometry:
@@ -609,11 +656,22 @@ def _union_by_cluster(polys: np.ndarray, labels: np.ndarray) -> shapely.Geometry
     return pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
 
 
+def _arr(m: trimesh.Trimesh, name: str) -> np.ndarray:
+    """``m.triangles`` or ``m.face_normals`` as a plain array, looked up once (trimesh checks its cache
+    on every access, which adds up over hundreds of calls); kept in the mesh's cache, so any change to
+    the mesh drops it."""
+    key = "_hsm_" + name
+    if key not in m._cache.cache:
+        m._cache.cache[key] = np.asarray(getattr(m, name))
+    return m._cache.cache[key]
+
+
 def _face_boxes(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
     """Per-face axis-aligned bounds ``(lo, hi)``, each ``(n, 3)`` metres (cached on the mesh)."""
     key = "_hsm_face_boxes"
     if key not in m._cache.cache:
-        a, b, c = m.triangles[:, 0], m.triangles[:, 1], m.triangles[:, 2]
+        t = _arr(m, "triangles")
+        a, b, c = t[:, 0], t[:, 1], t[:, 2]
         m._cache.cache[key] = (np.minimum(np.minimum(a, b), c), np.maximum(np.maximum(a, b), c))
     return m._cache.cache[key]
 
@@ -624,7 +682,7 @@ def _cut_low_cover(
     h: float,
     top_y: float,
     config: RegionConfig,
-    dropped: list[DroppedRegion],
+    dropped: list[_Drop],
     face_label: np.ndarray,
 ) -> shapely.Geometry:
     """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
@@ -657,10 +715,10 @@ def _cut_low_cover(
     )
     if len(sel) == 0:
         return shape
-    sel = sel[np.abs(m.face_normals[sel, 1]) > 1e-3]
+    sel = sel[np.abs(_arr(m, "face_normals")[sel, 1]) > 1e-3]
     if len(sel) == 0:
         return shape
-    xz = m.triangles[sel][:, :, [0, 2]]
+    xz = _arr(m, "triangles")[sel][:, :, [0, 2]]
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     ok = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
     polys = shapely.polygons(xz[ok])
@@ -677,7 +735,7 @@ def _cut_low_cover(
         "covered",
         f"geometry less than {config.t_clear * 100:.0f} cm above it",
     )
-    up = hit & (m.face_normals[sel, 1] >= config.t_hzn)
+    up = hit & (_arr(m, "face_normals")[sel, 1] >= config.t_hzn)
     if not up.any() or config.gap_merge <= 0:
         return out
     planks = _union_by_cluster(polys[up], face_label[sel[up]])
@@ -685,7 +743,7 @@ def _cut_low_cover(
     keep = []
     for p in polygons(out):
         if p.difference(closed).area <= 0.1 * p.area:
-            dy = float(np.median(m.triangles[sel[up]][:, :, 1])) - h
+            dy = float(np.median(_arr(m, "triangles")[sel[up]][:, :, 1])) - h
             _note(
                 dropped,
                 p,
@@ -697,6 +755,18 @@ def _cut_low_cover(
         else:
             keep.append(p)
     return shapely.union_all(keep) if keep else shapely.Polygon()
+
+
+def _has_loop(segs: np.ndarray) -> bool:
+    """Whether segments ``(k, 2, 2)`` (snapped) close a loop: a graph with a cycle has more edges than
+    nodes minus components (a wall's straight section never does)."""
+    if len(segs) < 3:
+        return False
+    nodes, inv = np.unique(segs.reshape(-1, 2), axis=0, return_inverse=True)
+    e = inv.reshape(-1, 2)
+    g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(len(nodes), len(nodes)))
+    n_comp = connected_components(g, directed=False)[0]
+    return len(e) > len(nodes) - n_comp
 
 
 def _holds_square(p: shapely.Polygon, width: float) -> bool:
@@ -739,7 +809,7 @@ def _rising_solids(m: trimesh.Trimesh, shape: shapely.Geometry, top_y: float) ->
     xz = np.round(segs[:, :, [0, 2]], 7)  # snapped, so the pieces of a section meet
     ends = xz.reshape(-1, 2)
     inside = shapely.contains_xy(inner, ends[:, 0], ends[:, 1]).reshape(-1, 2).all(axis=1)
-    if np.linalg.norm(xz[inside, 1] - xz[inside, 0], axis=1).sum() < 0.04:
+    if np.linalg.norm(xz[inside, 1] - xz[inside, 0], axis=1).sum() < 0.04 or not _has_loop(xz[inside]):
         return shapely.Polygon()
     noded = shapely.union_all(shapely.linestrings(xz))
     cells = [c for c in polygons(shapely.polygonize(list(getattr(noded, "geoms", [noded])))) if c.area > 1e-8]
@@ -762,7 +832,7 @@ def _keep_or_drop(
     top_y: float,
     faces: shapely.Geometry | None,
     config: RegionConfig,
-    dropped: list[DroppedRegion],
+    dropped: list[_Drop],
     out: list[_Candidate],
 ) -> None:
     """Keep the usable parts of ``poly`` (:func:`hsm.regions.rule.usable_parts`); report it when it has none."""
@@ -811,7 +881,7 @@ def _dividers(m: trimesh.Trimesh, verticals: list[Cluster]) -> _Dividers:
     u = np.column_stack([-n[:, 1], n[:, 0]])
     faces = np.concatenate([c.faces for c in verticals])
     lab = np.repeat(np.repeat(np.arange(k), [len(c.faces) for c in verticals]), 3)
-    pts = m.triangles[faces].reshape(-1, 3)[:, [0, 2]]
+    pts = _arr(m, "triangles")[faces].reshape(-1, 3)[:, [0, 2]]
     su = np.einsum("ij,ij->i", pts, u[lab])
     s0 = np.full(k, np.inf)
     s1 = np.full(k, -np.inf)
@@ -828,7 +898,7 @@ def _cut_dividers(
     cands: list[_Candidate],
     verticals: list[Cluster],
     config: RegionConfig,
-    dropped: list[DroppedRegion],
+    dropped: list[_Drop],
 ) -> list[_Candidate]:
     """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
     d = _dividers(m, verticals)
@@ -913,7 +983,7 @@ def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray, faces
 
 
 def _clearances(
-    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[DroppedRegion]
+    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[_Drop]
 ) -> list[tuple[_Candidate, float, bool]]:
     """Per-region clearance from upward rays; split half-covered surfaces; drop low and enclosed ones.
 
@@ -974,7 +1044,7 @@ def _covered(
     p: np.ndarray,
     d: np.ndarray,
     config: RegionConfig,
-    dropped: list[DroppedRegion],
+    dropped: list[_Drop],
     pending: list[tuple[_Candidate, np.ndarray, float]],
 ) -> None:
     """Clearance of a covered surface from its free heights ``d`` (metres); drop it when too low."""
@@ -992,7 +1062,7 @@ def _covered(
 
 
 def _split_by_cover(
-    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[DroppedRegion]
+    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[_Drop]
 ) -> tuple[list[_Candidate], list[_Candidate]]:
     """Covered and open parts of a surface from the grid cells of its covered rays."""
     h = step / 2
@@ -1035,7 +1105,7 @@ def _drop_low_steps(
     regions: list[tuple[_Candidate, float, bool]],
     objects: _Objects,
     config: RegionConfig,
-    dropped: list[DroppedRegion],
+    dropped: list[_Drop],
 ) -> list[tuple[_Candidate, float, bool]]:
     """Drop the ``low_step`` s among the regions (:func:`hsm.regions.rule.low_step_flags`). The
     object's footprint box, per region, is that of the parts whose boxes meet the region's (so

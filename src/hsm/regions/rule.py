@@ -99,7 +99,7 @@ def gap_fill(
     if closed is shape:
         return shapely.Polygon()
     rest = closed.difference(shape if faces is None else shapely.union_all([shape, faces]))
-    edge = shape.boundary.buffer(1e-6)
+    edge = shapely.union_all([p.boundary for p in polygons(shape)]).buffer(1e-6)
     # a gap lies between pieces (or fills a slit or a hole): almost all its outline is the shape's; what the
     # closing adds in a concave corner (a fillet) touches it along only about half of its outline
     gaps = [g for g in polygons(rest) if g.area > 1e-8 and g.boundary.intersection(edge).length >= 0.75 * g.length]

@@ -334,7 +334,7 @@ def outline(mesh, r) -> tuple[list[shapely.Polygon], shapely.Geometry]:
     if r.get("cut_parts"):
         g = g.difference(resting_parts(mesh, r["y"], r.get("window", BIG)))
     if r.get("merge", True):  # gaps between pieces (not what was cut, not the corners a closing rounds)
-        edge = g.boundary.buffer(1e-6)
+        edge = shapely.union_all([q.boundary for q in _parts(g)]).buffer(1e-6)
         fill = [q for q in _parts(g.buffer(GAP / 2).buffer(-GAP / 2).difference(faces))
                 if q.area > 1e-8 and q.boundary.intersection(edge).length >= 0.75 * q.length]
         g = shapely.union_all([g, *fill])
