@@ -279,8 +279,9 @@ def main() -> int:
                 score(external_cases(heldout=True), a.verbose)[0],
             )
             print(
-                "\n(the extractor before the usability rule, commit 4cb7457, scored 0.716 / 0.483 / 0.988 / 0.649 "
-                "(mean IoU / precision / recall / F1) on (b), see docs/support_regions.md)"
+                "\n(the extractor before the usability rule, commit 4cb7457, scored 0.773 / 0.600 / 0.939 / 0.732 "
+                "on (a) "
+                "and 0.716 / 0.483 / 0.988 / 0.649 on (b): mean IoU / precision / recall / F1; docs/support_regions.md)"
             )
         else:
             print("\n(b) skipped: annotations or ../shared/assets_external not found")
