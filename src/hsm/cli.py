@@ -6,6 +6,7 @@ with status 2, before anything is written.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sys
 from pathlib import Path
@@ -119,15 +120,26 @@ def plan(
 
 @app.command()
 def batch(
-    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"seed\"?, \"room\"?} per line."),
-    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/."),
-    workers: int = typer.Option(1, "--workers", "-j", min=1, help="Local worker processes."),
+    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"room\"?, \"seed\"? or "
+                                     "\"seeds\"?, \"options\"?} per line."),
+    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/, the summary "
+                             "to OUT/batch.json."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="Worker processes (a local pool; "
+                                          "with --dask local, the cluster's size). Default 1, or the CPU count "
+                                          "for --dask local."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="Run on dask.distributed: local, local:N (a "
+                                       "LocalCluster of N processes) or a scheduler address tcp://HOST:PORT."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress display, only the final line."),
 ) -> None:
-    """Generate many scenes; jobs already done with the same inputs are skipped (cached)."""
-    from concurrent.futures import ProcessPoolExecutor
+    """Generate many scenes; jobs already done with the same inputs are skipped, so a re-run resumes.
 
-    from .batch import read_jobs, run_jobs
-    from .io import atomic_write_text, check_output_dir
+    Exit status 0 when every job is done or skipped, 1 when any failed, 2 on bad input, 130 when interrupted.
+    """
+    from concurrent.futures import Executor, ProcessPoolExecutor
+
+    from .batch import SUMMARY_FILE, dask_executor, read_jobs, run_batch
+    from .io import check_output_dir
+    from .progress import batch_display
 
     try:
         jobs = read_jobs(jobs_file)
@@ -135,23 +147,31 @@ def batch(
     except HSMError as e:
         _fail(str(e))
         return
-    out.mkdir(parents=True, exist_ok=True)
-    executor = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
-    results = []
-    try:
-        for r in run_jobs(jobs, out, executor):
-            results.append(r)
-            typer.echo(f"{r.id}: {r.status}" + (f" ({r.error})" if r.error else
-                                                 f" {r.objects} objects, {r.unplaced} not placed, {r.seconds:.1f} s"
-                                                 if r.status == "done" else ""))
-    finally:
-        if executor is not None:
-            executor.shutdown()
-    results.sort(key=lambda r: r.id)
-    atomic_write_text(out / "batch_summary.jsonl", "".join(r.model_dump_json() + "\n" for r in results))
-    failed = [r for r in results if r.status == "failed"]
-    typer.echo(f"{len(results) - len(failed)} of {len(results)} jobs ok; summary in {out / 'batch_summary.jsonl'}")
-    if failed:
+    with contextlib.ExitStack() as stack:
+        try:
+            executor: Executor | None
+            if dask is not None:
+                executor, name, n = stack.enter_context(dask_executor(dask, workers))
+            elif (workers or 1) > 1:
+                executor = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+                name, n = f"process pool, {workers} workers", workers or 1
+            else:
+                executor, name, n = None, "in-process", 1
+            display = stack.enter_context(batch_display(len(jobs), enabled=not quiet))
+            summary = run_batch(jobs, out, executor, on_record=display, executor_name=name, workers=n)
+        except HSMError as e:
+            _fail(str(e))
+            return
+        except KeyboardInterrupt:
+            typer.echo(f"interrupted; finished scenes are kept, run the same command again to complete the batch "
+                       f"(summary in {out / SUMMARY_FILE})", err=True)
+            raise typer.Exit(130) from None
+    for r in summary.records:
+        if r.status == "failed":
+            typer.echo(f"failed: {r.id}: {r.error}", err=True)
+    typer.echo(f"{summary.done} done, {summary.skipped} skipped, {summary.failed} failed of {summary.jobs} jobs "
+               f"on {name} ({summary.scenes_per_minute:.1f} scenes/min); summary in {out / SUMMARY_FILE}")
+    if summary.failed:
         raise typer.Exit(1)
 
 
