@@ -9,8 +9,9 @@ from __future__ import annotations
 import contextlib
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 import typer
 
@@ -25,6 +26,65 @@ EXIT_INPUT = 2
 def _fail(msg: str) -> None:
     typer.echo(f"error: {msg}", err=True)
     raise typer.Exit(EXIT_INPUT)
+
+
+# --- the vlm backend's options, shared by generate, plan and motif ---------------------------------
+
+VLM_CONFIG_HELP = "JSON config of the vlm backend (else HSM_VLM_* variables)."
+DEADLINE_HELP = ("With --backend vlm: per-scene deadline in seconds over all model calls (default 900; "
+                 "HSM_VLM_DEADLINE). Past it the run stops with an error, or falls back with --fallback rules.")
+FALLBACK_HELP = ("With --backend vlm: none (default: a failed step fails the run, nothing is written) or rules "
+                 "(the rule planner answers a failed step; every fallback is recorded in scene.report and printed).")
+REPLAY_HELP = ("With --backend vlm: replay mode, answers from the response cache only; a miss is an error "
+               "(for CI; same as HSM_VLM_CACHE_ONLY=1).")
+
+
+def _progress_printer() -> Callable[[Any], None]:
+    """Per-call progress of the vlm backend on stderr: a line per finished call, and every 10 s of a long one."""
+    shown: dict[tuple[str, int], float] = {}
+
+    def show(p: Any) -> None:
+        if p.cached:
+            return
+        if not p.done:
+            key = (p.step, p.attempt)
+            if p.seconds - shown.get(key, 0.0) < 10.0:
+                return
+            shown[key] = p.seconds
+        print(p.line(), file=sys.stderr, flush=True)
+
+    return show
+
+
+def _make_planner(backend: str, vlm_config: Optional[Path], deadline: Optional[float], fallback: Optional[str],
+                  replay: bool, quiet: bool = False) -> Any:
+    from .planner import get_planner
+    from .planner.base import ALIASES
+
+    if ALIASES.get(backend, backend) != "vlm":
+        given = [name for name, v in (("--vlm-config", vlm_config), ("--vlm-deadline", deadline),
+                                      ("--fallback", fallback), ("--vlm-replay", replay or None)) if v is not None]
+        if given:
+            raise InputError(f"{', '.join(given)} only apply to --backend vlm")
+        return get_planner(backend)
+    if fallback is not None and fallback not in ("none", "rules"):
+        raise InputError(f"--fallback must be none or rules, got {fallback!r}")
+    if deadline is not None and deadline <= 0:
+        raise InputError(f"--vlm-deadline must be a positive number of seconds, got {deadline:g}")
+    return get_planner("vlm", config_path=vlm_config, deadline_s=deadline, fallback=fallback,
+                       cache_only=True if replay else None, progress=None if quiet else _progress_printer())
+
+
+def _report_planner(usage: Any, quiet: bool) -> None:
+    """Print the fallbacks (always) and the cost line (unless quiet) of a vlm run on stderr."""
+    if usage is None:
+        return
+    for f in usage.fallbacks:
+        typer.echo(f"warning: fallback: {f.step}: {f.reason}; answered by the rule planner instead", err=True)
+    if not quiet:
+        typer.echo(f"vlm: {usage.calls} calls ({usage.cached_calls} from the cache), {usage.prompt_tokens} prompt + "
+                   f"{usage.completion_tokens} completion tokens{' (estimated)' if usage.tokens_estimated else ''}, "
+                   f"{usage.seconds:.1f} s, ${usage.cost_usd:.4f}, {len(usage.fallbacks)} fallbacks", err=True)
 
 
 @app.command()
@@ -43,6 +103,10 @@ def generate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
     assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
                                           "its models are used first, procedural assets fill in the rest."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
     from .export import write_outputs
@@ -61,9 +125,7 @@ def generate(
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
         library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
-        from .planner import get_planner
-
-        planner = get_planner(backend)
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
@@ -76,6 +138,7 @@ def generate(
     except HSMError as e:
         _fail(str(e))
         return
+    _report_planner(scene.report.planner, quiet)
     if not quiet:
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
@@ -89,21 +152,24 @@ def plan(
     text: str = typer.Argument(..., help="Scene description."),
     as_json: bool = typer.Option(False, "--json", help="Print the plan as one JSON object."),
     backend: str = typer.Option("rules", "--backend", help="Planner backend: rules (offline) or vlm."),
-    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config",
-                                              help="JSON config of the vlm backend (else HSM_VLM_* variables)."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
     usage: bool = typer.Option(False, "--usage", help="With --backend vlm: print token/cost usage on stderr."),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Decompose a description into required objects and relations (no geometry)."""
     from .pipeline import validate_text
-    from .planner import get_planner
 
     try:
-        planner = get_planner(backend, config_path=vlm_config) if backend == "vlm" else get_planner(backend)
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet=as_json)
         p = planner.decompose(validate_text(text))
+        cost = planner.end_scene() if hasattr(planner, "end_scene") else None
     except HSMError as e:
         _fail(str(e))
         return
-    for line in [*getattr(planner, "events", []), *p.notes]:
+    _report_planner(cost, quiet=not usage)
+    for line in p.notes:
         typer.echo(f"warning: {line}", err=True)
     if usage and hasattr(planner, "usage"):
         typer.echo(f"usage: {json.dumps(planner.usage.as_dict())}", err=True)
@@ -182,21 +248,27 @@ def motif(
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same motif."),
     backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or vlm/openai."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Build one scene motif and write OUT/motif.json, OUT/motif.glb and OUT/views.png."""
     from .io import check_output_dir
     from .motifs.generate import generate_motif, write_motif_outputs
-    from .planner import get_planner
     from .planner.motif_seat import PlannerMotifSeat
 
     try:
         check_output_dir(out)
-        seat = None if backend == "rules" else PlannerMotifSeat(get_planner(backend))
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
+        seat = None if backend == "rules" else PlannerMotifSeat(planner)
         result = generate_motif(text, planner=seat, seed=seed)
+        cost = planner.end_scene() if hasattr(planner, "end_scene") else None  # raises a failed step
         paths = write_motif_outputs(result, out)
     except HSMError as e:
         _fail(str(e))
         return
+    _report_planner(cost, quiet)
     if not quiet:
         rec = result.record
         typer.echo(f"{len(rec.objects)} objects: {rec.call}; wrote {', '.join(str(p) for p in paths.values())}")

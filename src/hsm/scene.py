@@ -173,6 +173,36 @@ class Substitution(_Model):
     reason: str
 
 
+class PlannerFallback(_Model):
+    """A planner step the rule planner answered because the model failed it (``--fallback rules``)."""
+
+    step: str
+    reason: str
+
+
+class PlannerUsage(_Model):
+    """What the planner backend cost for this scene (the ``vlm`` backend; ``None`` for the rule planner).
+
+    The one part of a scene that varies between runs with the same inputs (times, cache hits).
+    """
+
+    backend: str
+    endpoint: str
+    model: str
+    calls: int = 0
+    """Requests the endpoint answered; cache hits are ``cached_calls``."""
+    cached_calls: int = 0
+    http_retries: int = 0
+    validation_retries: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    tokens_estimated: bool = False
+    seconds: float = 0.0
+    """Time spent waiting for the endpoint, summed over calls."""
+    cost_usd: float = 0.0
+    fallbacks: list[PlannerFallback] = Field(default_factory=list)
+
+
 class Report(_Model):
     """What the pipeline could not do, so nothing is dropped silently."""
 
@@ -181,6 +211,8 @@ class Report(_Model):
     warnings: list[str] = Field(default_factory=list)
     moved: list[str] = Field(default_factory=list)
     """Objects the spatial optimiser had to move, with how far."""
+    planner: PlannerUsage | None = None
+    """Calls, tokens, time, cost and fallbacks of the planner backend (``vlm`` only)."""
 
     def add_unplaced(self, **kw: Any) -> None:
         self.unplaced = [*self.unplaced, UnplacedItem(**kw)]

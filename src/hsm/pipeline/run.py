@@ -49,7 +49,10 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     """
     text = validate_text(text)
     options = options or GenerateOptions()
-    planner = LoggedPlanner(planner or get_planner(options.backend))
+    inner = planner or get_planner(options.backend)
+    if hasattr(inner, "begin_scene"):  # per-scene accounting and deadline of a model backend
+        inner.begin_scene()
+    planner = LoggedPlanner(inner)
     if assets is None:
         assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()
     step = progress or (lambda _name: None)
@@ -118,6 +121,8 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
         log.warning("not placed: %s x%d [%s] %s", u.name, u.requested - u.placed, u.stage, u.reason)
     for w in st.report.warnings:
         log.warning("%s", w)
+    if hasattr(inner, "end_scene"):  # raises when a model step failed without a fallback: no scene
+        st.report.planner = inner.end_scene()
     scene = st.snapshot()
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))

@@ -107,7 +107,8 @@ def get_planner(name: str = "rules", **options) -> Planner:
     if name == "vlm":
         from .vlm import VLMConfig, VLMPlanner
 
-        return VLMPlanner(VLMConfig.from_env(**options))
+        progress = options.pop("progress", None)
+        return VLMPlanner(VLMConfig.from_env(**options), progress=progress)
     from ..errors import InputError
 
     raise InputError(f"unknown planner backend {name!r} (available: {', '.join(BACKENDS)})")
