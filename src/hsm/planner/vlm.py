@@ -92,27 +92,27 @@ class VLMConfig(BaseModel):
     """e.g. ``http://127.0.0.1:8080/v1`` (``/chat/completions`` is appended)."""
     model: str = Field(min_length=1)
     api_key: str | None = Field(default=None, repr=False)
-    timeout_s: float = Field(60.0, gt=0)
+    timeout_s: float = Field(default=60.0, gt=0)
     """Longest silence on a connection (connect, or between two streamed chunks) before it is given up."""
-    deadline_s: float | None = Field(900.0, gt=0)
+    deadline_s: float | None = Field(default=900.0, gt=0)
     """Per-scene deadline over all calls (``None``: none). Past it: :class:`DeadlineError` or the fallback."""
-    max_retries: int = Field(3, ge=0, le=10)
+    max_retries: int = Field(default=3, ge=0, le=10)
     """Extra attempts after an invalid answer (validation feedback)."""
-    http_retries: int = Field(4, ge=0, le=10)
+    http_retries: int = Field(default=4, ge=0, le=10)
     """Extra attempts after 429/5xx/transport errors."""
-    backoff_s: float = Field(0.5, ge=0)
-    backoff_max_s: float = Field(20.0, ge=0)
-    concurrency: int = Field(4, ge=1, le=64)
-    temperature: float = Field(0.0, ge=0, le=2)
+    backoff_s: float = Field(default=0.5, ge=0)
+    backoff_max_s: float = Field(default=20.0, ge=0)
+    concurrency: int = Field(default=4, ge=1, le=64)
+    temperature: float = Field(default=0.0, ge=0, le=2)
     seed: int | None = 0
-    max_tokens: int | None = Field(2048, ge=16)
+    max_tokens: int | None = Field(default=2048, ge=16)
     """Upper bound of every step's answer budget (:func:`answer_budget`); ``None``: the budget alone."""
     stream: bool = True
     json_mode: bool = True
     cache_dir: Path | None = None
     """``None``: no cache. From the environment: :func:`default_cache_dir` (``HSM_VLM_CACHE=off`` disables)."""
-    price_prompt_per_1k: float = Field(0.0, ge=0)
-    price_completion_per_1k: float = Field(0.0, ge=0)
+    price_prompt_per_1k: float = Field(default=0.0, ge=0)
+    price_completion_per_1k: float = Field(default=0.0, ge=0)
     fallback: Literal["rules", "none"] = "none"
     """``rules``: the rule planner answers a step the model failed (recorded). ``none``: the run fails."""
     cache_only: bool = False
