@@ -114,7 +114,7 @@ def test_fallback_answers_a_failed_step_and_records_it():
     assert [f.step for f in p.fallbacks] == ["room_type", "decompose"]
     assert all("no valid answer after 2 tries" in f.reason for f in p.fallbacks)
     assert len(p.events) == 2 and all("answered by the rule planner" in e for e in p.events)
-    assert p.end_scene().fallbacks[1].step == "decompose"
+    assert p.end_scene()["fallbacks"][1]["step"] == "decompose"
 
 
 def test_without_fallback_a_failed_step_fails_the_run_and_nothing_more_is_asked():

@@ -75,6 +75,15 @@ def _make_planner(backend: str, vlm_config: Optional[Path], deadline: Optional[f
                        cache_only=True if replay else None, progress=None if quiet else _progress_printer())
 
 
+def _end_scene(planner: Any) -> Any:
+    """The vlm backend's accounting of the run as a :class:`~hsm.scene.PlannerUsage` (raises a failed step)."""
+    if not hasattr(planner, "end_scene"):
+        return None
+    from .scene import PlannerUsage
+
+    return PlannerUsage.model_validate(planner.end_scene())
+
+
 def _report_planner(usage: Any, quiet: bool) -> None:
     """Print the fallbacks (always) and the cost line (unless quiet) of a vlm run on stderr."""
     if usage is None:
@@ -162,9 +171,9 @@ def plan(
     from .pipeline import validate_text
 
     try:
-        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet=as_json)
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay)
         p = planner.decompose(validate_text(text))
-        cost = planner.end_scene() if hasattr(planner, "end_scene") else None
+        cost = _end_scene(planner)
     except HSMError as e:
         _fail(str(e))
         return
@@ -263,7 +272,7 @@ def motif(
         planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
         seat = None if backend == "rules" else PlannerMotifSeat(planner)
         result = generate_motif(text, planner=seat, seed=seed)
-        cost = planner.end_scene() if hasattr(planner, "end_scene") else None  # raises a failed step
+        cost = _end_scene(planner)  # raises a failed step
         paths = write_motif_outputs(result, out)
     except HSMError as e:
         _fail(str(e))

@@ -17,7 +17,7 @@ from ..planner import Planner, get_planner
 from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, RequirementPlan
 from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room
-from ..scene import Scene
+from ..scene import PlannerUsage, Scene
 from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
 from .options import GenerateOptions, ProgressFn
@@ -122,7 +122,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     for w in st.report.warnings:
         log.warning("%s", w)
     if hasattr(inner, "end_scene"):  # raises when a model step failed without a fallback: no scene
-        st.report.planner = inner.end_scene()
+        st.report.planner = PlannerUsage.model_validate(inner.end_scene())
     scene = st.snapshot()
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))

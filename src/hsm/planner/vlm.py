@@ -737,42 +737,41 @@ class VLMPlanner:
         self.begin_scene()
         return done
 
-    def end_scene(self) -> Any:
-        """The scene's :class:`~hsm.scene.PlannerUsage` for ``scene.report.planner``, also logged.
+    def end_scene(self) -> dict[str, Any]:
+        """The scene's accounting (the fields of :class:`hsm.scene.PlannerUsage`, for ``scene.report.planner``),
+        also logged.
 
         Raises the failure of the run (a step failed and there is no fallback), even where the pipeline
         worked around the failed step, so that no scene is written from a half-answered run.
         """
-        from ..scene import PlannerFallback, PlannerUsage
-
         if self.failure is not None:
             raise self.failure
         u = self.usage
-        out = PlannerUsage(
-            backend="vlm",
-            endpoint=self.client.url,
-            model=self.config.model,
-            calls=u.calls,
-            cached_calls=u.cached_calls,
-            http_retries=u.http_retries,
-            validation_retries=u.validation_retries,
-            prompt_tokens=u.prompt_tokens,
-            completion_tokens=u.completion_tokens,
-            tokens_estimated=u.tokens_estimated,
-            seconds=round(u.seconds, 3),
-            cost_usd=round(u.cost_usd, 6),
-            fallbacks=[PlannerFallback(step=f.step, reason=f.reason) for f in self.fallbacks],
-        )
+        out = {
+            "backend": "vlm",
+            "endpoint": self.client.url,
+            "model": self.config.model,
+            "calls": u.calls,
+            "cached_calls": u.cached_calls,
+            "http_retries": u.http_retries,
+            "validation_retries": u.validation_retries,
+            "prompt_tokens": u.prompt_tokens,
+            "completion_tokens": u.completion_tokens,
+            "tokens_estimated": u.tokens_estimated,
+            "seconds": round(u.seconds, 3),
+            "cost_usd": round(u.cost_usd, 6),
+            "fallbacks": [{"step": f.step, "reason": f.reason} for f in self.fallbacks],
+        }
         log.info(
             "vlm usage: %d calls (%d from the cache), %d prompt + %d completion tokens%s, %.1f s, $%.4f, %d fallbacks",
-            out.calls,
-            out.cached_calls,
-            out.prompt_tokens,
-            out.completion_tokens,
-            " (estimated)" if out.tokens_estimated else "",
-            out.seconds,
-            out.cost_usd,
-            len(out.fallbacks),
+            u.calls,
+            u.cached_calls,
+            u.prompt_tokens,
+            u.completion_tokens,
+            " (estimated)" if u.tokens_estimated else "",
+            u.seconds,
+            u.cost_usd,
+            len(self.fallbacks),
         )
         return out
 
