@@ -44,8 +44,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--url", help="an OpenAI-compatible base URL (default: start the local server)")
     ap.add_argument("--model", default=MODEL)
     ap.add_argument("--limit", type=int, default=0, help="only the first N prompts")
-    ap.add_argument("--deadline", type=float, default=240.0, help="per-scene deadline of the model, s")
-    ap.add_argument("--retries", type=int, default=2, help="validation retries per step")
+    ap.add_argument("--deadline", type=float, default=120.0, help="per-scene deadline of the model, s")
+    ap.add_argument("--retries", type=int, default=1, help="validation retries per step")
+    ap.add_argument(
+        "--no-schema",
+        dest="schema",
+        action="store_false",
+        help="plain JSON mode, without the step's schema (for servers that reject it)",
+    )
     args = ap.parse_args(argv)
     if not args.data.exists():
         print(f"no annotations at {args.data}", file=sys.stderr)
@@ -65,9 +71,13 @@ def main(argv: list[str] | None = None) -> int:
             max_retries=args.retries,
             cache_dir=Path(cache),
             concurrency=1,
+            json_schema=args.schema,
         )
         vlm = VLMPlanner(cfg)
-        print(f"model {args.model} at {url}; deadline {args.deadline:g} s per scene, {args.retries} retries per step")
+        print(
+            f"model {args.model} at {url}; deadline {args.deadline:g} s per scene, {args.retries} retries per step, "
+            f"{'schema-constrained' if args.schema else 'plain'} JSON mode"
+        )
         print(
             f"{'scene':<8} {'diff':<7} | {'rules: counts':>13} {'rel':>6} {'attr':>5} {'room':>4} {'ms':>6} | "
             f"{'model: counts':>13} {'rel':>6} {'attr':>5} {'room':>4} {'s':>6} {'calls':>5} {'tokens':>6}  status"

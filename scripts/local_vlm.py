@@ -3,6 +3,8 @@
     with LocalVLM() as url:            # http://127.0.0.1:PORT/v1, model "gemma3-270m"
         ...
 
+Point hsm at it with ``HSM_VLM_BASE_URL=<url>``, ``HSM_VLM_MODEL=gemma3-270m`` and
+``HSM_VLM_JSON_SCHEMA=1`` (llama.cpp turns the step's JSON schema into constrained decoding).
 ``installed()`` says whether ``scripts/local-vlm.sh install`` has been run. The server's log goes to
 ``.vlm/server-PORT.log``.
 """

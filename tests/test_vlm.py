@@ -892,3 +892,19 @@ def test_cost_accounting_goes_into_scene_report_and_hsm_log(monkeypatch, tmp_pat
     assert f"vlm usage: {n} calls (0 from the cache), {cost.prompt_tokens} prompt" in log
     assert "vlm decompose (try 1): " in log and "tok/s" in log
     assert "vlm decompose (try 1): " in r.stderr and "vlm: " in r.stderr  # progress per call, and the cost line
+
+
+def test_json_schema_mode_sends_the_steps_schema_and_drops_it_when_refused():
+    bodies = []
+
+    def handler(request):
+        body = json.loads(request.content)
+        bodies.append(body)
+        if "schema" in body["response_format"]:
+            return httpx.Response(400, json={"error": "unknown field response_format.schema"})
+        return httpx.Response(200, json=chat_response('{"room_type": "office"}'))
+
+    p = _planner(handler, json_schema=True, http_retries=0)
+    assert p.room_type(S.RoomTypeRequest(text="an office")).room_type == "office"
+    assert bodies[0]["response_format"] == {"type": "json_object", "schema": S.RoomTypeResponse.model_json_schema()}
+    assert bodies[1]["response_format"] == {"type": "json_object"}  # JSON mode kept, only the schema dropped

@@ -41,7 +41,13 @@ def server():
 
 
 def _hsm(args: list[str], url: str, cache: Path, timeout: float = 600) -> subprocess.CompletedProcess:
-    env = {**os.environ, "HSM_VLM_BASE_URL": url, "HSM_VLM_MODEL": MODEL, "HSM_VLM_CACHE": str(cache)}
+    env = {
+        **os.environ,
+        "HSM_VLM_BASE_URL": url,
+        "HSM_VLM_MODEL": MODEL,
+        "HSM_VLM_CACHE": str(cache),
+        "HSM_VLM_JSON_SCHEMA": "1",
+    }
     return subprocess.run(
         [sys.executable, "-m", "hsm.cli", *args], capture_output=True, text=True, env=env, timeout=timeout, cwd=REPO
     )
@@ -49,7 +55,7 @@ def _hsm(args: list[str], url: str, cache: Path, timeout: float = 600) -> subpro
 
 def test_plan_through_the_real_server(server, tmp_path):
     r = _hsm(
-        ["plan", TEXT, "--backend", "vlm", "--json", "--usage", "--fallback", "rules", "--vlm-deadline", "180"],
+        ["plan", TEXT, "--backend", "vlm", "--json", "--usage", "--fallback", "rules", "--vlm-deadline", "150"],
         server,
         tmp_path / "cache",
     )
@@ -71,7 +77,7 @@ def test_plan_through_the_real_server(server, tmp_path):
 
 
 def test_plan_without_fallback_is_a_valid_plan_or_one_clean_error(server, tmp_path):
-    r = _hsm(["plan", TEXT, "--backend", "vlm", "--json", "--vlm-deadline", "180"], server, tmp_path / "cache")
+    r = _hsm(["plan", TEXT, "--backend", "vlm", "--json", "--vlm-deadline", "90"], server, tmp_path / "cache")
     if r.returncode == 0:
         RequirementPlan.model_validate(json.loads(r.stdout))
     else:

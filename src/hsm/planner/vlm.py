@@ -109,6 +109,10 @@ class VLMConfig(BaseModel):
     """Upper bound of every step's answer budget (:func:`answer_budget`); ``None``: the budget alone."""
     stream: bool = True
     json_mode: bool = True
+    json_schema: bool = False
+    """Also send the step's JSON schema (``response_format={"type": "json_object", "schema": ...}``), which
+    llama.cpp's servers turn into constrained decoding: a small model then always answers in shape.
+    OpenAI's own API does not take it (a 400 naming ``schema`` switches it off)."""
     cache_dir: Path | None = None
     """``None``: no cache. From the environment: :func:`default_cache_dir` (``HSM_VLM_CACHE=off`` disables)."""
     price_prompt_per_1k: float = Field(default=0.0, ge=0)
@@ -138,6 +142,7 @@ class VLMConfig(BaseModel):
             "cache_only": "HSM_VLM_CACHE_ONLY",
             "deadline_s": "HSM_VLM_DEADLINE",
             "fallback": "HSM_VLM_FALLBACK",
+            "json_schema": "HSM_VLM_JSON_SCHEMA",
         }
         for key, var in env.items():
             if os.environ.get(var):
@@ -191,20 +196,26 @@ class CallProgress:
     attempt: int
     tokens: int
     seconds: float
+    """Since the request was sent."""
     done: bool = False
     cached: bool = False
     finish_reason: str | None = None
+    first_token_s: float | None = None
+    """When the first token arrived (the prompt's processing time); ``None`` before, or when not streamed."""
 
     @property
     def tokens_per_s(self) -> float:
-        return self.tokens / self.seconds if self.seconds > 0 else 0.0
+        """Generation speed: tokens over the time since the first token (or since the request)."""
+        dt = self.seconds - (self.first_token_s or 0.0)
+        return self.tokens / dt if dt > 0 else 0.0
 
     def line(self) -> str:
         if self.cached:
             return f"vlm {self.step}: answered from the cache"
         what = "done" if self.done else "so far"
+        first = f" (first after {self.first_token_s:.1f} s)" if self.first_token_s is not None else ""
         return (
-            f"vlm {self.step} (try {self.attempt}): {self.tokens} tokens {what}, {self.seconds:.1f} s, "
+            f"vlm {self.step} (try {self.attempt}): {self.tokens} tokens {what}, {self.seconds:.1f} s{first}, "
             f"{self.tokens_per_s:.1f} tok/s" + (f", finish {self.finish_reason}" if self.finish_reason else "")
         )
 
@@ -432,6 +443,7 @@ class VLMClient:
         self._lock = threading.Lock()
         self._sem = threading.BoundedSemaphore(config.concurrency)
         self._json_mode = config.json_mode
+        self._json_schema = config.json_schema
         self._stream_options = True
 
     def close(self) -> None:
@@ -454,7 +466,9 @@ class VLMClient:
                 "--fallback rules"
             )
 
-    def payload(self, messages: list[dict], max_tokens: int | None = None) -> dict[str, Any]:
+    def payload(
+        self, messages: list[dict], max_tokens: int | None = None, schema: dict | None = None
+    ) -> dict[str, Any]:
         body: dict[str, Any] = {
             "model": self.config.model,
             "messages": messages,
@@ -467,16 +481,25 @@ class VLMClient:
             body["max_tokens"] = tokens
         if self._json_mode:
             body["response_format"] = {"type": "json_object"}
+            if schema is not None and self._json_schema:
+                body["response_format"]["schema"] = schema
         return body
 
     def cache_key(self, body: dict) -> str:
         return ResponseCache.key(body, self.url)
 
-    def chat(self, messages: list[dict], step: str = "chat", max_tokens: int | None = None, attempt: int = 1) -> Answer:
+    def chat(
+        self,
+        messages: list[dict],
+        step: str = "chat",
+        max_tokens: int | None = None,
+        attempt: int = 1,
+        schema: dict | None = None,
+    ) -> Answer:
         """The assistant's answer to ``messages`` (from the cache when the same request was made before)."""
         if self.deadline_at is None and self.config.deadline_s:
             self.start_clock()
-        body = self.payload(messages, max_tokens)
+        body = self.payload(messages, max_tokens, schema)
         hit = self.cache.get(self.cache_key(body)) if self.cache is not None else None
         if hit is not None:
             with self._lock:
@@ -511,7 +534,15 @@ class VLMClient:
             )
             self.usage.by_step[step] = self.usage.by_step.get(step, 0) + 1
         answer = self._answer(data, step)
-        done = CallProgress(step, attempt, ct, seconds, done=True, finish_reason=answer.finish_reason)
+        done = CallProgress(
+            step,
+            attempt,
+            ct,
+            seconds,
+            done=True,
+            finish_reason=answer.finish_reason,
+            first_token_s=data.get("_first_token_s"),
+        )
         log.info("%s; prompt %d tokens", done.line(), pt)
         if self.progress is not None:
             self.progress(done)
@@ -575,6 +606,11 @@ class VLMClient:
             except httpx.TransportError as e:
                 last = f"{e.__class__.__name__}: {' '.join(str(e).split())[:200]}" if str(e) else e.__class__.__name__
             else:
+                rf = body.get("response_format") or {}
+                if r.status_code == 400 and "schema" in text and "schema" in rf:
+                    self._json_schema = False  # constrained decoding unsupported: plain JSON mode
+                    body = {**body, "response_format": {"type": "json_object"}}
+                    continue
                 if r.status_code == 400 and "response_format" in text and "response_format" in body:
                     self._json_mode = False  # JSON mode unsupported: ask without it, the prompt demands JSON
                     body = {k: v for k, v in body.items() if k != "response_format"}
@@ -612,6 +648,7 @@ class VLMClient:
         model = None
         t0 = time.perf_counter()
         last_report = t0
+        first: float | None = None
         for line in r.iter_lines():
             if not line.startswith("data:"):
                 continue
@@ -637,12 +674,14 @@ class VLMClient:
                 if isinstance(piece, str) and piece:
                     parts.append(piece)
                     chunks += 1
+                    if first is None:
+                        first = time.perf_counter() - t0
                 finish = choice.get("finish_reason") or finish
             now = time.perf_counter()
             if now - last_report >= 1.0:
                 last_report = now
                 if self.progress is not None:
-                    self.progress(CallProgress(step, attempt, chunks, now - t0))
+                    self.progress(CallProgress(step, attempt, chunks, now - t0, first_token_s=first))
             self._check_deadline(
                 step, f" during this call ({chunks} tokens so far, {chunks / max(now - t0, 1e-9):.1f} tok/s)"
             )
@@ -653,6 +692,7 @@ class VLMClient:
                 {"index": 0, "message": {"role": "assistant", "content": "".join(parts)}, "finish_reason": finish}
             ],
         }
+        out["_first_token_s"] = first
         if usage is not None:
             out["usage"] = usage
         else:
@@ -792,7 +832,9 @@ class VLMPlanner:
         cut_retry = False
         error = ""
         for attempt in range(self.config.max_retries + 1):
-            answer = self.client.chat(messages, step=step, max_tokens=budget, attempt=attempt + 1)
+            answer = self.client.chat(
+                messages, step=step, max_tokens=budget, attempt=attempt + 1, schema=spec.response.model_json_schema()
+            )
             content = answer.content
             try:
                 data = extract_json(content)
