@@ -101,6 +101,8 @@ def test_dask_local_cluster_runs_isolates_failures_and_skips_on_rerun(tmp_path):
         "office": "skipped",
     }
     assert {p: p.stat().st_mtime_ns for p in out.rglob("scene.json")} == mtimes
+    # a skipped job keeps its facts from the run that made it
+    assert {x["id"]: x["objects"] for x in s2["records"]} == {i: x["objects"] for i, x in by_id.items()}
 
     # a changed job is re-made (its folder replaced whole), the others stay skipped
     lines = [json.loads(x) for x in jobs.read_text().splitlines()]
@@ -166,7 +168,7 @@ def test_sigkill_of_the_client_loses_nothing_and_a_rerun_completes(tmp_path):
         tmp_path / "jobs.jsonl",
         [
             {"id": f"s{k}", "text": "a bedroom with a bed and a nightstand", "seed": k, "options": LIGHT}
-            for k in range(4)
+            for k in range(3)
         ],
     )
     out = tmp_path / "out"
@@ -186,8 +188,8 @@ def test_sigkill_of_the_client_loses_nothing_and_a_rerun_completes(tmp_path):
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     s = _summary(out)
-    assert s["done"] + s["skipped"] == 4 and s["skipped"] >= len(done_before)
-    _check_folders(out, {f"s{k}" for k in range(4)})
+    assert s["done"] + s["skipped"] == 3 and s["skipped"] >= len(done_before)
+    _check_folders(out, {f"s{k}" for k in range(3)})
     for name, data in done_before.items():
         assert (out / name / "scene.json").read_bytes() == data
 

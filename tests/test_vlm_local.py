@@ -99,7 +99,7 @@ def test_generate_through_the_real_server(server, tmp_path):
             "--fallback",
             "rules",
             "--vlm-deadline",
-            "300",
+            "150",
         ],
         server,
         tmp_path / "cache",

@@ -337,6 +337,15 @@ def _future_error(f: Future) -> str | None:
     return f"{type(e).__name__}: {msg}" if msg else type(e).__name__
 
 
+def _previous_records(out: Path) -> dict[str, JobRecord]:
+    """The records of the last ``batch.json`` in ``out`` (to keep the facts of skipped jobs), if readable."""
+    try:
+        prev = BatchSummary.model_validate_json((out / SUMMARY_FILE).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return {r.id: r for r in prev.records}
+
+
 def run_batch(
     jobs: Iterable[Job],
     out_root: str | Path,
@@ -359,12 +368,19 @@ def run_batch(
     started = time.strftime("%Y-%m-%dT%H:%M:%S%z")
     with output_lock(out):
         clean_partial(out)
+        before = _previous_records(out)
         records: dict[str, JobRecord] = {}
         todo: list[Job] = []
         for job in jobs:
             key = job.key()
             if done_key(out / job.id) == key:
-                records[job.id] = JobRecord(id=job.id, key=key, status="skipped", output=str(out / job.id))
+                old = before.get(job.id)
+                facts = (
+                    {k: getattr(old, k) for k in ("seconds", "objects", "unplaced", "worker")}
+                    if old is not None and old.key == key and old.status in ("done", "skipped")
+                    else {}
+                )
+                records[job.id] = JobRecord(id=job.id, key=key, status="skipped", output=str(out / job.id), **facts)
             else:
                 records[job.id] = JobRecord(id=job.id, key=key, status="pending")
                 todo.append(job)

@@ -178,7 +178,8 @@ class Usage:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     tokens_estimated: bool = False
-    """True when a streaming server sent no usage and completion tokens were counted as chunks."""
+    """True when a streaming server sent no usage: completion tokens counted as chunks, prompt tokens
+    estimated from the prompt's length (4 characters a token)."""
     seconds: float = 0.0
     """Time spent waiting for the endpoint, summed over calls."""
     cost_usd: float = 0.0
@@ -524,6 +525,8 @@ class VLMClient:
         seconds = time.perf_counter() - t0
         u = data.get("usage") or {}
         pt, ct = int(u.get("prompt_tokens") or 0), int(u.get("completion_tokens") or 0)
+        if data.get("_tokens_estimated"):  # no usage from the server: about 4 characters per prompt token
+            pt = len(json.dumps(body["messages"], ensure_ascii=False)) // 4
         with self._lock:
             self.usage.calls += 1
             self.usage.prompt_tokens += pt
@@ -543,7 +546,7 @@ class VLMClient:
             finish_reason=answer.finish_reason,
             first_token_s=data.get("_first_token_s"),
         )
-        log.info("%s; prompt %d tokens", done.line(), pt)
+        log.info("%s; prompt %s%d tokens", done.line(), "~" if data.get("_tokens_estimated") else "", pt)
         if self.progress is not None:
             self.progress(done)
         if self.cache is not None:
@@ -886,6 +889,7 @@ class VLMPlanner:
             return self._fall_back(step, str(e), fallback)
 
     def _fall_back(self, step: str, reason: str, answer: Callable[[], Any]) -> Any:
+        reason = reason.removeprefix(f"{step}: ")
         with self._state:
             self.fallbacks.append(Fallback(step, reason))
         log.warning("fallback: %s: %s; answered by the rule planner instead", step, reason)
