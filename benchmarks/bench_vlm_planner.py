@@ -14,6 +14,7 @@ deadline or the retries scores zero and its error is listed.
 from __future__ import annotations
 
 import argparse
+import signal
 import statistics
 import sys
 import tempfile
@@ -53,6 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         help="plain JSON mode, without the step's schema (for servers that reject it)",
     )
     args = ap.parse_args(argv)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # stop the server on a plain kill too
     if not args.data.exists():
         print(f"no annotations at {args.data}", file=sys.stderr)
         return 0

@@ -119,19 +119,16 @@ def test_dask_local_cluster_runs_isolates_failures_and_skips_on_rerun(tmp_path):
 def test_a_worker_killed_mid_job_is_survived(tmp_path):
     from dask.distributed import Client, LocalCluster
 
-    jobs = [
-        Job(id=f"j{k}", text=t, seed=k, options=LIGHT)
-        for k, t in enumerate(
-            [
-                "a living room with a sofa, a coffee table and a tv stand",
-                "a bedroom with a bed and two nightstands",
-                "a dining room with a table and four chairs",
-                "an office with a desk, an office chair and a bookshelf",
-                "a kitchen with a table and two chairs",
-            ]
-        )
+    texts = [
+        "a living room with a sofa, a coffee table and a tv stand",
+        "a bedroom with a bed and two nightstands",
+        "a dining room with a table and four chairs",
+        "an office with a desk, an office chair and a bookshelf",
+        "a kitchen with a table and two chairs",
     ]
-    jobs.append(Job(id="bad", text="a bed", room={"vertices": [[0, 0], [1, 0]], "height": 2.6}))
+    lines = [{"id": f"j{k}", "text": t, "seed": k, "options": LIGHT} for k, t in enumerate(texts)]
+    lines.append({"id": "bad", "text": "a bed", "room": {"vertices": [[0, 0], [1, 0]], "height": 2.6}})
+    jobs = _write_jobs(tmp_path / "jobs.jsonl", lines)
     out = tmp_path / "out"
     killed: dict = {}
     with (
@@ -154,11 +151,14 @@ def test_a_worker_killed_mid_job_is_survived(tmp_path):
 
         watcher = threading.Thread(target=kill_one_mid_job, daemon=True)
         watcher.start()
-        summary = run_batch(jobs, out, client.get_executor(pure=False), executor_name="test", workers=2)
+        # the CLI on an existing scheduler (the multi-machine path)
+        r = runner.invoke(app, ["batch", str(jobs), "-o", str(out), "--dask", cluster.scheduler_address, "-q"])
         watcher.join()
     assert killed and killed["keys"], "the worker was not killed while running a job"
-    statuses = {r.id: r.status for r in summary.records}
-    assert statuses == {**{f"j{k}": "done" for k in range(5)}, "bad": "failed"}
+    assert r.exit_code == 1, r.output  # the bad job only
+    s = _summary(out)
+    assert {x["id"]: x["status"] for x in s["records"]} == {**{f"j{k}": "done" for k in range(5)}, "bad": "failed"}
+    assert s["executor"] == f"dask scheduler {cluster.scheduler_address}"
     _check_folders(out, {f"j{k}" for k in range(5)})
     assert not os.path.exists(f"/proc/{killed['pid']}")
 

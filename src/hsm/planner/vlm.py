@@ -686,7 +686,9 @@ class VLMClient:
                 if self.progress is not None:
                     self.progress(CallProgress(step, attempt, chunks, now - t0, first_token_s=first))
             self._check_deadline(
-                step, f" during this call ({chunks} tokens so far, {chunks / max(now - t0, 1e-9):.1f} tok/s)"
+                step,
+                f" during this call ({chunks} tokens so far, "
+                f"{CallProgress(step, attempt, chunks, now - t0, first_token_s=first).tokens_per_s:.1f} tok/s)",
             )
         out: dict[str, Any] = {
             "object": "chat.completion",
