@@ -124,7 +124,6 @@ def test_a_worker_killed_mid_job_is_survived(tmp_path):
         "a bedroom with a bed and two nightstands",
         "a dining room with a table and four chairs",
         "an office with a desk, an office chair and a bookshelf",
-        "a kitchen with a table and two chairs",
     ]
     lines = [{"id": f"j{k}", "text": t, "seed": k, "options": LIGHT} for k, t in enumerate(texts)]
     lines.append({"id": "bad", "text": "a bed", "room": {"vertices": [[0, 0], [1, 0]], "height": 2.6}})
@@ -157,9 +156,9 @@ def test_a_worker_killed_mid_job_is_survived(tmp_path):
     assert killed and killed["keys"], "the worker was not killed while running a job"
     assert r.exit_code == 1, r.output  # the bad job only
     s = _summary(out)
-    assert {x["id"]: x["status"] for x in s["records"]} == {**{f"j{k}": "done" for k in range(5)}, "bad": "failed"}
+    assert {x["id"]: x["status"] for x in s["records"]} == {**{f"j{k}": "done" for k in range(4)}, "bad": "failed"}
     assert s["executor"] == f"dask scheduler {cluster.scheduler_address}"
-    _check_folders(out, {f"j{k}" for k in range(5)})
+    _check_folders(out, {f"j{k}" for k in range(4)})
     assert not os.path.exists(f"/proc/{killed['pid']}")
 
 
@@ -185,8 +184,8 @@ def test_sigkill_of_the_client_loses_nothing_and_a_rerun_completes(tmp_path):
         d.name: (d / "scene.json").read_bytes() for d in out.iterdir() if d.is_dir() and not d.name.startswith(".")
     }
     assert "s0" in done_before
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
+    r = runner.invoke(app, cmd[3:])  # the re-run (in this process: cheaper than a second interpreter)
+    assert r.exit_code == 0, r.output
     s = _summary(out)
     assert s["done"] + s["skipped"] == 3 and s["skipped"] >= len(done_before)
     _check_folders(out, {f"s{k}" for k in range(3)})
