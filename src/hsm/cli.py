@@ -6,10 +6,12 @@ with status 2, before anything is written.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 import typer
 
@@ -35,6 +37,72 @@ def _knowledge_folders(folders: list[Path]) -> tuple[str, ...]:
         with kb.using(out):
             pass
     return out
+# --- the vlm backend's options, shared by generate, plan and motif ---------------------------------
+
+VLM_CONFIG_HELP = "JSON config of the vlm backend (else HSM_VLM_* variables)."
+DEADLINE_HELP = ("With --backend vlm: per-scene deadline in seconds over all model calls (default 900; "
+                 "HSM_VLM_DEADLINE). Past it the run stops with an error, or falls back with --fallback rules.")
+FALLBACK_HELP = ("With --backend vlm: none (default: a failed step fails the run, nothing is written) or rules "
+                 "(the rule planner answers a failed step; every fallback is recorded in scene.report and printed).")
+REPLAY_HELP = ("With --backend vlm: replay mode, answers from the response cache only; a miss is an error "
+               "(for CI; same as HSM_VLM_CACHE_ONLY=1).")
+
+
+def _progress_printer() -> Callable[[Any], None]:
+    """Per-call progress of the vlm backend on stderr: a line per finished call, and every 10 s of a long one."""
+    shown: dict[tuple[str, int], float] = {}
+
+    def show(p: Any) -> None:
+        if p.cached:
+            return
+        if not p.done:
+            key = (p.step, p.attempt)
+            if p.seconds - shown.get(key, 0.0) < 10.0:
+                return
+            shown[key] = p.seconds
+        print(p.line(), file=sys.stderr, flush=True)
+
+    return show
+
+
+def _make_planner(backend: str, vlm_config: Optional[Path], deadline: Optional[float], fallback: Optional[str],
+                  replay: bool, quiet: bool = False) -> Any:
+    from .planner import get_planner
+    from .planner.base import ALIASES
+
+    if ALIASES.get(backend, backend) != "vlm":
+        given = [name for name, v in (("--vlm-config", vlm_config), ("--vlm-deadline", deadline),
+                                      ("--fallback", fallback), ("--vlm-replay", replay or None)) if v is not None]
+        if given:
+            raise InputError(f"{', '.join(given)} only apply to --backend vlm")
+        return get_planner(backend)
+    if fallback is not None and fallback not in ("none", "rules"):
+        raise InputError(f"--fallback must be none or rules, got {fallback!r}")
+    if deadline is not None and deadline <= 0:
+        raise InputError(f"--vlm-deadline must be a positive number of seconds, got {deadline:g}")
+    return get_planner("vlm", config_path=vlm_config, deadline_s=deadline, fallback=fallback,
+                       cache_only=True if replay else None, progress=None if quiet else _progress_printer())
+
+
+def _end_scene(planner: Any) -> Any:
+    """The vlm backend's accounting of the run as a :class:`~hsm.scene.PlannerUsage` (raises a failed step)."""
+    if not hasattr(planner, "end_scene"):
+        return None
+    from .scene import PlannerUsage
+
+    return PlannerUsage.model_validate(planner.end_scene())
+
+
+def _report_planner(usage: Any, quiet: bool) -> None:
+    """Print the fallbacks (always) and the cost line (unless quiet) of a vlm run on stderr."""
+    if usage is None:
+        return
+    for f in usage.fallbacks:
+        typer.echo(f"warning: fallback: {f.step}: {f.reason}; answered by the rule planner instead", err=True)
+    if not quiet:
+        typer.echo(f"vlm: {usage.calls} calls ({usage.cached_calls} from the cache), {usage.prompt_tokens} prompt + "
+                   f"{usage.completion_tokens} completion tokens{' (estimated)' if usage.tokens_estimated else ''}, "
+                   f"{usage.seconds:.1f} s, ${usage.cost_usd:.4f}, {len(usage.fallbacks)} fallbacks", err=True)
 
 
 @app.command()
@@ -56,6 +124,10 @@ def generate(
     knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder (object types, room types, "
                                          "words) merged over the built-in one; repeatable. See docs/knowledge.md."),
     no_views: bool = typer.Option(False, "--no-views", help="Skip the shaded views.png (faster)."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
     from .export import write_outputs
@@ -74,9 +146,7 @@ def generate(
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
         library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
-        from .planner import get_planner
-
-        planner = get_planner(backend)
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
@@ -96,6 +166,7 @@ def generate(
         return
     for u in scene.report.unplaced:  # what was left out, and why, also on stderr
         typer.echo(f"not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}", err=True)
+    _report_planner(scene.report.planner, quiet)
     if not quiet:
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
@@ -114,24 +185,27 @@ def plan(
     text: str = typer.Argument(..., help="Scene description."),
     as_json: bool = typer.Option(False, "--json", help="Print the plan as one JSON object."),
     backend: str = typer.Option("rules", "--backend", help="Planner backend: rules (offline) or vlm."),
-    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config",
-                                              help="JSON config of the vlm backend (else HSM_VLM_* variables)."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
     usage: bool = typer.Option(False, "--usage", help="With --backend vlm: print token/cost usage on stderr."),
     knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder merged over the built-in one."),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Decompose a description into required objects and relations (no geometry)."""
     from . import knowledge as kb
     from .pipeline import validate_text
-    from .planner import get_planner
 
     try:
-        planner = get_planner(backend, config_path=vlm_config) if backend == "vlm" else get_planner(backend)
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay)
         with kb.using(_knowledge_folders(knowledge)):
             p = planner.decompose(validate_text(text))
+        cost = _end_scene(planner)
     except HSMError as e:
         _fail(str(e))
         return
-    for line in [*getattr(planner, "events", []), *p.notes]:
+    _report_planner(cost, quiet=not usage)
+    for line in p.notes:
         typer.echo(f"warning: {line}", err=True)
     if usage and hasattr(planner, "usage"):
         typer.echo(f"usage: {json.dumps(planner.usage.as_dict())}", err=True)
@@ -148,15 +222,26 @@ def plan(
 
 @app.command()
 def batch(
-    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"seed\"?, \"room\"?} per line."),
-    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/."),
-    workers: int = typer.Option(1, "--workers", "-j", min=1, help="Local worker processes."),
+    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"room\"?, \"seed\"? or "
+                                     "\"seeds\"?, \"options\"?} per line."),
+    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/, the summary "
+                             "to OUT/batch.json."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="Worker processes (a local pool; "
+                                          "with --dask local, the cluster's size). Default 1, or the CPU count "
+                                          "for --dask local."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="Run on dask.distributed: local, local:N (a "
+                                       "LocalCluster of N processes) or a scheduler address tcp://HOST:PORT."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress display, only the final line."),
 ) -> None:
-    """Generate many scenes; jobs already done with the same inputs are skipped (cached)."""
-    from concurrent.futures import ProcessPoolExecutor
+    """Generate many scenes; jobs already done with the same inputs are skipped, so a re-run resumes.
 
-    from .batch import read_jobs, run_jobs
-    from .io import atomic_write_text, check_output_dir
+    Exit status 0 when every job is done or skipped, 1 when any failed, 2 on bad input, 130 when interrupted.
+    """
+    from concurrent.futures import Executor, ProcessPoolExecutor
+
+    from .batch import SUMMARY_FILE, dask_executor, read_jobs, run_batch
+    from .io import check_output_dir
+    from .progress import batch_display
 
     try:
         jobs = read_jobs(jobs_file)
@@ -164,23 +249,31 @@ def batch(
     except HSMError as e:
         _fail(str(e))
         return
-    out.mkdir(parents=True, exist_ok=True)
-    executor = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
-    results = []
-    try:
-        for r in run_jobs(jobs, out, executor):
-            results.append(r)
-            typer.echo(f"{r.id}: {r.status}" + (f" ({r.error})" if r.error else
-                                                 f" {r.objects} objects, {r.unplaced} not placed, {r.seconds:.1f} s"
-                                                 if r.status == "done" else ""))
-    finally:
-        if executor is not None:
-            executor.shutdown()
-    results.sort(key=lambda r: r.id)
-    atomic_write_text(out / "batch_summary.jsonl", "".join(r.model_dump_json() + "\n" for r in results))
-    failed = [r for r in results if r.status == "failed"]
-    typer.echo(f"{len(results) - len(failed)} of {len(results)} jobs ok; summary in {out / 'batch_summary.jsonl'}")
-    if failed:
+    with contextlib.ExitStack() as stack:
+        try:
+            executor: Executor | None
+            if dask is not None:
+                executor, name, n = stack.enter_context(dask_executor(dask, workers))
+            elif (workers or 1) > 1:
+                executor = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+                name, n = f"process pool, {workers} workers", workers or 1
+            else:
+                executor, name, n = None, "in-process", 1
+            display = stack.enter_context(batch_display(len(jobs), enabled=not quiet))
+            summary = run_batch(jobs, out, executor, on_record=display, executor_name=name, workers=n)
+        except HSMError as e:
+            _fail(str(e))
+            return
+        except KeyboardInterrupt:
+            typer.echo(f"interrupted; finished scenes are kept, run the same command again to complete the batch "
+                       f"(summary in {out / SUMMARY_FILE})", err=True)
+            raise typer.Exit(130) from None
+    for r in summary.records:
+        if r.status == "failed":
+            typer.echo(f"failed: {r.id}: {r.error}", err=True)
+    typer.echo(f"{summary.done} done, {summary.skipped} skipped, {summary.failed} failed of {summary.jobs} jobs "
+               f"on {name} ({summary.scenes_per_minute:.1f} scenes/min); summary in {out / SUMMARY_FILE}")
+    if summary.failed:
         raise typer.Exit(1)
 
 
@@ -191,21 +284,27 @@ def motif(
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same motif."),
     backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or vlm/openai."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Build one scene motif and write OUT/motif.json, OUT/motif.glb and OUT/views.png."""
     from .io import check_output_dir
     from .motifs.generate import generate_motif, write_motif_outputs
-    from .planner import get_planner
     from .planner.motif_seat import PlannerMotifSeat
 
     try:
         check_output_dir(out)
-        seat = None if backend == "rules" else PlannerMotifSeat(get_planner(backend))
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
+        seat = None if backend == "rules" else PlannerMotifSeat(planner)
         result = generate_motif(text, planner=seat, seed=seed)
+        cost = _end_scene(planner)  # raises a failed step
         paths = write_motif_outputs(result, out)
     except HSMError as e:
         _fail(str(e))
         return
+    _report_planner(cost, quiet)
     if not quiet:
         rec = result.record
         typer.echo(f"{len(rec.objects)} objects: {rec.call}; wrote {', '.join(str(p) for p in paths.values())}")

@@ -192,6 +192,34 @@ class RelationCheck(_Model):
     across_motifs: bool = False
     """Subject and reference lie in different motifs: the layout, not one motif program, had to realise it."""
     note: str = ""
+class PlannerFallback(_Model):
+    """A planner step the rule planner answered because the model failed it (``--fallback rules``)."""
+
+    step: str
+    reason: str
+
+
+class PlannerUsage(_Model):
+    """What the planner backend cost for this scene (the ``vlm`` backend; ``None`` for the rule planner).
+
+    The one part of a scene that varies between runs with the same inputs (times, cache hits).
+    """
+
+    backend: str
+    endpoint: str
+    model: str
+    calls: int = 0
+    """Requests the endpoint answered; cache hits are ``cached_calls``."""
+    cached_calls: int = 0
+    http_retries: int = 0
+    validation_retries: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    tokens_estimated: bool = False
+    seconds: float = 0.0
+    """Time spent waiting for the endpoint, summed over calls."""
+    cost_usd: float = 0.0
+    fallbacks: list[PlannerFallback] = Field(default_factory=list)
 
 
 class Report(_Model):
@@ -204,6 +232,8 @@ class Report(_Model):
     """Objects the spatial optimiser had to move, with how far."""
     relations: list[RelationCheck] = Field(default_factory=list)
     """Each relation of the plan and whether the finished scene satisfies it (SceneEval's definitions)."""
+    planner: PlannerUsage | None = None
+    """Calls, tokens, time, cost and fallbacks of the planner backend (``vlm`` only)."""
 
     def add_unplaced(self, **kw: Any) -> None:
         self.unplaced = [*self.unplaced, UnplacedItem(**kw)]

@@ -19,7 +19,7 @@ from ..planner.parse import people_of
 from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, RequirementPlan
 from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room, grow_room
-from ..scene import Scene
+from ..scene import PlannerUsage, Scene
 from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
 from .complete import complete, essentials
@@ -62,7 +62,10 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
 
 def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions, planner: Planner | None,
               assets: AssetLibrary | None, progress: ProgressFn | None) -> Scene:
-    planner = LoggedPlanner(planner or get_planner(options.backend))
+    inner = planner or get_planner(options.backend)
+    if hasattr(inner, "begin_scene"):  # per-scene accounting and deadline of a model backend
+        inner.begin_scene()
+    planner = LoggedPlanner(inner)
     if assets is None:
         assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()
     step = progress or (lambda _name: None)
@@ -164,6 +167,8 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         log.warning("not placed: %s x%d [%s] %s", u.name, u.requested - u.placed, u.stage, u.reason)
     for w in st.report.warnings:
         log.warning("%s", w)
+    if hasattr(inner, "end_scene"):  # raises when a model step failed without a fallback: no scene
+        st.report.planner = PlannerUsage.model_validate(inner.end_scene())
     scene = st.snapshot()
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))
