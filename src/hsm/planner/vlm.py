@@ -52,6 +52,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from ..errors import HSMError, InputError
 from ..io import atomic_write_text
+from ..relations import Rel
 from ..room import Room
 from . import schema as S
 from .base import PlannerStepError
@@ -388,6 +389,7 @@ def _values(step: str, req: BaseModel, response: type[BaseModel]) -> dict[str, A
 
         vals["MOTIF_LIBRARY"] = describe_library()
     vals["RESPONSE_SCHEMA"] = json.dumps(response.model_json_schema(), separators=(",", ":"))
+    vals["RELATION_NAMES"] = ", ".join(r.value for r in Rel)
     return vals
 
 
