@@ -30,6 +30,7 @@ from typing import Any
 from ... import relations as R
 from ...knowledge import KnowledgeBase
 from ...knowledge.words import singular
+from ...relations import Rel
 from ..schema import MAX_AMOUNT, ArrangementSpec, ObjectRequirement, Relation, RequirementPlan
 from .mentions import Mention, find_group_nouns, find_known, find_unknown
 from .vocabulary import KEEP_IN_PATH, ROOM_NOUNS, STRUCTURE_NOUNS
@@ -71,7 +72,7 @@ _PLACEMENT_VERBS = frozenset(
         "include",
         "feature",
         "flank",
-        "surround",
+        Rel.SURROUND,
         "accompany",
         "pair",
         "equip",
@@ -89,7 +90,13 @@ _PLACEMENT_VERBS = frozenset(
         "fill",
     }
 )
-_HOLDING_VERBS = {"hold": "on_top", "carry": "on_top", "support": "on_top", "display": "on_top", "contain": "on_top"}
+_HOLDING_VERBS = {
+    "hold": Rel.ON_TOP,
+    "carry": Rel.ON_TOP,
+    "support": Rel.ON_TOP,
+    "display": Rel.ON_TOP,
+    "contain": Rel.ON_TOP,
+}
 _WITH_VERBS = frozenset(
     {
         "have",
@@ -118,8 +125,14 @@ _WITH_VERBS = frozenset(
 _FILL_WORDS = frozenset({"fill", "full", "line", "stock", "cover", "pack", "load", "cram", "stuff"})
 
 
+_BESIDE = frozenset(
+    {Rel.SIDE_OF, Rel.NEXT_TO, Rel.BEHIND, Rel.IN_FRONT_OF, Rel.LEFT_OF, Rel.RIGHT_OF, Rel.ON_EACH_SIDE, Rel.NEAR}
+)
+"""Relations that put an object beside another on the same level (not on it)."""
+
+
 @dataclass
-class Rel:
+class Link:
     subject: int
     relation: str
     target: int | None = None
@@ -132,7 +145,7 @@ class Parse:
     doc: Any
     kb: KnowledgeBase
     mentions: list[Mention] = field(default_factory=list)
-    rels: list[Rel] = field(default_factory=list)
+    rels: list[Link] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     room_tokens: set[int] = field(default_factory=set)
     sent_of: list[int] = field(default_factory=list)
@@ -147,9 +160,9 @@ class Parse:
         return self.at.get(tok.i)
 
     def add(self, subject: int | None, relation: str, target: int | None = None, extra: int | None = None) -> None:
-        if subject is None or (target is not None and target == subject and relation != "face_to"):
+        if subject is None or (target is not None and target == subject and relation != Rel.FACE_TO):
             return
-        r = Rel(subject, relation, target, extra)
+        r = Link(subject, relation, target, extra)
         if r not in self.rels:
             self.rels.append(r)
 
@@ -442,7 +455,7 @@ def read_arrangements(p: Parse) -> None:
             "cols": cols if cols and cols <= 50 else None,
         }
         if kind == "along_walls":
-            p.add(k, "against_wall" if m.kind != "wall" else "on_wall")
+            p.add(k, Rel.AGAINST_WALL if m.kind != "wall" else Rel.ON_WALL)
 
 
 def _word_number(kb: KnowledgeBase, w: str) -> int | None:
@@ -736,7 +749,7 @@ def read_relations(p: Parse) -> None:
             "overlook",
             "line",
             "flank",
-            "surround",
+            Rel.SURROUND,
             "hold",
             "fill",
             "occupy",
@@ -788,10 +801,10 @@ def _room_phrases_in_text(p: Parse) -> None:
         for pm in R.find_phrases(seg):
             if pm.start == 0 and R.info(pm.rel).is_room and not pm.bare:
                 rel = pm.rel.value
-                if rel == "against_wall" and m.kind == "wall":
-                    rel = "on_wall"
-                if rel == "middle_of_room" and (
-                    m.kind == "small" or any(r.subject == k and r.relation == "between" for r in p.rels)
+                if rel == Rel.AGAINST_WALL and m.kind == "wall":
+                    rel = Rel.ON_WALL
+                if rel == Rel.MIDDLE_OF_ROOM and (
+                    m.kind == "small" or any(r.subject == k and r.relation == Rel.BETWEEN for r in p.rels)
                 ):
                     continue
                 p.add(k, rel)
@@ -828,7 +841,7 @@ def _prep_relation(p: Parse, prep: Any) -> None:
             host = p.at.get(part.head.i) if part.dep_ in ("acl", "relcl") else subj
             if host is None:
                 host = _previous_mention(p, part.i)
-            if host is not None and rev.rel.value in ("on_top", "inside_of"):
+            if host is not None and rev.rel.value in (Rel.ON_TOP, Rel.INSIDE_OF):
                 host = _surface_host(p, host)
             for k in _list_from(p, target_k, same_kind=True):
                 p.mentions[k].gov = host
@@ -844,7 +857,7 @@ def _prep_relation(p: Parse, prep: Any) -> None:
                 host = _surface_host(p, host)
                 for k in _list_from(p, target_k):
                     p.mentions[k].gov = host
-                    p.add(k, "on_top", host)
+                    p.add(k, Rel.ON_TOP, host)
             return
     if obj.lower_ in ("which",) and subj is not None:
         verb = gov if gov.pos_ in ("VERB", "AUX") else gov.head
@@ -885,15 +898,15 @@ def _prep_relation(p: Parse, prep: Any) -> None:
             return
         rel = fw.rel.value
         if obj.lower_ in ("each", "other") or (obj.lower_ == "one" and "another" in [c.lower_ for c in obj.lefts]):
-            if rel in ("face_to",) and sm.amount >= 2:
-                p.add(subj, "face_to", subj)
+            if rel in (Rel.FACE_TO,) and sm.amount >= 2:
+                p.add(subj, Rel.FACE_TO, subj)
             return
         if obj.lower_ == "each":
             p.distributive[subj] = ants[0]
-        if rel in ("between", "middle_of") and len(ants) == 2:
-            p.add(subj, "between", ants[0], ants[1])
-        elif rel in ("between", "middle_of") and len(ants) == 1 and p.mentions[ants[0]].amount >= 2:
-            p.add(subj, "between", ants[0], ants[0])
+        if rel in (Rel.BETWEEN, Rel.MIDDLE_OF) and len(ants) == 2:
+            p.add(subj, Rel.BETWEEN, ants[0], ants[1])
+        elif rel in (Rel.BETWEEN, Rel.MIDDLE_OF) and len(ants) == 1 and p.mentions[ants[0]].amount >= 2:
+            p.add(subj, Rel.BETWEEN, ants[0], ants[0])
         else:
             p.add(subj, rel, ants[0])
         return
@@ -936,7 +949,7 @@ def _prep_relation(p: Parse, prep: Any) -> None:
             and (p.kb.object(sm.name).has_surface or p.kb.has_role(sm.name, "container"))
         ):
             tm.gov = subj
-            p.add(target_k, "on_top", subj)
+            p.add(target_k, Rel.ON_TOP, subj)
         return
     fw = _match(words)
     if fw is None:
@@ -947,18 +960,18 @@ def _prep_relation(p: Parse, prep: Any) -> None:
             _reverse(p, k, fw.rel.value, subj)
         return
     rel = fw.rel.value
-    if rel in ("between", "middle_of"):
+    if rel in (Rel.BETWEEN, Rel.MIDDLE_OF):
         second = _second_target(p, target_k)
         if second is not None:
-            p.add(subj, "between", target_k, second)
+            p.add(subj, Rel.BETWEEN, target_k, second)
             return
         if p.mentions[target_k].amount >= 2:
-            p.add(subj, "between", target_k, target_k)
+            p.add(subj, Rel.BETWEEN, target_k, target_k)
             return
-        if rel == "between":
+        if rel == Rel.BETWEEN:
             return
     if any(w in ("each", "every") for w in words) or any(c.lower_ in ("each", "every") for c in obj.lefts):
-        if not (sm.explicit and sm.amount > 1) and rel not in ("on_each_side", "side_of"):
+        if not (sm.explicit and sm.amount > 1) and rel not in (Rel.ON_EACH_SIDE, Rel.SIDE_OF):
             p.distributive[subj] = target_k
     p.add(subj, rel, target_k)
     # coordinated subjects share a room-free object relation only when the verb is shared: skipped
@@ -984,22 +997,23 @@ def unknown_kinds(p: Parse) -> None:
         if m.known or m.group:
             continue
         rels = {r.relation for r in p.rels if r.subject == k}
-        if rels & {"on_top", "inside_of"} or (
+        if rels & {Rel.ON_TOP, Rel.INSIDE_OF} or (
             m.gov is not None
             and _has_surface(p, m.gov)
-            and not rels & {"next_to", "in_front_of", "behind", "left_of", "right_of", "on_each_side", "side_of"}
+            and not rels
+            & {Rel.NEXT_TO, Rel.IN_FRONT_OF, Rel.BEHIND, Rel.LEFT_OF, Rel.RIGHT_OF, Rel.ON_EACH_SIDE, Rel.SIDE_OF}
         ):
             m.kind = "small"
-        elif "on_wall" in rels or "above" in rels and not rels & {"on_top"}:
+        elif Rel.ON_WALL in rels or Rel.ABOVE in rels and not rels & {Rel.ON_TOP}:
             m.kind = "wall"
-        elif "hang_from_ceiling" in rels:
+        elif Rel.HANG_FROM_CEILING in rels:
             m.kind = "ceiling"
         m.dims = UNKNOWN_DIMS[m.kind]
         if m.kind == "wall":
             p.rels = [
-                Rel(
+                Link(
                     r.subject,
-                    "on_wall" if r.subject == k and r.relation == "against_wall" else r.relation,
+                    Rel.ON_WALL if r.subject == k and r.relation == Rel.AGAINST_WALL else r.relation,
                     r.target,
                     r.extra,
                 )
@@ -1083,9 +1097,9 @@ def _chain_reaches(p: Parse, tok: Any, targets: list[int]) -> bool:
 def _reverse(p: Parse, k: int, rel: str, host: int | None) -> None:
     if host is None:
         return
-    if rel in ("between", "middle_of"):
+    if rel in (Rel.BETWEEN, Rel.MIDDLE_OF):
         if p.mentions[host].amount >= 2:
-            p.add(k, "between", host, host)
+            p.add(k, Rel.BETWEEN, host, host)
         return
     p.add(k, rel, host)
 
@@ -1105,24 +1119,24 @@ def _room_relation(p: Parse, subj: int, words: list[str], noun: Any) -> None:
             and base == "wall"
             and words[-1] in ("against", "along", "on", "lining", "flush", "to", "onto", "across")
         ):
-            rel = "against_wall"
+            rel = Rel.AGAINST_WALL
         if rel is None and base == "window" and words[-1] in ("overlooking", "facing", "towards", "toward"):
-            rel = "next_to_window"
+            rel = Rel.NEXT_TO_WINDOW
     if rel is None:
         return
-    if rel == "middle_of_room" and sm.kind == "small":
+    if rel == Rel.MIDDLE_OF_ROOM and sm.kind == "small":
         return
-    if rel == "middle_of_room" and sm.gov is not None and p.mentions[sm.gov].amount >= 2 and "room" not in phrase:
-        p.add(subj, "between", sm.gov, sm.gov)  # "two sofas ... with a coffee table in the middle"
+    if rel == Rel.MIDDLE_OF_ROOM and sm.gov is not None and p.mentions[sm.gov].amount >= 2 and "room" not in phrase:
+        p.add(subj, Rel.BETWEEN, sm.gov, sm.gov)  # "two sofas ... with a coffee table in the middle"
         return
-    if rel == "against_wall" and sm.kind == "wall":
-        rel = "on_wall"
+    if rel == Rel.AGAINST_WALL and sm.kind == "wall":
+        rel = Rel.ON_WALL
     subject = subj
-    if sm.kind == "small" and sm.gov is not None and rel not in ("on_wall",):
+    if sm.kind == "small" and sm.gov is not None and rel not in (Rel.ON_WALL,):
         subject = sm.gov
     p.add(subject, rel)
     # "a fridge, an oven and a dishwasher, all lined up along one wall": every one of the list
-    if rel in ("against_wall", "corner_of_room", "middle_of_room", "next_to_window") and subject == subj:
+    if rel in (Rel.AGAINST_WALL, Rel.CORNER_OF_ROOM, Rel.MIDDLE_OF_ROOM, Rel.NEXT_TO_WINDOW) and subject == subj:
         for k in _list_from(p, _first_of_list(p, subj)):
             if (
                 k != subj
@@ -1212,39 +1226,39 @@ def _verb_relation(p: Parse, verb: Any) -> None:
         if lemma == "face":
             if c.lower_ in ("other", "each") or k == subj:
                 if p.mentions[subj].amount >= 2:
-                    p.add(subj, "face_to", subj)
+                    p.add(subj, Rel.FACE_TO, subj)
                 continue
             if k is not None:
                 subjects = _list_from(p, subj) if _clause_dep(p, subj) in ("nsubj",) else [subj]
                 for s_ in subjects:
-                    p.add(s_, "face_to", k)
+                    p.add(s_, Rel.FACE_TO, k)
             elif c.lower_ in ROOM_NOUNS and ROOM_NOUNS[c.lower_] == "window":
-                p.add(subj, "next_to_window")
+                p.add(subj, Rel.NEXT_TO_WINDOW)
             elif c.lower_ in PRONOUNS:
                 ants = _resolve_pronoun(p, c, subj)
                 if ants:
-                    p.add(subj, "face_to", ants[0])
+                    p.add(subj, Rel.FACE_TO, ants[0])
         elif lemma in ("fill", "occupy", "take") and c.lower_ in ("corner", "corners"):
-            p.add(subj, "corner_of_room")
+            p.add(subj, Rel.CORNER_OF_ROOM)
         elif lemma == "overlook" and c.lower_ in ROOM_NOUNS and ROOM_NOUNS[c.lower_] == "window":
-            p.add(subj, "next_to_window")
+            p.add(subj, Rel.NEXT_TO_WINDOW)
         elif lemma in ("line", "border") and c.lower_ in ROOM_NOUNS and ROOM_NOUNS[c.lower_] == "wall":
             for s in _list_from(p, subj):
-                p.add(s, "against_wall")
+                p.add(s, Rel.AGAINST_WALL)
         elif lemma in ("flank", "frame") and k is not None:
-            p.add(subj, "on_each_side", k)
-        elif lemma in ("surround", "encircle", "ring") and k is not None:
-            p.add(subj, "surround", k)
+            p.add(subj, Rel.ON_EACH_SIDE, k)
+        elif lemma in (Rel.SURROUND, "encircle", "ring") and k is not None:
+            p.add(subj, Rel.SURROUND, k)
         elif lemma in _HOLDING_VERBS and k is not None and p.mentions[k].kind == "small":
             host = _surface_host(p, subj)
             each = any(c.dep_ in ("nsubj", "nsubjpass") and c.i in p.each_of for c in verb.children)
             for t in _list_from(p, k, same_kind=True):
                 p.mentions[t].gov = host
-                p.add(t, "on_top", host)
+                p.add(t, Rel.ON_TOP, host)
                 if each:
                     p.distributive[t] = host
         elif lemma == "top" and k is not None:
-            p.add(subj, "on_top", k)
+            p.add(subj, Rel.ON_TOP, k)
 
 
 def _clause_dep(p: Parse, k: int) -> str:
@@ -1264,7 +1278,7 @@ def _share_support(p: Parse) -> None:
             (
                 r.target
                 for r in p.rels
-                if r.subject == k and r.relation in ("on_top", "inside_of") and r.target is not None
+                if r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) and r.target is not None
             ),
             None,
         )
@@ -1277,9 +1291,9 @@ def _share_support(p: Parse) -> None:
             if (
                 j != k
                 and p.mentions[j].kind == "small"
-                and not any(r.subject == j and r.relation in ("on_top", "inside_of") for r in p.rels)
+                and not any(r.subject == j and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) for r in p.rels)
             ):
-                p.add(j, "on_top", sup)
+                p.add(j, Rel.ON_TOP, sup)
 
 
 def _bare_relations(p: Parse) -> None:
@@ -1302,20 +1316,20 @@ def _bare_relations(p: Parse) -> None:
             rel = bm.rel.value
             if R.info(rel).is_room:
                 if (
-                    rel == "middle_of_room"
+                    rel == Rel.MIDDLE_OF_ROOM
                     and m.gov is not None
                     and p.mentions[m.gov].amount >= 2
                     and m.kind != "small"
                 ):
-                    p.add(k, "between", m.gov, m.gov)
-                elif rel == "middle_of_room" and m.kind != "small":
+                    p.add(k, Rel.BETWEEN, m.gov, m.gov)
+                elif rel == Rel.MIDDLE_OF_ROOM and m.kind != "small":
                     p.add(k, rel)
                 continue
             ant = _bare_antecedent(p, k)
             if ant is None:
                 continue
-            if rel == "on_top":
-                p.add(k, "on_top", ant)
+            if rel == Rel.ON_TOP:
+                p.add(k, Rel.ON_TOP, ant)
                 if "each" in text:
                     p.distributive[k] = ant
             else:
@@ -1342,7 +1356,7 @@ def _side_by_side(p: Parse) -> None:
         if re.match(r"^(?:\w+ )?(?:side by side|next to each other|beside each other)", after):
             for j in _list_from(p, _first_of_list(p, k)):
                 if j != k and j < k:
-                    p.add(j, "next_to", k)
+                    p.add(j, Rel.NEXT_TO, k)
 
 
 # --- 5. variants ----------------------------------------------------------------------------------
@@ -1358,12 +1372,12 @@ def choose_variants(p: Parse) -> None:
         if not m.known or m.group:
             continue
         if m.name in lex.wall_variants and m.kind != "wall" and len(m.words) == 1:
-            on_wall = any(r.subject == k and r.relation in ("on_wall", "above") for r in p.rels)
+            on_wall = any(r.subject == k and r.relation in (Rel.ON_WALL, Rel.ABOVE) for r in p.rels)
             if on_wall and kb.object(lex.wall_variants[m.name]).kind == "wall":
                 _become(p, k, lex.wall_variants[m.name])
                 for r in p.rels:
-                    if r.subject == k and r.relation == "against_wall":
-                        r.relation = "on_wall"
+                    if r.subject == k and r.relation == Rel.AGAINST_WALL:
+                        r.relation = Rel.ON_WALL
                 continue
         if m.kind == "small" and m.name in lex.standing_variants and not set(m.words) & _ON_FURNITURE_WORDS:
             beside = [
@@ -1372,17 +1386,26 @@ def choose_variants(p: Parse) -> None:
                 if r.subject == k
                 and r.target is not None
                 and r.relation
-                in ("side_of", "next_to", "behind", "in_front_of", "left_of", "right_of", "on_each_side", "near")
+                in (
+                    Rel.SIDE_OF,
+                    Rel.NEXT_TO,
+                    Rel.BEHIND,
+                    Rel.IN_FRONT_OF,
+                    Rel.LEFT_OF,
+                    Rel.RIGHT_OF,
+                    Rel.ON_EACH_SIDE,
+                    Rel.NEAR,
+                )
             ]
 
-            def floor_side(r: Rel) -> bool:
+            def floor_side(r: Link) -> bool:
                 t = p.mentions[r.target] if r.target is not None else None
                 if t is None or not t.known or t.kind != "floor":
                     return False  # beside a cup: on the same surface
                 return not kb.object(t.name).has_surface
 
             on_floor_furniture = bool(beside) and all(floor_side(r) for r in beside)
-            supported = any(r.subject == k and r.relation in ("on_top", "inside_of") for r in p.rels) or (
+            supported = any(r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) for r in p.rels) or (
                 m.gov is not None
                 and p.mentions[m.gov].known
                 and kb.object(p.mentions[m.gov].name).has_surface
@@ -1392,7 +1415,7 @@ def choose_variants(p: Parse) -> None:
             if on_floor_furniture or (not has_host and not supported) or (room_rel and not supported):
                 _become(p, k, lex.standing_variants[m.name])
                 m.gov = None
-                p.rels = [r for r in p.rels if not (r.subject == k and r.relation in ("on_top", "inside_of"))]
+                p.rels = [r for r in p.rels if not (r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF))]
 
 
 _ON_FURNITURE_WORDS = frozenset({"table", "desk", "tabletop", "small", "mini", "bedside", "nightstand", "tiny"})
@@ -1591,7 +1614,7 @@ def _host_of(p: Parse, k: int, objs: list[ObjectRequirement], seen: frozenset[in
         )
 
     for r in p.rels:
-        if r.subject == k and r.relation in ("on_top", "inside_of") and r.target is not None:
+        if r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) and r.target is not None:
             t = ms[r.target]
             if t.kind != "small" and not t.group:
                 return r.target
@@ -1671,7 +1694,7 @@ def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
         key = (s, rel, t, x)
         if key in out:
             return
-        if t is not None and t == s and x is None and not (rel == "face_to" and objs[s].amount >= 2):
+        if t is not None and t == s and x is None and not (rel == Rel.FACE_TO and objs[s].amount >= 2):
             return
         out.append(key)
 
@@ -1683,40 +1706,40 @@ def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
             continue
         so = objs[s]
         rel: str | None = r.relation
-        if rel == "against_wall" and so.kind == "wall":
-            rel = "on_wall"
-        if rel == "on_wall" and so.kind == "floor":
-            rel = "against_wall"
-        if rel in ("on_top", "inside_of") and so.kind not in ("small", "wall") and t is not None:
+        if rel == Rel.AGAINST_WALL and so.kind == "wall":
+            rel = Rel.ON_WALL
+        if rel == Rel.ON_WALL and so.kind == "floor":
+            rel = Rel.AGAINST_WALL
+        if rel in (Rel.ON_TOP, Rel.INSIDE_OF) and so.kind not in ("small", "wall") and t is not None:
             if objs[t].kind == "floor" and so.name in kb and kb.object(so.name).floor_covering:
-                rel = "under"
+                rel = Rel.UNDER
             else:
                 continue  # "a sofa in blue velvet", "a bed in the bedroom"
         if (
             so.kind == "small"
-            and rel in ("left_of", "right_of", "middle_of", "side_of", "on_each_side", "between")
+            and rel in (Rel.LEFT_OF, Rel.RIGHT_OF, Rel.MIDDLE_OF, Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.BETWEEN)
             and t is not None
             and objs[t].kind != "small"
         ):
-            rel = "on_top"
-        if so.kind == "small" and rel == "under" and t is not None and objs[t].kind != "small":
+            rel = Rel.ON_TOP
+        if so.kind == "small" and rel == Rel.UNDER and t is not None and objs[t].kind != "small":
             continue
-        if so.kind == "small" and rel in ("on_top", "inside_of") and so.parent is not None and t != so.parent:
+        if so.kind == "small" and rel in (Rel.ON_TOP, Rel.INSIDE_OF) and so.parent is not None and t != so.parent:
             continue  # one support per small object: its parent
         if so.kind != "small" and t is not None and objs[t].kind == "small":
             continue  # furniture is not placed relative to a cup
         add(s, rel, t, x)
-        if rel == "in_front_of" and t is not None and seat(so) and table(objs[t]):
-            add(s, "face_to", t)
-        if rel == "across_from" and t is not None and so.kind in ("floor", "wall") and objs[t].kind == "floor":
-            add(s, "face_to", t)  # furniture across from another faces it ("a dresser opposite the bed", a TV)
+        if rel == Rel.IN_FRONT_OF and t is not None and seat(so) and table(objs[t]):
+            add(s, Rel.FACE_TO, t)
+        if rel == Rel.ACROSS_FROM and t is not None and so.kind in ("floor", "wall") and objs[t].kind == "floor":
+            add(s, Rel.FACE_TO, t)  # furniture across from another faces it ("a dresser opposite the bed", a TV)
     # "four chairs per table", "a desk for each pupil": the copies belong to the other object's copies
     for k, d in p.distributive.items():
         s_, t_ = ms[k].obj, ms[_referent(p, d)].obj
         if s_ is None or t_ is None or s_ == t_ or any(o[0] == s_ and o[2] == t_ for o in out):
             continue
         if objs[s_].kind == "floor" and objs[t_].kind == "floor":
-            add(s_, "surround" if seat(objs[s_]) and table(objs[t_]) else "next_to", t_)
+            add(s_, Rel.SURROUND if seat(objs[s_]) and table(objs[t_]) else Rel.NEXT_TO, t_)
     # seating in a table's companion list: one seat faces it, several sit next to it
     for m in ms:
         if m.obj is None or m.gov is None or ms[m.gov].obj is None:
@@ -1729,14 +1752,14 @@ def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
             and s != t
             and not any(o[0] == s and o[2] == t for o in out)
         ):
-            add(s, "face_to" if m.amount == 1 else "next_to", t)
+            add(s, Rel.FACE_TO if m.amount == 1 else Rel.NEXT_TO, t)
     for o in objs:
         if o.kind == "small" and o.parent is not None:
-            add(o.id, "on_top", o.parent)
-        elif o.kind == "wall" and not any(r[0] == o.id and r[1] == "on_top" for r in out):
-            add(o.id, "on_wall")
+            add(o.id, Rel.ON_TOP, o.parent)
+        elif o.kind == "wall" and not any(r[0] == o.id and r[1] == Rel.ON_TOP for r in out):
+            add(o.id, Rel.ON_WALL)
         elif o.kind == "ceiling":
-            add(o.id, "hang_from_ceiling")
+            add(o.id, Rel.HANG_FROM_CEILING)
     return [
         Relation(subject=s, relation=rel, target=t, extra_target=x)  # type: ignore[arg-type]
         for (s, rel, t, x) in out
