@@ -231,10 +231,21 @@ SURFACE_RULE = SurfaceRule()
 
 @dataclass
 class _Part:
+    mesh: trimesh.Trimesh
     lo: np.ndarray
     hi: np.ndarray
-    footprint: shapely.Geometry
-    """Exact XZ projection of the part (union of its projected triangles)."""
+
+    @functools.cached_property
+    def footprint(self) -> shapely.Geometry:
+        """Exact XZ projection of the (closed) part: the union of its upward-facing triangles' projections.
+
+        Computed when a level first needs it (most parts never stand on or over a usable level)."""
+        return _projection(_upward(self.mesh.triangles, self.mesh.face_normals)[:, :, [0, 2]])
+
+
+def _upward(tris: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """The triangles facing up: over a closed surface they project onto exactly the solid's footprint."""
+    return tris[normals[:, 1] > 1e-9]
 
 
 def _projection(tris_xz: np.ndarray) -> shapely.Geometry:
@@ -271,6 +282,10 @@ def _polys(g: shapely.Geometry) -> list[shapely.Polygon]:
 def _usable(g: shapely.Geometry, rule: SurfaceRule) -> list[shapely.Polygon]:
     """Parts of ``g`` that hold a ``min_extent`` square and have ``min_area`` (an opening, mitred joins)."""
     r = rule.min_extent / 2
+    polys = _polys(g)  # a difference may leave lines and points beside the polygons: keep the polygons
+    if not polys:
+        return []
+    g = polys[0] if len(polys) == 1 else shapely.union_all(polys)
     opened = g.buffer(-r, join_style="mitre").buffer(r, join_style="mitre").intersection(g)
     return [p for p in _polys(opened) if p.area >= rule.min_area]
 
@@ -289,7 +304,7 @@ def surface_regions(parts: Sequence[trimesh.Trimesh], declared: Sequence[Analyti
     ``min_clearance`` are not regions. ``declared`` regions marked
     ``enclosed`` (behind closed doors) mark the derived regions they overlap.
     """
-    info = [_Part(p.bounds[0], p.bounds[1], _projection(p.triangles[:, :, [0, 2]])) for p in parts]
+    info = [_Part(p, p.bounds[0], p.bounds[1]) for p in parts]
     faces = sorted(((y, i, g) for i, p in enumerate(parts) for y, g in _up_faces(p, rule)), key=lambda t: t[0])
     levels: list[list[tuple[float, int, shapely.Geometry]]] = []
     for f in faces:
@@ -300,6 +315,11 @@ def surface_regions(parts: Sequence[trimesh.Trimesh], declared: Sequence[Analyti
     out: list[AnalyticRegion] = []
     for lv in levels:
         y = max(f[0] for f in lv)
+        # a level too small to hold a region (a bottle cap, a knob) cannot become one: skip the costly part tests
+        lo = np.min([f[2].bounds[:2] for f in lv if not f[2].is_empty] or [(0.0, 0.0)], axis=0)
+        hi = np.max([f[2].bounds[2:] for f in lv if not f[2].is_empty] or [(0.0, 0.0)], axis=0)
+        if (hi - lo).min() < rule.min_extent or sum(f[2].area for f in lv) < rule.min_area:
+            continue
         shape = shapely.union_all([f[2] for f in lv])
         if rule.seam > 0:
             shape = shape.buffer(rule.seam / 2, join_style="mitre").buffer(-rule.seam / 2, join_style="mitre")
@@ -330,7 +350,8 @@ def _above(part: trimesh.Trimesh, q: _Part, y: float) -> tuple[float, shapely.Ge
         return float(q.lo[1] - y), q.footprint
     tris = part.triangles
     sel = tris[:, :, 1].max(axis=1) > y + 1e-6
-    return float(tris[sel][:, :, 1].min() - y), _projection(tris[sel][:, :, [0, 2]])
+    up = _upward(tris[sel], part.face_normals[sel])
+    return float(tris[sel][:, :, 1].min() - y), _projection(up[:, :, [0, 2]])
 
 
 def _classify(y: float, poly: shapely.Polygon, covers: list[tuple[float, shapely.Geometry]],

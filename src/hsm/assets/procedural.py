@@ -29,7 +29,27 @@ import trimesh
 
 from .. import categories as cats
 from .. import knowledge
-from . import gen_fixtures, gen_seating, gen_small, gen_storage, gen_tables  # noqa: F401  (register builders)
+from . import (  # noqa: F401  (register the builders)
+    gen_appliances,
+    gen_beds,
+    gen_casework,
+    gen_ceiling,
+    gen_containers,
+    gen_counters,
+    gen_figures,
+    gen_fixtures,
+    gen_machines,
+    gen_racks,
+    gen_seating,
+    gen_seats,
+    gen_small,
+    gen_smallware,
+    gen_soft,
+    gen_storage,
+    gen_tables,
+    gen_wall,
+    gen_worktables,
+)
 from .base import GENERATORS, STYLE_KEYS, TOP_CLEARANCE, AnalyticRegion, Builder, Style
 from .parts import assemble, box
 
@@ -53,8 +73,11 @@ def _fallback(w, h, d, s: Style):
     return [box((w, h, d), (0, h / 2, 0), s.color("wood"), "body")], []
 
 
-def generator_for(category: str) -> tuple[str, Builder]:
-    """Builder for a category: its knowledge-base shape family, else its nearest ancestor's; a box last."""
+def generator_for(category: str, family: str | None = None) -> tuple[str, Builder]:
+    """Builder for a category: ``family`` when given, else its knowledge-base shape family, else its nearest
+    ancestor's; a box last."""
+    if family is not None and family in GENERATORS:
+        return family, GENERATORS[family]
     kb = knowledge.current()
     for name in kb.ancestors(category) or [category]:
         fam = kb.objects[name].shape.family if name in kb.objects else name
@@ -62,6 +85,16 @@ def generator_for(category: str) -> tuple[str, Builder]:
             if key in GENERATORS:
                 return key, GENERATORS[key]
     return "plain_box", _fallback
+
+
+def shape_params(category: str) -> dict[str, Any]:
+    """The knowledge base's shape parameters of ``category`` (those of the ancestor whose family builds it)."""
+    kb = knowledge.current()
+    for name in kb.ancestors(category):
+        spec = kb.objects[name].shape
+        if spec.family in GENERATORS or name in GENERATORS:
+            return dict(spec.params)
+    return {}
 
 
 def procedural_categories() -> list[str]:
@@ -85,18 +118,26 @@ def _check_dims(dims) -> tuple[float, float, float]:
     return w, h, d
 
 
-def generate(category: str, dims: tuple[float, float, float], seed: int = 0, **style: Any) -> ProceduralAsset:
+def generate(category: str, dims: tuple[float, float, float], seed: int = 0, family: str | None = None,
+             params: dict[str, Any] | None = None, **style: Any) -> ProceduralAsset:
     """Build the mesh of ``category`` with extent ``dims = (w, h, d)`` metres.
 
+    The builder is the category's knowledge-base shape family, fed with its shape
+    parameters; ``family`` and ``params`` name another family and its parameters
+    instead (a category outside the knowledge base, see :mod:`hsm.assets.approximate`).
+    ``style`` (colour, material, structural keys) overrides the parameters.
     The mesh's origin is the bottom centre, its front faces +Z, and its bounding
-    box is exactly ``dims``. Same ``(category, dims, seed, style)`` gives the same
-    mesh.
+    box is exactly ``dims``. Same ``(category, dims, seed, family, params, style)``
+    gives the same mesh.
     """
     w, h, d = _check_dims(dims)
-    gen_name, builder = generator_for(category)
+    if family is not None and family not in GENERATORS:
+        raise ValueError(f"unknown shape family {family!r}")
+    gen_name, builder = generator_for(category, family)
     rng = np.random.default_rng(style_seed(category, seed))
     clean = {k: v for k, v in style.items() if v is not None}
-    parts, regions = builder(w, h, d, Style(rng=rng, category=category, values=clean))
+    base = dict(params) if params is not None else ({} if family is not None else shape_params(category))
+    parts, regions = builder(w, h, d, Style(rng=rng, category=category, values={**base, **clean}))
     mesh = assemble(parts)
     mesh, shift, scale = _fit_to_dims(mesh, (w, h, d))
     def fit(ring):

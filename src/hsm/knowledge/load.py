@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import gc
 from collections.abc import Iterator, Sequence
 from functools import lru_cache
 from importlib import resources
@@ -41,11 +42,63 @@ def _builtin_dir() -> Path:
     return Path(str(resources.files("hsm.knowledge") / "data"))
 
 
+_STR, _INT, _FLOAT = "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float"
+_BOOL, _NULL = "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null"
+_SEQ, _MAP = "tag:yaml.org,2002:seq", "tag:yaml.org,2002:map"
+
+
+class _Unusual(Exception):
+    """A node the fast constructor leaves to PyYAML's (a timestamp, ``.inf``, a merge key, ...)."""
+
+
+def _construct(node: Any) -> Any:
+    """Python data of a composed YAML node: the safe constructor's result for the plain types the knowledge
+    files use, without its per-node bookkeeping (it is most of the load time)."""
+    tag = node.tag
+    if isinstance(node, yaml.ScalarNode):
+        v = node.value
+        if tag == _STR:
+            return v
+        try:
+            if tag == _INT:
+                return int(v)
+            if tag == _FLOAT:
+                return float(v)
+        except ValueError:
+            raise _Unusual from None
+        if tag == _BOOL:
+            return v.lower() in ("true", "yes", "on", "y")
+        if tag == _NULL:
+            return None
+        raise _Unusual
+    if isinstance(node, yaml.SequenceNode) and tag == _SEQ:
+        return [_construct(c) for c in node.value]
+    if isinstance(node, yaml.MappingNode) and tag == _MAP:
+        out = {}
+        for k, v in node.value:
+            key = _construct(k)
+            if key == "<<" or isinstance(key, (list, dict)):
+                raise _Unusual
+            out[key] = _construct(v)
+        return out
+    raise _Unusual
+
+
 def _read(path: Path) -> Any:
     try:
-        with path.open(encoding="utf-8") as f:
-            return yaml.load(f, Loader=_Loader)
-    except (OSError, yaml.YAMLError) as e:
+        text = path.read_text(encoding="utf-8")
+        loader = _Loader(text)
+        try:
+            node = loader.get_single_node()
+        finally:
+            loader.dispose()
+        if node is None:
+            return None
+        try:
+            return _construct(node)
+        except _Unusual:
+            return yaml.load(text, Loader=_Loader)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
         raise KnowledgeError(f"cannot read knowledge file {path}: {' '.join(str(e).split())}") from None
 
 
@@ -100,6 +153,17 @@ def _validate(model: type[ObjectType] | type[RoomType], rec: dict[str, Any], whe
 @lru_cache(maxsize=8)
 def load(extra: tuple[str, ...] = ()) -> KnowledgeBase:
     """The built-in knowledge base with the folders ``extra`` merged over it, in order."""
+    # tens of thousands of small objects are made and kept: the cyclic collector would scan them again and again
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _load(extra)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _load(extra: tuple[str, ...]) -> KnowledgeBase:
     folders = [_builtin_dir(), *(Path(p) for p in extra)]
     for f in folders[1:]:
         if not f.is_dir():

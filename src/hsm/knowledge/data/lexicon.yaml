@@ -151,3 +151,15 @@ roles:
 - {name: kitchenware, description: "cookware and kitchen utensils"}
 - {name: medical, description: "medical equipment"}
 - {name: counter, description: "a service or sales counter"}
+- {name: laboratory, description: "laboratory equipment and glassware"}
+- {name: safety, description: "safety equipment (extinguishers, first-aid kits, exit signs, detectors)"}
+- {name: signage, description: "a sign, board or chart that shows information"}
+- {name: food, description: "food on display or on a plate"}
+- {name: clothing, description: "garments, shoes, bags and other things people wear or carry"}
+- {name: tool, description: "a hand tool, tool storage or workshop equipment"}
+- {name: pet, description: "pet furniture and supplies"}
+- {name: baby, description: "nursery and baby equipment"}
+- {name: cleaning, description: "cleaning and laundry equipment"}
+- {name: mobility, description: "something on wheels that moves people or goods (wheelchairs, carts, trolleys)"}
+- {name: game, description: "a game table or machine"}
+- {name: retail_fixture, description: "shop fittings that hold or show goods (gondolas, racks, display cases)"}

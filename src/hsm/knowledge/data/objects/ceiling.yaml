@@ -38,17 +38,16 @@ objects:
   shape: {family: ceiling_lamp}
 - name: punching_bag
   kind: ceiling
-  synonyms: [boxing bag]
+  synonyms: [boxing bag, heavy bag]
   size:
     min: [0.245, 0.84, 0.245]
     typical: [0.35, 1.2, 0.35]
     max: [0.49, 1.68, 0.49]
   roles: [exercise]
-  shape: {family: floor_lamp}
+  shape: {family: ceiling_fixture, params: {form: bag}}
 - name: projector
   kind: ceiling
-  size:
-    min: [0.245, 0.105, 0.21]
-    typical: [0.35, 0.15, 0.3]
-    max: [0.49, 0.21, 0.42]
-  shape: {family: box}
+  size: {min: [0.25, 0.25, 0.22], typical: [0.35, 0.4, 0.3], max: [0.5, 0.8, 0.45]}
+  shape: {family: ceiling_fixture, params: {form: projector}}
+  synonyms: [ceiling projector, video projector, beamer]
+  roles: [electronics]

@@ -244,7 +244,7 @@ objects:
   shape: {family: dining_chair}
 - name: office_chair
   kind: floor
-  synonyms: [office chair, desk chair, swivel chair, computer chair, gaming chair]
+  synonyms: [office chair, desk chair, swivel chair, computer chair, task chair, ergonomic chair]
   size:
     min: [0.434, 0.735, 0.434]
     typical: [0.62, 1.05, 0.62]
@@ -274,7 +274,7 @@ objects:
   shape: {family: recliner}
 - name: sofa
   kind: floor
-  synonyms: [couch, settee, three-seat sofa, 3-seat sofa, two-seat sofa, chaise, chaise longue]
+  synonyms: [couch, settee, three-seat sofa, 3-seat sofa, two-seat sofa]
   size:
     min: [1.47, 0.595, 0.63]
     typical: [2.1, 0.85, 0.9]
@@ -318,7 +318,7 @@ objects:
   shape: {family: bench}
 - name: stool
   kind: floor
-  synonyms: [footstool, ottoman, pouf, pouffe, footrest, foot rest]
+  synonyms: [footstool, round stool, wooden stool]
   size:
     min: [0.28, 0.315, 0.28]
     typical: [0.4, 0.45, 0.4]
@@ -401,7 +401,7 @@ objects:
   shape: {family: bookshelf}
 - name: shelving_unit
   kind: floor
-  synonyms: [cubby, cubbies, cube shelf, cube storage, storage unit, shelving, rack]
+  synonyms: [cubby, cubbies, cube shelf, cube storage, storage unit, shelving, open shelving]
   size:
     min: [0.84, 1.05, 0.28]
     typical: [1.2, 1.5, 0.4]
@@ -511,7 +511,7 @@ objects:
   shape: {family: toilet}
 - name: sink
   kind: floor
-  synonyms: [vanity, washbasin, wash basin, basin, bathroom sink, sink vanity]
+  synonyms: [washbasin, wash basin, basin, bathroom sink, kitchen sink]
   size:
     min: [0.42, 0.595, 0.336]
     typical: [0.6, 0.85, 0.48]
@@ -525,7 +525,7 @@ objects:
   shape: {family: sink}
 - name: refrigerator
   kind: floor
-  synonyms: [fridge, freezer, mini fridge, minifridge]
+  synonyms: [fridge, fridge freezer, fridge-freezer]
   size:
     min: [0.525, 1.26, 0.49]
     typical: [0.75, 1.8, 0.7]
@@ -535,7 +535,7 @@ objects:
   shape: {family: refrigerator}
 - name: stove
   kind: floor
-  synonyms: [oven, range, cooker, cooktop]
+  synonyms: [range, cooker, cooktop, kitchen stove, gas stove, electric stove]
   size:
     min: [0.532, 0.644, 0.455]
     typical: [0.76, 0.92, 0.65]
@@ -558,7 +558,7 @@ objects:
   shape: {family: dishwasher}
 - name: washing_machine
   kind: floor
-  synonyms: [washing machine, washer, dryer]
+  synonyms: [washing machine, washer, clothes washer]
   size:
     min: [0.42, 0.595, 0.42]
     typical: [0.6, 0.85, 0.6]
@@ -568,7 +568,7 @@ objects:
   shape: {family: washing_machine}
 - name: rug
   kind: floor
-  synonyms: [carpet, area rug, mat]
+  synonyms: [carpet, area rug, mat, floor mat]
   size:
     min: [1.4, 0.004, 0.98]
     typical: [2.0, 0.004, 1.4]
@@ -588,7 +588,7 @@ objects:
   shape: {family: floor_lamp}
 - name: plant
   kind: floor
-  synonyms: [house plant, houseplant, floor plant, tree, fern, ficus]
+  synonyms: [house plant, houseplant, floor plant, potted floor plant, fern, monstera]
   size:
     min: [0.315, 0.77, 0.315]
     typical: [0.45, 1.1, 0.45]
@@ -705,7 +705,7 @@ objects:
   shape: {family: easel}
 - name: radiator
   kind: floor
-  synonyms: [heater]
+  synonyms: [heating radiator, panel radiator]
   size:
     min: [0.63, 0.42, 0.084]
     typical: [0.9, 0.6, 0.12]
@@ -721,16 +721,16 @@ objects:
     max: [0.84, 1.26, 3.08]
   against_wall: true
   roles: [exercise]
-  shape: {family: treadmill}
+  shape: {family: fitness, params: {form: rower}}
 - name: weight_bench
   kind: floor
-  synonyms: [workout bench, exercise bench]
+  synonyms: [workout bench, exercise bench, bench press]
   size:
     min: [0.42, 0.35, 0.91]
     typical: [0.6, 0.5, 1.3]
     max: [0.84, 0.7, 1.82]
   roles: [exercise]
-  shape: {family: bench}
+  shape: {family: fitness, params: {form: weight_bench}}
 - name: dumbbell_rack
   kind: floor
   synonyms: [rack of dumbbells, weight rack, rack of weights]
@@ -741,7 +741,7 @@ objects:
   against_wall: true
   has_surface: true
   roles: [exercise]
-  shape: {family: shoe_rack}
+  shape: {family: rack, params: {frame: posts, levels: 3, items: dumbbells, color: black}}
 - name: water_cooler
   kind: floor
   synonyms: [water dispenser]
@@ -750,7 +750,7 @@ objects:
     typical: [0.35, 1.1, 0.35]
     max: [0.49, 1.54, 0.49]
   roles: [appliance]
-  shape: {family: floor_lamp}
+  shape: {family: appliance, params: {rows: ["door*2", "taps*1.2"], top: bottle}}
 - name: towel_ladder
   kind: floor
   synonyms: [ladder shelf, blanket ladder]
@@ -760,7 +760,7 @@ objects:
     max: [0.7, 2.24, 0.42]
   against_wall: true
   has_surface: true
-  shape: {family: towel_rack}
+  shape: {family: rail_frame, params: {form: ladder, items: towels}}
 - name: china_cabinet
   kind: floor
   synonyms: [display cabinet, hutch, vitrine, curio cabinet]
@@ -771,37 +771,33 @@ objects:
   against_wall: true
   has_surface: true
   roles: [storage]
-  shape: {family: bookshelf}
+  shape: {family: casework, params: {rows: ["door:2*2", "drawer:2*0.5", "glass:2*4"], top: crown}}
 - name: yoga_mat
   kind: floor
   synonyms: [exercise mat]
-  size:
-    min: [0.42, 0.01, 1.26]
-    typical: [0.6, 0.01, 1.8]
-    max: [0.84, 0.01, 2.52]
+  size: {min: [0.55, 0.003, 1.6], typical: [0.61, 0.006, 1.83], max: [0.8, 0.01, 2.0]}
   roles: [exercise, floor_covering]
   floor_covering: true
-  shape: {family: play_mat}
+  shape: {family: soft_goods, params: {form: mat}}
 - name: fireplace
   kind: floor
-  synonyms: [hearth]
+  synonyms: [hearth, fire place, mantelpiece]
   size:
     min: [1.05, 0.77, 0.315]
     typical: [1.5, 1.1, 0.45]
     max: [2.1, 1.54, 0.63]
   against_wall: true
   has_surface: true
-  shape: {family: cabinet}
+  shape: {family: hearth, params: {form: fireplace}}
+  roles: [decor]
 - name: dressing_table
   kind: floor
   synonyms: [vanity table, makeup table]
-  size:
-    min: [0.7, 0.532, 0.315]
-    typical: [1.0, 0.76, 0.45]
-    max: [1.4, 1.064, 0.63]
+  size: {min: [0.8, 1.2, 0.38], typical: [1.0, 1.45, 0.45], max: [1.4, 1.7, 0.55]}
   against_wall: true
   has_surface: true
-  shape: {family: desk}
+  shape: {family: worktable, params: {base: legs, drawer: true, mirror: true}}
+  roles: [table_like]
 - name: changing_table
   kind: floor
   size:
@@ -810,16 +806,18 @@ objects:
     max: [1.26, 1.33, 0.77]
   against_wall: true
   has_surface: true
-  shape: {family: dresser}
+  shape: {family: casework, params: {rows: ["drawer", "drawer", "drawer"], top: pad}}
+  synonyms: [changing unit, baby changing table, nappy changing table, diaper changing table]
+  roles: [baby, storage]
 - name: rocking_chair
   kind: floor
-  synonyms: [rocker]
+  synonyms: [rocker, glider chair]
   size:
     min: [0.455, 0.735, 0.63]
     typical: [0.65, 1.05, 0.9]
     max: [0.91, 1.47, 1.26]
   roles: [seat]
-  shape: {family: armchair}
+  shape: {family: seat, params: {base: rockers, back: spindles, arms: wood}}
 - name: guitar
   kind: floor
   size:
@@ -827,16 +825,18 @@ objects:
     typical: [0.4, 1.0, 0.12]
     max: [0.56, 1.4, 0.168]
   against_wall: true
-  shape: {family: floor_lamp}
+  shape: {family: instrument, params: {form: guitar}}
+  synonyms: [acoustic guitar, classical guitar, electric guitar]
+  roles: [instrument]
 - name: luggage_rack
   kind: floor
-  synonyms: [suitcase stand]
+  synonyms: [suitcase stand, luggage stand, folding luggage rack]
   size:
     min: [0.49, 0.385, 0.315]
     typical: [0.7, 0.55, 0.45]
     max: [0.98, 0.77, 0.63]
   has_surface: true
-  shape: {family: bench}
+  shape: {family: rail_frame, params: {form: luggage}}
 - name: wine_rack
   kind: floor
   size:
@@ -845,4 +845,4 @@ objects:
     max: [0.84, 1.4, 0.42]
   against_wall: true
   roles: [storage]
-  shape: {family: shelving_unit}
+  shape: {family: lattice_rack, params: {items: wine}}

@@ -2,7 +2,7 @@
 objects:
 - name: book
   kind: small
-  synonyms: [novel, textbook, notebook, magazine]
+  synonyms: [novel, textbook, hardcover book, paperback]
   size:
     min: [0.105, 0.154, 0.021]
     typical: [0.15, 0.22, 0.03]
@@ -113,7 +113,7 @@ objects:
   shape: {family: utensil}
 - name: vase
   kind: small
-  synonyms: [flower vase, flowers, vase of flowers]
+  synonyms: [flower vase, vase of flowers]
   size:
     min: [0.098, 0.21, 0.098]
     typical: [0.14, 0.3, 0.14]
@@ -122,7 +122,7 @@ objects:
   shape: {family: vase}
 - name: candle
   kind: small
-  synonyms: [candles, candlestick, candle holder, candelabra]
+  synonyms: [candles, candlestick, pillar candle, tea light]
   size:
     min: [0.049, 0.105, 0.049]
     typical: [0.07, 0.15, 0.07]
@@ -169,7 +169,7 @@ objects:
   shape: {family: laptop}
 - name: monitor
   kind: small
-  synonyms: [computer monitor, screen, display, computer]
+  synonyms: [computer monitor, screen, display, computer, desktop computer, computer screen]
   size:
     min: [0.385, 0.294, 0.126]
     typical: [0.55, 0.42, 0.18]
@@ -196,7 +196,7 @@ objects:
   shape: {family: mouse}
 - name: phone
   kind: small
-  synonyms: [smartphone, cell phone, mobile phone, telephone]
+  synonyms: [smartphone, cell phone, mobile phone, cellphone]
   size:
     min: [0.052, 0.007, 0.105]
     typical: [0.075, 0.01, 0.15]
@@ -223,7 +223,7 @@ objects:
   shape: {family: picture_frame}
 - name: potted_plant
   kind: small
-  synonyms: [small plant, succulent, cactus, plant pot, small potted plant]
+  synonyms: [small plant, plant pot, small potted plant, pot plant]
   size:
     min: [0.112, 0.196, 0.112]
     typical: [0.16, 0.28, 0.16]
@@ -260,7 +260,7 @@ objects:
   shape: {family: pillow}
 - name: box
   kind: small
-  synonyms: [storage box, basket, bin box, shoebox]
+  synonyms: [storage box, cardboard box, shoebox, carton]
   size:
     min: [0.21, 0.14, 0.175]
     typical: [0.3, 0.2, 0.25]
@@ -269,7 +269,7 @@ objects:
   shape: {family: box}
 - name: toy
   kind: small
-  synonyms: [toys, stuffed animal, teddy bear, teddy, plush, doll, toy car, building blocks, blocks, lego]
+  synonyms: [toys, plush, stuffed animal, soft toy, plush toy, cuddly toy, stuffed toy]
   size:
     min: [0.105, 0.105, 0.105]
     typical: [0.15, 0.15, 0.15]
@@ -287,7 +287,7 @@ objects:
   shape: {family: speaker}
 - name: game_console
   kind: small
-  synonyms: [game console, playstation, xbox, console]
+  synonyms: [game console, games console, video game console, playstation, xbox]
   size:
     min: [0.21, 0.049, 0.175]
     typical: [0.3, 0.07, 0.25]
@@ -312,7 +312,7 @@ objects:
   shape: {family: pen_holder}
 - name: kettle
   kind: small
-  synonyms: [electric kettle, teapot]
+  synonyms: [electric kettle, tea kettle]
   size:
     min: [0.14, 0.175, 0.112]
     typical: [0.2, 0.25, 0.16]
@@ -329,7 +329,7 @@ objects:
   shape: {family: cutting_board}
 - name: pot
   kind: small
-  synonyms: [cooking pot, saucepan, pan, frying pan]
+  synonyms: [cooking pot, saucepan, stock pot, stockpot]
   size:
     min: [0.182, 0.112, 0.182]
     typical: [0.26, 0.16, 0.26]
@@ -355,7 +355,7 @@ objects:
   shape: {family: soap_dispenser}
 - name: toothbrush_holder
   kind: small
-  synonyms: [toothbrush holder, toothbrush cup, toothbrush]
+  synonyms: [toothbrush holder, toothbrush cup]
   size:
     min: [0.049, 0.084, 0.049]
     typical: [0.07, 0.12, 0.07]
@@ -363,7 +363,7 @@ objects:
   shape: {family: toothbrush_holder}
 - name: sculpture
   kind: small
-  synonyms: [statue, figurine, ornament, decorative object]
+  synonyms: [statuette, ornament, decorative object, figure sculpture]
   size:
     min: [0.105, 0.21, 0.105]
     typical: [0.15, 0.3, 0.15]
@@ -381,7 +381,7 @@ objects:
   shape: {family: microwave}
 - name: coffee_maker
   kind: small
-  synonyms: [coffee maker, coffee machine, espresso machine]
+  synonyms: [coffee maker, coffee machine, drip coffee maker, filter coffee machine]
   size:
     min: [0.154, 0.245, 0.21]
     typical: [0.22, 0.35, 0.3]
@@ -403,37 +403,43 @@ objects:
     min: [0.084, 0.175, 0.084]
     typical: [0.12, 0.25, 0.12]
     max: [0.168, 0.35, 0.168]
-  shape: {family: sculpture}
+  shape: {family: decor_piece, params: {form: trophy}}
+  roles: [decor]
 - name: printer
   kind: small
   size:
     min: [0.315, 0.175, 0.266]
     typical: [0.45, 0.25, 0.38]
     max: [0.63, 0.35, 0.532]
-  roles: [appliance]
-  shape: {family: microwave}
+  roles: [electronics, office_supply]
+  shape: {family: countertop_appliance, params: {form: printer}}
+  synonyms: [inkjet printer, laser printer]
 - name: globe
   kind: small
   size:
     min: [0.21, 0.28, 0.21]
     typical: [0.3, 0.4, 0.3]
     max: [0.42, 0.56, 0.42]
-  shape: {family: vase}
+  shape: {family: orb, params: {form: globe}}
+  synonyms: [desk globe, world globe, terrestrial globe]
+  roles: [decor]
 - name: coaster
   kind: small
   size:
     min: [0.07, 0.007, 0.07]
     typical: [0.1, 0.01, 0.1]
     max: [0.14, 0.014, 0.14]
-  shape: {family: plate}
+  shape: {family: kitchenware, params: {form: coaster}}
+  roles: [tableware]
 - name: napkin
   kind: small
-  synonyms: [napkins]
+  synonyms: [napkins, serviette, table napkin, cloth napkin]
   size:
     min: [0.14, 0.007, 0.14]
     typical: [0.2, 0.01, 0.2]
     max: [0.28, 0.014, 0.28]
-  shape: {family: towel}
+  shape: {family: soft_goods, params: {form: napkin, color: white}}
+  roles: [tableware, textile]
 - name: blanket
   kind: small
   synonyms: [throw, throw blanket, quilt]
@@ -442,7 +448,7 @@ objects:
     typical: [0.6, 0.08, 0.4]
     max: [0.84, 0.112, 0.56]
   roles: [textile]
-  shape: {family: towel}
+  shape: {family: soft_goods, params: {form: folded}}
 - name: headphones
   kind: small
   synonyms: [headset]
@@ -450,15 +456,17 @@ objects:
     min: [0.126, 0.14, 0.056]
     typical: [0.18, 0.2, 0.08]
     max: [0.252, 0.28, 0.112]
-  shape: {family: alarm_clock}
+  shape: {family: device, params: {form: headphones}}
+  roles: [electronics]
 - name: tablet
   kind: small
-  synonyms: [ipad]
+  synonyms: [ipad, tablet computer]
   size:
     min: [0.175, 0.007, 0.119]
     typical: [0.25, 0.01, 0.17]
     max: [0.35, 0.014, 0.238]
-  shape: {family: phone}
+  shape: {family: device, params: {form: tablet}}
+  roles: [electronics]
 - name: board_game
   kind: small
   synonyms: [board games]
@@ -467,20 +475,22 @@ objects:
     typical: [0.4, 0.08, 0.27]
     max: [0.56, 0.112, 0.378]
   roles: [toy]
-  shape: {family: box}
+  shape: {family: toy, params: {form: board_game}}
 - name: aquarium
   kind: small
-  synonyms: [fish tank]
+  synonyms: [fish tank, fishbowl tank]
   size:
     min: [0.42, 0.28, 0.21]
     typical: [0.6, 0.4, 0.3]
     max: [0.84, 0.56, 0.42]
-  shape: {family: microwave}
+  shape: {family: container, params: {form: tank}}
+  roles: [decor, pet, container]
 - name: plate_rack
   kind: small
-  synonyms: [dish rack, drying rack]
+  synonyms: [dish rack, dish drainer, dish drying rack, plate drainer]
   size:
     min: [0.315, 0.21, 0.175]
     typical: [0.45, 0.3, 0.25]
     max: [0.63, 0.42, 0.35]
-  shape: {family: tray}
+  shape: {family: kitchenware, params: {form: dish_rack}}
+  roles: [kitchenware]

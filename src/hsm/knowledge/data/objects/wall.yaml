@@ -2,7 +2,7 @@
 objects:
 - name: painting
   kind: wall
-  synonyms: [picture, artwork, art, canvas, wall art, print, wall hanging, tapestry]
+  synonyms: [picture, artwork, art, canvas, wall art, print, framed art]
   size:
     min: [0.63, 0.42, 0.028]
     typical: [0.9, 0.6, 0.04]
@@ -47,7 +47,7 @@ objects:
   shape: {family: clock}
 - name: whiteboard
   kind: wall
-  synonyms: [white board, dry erase board, blackboard, chalkboard, bulletin board, corkboard, pinboard]
+  synonyms: [white board, dry erase board, dry-erase board, marker board]
   size:
     min: [0.84, 0.63, 0.021]
     typical: [1.2, 0.9, 0.03]
@@ -78,7 +78,7 @@ objects:
   shape: {family: wall_shelf}
 - name: wall_cabinet
   kind: wall
-  synonyms: [wall cabinet, upper cabinet, medicine cabinet]
+  synonyms: [wall cabinet, upper cabinet, kitchen wall cabinet]
   size:
     min: [0.56, 0.49, 0.245]
     typical: [0.8, 0.7, 0.35]
@@ -90,7 +90,7 @@ objects:
   shape: {family: wall_cabinet}
 - name: curtain
   kind: wall
-  synonyms: [curtains, drapes, blinds]
+  synonyms: [curtains, drapes, draperies]
   size:
     min: [0.98, 1.54, 0.056]
     typical: [1.4, 2.2, 0.08]
@@ -107,19 +107,19 @@ objects:
   shape: {family: coat_hook}
 - name: air_conditioner
   kind: wall
-  synonyms: [ac unit]
+  synonyms: [ac unit, air conditioning unit, split air conditioner, aircon]
   size:
     min: [0.63, 0.21, 0.175]
     typical: [0.9, 0.3, 0.25]
     max: [1.26, 0.42, 0.35]
   roles: [appliance]
-  shape: {family: radiator}
+  shape: {family: wall_device, params: {form: split_ac}}
 - name: projector_screen
   kind: wall
-  synonyms: [projection screen]
+  synonyms: [projection screen, pull-down screen]
   size:
     min: [1.4, 0.84, 0.035]
     typical: [2.0, 1.2, 0.05]
     max: [2.8, 1.68, 0.07]
   roles: [wall_display]
-  shape: {family: whiteboard}
+  shape: {family: wall_board, params: {surface: roller, frame: none}}
