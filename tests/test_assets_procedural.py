@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +14,9 @@ from hsm import categories as cats
 from hsm.assets import AssetLibrary
 from hsm.assets.base import TOP_CLEARANCE
 from hsm.assets.procedural import generate, generator_for, procedural_categories
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from asset_sample import category_params  # noqa: E402
 
 ISSUE_NAMES = [
     "bed", "bunk bed", "crib", "nightstand", "dresser", "wardrobe", "desk", "L-shaped desk", "office chair",
@@ -36,7 +41,7 @@ def test_library_covers_at_least_60_part_based_categories():
         assert gen != "plain_box", f"{n} has no part-based generator"
 
 
-@pytest.mark.parametrize("name", cats.names())
+@pytest.mark.parametrize("name", category_params())
 def test_every_category_builds_a_clean_mesh_of_exact_size(name):
     dims = cats.get(name).dims
     a = generate(name, dims, seed=3)

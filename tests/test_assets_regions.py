@@ -10,6 +10,9 @@ and (5) no usable flat surface of the mesh is missing from the regions.
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 import shapely
@@ -17,6 +20,9 @@ import shapely
 from hsm import categories as cats
 from hsm.assets.base import SURFACE_RULE
 from hsm.assets.procedural import generate
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from asset_sample import category_params  # noqa: E402
 
 EPS = 1e-3
 """Rays start this far above (metres) the surface they test."""
@@ -36,8 +42,7 @@ KNOWN = {
 
 def _params(test: str):
     bad = {"real": ("ceiling_fan", "ceiling_lamp"), "missing": ("piano", "exercise_bike", "play_tent")}[test]
-    return [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=KNOWN[n])) if n in bad else n
-            for n in cats.names()]
+    return category_params({n: KNOWN[n] for n in bad})
 
 
 def _hits(mesh, origins: np.ndarray, direction) -> tuple[np.ndarray, np.ndarray]:
@@ -172,7 +177,7 @@ def _declared_and_derived(name: str):
     return declared, surface_regions(parts, declared)
 
 
-@pytest.mark.parametrize("name", cats.names())
+@pytest.mark.parametrize("name", category_params())
 def test_hand_declared_regions_are_among_the_derived_ones(name):
     """Where a builder states regions by hand, the derivation from its parts finds each of them."""
     from hsm.assets.procedural import generator_for

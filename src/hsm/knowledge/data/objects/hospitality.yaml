@@ -77,3 +77,9 @@ objects:
   roles: [decor, lighting]
   front: none
   shape: {family: orb, params: {form: mirror_ball}}
+- name: laundry_cart
+  kind: floor
+  synonyms: [laundry trolley, wheeled laundry basket, laundry cart, rolling laundry bin, laundromat cart]
+  size: {min: [0.5, 0.75, 0.4], typical: [0.7, 0.9, 0.5], max: [0.9, 1.1, 0.65]}
+  roles: [cleaning, mobility, container]
+  shape: {family: container, params: {form: laundry_cart}}

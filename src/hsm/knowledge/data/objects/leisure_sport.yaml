@@ -44,7 +44,7 @@ objects:
   shape: {family: orb, params: {form: exercise_ball, color: blue}}
 - name: plyo_box
   kind: floor
-  synonyms: [plyometric box, jump box, box jump box, crossfit box]
+  synonyms: [plyometric box, jump box, box jump box, plyo boxes]
   size: {min: [0.4, 0.3, 0.5], typical: [0.6, 0.5, 0.75], max: [0.75, 0.75, 0.9]}
   has_surface: true
   roles: [exercise]
@@ -106,7 +106,7 @@ objects:
   shape: {family: worktable, params: {base: pedestal, game: poker, shape: oval}}
 - name: arcade_machine
   kind: floor
-  synonyms: [arcade cabinet, arcade game, video arcade machine, arcade, retro arcade machine, arcade games]
+  synonyms: [arcade cabinet, arcade game, video arcade machine, retro arcade machine, arcade games, arcade cabinets]
   size: {min: [0.6, 1.6, 0.7], typical: [0.7, 1.75, 0.85], max: [0.9, 2.0, 1.0]}
   against_wall: true
   roles: [game, electronics]

@@ -16,7 +16,7 @@ rooms:
   - {category: shelving_unit}
   - {category: play_mat}
 - name: living room
-  synonyms: [lounge, family room, sitting room, living area, living space, tv room, salon]
+  synonyms: [lounge, family room, sitting room, living area, living space, tv room, front room, drawing room]
   domain: home
   area: {min: 12, typical: 20, max: 40}
   essential:
@@ -36,7 +36,7 @@ rooms:
   - {name: media, location: on the wall opposite the sofa}
   - {name: reading, location: in a corner by the window}
 - name: bedroom
-  synonyms: [guest room, master room, dorm room, dorm, sleeping area, hotel room, guest suite, bedsit]
+  synonyms: [guest room, master bedroom, master room, dorm room, dorm, sleeping area, bedsit, spare room]
   domain: home
   area: {min: 8, typical: 14, max: 30}
   essential:
@@ -82,6 +82,12 @@ rooms:
   - {category: dining_table}
   - {category: cabinet}
   - {category: trash_can}
+  - {category: oven}
+  - {category: range_hood}
+  - {category: dishwasher}
+  - {category: microwave}
+  - {category: bar_stool, count: 2, max: 4}
+  - {category: kitchen_island}
   zones:
   - {name: cooking, location: counters along the walls}
   - {name: eating, location: table or island in the middle}
@@ -95,10 +101,13 @@ rooms:
   - {category: bathtub}
   - {category: mirror}
   optional:
-  - {category: cabinet}
+  - {category: bathroom_vanity}
   - {category: towel_rack}
+  - {category: towel_warmer}
   - {category: laundry_basket}
   - {category: trash_can}
+  - {category: bath_mat}
+  - {category: medicine_cabinet}
   - {category: plant}
   zones:
   - {name: bathing, location: tub or shower along the far wall}
@@ -117,7 +126,7 @@ rooms:
   - {category: plant}
   - {category: side_table}
 - name: office
-  synonyms: [home office, workspace, workroom, coworking space, conference room, meeting room]
+  synonyms: [home office, workspace, workroom, study office]
   domain: home
   area: {min: 6, typical: 12, max: 40}
   essential:
@@ -135,7 +144,7 @@ rooms:
   - {name: storage, location: shelves against a wall}
   - {name: meeting, location: open middle}
 - name: gaming room
-  synonyms: [game room, games room, gaming setup]
+  synonyms: [gaming setup, gamer room, video game room, esports room]
   domain: home
   area: {min: 8, typical: 14, max: 30}
   essential:
@@ -159,7 +168,7 @@ rooms:
   - {category: cabinet}
   - {category: plant}
 - name: gym
-  synonyms: [home gym, fitness room, workout room]
+  synonyms: [home gym, fitness room, workout room, exercise room]
   domain: home
   area: {min: 10, typical: 20, max: 60}
   essential:
@@ -173,7 +182,7 @@ rooms:
   - {category: plant}
   - {category: cabinet}
 - name: den
-  synonyms: [library, reading room, reading nook, reading corner, nook]
+  synonyms: [reading nook, reading corner, nook, snug]
   domain: home
   area: {min: 8, typical: 14, max: 25}
   essential:
@@ -191,7 +200,13 @@ rooms:
   - {category: washing_machine}
   - {category: cabinet}
   - {category: laundry_basket}
-  optional: []
+  optional:
+  - {category: dryer}
+  - {category: ironing_board}
+  - {category: drying_rack}
+  - {category: bathroom_vanity}
+  templates:
+  - {arrangement: along_walls, objects: [washing_machine, dryer, cabinet]}
 - name: hallway
   synonyms: [entryway, foyer, corridor, mudroom, hall]
   domain: home
@@ -200,4 +215,10 @@ rooms:
   - {category: console_table}
   - {category: coat_rack}
   - {category: shoe_rack}
-  optional: []
+  optional:
+  - {category: mirror}
+  - {category: umbrella_stand}
+  - {category: doormat}
+  - {category: bench}
+  templates:
+  - {arrangement: along_walls, objects: [console_table, shoe_rack, coat_rack]}
