@@ -42,6 +42,8 @@ def generate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
     assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
                                           "its models are used first, procedural assets fill in the rest."),
+    assets_only: bool = typer.Option(False, "--assets-only", help="With --assets: use nothing but the pack; a "
+                                     "category it has no asset for is reported as not placed."),
 ) -> None:
     """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
     from .export import write_outputs
@@ -59,11 +61,14 @@ def generate(
 
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
-        library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
+        if assets_only and assets is None:
+            raise InputError("--assets-only needs an asset catalogue (--assets CATALOG)")
+        library = AssetLibrary(catalog=assets, assets_only=assets_only) if assets is not None else AssetLibrary()
         from .planner import get_planner
 
         planner = get_planner(backend)
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
+                                  assets_only=assets_only,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
                                   extra_objects=not no_extra)
@@ -308,6 +313,8 @@ def assets_sheet(
     out: Path = typer.Option(..., "-o", "--out", help="PNG file to write."),
     catalog: Optional[Path] = typer.Option(None, "--catalog", "-c", help="Draw this catalogue's assets instead "
                                            "of the procedural categories."),
+    family: Optional[str] = typer.Option(None, "--family", "-f", help="Draw only the categories of this shape "
+                                         "family (see `hsm assets list`)."),
     columns: int = typer.Option(12, "--columns", help="Tiles per row."),
     tile: int = typer.Option(150, "--tile", help="Tile size in pixels."),
     seed: int = typer.Option(0, "--seed", help="Style seed of the procedural assets."),
@@ -321,7 +328,9 @@ def assets_sheet(
             raise HSMError(f"the contact sheet is a PNG; give a file name ending in .png, not {out.name}")
         if not (1 <= columns <= 100) or not (32 <= tile <= 1024):
             raise HSMError("--columns must be 1..100 and --tile 32..1024")
-        items, title, skipped = sheet_items(catalog, seed)
+        if family is not None and catalog is not None:
+            raise HSMError("--family draws procedural categories; it cannot be combined with --catalog")
+        items, title, skipped = sheet_items(catalog, seed, family=family)
         for msg in skipped:
             typer.echo(f"warning: {msg}", err=True)
         save_png(contact_sheet(items, columns=columns, tile=tile, title=title), out)
@@ -329,6 +338,29 @@ def assets_sheet(
         _fail(str(e))
         return
     typer.echo(f"drew {len(items)} assets; wrote {out}")
+
+
+@assets_app.command("list")
+def assets_list(
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+    family: Optional[str] = typer.Option(None, "--family", "-f", help="Only the categories of this shape family."),
+) -> None:
+    """List every category of the knowledge base: its shape family, size prior and placement."""
+    from .assets.search import category_table
+
+    try:
+        rows = category_table(family)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    if as_json:
+        typer.echo(json.dumps({"count": len(rows), "families": len({r["family"] for r in rows}), "categories": rows}))
+        return
+    for r in rows:
+        w, h, d = r["size"]["typical"]
+        typer.echo(f"{r['category']:<24s} {r['family']:<22s} {r['kind']:<8s} {w:.2f} x {h:.2f} x {d:.2f} m  "
+                   f"{r['placement']}")
+    typer.echo(f"{len(rows)} categories, {len({r['family'] for r in rows})} shape families")
 
 
 @app.command("layout-bench")

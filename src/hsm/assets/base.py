@@ -328,10 +328,10 @@ def surface_regions(parts: Sequence[trimesh.Trimesh], declared: Sequence[Analyti
         for j, q in enumerate(info):
             if q.hi[1] <= y + 1e-6 or q.hi[0] <= x0 or q.lo[0] >= x1 or q.hi[2] <= z0 or q.lo[2] >= z1:
                 continue  # below the level or beside it
-            gap, foot = _above(parts[j], q, y)
-            if foot.is_empty:
-                continue
-            (blocked.append(foot) if gap < rule.min_clearance else covers.append((gap, foot)))
+            for gap, foot in _above(parts[j], q, y, rule.min_clearance):
+                if foot.is_empty:
+                    continue
+                (blocked.append(foot) if gap < rule.min_clearance else covers.append((gap, foot)))
         if blocked:
             shape = shape.difference(shapely.union_all(blocked))
         for poly in _usable(shape, rule):
@@ -343,15 +343,46 @@ def surface_regions(parts: Sequence[trimesh.Trimesh], declared: Sequence[Analyti
     return out
 
 
-def _above(part: trimesh.Trimesh, q: _Part, y: float) -> tuple[float, shapely.Geometry]:
-    """Lowest height above ``y`` (metres, may be negative) and XZ footprint of the part's faces that rise
-    above ``y``: the whole part when it is wholly above, else only its triangles reaching above."""
+def _above(part: trimesh.Trimesh, q: _Part, y: float, min_clearance: float
+           ) -> list[tuple[float, shapely.Geometry]]:
+    """``(gap, XZ footprint)`` pieces of a part over a level at ``y``: the gap (metres, may be negative) from
+    the level to the piece's underside.
+
+    A part wholly above is one piece. A part that reaches below ``y`` (a leg through a shelf, a backrest
+    raised from a bed deck) is sliced: what lies within ``min_clearance`` above the level blocks it, what
+    lies higher covers it with its own gap, so the space under a slanted part is not lost.
+    """
+    flat = q.hi[1] - q.lo[1] < 1e-6 or _is_box(part)
+    if q.lo[1] >= y and (q.lo[1] >= y + min_clearance or flat):
+        return [(float(q.lo[1] - y), q.footprint)]
     if q.lo[1] >= y:
-        return float(q.lo[1] - y), q.footprint
-    tris = part.triangles
-    sel = tris[:, :, 1].max(axis=1) > y + 1e-6
-    up = _upward(tris[sel], part.face_normals[sel])
-    return float(tris[sel][:, :, 1].min() - y), _projection(up[:, :, [0, 2]])
+        rough = [(float(q.lo[1] - y), q.footprint)]
+    else:
+        tris = part.triangles
+        sel = tris[:, :, 1].max(axis=1) > y + 1e-6
+        rough = [(float(tris[sel][:, :, 1].min() - y),
+                  _projection(_upward(tris[sel], part.face_normals[sel])[:, :, [0, 2]]))]
+    if q.hi[1] <= y + min_clearance or (flat and q.lo[1] < y):
+        return rough
+    try:
+        upper = part if q.lo[1] >= y else trimesh.intersections.slice_mesh_plane(part, [0, 1, 0], [0, y, 0], cap=True)
+        cut = y + min_clearance
+        near = trimesh.intersections.slice_mesh_plane(upper, [0, -1, 0], [0, cut, 0], cap=True)
+        far = trimesh.intersections.slice_mesh_plane(upper, [0, 1, 0], [0, cut, 0], cap=True)
+    except (ValueError, IndexError):  # a slice trimesh cannot cap: keep the conservative answer
+        return rough
+    out = []
+    for piece, gap in ((near, -1.0), (far, None)):
+        if piece is None or len(piece.faces) == 0:
+            continue
+        g = float(piece.bounds[0][1] - y) if gap is None else gap
+        out.append((g, _projection(_upward(piece.triangles, piece.face_normals)[:, :, [0, 2]])))
+    return out or rough
+
+
+def _is_box(m: trimesh.Trimesh) -> bool:
+    """An axis-aligned box (12 triangles, every normal along an axis): slicing it changes nothing."""
+    return len(m.faces) == 12 and bool(np.all(np.abs(m.face_normals).max(axis=1) > 1 - 1e-9))
 
 
 def _classify(y: float, poly: shapely.Polygon, covers: list[tuple[float, shapely.Geometry]],

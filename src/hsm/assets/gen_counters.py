@@ -217,6 +217,8 @@ def counter_unit(w, h, d, s: Style):
     elif glass == "hood":
         g = (230, 230, 228, 255)
         t = 0.04
+        # an airfoil sill along the front edge of the work surface, under the sash
+        parts.append(box_span((-w / 2 + t, ch, zf - 0.06), (w / 2 - t, ch + 0.02, zf), DARK, "airfoil_sill"))
         parts += [box_span((-w / 2, ch, zb), (-w / 2 + t, h, zf), g, "hood_side"),
                   box_span((w / 2 - t, ch, zb), (w / 2, h, zf), g, "hood_side"),
                   box_span((-w / 2 + t, ch, zb), (w / 2 - t, h, zb + t), g, "hood_back"),

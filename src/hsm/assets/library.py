@@ -18,12 +18,13 @@ from pathlib import Path
 import trimesh
 
 from .. import categories as cats
-from ..errors import InputError
+from ..errors import HSMError, InputError
 from ..scene import AssetRef, Substitution
 from .base import NAMED_COLORS, AnalyticRegion, centered_rect
 from .catalog import Catalog, load_catalog, load_mesh
+from .approximate import approximate_type
 from .procedural import STYLE_KEYS, generate
-from .retrieval import MAX_SCALE, retrieve
+from .retrieval import MAX_REL_ERROR, MAX_SCALE, allowed_categories, retrieve
 
 
 @dataclass
@@ -35,6 +36,13 @@ class ResolvedAsset:
     regions: list[AnalyticRegion] = field(default_factory=list)
     description: str = ""
     substitution: Substitution | None = None
+    approximate: str | None = None
+    """For a noun the knowledge base does not know: the known type whose shape it was built like (the object is
+    still labelled with the noun; the report says "approximate shape")."""
+
+
+class AssetUnavailable(HSMError):
+    """``--assets-only``: the asset pack has nothing for this category (the pipeline reports it as not placed)."""
 
 
 PLAIN_BOX = "plain_box"
@@ -88,14 +96,30 @@ def style_from_text(category: str, words: list[str]) -> dict:
 class AssetLibrary:
     """Procedural asset library (offline default), optionally backed by an indexed asset pack."""
 
-    def __init__(self, catalog: str | Path | Catalog | None = None, max_scale: float = MAX_SCALE) -> None:
+    def __init__(self, catalog: str | Path | Catalog | None = None, max_scale: float = MAX_SCALE,
+                 assets_only: bool = False) -> None:
         self._cache: dict[str, trimesh.Trimesh] = {}
         self._catalog_meshes: dict[str, trimesh.Trimesh] = {}
         self.max_scale = max_scale
         self.catalog: Catalog | None = (load_catalog(catalog) if isinstance(catalog, (str, Path))
                                         else catalog)
+        if assets_only and self.catalog is None:
+            raise InputError("--assets-only needs an asset catalogue (--assets CATALOG)")
+        self.assets_only = assets_only
+        """Use nothing but the pack: a category it lacks is not placed (never a procedural stand-in)."""
         self.log: list[str] = []
         """Retrieval decisions and problems, one line each (for reports and ``--verbose``)."""
+
+    def missing(self, name: str) -> str | None:
+        """Why ``name`` cannot be placed with ``assets_only`` (the pack has no asset of its category), else ``None``."""
+        if not self.assets_only or self.catalog is None:
+            return None
+        cat, _ = cats.lookup(name)
+        category = cat.name if cat is not None else normalize_name(name)
+        allowed = allowed_categories(self.catalog, category)
+        if any(e.category in allowed for e in self.catalog.entries):
+            return None
+        return f"the asset pack has no {category.replace('_', ' ')} and --assets-only allows nothing else"
 
     # -- resolving ---------------------------------------------------------------------
 
@@ -104,31 +128,21 @@ class AssetLibrary:
         """An asset for ``name`` with extent ``dims = (w, h, d)`` metres (the catalogue first, if any)."""
         cat, how = cats.lookup(name)
         substitution = None
-        if cat is None:
-            from .search import nearest_category
-
-            near = nearest_category(name)
-            if near is not None:
-                cat, how = cats.get(near[0]), f"text-embedding, similarity {near[1]:.2f}"
-        if cat is None:
-            category = "box"
-            substitution = Substitution(requested=name, used="box",
-                                        reason="no category matches; a plain box of the requested size is used")
-        else:
-            category = cat.name
-            if normalize_name(name) != category and how != "exact":
-                substitution = Substitution(requested=name, used=category, reason=f"closest category ({how} match)")
         words = [*(attributes or []), name]
-        if self.catalog is not None and cat is not None:
+        if cat is None:
+            return self._approximate(name, words, dims, seed)
+        category = cat.name
+        if self.catalog is not None:
             got = self._from_catalog(name, category, words, dims, substitution)
             if isinstance(got, ResolvedAsset):
                 return got
-            substitution = substitution or Substitution(requested=name, used=f"procedural {category}",
-                                                        reason=f"{got}; a procedural asset is used")
-        style = style_from_text(category, words) if cat is not None else {}
-        asset = generate(category if cat is not None else PLAIN_BOX, dims, seed=seed, **style)
-        ref = AssetRef(source="procedural" if category != "box" else "box", id=category,
-                       params=_json_params(asset.params),
+            if self.assets_only:
+                raise AssetUnavailable(f"{name}: {got} (--assets-only)")
+            substitution = Substitution(requested=name, used=f"procedural {category}",
+                                        reason=f"{got}; a procedural asset is used")
+        style = style_from_text(category, words)
+        asset = generate(category, dims, seed=seed, **style)
+        ref = AssetRef(source="procedural", id=category, params=_json_params(asset.params),
                        substituted_from=substitution.requested if substitution else None)
         self._cache[_cache_key(ref, asset.dimensions)] = asset.mesh
         # regions behind closed doors are real boards but not usable for placing objects
@@ -136,9 +150,42 @@ class AssetLibrary:
         return ResolvedAsset(ref=ref, category=category, dimensions=asset.dimensions, mesh=asset.mesh,
                              regions=usable, description=asset.description, substitution=substitution)
 
+    def _approximate(self, name: str, words: list[str], dims, seed: int) -> ResolvedAsset:
+        """A noun the knowledge base does not know: built like the closest known type, labelled with the noun."""
+        if self.catalog is not None:
+            got = self._from_catalog(name, normalize_name(name), words, dims, None)
+            if isinstance(got, ResolvedAsset):
+                return got
+            if self.assets_only:
+                raise AssetUnavailable(f"{name}: {got} (--assets-only)")
+        try:
+            approx = approximate_type(name)
+        except ValueError:
+            asset = generate(PLAIN_BOX, dims, seed=seed)
+            ref = AssetRef(source="box", id="box", params=_json_params(asset.params), substituted_from=name)
+            self._cache[_cache_key(ref, asset.dimensions)] = asset.mesh
+            return ResolvedAsset(ref=ref, category="box", dimensions=asset.dimensions, mesh=asset.mesh,
+                                 description=asset.description,
+                                 substitution=Substitution(requested=name, used="box", reason="not a noun"))
+        style = style_from_text(approx.template, words)
+        asset = generate(approx.category, dims, seed=seed, family=approx.shape.family, params=dict(approx.shape.params),
+                         **style)
+        params = {**_json_params(asset.params), "like": approx.template}
+        ref = AssetRef(source="procedural", id=approx.category, params=params)
+        self._cache[_cache_key(ref, asset.dimensions)] = asset.mesh
+        self.log.append(f"{name}: not in the knowledge base; approximate shape built like {approx.template} "
+                        f"(similarity {approx.similarity:.2f}, {approx.embedder})")
+        usable = [r for r in asset.regions if not r.enclosed]
+        return ResolvedAsset(ref=ref, category=approx.category, dimensions=asset.dimensions, mesh=asset.mesh,
+                             regions=usable, description=f"{approx.noun} (approximate shape, built like "
+                             f"{approx.template.replace('_', ' ')})", approximate=approx.template)
+
     def _from_catalog(self, name: str, category: str, words: list[str], dims, substitution) -> ResolvedAsset | str:
         assert self.catalog is not None
-        match, why = retrieve(self.catalog, category, " ".join(words), tuple(dims), max_scale=self.max_scale)
+        # with --assets-only a pack asset off the wanted size is still better than nothing
+        max_rel = float("inf") if self.assets_only else MAX_REL_ERROR
+        match, why = retrieve(self.catalog, category, " ".join(words), tuple(dims), max_scale=self.max_scale,
+                              max_rel_error=max_rel)
         if match is None:
             self.log.append(f"{name}: {why}; procedural fallback")
             return why
@@ -179,8 +226,17 @@ class AssetLibrary:
             if ref.source == "box":
                 self._cache[key] = generate(PLAIN_BOX, dimensions, seed=int(ref.params.get("seed", 0))).mesh
             elif ref.source == "procedural":
-                style = {k: v for k, v in ref.params.items() if k not in ("seed", "generator")}
-                self._cache[key] = generate(ref.id, dimensions, seed=int(ref.params.get("seed", 0)), **style).mesh
+                style = {k: v for k, v in ref.params.items() if k not in ("seed", "generator", "like")}
+                like = ref.params.get("like")
+                if isinstance(like, str) and like in cats.names():  # an approximate shape: build it like ``like``
+                    from .procedural import shape_params
+
+                    self._cache[key] = generate(ref.id, dimensions, seed=int(ref.params.get("seed", 0)),
+                                                family=str(ref.params.get("generator")), params=shape_params(like),
+                                                **style).mesh
+                else:
+                    self._cache[key] = generate(ref.id, dimensions, seed=int(ref.params.get("seed", 0)),
+                                                **style).mesh
             elif ref.source == "catalog" and self.catalog is not None and self.catalog.entry(ref.id) is not None:
                 try:
                     self._cache[key] = self._catalog_mesh(ref.id, ref.scale)

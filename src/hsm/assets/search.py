@@ -12,7 +12,7 @@ from .. import categories as cats
 from ..errors import InputError
 from .catalog import load_catalog, load_mesh
 from .embedding import get_embedder
-from .procedural import generate, procedural_categories
+from .procedural import generate, generator_for, procedural_categories
 from .retrieval import search
 
 
@@ -72,13 +72,20 @@ def search_procedural(query: str, dims: tuple[float, float, float] | None, top: 
     return out
 
 
-def sheet_items(catalog_path: str | Path | None, seed: int = 0) -> tuple[list[tuple[str, trimesh.Trimesh]], str,
-                                                                          list[str]]:
-    """(label, mesh) pairs for a contact sheet, its title, and what could not be drawn."""
+def sheet_items(catalog_path: str | Path | None, seed: int = 0, family: str | None = None
+                ) -> tuple[list[tuple[str, trimesh.Trimesh]], str, list[str]]:
+    """(label, mesh) pairs for a contact sheet, its title, and what could not be drawn.
+
+    ``family`` keeps only the procedural categories built by that shape family."""
     if catalog_path is None:
         names = procedural_categories()
+        if family is not None:
+            names = [n for n in names if generator_for(n)[0] == family]
+            if not names:
+                raise InputError(f"no category is built by a shape family {family!r} (see `hsm assets list`)")
         items = [(n, generate(n, cats.get(n).dims, seed=seed).mesh) for n in names]
-        return items, f"hsm procedural asset library: {len(names)} categories (seed {seed})", []
+        what = f"shape family {family}" if family else "hsm procedural asset library"
+        return items, f"{what}: {len(names)} categories (seed {seed})", []
     cat = load_catalog(catalog_path)
     items, skipped = [], []
     for e in cat.entries:
@@ -89,3 +96,29 @@ def sheet_items(catalog_path: str | Path | None, seed: int = 0) -> tuple[list[tu
     if not items:
         raise InputError(f"catalogue {catalog_path} has no drawable assets")
     return items, f"catalogue {catalog_path}: {len(items)} assets", skipped
+
+
+def category_table(family: str | None = None) -> list[dict]:
+    """One row per category of the knowledge base in use: category, shape family, kind, size prior (metres),
+    placement (floor / against a wall / on a wall / from the ceiling / on furniture and which) and roles."""
+    from .. import knowledge
+
+    kb = knowledge.current()
+    rows = []
+    for o in kb:
+        fam = generator_for(o.name)[0]
+        if family is not None and fam != family:
+            continue
+        if o.kind == "small":
+            where = "on " + ", ".join(s.removeprefix("role:").replace("_", " ") for s in o.surfaces) if o.surfaces \
+                else "on furniture"
+        else:
+            where = {"floor": "on the floor, against a wall" if o.against_wall else "on the floor",
+                     "wall": "on a wall", "ceiling": "from the ceiling"}[o.kind]
+        rows.append({"category": o.name, "family": fam, "params": dict(kb.objects[o.name].shape.params),
+                     "kind": o.kind, "placement": where,
+                     "size": {"min": list(o.size.min), "typical": list(o.size.typical), "max": list(o.size.max)},
+                     "roles": list(o.roles), "synonyms": list(o.synonyms)})
+    if family is not None and not rows:
+        raise InputError(f"no category is built by a shape family {family!r}")
+    return rows

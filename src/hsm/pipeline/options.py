@@ -19,6 +19,8 @@ class GenerateOptions:
     """Planner: ``rules`` (offline default) or ``vlm`` / ``openai`` (any OpenAI-compatible endpoint)."""
     assets_catalog: str | None = None
     """Asset-pack catalogue to retrieve from before falling back to procedural assets."""
+    assets_only: bool = False
+    """Use nothing but the asset pack: a category it lacks is reported as not placed, never built procedurally."""
     use_motifs: bool = True
     """Group objects into scene motifs (off: every object is placed on its own)."""
     use_solver: bool = True

@@ -51,7 +51,8 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     options = options or GenerateOptions()
     planner = LoggedPlanner(planner or get_planner(options.backend))
     if assets is None:
-        assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()
+        assets = (AssetLibrary(catalog=options.assets_catalog, assets_only=options.assets_only)
+                  if options.assets_catalog else AssetLibrary())
     step = progress or (lambda _name: None)
 
     step("plan")
@@ -66,6 +67,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
              room.height)
     st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
+    plan = _only_available(st, plan)
     st.add_region(floor_region(room))
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 
@@ -76,7 +78,7 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
             occ = floor_occupancy(st)
             if occ >= FLOOR_OCC:
                 break
-            extra = _extra(st, plan, occ, it)
+            extra = _available(st, _extra(st, plan, occ, it))
             log.info("floor occupancy %.2f < %.2f: adding %s", occ, FLOOR_OCC, [o.name for o in extra])
             if not extra:
                 break
@@ -90,13 +92,13 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
         step("walls")
         place_walls(st, plan, by_kind["wall"], options)
         if options.extra_objects and not by_kind["wall"]:
-            place_walls(st, plan, _default_extra(plan, "painting", "wall", "a framed painting"), options,
-                        required=False)
+            place_walls(st, plan, _available(st, _default_extra(plan, "painting", "wall", "a framed painting")),
+                        options, required=False)
         _optimise(st, options, "wall")
         step("ceiling")
         ceiling = by_kind["ceiling"]
         if options.extra_objects and not ceiling:
-            ceiling = _default_extra(plan, "ceiling_lamp", "ceiling", "a ceiling light")
+            ceiling = _available(st, _default_extra(plan, "ceiling_lamp", "ceiling", "a ceiling light"))
         place_ceiling(st, plan, ceiling, options, required=bool(by_kind["ceiling"]))
         _optimise(st, options, "ceiling")
     else:
@@ -122,6 +124,36 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))
     return scene
+
+
+def _only_available(st: SceneState, plan: RequirementPlan, stage: str = "assets") -> RequirementPlan:
+    """With ``--assets-only``, the plan without the objects the asset pack has nothing for (each reported as not
+    placed, with the reason); small objects meant for a dropped piece of furniture keep looking for a place."""
+    missing = {o.id: why for o in plan.objects if (why := getattr(st.assets, "missing", lambda _n: None)(o.name))}
+    if not missing:
+        return plan
+    for o in plan.objects:
+        if o.id in missing:
+            st.report.add_unplaced(name=o.name, requested=o.amount, level=o.kind, stage=stage, reason=missing[o.id],
+                                   requirement_id=o.id)
+            log.warning("assets: %s not placed: %s", o.name, missing[o.id])
+    kept = [o if o.parent not in missing else o.model_copy(update={"parent": None})
+            for o in plan.objects if o.id not in missing]
+    rels = [r for r in plan.relations if not ({r.subject, r.target, r.extra_target} & set(missing))]
+    return plan.model_copy(update={"objects": kept, "relations": rels})
+
+
+def _available(st: SceneState, reqs: list[ObjectRequirement]) -> list[ObjectRequirement]:
+    """Extra objects the scene adds on its own, without those ``--assets-only`` cannot build (logged, not reported:
+    nobody asked for them)."""
+    keep = []
+    for r in reqs:
+        why = getattr(st.assets, "missing", lambda _n: None)(r.name)
+        if why:
+            log.info("assets: extra %s skipped: %s", r.name, why)
+        else:
+            keep.append(r)
+    return keep
 
 
 def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:

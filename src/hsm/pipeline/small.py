@@ -101,8 +101,9 @@ def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions)
         if options.suggested_small and not wanted:
             for name in suggestions.get(k, []):
                 cat, _ = cats.lookup(name)
-                if cat is None or any(w.name == cat.name for w in wanted):
-                    continue
+                missing = getattr(st.assets, "missing", None)
+                if cat is None or any(w.name == cat.name for w in wanted) or (missing and missing(cat.name)):
+                    continue  # unknown, already there, or not in an --assets-only pack
                 amount = _suggested_amount(cat.name, regs, len(_seats_at(st, host)))
                 wanted.append(ObjectRequirement(id=next_id, name=cat.name, kind="small", amount=amount,
                                                 dimensions=cat.dims, description=cat.name.replace("_", " ")))
