@@ -14,10 +14,38 @@ import pytest
 from hsm import categories as cats
 from hsm.assets.procedural import generator_for
 
-KEY = ("bed", "sofa", "bookshelf", "nightstand", "dining_table", "desk", "cabinet", "tv_stand", "coffee_table",
-       "shelving_unit", "bunk_bed", "vending_machine", "cash_register", "pottery_wheel", "hospital_bed", "drum_kit",
-       "display_case", "sewing_machine", "bar_cart", "typewriter", "globe", "baby_mobile", "gondola_shelving",
-       "checkout_counter", "lab_bench", "fume_hood", "reception_desk", "china_cabinet", "wine_rack", "liquor_shelf")
+KEY = (
+    "bed",
+    "sofa",
+    "bookshelf",
+    "nightstand",
+    "dining_table",
+    "desk",
+    "cabinet",
+    "tv_stand",
+    "coffee_table",
+    "shelving_unit",
+    "bunk_bed",
+    "vending_machine",
+    "cash_register",
+    "pottery_wheel",
+    "hospital_bed",
+    "drum_kit",
+    "display_case",
+    "sewing_machine",
+    "bar_cart",
+    "typewriter",
+    "globe",
+    "baby_mobile",
+    "gondola_shelving",
+    "checkout_counter",
+    "lab_bench",
+    "fume_hood",
+    "reception_desk",
+    "china_cabinet",
+    "wine_rack",
+    "liquor_shelf",
+)
 
 
 def sampled() -> set[str]:

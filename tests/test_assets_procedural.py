@@ -203,18 +203,16 @@ def test_library_resolve_reads_style_from_attributes_and_records_substitutions()
     assert lib.mesh_for(r.ref, r.dimensions).vertices.shape == r.mesh.vertices.shape
     b = lib.resolve("bookcase", (0.8, 1.8, 0.3), attributes=["5 shelves", "open"])
     assert len([x for x in b.regions if not x.is_top]) == 5
-    u = lib.resolve("flux capacitor", (0.3, 0.3, 0.3))
-    assert u.substitution is not None and u.ref.source == "box"
-    assert np.allclose(u.mesh.extents, (0.3, 0.3, 0.3))
+    u = lib.resolve("flux capacitor", (0.3, 0.3, 0.3))  # unknown: an approximate shape under its own name
+    assert u.substitution is None and u.ref.source == "procedural" and u.category == "flux_capacitor"
+    assert u.approximate is not None and np.allclose(u.mesh.extents, (0.3, 0.3, 0.3))
 
 
-def test_unknown_name_maps_to_nearest_category_by_embedding_and_is_recorded():
+def test_unknown_name_is_never_another_category():
     from hsm.assets.embedding import minilm_dir
 
     if minilm_dir() is None:
         pytest.skip("needs the MiniLM package")
     lib = AssetLibrary()
-    r = lib.resolve("lantern", (0.2, 0.35, 0.2))
-    assert r.category in ("lamp", "table_lamp", "floor_lamp", "pendant_light", "chandelier")
-    assert r.substitution is not None and "text-embedding" in r.substitution.reason
-    assert lib.resolve("quantum entanglement", (0.3, 0.3, 0.3)).ref.source == "box"
+    r = lib.resolve("hookah", (0.3, 0.7, 0.3))
+    assert r.category == "hookah" and r.substitution is None and r.approximate in cats.names()

@@ -31,8 +31,6 @@ LEVEL = SURFACE_RULE.level_tol + 1e-3
 SEAM = SURFACE_RULE.seam / 2
 """Seams narrower than ``SURFACE_RULE.seam`` inside a region are part of it (metres)."""
 KNOWN = {
-    "ceiling_fan": "the motor housing's shoulder: the sampled covered share (0.40) exceeds the analytic one",
-    "ceiling_lamp": "a shade rim lies within a seam of the region's edge",
     "piano": "black keys 1.2 cm wide fall between the 2.5 cm grid points of this check",
     "exercise_bike": "thin tubes fall between the 2.5 cm grid points of this check",
     "play_tent": "the floor under the tilted tent panels: the derivation blocks a passing part's whole footprint",
@@ -41,7 +39,7 @@ KNOWN = {
 
 
 def _params(test: str):
-    bad = {"real": ("ceiling_fan", "ceiling_lamp"), "missing": ("piano", "exercise_bike", "play_tent")}[test]
+    bad = {"real": (), "missing": ("piano", "exercise_bike", "play_tent")}[test]
     return category_params({n: KNOWN[n] for n in bad})
 
 

@@ -25,18 +25,23 @@ Deterministic: the same noun, hint and knowledge base give the same answer (ties
 
 from __future__ import annotations
 
+import hashlib
+import io
 import re
 from dataclasses import dataclass
 from functools import lru_cache
+from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
 from .. import knowledge
+from ..io import atomic_write_bytes
 from ..knowledge import KnowledgeBase, ObjectType, ShapeSpec, SizePrior
 from ..knowledge.models import Kind
 from ..knowledge.words import normalize, singular
 
-__all__ = ["ApproximateType", "approximate_type", "category_label"]
+__all__ = ["ApproximateType", "approximate_type", "category_label", "write_type_vectors"]
 
 HEAD_WEIGHT = 0.6
 """Share of the head noun's similarity in the score (the rest is the whole phrase's)."""
@@ -68,9 +73,14 @@ class ApproximateType:
 
     def object_type(self) -> ObjectType:
         """As a knowledge-base record, to merge into a plan or a user folder."""
-        return ObjectType(name=self.category, kind=self.kind, size=self.size, shape=self.shape,
-                          front=self.front,  # type: ignore[arg-type]
-                          description=f"approximate shape: {self.noun} (built like {self.template.replace('_', ' ')})")
+        return ObjectType(
+            name=self.category,
+            kind=self.kind,
+            size=self.size,
+            shape=self.shape,
+            front=self.front,  # type: ignore[arg-type]
+            description=f"approximate shape: {self.noun} (built like {self.template.replace('_', ' ')})",
+        )
 
 
 def category_label(noun: str) -> str:
@@ -86,14 +96,66 @@ def _type_text(o: ObjectType) -> str:
     return ", ".join([o.name.replace("_", " "), *o.synonyms[:6]])
 
 
+VECTORS = "type_vectors.npz"
+"""Stored MiniLM vectors of the built-in object types' texts, in ``hsm/data`` (see :func:`write_type_vectors`)."""
+
+
+def _digest(text: str) -> str:
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def _stored(model: str) -> dict[str, np.ndarray]:
+    """Text digest -> stored vector, for ``model`` (empty when the file is absent or for another model)."""
+    path = Path(str(resources.files("hsm") / "data" / VECTORS))
+    if not path.is_file():
+        return {}
+    with np.load(path, allow_pickle=False) as f:
+        if str(f["model"]) != model:
+            return {}
+        return dict(zip((str(d) for d in f["digests"]), f["vectors"].astype(np.float32), strict=True))
+
+
 @lru_cache(maxsize=4)
 def _index(kb: KnowledgeBase, embedder_name: str) -> tuple[tuple[str, ...], np.ndarray]:
-    """Names of the object types and unit vectors of their texts (computed once per knowledge base)."""
+    """Names of the object types and unit vectors of their texts (once per knowledge base and embedder).
+
+    MiniLM vectors of texts that have not changed since :func:`write_type_vectors` are read from the package;
+    only new or edited types are embedded here (MiniLM in numpy takes about 20 ms a text)."""
     from .embedding import get_embedder
 
     names = tuple(sorted(kb.objects))
     emb = get_embedder("auto")
-    return names, emb.embed([_type_text(kb.objects[n]) for n in names])
+    texts = [_type_text(kb.objects[n]) for n in names]
+    stored = _stored(emb.name) if emb.name != "lexical" else {}
+    vecs = np.zeros((len(names), emb.dim), dtype=np.float32)
+    todo = [i for i, t in enumerate(texts) if _digest(t) not in stored]
+    for i, t in enumerate(texts):
+        if i not in todo:
+            vecs[i] = stored[_digest(t)]
+    if todo:
+        vecs[todo] = emb.embed([texts[i] for i in todo])
+    return names, vecs
+
+
+def write_type_vectors(path: str | Path | None = None) -> Path:
+    """Embed every built-in object type's text with MiniLM and store the vectors (float16) for
+    :func:`approximate_type`; run after editing the built-in knowledge files (stale entries only cost time)."""
+    from .embedding import get_embedder
+
+    emb = get_embedder("minilm")
+    kb = knowledge.load(())
+    names = sorted(kb.objects)
+    texts = [_type_text(kb.objects[n]) for n in names]
+    out = Path(path) if path is not None else Path(str(resources.files("hsm") / "data" / VECTORS))
+    buf = io.BytesIO()
+    np.savez_compressed(
+        buf,
+        model=np.array(emb.name),
+        digests=np.array([_digest(t) for t in texts]),
+        vectors=emb.embed(texts).astype(np.float16),
+    )
+    atomic_write_bytes(out, buf.getvalue())
+    return out
 
 
 def _ends_with(o: ObjectType, head: str) -> bool:
@@ -136,9 +198,17 @@ def approximate_type(noun: str, kind_hint: Kind | None = None) -> ApproximateTyp
     best = max(range(len(names)), key=lambda i: (round(float(score[i]), 6), -i))
     t = kb.objects[names[best]]
     shape = _shape_of(kb, t)
-    return ApproximateType(category=category_label(text), noun=text, kind=t.kind, size=t.size, shape=shape,
-                           front=t.front, template=t.name, similarity=round(float(score[best]), 4),
-                           embedder=emb.name)
+    return ApproximateType(
+        category=category_label(text),
+        noun=text,
+        kind=t.kind,
+        size=t.size,
+        shape=shape,
+        front=t.front,
+        template=t.name,
+        similarity=round(float(score[best]), 4),
+        embedder=emb.name,
+    )
 
 
 def _shape_of(kb: KnowledgeBase, t: ObjectType) -> ShapeSpec:

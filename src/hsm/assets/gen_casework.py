@@ -64,8 +64,14 @@ def _handle(kind: str, style: str, x0, x1, y0, y1, zf, zmax, color) -> list[trim
     if style == "none":
         return []
     if style == "recess":
-        return [box_span((cx - min(0.05, (x1 - x0) * 0.3), y1 - 0.03, zf), (cx + min(0.05, (x1 - x0) * 0.3), y1 - 0.015,
-                                                                          zf + 0.002), DARK, "recess")]
+        return [
+            box_span(
+                (cx - min(0.05, (x1 - x0) * 0.3), y1 - 0.03, zf),
+                (cx + min(0.05, (x1 - x0) * 0.3), y1 - 0.015, zf + 0.002),
+                DARK,
+                "recess",
+            )
+        ]
     if style == "knob":
         x = cx if kind == "drawer" else (x1 - 0.04 if kind == "door_l" else x0 + 0.04)
         return [cylinder_z(min(0.015, (y1 - y0) * 0.2), zf, zmax, (x, cy), color, "knob", 12)]
@@ -85,36 +91,67 @@ def _front(kind: str, x0, x1, y0, y1, zc, zf, zmax, body, handle_style, s: Style
     hk = "drawer" if kind == "drawer" else kind
     if kind in ("glass", "glass_l", "glass_r"):
         bar = min(0.045, (x1 - x0) * 0.15, (y1 - y0) * 0.15)
-        parts += [box_span((x0 + g, y0 + g, zc), (x1 - g, y0 + g + bar, zf), body, "stile"),
-                  box_span((x0 + g, y1 - g - bar, zc), (x1 - g, y1 - g, zf), body, "stile"),
-                  box_span((x0 + g, y0 + g + bar, zc), (x0 + g + bar, y1 - g - bar, zf), body, "stile"),
-                  box_span((x1 - g - bar, y0 + g + bar, zc), (x1 - g, y1 - g - bar, zf), body, "stile"),
-                  box_span((x0 + g + bar, y0 + g + bar, zc), (x1 - g - bar, y1 - g - bar, zc + 0.004), CLEAR, "glass")]
+        parts += [
+            box_span((x0 + g, y0 + g, zc), (x1 - g, y0 + g + bar, zf), body, "stile"),
+            box_span((x0 + g, y1 - g - bar, zc), (x1 - g, y1 - g, zf), body, "stile"),
+            box_span((x0 + g, y0 + g + bar, zc), (x0 + g + bar, y1 - g - bar, zf), body, "stile"),
+            box_span((x1 - g - bar, y0 + g + bar, zc), (x1 - g, y1 - g - bar, zf), body, "stile"),
+            box_span((x0 + g + bar, y0 + g + bar, zc), (x1 - g - bar, y1 - g - bar, zc + 0.004), CLEAR, "glass"),
+        ]
         n = max(1, round((y1 - y0) / 0.32))
         for k in range(1, n):
             y = y0 + (y1 - y0) * k / n
-            parts.append(box_span((x0 + g + bar, y - 0.006, zc + 0.004), (x1 - g - bar, y + 0.006, zf - 0.004), body,
-                                  "muntin"))
+            parts.append(
+                box_span((x0 + g + bar, y - 0.006, zc + 0.004), (x1 - g - bar, y + 0.006, zf - 0.004), body, "muntin")
+            )
         hk = "door_l" if kind == "glass_l" else "door_r"
     elif kind in ("vent", "vent_l", "vent_r"):
         parts.append(box_span((x0 + g, y0 + g, zc), (x1 - g, y1 - g, zf), body, "door"))
         vy1 = y1 - min(0.25, (y1 - y0) * 0.12)
-        parts += grille(x0 + (x1 - x0) * 0.25, x1 - (x1 - x0) * 0.25, vy1 - min(0.12, (y1 - y0) * 0.1), vy1, zf,
-                        zf + 0.003, 4, DARK, name="louvre")
-        parts += grille(x0 + (x1 - x0) * 0.25, x1 - (x1 - x0) * 0.25, y0 + 0.04, y0 + 0.04 + min(0.12, (y1 - y0) * 0.1),
-                        zf, zf + 0.003, 4, DARK, name="louvre")
+        parts += grille(
+            x0 + (x1 - x0) * 0.25,
+            x1 - (x1 - x0) * 0.25,
+            vy1 - min(0.12, (y1 - y0) * 0.1),
+            vy1,
+            zf,
+            zf + 0.003,
+            4,
+            DARK,
+            name="louvre",
+        )
+        parts += grille(
+            x0 + (x1 - x0) * 0.25,
+            x1 - (x1 - x0) * 0.25,
+            y0 + 0.04,
+            y0 + 0.04 + min(0.12, (y1 - y0) * 0.1),
+            zf,
+            zf + 0.003,
+            4,
+            DARK,
+            name="louvre",
+        )
         hk = "door_r"
     elif kind == "safe":
         parts.append(box_span((x0 + 0.02, y0 + 0.02, zc), (x1 - 0.02, y1 - 0.02, zf), body, "door"))
         cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
         r = min(x1 - x0, y1 - y0) * 0.12
-        parts += [cylinder_z(r, zf, zmax, (cx - (x1 - x0) * 0.12, cy + r * 1.4), METAL, "dial", 24),
-                  cylinder_z(r * 0.5, zf, zmax, (cx + (x1 - x0) * 0.18, cy - r * 0.6), METAL, "hub", 16)]
+        parts += [
+            cylinder_z(r, zf, zmax, (cx - (x1 - x0) * 0.12, cy + r * 1.4), METAL, "dial", 24),
+            cylinder_z(r * 0.5, zf, zmax, (cx + (x1 - x0) * 0.18, cy - r * 0.6), METAL, "hub", 16),
+        ]
         for k in range(3):
             a = 2 * np.pi * k / 3 + 0.3
             x, y = cx + (x1 - x0) * 0.18, cy - r * 0.6
-            parts.append(rod((x, y, zf + (zmax - zf) * 0.5), (x + r * 1.4 * np.cos(a), y + r * 1.4 * np.sin(a),
-                                                             zf + (zmax - zf) * 0.5), 0.006, METAL, "spoke", 6))
+            parts.append(
+                rod(
+                    (x, y, zf + (zmax - zf) * 0.5),
+                    (x + r * 1.4 * np.cos(a), y + r * 1.4 * np.sin(a), zf + (zmax - zf) * 0.5),
+                    0.006,
+                    METAL,
+                    "spoke",
+                    6,
+                )
+            )
         for yh in (y0 + (y1 - y0) * 0.2, y0 + (y1 - y0) * 0.8):
             parts.append(box_span((x0 + 0.005, yh - 0.03, zf - 0.005), (x0 + 0.02, yh + 0.03, zmax), DARK, "hinge"))
         return parts
@@ -127,8 +164,9 @@ def _front(kind: str, x0, x1, y0, y1, zc, zf, zmax, body, handle_style, s: Style
     return parts
 
 
-def _display(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clear: float, s: Style
-             ) -> list[trimesh.Trimesh]:
+def _display(
+    kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clear: float, s: Style
+) -> list[trimesh.Trimesh]:
     """What stands behind a glass door: plates leaning at the back, glasses, bottles or jars."""
     out: list[trimesh.Trimesh] = []
     if kind == "none" or clear < 0.06:
@@ -136,12 +174,26 @@ def _display(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, cl
     if kind == "pendulum":
         cx = (x0 + x1) / 2
         r = min(0.08, (x1 - x0) * 0.3)
-        out += [box_span((cx - 0.006, y + clear * 0.3, z0 + 0.01), (cx + 0.006, y + clear - 0.01, z0 + 0.02), GOLD,
-                         "pendulum_rod"),
-                cylinder_z(r, z0 + 0.01, z0 + 0.025, (cx, y + clear * 0.3), GOLD, "bob", 24)]
+        out += [
+            box_span(
+                (cx - 0.006, y + clear * 0.3, z0 + 0.01),
+                (cx + 0.006, y + clear - 0.01, z0 + 0.02),
+                GOLD,
+                "pendulum_rod",
+            ),
+            cylinder_z(r, z0 + 0.01, z0 + 0.025, (cx, y + clear * 0.3), GOLD, "bob", 24),
+        ]
         for k in range(2):
-            out.append(cylinder(0.025, clear * 0.35, (cx + (k - 0.5) * (x1 - x0) * 0.5, y + clear * 0.5, (z0 + z1) / 2),
-                                GOLD, "weight", 12))
+            out.append(
+                cylinder(
+                    0.025,
+                    clear * 0.35,
+                    (cx + (k - 0.5) * (x1 - x0) * 0.5, y + clear * 0.5, (z0 + z1) / 2),
+                    GOLD,
+                    "weight",
+                    12,
+                )
+            )
         return out
     if kind == "plates":
         r = min(0.11, clear * 0.42, (x1 - x0) / 6)
@@ -150,8 +202,15 @@ def _display(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, cl
             x = x0 + (x1 - x0) * (k + 0.5) / n
             out.append(cylinder_z(r, z0 + 0.004, z0 + 0.016, (x, y + r + 0.003), (245, 245, 240, 255), "plate", 20))
             if (z1 - z0) > 0.12:
-                out.append(lathe([(0, 0), (0.025, 0), (0.03, 0.09), (0.026, 0.09), (0.021, 0.006), (0, 0.006)],
-                                 (x, y, (z0 + z1) / 2 + 0.04), (220, 235, 240, 255), "glass", 12))
+                out.append(
+                    lathe(
+                        [(0, 0), (0.025, 0), (0.03, 0.09), (0.026, 0.09), (0.021, 0.006), (0, 0.006)],
+                        (x, y, (z0 + z1) / 2 + 0.04),
+                        (220, 235, 240, 255),
+                        "glass",
+                        12,
+                    )
+                )
         return out
     n = max(1, int((x1 - x0) / 0.09))
     for k in range(n):
@@ -159,8 +218,15 @@ def _display(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, cl
         hh = min(clear - 0.02, 0.2 if kind == "bottles" else 0.12)
         r = 0.03
         col = BRIGHT[k % len(BRIGHT)] if kind in ("products", "jars") else (60, 110, 60, 255)
-        out.append(lathe([(0, 0), (r, 0), (r, hh * 0.65), (r * 0.4, hh * 0.8), (r * 0.35, hh), (0, hh)],
-                         (x, y, (z0 + z1) / 2), col, "item", 12))
+        out.append(
+            lathe(
+                [(0, 0), (r, 0), (r, hh * 0.65), (r * 0.4, hh * 0.8), (r * 0.35, hh), (0, hh)],
+                (x, y, (z0 + z1) / 2),
+                col,
+                "item",
+                12,
+            )
+        )
     return out
 
 
@@ -177,15 +243,16 @@ def casework(w, h, d, s: Style):
     base_h = min(base_h, h * 0.3)
     top_t = 0.03 if top_kind not in ("crown", "pad", "gallery", "basin") else 0.03
     extra_top = {"crown": 0.06, "pad": 0.12, "gallery": 0.05, "basin": 0.0, "clock": min(w * 1.1, h * 0.25)}.get(
-        top_kind, 0.0)
+        top_kind, 0.0
+    )
     extra_top = min(extra_top, h * (0.3 if top_kind == "clock" else 0.2))
     if top_kind == "basin":
         extra_top = min(0.2, h * 0.22)
     zmax = d / 2
     zf = zmax - HANDLE if handle_style not in ("none", "recess") else zmax
     zc = zf - FRONT
-    y_top = h - extra_top            # the worktop's upper face
-    y1 = y_top - top_t               # the carcass's top
+    y_top = h - extra_top  # the worktop's upper face
+    y1 = y_top - top_t  # the carcass's top
     parts: list[trimesh.Trimesh] = []
     # --- base
     if base == "casters":
@@ -202,12 +269,15 @@ def casework(w, h, d, s: Style):
         parts.append(box_span((-w / 2 + 0.02, 0, -d / 2 + 0.02), (w / 2 - 0.02, base_h, zc - 0.03), DARK, "plinth"))
     y0 = base_h
     # --- carcass: sides, back, bottom board, top board
-    parts += [box_span((-w / 2, y0, -d / 2), (-w / 2 + t, y1, zc), body, "side"),
-              box_span((w / 2 - t, y0, -d / 2), (w / 2, y1, zc), body, "side"),
-              box_span((-w / 2 + t, y0, -d / 2), (w / 2 - t, y1, -d / 2 + t), body, "back")]
+    parts += [
+        box_span((-w / 2, y0, -d / 2), (-w / 2 + t, y1, zc), body, "side"),
+        box_span((w / 2 - t, y0, -d / 2), (w / 2, y1, zc), body, "side"),
+        box_span((-w / 2 + t, y0, -d / 2), (w / 2 - t, y1, -d / 2 + t), body, "back"),
+    ]
     top_color = s.accent("stone") if top_kind in ("stone", "basin") else body
-    parts.append(box_span((-w / 2, y1, -d / 2), (w / 2, y_top, zmax if top_kind in ("stone", "basin") else zc),
-                          top_color, "top"))
+    parts.append(
+        box_span((-w / 2, y1, -d / 2), (w / 2, y_top, zmax if top_kind in ("stone", "basin") else zc), top_color, "top")
+    )
     # --- rows
     declared: list[AnalyticRegion] = []
     total = sum(r.weight for r in rows)
@@ -229,10 +299,14 @@ def casework(w, h, d, s: Style):
                     if j > 0:
                         parts.append(box_span((inner0, ys - t, -d / 2 + t), (inner1, ys, zc - 0.001), body, "shelf"))
                     ys_next = y + t + (ry1 - y - t) * (j + 1) / n - (t if j < n - 1 else 0.0)
-                    declared.append(AnalyticRegion(ys, rect(inner0, inner1, -d / 2 + t, zc - 0.001), ys_next - ys,
-                                                   False, enclosed=True))
-                    parts += _display(str(s.get("items", "plates")), inner0, inner1, ys, -d / 2 + t, zc - 0.01,
-                                      ys_next - ys, s)
+                    declared.append(
+                        AnalyticRegion(
+                            ys, rect(inner0, inner1, -d / 2 + t, zc - 0.001), ys_next - ys, False, enclosed=True
+                        )
+                    )
+                    parts += _display(
+                        str(s.get("items", "plates")), inner0, inner1, ys, -d / 2 + t, zc - 0.01, ys_next - ys, s
+                    )
                 parts.append(box_span((inner0, ry1 - t, -d / 2 + t), (inner1, ry1, zc - 0.001), body, "shelf"))
             else:
                 parts.append(box_span((inner0, y, -d / 2 + t), (inner1, ry1, zc - 0.001), body, "compartment"))
@@ -246,39 +320,64 @@ def casework(w, h, d, s: Style):
         y = ry1
     # --- top extras
     if top_kind == "crown":
-        parts += [box_span((-w / 2, y_top, -d / 2), (w / 2, y_top + extra_top * 0.4, zmax), body, "crown"),
-                  box_span((-w / 2 + 0.01, y_top + extra_top * 0.4, -d / 2), (w / 2 - 0.01, h, zmax - 0.01), body,
-                           "cornice")]
+        parts += [
+            box_span((-w / 2, y_top, -d / 2), (w / 2, y_top + extra_top * 0.4, zmax), body, "crown"),
+            box_span((-w / 2 + 0.01, y_top + extra_top * 0.4, -d / 2), (w / 2 - 0.01, h, zmax - 0.01), body, "cornice"),
+        ]
     elif top_kind == "clock":
         r = min(w * 0.38, extra_top * 0.4)
         cy = y_top + extra_top * 0.45
-        parts += [box_span((-w / 2 + 0.02, y_top, -d / 2), (w / 2 - 0.02, h - extra_top * 0.12, zc), body, "hood"),
-                  box_span((-w / 2, h - extra_top * 0.12, -d / 2), (w / 2, h, zc + 0.005), body, "bonnet"),
-                  cylinder_z(r, zc, zc + 0.008, (0, cy), (245, 240, 225, 255), "dial", 32),
-                  box_span((-0.003, cy, zc + 0.008), (0.003, cy + r * 0.75, zc + 0.011), DARK, "minute_hand"),
-                  box_span((0.0, cy - 0.003, zc + 0.011), (r * 0.5, cy + 0.003, zc + 0.014), DARK, "hour_hand")]
+        parts += [
+            box_span((-w / 2 + 0.02, y_top, -d / 2), (w / 2 - 0.02, h - extra_top * 0.12, zc), body, "hood"),
+            box_span((-w / 2, h - extra_top * 0.12, -d / 2), (w / 2, h, zc + 0.005), body, "bonnet"),
+            cylinder_z(r, zc, zc + 0.008, (0, cy), (245, 240, 225, 255), "dial", 32),
+            box_span((-0.003, cy, zc + 0.008), (0.003, cy + r * 0.75, zc + 0.011), DARK, "minute_hand"),
+            box_span((0.0, cy - 0.003, zc + 0.011), (r * 0.5, cy + 0.003, zc + 0.014), DARK, "hour_hand"),
+        ]
     elif top_kind == "pad":
         pad = s.accent("fabric")
         g = 0.02
-        parts += [box_span((-w / 2 + g, y_top, -d / 2 + g), (w / 2 - g, y_top + extra_top * 0.45, zc - g), pad, "pad"),
-                  box_span((-w / 2, y_top, -d / 2), (w / 2, h, -d / 2 + 0.02), body, "rail"),
-                  box_span((-w / 2, y_top, -d / 2 + 0.02), (-w / 2 + 0.02, h, zc), body, "rail"),
-                  box_span((w / 2 - 0.02, y_top, -d / 2 + 0.02), (w / 2, h, zc), body, "rail")]
+        parts += [
+            box_span((-w / 2 + g, y_top, -d / 2 + g), (w / 2 - g, y_top + extra_top * 0.45, zc - g), pad, "pad"),
+            box_span((-w / 2, y_top, -d / 2), (w / 2, h, -d / 2 + 0.02), body, "rail"),
+            box_span((-w / 2, y_top, -d / 2 + 0.02), (-w / 2 + 0.02, h, zc), body, "rail"),
+            box_span((w / 2 - 0.02, y_top, -d / 2 + 0.02), (w / 2, h, zc), body, "rail"),
+        ]
     elif top_kind == "gallery":
         for sx in (-1, 1):
-            parts.append(box_span((sx * w / 2 - (0.015 if sx > 0 else 0), y_top, -d / 2),
-                                  (sx * w / 2 + (0.015 if sx < 0 else 0), h, zc), METAL, "rail"))
+            parts.append(
+                box_span(
+                    (sx * w / 2 - (0.015 if sx > 0 else 0), y_top, -d / 2),
+                    (sx * w / 2 + (0.015 if sx < 0 else 0), h, zc),
+                    METAL,
+                    "rail",
+                )
+            )
         parts.append(box_span((-w / 2 + 0.015, y_top, -d / 2), (w / 2 - 0.015, h, -d / 2 + 0.015), METAL, "rail"))
     elif top_kind == "basin":
         r = min(w * 0.3, d * 0.3, 0.22)
         bh = extra_top * 0.55
-        parts.append(lathe([(0, 0), (r * 0.6, 0), (r, bh), (r - 0.008, bh), (r * 0.6 - 0.008, 0.01), (0, 0.01)],
-                           (0, y_top, (zc - d / 2) / 2 + 0.02), (245, 245, 245, 255), "basin", 32))
+        parts.append(
+            lathe(
+                [(0, 0), (r * 0.6, 0), (r, bh), (r - 0.008, bh), (r * 0.6 - 0.008, 0.01), (0, 0.01)],
+                (0, y_top, (zc - d / 2) / 2 + 0.02),
+                (245, 245, 245, 255),
+                "basin",
+                32,
+            )
+        )
         tz = -d / 2 + 0.04
-        parts += [cylinder(0.014, extra_top * 0.85, (0, y_top, tz), METAL, "tap"),
-                  rod((0, y_top + extra_top * 0.8, tz), (0, y_top + extra_top * 0.8, tz + min(0.12, d * 0.25)), 0.011,
-                      METAL, "spout"),
-                  ellipsoid((0.02, 0.012, 0.02), (0, h - 0.012, tz), METAL, "tap_head", 1)]
+        parts += [
+            cylinder(0.014, extra_top * 0.85, (0, y_top, tz), METAL, "tap"),
+            rod(
+                (0, y_top + extra_top * 0.8, tz),
+                (0, y_top + extra_top * 0.8, tz + min(0.12, d * 0.25)),
+                0.011,
+                METAL,
+                "spout",
+            ),
+            ellipsoid((0.02, 0.012, 0.02), (0, h - 0.012, tz), METAL, "tap_head", 1),
+        ]
     # --- signs
     sign = str(s.get("sign", "none"))
     if sign == "cross":

@@ -23,14 +23,29 @@ import trimesh
 
 from .base import DARK, METAL, Style, generator
 from .parts import box_span, cylinder, ellipsoid, frustum, lathe, rod
-from .shapes import (BRIGHT, CHROME, MIRROR, PAPER, RUBBER, STEEL, bottle, bottle_lying, casters, hanger_with_garment,
-                     pick, tube_loop, wheel_x, wheel_z)
+from .shapes import (
+    BRIGHT,
+    CHROME,
+    MIRROR,
+    PAPER,
+    RUBBER,
+    STEEL,
+    bottle,
+    bottle_lying,
+    casters,
+    hanger_with_garment,
+    pick,
+    tube_loop,
+    wheel_x,
+    wheel_z,
+)
 
 T_BOARD = 0.02
 
 
-def _stock(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clear: float, s: Style
-           ) -> list[trimesh.Trimesh]:
+def _stock(
+    kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clear: float, s: Style
+) -> list[trimesh.Trimesh]:
     """Items standing on a shelf cell ``[x0, x1] × [z0, z1]`` at height ``y`` with ``clear`` free height."""
     rng = s.rng
     out: list[trimesh.Trimesh] = []
@@ -45,8 +60,14 @@ def _stock(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clea
             if bh < 0.05:
                 break
             bd = min(depth * 0.85, 0.24)
-            out.append(box_span((x, y, z0 + 0.005), (min(x + bw, x1 - 0.005), y + bh, z0 + 0.005 + bd),
-                                pick(rng, BRIGHT[:6]) if kind == "books" else pick(rng, BRIGHT), "book"))
+            out.append(
+                box_span(
+                    (x, y, z0 + 0.005),
+                    (min(x + bw, x1 - 0.005), y + bh, z0 + 0.005 + bd),
+                    pick(rng, BRIGHT[:6]) if kind == "books" else pick(rng, BRIGHT),
+                    "book",
+                )
+            )
             x += bw + (0.002 if rng.uniform() > 0.12 else float(rng.uniform(0.03, 0.08)))
         return out
     if kind in ("bottles", "products", "boxes", "bread", "towels", "plates", "pots", "shoes", "dumbbells"):
@@ -59,47 +80,79 @@ def _stock(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clea
                 bh = min(clear - 0.02, float(rng.uniform(0.18, 0.32)))
                 if bh < 0.06 or x + 2 * r > x1:
                     break
-                out += bottle(r, bh, (x + r, y, (z0 + z1) / 2), pick(rng, BRIGHT) if kind == "products" else
-                              pick(rng, ((40, 90, 50, 255), (110, 60, 30, 255), (190, 210, 220, 255), (150, 30, 40, 255))))
+                out += bottle(
+                    r,
+                    bh,
+                    (x + r, y, (z0 + z1) / 2),
+                    pick(rng, BRIGHT)
+                    if kind == "products"
+                    else pick(rng, ((40, 90, 50, 255), (110, 60, 30, 255), (190, 210, 220, 255), (150, 30, 40, 255))),
+                )
                 x += 2 * r + 0.01
             elif choice == "boxes":
                 bw = float(rng.uniform(0.08, 0.22))
                 bh = min(clear - 0.02, float(rng.uniform(0.1, 0.3)))
                 if bh < 0.04:
                     break
-                out.append(box_span((x, y, z0 + 0.01), (min(x + bw, x1 - 0.005), y + bh, z1 - 0.01),
-                                    pick(rng, BRIGHT) if kind == "products" else
-                                    pick(rng, ((190, 150, 100, 255), (170, 130, 85, 255), (220, 220, 215, 255))), "box"))
+                out.append(
+                    box_span(
+                        (x, y, z0 + 0.01),
+                        (min(x + bw, x1 - 0.005), y + bh, z1 - 0.01),
+                        pick(rng, BRIGHT)
+                        if kind == "products"
+                        else pick(rng, ((190, 150, 100, 255), (170, 130, 85, 255), (220, 220, 215, 255))),
+                        "box",
+                    )
+                )
                 x += bw + 0.015
             elif choice == "bread":
                 lw = float(rng.uniform(0.18, 0.3))
                 lh = min(clear * 0.6, 0.1)
-                out.append(ellipsoid((lw / 2, lh / 2, min(0.07, depth * 0.3)), (x + lw / 2, y + lh / 2, (z0 + z1) / 2),
-                                     pick(rng, ((200, 140, 70, 255), (170, 110, 50, 255), (225, 180, 110, 255))),
-                                     "loaf", 1))
+                out.append(
+                    ellipsoid(
+                        (lw / 2, lh / 2, min(0.07, depth * 0.3)),
+                        (x + lw / 2, y + lh / 2, (z0 + z1) / 2),
+                        pick(rng, ((200, 140, 70, 255), (170, 110, 50, 255), (225, 180, 110, 255))),
+                        "loaf",
+                        1,
+                    )
+                )
                 x += lw + 0.02
             elif choice == "towels":
                 tw = 0.28
                 th = min(clear - 0.02, 0.18)
                 if x + tw > x1 or th < 0.04:
                     break
-                out.append(box_span((x, y, z0 + 0.01), (x + tw, y + th, z1 - 0.02), pick(rng, ((245, 245, 245, 255),
-                                                                                            (200, 215, 230, 255))),
-                                    "towels"))
+                out.append(
+                    box_span(
+                        (x, y, z0 + 0.01),
+                        (x + tw, y + th, z1 - 0.02),
+                        pick(rng, ((245, 245, 245, 255), (200, 215, 230, 255))),
+                        "towels",
+                    )
+                )
                 x += tw + 0.03
             elif choice == "plates":
                 r = min(0.13, depth * 0.45)
                 if x + 2 * r > x1:
                     break
-                out.append(cylinder(r, min(clear * 0.5, 0.12), (x + r, y, (z0 + z1) / 2), (245, 245, 240, 255),
-                                    "plates", 20))
+                out.append(
+                    cylinder(r, min(clear * 0.5, 0.12), (x + r, y, (z0 + z1) / 2), (245, 245, 240, 255), "plates", 20)
+                )
                 x += 2 * r + 0.02
             elif choice == "pots":
                 r = min(0.13, depth * 0.45, clear * 0.6)
                 if x + 2 * r > x1:
                     break
-                out.append(lathe([(0, 0), (r, 0), (r, r * 1.1), (r - 0.005, r * 1.1), (r - 0.005, 0.006), (0, 0.006)],
-                                 (x + r, y, (z0 + z1) / 2), STEEL, "pot", 20))
+                out.append(
+                    lathe(
+                        [(0, 0), (r, 0), (r, r * 1.1), (r - 0.005, r * 1.1), (r - 0.005, 0.006), (0, 0.006)],
+                        (x + r, y, (z0 + z1) / 2),
+                        STEEL,
+                        "pot",
+                        20,
+                    )
+                )
                 x += 2 * r + 0.02
             elif choice == "shoes":
                 sw = 0.09
@@ -110,11 +163,19 @@ def _stock(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clea
                 c = pick(rng, ((40, 40, 45, 255), (120, 80, 50, 255), (200, 200, 205, 255), (170, 40, 40, 255)))
                 for k in range(2):
                     xa = x + k * (sw + 0.01)
-                    out += [box_span((xa, y, z0 + 0.01), (xa + sw, y + sh * 0.35, z0 + 0.01 + sd), RUBBER, "sole"),
-                            box_span((xa + 0.005, y + sh * 0.35, z0 + 0.01), (xa + sw - 0.005, y + sh, z0 + sd * 0.45),
-                                     c, "heel"),
-                            ellipsoid(((sw - 0.01) / 2, sh * 0.35, sd * 0.3), (xa + sw / 2, y + sh * 0.35,
-                                                                              z0 + 0.01 + sd * 0.65), c, "toe", 1)]
+                    out += [
+                        box_span((xa, y, z0 + 0.01), (xa + sw, y + sh * 0.35, z0 + 0.01 + sd), RUBBER, "sole"),
+                        box_span(
+                            (xa + 0.005, y + sh * 0.35, z0 + 0.01), (xa + sw - 0.005, y + sh, z0 + sd * 0.45), c, "heel"
+                        ),
+                        ellipsoid(
+                            ((sw - 0.01) / 2, sh * 0.35, sd * 0.3),
+                            (xa + sw / 2, y + sh * 0.35, z0 + 0.01 + sd * 0.65),
+                            c,
+                            "toe",
+                            1,
+                        ),
+                    ]
                 x += 2 * sw + 0.05
             elif choice == "dumbbells":
                 r = min(0.075, clear * 0.45, depth * 0.35)
@@ -124,9 +185,11 @@ def _stock(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clea
                 cz = (z0 + z1) / 2
                 cy = y + r
                 plate_w = length * 0.22
-                out += [rod((x, cy, cz), (x + length, cy, cz), r * 0.25, CHROME, "handle", 8),
-                        rod((x, cy, cz), (x + plate_w, cy, cz), r, RUBBER, "weight", 6),
-                        rod((x + length - plate_w, cy, cz), (x + length, cy, cz), r, RUBBER, "weight", 6)]
+                out += [
+                    rod((x, cy, cz), (x + length, cy, cz), r * 0.25, CHROME, "handle", 8),
+                    rod((x, cy, cz), (x + plate_w, cy, cz), r, RUBBER, "weight", 6),
+                    rod((x + length - plate_w, cy, cz), (x + length, cy, cz), r, RUBBER, "weight", 6),
+                ]
                 x += length + 0.04
         return out
     if kind == "trays":
@@ -136,9 +199,15 @@ def _stock(kind: str, x0: float, x1: float, y: float, z0: float, z1: float, clea
             n = max(1, int((x1 - x0) / 0.12))
             for k in range(n):
                 cx = x0 + (x1 - x0) * (k + 0.5) / n
-                out.append(ellipsoid((0.04, min(0.03, clear * 0.25), 0.04), (cx, y + 0.02 + min(0.03, clear * 0.25),
-                                                                             (z0 + z1) / 2),
-                                     (205, 150, 80, 255), "bun", 1))
+                out.append(
+                    ellipsoid(
+                        (0.04, min(0.03, clear * 0.25), 0.04),
+                        (cx, y + 0.02 + min(0.03, clear * 0.25), (z0 + z1) / 2),
+                        (205, 150, 80, 255),
+                        "bun",
+                        1,
+                    )
+                )
         return out
     return out
 
@@ -173,8 +242,10 @@ def rack(w, h, d, s: Style):
     levels = s.int("levels", max(2, round((y_shelf_top - y_base) / 0.35) + 1), 1, 20)
     # --- frame
     if frame == "panel":
-        parts += [box_span((-w / 2, y_base, -d / 2), (-w / 2 + t, y_shelf_top, d / 2), wood, "side"),
-                  box_span((w / 2 - t, y_base, -d / 2), (w / 2, y_shelf_top, d / 2), wood, "side")]
+        parts += [
+            box_span((-w / 2, y_base, -d / 2), (-w / 2 + t, y_shelf_top, d / 2), wood, "side"),
+            box_span((w / 2 - t, y_base, -d / 2), (w / 2, y_shelf_top, d / 2), wood, "side"),
+        ]
         x0, x1 = -w / 2 + t, w / 2 - t
     else:
         for sx in (-1, 1):
@@ -183,16 +254,23 @@ def rack(w, h, d, s: Style):
                 if frame == "wire":
                     parts.append(rod((x, y_base, z), (x, y_shelf_top, z), post / 2, wood, "post", 10))
                 else:
-                    parts.append(box_span((x - post / 2, y_base, z - post / 2), (x + post / 2, y_shelf_top, z + post / 2),
-                                          wood, "post"))
+                    parts.append(
+                        box_span(
+                            (x - post / 2, y_base, z - post / 2),
+                            (x + post / 2, y_shelf_top, z + post / 2),
+                            wood,
+                            "post",
+                        )
+                    )
         x0, x1 = -w / 2, w / 2
     bt = 0.008 if back != "none" else 0.0
     zb_front0 = (bt / 2) if double else -d / 2 + bt
     if back in ("panel", "pegboard", "mirror"):
         col = {"panel": wood, "pegboard": (210, 190, 150, 255), "mirror": MIRROR}[back]
         zc = 0.0 if double else -d / 2 + bt / 2
-        parts.append(box_span((x0, y_base, zc - bt / 2), (x1, y_shelf_top if not header else h, zc + bt / 2), col,
-                              "back"))
+        parts.append(
+            box_span((x0, y_base, zc - bt / 2), (x1, y_shelf_top if not header else h, zc + bt / 2), col, "back")
+        )
         if back == "pegboard":
             n_x, n_y = max(2, int((x1 - x0) / 0.1)), max(2, int((y_shelf_top - y_base) / 0.1))
             for i in range(n_x):
@@ -201,11 +279,23 @@ def rack(w, h, d, s: Style):
                         continue
                     px = x0 + (x1 - x0) * (i + 0.5) / n_x
                     py = y_base + (y_shelf_top - y_base) * (j + 0.5) / n_y
-                    parts.append(box_span((px - 0.004, py - 0.004, zc + bt / 2), (px + 0.004, py + 0.004,
-                                                                                  zc + bt / 2 + 0.001), DARK, "hole"))
+                    parts.append(
+                        box_span(
+                            (px - 0.004, py - 0.004, zc + bt / 2),
+                            (px + 0.004, py + 0.004, zc + bt / 2 + 0.001),
+                            DARK,
+                            "hole",
+                        )
+                    )
     if header:
-        parts.append(box_span((x0, y_shelf_top + 0.02, -0.02 if double else -d / 2 + bt),
-                              (x1, h, 0.02 if double else -d / 2 + bt + 0.03), s.accent("plastic"), "header"))
+        parts.append(
+            box_span(
+                (x0, y_shelf_top + 0.02, -0.02 if double else -d / 2 + bt),
+                (x1, h, 0.02 if double else -d / 2 + bt + 0.03),
+                s.accent("plastic"),
+                "header",
+            )
+        )
     # --- shelves
     gap = (y_shelf_top - y_base - t) / max(1, levels - 1) if levels > 1 else 0.0
     deck_d = d
@@ -232,9 +322,11 @@ def rack(w, h, d, s: Style):
                 parts += _stock(items, cx0, cx1, y + t, zb_front0, d / 2 - 0.005, y_next - y - t, s)
     if handle:
         hx = w / 2 - post / 2
-        parts += [rod((hx, y_shelf_top, -d / 2 + 0.03), (hx, h - 0.02, -d / 2 + 0.03), 0.012, METAL, "handle_post", 8),
-                  rod((hx, y_shelf_top, d / 2 - 0.03), (hx, h - 0.02, d / 2 - 0.03), 0.012, METAL, "handle_post", 8),
-                  rod((hx, h - 0.015, -d / 2 + 0.03), (hx, h - 0.015, d / 2 - 0.03), 0.015, METAL, "handle", 8)]
+        parts += [
+            rod((hx, y_shelf_top, -d / 2 + 0.03), (hx, h - 0.02, -d / 2 + 0.03), 0.012, METAL, "handle_post", 8),
+            rod((hx, y_shelf_top, d / 2 - 0.03), (hx, h - 0.02, d / 2 - 0.03), 0.012, METAL, "handle_post", 8),
+            rod((hx, h - 0.015, -d / 2 + 0.03), (hx, h - 0.015, d / 2 - 0.03), 0.015, METAL, "handle", 8),
+        ]
     return parts, []
 
 
@@ -246,10 +338,12 @@ def lattice_rack(w, h, d, s: Style):
     rows = s.int("levels", max(2, round(h / 0.13)), 1, 30)
     cols = s.int("columns", max(2, round(w / 0.13)), 1, 30)
     items = str(s.get("items", "wine"))
-    parts = [box_span((-w / 2, 0, -d / 2), (-w / 2 + t, h, d / 2), wood, "side"),
-             box_span((w / 2 - t, 0, -d / 2), (w / 2, h, d / 2), wood, "side"),
-             box_span((-w / 2 + t, h - t, -d / 2), (w / 2 - t, h, d / 2), wood, "top"),
-             box_span((-w / 2 + t, 0, -d / 2), (w / 2 - t, t, d / 2), wood, "bottom")]
+    parts = [
+        box_span((-w / 2, 0, -d / 2), (-w / 2 + t, h, d / 2), wood, "side"),
+        box_span((w / 2 - t, 0, -d / 2), (w / 2, h, d / 2), wood, "side"),
+        box_span((-w / 2 + t, h - t, -d / 2), (w / 2 - t, h, d / 2), wood, "top"),
+        box_span((-w / 2 + t, 0, -d / 2), (w / 2 - t, t, d / 2), wood, "bottom"),
+    ]
     cw = (w - 2 * t) / cols
     rh = (h - 2 * t) / rows
     for c in range(1, cols):
@@ -266,11 +360,21 @@ def lattice_rack(w, h, d, s: Style):
             cy = t + r * rh + rh / 2
             rad = min(cw, rh) * 0.33
             if items == "wine":
-                parts += bottle_lying(rad, d * 0.95, (cx, cy - rh / 2 + t / 3 + rad, 0.0),
-                                      pick(s.rng, ((40, 90, 50, 255), (90, 25, 35, 255), (60, 40, 30, 255))))
+                parts += bottle_lying(
+                    rad,
+                    d * 0.95,
+                    (cx, cy - rh / 2 + t / 3 + rad, 0.0),
+                    pick(s.rng, ((40, 90, 50, 255), (90, 25, 35, 255), (60, 40, 30, 255))),
+                )
             elif items in ("mail", "papers"):
-                parts.append(box_span((cx - cw * 0.35, cy - rh / 2 + t / 3, -d / 2 + 0.02),
-                                      (cx + cw * 0.35, cy - rh / 2 + t / 3 + rh * 0.25, d / 2 - 0.05), PAPER, "papers"))
+                parts.append(
+                    box_span(
+                        (cx - cw * 0.35, cy - rh / 2 + t / 3, -d / 2 + 0.02),
+                        (cx + cw * 0.35, cy - rh / 2 + t / 3 + rh * 0.25, d / 2 - 0.05),
+                        PAPER,
+                        "papers",
+                    )
+                )
     return parts, []
 
 
@@ -281,8 +385,10 @@ def _garment(w, h, d, s: Style):
     foot = min(0.5, d)
     for sx in (-1, 1):
         x = sx * (w / 2 - 0.025)
-        parts += [rod((x, 0.06, 0), (x, h, 0), 0.016, c, "upright", 10),
-                  box_span((x - 0.02, 0.04, -foot / 2), (x + 0.02, 0.07, foot / 2), c, "foot")]
+        parts += [
+            rod((x, 0.06, 0), (x, h, 0), 0.016, c, "upright", 10),
+            box_span((x - 0.02, 0.04, -foot / 2), (x + 0.02, 0.07, foot / 2), c, "foot"),
+        ]
         for sz in (-1, 1):
             parts.append(wheel_x(0.03, 0.025, (x, 0.03, sz * (foot / 2 - 0.04)), RUBBER, "caster"))
     parts.append(rod((-w / 2 + 0.01, rail_y, 0), (w / 2 - 0.01, rail_y, 0), 0.014, c, "rail", 10))
@@ -311,10 +417,12 @@ def _barre(w, h, d, s: Style, parallel: bool):
         return parts
     zp = -d / 2 + 0.06
     for x in (-w / 2 + 0.08, w / 2 - 0.08):
-        parts += [box_span((x - 0.1, 0, -d / 2), (x + 0.1, 0.02, d / 2), m, "foot_plate"),
-                  rod((x, 0.02, zp), (x, h - 0.02, zp), 0.02, m, "post", 10),
-                  rod((x, h - 0.06, zp), (x, h - 0.06, d / 2 - 0.03), 0.012, m, "bracket", 8),
-                  rod((x, h * 0.75, zp), (x, h * 0.75, d / 2 - 0.03), 0.012, m, "bracket", 8)]
+        parts += [
+            box_span((x - 0.1, 0, -d / 2), (x + 0.1, 0.02, d / 2), m, "foot_plate"),
+            rod((x, 0.02, zp), (x, h - 0.02, zp), 0.02, m, "post", 10),
+            rod((x, h - 0.06, zp), (x, h - 0.06, d / 2 - 0.03), 0.012, m, "bracket", 8),
+            rod((x, h * 0.75, zp), (x, h * 0.75, d / 2 - 0.03), 0.012, m, "bracket", 8),
+        ]
     for y in (h - 0.03, h * 0.75 + 0.0):
         parts.append(rod((-w / 2 + 0.02, y, d / 2 - 0.03), (w / 2 - 0.02, y, d / 2 - 0.03), 0.025, c, "rail", 12))
     return parts
@@ -325,9 +433,11 @@ def _luggage(w, h, d, s: Style):
     parts = []
     for sx in (-1, 1):
         x = sx * (w / 2 - 0.03)
-        parts += [rod((x, 0, -d / 2 + 0.03), (x, h - 0.03, d / 2 - 0.03), 0.016, c, "leg", 8),
-                  rod((x, 0, d / 2 - 0.03), (x, h - 0.03, -d / 2 + 0.03), 0.016, c, "leg", 8),
-                  rod((x, h - 0.025, -d / 2 + 0.02), (x, h - 0.025, d / 2 - 0.02), 0.02, c, "top_rail", 8)]
+        parts += [
+            rod((x, 0, -d / 2 + 0.03), (x, h - 0.03, d / 2 - 0.03), 0.016, c, "leg", 8),
+            rod((x, 0, d / 2 - 0.03), (x, h - 0.03, -d / 2 + 0.03), 0.016, c, "leg", 8),
+            rod((x, h - 0.025, -d / 2 + 0.02), (x, h - 0.025, d / 2 - 0.02), 0.02, c, "top_rail", 8),
+        ]
     strap = s.accent("fabric")
     for k in range(3):
         z = -d / 2 + 0.07 + (d - 0.14) * k / 2
@@ -341,8 +451,10 @@ def _airer(w, h, d, s: Style):
     parts = []
     for sx in (-1, 1):
         x = sx * (w / 2 - 0.015)
-        parts += [rod((x, 0, -d / 2 + 0.015), (x, h - 0.015, 0), 0.012, c, "leg", 8),
-                  rod((x, 0, d / 2 - 0.015), (x, h - 0.015, 0), 0.012, c, "leg", 8)]
+        parts += [
+            rod((x, 0, -d / 2 + 0.015), (x, h - 0.015, 0), 0.012, c, "leg", 8),
+            rod((x, 0, d / 2 - 0.015), (x, h - 0.015, 0), 0.012, c, "leg", 8),
+        ]
     n = 5
     for k in range(n + 1):
         f = k / n
@@ -355,8 +467,11 @@ def _airer(w, h, d, s: Style):
     for k, col in ((2, BRIGHT[1]), (3, BRIGHT[2])):
         f = k / n
         z = (d / 2 - 0.015) * (1 - f)
-        parts.append(box_span((-w * 0.3, (h - 0.015) * f - 0.28, z - 0.004), (w * 0.05, (h - 0.015) * f, z + 0.004), col,
-                              "cloth"))
+        parts.append(
+            box_span(
+                (-w * 0.3, (h - 0.015) * f - 0.28, z - 0.004), (w * 0.05, (h - 0.015) * f, z + 0.004), col, "cloth"
+            )
+        )
     return parts
 
 
@@ -378,9 +493,11 @@ def _stepladder(w, h, d, s: Style):
     zr0, zr1 = -d / 2 + 0.02, -d * 0.1
     for sx in (-1, 1):
         x = sx * (w / 2 - 0.02)
-        parts += [box_span((x - 0.02, 0, zf0 - 0.03), (x + 0.02, 0.03, zf0 + 0.03), RUBBER, "foot"),
-                  rod((x, 0.02, zf0), (x * 0.85, h - 0.05, zf1), 0.018, c, "rail", 6),
-                  rod((x, 0.0, zr0), (x * 0.85, h - 0.05, zr1), 0.015, c, "rear_leg", 6)]
+        parts += [
+            box_span((x - 0.02, 0, zf0 - 0.03), (x + 0.02, 0.03, zf0 + 0.03), RUBBER, "foot"),
+            rod((x, 0.02, zf0), (x * 0.85, h - 0.05, zf1), 0.018, c, "rail", 6),
+            rod((x, 0.0, zr0), (x * 0.85, h - 0.05, zr1), 0.015, c, "rear_leg", 6),
+        ]
     n = max(2, int(h / 0.28))
     for k in range(1, n + 1):
         f = k / (n + 1)
@@ -388,8 +505,9 @@ def _stepladder(w, h, d, s: Style):
         z = zf0 + (zf1 - zf0) * f
         xw = (w / 2 - 0.02) * (1 - 0.15 * f)
         parts.append(box_span((-xw, y - 0.015, z - 0.06), (xw, y + 0.01, z + 0.04), c, "step"))
-    parts.append(box_span((-w / 2 * 0.85, h - 0.05, -d * 0.2), (w / 2 * 0.85, h, d * 0.05), s.accent("plastic"),
-                          "top_cap"))
+    parts.append(
+        box_span((-w / 2 * 0.85, h - 0.05, -d * 0.2), (w / 2 * 0.85, h, d * 0.05), s.accent("plastic"), "top_cap")
+    )
     return parts
 
 
@@ -407,8 +525,14 @@ def _ladder(w, h, d, s: Style, items: str):
         z = z_bot + (z_top - z_bot) * f
         parts.append(rod((-w / 2 + 0.025, y, z), (w / 2 - 0.025, y, z), 0.014, c, "rung", 8))
         if items == "towels" and k % 2 == 1:
-            parts.append(box_span((-w / 2 + 0.06, y - 0.25, z + 0.015), (w / 2 - 0.06, y + 0.015, z + 0.03),
-                                  pick(s.rng, BRIGHT), "towel"))
+            parts.append(
+                box_span(
+                    (-w / 2 + 0.06, y - 0.25, z + 0.015),
+                    (w / 2 - 0.06, y + 0.015, z + 0.03),
+                    pick(s.rng, BRIGHT),
+                    "towel",
+                )
+            )
     return parts
 
 
@@ -418,9 +542,11 @@ def _queue(w, h, d, s: Style):
     parts = []
     r = min(d / 2, 0.16)
     for x in (-w / 2 + r, w / 2 - r):
-        parts += [frustum(r, r * 0.8, 0.03, (x, 0, 0), c, "base", 24),
-                  cylinder(0.03, h - 0.06, (x, 0.03, 0), c, "post", 12),
-                  cylinder(0.035, 0.03, (x, h - 0.03, 0), c, "cap", 12)]
+        parts += [
+            frustum(r, r * 0.8, 0.03, (x, 0, 0), c, "base", 24),
+            cylinder(0.03, h - 0.06, (x, 0.03, 0), c, "post", 12),
+            cylinder(0.035, 0.03, (x, h - 0.03, 0), c, "cap", 12),
+        ]
     parts.append(box_span((-w / 2 + r, h - 0.1, -0.003), (w / 2 - r, h - 0.05, 0.003), belt, "belt"))
     return parts
 
@@ -464,7 +590,11 @@ def _folding_screen(w, h, d, s: Style):
         mid = (a + b) / 2
         length = float(np.hypot(b[0] - a[0], b[2] - a[2]))
         ang = float(np.degrees(np.arctan2(b[2] - a[2], b[0] - a[0])))
-        for y, hh, col, nm in ((h * 0.5, h * 0.86, cloth, "panel"), (h - 0.02, 0.04, wood, "rail"), (0.06, 0.04, wood, "rail")):
+        for y, hh, col, nm in (
+            (h * 0.5, h * 0.86, cloth, "panel"),
+            (h - 0.02, 0.04, wood, "rail"),
+            (0.06, 0.04, wood, "rail"),
+        ):
             m = box_span((-length / 2 + 0.02, -hh / 2, -0.006), (length / 2 - 0.02, hh / 2, 0.006), col, nm)
             m.apply_transform(trimesh.transformations.rotation_matrix(-np.radians(ang), [0, 1, 0]))
             m.apply_translation([mid[0], y, mid[2]])
@@ -478,12 +608,15 @@ def _cheval(w, h, d, s: Style):
     parts = []
     for sx in (-1, 1):
         x = sx * (w / 2 - 0.02)
-        parts += [box_span((x - 0.02, 0, -d / 2), (x + 0.02, 0.04, d / 2), wood, "foot"),
-                  box_span((x - 0.02, 0.04, -0.02), (x + 0.02, h * 0.75, 0.02), wood, "post")]
+        parts += [
+            box_span((x - 0.02, 0, -d / 2), (x + 0.02, 0.04, d / 2), wood, "foot"),
+            box_span((x - 0.02, 0.04, -0.02), (x + 0.02, h * 0.75, 0.02), wood, "post"),
+        ]
     frame_w = w - 0.1
     mirror = box_span((-frame_w / 2, -h * 0.46, -0.015), (frame_w / 2, h * 0.46, 0.015), wood, "mirror_frame")
-    glass = box_span((-frame_w / 2 + 0.03, -h * 0.46 + 0.03, 0.015), (frame_w / 2 - 0.03, h * 0.46 - 0.03, 0.02),
-                     MIRROR, "mirror")
+    glass = box_span(
+        (-frame_w / 2 + 0.03, -h * 0.46 + 0.03, 0.015), (frame_w / 2 - 0.03, h * 0.46 - 0.03, 0.02), MIRROR, "mirror"
+    )
     for m in (mirror, glass):
         m.apply_transform(trimesh.transformations.rotation_matrix(np.radians(-6), [1, 0, 0]))
         m.apply_translation([0, h * 0.52, 0])
@@ -495,15 +628,21 @@ def _cat_tree(w, h, d, s: Style):
     """Sisal posts carrying carpeted platforms and a box den."""
     carpet = s.color("fabric") if s.get("color") else (200, 185, 160, 255)
     sisal = (200, 170, 120, 255)
-    parts = [box_span((-w / 2, 0, -d / 2), (w / 2, 0.03, d / 2), carpet, "base"),
-             box_span((-w / 2 + 0.02, 0.03, -d / 2 + 0.02), (w * 0.1, 0.33, d / 2 - 0.02), carpet, "den"),
-             box_span((-w * 0.3, 0.08, d / 2 - 0.021), (-w * 0.05, 0.25, d / 2 - 0.019), (60, 50, 40, 255), "den_hole")]
-    levels = ((w * 0.25, 0.03, h * 0.5, (-w * 0.05, w / 2, -d / 2 + 0.05, d * 0.2)),
-              (-w * 0.25, 0.33, h * 0.75, (-w / 2, w * 0.05, -d * 0.1, d / 2)),
-              (w * 0.1, h * 0.5, h - 0.03, (-w * 0.25, w * 0.4, -d / 2, d * 0.25)))
+    parts = [
+        box_span((-w / 2, 0, -d / 2), (w / 2, 0.03, d / 2), carpet, "base"),
+        box_span((-w / 2 + 0.02, 0.03, -d / 2 + 0.02), (w * 0.1, 0.33, d / 2 - 0.02), carpet, "den"),
+        box_span((-w * 0.3, 0.08, d / 2 - 0.021), (-w * 0.05, 0.25, d / 2 - 0.019), (60, 50, 40, 255), "den_hole"),
+    ]
+    levels = (
+        (w * 0.25, 0.03, h * 0.5, (-w * 0.05, w / 2, -d / 2 + 0.05, d * 0.2)),
+        (-w * 0.25, 0.33, h * 0.75, (-w / 2, w * 0.05, -d * 0.1, d / 2)),
+        (w * 0.1, h * 0.5, h - 0.03, (-w * 0.25, w * 0.4, -d / 2, d * 0.25)),
+    )
     for x, y0, y1, (a0, a1, b0, b1) in levels:
-        parts += [cylinder(0.045, y1 - y0, (x, y0, 0.0), sisal, "post", 12),
-                  box_span((a0, y1, b0), (a1, y1 + 0.03, b1), carpet, "platform")]
+        parts += [
+            cylinder(0.045, y1 - y0, (x, y0, 0.0), sisal, "post", 12),
+            box_span((a0, y1, b0), (a1, y1 + 0.03, b1), carpet, "platform"),
+        ]
     parts.append(ellipsoid((0.03, 0.03, 0.03), (w * 0.3, h * 0.5 - 0.06, d * 0.22), (240, 80, 80, 255), "toy", 1))
     return parts
 
@@ -540,4 +679,3 @@ def rail_frame(w, h, d, s: Style):
     else:
         parts = _garment(w, h, d, s)
     return parts, []
-

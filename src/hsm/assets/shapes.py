@@ -41,8 +41,16 @@ SKIN: RGBA = (228, 205, 180, 255)
 GOLD: RGBA = (205, 170, 70, 255)
 WOOD_DARK: RGBA = (95, 62, 40, 255)
 TERRACOTTA: RGBA = (185, 95, 60, 255)
-BRIGHT: tuple[RGBA, ...] = ((200, 45, 45, 255), (45, 95, 190, 255), (235, 185, 40, 255), (55, 150, 75, 255),
-                            (235, 120, 35, 255), (130, 70, 160, 255), (40, 160, 170, 255), (230, 230, 228, 255))
+BRIGHT: tuple[RGBA, ...] = (
+    (200, 45, 45, 255),
+    (45, 95, 190, 255),
+    (235, 185, 40, 255),
+    (55, 150, 75, 255),
+    (235, 120, 35, 255),
+    (130, 70, 160, 255),
+    (40, 160, 170, 255),
+    (230, 230, 228, 255),
+)
 """Product and toy colours."""
 
 
@@ -50,14 +58,21 @@ def pick(rng: np.random.Generator, options: Sequence[RGBA]) -> RGBA:
     return options[int(rng.integers(len(options)))]
 
 
-def turned(m: trimesh.Trimesh, angle_deg: float, axis: Sequence[float], point: Sequence[float] = (0, 0, 0)
-           ) -> trimesh.Trimesh:
+def turned(
+    m: trimesh.Trimesh, angle_deg: float, axis: Sequence[float], point: Sequence[float] = (0, 0, 0)
+) -> trimesh.Trimesh:
     """Alias of :func:`~hsm.assets.parts.rotated` that reads better in builders."""
     return rotated(m, angle_deg, axis, point)
 
 
-def tilted_box(size: Sequence[float], center: Sequence[float], angle_deg: float, axis: Sequence[float],
-               color: RGBA, name: str = "part") -> trimesh.Trimesh:
+def tilted_box(
+    size: Sequence[float],
+    center: Sequence[float],
+    angle_deg: float,
+    axis: Sequence[float],
+    color: RGBA,
+    name: str = "part",
+) -> trimesh.Trimesh:
     """A box of ``size`` turned by ``angle_deg`` about ``axis`` through its own centre."""
     m = box(size, (0, 0, 0), color, name)
     rotated(m, angle_deg, axis, (0, 0, 0))
@@ -65,22 +80,25 @@ def tilted_box(size: Sequence[float], center: Sequence[float], angle_deg: float,
     return m
 
 
-def wheel_x(radius: float, width: float, center: Sequence[float], color: RGBA = RUBBER, name: str = "wheel",
-            sections: int = 20) -> trimesh.Trimesh:
+def wheel_x(
+    radius: float, width: float, center: Sequence[float], color: RGBA = RUBBER, name: str = "wheel", sections: int = 20
+) -> trimesh.Trimesh:
     """A wheel turning about the X axis (seen round from the side), ``width`` along X."""
     cx, cy, cz = center
     return rod((cx - width / 2, cy, cz), (cx + width / 2, cy, cz), radius, color, name, sections)
 
 
-def wheel_z(radius: float, width: float, center: Sequence[float], color: RGBA = RUBBER, name: str = "wheel",
-            sections: int = 20) -> trimesh.Trimesh:
+def wheel_z(
+    radius: float, width: float, center: Sequence[float], color: RGBA = RUBBER, name: str = "wheel", sections: int = 20
+) -> trimesh.Trimesh:
     """A wheel turning about the Z axis (seen round from the front)."""
     cx, cy, cz = center
     return cylinder_z(radius, cz - width / 2, cz + width / 2, (cx, cy), color, name, sections)
 
 
-def casters(w: float, d: float, height: float, color: RGBA = RUBBER, inset: float = 0.05,
-            radius: float | None = None) -> list[trimesh.Trimesh]:
+def casters(
+    w: float, d: float, height: float, color: RGBA = RUBBER, inset: float = 0.05, radius: float | None = None
+) -> list[trimesh.Trimesh]:
     """Four swivel casters under a ``w × d`` base, wheels resting on the floor, their forks up to ``height``."""
     r = radius if radius is not None else min(0.05, height * 0.38)
     out = []
@@ -88,13 +106,17 @@ def casters(w: float, d: float, height: float, color: RGBA = RUBBER, inset: floa
         for sz in (-1, 1):
             x, z = sx * (w / 2 - inset), sz * (d / 2 - inset)
             out.append(wheel_x(r, min(0.03, r * 0.8), (x, r, z), color, "caster"))
-            out.append(box_span((x - 0.012, 1.6 * r, z - 0.012), (x + 0.012, height, z + 0.012), (150, 150, 155, 255),
-                                "caster_fork"))
+            out.append(
+                box_span(
+                    (x - 0.012, 1.6 * r, z - 0.012), (x + 0.012, height, z + 0.012), (150, 150, 155, 255), "caster_fork"
+                )
+            )
     return out
 
 
-def feet(w: float, d: float, height: float, color: RGBA, size: float = 0.04, inset: float = 0.03
-         ) -> list[trimesh.Trimesh]:
+def feet(
+    w: float, d: float, height: float, color: RGBA, size: float = 0.04, inset: float = 0.03
+) -> list[trimesh.Trimesh]:
     """Four square feet of ``height`` under a ``w × d`` body."""
     out = []
     for sx in (-1, 1):
@@ -104,15 +126,37 @@ def feet(w: float, d: float, height: float, color: RGBA, size: float = 0.04, ins
     return out
 
 
-def knobs(x0: float, x1: float, y: float, z_face: float, n: int, radius: float, color: RGBA,
-          depth: float = 0.02, name: str = "knob") -> list[trimesh.Trimesh]:
+def knobs(
+    x0: float,
+    x1: float,
+    y: float,
+    z_face: float,
+    n: int,
+    radius: float,
+    color: RGBA,
+    depth: float = 0.02,
+    name: str = "knob",
+) -> list[trimesh.Trimesh]:
     """``n`` round knobs evenly spaced between ``x0`` and ``x1`` on a front face at depth ``z_face``."""
-    return [cylinder_z(radius, z_face, z_face + depth, (x0 + (x1 - x0) * (k + 0.5) / n, y), color, name, 12)
-            for k in range(n)]
+    return [
+        cylinder_z(radius, z_face, z_face + depth, (x0 + (x1 - x0) * (k + 0.5) / n, y), color, name, 12)
+        for k in range(n)
+    ]
 
 
-def grille(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, n: int, color: RGBA,
-           vertical: bool = False, fill: float = 0.55, name: str = "slat") -> list[trimesh.Trimesh]:
+def grille(
+    x0: float,
+    x1: float,
+    y0: float,
+    y1: float,
+    z0: float,
+    z1: float,
+    n: int,
+    color: RGBA,
+    vertical: bool = False,
+    fill: float = 0.55,
+    name: str = "slat",
+) -> list[trimesh.Trimesh]:
     """``n`` horizontal (or vertical) slats filling ``fill`` of the rectangle, between depths ``z0`` and ``z1``."""
     out = []
     if vertical:
@@ -128,16 +172,37 @@ def grille(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, n: 
     return out
 
 
-def screen(x0: float, x1: float, y0: float, y1: float, z: float, color: RGBA = SCREEN, bezel: RGBA = BLACK,
-           t: float = 0.006, name: str = "screen") -> list[trimesh.Trimesh]:
+def screen(
+    x0: float,
+    x1: float,
+    y0: float,
+    y1: float,
+    z: float,
+    color: RGBA = SCREEN,
+    bezel: RGBA = BLACK,
+    t: float = 0.006,
+    name: str = "screen",
+) -> list[trimesh.Trimesh]:
     """A screen in a bezel on a front face at depth ``z`` (the glass ``t`` in front of it)."""
     b = min(0.015, (x1 - x0) * 0.06, (y1 - y0) * 0.06)
-    return [box_span((x0, y0, z), (x1, y1, z + t * 0.5), bezel, "bezel"),
-            box_span((x0 + b, y0 + b, z + t * 0.5), (x1 - b, y1 - b, z + t), color, name)]
+    return [
+        box_span((x0, y0, z), (x1, y1, z + t * 0.5), bezel, "bezel"),
+        box_span((x0 + b, y0 + b, z + t * 0.5), (x1 - b, y1 - b, z + t), color, name),
+    ]
 
 
-def text_lines(x0: float, x1: float, y0: float, y1: float, z: float, n: int, color: RGBA, rng: np.random.Generator,
-               t: float = 0.002, name: str = "text") -> list[trimesh.Trimesh]:
+def text_lines(
+    x0: float,
+    x1: float,
+    y0: float,
+    y1: float,
+    z: float,
+    n: int,
+    color: RGBA,
+    rng: np.random.Generator,
+    t: float = 0.002,
+    name: str = "text",
+) -> list[trimesh.Trimesh]:
     """``n`` printed lines of varying length (a menu, a notice), left aligned."""
     out = []
     step = (y1 - y0) / n
@@ -148,29 +213,35 @@ def text_lines(x0: float, x1: float, y0: float, y1: float, z: float, n: int, col
     return out
 
 
-def hanger_with_garment(x: float, y_rail: float, length: float, width: float, depth: float, color: RGBA,
-                        hook: RGBA = (150, 150, 155, 255)) -> list[trimesh.Trimesh]:
+def hanger_with_garment(
+    x: float, y_rail: float, length: float, width: float, depth: float, color: RGBA, hook: RGBA = (150, 150, 155, 255)
+) -> list[trimesh.Trimesh]:
     """A hook and a garment hanging from a rail at height ``y_rail``: the garment faces ±X (seen edge-on from the
     front, as on a clothes rail), ``width`` along Z, ``length`` down from the shoulders."""
     top = y_rail - 0.05
     t = min(0.03, depth)
-    return [rod((x, y_rail + 0.005, 0), (x, top, 0), 0.004, hook, "hook", 6),
-            box_span((x - t / 2, top - 0.02, -width / 2), (x + t / 2, top, width / 2), hook, "hanger"),
-            box_span((x - t / 2, top - length, -width * 0.45), (x + t / 2, top - 0.02, width * 0.45), color,
-                     "garment")]
+    return [
+        rod((x, y_rail + 0.005, 0), (x, top, 0), 0.004, hook, "hook", 6),
+        box_span((x - t / 2, top - 0.02, -width / 2), (x + t / 2, top, width / 2), hook, "hanger"),
+        box_span((x - t / 2, top - length, -width * 0.45), (x + t / 2, top - 0.02, width * 0.45), color, "garment"),
+    ]
 
 
-def bottle(r: float, h: float, base: Sequence[float], color: RGBA, cap: RGBA = (200, 170, 60, 255),
-           name: str = "bottle") -> list[trimesh.Trimesh]:
+def bottle(
+    r: float, h: float, base: Sequence[float], color: RGBA, cap: RGBA = (200, 170, 60, 255), name: str = "bottle"
+) -> list[trimesh.Trimesh]:
     """An upright bottle of radius ``r`` and height ``h`` standing on ``base``."""
     bx, by, bz = base
     prof = [(0, 0), (r, 0), (r, h * 0.6), (r * 0.35, h * 0.78), (r * 0.3, h * 0.92), (0, h * 0.92)]
-    return [lathe(prof, (bx, by, bz), color, name, 12),
-            cylinder(r * 0.33, h * 0.08, (bx, by + h * 0.92, bz), cap, "cap", 8)]
+    return [
+        lathe(prof, (bx, by, bz), color, name, 12),
+        cylinder(r * 0.33, h * 0.08, (bx, by + h * 0.92, bz), cap, "cap", 8),
+    ]
 
 
-def bottle_lying(r: float, length: float, center: Sequence[float], color: RGBA, name: str = "bottle"
-                 ) -> list[trimesh.Trimesh]:
+def bottle_lying(
+    r: float, length: float, center: Sequence[float], color: RGBA, name: str = "bottle"
+) -> list[trimesh.Trimesh]:
     """A bottle lying along Z with its neck towards +Z (in a wine rack)."""
     cx, cy, cz = center
     body = rod((cx, cy, cz - length / 2), (cx, cy, cz + length * 0.2), r, color, name, 10)
@@ -178,8 +249,9 @@ def bottle_lying(r: float, length: float, center: Sequence[float], color: RGBA, 
     return [body, neck]
 
 
-def disc_y(radius: float, y0: float, y1: float, center_xz: Sequence[float], color: RGBA, name: str = "disc",
-           sections: int = 24) -> trimesh.Trimesh:
+def disc_y(
+    radius: float, y0: float, y1: float, center_xz: Sequence[float], color: RGBA, name: str = "disc", sections: int = 24
+) -> trimesh.Trimesh:
     """A flat upright-axis disc (a cylinder standing on the floor plane) from ``y0`` to ``y1``."""
     return cylinder(radius, y1 - y0, (center_xz[0], y0, center_xz[1]), color, name, sections)
 
@@ -189,23 +261,31 @@ def blob(radii: Sequence[float], center: Sequence[float], color: RGBA, name: str
     return ellipsoid(radii, center, color, name, 1)
 
 
-def cross(x: float, y: float, z: float, size: float, t: float, color: RGBA, name: str = "cross"
-          ) -> list[trimesh.Trimesh]:
+def cross(
+    x: float, y: float, z: float, size: float, t: float, color: RGBA, name: str = "cross"
+) -> list[trimesh.Trimesh]:
     """A flat plus sign (a first-aid or pharmacy cross) on a front face at depth ``z``."""
     a = size / 2
     b = size / 6
-    return [box_span((x - a, y - b, z), (x + a, y + b, z + t), color, name),
-            box_span((x - b, y - a, z), (x + b, y - b, z + t), color, name),
-            box_span((x - b, y + b, z), (x + b, y + a, z + t), color, name)]
+    return [
+        box_span((x - a, y - b, z), (x + a, y + b, z + t), color, name),
+        box_span((x - b, y - a, z), (x + b, y - b, z + t), color, name),
+        box_span((x - b, y + b, z), (x + b, y + a, z + t), color, name),
+    ]
 
 
-def tube_loop(points: Sequence[Sequence[float]], radius: float, color: RGBA, name: str = "tube", closed: bool = False
-              ) -> list[trimesh.Trimesh]:
+def tube_loop(
+    points: Sequence[Sequence[float]], radius: float, color: RGBA, name: str = "tube", closed: bool = False
+) -> list[trimesh.Trimesh]:
     """A bent tube through ``points`` (one rod per segment, a ball at every joint)."""
-    pts = [np.asarray(p, dtype=float) for p in points]
+    pts = [tuple(float(v) for v in p) for p in points]
     if closed:
         pts = [*pts, pts[0]]
-    out = [rod(a, b, radius, color, name, 8) for a, b in zip(pts, pts[1:]) if np.linalg.norm(b - a) > 1e-6]
+    out = [
+        rod(a, b, radius, color, name, 8)
+        for a, b in zip(pts, pts[1:], strict=False)
+        if float(np.linalg.norm(np.subtract(b, a))) > 1e-6
+    ]
     for p in pts[1:-1] if not closed else pts[:-1]:
         out.append(ellipsoid((radius, radius, radius), p, color, name + "_joint", 1))
     return out
