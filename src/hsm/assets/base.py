@@ -375,7 +375,7 @@ def _above(part: trimesh.Trimesh, q: _Part, y: float, min_clearance: float
     for piece, gap in ((near, -1.0), (far, None)):
         if piece is None or len(piece.faces) == 0:
             continue
-        g = float(piece.bounds[0][1] - y) if gap is None else gap
+        g = max(float(piece.bounds[0][1] - y), min_clearance) if gap is None else gap  # far: at least the cut
         out.append((g, _projection(_upward(piece.triangles, piece.face_normals)[:, :, [0, 2]])))
     return out or rough
 

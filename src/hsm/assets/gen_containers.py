@@ -174,22 +174,27 @@ def container(w, h, d, s: Style):
         clad = s.color("wood") if s.get("material") else (120, 90, 65, 255)
         shell = (235, 235, 238, 255)
         t = min(0.18, w * 0.1)
+        rim = h - 0.06
         parts += [
-            box_span((-w / 2, 0, -d / 2), (w / 2, h - 0.06, d / 2), clad, "cabinet"),
-            box_span((-w / 2, h - 0.06, -d / 2), (w / 2, h, -d / 2 + t), shell, "rim"),
-            box_span((-w / 2, h - 0.06, d / 2 - t), (w / 2, h, d / 2), shell, "rim"),
-            box_span((-w / 2, h - 0.06, -d / 2 + t), (-w / 2 + t, h, d / 2 - t), shell, "rim"),
-            box_span((w / 2 - t, h - 0.06, -d / 2 + t), (w / 2, h, d / 2 - t), shell, "rim"),
-            box_span((-w / 2 + t, h - 0.2, -d / 2 + t), (w / 2 - t, h - 0.15, d / 2 - t), WATER, "water"),
-            box_span((-w / 2 + t, h - 0.15, -d / 2 + t), (-w / 2 + t + 0.3, h - 0.1, d / 2 - t), shell, "seat"),
+            box_span((-w / 2, 0, -d / 2), (w / 2, 0.1, d / 2), clad, "base"),
+            box_span((-w / 2, 0.1, -d / 2), (w / 2, rim, -d / 2 + t), clad, "cabinet"),
+            box_span((-w / 2, 0.1, d / 2 - t), (w / 2, rim, d / 2 - 0.003), clad, "cabinet"),
+            box_span((-w / 2, 0.1, -d / 2 + t), (-w / 2 + t, rim, d / 2 - t), clad, "cabinet"),
+            box_span((w / 2 - t, 0.1, -d / 2 + t), (w / 2, rim, d / 2 - t), clad, "cabinet"),
+            box_span((-w / 2, rim, -d / 2), (w / 2, h, -d / 2 + t), shell, "rim"),
+            box_span((-w / 2, rim, d / 2 - t), (w / 2, h, d / 2), shell, "rim"),
+            box_span((-w / 2, rim, -d / 2 + t), (-w / 2 + t, h, d / 2 - t), shell, "rim"),
+            box_span((w / 2 - t, rim, -d / 2 + t), (w / 2, h, d / 2 - t), shell, "rim"),
+            box_span((-w / 2 + t, 0.1, -d / 2 + t), (w / 2 - t, h - 0.2, d / 2 - t), WATER, "water"),
+            box_span((-w / 2 + t, h - 0.2, -d / 2 + t), (-w / 2 + t + 0.35, h - 0.45 + 0.2, d / 2 - t), shell, "seat"),
         ]
         for k in range(6):
             a = 2 * np.pi * k / 6
             parts.append(
                 cylinder(
-                    0.02,
+                    0.03,
                     0.01,
-                    ((w / 2 - t - 0.2) * np.cos(a) * 0.8, h - 0.15, (d / 2 - t - 0.2) * np.sin(a) * 0.8),
+                    ((w / 2 - t - 0.25) * np.cos(a) * 0.8, h - 0.2, (d / 2 - t - 0.25) * np.sin(a) * 0.8),
                     CHROME,
                     "jet",
                     10,
@@ -198,8 +203,8 @@ def container(w, h, d, s: Style):
         for k in range(1, 4):
             parts.append(
                 box_span(
-                    (-w / 2 + 0.01, h * k / 4 - 0.005, d / 2 - 0.001),
-                    (w / 2 - 0.01, h * k / 4 + 0.005, d / 2),
+                    (-w / 2 + 0.01, rim * k / 4 - 0.005, d / 2 - 0.003),
+                    (w / 2 - 0.01, rim * k / 4 + 0.005, d / 2),
                     WOOD_DARK,
                     "board_line",
                 )

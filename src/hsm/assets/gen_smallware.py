@@ -293,7 +293,7 @@ def kitchenware(w, h, d, s: Style):
             cylinder(0.008, h - 0.02, (0, 0.02, 0), CHROME, "rod", 8),
         ]
         parts.append(
-            lathe([(0.02, 0), (r * 0.9, 0), (r * 0.9, h * 0.9), (0.02, h * 0.9)], (0, 0.025, 0), PAPER, "roll", 24)
+            cylinder(r * 0.9, h * 0.9, (0, 0.025, 0), PAPER, "roll", 24)
         )
         return parts, []
     if form == "mortar":

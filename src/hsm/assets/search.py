@@ -27,15 +27,15 @@ def search_catalog(catalog_path: str | Path, query: str, dims: tuple[float, floa
              "path": m.entry.path, "description": m.entry.description} for m in matches]
 
 
-def _category_text(name: str) -> str:
-    c = cats.get(name)
-    return f"{name.replace('_', ' ')}: " + ", ".join(c.synonyms)
-
-
 @lru_cache(maxsize=2)
 def _category_vectors(embedder_name: str) -> tuple[list[str], np.ndarray]:
-    names = procedural_categories()
-    return names, get_embedder("auto").embed([_category_text(n) for n in names])
+    """Every category and the unit vector of its name and synonyms (MiniLM's read from the package when the
+    texts have not changed, see :mod:`hsm.assets.approximate`)."""
+    from .. import knowledge
+    from .approximate import _index
+
+    names, vecs = _index(knowledge.current(), embedder_name)
+    return list(names), vecs
 
 
 NEAREST_MIN_SIMILARITY = {"all-MiniLM-L6-v2": 0.42, "lexical": 0.45}

@@ -555,7 +555,7 @@ objects:
   size: {min: [0.3, 0.2, 0.25], typical: [0.4, 0.45, 0.35], max: [0.5, 0.7, 0.55]}
   roles: [seat]
   parent: stool
-  shape: {family: fitness, params: {form: step, color: white}}
+  shape: {family: rail_frame, params: {form: stepladder, color: white}}
 - name: stepladder
   kind: floor
   synonyms: [step ladder, ladder, a-frame ladder, library ladder]
