@@ -48,7 +48,7 @@ KNOWN_REAL = {n: _THIN_COVER for n in (
     "harp", "china_cabinet", "buffet_counter", "salad_bar", "dentist_chair", "dollhouse", "bonsai", "loom",
     "drill_press", "elliptical", "stair_climber", "claw_machine", "gondola_shelving", "wall_shelving", "display_table",
     "deli_counter", "coffee_maker")}
-KNOWN_REAL["play_tent"] = "the tent panels slope up from the floor: one clearance, their lowest, for the floor under them"
+KNOWN_REAL["play_tent"] = "the tent panels slope up from the floor: one clearance, their lowest, under them"
 KNOWN_REAL["record_player"] = "the tonearm, a thin tilted rod, passes within 5 cm of the platter between the samples"
 
 
