@@ -300,3 +300,11 @@ objects:
   has_surface: true
   roles: [display_surface]
   shape: {family: casework, params: {rows: [panel], base: plinth, handle: none, material: light}}
+- name: locker
+  kind: floor
+  synonyms: [school locker, gym locker, metal locker, storage locker, locker bank, bank of lockers, staff locker]
+  size: {min: [0.3, 0.9, 0.3], typical: [0.9, 1.8, 0.45], max: [3.0, 2.0, 0.6]}
+  against_wall: true
+  has_surface: true
+  roles: [storage]
+  shape: {family: casework, params: {rows: ["vent:3"], material: metal, color: blue, handle: recess, base: none}}

@@ -85,7 +85,7 @@ objects:
   size: {min: [0.55, 0.9, 0.45], typical: [0.75, 1.05, 0.55], max: [1.0, 1.2, 0.65]}
   has_surface: true
   roles: [medical, storage, mobility]
-  shape: {family: casework, params: {rows: ["drawer*1.5", drawer, drawer, drawer, drawer], base: casters, color: red, top: gallery, sign: cross}}
+  shape: {family: casework, params: {rows: ["drawer*1.5", drawer, drawer, drawer, drawer], base: casters, color: blue, top: gallery, sign: cross}}
 - name: patient_monitor
   kind: floor
   synonyms: [vital signs monitor, heart monitor, cardiac monitor, ecg monitor, medical monitor]

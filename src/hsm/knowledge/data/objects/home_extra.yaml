@@ -322,14 +322,14 @@ objects:
   size: {min: [0.4, 0.005, 0.35], typical: [0.8, 0.01, 0.5], max: [1.2, 0.02, 0.7]}
   floor_covering: true
   roles: [floor_covering, textile]
-  shape: {family: rug}
+  shape: {family: rug, params: {shape: oval, color: white}}
 - name: doormat
   kind: floor
   synonyms: [door mat, welcome mat, entrance mat]
   size: {min: [0.5, 0.005, 0.35], typical: [0.75, 0.015, 0.45], max: [1.5, 0.025, 0.9]}
   floor_covering: true
   roles: [floor_covering]
-  shape: {family: rug, params: {color: brown}}
+  shape: {family: rug, params: {color: brown, material: stone}}
 - name: umbrella_stand
   kind: floor
   synonyms: [umbrella holder, umbrella bin]

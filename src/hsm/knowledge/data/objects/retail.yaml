@@ -121,7 +121,7 @@ objects:
   size: {min: [0.8, 0.4, 0.35], typical: [1.2, 0.45, 0.4], max: [1.8, 0.5, 0.5]}
   roles: [seat]
   parent: bench
-  shape: {family: bench, params: {cushion: true}}
+  shape: {family: bench, params: {cushion: true, shelf: true}}
 - name: produce_stand
   kind: floor
   synonyms: [produce display, fruit stand, vegetable stand, fruit and vegetable display, produce table, fruit display]

@@ -21,6 +21,7 @@ rooms:
   - {category: trash_can, count: 1}
   - {category: globe, count: 1}
   - {category: filing_cabinet, count: 1}
+  - {category: locker, count: 1, max: 4}
   templates:
   - {arrangement: rows_facing_front, objects: [teacher_desk, student_desk, school_chair], params: {aisle: 0.6}}
   - {arrangement: front_wall, objects: [whiteboard]}

@@ -26,6 +26,7 @@ rooms:
   - {category: water_cooler, count: 1}
   - {category: tv, count: 1, max: 4}
   - {category: bench, count: 1, max: 3}
+  - {category: locker, count: 2, max: 10}
   templates:
   - {arrangement: rows_facing_front, objects: [treadmill, exercise_bike, elliptical], params: {aisle: 1.0}}
   - {arrangement: along_walls, objects: [dumbbell_rack, mirror, cable_machine]}
@@ -167,3 +168,26 @@ rooms:
   zones:
   - {name: screen, location: screen on the front wall}
   - {name: seating, location: rows of seats facing the screen}
+- name: locker room
+  synonyms: [changing room, changing rooms, locker rooms, dressing room gym, gym changing room, cloakroom with lockers]
+  domain: sport
+  area: {min: 10, typical: 30, max: 150}
+  height: 2.8
+  people: 10
+  essential:
+  - {category: locker, per_person: 0.3, min: 2, max: 30}
+  - {category: bench, per_person: 0.2, min: 1, max: 10}
+  - {category: mirror, count: 1, max: 4}
+  optional:
+  - {category: hand_dryer, count: 1}
+  - {category: hair_dryer, count: 1, max: 4}
+  - {category: trash_can, count: 1}
+  - {category: towel, count: 4, max: 12}
+  - {category: sink, count: 1, max: 4}
+  - {category: coat_hook, count: 2, max: 8}
+  templates:
+  - {arrangement: along_walls, objects: [locker, mirror]}
+  - {arrangement: islands, objects: [bench]}
+  zones:
+  - {name: lockers, location: banks of lockers along the walls}
+  - {name: benches, location: benches down the middle}
