@@ -292,9 +292,7 @@ def kitchenware(w, h, d, s: Style):
             cylinder(r, 0.02, (0, 0, 0), CHROME, "base", 20),
             cylinder(0.008, h - 0.02, (0, 0.02, 0), CHROME, "rod", 8),
         ]
-        parts.append(
-            cylinder(r * 0.9, h * 0.9, (0, 0.025, 0), PAPER, "roll", 24)
-        )
+        parts.append(cylinder(r * 0.9, h * 0.9, (0, 0.025, 0), PAPER, "roll", 24))
         return parts, []
     if form == "mortar":
         parts += [
