@@ -125,7 +125,7 @@ def test_small_objects_get_the_furniture_they_sit_on():
                  "and a nightstand next to the bed holding a lamp.")
     by = {o.name: o for o in plan.objects}
     assert by["vase"].parent == by["coffee_table"].id
-    assert by["book"].parent == by["coffee_table"].id and by["book"].amount == 2
+    assert by["magazine"].parent == by["coffee_table"].id and by["magazine"].amount == 2  # a magazine is no book
     assert by["table_lamp"].parent == by["nightstand"].id
     for o in plan.objects:
         if o.kind == "small":
@@ -388,7 +388,7 @@ def test_with_x_in_the_middle_of_a_group():
     ("A bed. Across from the bed is a dresser.", ("dresser", "face_to", "bed")),
     ("In the center, there's a kitchen island.", ("kitchen_island", "middle_of_room", None)),
     ("A TV console on which sits a flat-screen TV, facing a sofa.", ("tv", "on_top", "tv_stand")),
-    ("A fridge, an oven, and a dishwasher, all lined up along one wall.", ("stove", "against_wall", None)),
+    ("A fridge, an oven, and a dishwasher, all lined up along one wall.", ("oven", "against_wall", None)),
     ("A fridge, an oven, and a dishwasher, all lined up along one wall.", ("refrigerator", "against_wall", None)),
 ])
 def test_inverted_and_relative_clauses(text, rel):
