@@ -10,7 +10,7 @@ from shapely.geometry import Point, Polygon
 
 from hsm.planner import get_planner
 from hsm.planner import schema as S
-from hsm.planner.grammar import parse, room_type_of
+from hsm.planner.parse import NotUnderstood, parse, room_type_of
 from hsm.planner.rules import RulePlanner
 
 P = RulePlanner()
@@ -90,8 +90,8 @@ def test_size_words_change_default_dimensions():
     ("A plant behind the sofa.", ("plant", "behind", "sofa")),
     ("Four chairs around a round table.", ("chair", "surround", "table")),
     ("A table surrounded by four chairs.", ("chair", "surround", "table")),
-    ("A bed flanked by two nightstands.", ("nightstand", "side_of", "bed")),
-    ("Two lamps on each side of the sofa.", ("floor_lamp", "side_of", "sofa")),
+    ("A bed flanked by two nightstands.", ("nightstand", "on_each_side", "bed")),
+    ("Two lamps on each side of the sofa.", ("floor_lamp", "on_each_side", "sofa")),
     ("An armchair to the left of the sofa.", ("armchair", "left_of", "sofa")),
     ("A floor lamp to the right of the armchair.", ("floor_lamp", "right_of", "armchair")),
     ("A rug under the coffee table.", ("rug", "under", "coffee_table")),
@@ -114,7 +114,7 @@ def test_explicit_relations(text, rel):
 
 def test_between_gives_two_targets():
     plan = parse("A sofa facing a TV stand, with a coffee table between them.")
-    mid = [r for r in plan.relations if r.relation == "middle_of"]
+    mid = [r for r in plan.relations if r.relation == "between"]
     names = {o.id: o.name for o in plan.objects}
     assert len(mid) == 1 and names[mid[0].subject] == "coffee_table"
     assert {names[mid[0].target], names[mid[0].extra_target]} == {"sofa", "tv_stand"}
@@ -303,7 +303,9 @@ def test_capped_counts_and_empty_plans_are_reported():
     plan = parse("A hall with 5000 chairs.")
     assert plan.objects[0].amount == S.MAX_AMOUNT
     assert any("5000 requested, capped at 200" in n for n in plan.notes)
-    assert parse("A quiet and calm place.").notes == ["no objects recognised in the description"]
+    with pytest.raises(NotUnderstood, match="names no object and no room type"):
+        parse("A quiet and calm place.")
+    assert parse("A bedroom.").notes == ["no objects recognised in the description"]
 
 
 from hypothesis import given, settings, strategies as st  # noqa: E402
@@ -321,7 +323,10 @@ _WORDS = ["a", "an", "the", "two", "three", "few", "pair", "of", "stack", "with"
 @given(st.lists(st.sampled_from(_WORDS), min_size=1, max_size=40))
 def test_grammar_never_crashes_and_plans_are_valid(words):
     text = " ".join(words)
-    plan = parse(text)
+    try:
+        plan = parse(text)
+    except NotUnderstood:
+        return  # a clean "error:" for text that names nothing
     S.RequirementPlan.model_validate(plan.model_dump())
     assert parse(text) == plan  # deterministic
     for o in plan.objects:
@@ -380,7 +385,7 @@ def test_with_x_in_the_middle_of_a_group():
     plan = parse("Two sofas face each other with a coffee table in the middle.")
     by = {o.name: o for o in plan.objects}
     assert by["coffee_table"].amount == 1  # "each other" is not "each"
-    assert any(r.relation == "middle_of" and r.subject == by["coffee_table"].id and r.target == by["sofa"].id
+    assert any(r.relation == "between" and r.subject == by["coffee_table"].id and r.target == by["sofa"].id
                for r in plan.relations)
 
 
@@ -411,7 +416,7 @@ def test_side_and_corner_phrasings(text, rel):
 def test_separated_by_is_between_a_pair():
     plan = parse("Two twin beds separated by a nightstand.")
     by = {o.name: o.id for o in plan.objects}
-    assert any(r.subject == by["nightstand"] and r.relation == "middle_of" and r.target == by["bed"]
+    assert any(r.subject == by["nightstand"] and r.relation == "between" and r.target == by["bed"]
                and r.extra_target == by["bed"] for r in plan.relations)
 
 
@@ -423,15 +428,14 @@ def test_negation_half_dozen_and_unsupported_lamps():
         {"plant": "floor", "floor_lamp": "floor", "rug": "floor"}
 
 
-def test_a_grammar_bug_is_a_one_line_step_error(monkeypatch):
+def test_a_parser_bug_surfaces(monkeypatch):
     from hsm.planner import rules
-    from hsm.planner.base import PlannerStepError
 
     def broken(text):
         raise IndexError("list index out of range")
 
     monkeypatch.setattr(rules, "parse", broken)
-    with pytest.raises(PlannerStepError, match=r"^decompose: the rule grammar failed on this text \(IndexError"):
+    with pytest.raises(IndexError):  # a programming error is a crash, never a report entry
         RulePlanner().decompose("a bed")
 
 

@@ -1,4 +1,4 @@
-"""Command-line interface: ``hsm generate``, ``hsm plan``.
+"""Command-line interface: ``hsm generate``, ``hsm plan``, ``hsm render``, ``hsm view``, ...
 
 Every deliberate error prints one line ``error: ...`` on stderr and exits
 with status 2, before anything is written.
@@ -26,6 +26,17 @@ def _fail(msg: str) -> None:
     raise typer.Exit(EXIT_INPUT)
 
 
+def _knowledge_folders(folders: list[Path]) -> tuple[str, ...]:
+    """Knowledge folders as given, checked now so that a bad one is a clear error before any work."""
+    from . import knowledge as kb
+
+    out = tuple(str(Path(f).resolve()) for f in folders)
+    if out:
+        with kb.using(out):
+            pass
+    return out
+
+
 @app.command()
 def generate(
     text: str = typer.Argument(..., help="Scene description, e.g. 'a bedroom with a bed and two nightstands'."),
@@ -44,8 +55,11 @@ def generate(
                                           "its models are used first, procedural assets fill in the rest."),
     assets_only: bool = typer.Option(False, "--assets-only", help="With --assets: use nothing but the pack; a "
                                      "category it has no asset for is reported as not placed."),
+    knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder (object types, room types, "
+                                         "words) merged over the built-in one; repeatable. See docs/knowledge.md."),
+    no_views: bool = typer.Option(False, "--no-views", help="Skip the shaded views.png (faster)."),
 ) -> None:
-    """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
+    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
     from .export import write_outputs
     from .io import check_output_dir
     from .logs import capture_log
@@ -71,21 +85,33 @@ def generate(
                                   assets_only=assets_only,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
-                                  extra_objects=not no_extra)
+                                  extra_objects=not no_extra, knowledge=_knowledge_folders(knowledge))
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
             scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
                         progress=progress)
-        paths = write_outputs(scene, out, library,
-                              extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
+            views = {} if no_views or not scene.objects else _render_views(scene, library, progress)  # in hsm.log
+        if not scene.objects:
+            reasons = "; ".join(f"{u.name}: {u.reason}" for u in scene.report.unplaced[:3])
+            typer.echo(f"error: nothing could be placed ({reasons or 'no objects'}); nothing written", err=True)
+            raise typer.Exit(1)
+        paths = write_outputs(scene, out, library, views=False,
+                              extra_files={**views, "hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:
         _fail(str(e))
         return
+    for u in scene.report.unplaced:  # what was left out, and why, also on stderr
+        typer.echo(f"not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}", err=True)
     if not quiet:
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
                    f"({scene.room.room_type}); wrote {', '.join(str(p) for p in paths.values())}")
-        for u in scene.report.unplaced:
-            typer.echo(f"  not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}")
+
+
+def _render_views(scene, library, progress) -> dict[str, bytes]:
+    from .render import views_png
+
+    progress("views")
+    return {"views.png": views_png(scene, library)}
 
 
 @app.command()
@@ -96,14 +122,17 @@ def plan(
     vlm_config: Optional[Path] = typer.Option(None, "--vlm-config",
                                               help="JSON config of the vlm backend (else HSM_VLM_* variables)."),
     usage: bool = typer.Option(False, "--usage", help="With --backend vlm: print token/cost usage on stderr."),
+    knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder merged over the built-in one."),
 ) -> None:
     """Decompose a description into required objects and relations (no geometry)."""
+    from . import knowledge as kb
     from .pipeline import validate_text
     from .planner import get_planner
 
     try:
         planner = get_planner(backend, config_path=vlm_config) if backend == "vlm" else get_planner(backend)
-        p = planner.decompose(validate_text(text))
+        with kb.using(_knowledge_folders(knowledge)):
+            p = planner.decompose(validate_text(text))
     except HSMError as e:
         _fail(str(e))
         return
@@ -396,8 +425,16 @@ def layout_bench(
 def regions(
     mesh_file: Path = typer.Argument(..., help="Furniture mesh: glb, gltf, obj, ply or stl."),
     as_json: bool = typer.Option(False, "--json", help="Print exactly one JSON object with the regions."),
-    plot: Optional[Path] = typer.Option(None, "--plot", help="Write a PNG with each level and its regions."),
+    plot: Optional[Path] = typer.Option(
+        None, "--plot", help="Write a PNG with each level, its regions and its rejected candidates (grey)."
+    ),
     up: str = typer.Option("auto", "--up", help="Up axis of the file: auto, y or z (glTF is always y)."),
+    show_all: bool = typer.Option(
+        False,
+        "--all",
+        help="Also list every rejected candidate with its reason (narrow, low_step, fragment, seen_through_gap, "
+        "covered, object_on_surface); with --json under the key 'rejected'.",
+    ),
 ) -> None:
     """Extract the support regions of a furniture mesh (file frame, metres, +Y up)."""
     from .regions.extract import extract_regions_report
@@ -418,25 +455,145 @@ def regions(
         _fail(str(e))
         return
     if as_json:
-        typer.echo(json.dumps({"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
-                                            "holes": [[list(p) for p in h] for h in r.holes],
-                                            "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
-                                           for r in res.regions]}))
+        out: dict = {"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
+                                  "holes": [[list(p) for p in h] for h in r.holes],
+                                  "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
+                                 for r in res.regions]}
+        if show_all:
+            out["rejected"] = [{"height": d.height, "area": d.area, "centroid": list(d.centroid), "reason": d.reason,
+                                "detail": d.detail, "polygon": [list(p) for p in d.polygon],
+                                "holes": [[list(p) for p in h] for h in d.holes]} for d in res.dropped]
+        typer.echo(json.dumps(out))
         return
-    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates dropped "
+    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates rejected "
                f"({res.n_faces} faces, {res.n_clusters} clusters)")
     for r in res.regions:
         x = [p[0] for p in r.polygon]
         z = [p[1] for p in r.polygon]
         typer.echo(f"  {r.id}: y={r.height:.3f} m, {r.area:.3f} m², clearance {r.clearance:.3f} m"
                    f"{' (top)' if r.is_top else ''}, x {min(x):.3f}..{max(x):.3f}, z {min(z):.3f}..{max(z):.3f}")
-    big = [d for d in res.dropped if d.area >= 0.005]
-    for d in big:
-        typer.echo(f"  dropped at y={d.height:.3f} m ({d.area:.3f} m²): {d.reason}")
-    if len(big) < len(res.dropped):
-        typer.echo(f"  ({len(res.dropped) - len(big)} dropped candidates under 50 cm² not listed)")
+    shown = res.dropped if show_all else [d for d in res.dropped if d.area >= 0.005]
+    for d in shown:
+        typer.echo(f"  rejected at y={d.height:.3f} m ({d.area * 1e4:.0f} cm², near x={d.centroid[0]:.3f}, "
+                   f"z={d.centroid[1]:.3f}): {d.reason}: {d.detail}")
+    if len(shown) < len(res.dropped):
+        typer.echo(f"  ({len(res.dropped) - len(shown)} rejected candidates under 50 cm² not listed; --all lists them)")
     if plot is not None:
         typer.echo(f"wrote {plot}")
+
+
+# --- hsm render / view / export-usd: seeing and exporting a generated scene -------------------
+
+
+@app.command()
+def render(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="PNG to write (default SCENE_DIR/views.png)."),
+    views: str = typer.Option("corner,corner2,top", "--views", help="Comma-separated: corner, corner2, top, front."),
+    size: str = typer.Option("800x600", "--size", help="Size of each view, WIDTHxHEIGHT (the top view is square)."),
+    labels: bool = typer.Option(False, "--labels", help="Write object ids on the floor, wall and ceiling objects."),
+    renderer: str = typer.Option("auto", "--renderer", help="auto (OpenGL through EGL, else the embree ray cast), "
+                                 "gl or raycast."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Shaded perspective views of a scene (near walls and ceiling cut away), headless."""
+    from .export.source import library_for, load_scene_dir
+    from .io import atomic_write_bytes
+    from .render import parse_size, parse_views, render_scene
+
+    try:
+        view_names, wh = parse_views(views), parse_size(size)
+        if renderer not in ("auto", "gl", "raycast"):
+            raise InputError(f"--renderer must be auto, gl or raycast, got {renderer!r}")
+        target = out if out is not None else scene_dir / "views.png"
+        if target.suffix.lower() != ".png" or target.is_dir():
+            raise InputError(f"the output is a PNG file; give a name ending in .png, not {target}")
+        scene = load_scene_dir(scene_dir)
+        library, warnings = library_for(scene, assets)
+        for w in warnings:
+            typer.echo(f"warning: {w}", err=True)
+        result = render_scene(scene, library, view_names, wh, labels=labels, renderer=renderer)  # type: ignore[arg-type]
+        atomic_write_bytes(target, result.png())
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"wrote {target} ({result.image.width}x{result.image.height} px, {result.renderer}, "
+               f"{result.seconds:.2f} s)")
+
+
+@app.command()
+def view(
+    path: Path = typer.Argument(..., help="A scene folder (scene.json, scene.glb) or a batch folder of them."),
+    port: Optional[int] = typer.Option(None, "--port", help="Port on 127.0.0.1 (default 8765, else any free one; "
+                                       "0: any free port)."),
+    no_browser: bool = typer.Option(False, "--no-browser", help="Only serve; do not open a browser."),
+) -> None:
+    """Serve an interactive three.js viewer on http://127.0.0.1 (Ctrl-C to stop)."""
+    from .viewer import ViewerServer
+
+    try:
+        if port is not None and not (0 <= port <= 65535):
+            raise InputError(f"--port must be 0..65535, got {port}")
+        try:
+            server = ViewerServer(path, 8765 if port is None else port)
+        except InputError:
+            if port is not None:
+                raise
+            server = ViewerServer(path, 0)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"hsm viewer: {server.url}  ({len(server.scenes)} scene{'s' if len(server.scenes) != 1 else ''}"
+               f" from {path}; Ctrl-C to stop)")
+    sys.stdout.flush()
+    if not no_browser:
+        import webbrowser
+
+        webbrowser.open(server.url)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.close()
+
+
+@app.command("export-usd")
+def export_usd(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="USD file to write: .usda (text) or .usdc (binary)."),
+    up_axis: str = typer.Option("Z", "--up-axis", help="Z (Isaac Sim's default) or Y."),
+    dynamic: str = typer.Option("small", "--dynamic", help="Rigid bodies: small (objects on furniture), none or all; "
+                                "the rest are static colliders."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Export a scene as USD with materials, colliders and masses (metres, Z-up by default)."""
+    from .export.source import library_for, load_scene_dir
+    from .export.usd import write_usd
+
+    try:
+        axis = up_axis.upper()
+        if axis not in ("Y", "Z"):
+            raise InputError(f"--up-axis must be Y or Z, got {up_axis!r}")
+        if dynamic not in ("small", "none", "all"):
+            raise InputError(f"--dynamic must be small, none or all, got {dynamic!r}")
+        if out.suffix.lower() not in (".usda", ".usdc", ".usd"):
+            raise InputError(f"the USD file must end in .usda, .usdc or .usd, not {out.name!r}")
+        scene = load_scene_dir(scene_dir)
+        library, warnings = library_for(scene, assets)
+        for w in warnings:
+            typer.echo(f"warning: {w}", err=True)
+        summary = write_usd(scene, out, library, up_axis=axis, dynamic=dynamic)  # type: ignore[arg-type]
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
+               f"{summary.dynamic} dynamic, {summary.materials} materials ({axis}-up, metres)")
 
 
 def main() -> None:

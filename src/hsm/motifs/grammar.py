@@ -17,20 +17,40 @@ import math
 import re
 
 from .. import categories as cats
+from .. import knowledge
+from .. import relations as rels
 from ..errors import InputError
+from ..relations import Rel
 from .hierarchy import HierarchyNode
 
-NUMBERS = {"a": 1, "an": 1, "one": 1, "single": 1, "two": 2, "pair of": 2, "a pair of": 2, "three": 3, "four": 4,
-           "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12,
-           "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "twenty": 20, "several": 3,
-           "some": 3, "a few": 3}
-_NUM = r"(?:\d+|a pair of|pair of|a few|" + "|".join(sorted((k for k in NUMBERS if " " not in k), key=len, reverse=True)) + r")"
+
+def numbers() -> dict[str, int]:
+    """Number words of the knowledge base's lexicon, with "a pair of" and "a few" as counts."""
+    lex = knowledge.current().lexicon
+    out = dict(lex.number_words)
+    out.update({"pair of": 2, "a pair of": 2, "a few": lex.collectives.get("few", 3)})
+    return out
+
+
+def _num() -> str:
+    """A regex alternative of a number: digits or a number word."""
+    words = sorted((k for k in numbers() if " " not in k), key=len, reverse=True)
+    return r"(?:\d+|a pair of|pair of|a few|" + "|".join(map(re.escape, words)) + r")"
+
+
 _SHAPES = {"round", "circular", "rectangular", "rectangle", "square", "oval", "large", "small", "big", "little",
            "tall", "short", "long"}
-_SEATING = {"chair", "dining_chair", "office_chair", "armchair", "stool", "bar_stool", "sofa", "bench", "recliner",
-            "loveseat"}
-_TABLES = {"desk", "table", "dining_table", "coffee_table", "side_table", "console_table", "kitchen_island",
-           "l_shaped_desk", "piano", "tv_stand"}
+
+
+def _seat(name: str) -> bool:
+    kb = knowledge.current()
+    return name in kb and kb.has_role(name, "seat")
+
+
+def _table(name: str) -> bool:
+    kb = knowledge.current()
+    return name in kb and kb.has_role(name, "table_like")
+
 
 FONT = {  # 5 rows x 3 columns, "#" = object
     "A": [".#.", "#.#", "###", "#.#", "#.#"], "B": ["##.", "#.#", "##.", "#.#", "##."],
@@ -89,38 +109,26 @@ def _strip_wall(t: str) -> str:
 
 # --- phrases -----------------------------------------------------------------------------
 
-_ATTACH = [
-    (r"(?:circularly )?(?:around|surrounding) (?:it|them)", "around"),
-    (r"on (?:each|either|both) sides?(?: of (?:it|them))?", "each_side"),
-    (r"in front(?: of (?:it|them))?", "front"),
-    (r"behind(?: (?:it|them))?|at the back", "behind"),
-    (r"on top(?: of (?:it|them))?", "top"),
-    (r"(?:to|on) the left(?: of (?:it|them))?|on its left", "left"),
-    (r"(?:to|on) the right(?: of (?:it|them))?|on its right", "right"),
-    (r"next to (?:it|them)|beside (?:it|them)|nearby|alongside", "next"),
-]
-_ATTACH_OF = [
-    (r"on (?:each|either|both) sides? of", "each_side"),
-    (r"(?:circularly )?(?:around|surrounding)", "around"),
-    (r"in front of", "front"),
-    (r"behind", "behind"),
-    (r"on top of", "top"),
-    (r"(?:to|on) the left of|left of", "left"),
-    (r"(?:to|on) the right of|right of", "right"),
-    (r"next to|beside", "next"),
-]
-_BINARY = [
-    (r" on each side of | on either side of | on both sides of ", "each_side_of"),
-    (r" circularly surrounding | surrounding | around ", "around"),
-    (r" on top of ", "top"),
-    (r" (?:to the )?left of ", "left"),
-    (r" (?:to the )?right of ", "right"),
-    (r" in front of ", "front"),
-    (r" behind ", "behind"),
-    (r" next to | beside ", "next"),
-    (r" facing ", "facing"),
-    (r" on ", "top"),
-]
+def _alts(phrases) -> str:
+    """One regex alternation of literal phrases, longest first."""
+    return "|".join(re.escape(p) for p in sorted(set(phrases), key=lambda x: (-len(x), x)))
+
+
+_TAKES_OBJECT = (Rel.ON_EACH_SIDE, Rel.SURROUND, Rel.IN_FRONT_OF, Rel.BEHIND, Rel.ON_TOP, Rel.LEFT_OF, Rel.RIGHT_OF,
+                 Rel.NEXT_TO)
+"""Relations an attachment ("... with a lamp on the left") can name, in the order they are tried."""
+def _attach_pattern(r: Rel) -> str:
+    """The phrases of ``r`` whose reference is implied: bare ones, and the others followed by it/them."""
+    named = tuple(f"{p} {w}" for p in rels.phrases(r) if p != "on" for w in ("it", "them"))
+    return f"(?:{_alts(rels.phrases(r, bare=True) + named)})"
+
+
+_ATTACH = [(_attach_pattern(r), r) for r in _TAKES_OBJECT] + [(_attach_pattern(Rel.NEAR), Rel.NEXT_TO)]
+_ATTACH_OF = [(_alts(p for p in rels.phrases(r) if p != "on"), r) for r in _TAKES_OBJECT]
+_BINARY = [(f" (?:{_alts(p for p in rels.phrases(r) if p != 'on')}) ", r)
+           for r in (Rel.ON_EACH_SIDE, Rel.SURROUND, Rel.ON_TOP, Rel.LEFT_OF, Rel.RIGHT_OF, Rel.IN_FRONT_OF,
+                     Rel.BEHIND, Rel.NEXT_TO, Rel.FACE_TO)] + [(" on ", Rel.ON_TOP)]
+"""``X <phrase> Y`` patterns in the order they are tried ("on" last: "on top of", "on the left of" first)."""
 
 
 def _phrase(t: str, wall: bool) -> HierarchyNode:
@@ -141,7 +149,7 @@ def _phrase(t: str, wall: bool) -> HierarchyNode:
         if parts:
             node = _phrase(head, wall)
             for rel, what in parts:  # "with a lamp on the left and a chair in front": nest in order
-                sides = re.split(r" and ", what) if rel == "each_side" else [what]
+                sides = re.split(r" and ", what) if rel == Rel.ON_EACH_SIDE else [what]
                 other = _phrase(what, wall) if len(sides) == 1 else [_objects(x) for x in sides]
                 node = _relate(rel, node, other, t)
             return node
@@ -183,24 +191,23 @@ def _replace_object(node: HierarchyNode, label: str, make) -> bool:
     return False
 
 
-def _binary(rel: str, left: str, right: str, t: str, wall: bool) -> HierarchyNode:
-    if rel == "each_side_of":
+def _binary(rel: Rel, left: str, right: str, t: str, wall: bool) -> HierarchyNode:
+    if rel == Rel.ON_EACH_SIDE:
         parts = re.split(r" and ", left)
         center = _phrase(right, wall)
         sides = [_objects(p) for p in parts]
-        return _relate("each_side", center, sides[0] if len(sides) == 1 else sides, t)
+        return _relate(Rel.ON_EACH_SIDE, center, sides[0] if len(sides) == 1 else sides, t)
     a, b = _phrase(left, wall), _phrase(right, wall)
-    return _relate({"top": "top", "left": "left", "right": "right", "front": "front", "behind": "behind",
-                    "next": "next", "facing": "facing", "around": "around"}[rel], b, a, t)
+    return _relate(rel, b, a, t)
 
 
-def _relate(rel: str, ref: HierarchyNode, other, t: str) -> HierarchyNode:
+def _relate(rel: Rel, ref: HierarchyNode, other, t: str) -> HierarchyNode:
     """Motif for ``other`` placed by relation ``rel`` relative to ``ref`` (the primary)."""
     if isinstance(other, list):
         if len(other) > 2:
             raise InputError(f"on_each_side takes at most two side objects, got {len(other)} in {t!r}")
         return HierarchyNode(type="on_each_side", description=t, elements=[ref, *other])
-    if rel == "around":
+    if rel == Rel.SURROUND:
         cat = _category(ref)
         rect = cat is not None and (cat.name in ("dining_table", "rug", "bed", "coffee_table", "desk", "counter",
                                                  "pool_table", "ping_pong_table", "kitchen_island"))
@@ -213,26 +220,26 @@ def _relate(rel: str, ref: HierarchyNode, other, t: str) -> HierarchyNode:
             other = other.model_copy(update={"amount": 4})
         return HierarchyNode(type="rectangular_perimeter" if rect else "surround", description=t,
                              elements=[_obj_only(ref), other])
-    if rel == "each_side":
+    if rel == Rel.ON_EACH_SIDE:
         cat = _category(ref)
         if cat is not None and cat.name in ("bed", "bunk_bed") and other.type == "object":
             return HierarchyNode(type="bed_setup", description=t, elements=[ref, other])
         if other.type == "object" and (other.amount or 1) > 2:
             raise InputError(f"'on each side' places one or two objects, got {other.amount} in {t!r}")
         return HierarchyNode(type="on_each_side", description=t, elements=[ref, _one(other)])
-    if rel == "top":
+    if rel == Rel.ON_TOP:
         return HierarchyNode(type="on_top", description=t, elements=[ref, other])
-    if rel == "left":
+    if rel == Rel.LEFT_OF:  # other on ref's left
         return HierarchyNode(type="left_of", description=t, elements=[ref, other])
-    if rel == "right":
+    if rel == Rel.RIGHT_OF:  # other on ref's right: ref on other's left (both face the same way)
         return HierarchyNode(type="left_of", description=t, elements=[other, ref])
-    if rel == "behind":
+    if rel == Rel.BEHIND:
         return HierarchyNode(type="in_front_of", description=t, elements=[other, ref])
-    if rel == "facing":
+    if rel == Rel.FACE_TO:
         return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
-    if rel == "front":
+    if rel == Rel.IN_FRONT_OF:
         rc, oc = _category(_first_object(ref)), _category(other)
-        if rc is not None and oc is not None and rc.name in _TABLES and oc.name in _SEATING:
+        if rc is not None and oc is not None and _table(rc.name) and _seat(oc.name):
             return HierarchyNode(type="face_to_face", description=t, elements=[ref, other])
         return HierarchyNode(type="in_front_of", description=t, elements=[ref, other])
     return HierarchyNode(type="next_to", description=t, elements=[ref, other])
@@ -262,7 +269,7 @@ def _category(n: HierarchyNode):
 _SINGLE = re.compile(
     rf"^(?:a |an )?(?:(?P<orient>horizontal|vertical) )?(?:(?P<r>\d+) ?x ?(?P<c>\d+) )?"
     rf"(?:(?P<shape>rectangle|rectangular|square) )?(?P<kind>stack|pile|row|line|column|pyramid|grid)"
-    rf" of (?:(?P<n>{_NUM}) )?(?P<what>.+)$")
+    rf" of (?:(?P<n>{_num()}) )?(?P<what>.+)$")
 
 
 def _single(t: str, wall: bool) -> HierarchyNode | None:
@@ -273,7 +280,7 @@ def _single(t: str, wall: bool) -> HierarchyNode | None:
         n = sum(r.count("#") for r in mask)
         return HierarchyNode(type="grid", description=t, elements=[obj.model_copy(update={"amount": n})],
                              params={"rows": len(mask), "cols": len(mask[0]), "mask": mask})
-    m = re.fullmatch(rf"(?P<n>{_NUM}) (?P<what>.+?) (?P<kind>stacked(?: up)?(?: on top of each other)?|"
+    m = re.fullmatch(rf"(?P<n>{_num()}) (?P<what>.+?) (?P<kind>stacked(?: up)?(?: on top of each other)?|"
                      rf"in a (?:horizontal |vertical )?(?:row|line|column|pile|stack|grid)|piled(?: up)?|"
                      rf"vertically aligned|side by side)", t)
     if m:
@@ -325,12 +332,12 @@ def _objects(t: str) -> HierarchyNode:
     """One object phrase: optional count word, adjectives, a (plural) noun."""
     t = _strip_wall(t.strip())
     t = re.sub(r"^(?:the|some of the)\s+", "", t)
-    m = re.match(rf"^({_NUM})\s+(.+)$", t)
+    m = re.match(rf"^({_num()})\s+(.+)$", t)
     amount, rest = 1, t
     plural = False
     if m:
         word = m.group(1)
-        amount = int(word) if word.isdigit() else NUMBERS[word]
+        amount = int(word) if word.isdigit() else numbers()[word]
         rest = m.group(2)
     rest = re.sub(r"\b(of|made of)\b.*$", "", rest).strip() if not re.search(r"\bcup of\b", rest) else rest
     words = [w for w in re.split(r"\s+", rest) if w]

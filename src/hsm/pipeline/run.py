@@ -10,18 +10,22 @@ from __future__ import annotations
 
 import logging
 
+from .. import knowledge
 from ..assets import AssetLibrary
 from ..errors import InputError
 from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
+from ..planner.parse import people_of
 from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, RequirementPlan
 from ..regions import ceiling_region, floor_region, wall_regions
-from ..room import Room
+from ..room import Room, grow_room
 from ..scene import Scene
 from .exchanges import LoggedPlanner
 from .floor import floor_occupancy, place_floor
+from .complete import complete, essentials
 from .options import GenerateOptions, ProgressFn
-from .small import place_small
+from .relation_report import check_relations
+from .small import place_small, requested_category
 from .state import SceneState
 from .walls import place_ceiling, place_walls
 
@@ -29,6 +33,9 @@ log = logging.getLogger("hsm.pipeline")
 
 MAX_TEXT = 20_000
 FLOOR_OCC, FLOOR_ITERS = 0.3, 2
+ROOM_GROWTH, ROOM_GROWTH_TRIES = 1.15, 4
+"""An auto-sized room that cannot hold every requested floor object grows by this linear factor, at most
+this many times."""
 
 
 def validate_text(text: str) -> str:
@@ -49,6 +56,12 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     """
     text = validate_text(text)
     options = options or GenerateOptions()
+    with knowledge.using(options.knowledge):
+        return _generate(text, room, seed, options, planner, assets, progress)
+
+
+def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions, planner: Planner | None,
+              assets: AssetLibrary | None, progress: ProgressFn | None) -> Scene:
     planner = LoggedPlanner(planner or get_planner(options.backend))
     if assets is None:
         assets = (AssetLibrary(catalog=options.assets_catalog, assets_only=options.assets_only)
@@ -61,18 +74,48 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
              ", ".join(f"{o.name}x{o.amount}[{o.kind}]" for o in plan.objects))
     for note in getattr(plan, "notes", []) or []:
         log.info("plan note: %s", note)
+    kb = knowledge.current()
+    people = people_of(text, kb)
+    named_objects = bool(plan.objects)
+    plan = complete(kb, plan, room.polygon().area if room is not None else None, people)
+    if not named_objects and plan.objects:
+        log.info("plan completed from the room type: %s", plan.notes[-1])
+    auto_room = room is None
     if room is None:
         step("room")
         room = planner.room_boundary(text, plan, seed)
-    log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
-             room.height)
-    st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
-    plan = _only_available(st, plan)
-    st.add_region(floor_region(room))
+    plan, dropped = _only_available(assets, plan)
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 
     step("floor")
-    place_floor(st, plan, by_kind["floor"], options)
+    grown = 0
+    while True:
+        log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
+                 room.height)
+        st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
+        st.add_region(floor_region(room))
+        place_floor(st, plan, by_kind["floor"], options)
+        lost = [u.name for u in st.report.unplaced if u.level == "floor"]
+        if not (auto_room and lost) or grown >= ROOM_GROWTH_TRIES:
+            break
+        # a room the planner sized must hold everything asked for: grow it and solve again
+        grown += 1
+        room = grow_room(room, ROOM_GROWTH)
+        log.info("room grown by %.0f %% (try %d) so that %s fit", (ROOM_GROWTH ** 2 - 1) * 100, grown,
+                 ", ".join(lost))
+    _report_dropped(st, dropped)
+    if grown:
+        st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
+                       f"area so that every requested floor object fits")
+    rt = kb.rooms.get(plan.room_type)
+    missing = essentials(kb, rt, room.polygon().area, people, plan,
+                         start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None
+    if options.extra_objects and missing is not None and missing.objects:
+        # the room type's essentials the text did not name, after everything it asked for
+        floor_missing = _available(st, [o for o in missing.objects if o.kind == "floor"])
+        log.info("room-type essentials not named in the text: %s", [f"{o.name}x{o.amount}" for o in floor_missing])
+        place_floor(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), floor_missing,
+                    options, required=False)
     if options.extra_objects:
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)
@@ -116,6 +159,10 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
                                    reason="the small-object level is disabled", requirement_id=r.id)
     for msg in assets.log if hasattr(assets, "log") else []:
         log.info("assets: %s", msg)
+    st.report.relations = check_relations(plan, st.objects, st.room, st.motifs)
+    for c in st.report.relations:
+        log.info("relation %s %s %s: %d/%d hold%s%s", c.subject, c.relation, c.target or "room", c.satisfied,
+                 len(c.objects), " (across motifs)" if c.across_motifs else "", f" ({c.note})" if c.note else "")
     for u in st.report.unplaced:
         log.warning("not placed: %s x%d [%s] %s", u.name, u.requested - u.placed, u.stage, u.reason)
     for w in st.report.warnings:
@@ -126,21 +173,27 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
     return scene
 
 
-def _only_available(st: SceneState, plan: RequirementPlan, stage: str = "assets") -> RequirementPlan:
-    """With ``--assets-only``, the plan without the objects the asset pack has nothing for (each reported as not
-    placed, with the reason); small objects meant for a dropped piece of furniture keep looking for a place."""
-    missing = {o.id: why for o in plan.objects if (why := getattr(st.assets, "missing", lambda _n: None)(o.name))}
+def _only_available(assets: AssetLibrary,
+                    plan: RequirementPlan) -> tuple[RequirementPlan, list[tuple[ObjectRequirement, str]]]:
+    """With ``--assets-only``, the plan without the objects the asset pack has nothing for, and those objects with
+    the reason (reported by `_report_dropped`); small objects meant for a dropped piece of furniture keep looking
+    for a place."""
+    missing = {o.id: why for o in plan.objects if (why := getattr(assets, "missing", lambda _n: None)(o.name))}
     if not missing:
-        return plan
-    for o in plan.objects:
-        if o.id in missing:
-            st.report.add_unplaced(name=o.name, requested=o.amount, level=o.kind, stage=stage, reason=missing[o.id],
-                                   requirement_id=o.id)
-            log.warning("assets: %s not placed: %s", o.name, missing[o.id])
+        return plan, []
+    dropped = [(o, missing[o.id]) for o in plan.objects if o.id in missing]
     kept = [o if o.parent not in missing else o.model_copy(update={"parent": None})
             for o in plan.objects if o.id not in missing]
     rels = [r for r in plan.relations if not ({r.subject, r.target, r.extra_target} & set(missing))]
-    return plan.model_copy(update={"objects": kept, "relations": rels})
+    return plan.model_copy(update={"objects": kept, "relations": rels}), dropped
+
+
+def _report_dropped(st: SceneState, dropped: list[tuple[ObjectRequirement, str]]) -> None:
+    """Each requested object the asset pack has nothing for, in the scene report as not placed (stage "assets")."""
+    for o, why in dropped:
+        st.report.add_unplaced(name=o.name, requested=o.amount, level=o.kind, stage="assets", reason=why,
+                               requirement_id=o.id)
+        log.warning("assets: %s not placed: %s", o.name, why)
 
 
 def _available(st: SceneState, reqs: list[ObjectRequirement]) -> list[ObjectRequirement]:
@@ -172,7 +225,8 @@ def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
 
 
 def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int) -> list[ObjectRequirement]:
-    existing = sorted({o.category for o in st.objects})
+    # what is placed and everything the text asked for, placed or not: an extra never adds to a count
+    existing = sorted({o.category for o in st.objects} | {o.name for o in plan.objects})
     try:
         ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
@@ -180,6 +234,7 @@ def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: i
         st.report.warn(f"extra objects step failed ({str(e).splitlines()[0]})")
         return []
     base = max((o.id for o in plan.objects), default=-1) + 1 + 100 * (iteration + 1)
+    ans.objects = [o for o in ans.objects if not requested_category(plan, o.name)]
     return [ObjectRequirement(id=base + k, name=o.name, kind="floor", amount=o.amount, dimensions=o.dimensions,
                               description=o.description or o.name.replace("_", " "), attributes=o.attributes)
             for k, o in enumerate(ans.objects)]

@@ -13,6 +13,17 @@ objects:
   companions:
   - {category: pillow}
   - {category: nightstand, motif: bed_setup}
+  variants:
+    single: [1.0, null, 2.05]
+    twin: [1.0, null, 2.05]
+    double: [1.45, null, 2.05]
+    full-size: [1.4, null, 2.05]
+    queen: [1.6, null, 2.1]
+    queen-size: [1.6, null, 2.1]
+    queen-sized: [1.6, null, 2.1]
+    king: [1.95, null, 2.1]
+    king-size: [1.95, null, 2.1]
+    king-sized: [1.95, null, 2.1]
   shape: {family: bed}
 - name: bunk_bed
   kind: floor
@@ -225,7 +236,7 @@ objects:
   shape: {family: counter}
 - name: chair
   kind: floor
-  synonyms: [side chair]
+  synonyms: [side chair, seat]
   size:
     min: [0.336, 0.63, 0.364]
     typical: [0.48, 0.9, 0.52]
@@ -401,7 +412,7 @@ objects:
   shape: {family: bookshelf}
 - name: shelving_unit
   kind: floor
-  synonyms: [cubby, cubbies, cube shelf, cube storage, storage unit, shelving, open shelving]
+  synonyms: [cubby, cubbies, cube shelf, cube storage, storage unit, shelving, open shelving, rack]
   size:
     min: [0.84, 1.05, 0.28]
     typical: [1.2, 1.5, 0.4]
@@ -523,6 +534,22 @@ objects:
   - {category: soap_dispenser}
   - {category: toothbrush_holder}
   shape: {family: sink}
+- name: vanity
+  kind: floor
+  synonyms: [vanity unit, bathroom vanity, vanity cabinet, sink vanity, sink cabinet]
+  size:
+    min: [0.6, 0.8, 0.45]
+    typical: [1.2, 0.85, 0.55]
+    max: [2.0, 0.95, 0.65]
+  against_wall: true
+  has_surface: true
+  roles: [plumbing, storage]
+  companions:
+  - {category: sink}
+  - {category: soap_dispenser}
+  - {category: toothbrush_holder}
+  parent: sink
+  shape: {family: casework, params: {rows: ["door:2"], top: basin}}
 - name: refrigerator
   kind: floor
   synonyms: [fridge, fridge freezer, fridge-freezer]

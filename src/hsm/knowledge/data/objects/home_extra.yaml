@@ -293,17 +293,6 @@ objects:
   roles: [storage]
   parent: cabinet
   shape: {family: casework, params: {rows: ["door:2*3", "door:2*2"], material: light}}
-- name: bathroom_vanity
-  kind: floor
-  synonyms: [vanity, vanity unit, vanity cabinet, bathroom vanity, sink cabinet]
-  size: {min: [0.5, 0.85, 0.4], typical: [0.8, 1.05, 0.5], max: [1.6, 1.15, 0.6]}
-  against_wall: true
-  has_surface: true
-  roles: [plumbing, storage]
-  companions:
-  - {category: soap_dispenser}
-  - {category: toothbrush_holder}
-  shape: {family: casework, params: {rows: ["door:2"], top: basin}}
 - name: towel_warmer
   kind: wall
   synonyms: [heated towel rail, heated towel rack, towel radiator]

@@ -101,7 +101,7 @@ rooms:
   - {category: bathtub}
   - {category: mirror}
   optional:
-  - {category: bathroom_vanity}
+  - {category: vanity}
   - {category: towel_rack}
   - {category: towel_warmer}
   - {category: laundry_basket}
@@ -204,7 +204,7 @@ rooms:
   - {category: dryer}
   - {category: ironing_board}
   - {category: drying_rack}
-  - {category: bathroom_vanity}
+  - {category: vanity}
   templates:
   - {arrangement: along_walls, objects: [washing_machine, dryer, cabinet]}
 - name: hallway
