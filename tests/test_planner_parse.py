@@ -21,12 +21,25 @@ def _names(text: str) -> dict[str, int]:
         ("A sewing room with a sewing machine on a table.", "sewing_machine", "washing_machine"),
         ("A living room with a bar cart next to the sofa.", "bar_cart", "bar_stool"),
         ("A study with a typewriter on the desk.", "typewriter", "keyboard"),
-        ("A nursery with a crib and a mobile above it.", "mobile", "phone"),
+        ("A nursery with a crib and a mobile above it.", "baby_mobile", "phone"),
     ],
 )
-def test_an_unknown_noun_keeps_its_name(text, noun, not_this):
+def test_a_noun_is_its_own_type_not_a_look_alike(text, noun, not_this):
     names = _names(text)
     assert noun in names and not_this not in names
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("A music room with a theremin next to the piano.", "theremin"),
+        ("A study with an astrolabe on the desk.", "astrolabe"),
+    ],
+)
+def test_an_unknown_noun_keeps_its_name(text, noun):
+    assert noun not in knowledge.current().objects
+    names = _names(text)
+    assert noun in names
     plan = parse(text)
     assert any(noun.replace("_", " ") in n and "approximate" in n for n in plan.notes)
 
