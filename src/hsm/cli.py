@@ -121,6 +121,8 @@ def generate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
     assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
                                           "its models are used first, procedural assets fill in the rest."),
+    assets_only: bool = typer.Option(False, "--assets-only", help="With --assets: use nothing but the pack; a "
+                                     "category it has no asset for is reported as not placed."),
     knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder (object types, room types, "
                                          "words) merged over the built-in one; repeatable. See docs/knowledge.md."),
     no_views: bool = typer.Option(False, "--no-views", help="Skip the shaded views.png (faster)."),
@@ -145,9 +147,12 @@ def generate(
 
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
-        library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
+        if assets_only and assets is None:
+            raise InputError("--assets-only needs an asset catalogue (--assets CATALOG)")
+        library = AssetLibrary(catalog=assets, assets_only=assets_only) if assets is not None else AssetLibrary()
         planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
+                                  assets_only=assets_only,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
                                   extra_objects=not no_extra, knowledge=_knowledge_folders(knowledge))
@@ -436,6 +441,8 @@ def assets_sheet(
     out: Path = typer.Option(..., "-o", "--out", help="PNG file to write."),
     catalog: Optional[Path] = typer.Option(None, "--catalog", "-c", help="Draw this catalogue's assets instead "
                                            "of the procedural categories."),
+    family: Optional[str] = typer.Option(None, "--family", "-f", help="Draw only the categories of this shape "
+                                         "family (see `hsm assets list`)."),
     columns: int = typer.Option(12, "--columns", help="Tiles per row."),
     tile: int = typer.Option(150, "--tile", help="Tile size in pixels."),
     seed: int = typer.Option(0, "--seed", help="Style seed of the procedural assets."),
@@ -449,7 +456,9 @@ def assets_sheet(
             raise HSMError(f"the contact sheet is a PNG; give a file name ending in .png, not {out.name}")
         if not (1 <= columns <= 100) or not (32 <= tile <= 1024):
             raise HSMError("--columns must be 1..100 and --tile 32..1024")
-        items, title, skipped = sheet_items(catalog, seed)
+        if family is not None and catalog is not None:
+            raise HSMError("--family draws procedural categories; it cannot be combined with --catalog")
+        items, title, skipped = sheet_items(catalog, seed, family=family)
         for msg in skipped:
             typer.echo(f"warning: {msg}", err=True)
         save_png(contact_sheet(items, columns=columns, tile=tile, title=title), out)
@@ -457,6 +466,29 @@ def assets_sheet(
         _fail(str(e))
         return
     typer.echo(f"drew {len(items)} assets; wrote {out}")
+
+
+@assets_app.command("list")
+def assets_list(
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+    family: Optional[str] = typer.Option(None, "--family", "-f", help="Only the categories of this shape family."),
+) -> None:
+    """List every category of the knowledge base: its shape family, size prior and placement."""
+    from .assets.search import category_table
+
+    try:
+        rows = category_table(family)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    if as_json:
+        typer.echo(json.dumps({"count": len(rows), "families": len({r["family"] for r in rows}), "categories": rows}))
+        return
+    for r in rows:
+        w, h, d = r["size"]["typical"]
+        typer.echo(f"{r['category']:<24s} {r['family']:<22s} {r['kind']:<8s} {w:.2f} x {h:.2f} x {d:.2f} m  "
+                   f"{r['placement']}")
+    typer.echo(f"{len(rows)} categories, {len({r['family'] for r in rows})} shape families")
 
 
 @app.command("layout-bench")

@@ -67,7 +67,8 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         inner.begin_scene()
     planner = LoggedPlanner(inner)
     if assets is None:
-        assets = AssetLibrary(catalog=options.assets_catalog) if options.assets_catalog else AssetLibrary()
+        assets = (AssetLibrary(catalog=options.assets_catalog, assets_only=options.assets_only)
+                  if options.assets_catalog else AssetLibrary())
     step = progress or (lambda _name: None)
 
     step("plan")
@@ -86,6 +87,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     if room is None:
         step("room")
         room = planner.room_boundary(text, plan, seed)
+    plan, dropped = _only_available(assets, plan)
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 
     step("floor")
@@ -104,6 +106,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         room = grow_room(room, ROOM_GROWTH)
         log.info("room grown by %.0f %% (try %d) so that %s fit", (ROOM_GROWTH ** 2 - 1) * 100, grown,
                  ", ".join(lost))
+    _report_dropped(st, dropped)
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
                        f"area so that every requested floor object fits")
@@ -112,7 +115,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
                          start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None
     if options.extra_objects and missing is not None and missing.objects:
         # the room type's essentials the text did not name, after everything it asked for
-        floor_missing = [o for o in missing.objects if o.kind == "floor"]
+        floor_missing = _available(st, [o for o in missing.objects if o.kind == "floor"])
         log.info("room-type essentials not named in the text: %s", [f"{o.name}x{o.amount}" for o in floor_missing])
         place_floor(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), floor_missing,
                     options, required=False)
@@ -121,7 +124,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
             occ = floor_occupancy(st)
             if occ >= FLOOR_OCC:
                 break
-            extra = _extra(st, plan, occ, it)
+            extra = _available(st, _extra(st, plan, occ, it))
             log.info("floor occupancy %.2f < %.2f: adding %s", occ, FLOOR_OCC, [o.name for o in extra])
             if not extra:
                 break
@@ -135,13 +138,13 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         step("walls")
         place_walls(st, plan, by_kind["wall"], options)
         if options.extra_objects and not by_kind["wall"]:
-            place_walls(st, plan, _default_extra(plan, "painting", "wall", "a framed painting"), options,
-                        required=False)
+            place_walls(st, plan, _available(st, _default_extra(plan, "painting", "wall", "a framed painting")),
+                        options, required=False)
         _optimise(st, options, "wall")
         step("ceiling")
         ceiling = by_kind["ceiling"]
         if options.extra_objects and not ceiling:
-            ceiling = _default_extra(plan, "ceiling_lamp", "ceiling", "a ceiling light")
+            ceiling = _available(st, _default_extra(plan, "ceiling_lamp", "ceiling", "a ceiling light"))
         place_ceiling(st, plan, ceiling, options, required=bool(by_kind["ceiling"]))
         _optimise(st, options, "ceiling")
     else:
@@ -173,6 +176,42 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))
     return scene
+
+
+def _only_available(assets: AssetLibrary,
+                    plan: RequirementPlan) -> tuple[RequirementPlan, list[tuple[ObjectRequirement, str]]]:
+    """With ``--assets-only``, the plan without the objects the asset pack has nothing for, and those objects with
+    the reason (reported by `_report_dropped`); small objects meant for a dropped piece of furniture keep looking
+    for a place."""
+    missing = {o.id: why for o in plan.objects if (why := getattr(assets, "missing", lambda _n: None)(o.name))}
+    if not missing:
+        return plan, []
+    dropped = [(o, missing[o.id]) for o in plan.objects if o.id in missing]
+    kept = [o if o.parent not in missing else o.model_copy(update={"parent": None})
+            for o in plan.objects if o.id not in missing]
+    rels = [r for r in plan.relations if not ({r.subject, r.target, r.extra_target} & set(missing))]
+    return plan.model_copy(update={"objects": kept, "relations": rels}), dropped
+
+
+def _report_dropped(st: SceneState, dropped: list[tuple[ObjectRequirement, str]]) -> None:
+    """Each requested object the asset pack has nothing for, in the scene report as not placed (stage "assets")."""
+    for o, why in dropped:
+        st.report.add_unplaced(name=o.name, requested=o.amount, level=o.kind, stage="assets", reason=why,
+                               requirement_id=o.id)
+        log.warning("assets: %s not placed: %s", o.name, why)
+
+
+def _available(st: SceneState, reqs: list[ObjectRequirement]) -> list[ObjectRequirement]:
+    """Extra objects the scene adds on its own, without those ``--assets-only`` cannot build (logged, not reported:
+    nobody asked for them)."""
+    keep = []
+    for r in reqs:
+        why = getattr(st.assets, "missing", lambda _n: None)(r.name)
+        if why:
+            log.info("assets: extra %s skipped: %s", r.name, why)
+        else:
+            keep.append(r)
+    return keep
 
 
 def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
