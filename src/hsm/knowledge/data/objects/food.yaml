@@ -11,6 +11,7 @@ objects:
   - {category: bar_stool, motif: row}
   - {category: glass}
   - {category: beer_tap}
+  parent: counter
   shape: {family: counter_unit, params: {front: slats, footrail: true, top: wood}}
 - name: liquor_shelf
   kind: floor

@@ -8,6 +8,7 @@ objects:
   has_surface: true
   roles: [seat]
   front: none
+  parent: stool
   shape: {family: soft_goods, params: {form: pouf}}
 - name: chaise_longue
   kind: floor
