@@ -32,7 +32,8 @@ def main(argv: list[str] | None = None) -> int:
     planner = get_planner(args.backend)
     anns = load_annotations(args.data)
     scores, times = [], []
-    print(f"{'scene':<10} {'diff':<7} {'counts':>8} {'relations':>10} {'attributes':>11} {'room':>5} {'ms':>7}")
+    head = ("scene", "diff", "counts", "relations", "rel.prec", "attributes", "room", "ms")
+    print(f"{head[0]:<10} {head[1]:<7} " + " ".join(f"{h:>{w}}" for h, w in zip(head[2:], (8, 10, 9, 11, 5, 7))))
     for a in anns:
         t0 = time.perf_counter()
         plan = planner.decompose(a["text"])
@@ -43,18 +44,30 @@ def main(argv: list[str] | None = None) -> int:
         def frac(items):
             return f"{sum(ok for _, ok in items)}/{len(items)}"
 
-        print(f"{s.id:<10} {a.get('difficulty', ''):<7} {frac(s.counts):>8} {frac(s.relations):>10} "
-              f"{frac(s.attributes):>11} {'yes' if s.room_type else 'no':>5} {times[-1]:>7.1f}")
+        print(
+            f"{s.id:<10} {a.get('difficulty', ''):<7} {frac(s.counts):>8} {frac(s.relations):>10} {frac(s.planned):>9} "
+            f"{frac(s.attributes):>11} {'yes' if s.room_type else 'no':>5} {times[-1]:>7.1f}"
+        )
         if args.misses:
-            for key in ("counts", "relations", "attributes"):
+            for key in ("counts", "relations", "attributes", "planned"):
                 for desc, ok in getattr(s, key):
                     if not ok:
                         print(f"    miss {key}: {desc}")
     tot = summarize(scores)
-    print(f"\n{'total':<10} {'':<7} {tot['counts']:>8.1%} {tot['relations']:>10.1%} {tot['attributes']:>11.1%} "
-          f"{tot['room_type']:>5.0%} {sum(times) / len(times):>7.1f}")
-    print(f"targets (offline planner): counts >= 90%, relations >= 75%, attributes >= 75% — backend {args.backend}, "
-          f"{len(anns)} scenes from {args.data.name}")
+    print(
+        f"\n{'total':<10} {'':<7} {tot['counts']:>8.1%} {tot['relations']:>10.1%} {tot['relation_precision']:>9.1%} "
+        f"{tot['attributes']:>11.1%} "
+        f"{tot['room_type']:>5.0%} {sum(times) / len(times):>7.1f}"
+    )
+    print(
+        "relations: recall of annotated relations; "
+        "rel.prec: planned relations the annotation states, of those it judges"
+    )
+    print(
+        "targets (offline planner): counts >= 95%, relations and rel.prec >= 90%, attributes >= 75% — "
+        f"backend {args.backend}, "
+        f"{len(anns)} scenes from {args.data.name}"
+    )
     return 0
 
 

@@ -117,3 +117,40 @@ objects:
 def test_parse_is_deterministic():
     text = "A dining room with a round table, six chairs around it and a plate on each seat."
     assert parse(text) == parse(text)
+
+
+def _rels(text: str) -> set[tuple[str, str, str | None]]:
+    plan = parse(text)
+    return {
+        (plan.by_id(r.subject).name, r.relation, None if r.target is None else plan.by_id(r.target).name)
+        for r in plan.relations
+    }
+
+
+def test_a_room_name_that_is_also_an_object_is_the_room_only_alone():
+    """"buffet" names a restaurant and a sideboard: the room only when no other room is named."""
+    dining = parse("A dining room with a buffet along the wall and a table with six chairs")
+    assert dining.room_type == "dining room"
+    assert "sideboard" in {o.name for o in dining.objects}
+    buffet = parse("A buffet with two hot food counters, a salad bar and ten tables")
+    assert buffet.room_type == "buffet restaurant"
+    assert "sideboard" not in {o.name for o in buffet.objects}
+
+
+def test_a_bare_side_phrase_belongs_to_the_object_before_it():
+    rels = _rels("a table with a plate, a glass, a fork on the left and a knife on the right")
+    assert ("fork", "left_of", "plate") in rels and ("knife", "right_of", "plate") in rels
+    assert ("fork", "right_of", "plate") not in rels
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A dining room with a round dining table surrounded by four chairs and a sideboard against the wall.",
+        "A meeting room with a conference table surrounded by eight office chairs, a projector screen on the wall,"
+        " a credenza against the back wall",
+    ],
+)
+def test_an_item_with_its_own_room_phrase_ends_the_list(text):
+    rels = _rels(text)
+    assert not {r for r in rels if r[1] == "surround" and r[0] not in ("chair", "office_chair")}

@@ -63,3 +63,20 @@ def test_offline_planner_meets_targets(path):
     scores = [score_scene(parse(a["text"]), a) for a in load_annotations(path)]
     tot = summarize(scores)
     assert tot["counts"] >= 0.90 and tot["relations"] >= 0.75 and tot["attributes"] >= 0.75, tot
+    assert tot["relation_precision"] >= 0.85, tot
+    if path == SHARED:  # issue 13: relation recall and precision on the dev scenes
+        assert tot["counts"] >= 0.95 and tot["relations"] >= 0.90 and tot["relation_precision"] >= 0.90, tot
+
+
+def test_relation_precision_judges_what_the_annotation_states():
+    ann = {"id": "x", "room_type": "dining room", "counts": [],
+           "object_relations": [["eq", "4", "surround", "chair", "dining_table"]],
+           "arch_relations": [["eq", "1", "against_wall", "sideboard"]]}
+    good = parse("A dining room with a round dining table surrounded by four chairs and a sideboard against the wall.")
+    s = score_scene(good, ann)
+    assert s.planned and all(ok for _, ok in s.planned)
+    # a sideboard "surrounding" the table is judged (the annotation places the sideboard) and wrong
+    wrong = good.model_copy(update={"relations": [*good.relations, good.relations[0].model_copy(
+        update={"subject": next(o.id for o in good.objects if o.name == "sideboard")})]})
+    s = score_scene(wrong, ann)
+    assert [ok for _, ok in s.planned].count(False) == 1

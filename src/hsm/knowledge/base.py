@@ -238,15 +238,24 @@ class KnowledgeBase:
         """
         t = " " + re.sub(r"[^a-z0-9' ]+", " ", normalize(text)) + " "
         t = re.sub(r" +", " ", t)
-        best: tuple[int, int, str] | None = None
+        best: tuple[bool, int, int, str] | None = None
+        ambiguous = self.ambiguous_room_aliases
         for alias, name in self.room_aliases.items():
             for mt in re.finditer(rf"(?<= ){re.escape(alias)}(?= )", t):
-                cand = (mt.start(), -len(alias), name)
+                cand = (alias in ambiguous, mt.start(), -len(alias), name)
                 if best is None or cand < best:
                     best = cand
         if best is None:
             return None
-        return best[2], best[0] - 1, best[0] - 1 - best[1]
+        return best[3], best[1] - 1, best[1] - 1 - best[2]
+
+    @cached_property
+    def ambiguous_room_aliases(self) -> frozenset[str]:
+        """Room names that also name an object ("buffet": a room and a sideboard).
+
+        Such a name is the text's room only when no other room name occurs in it.
+        """
+        return frozenset(a for a in self.room_aliases if self.lookup(a) is not None)
 
     # --- lexicon --------------------------------------------------------------------------------
 

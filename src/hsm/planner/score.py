@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .. import categories as cats
 from ..relations import Rel, info, parse_name, room_variant
-from .schema import RequirementPlan
+from .schema import Relation, RequirementPlan
 
 SATISFIED_BY: dict[Rel, frozenset[Rel]] = {
     Rel.SIDE_OF: frozenset({Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.LEFT_OF, Rel.RIGHT_OF}),
@@ -70,6 +70,8 @@ class SceneScore:
     relations: list[tuple[str, bool]] = field(default_factory=list)
     attributes: list[tuple[str, bool]] = field(default_factory=list)
     room_type: bool = False
+    planned: list[tuple[str, bool]] = field(default_factory=list)
+    """Each planned relation and whether some annotated relation is this one (for precision)."""
 
 
 def score_scene(plan: RequirementPlan, ann: dict) -> SceneScore:
@@ -85,7 +87,51 @@ def score_scene(plan: RequirementPlan, ann: dict) -> SceneScore:
                              or _norm(attr) + "d" in have))
     for rel in ann.get("object_relations", []) + ann.get("arch_relations", []):
         s.relations.append((" ".join(map(str, rel[2:])), relation_present(plan, rel)))
+    annotated = ann.get("object_relations", []) + ann.get("arch_relations", [])
+    for r in plan.relations:
+        judged = _judged(plan, r, annotated)
+        if judged is None:
+            continue
+        names = [plan.by_id(i).name if i is not None else "" for i in (r.subject, r.target, r.extra_target)]
+        desc = f"{names[0]} {r.relation} {' '.join(n for n in names[1:] if n)}".strip()
+        s.planned.append((desc, judged))
     return s
+
+
+PLACEMENT = frozenset({Rel.ON_TOP, Rel.INSIDE_OF, Rel.ON_WALL, Rel.AGAINST_WALL, Rel.HANG_FROM_CEILING})
+"""Relations that say only where an object stands; annotators list them for some objects, not all."""
+
+SAME_MEANING: dict[Rel, frozenset[Rel]] = {
+    Rel.IN_FRONT_OF: frozenset({Rel.FACE_TO}),
+    Rel.FACE_TO: frozenset({Rel.IN_FRONT_OF, Rel.ACROSS_FROM}),
+    Rel.NEXT_TO: frozenset({Rel.SIDE_OF}),
+    Rel.ACROSS_FROM: frozenset({Rel.FACE_TO}),
+}
+"""Planned relations that state an annotated one in other words: a chair "in front of" a desk faces it."""
+
+
+def _judged(plan: RequirementPlan, r: Relation, annotated: list[list]) -> bool | None:
+    """Whether planned relation ``r`` is one the annotation states (``None``: the annotation is silent).
+
+    A relation is judged when the annotation relates the same two categories, or when it is not a
+    placement relation and the annotation relates its subject at all; a placement relation of an object
+    the annotation places nowhere is not judged (annotations list some placements, not all).
+    """
+    alone = plan.model_copy(update={"relations": [r]})
+    if any(relation_present(alone, rel) for rel in annotated):
+        return True
+    for alt in SAME_MEANING.get(r.relation, frozenset()):
+        other = plan.model_copy(update={"relations": [r.model_copy(update={"relation": alt})]})
+        if any(relation_present(other, rel) for rel in annotated):
+            return True
+    about_subject = [rel for rel in annotated if r.subject in match_objects(plan, rel[3])]
+    if r.target is not None and any(
+        len(rel) > 4 and r.target in match_objects(plan, rel[4]) for rel in about_subject
+    ):
+        return False
+    if Rel(r.relation) in PLACEMENT or info(r.relation).is_room:
+        return None
+    return False if about_subject else None
 
 
 def relation_present(plan: RequirementPlan, rel: list) -> bool:
@@ -130,4 +176,5 @@ def summarize(scores: list[SceneScore]) -> dict[str, float]:
         return sum(items) / len(items) if items else 1.0
 
     return {"counts": frac("counts"), "relations": frac("relations"), "attributes": frac("attributes"),
+            "relation_precision": frac("planned"),
             "room_type": sum(s.room_type for s in scores) / max(1, len(scores))}

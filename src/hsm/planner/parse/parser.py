@@ -216,23 +216,32 @@ def _feature(p: Parse, m: Mention, known: list[Mention]) -> bool:
 
 def room_spans(kb: KnowledgeBase, doc: Any) -> set[int]:
     """Tokens that spell a room type ("living room", "classroom"): never objects."""
-    out: set[int] = set()
+    spans: list[tuple[range, bool]] = []
     toks = [t.lower_ for t in doc]
     aliases = kb.room_aliases
+    ambiguous = kb.ambiguous_room_aliases
     longest = max((len(a.split()) for a in aliases), default=1)
     i = 0
     while i < len(toks):
         for n in range(min(longest, len(toks) - i), 0, -1):
             phrase = " ".join(toks[i : i + n])
-            if phrase in aliases or " ".join([*toks[i : i + n - 1], singular(toks[i + n - 1])]) in aliases:
+            if phrase not in aliases:
+                phrase = " ".join([*toks[i : i + n - 1], singular(toks[i + n - 1])])
+            if phrase in aliases:
                 # "a kids bedroom", "the dining room table": only the room's own words
                 if n == 1 and doc[i].dep_ == "compound" and doc[i].head.i > i and p_is_object_head(kb, doc[i].head):
                     break
-                out.update(range(i, i + n))
+                spans.append((range(i, i + n), phrase in ambiguous))
                 i += n - 1
                 break
         i += 1
-    return out
+    # "a dining room with a buffet": a name that is also an object's is the room only when no
+    # other room is named, and only where it first occurs
+    if any(not amb for _, amb in spans):
+        spans = [s for s in spans if not s[1]]
+    else:
+        spans = spans[:1]
+    return {i for r, _ in spans for i in r}
 
 
 def p_is_object_head(kb: KnowledgeBase, tok: Any) -> bool:
@@ -1061,11 +1070,27 @@ def _list_from(p: Parse, k: int, same_kind: bool = False) -> list[int]:
             break
         if same_kind and (m.kind == "small") != small:
             break
+        last = bool(between and ("and" in between or "or" in between))
+        if _own_room_phrase(p, j) and not _own_room_phrase(p, k):
+            # "surrounded by four chairs and a sideboard against the wall": the sideboard starts a new item
+            break
         out.append(j)
         cur = j
-        if between and ("and" in between or "or" in between):
+        if last:
             break
     return out
+
+
+def _own_room_phrase(p: Parse, k: int) -> bool:
+    """Whether a room phrase ("against the wall", "in the corner") follows mention ``k`` directly."""
+    m = p.mentions[k]
+    words = []
+    for t in p.doc[m.end : m.end + 8]:
+        if t.is_punct or p.at.get(t.i) is not None:
+            break
+        words.append(t.lower_)
+    seg = R.normalize(" ".join(words))
+    return any(pm.start == 0 and R.info(pm.rel).is_room and not pm.bare for pm in R.find_phrases(seg))
 
 
 def _list_words(words: list[str]) -> list[str] | None:
@@ -1305,6 +1330,9 @@ def _bare_relations(p: Parse) -> None:
         head = doc[m.head]
         for c in head.children:
             if c.dep_ not in ("prep", "advmod") or c.i < m.end:
+                continue
+            if any(m.end <= x.start < c.i for x in p.mentions if x.sentence == m.sentence):
+                # "a fork on the left and a knife on the right": the phrase after the knife is the knife's
                 continue
             words, obj = _path(p, c)
             if obj is not None and (p.at.get(obj.i) is not None or obj.lower_ in ROOM_NOUNS or obj.lower_ in PRONOUNS):
