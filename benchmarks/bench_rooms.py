@@ -69,13 +69,13 @@ def run(rooms: list[dict], out: Path | None) -> list[dict]:
         box = [o.id for o in scene.objects if o.asset.source == "box" or o.asset.id == "plain_box"]
         subst = [o.id for o in scene.objects if o.asset.substituted_from]
         approx = sorted({o.category for o in scene.objects if o.category not in kb})
-        named = kb.rooms.get(scene.room_type) is not None and (
-            scene.room_type == r["room_type"] or kb.room_aliases.get(r["room_type"]) == scene.room_type
+        named = kb.rooms.get(scene.room.room_type) is not None and (
+            scene.room.room_type == r["room_type"] or kb.room_aliases.get(r["room_type"]) == scene.room.room_type
         )
         rows.append(
             {
                 "id": r["id"],
-                "room_type": scene.room_type,
+                "room_type": scene.room.room_type,
                 "type_ok": named,
                 "kinds": sum(kinds) / len(kinds),
                 "missing": [n for n, ok in zip(r["expected"], kinds, strict=False) if not ok],

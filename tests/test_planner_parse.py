@@ -154,3 +154,12 @@ def test_a_bare_side_phrase_belongs_to_the_object_before_it():
 def test_an_item_with_its_own_room_phrase_ends_the_list(text):
     rels = _rels(text)
     assert not {r for r in rels if r[1] == "surround" and r[0] not in ("chair", "office_chair")}
+
+
+def test_a_sink_that_furniture_has_stands_on_it():
+    plan = parse("A bathroom with a double vanity with two sinks and a toilet")
+    sinks = [o for o in plan.objects if o.name == "vessel_sink"]
+    assert len(sinks) == 1 and sinks[0].amount == 2 and sinks[0].kind == "small"
+    vanity = next(o for o in plan.objects if o.name == "vanity")
+    assert any(r.subject == sinks[0].id and r.relation == "on_top" and r.target == vanity.id for r in plan.relations)
+    assert {o.name for o in parse("A bathroom with a sink and a toilet").objects} == {"sink", "toilet"}

@@ -230,9 +230,14 @@ def rack(w, h, d, s: Style):
                            c, "foot"),
                   box_span((sx * w / 2 - 0.015 - sx * 0.015, 0.03, -0.015), (sx * w / 2 + 0.015 - sx * 0.015, h, 0.015),
                            c, "upright")]
-    for y in (h * 0.55, h * 0.8, h - 0.02):
+    for y in (h * 0.55, h * 0.8):
         parts.append(rod((-w / 2 + 0.03, y, 0), (w / 2 - 0.03, y, 0), 0.01, c, "bar", 10))
-    return parts, []
+    # a towel stand's top shelf for folded towels: slats on two cross bars, one flat surface
+    x0, x1, z0, z1 = -w / 2 + 0.03, w / 2 - 0.03, -d / 2 + 0.01, d / 2 - 0.01
+    for z in (z0 + 0.02, z1 - 0.02):
+        parts.append(box_span((x0, h - 0.05, z - 0.01), (x1, h - 0.03, z + 0.01), c, "shelf_bar"))
+    parts.append(box_span((x0, h - 0.03, z0), (x1, h, z1), c, "shelf"))
+    return parts, [top(h, rect(x0, x1, z0, z1))]
 
 
 @generator("radiator", keys=())

@@ -13,7 +13,8 @@ exact support regions; stock on them takes its footprint out of them.
 ``parallel_bars``, ``luggage`` a folding luggage stand, ``airer`` a clothes drying rack, ``sawhorse``,
 ``stepladder``, ``ladder`` a ladder leaning on the wall, ``queue`` two stanchions with a belt,
 ``luggage_cart`` a hotel bellman's cart, ``folding_screen``, ``cheval`` a standing mirror, ``cat_tree``) and
-``items``.
+``items`` (``towels`` drawn on a ladder's rungs; ``shelves`` makes a ladder's lower rungs flat steps, each a
+support region).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from .base import DARK, METAL, Style, generator
+from .base import DARK, METAL, TOP_CLEARANCE, AnalyticRegion, Style, generator, rect
 from .parts import box_span, cylinder, ellipsoid, frustum, lathe, rod
 from .shapes import (
     BRIGHT,
@@ -512,8 +513,11 @@ def _stepladder(w, h, d, s: Style):
 
 
 def _ladder(w, h, d, s: Style, items: str):
+    """A ladder leaning on the wall; with ``items: shelves`` its lower rungs are flat steps (a ladder shelf)
+    whose tops are support regions."""
     c = s.color("wood")
     parts = []
+    regions = []
     z_bot, z_top = d / 2 - 0.03, -d / 2 + 0.02
     for sx in (-1, 1):
         x = sx * (w / 2 - 0.025)
@@ -523,6 +527,15 @@ def _ladder(w, h, d, s: Style, items: str):
         f = k / (n + 1)
         y = (h - 0.02) * f
         z = z_bot + (z_top - z_bot) * f
+        if items == "shelves":
+            # a step as deep as the ladder allows there, centred on the rails' line
+            half = min(0.14, z + d / 2 - 0.005, d / 2 - 0.005 - z)
+            if half >= 0.09:
+                x0, x1 = -w / 2 + 0.047, w / 2 - 0.047
+                parts.append(box_span((x0, y - 0.012, z - half), (x1, y + 0.012, z + half), c, "step"))
+                gap = (h - 0.02) / (n + 1)
+                regions.append(AnalyticRegion(y + 0.012, rect(x0, x1, z - half, z + half), gap - 0.024, False))
+                continue
         parts.append(rod((-w / 2 + 0.025, y, z), (w / 2 - 0.025, y, z), 0.014, c, "rung", 8))
         if items == "towels" and k % 2 == 1:
             parts.append(
@@ -533,7 +546,11 @@ def _ladder(w, h, d, s: Style, items: str):
                     "towel",
                 )
             )
-    return parts
+    if regions:
+        # the highest step is a top: nothing above it but rungs
+        last = regions[-1]
+        regions[-1] = AnalyticRegion(last.height, last.polygon, TOP_CLEARANCE, True)
+    return parts, regions
 
 
 def _queue(w, h, d, s: Style):
@@ -665,7 +682,7 @@ def rail_frame(w, h, d, s: Style):
     elif form == "stepladder":
         parts = _stepladder(w, h, d, s)
     elif form == "ladder":
-        parts = _ladder(w, h, d, s, items)
+        return _ladder(w, h, d, s, items)
     elif form == "queue":
         parts = _queue(w, h, d, s)
     elif form == "luggage_cart":

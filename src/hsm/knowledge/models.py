@@ -253,6 +253,9 @@ class Lexicon(_Record):
     checked in file order."""
     standing_variants: dict[str, str]
     wall_variants: dict[str, str]
+    host_variants: dict[str, str] = Field(default_factory=dict)
+    """A floor object type and the kind of it that stands on a piece of furniture, used when the text
+    gives the furniture the object ("a vanity with two sinks": two vessel sinks on the vanity)."""
     size_scales: dict[str, tuple[float, float, float]] = Field(default_factory=dict)
     """Size words and the factors they apply to the typical size ``(w, h, d)`` ("large", "tall")."""
     roles: list[Role] = Field(default_factory=list)

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import logging
 
-from shapely.geometry import Polygon
+from shapely.geometry import Polygon, box
 
 from .. import categories as cats
 from .. import knowledge
@@ -77,8 +77,11 @@ def _layers(regs: list) -> list[tuple[int, int]]:
 
 
 def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions) -> None:
+    # furniture with a surface, and any piece the text puts something on ("a stool with a stack of towels")
+    parents = {r.parent for r in plan.objects if r.kind == "small" and r.parent is not None}
     hosts = [o for o in st.objects if o.level in ("floor", "wall") and o.id in st.meshes
-             and (cats.lookup(o.category)[0] is None or cats.lookup(o.category)[0].has_surface)]
+             and (cats.lookup(o.category)[0] is None or cats.lookup(o.category)[0].has_surface
+                  or o.requirement_id in parents)]
     planned = _planned_by_host(st, plan, hosts)
     region_cache: dict = {}
     host_regs = {h.id: _surfaces(st, h, region_cache) for h in hosts}
@@ -186,6 +189,7 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
     # "a bookshelf filled with books": at least what fills every shelf
     wanted = [r.model_copy(update={"amount": max(r.amount, _suggested_amount(r.name, regs, seats, filled=True))})
               if "filled" in r.attributes else r for r in wanted]
+    wanted = [_fit_to_surfaces(r, regs) for r in wanted]
     infos = [SurfaceInfo(layer=l, surface=s, height=float(r.height), space_above=max(float(r.clearance), 1e-3),
                          width=max(_extent(r)[0], 1e-3), depth=max(_extent(r)[1], 1e-3))
              for r, (l, s) in zip(regs, layers)]
@@ -216,6 +220,38 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
             per_surface.setdefault(0, []).append((r, missing))
     for idx in sorted(per_surface):
         _place_on_surface(st, plan, host, regs[idx], per_surface[idx], required_ids)
+
+
+def _fit_to_surfaces(r: ObjectRequirement, regs: list) -> ObjectRequirement:
+    """``r`` made as small as its size prior allows when its footprint fits on no surface
+    (folded towels on a small round stool); unchanged when it fits, or when even its smallest size does not."""
+    kb = knowledge.current()
+    name = kb.lookup(r.name)
+    if name is None or not regs:
+        return r
+    w, h, d = r.dimensions
+    mw, _, md = kb.object(name).size.min
+    # the surface as the solver sees it: less its edge margin
+    shapes = [Polygon(g.polygon).buffer(-EDGE_MARGIN - 0.005) for g in regs]
+    shapes = [p for p in shapes if not p.is_empty]
+
+    def fits(fw: float, fd: float) -> bool:
+        for shape in shapes:
+            c = shape.centroid
+            for a, b in ((fw, fd), (fd, fw)):  # it may turn on the surface
+                rect = box(c.x - a / 2, c.y - b / 2, c.x + a / 2, c.y + b / 2)
+                if shape.contains(rect):
+                    return True
+        return False
+
+    if any((w <= ex and d <= ez) or (d <= ex and w <= ez) for ex, ez in map(_extent, regs)) or fits(w, d):
+        return r
+    for k in range(1, 11):
+        nw = max(mw, w - (w - mw) * k / 10)
+        nd = max(md, d - (d - md) * k / 10)
+        if fits(nw, nd):
+            return r.model_copy(update={"dimensions": (nw, h, nd)})
+    return r
 
 
 def _extent(region) -> tuple[float, float]:

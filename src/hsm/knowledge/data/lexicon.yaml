@@ -176,6 +176,9 @@ standing_variants:
   lamp: floor_lamp
   table_lamp: floor_lamp
   potted_plant: plant
+host_variants:
+  # a floor object type and its kind that stands on furniture, used when the text gives furniture the object
+  sink: vessel_sink
 wall_variants:
   # an object type and its wall-mounted kind, used when the text puts it on a wall
   bookshelf: wall_shelf

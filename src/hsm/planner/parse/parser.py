@@ -1399,6 +1399,14 @@ def choose_variants(p: Parse) -> None:
     for k, m in enumerate(p.mentions):
         if not m.known or m.group:
             continue
+        if m.name in lex.host_variants and m.gov is not None:
+            host = p.mentions[m.gov]
+            if host.known and host.kind == "floor" and kb.object(host.name).has_surface:
+                # "a vanity with two sinks": sinks that stand on the vanity
+                _become(p, k, lex.host_variants[m.name])
+                if not any(r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) for r in p.rels):
+                    p.add(k, Rel.ON_TOP, m.gov)
+                continue
         if m.name in lex.wall_variants and m.kind != "wall" and len(m.words) == 1:
             on_wall = any(r.subject == k and r.relation in (Rel.ON_WALL, Rel.ABOVE) for r in p.rels)
             if on_wall and kb.object(lex.wall_variants[m.name]).kind == "wall":

@@ -545,11 +545,11 @@ objects:
   has_surface: true
   roles: [plumbing, storage]
   companions:
-  - {category: sink}
+  - {category: vessel_sink}
   - {category: soap_dispenser}
   - {category: toothbrush_holder}
   parent: sink
-  shape: {family: casework, params: {rows: ["door:2"], top: basin}}
+  shape: {family: casework, params: {rows: ["door:2"], top: stone}}
 - name: refrigerator
   kind: floor
   synonyms: [fridge, fridge freezer, fridge-freezer]
@@ -787,7 +787,7 @@ objects:
     max: [0.7, 2.24, 0.42]
   against_wall: true
   has_surface: true
-  shape: {family: rail_frame, params: {form: ladder, items: towels}}
+  shape: {family: rail_frame, params: {form: ladder, items: shelves}}
 - name: china_cabinet
   kind: floor
   synonyms: [display cabinet, hutch, vitrine, curio cabinet]

@@ -941,3 +941,11 @@ objects:
   size: {min: [0.6, 0.08, 1.6], typical: [0.75, 0.15, 2.0], max: [0.9, 0.25, 2.2]}
   roles: [bed, textile]
   shape: {family: soft_goods, params: {form: sleeping_bag}}
+- name: vessel_sink
+  kind: small
+  synonyms: [vessel basin, countertop basin, countertop sink, bowl sink, sink bowl]
+  size: {min: [0.35, 0.1, 0.3], typical: [0.45, 0.15, 0.38], max: [0.6, 0.22, 0.5]}
+  surfaces: [vanity, role:counter]
+  roles: [plumbing, container]
+  parent: sink
+  shape: {family: bowl, params: {color: white}}
