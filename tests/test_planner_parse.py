@@ -163,3 +163,20 @@ def test_a_sink_that_furniture_has_stands_on_it():
     vanity = next(o for o in plan.objects if o.name == "vanity")
     assert any(r.subject == sinks[0].id and r.relation == "on_top" and r.target == vanity.id for r in plan.relations)
     assert {o.name for o in parse("A bathroom with a sink and a toilet").objects} == {"sink", "toilet"}
+
+
+def test_rows_of_a_noun_are_a_grid():
+    plan = parse("A home cinema with three rows of recliners facing a screen")
+    rec = next(o for o in plan.objects if o.name == "recliner")
+    assert rec.arrangement is not None and rec.arrangement.kind == "grid" and rec.arrangement.rows == 3
+    assert rec.amount >= 6 and not rec.exact
+    desks = next(o for o in parse("A classroom with two rows of five desks").objects if o.name == "desk")
+    assert desks.amount == 10 and desks.exact and desks.arrangement.rows == 2
+    bottles = next(o for o in parse("A kitchen with a row of three wine bottles on the counter").objects
+                   if "bottle" in o.name)
+    assert bottles.amount == 3 and bottles.arrangement is None
+
+
+def test_a_screen_on_the_wall_is_a_tv():
+    plan = parse("A conference room with a long table, ten chairs and a screen on the wall.")
+    assert "tv" in {o.name for o in plan.objects} and "monitor" not in {o.name for o in plan.objects}

@@ -8,6 +8,7 @@ import re
 import numpy as np
 
 from .. import categories as cats
+from .. import knowledge
 from ..errors import RoomError
 from ..room import Opening, Room
 from .schema import RequirementPlan, RoomProposal
@@ -40,9 +41,13 @@ def circulation_footprint(plan: RequirementPlan) -> float:
 
 def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:
     """``(width, depth, height)`` m: an explicit size in the text, else ~3.2× the furniture footprint or 1.6× the
-    footprint with walking margins, whichever is larger (≥ 3 × 2.6 m)."""
+    footprint with walking margins, whichever is larger (≥ 3 × 2.6 m), and at least the room type's area
+    prior (its minimum for a "small" room, its typical area for a "large" one, their geometric mean else);
+    the height is the room type's unless the text gives one."""
     t = text.lower()
-    height = 2.7
+    kb = knowledge.current()
+    room_type = kb.rooms.get(kb.room_aliases.get(plan.room_type, plan.room_type))
+    height = room_type.height if room_type is not None else 2.7
     hm = re.search(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)\s+(?:high|tall) ceilings?|ceiling height of (\d+(?:\.\d+)?)", t)
     if hm:
         v = float(hm.group(1) or hm.group(2))
@@ -56,6 +61,10 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
     scale = 0.8 if re.search(r"\b(small|tiny|compact|cozy|cosy|narrow)\b", t) else 1.25 if re.search(
         r"\b(large|big|spacious|huge|open-plan|open plan|grand)\b", t) else 1.0
     area = max(9.0, 3.2 * furniture_footprint(plan), 1.6 * circulation_footprint(plan)) * scale
+    if room_type is not None:
+        # a pharmacy is never a 3 x 3 m box: at least the room type's own size ("small" -> its smallest)
+        prior = room_type.area
+        area = max(area, prior.min if scale < 1 else prior.typical if scale > 1 else math.sqrt(prior.min * prior.typical))
     am = _AREA_RE.search(t)
     if am and 4 <= float(am.group(1)) <= 400:
         area = float(am.group(1))

@@ -187,6 +187,7 @@ wall_variants:
   lamp: sconce
   table_lamp: sconce
   floor_lamp: sconce
+  monitor: tv
 default_room_type: living room
 size_scales:
   small: [0.8, 0.85, 0.8]

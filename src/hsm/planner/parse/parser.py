@@ -317,6 +317,13 @@ def read_quantities(p: Parse) -> None:
             base = inner if inner and inner > 1 else lex.collectives[cw]
             if cw in ("pair", "couple", "dozen", "trio") and outer and outer > 1:
                 base = lex.collectives[cw] * outer
+            elif cw in ("row", "line") and (outer and outer > 1 or coll.lower_ != cw):
+                # "three rows of recliners", "rows of server racks", "two rows of five desks": a grid
+                n_rows = outer if outer and outer > 1 else 2
+                base = n_rows * (inner if inner and inner > 1 else lex.collectives[cw])
+                m.arrangement = {"kind": "grid", "rows": n_rows, "cols": None}
+                if not inner:
+                    m.exact = False
             elif outer and outer > 1 and not inner:
                 base = outer
             count, m.explicit = base, True

@@ -94,6 +94,7 @@ objects:
   shape: {family: wall_board, params: {surface: menu}}
 - name: buffet_counter
   kind: floor
+  parent: counter
   synonyms: [buffet station, buffet line, hot food counter, food station, steam table, carvery, serving counter, buffet bar]
   size: {min: [1.2, 1.2, 0.7], typical: [2.4, 1.35, 0.8], max: [5.0, 1.5, 1.0]}
   roles: [counter]

@@ -137,6 +137,7 @@ objects:
   shape: {family: device, params: {form: soundbar}}
 - name: floor_speaker
   kind: floor
+  parent: speaker
   synonyms: [tower speaker, floorstanding speaker, floor-standing speaker, loudspeaker tower]
   size: {min: [0.18, 0.8, 0.22], typical: [0.25, 1.0, 0.3], max: [0.4, 1.3, 0.45]}
   against_wall: true

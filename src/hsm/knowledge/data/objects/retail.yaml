@@ -3,6 +3,7 @@
 objects:
 - name: checkout_counter
   kind: floor
+  parent: counter
   synonyms: [checkout, checkout lane, cash desk, till point, checkout desk, check-out counter, sales counter, cash counter]
   size: {min: [1.2, 0.85, 0.6], typical: [2.2, 1.4, 0.8], max: [3.5, 1.6, 1.0]}
   has_surface: true
@@ -13,6 +14,7 @@ objects:
   shape: {family: counter_unit, params: {front: panel, conveyor: true, top: steel}}
 - name: service_counter
   kind: floor
+  parent: counter
   synonyms: [teller counter, bank counter, pharmacy counter, post office counter, dispensing counter, ticket counter, service desk, shop counter]
   size: {min: [1.2, 1.0, 0.55], typical: [2.0, 1.45, 0.7], max: [5.0, 1.6, 0.9]}
   has_surface: true
@@ -49,6 +51,7 @@ objects:
   shape: {family: container, params: {form: shopping_basket, color: red}}
 - name: gondola_shelving
   kind: floor
+  parent: shelving_unit
   synonyms: [gondola, gondola shelf, gondola shelves, supermarket shelf, supermarket shelves, store shelving, shop shelving, aisle shelving, grocery shelf, retail shelving, pharmacy shelf, pharmacy shelves]
   size: {min: [0.9, 1.2, 0.5], typical: [1.2, 1.8, 0.9], max: [1.4, 2.4, 1.3]}
   has_surface: true
@@ -56,6 +59,7 @@ objects:
   shape: {family: rack, params: {frame: posts, double: true, back: pegboard, base: kick, header: true, items: products, levels: 5}}
 - name: wall_shelving
   kind: floor
+  parent: shelving_unit
   synonyms: [wall gondola, wall shelf unit, shop wall shelving, wall bay, retail wall shelving]
   size: {min: [0.9, 1.4, 0.35], typical: [1.2, 2.0, 0.45], max: [1.4, 2.4, 0.6]}
   against_wall: true
@@ -64,6 +68,7 @@ objects:
   shape: {family: rack, params: {frame: posts, back: pegboard, base: kick, header: true, items: products, levels: 5}}
 - name: wire_shelving
   kind: floor
+  parent: shelving_unit
   synonyms: [wire shelf, metal shelving, chrome shelving, storage rack, wire rack, metro shelving, industrial shelving]
   size: {min: [0.6, 0.9, 0.35], typical: [1.2, 1.8, 0.45], max: [1.8, 2.1, 0.6]}
   against_wall: true
@@ -158,6 +163,7 @@ objects:
   shape: {family: appliance, params: {rows: [panel], top: glass_lid}}
 - name: deli_counter
   kind: floor
+  parent: counter
   synonyms: [deli case, butcher counter, meat counter, refrigerated display case, deli display, cheese counter, fish counter, serve-over counter]
   size: {min: [1.2, 1.1, 0.8], typical: [2.5, 1.25, 1.0], max: [4.0, 1.4, 1.2]}
   roles: [counter, retail_fixture, appliance]
