@@ -18,6 +18,7 @@ from pathlib import Path
 import trimesh
 
 from .. import categories as cats
+from .. import knowledge
 from ..errors import HSMError, InputError
 from ..scene import AssetRef, Substitution
 from .base import NAMED_COLORS, AnalyticRegion, centered_rect
@@ -48,8 +49,6 @@ class AssetUnavailable(HSMError):
 PLAIN_BOX = "plain_box"
 """Generator name of the plain coloured box used for names no category matches."""
 
-_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8}
-
 
 def style_from_text(category: str, words: list[str]) -> dict:
     """Style parameters read from a name and its attributes (``"round"``, ``"oak"``, ``"5 shelves"``, ...).
@@ -57,6 +56,8 @@ def style_from_text(category: str, words: list[str]) -> dict:
     Only keys the category's generator understands are returned.
     """
     text = " ".join(words).lower()
+    numerals = knowledge.current().lexicon.numerals  # "five shelves", not "some shelves"
+    number = "|".join(re.escape(w) for w in sorted(numerals, key=len, reverse=True))
     style: dict = {}
     for c in NAMED_COLORS:
         if re.search(rf"\b{c}\b", text):
@@ -74,19 +75,19 @@ def style_from_text(category: str, words: list[str]) -> dict:
             break
     if re.search(r"\b(rectangular|rectangle)\b", text):
         style["shape"] = "rect"
-    m = re.search(r"\b(\d+|" + "|".join(_NUMBER_WORDS) + r")[\s-]*(shelf|shelves|level|levels|tier|tiers)\b", text)
+    m = re.search(r"\b(\d+|" + number + r")[\s-]*(shelf|shelves|level|levels|tier|tiers)\b", text)
     if m:
-        style["levels"] = int(_NUMBER_WORDS.get(m.group(1), m.group(1)))
-    m = re.search(r"\b(\d+|" + "|".join(_NUMBER_WORDS) + r")[\s-]*(seat|seater|seats)\b", text)
+        style["levels"] = int(numerals.get(m.group(1), m.group(1)))
+    m = re.search(r"\b(\d+|" + number + r")[\s-]*(seat|seater|seats)\b", text)
     if m:
-        style["seats"] = int(_NUMBER_WORDS.get(m.group(1), m.group(1)))
+        style["seats"] = int(numerals.get(m.group(1), m.group(1)))
     if re.search(r"\bwith (glass )?doors\b|\bclosed\b", text):
         style["doors"] = True
     if re.search(r"\b(open[\s-]back|backless|open)\b", text):
         style["back"] = False
-    m = re.search(r"\b(\d+|" + "|".join(_NUMBER_WORDS) + r")[\s-]*drawers?\b", text)
+    m = re.search(r"\b(\d+|" + number + r")[\s-]*drawers?\b", text)
     if m:
-        style["drawers"] = int(_NUMBER_WORDS.get(m.group(1), m.group(1)))
+        style["drawers"] = int(numerals.get(m.group(1), m.group(1)))
     from .procedural import generator_for
 
     keys = STYLE_KEYS.get(generator_for(category)[0], ("color", "material"))

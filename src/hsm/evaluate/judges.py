@@ -9,7 +9,7 @@ not GPT-4o-comparable):
   kind in :mod:`hsm.categories` (wall art, mirrors, TVs, shelves → wall;
   pendant lights, fans, ceiling lamps → ceiling; everything else → ground).
 * :func:`functional_sides` — the sides of an object that must stay reachable
-  (ACC), a subset of ``front, back, left, right`` in SceneEval's default pose
+  (ACC; the knowledge base's ``access_sides``), a subset of ``front, back, left, right`` in SceneEval's default pose
   (front = the asset front; left and right as :mod:`hsm.relations.sides` names
   them, i.e. as seen by someone facing the object's front).
 * :func:`match_category` — which annotated target category an object is (CNT
@@ -23,29 +23,11 @@ not GPT-4o-comparable):
 from __future__ import annotations
 
 from .. import categories as cats
+from .. import knowledge
 from ..scene import SceneObject
 from .geometry import object_kind
 
 ALL_SIDES = ("front", "back", "left", "right")
-_SIDES: dict[str, tuple[str, ...]] = {
-    "bed": ("front", "left", "right"), "bunk_bed": ("left", "right"), "crib": ("left", "right"),
-    "sofa": ("front",), "loveseat": ("front",), "sectional_sofa": ("front",), "armchair": ("front",),
-    "recliner": ("front",), "bench": ("front", "back"), "bean_bag": ("front",),
-    "chair": ALL_SIDES, "dining_chair": ALL_SIDES, "office_chair": ALL_SIDES, "stool": ALL_SIDES,
-    "bar_stool": ALL_SIDES,
-    "desk": ("front",), "l_shaped_desk": ("front",), "table": ALL_SIDES, "dining_table": ALL_SIDES,
-    "coffee_table": ("front", "back"), "side_table": ("front",), "console_table": ("front",),
-    "kitchen_island": ALL_SIDES, "counter": ("front",), "pool_table": ALL_SIDES, "ping_pong_table": ALL_SIDES,
-    "nightstand": ("front",), "dresser": ("front",), "wardrobe": ("front",), "cabinet": ("front",),
-    "sideboard": ("front",), "tv_stand": ("front",), "bookshelf": ("front",), "shelving_unit": ("front",),
-    "filing_cabinet": ("front",), "toy_chest": ("front",), "shoe_rack": ("front",), "coat_rack": ("front",),
-    "towel_rack": ("front",), "bathtub": ("front",), "shower": ("front",), "toilet": ("front",),
-    "sink": ("front",), "refrigerator": ("front",), "stove": ("front",), "dishwasher": ("front",),
-    "washing_machine": ("front",), "piano": ("front",), "treadmill": ("back",), "exercise_bike": ("left", "right"),
-    "easel": ("front",), "play_tent": ("front",),
-}
-"""Functional sides per category, modelled on SceneEval's prompt (bed F/L/R; desk, sofa, wardrobe F;
-chairs all four; small, wall and ceiling items none)."""
 
 
 def support_type(category: str, level: str = "floor") -> str:
@@ -59,15 +41,14 @@ def support_type(category: str, level: str = "floor") -> str:
 
 
 def functional_sides(category: str, level: str = "floor") -> tuple[str, ...]:
-    """Sides that must stay reachable; empty for small, wall, ceiling and flat items."""
-    if category in _SIDES:
-        return _SIDES[category]
+    """Sides that must stay reachable: the knowledge base's ``access_sides`` of the category or its nearest
+    ancestor, modelled on SceneEval's prompt (bed F/L/R; desk, sofa, wardrobe F; chairs all four); empty for
+    small, wall, ceiling and flat items, which give none."""
+    kb = knowledge.current()
+    if category in kb:
+        return kb.access_sides(category)
     cat = _closest(category)
-    while cat is not None:
-        if cat.name in _SIDES:
-            return _SIDES[cat.name]
-        cat = cats.get(cat.parent) if cat.parent and cat.parent in cats.names() else None
-    return ()
+    return kb.access_sides(cat.name) if cat is not None else ()
 
 
 def _closest(name: str) -> cats.Category | None:

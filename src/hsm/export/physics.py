@@ -16,6 +16,9 @@ import numpy as np
 import trimesh
 from scipy.spatial import ConvexHull, QhullError
 
+from .. import categories as cats
+from .. import knowledge
+
 MIN_THICKNESS = 0.002
 """Metres; a flat part's collider is a box at least this thick."""
 CONVEX_ENOUGH = 0.8
@@ -23,79 +26,6 @@ CONVEX_ENOUGH = 0.8
 MAX_VHACD_HULLS = 16
 MIN_MASS, MAX_MASS = 0.02, 400.0
 """Kilograms."""
-
-DENSITY_KG_M3: tuple[tuple[tuple[str, ...], float], ...] = (
-    (
-        (
-            "sofa",
-            "couch",
-            "armchair",
-            "bed",
-            "mattress",
-            "cushion",
-            "pillow",
-            "ottoman",
-            "pouf",
-            "bean",
-            "duvet",
-            "blanket",
-            "towel",
-            "curtain",
-            "stuffed",
-            "teddy",
-            "toy",
-            "play_mat",
-            "rug",
-            "carpet",
-        ),
-        90.0,
-    ),
-    (("plant", "flower"), 350.0),
-    (("book", "magazine", "notebook", "paper", "folder"), 700.0),
-    (
-        (
-            "cup",
-            "mug",
-            "plate",
-            "bowl",
-            "vase",
-            "glass",
-            "bottle",
-            "jar",
-            "pot",
-            "ceramic",
-            "sink",
-            "toilet",
-            "bathtub",
-            "bath",
-        ),
-        1500.0,
-    ),
-    (("lamp", "light", "chandelier", "fan"), 400.0),
-    (
-        (
-            "tv",
-            "television",
-            "monitor",
-            "laptop",
-            "computer",
-            "speaker",
-            "console",
-            "microwave",
-            "oven",
-            "refrigerator",
-            "fridge",
-            "washing",
-            "dishwasher",
-            "printer",
-            "radiator",
-        ),
-        500.0,
-    ),
-    (("painting", "picture", "frame", "mirror", "poster", "clock"), 600.0),
-)
-DEFAULT_DENSITY = 550.0
-"""kg/m³ of the solid parts of wooden furniture (the default prior)."""
 
 
 @dataclass
@@ -111,12 +41,14 @@ class ObjectPhysics:
 
 
 def density_for(category: str) -> float:
-    """Density prior (kg/m³) of a category, by the first keyword group it contains."""
-    name = category.lower()
-    for words, rho in DENSITY_KG_M3:
-        if any(w in name for w in words):
-            return rho
-    return DEFAULT_DENSITY
+    """Density prior (kg/m³) of a category: the knowledge base's ``density`` of its type (or a parent's), else
+    of its roles (textiles, tableware, ...), else of wooden furniture (550). A name the knowledge base does not
+    know exactly goes by its head noun ("leather couch": a sofa)."""
+    kb = knowledge.current()
+    if category in kb:
+        return kb.density(category)
+    cat, _ = cats.lookup(category)
+    return kb.density(cat.name) if cat is not None else kb.lexicon.default_density
 
 
 def _hull(points: np.ndarray) -> trimesh.Trimesh:

@@ -2,7 +2,7 @@
 
 Seen from above (looking down -Y) with +X to the right and +Z down the
 page, as :mod:`hsm.conventions` prescribes. Each object is drawn as its
-footprint with a tick on its front edge.
+footprint with a tick on its front edge; ceiling fixtures and floor coverings are drawn see-through.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon as MplPolygon  # noqa: E402
 
+from .. import categories as cats  # noqa: E402
 from ..conventions import front_vector  # noqa: E402
 from ..scene import Scene  # noqa: E402
 
@@ -45,7 +46,8 @@ def render_top_down(scene: Scene, size_px: int = 1000, labels: bool = True) -> b
         fp = obj.footprint()
         color = LEVEL_COLORS[obj.level]
         z = 3 + order[obj.level]
-        alpha = 0.35 if obj.level == "ceiling" or obj.category in ("rug", "play_mat") else 0.8
+        # ceiling fixtures and floor coverings (rugs, mats: the knowledge base says which) are see-through
+        alpha = 0.35 if obj.level == "ceiling" or cats.is_floor_covering(obj.category) else 0.8
         ax.add_patch(MplPolygon(fp, closed=True, fc=color, ec="#222222", lw=0.6, alpha=alpha, zorder=z))
         c = fp.mean(axis=0)
         f = front_vector(obj.transform.yaw_deg)

@@ -10,6 +10,7 @@ import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import Any
 
 from ..errors import InputError
 from .models import Lexicon, ObjectType, RoomType
@@ -55,7 +56,13 @@ class KnowledgeBase:
                     not s.startswith("role:") and s not in self.objects
                 ):
                     problems.append(f"object {o.name}: unknown surface {s!r}")
+        for role in self.lexicon.role_densities:
+            if roles and role not in roles:
+                problems.append(f"lexicon: role_densities names unknown role {role!r}")
         for rt in self.rooms.values():
+            for generic, specific in rt.prefer.items():
+                if generic not in self.objects or specific not in self.objects:
+                    problems.append(f"room {rt.name}: prefer {generic!r} -> {specific!r} names an unknown object")
             for ro in (*rt.essential, *rt.optional):
                 if ro.category not in self.objects:
                     problems.append(f"room {rt.name}: unknown object {ro.category!r}")
@@ -108,6 +115,41 @@ class KnowledgeBase:
 
     def with_role(self, role: str) -> list[str]:
         return [o.name for o in self.objects.values() if self.has_role(o.name, role)]
+
+    def inherited(self, name: str, attr: str) -> Any:
+        """The first value of field ``attr`` that is not ``None`` on ``name`` or its ancestors, nearest first;
+        ``None`` when none gives one (or ``name`` is unknown)."""
+        for a in self.ancestors(name):
+            v = getattr(self.objects[a], attr)
+            if v is not None:
+                return v
+        return None
+
+    def access_sides(self, name: str) -> tuple[str, ...]:
+        """Sides of ``name`` that must stay reachable (``access_sides``, inherited); ``()`` for none."""
+        return tuple(self.inherited(name, "access_sides") or ())
+
+    def wall_height(self, name: str) -> float:
+        """Preferred centre height (m) of ``name`` on a wall (``wall_height``, inherited, else the lexicon's)."""
+        v = self.inherited(name, "wall_height")
+        return float(v) if v is not None else self.lexicon.wall_height
+
+    def outline(self, name: str) -> str | None:
+        """``rectangular``, ``round`` or ``None`` (unknown): the footprint of ``name`` when nothing is said."""
+        v = self.inherited(name, "outline")
+        return str(v) if v is not None else None
+
+    def density(self, name: str) -> float:
+        """Density prior (kg/m³) of ``name``: its own or an ancestor's ``density``, else that of its first role
+        in the lexicon's ``role_densities``, else the lexicon's ``default_density``."""
+        v = self.inherited(name, "density")
+        if v is not None:
+            return float(v)
+        if name in self.objects:
+            for role, rho in self.lexicon.role_densities.items():
+                if self.has_role(name, role):
+                    return float(rho)
+        return self.lexicon.default_density
 
     @staticmethod
     def _declared_names(o: _Object) -> set[str]:

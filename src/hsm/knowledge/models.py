@@ -19,6 +19,10 @@ Kind = Literal["floor", "wall", "ceiling", "small"]
 Dims = tuple[float, float, float]
 """``(width, height, depth)`` in metres: extent along the object's own X, Y (up) and Z (front)."""
 
+Side = Literal["front", "back", "left", "right"]
+"""A side of an object in its own frame as :mod:`hsm.relations.sides` names it: ``front`` +Z, ``back`` -Z, ``left``
+-X and ``right`` +X (as seen by someone looking at its front)."""
+
 Arrangement = Literal[
     "rows_facing_front",
     "grid",
@@ -129,6 +133,20 @@ class ObjectType(_Record):
     keeps the typical size on that axis."""
     prefer: str | None = None
     """For a generic type: the more specific type a text that names it gets ("lamp" -> ``table_lamp``)."""
+    access_sides: list[Side] | None = None
+    """Sides that must stay reachable for it to be used (a bed: front, left, right; a desk: front; a chair:
+    all four); ``[]`` for none; ``None`` inherits the parent's (none at the top)."""
+    wall_height: float | None = Field(default=None, gt=0.05, le=6.0)
+    """On a wall: the preferred height (m) of its centre above the floor; ``None`` inherits the parent's, else
+    the lexicon's ``wall_height``."""
+    outline: Literal["rectangular", "round"] | None = None
+    """Its footprint seen from above when nothing is said (things around a rectangular one go along its
+    edges); ``None`` inherits the parent's (unknown at the top: around it on a circle)."""
+    density: float | None = Field(default=None, gt=1.0, le=20000.0)
+    """kg/m³ of its solid parts, for its mass in physics exports; ``None`` inherits the parent's, else the
+    lexicon's ``role_densities`` and ``default_density``."""
+    suggested_count: int = Field(default=1, ge=1, le=50)
+    """How many go on one piece of furniture when the planner adds it unasked (pillows on a bed: 2)."""
     description: str = ""
 
     @field_validator("synonyms", "plurals")
@@ -219,6 +237,9 @@ class RoomType(_Record):
     optional: list[RoomObject] = Field(default_factory=list)
     templates: list[Template] = Field(default_factory=list)
     zones: list[Zone] = Field(default_factory=list)
+    prefer: dict[str, str] = Field(default_factory=dict)
+    """Generic types a text names by their own word, read as a more specific type in this room ("a table" in
+    a dining room: ``{table: dining_table}``)."""
 
 
 class Role(_Record):
@@ -259,3 +280,34 @@ class Lexicon(_Record):
     people_nouns: list[str] = Field(default_factory=list)
     """Nouns that count the people a room is for ("pupils", "guests", "seats")."""
     default_room_type: str = "living room"
+    quantifiers: list[str] = Field(default_factory=list)
+    """Number words that are articles or vague quantifiers ("a", "some", "several"), not numerals: "five
+    shelves" sets a shelf count, "some shelves" does not."""
+    on_furniture_words: list[str] = Field(default_factory=list)
+    """Words that put a standing-variant object on furniture rather than the floor ("a table lamp", "a small
+    plant")."""
+    abstract_suffixes: list[str] = Field(default_factory=list)
+    """Endings of abstract nouns ("functionality", "experience"): an unknown noun with one is not an object."""
+    concrete_words: list[str] = Field(default_factory=list)
+    """Nouns with such an ending that still name physical objects ("station", "cushion", "dispenser")."""
+    wall_height: float = Field(default=1.55, gt=0.05, le=6.0)
+    """Centre height (m) of a wall object whose type gives none (eye level)."""
+    role_densities: dict[str, float] = Field(default_factory=dict)
+    """Density (kg/m³) of a type that gives none, by its first role listed here (textiles, tableware, ...)."""
+    default_density: float = Field(default=550.0, gt=1.0, le=20000.0)
+    """kg/m³ of the solid parts of wooden furniture, for everything else."""
+
+    @model_validator(mode="after")
+    def _quantifiers_are_number_words(self) -> Lexicon:
+        bad = [w for w in self.quantifiers if w not in self.number_words]
+        if bad:
+            raise ValueError(f"quantifiers must be number words, got {bad}")
+        bad_d = {r: d for r, d in self.role_densities.items() if not 1.0 < d <= 20000.0}
+        if bad_d:
+            raise ValueError(f"role densities must be in (1, 20000] kg/m³, got {bad_d}")
+        return self
+
+    @property
+    def numerals(self) -> dict[str, int]:
+        """Number words that state an exact count ("five", "a dozen"), without articles and vague quantifiers."""
+        return {w: n for w, n in self.number_words.items() if w not in self.quantifiers}

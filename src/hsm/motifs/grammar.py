@@ -209,8 +209,8 @@ def _relate(rel: Rel, ref: HierarchyNode, other, t: str) -> HierarchyNode:
         return HierarchyNode(type="on_each_side", description=t, elements=[ref, *other])
     if rel == Rel.SURROUND:
         cat = _category(ref)
-        rect = cat is not None and (cat.name in ("dining_table", "rug", "bed", "coffee_table", "desk", "counter",
-                                                 "pool_table", "ping_pong_table", "kitchen_island"))
+        # the knowledge base's outline: around a dining table, a bed or a rug along its edges, else on a circle
+        rect = cat is not None and knowledge.current().outline(cat.name) == "rectangular"
         shape = ref.params.pop("_shape", None) if ref.type == "object" else None
         if shape in ("rectangular", "rectangle", "square", "oval"):
             rect = True
@@ -222,7 +222,7 @@ def _relate(rel: Rel, ref: HierarchyNode, other, t: str) -> HierarchyNode:
                              elements=[_obj_only(ref), other])
     if rel == Rel.ON_EACH_SIDE:
         cat = _category(ref)
-        if cat is not None and cat.name in ("bed", "bunk_bed") and other.type == "object":
+        if cat is not None and knowledge.current().has_role(cat.name, "bed") and other.type == "object":
             return HierarchyNode(type="bed_setup", description=t, elements=[ref, other])
         if other.type == "object" and (other.amount or 1) > 2:
             raise InputError(f"'on each side' places one or two objects, got {other.amount} in {t!r}")

@@ -137,13 +137,12 @@ def _suggested_amount(name: str, regs: list, seats: int, filled: bool = False) -
         if filled and shelves:
             return sum(max(1, int(0.6 * _extent(r)[0] / (0.03 + BOOK_GAP))) for r in shelves)
         return 6 * len(shelves) if shelves else 3
-    if name in ("plate", "glass"):
+    kb = knowledge.current()
+    if name not in kb:
+        return 1
+    if kb.has_role(name, "place_setting"):  # one per seat at a table
         return seats or 2
-    if name in ("pillow", "towel"):
-        return 2
-    if name == "toy":
-        return 3
-    return 1
+    return kb.object(name).suggested_count
 
 
 def _seats_at(st: SceneState, host: SceneObject) -> list[SceneObject]:
@@ -248,10 +247,10 @@ def _surface_motifs(st: SceneState, region, items: list[tuple[ObjectRequirement,
             spacing = BOOK_GAP
         elif not grouped or r.id in related:
             chunks, kinds = [1] * n, ["single"] * n  # --no-motifs, or a relation per copy: each on its own
-        elif n > 1 and stackable and not (region.is_top and r.name in SETTING_ITEMS and seats):
+        elif n > 1 and stackable and not (region.is_top and _setting_item(r.name) and seats):
             chunks = _chunks(n, 4)
             kinds = ["stack"] * len(chunks)
-        elif 1 < n <= 4 and region.is_top and r.name not in SETTING_ITEMS and \
+        elif 1 < n <= 4 and region.is_top and not _setting_item(r.name) and \
                 n * r.dimensions[0] + 0.05 * (n - 1) <= width - 2 * EDGE_MARGIN:
             chunks, kinds = [n], ["row"]  # a few of one thing on a top stand side by side
         else:
@@ -293,7 +292,7 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
         user = _user_yaw(st, host) if region.is_top else None
         items_l = []
         for k, (bm, r, _) in enumerate(fits):
-            init, yaw = (settings.pop(0) if r.name in SETTING_ITEMS and settings else (None, user))
+            init, yaw = (settings.pop(0) if _setting_item(r.name) and settings else (None, user))
             items_l.append(LayoutItem(id=f"s{k}", width=bm.arrangement.dims[0], depth=bm.arrangement.dims[2],
                                       initial=init, initial_yaw=yaw))
         reqs_l = [r for _, r, _ in fits]
@@ -339,7 +338,10 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
             log.info("suggested %s x%d not placed on %s: %s", r.name, n, host.id, why)
 
 
-SETTING_ITEMS = ("plate", "glass")
+def _setting_item(name: str) -> bool:
+    """Laid at each seat of a table (a plate, a glass): the knowledge base's ``place_setting`` role."""
+    kb = knowledge.current()
+    return name in kb and kb.has_role(name, "place_setting")
 
 
 def _user_yaw(st: SceneState, host: SceneObject) -> float | None:

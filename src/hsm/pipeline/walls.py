@@ -13,6 +13,7 @@ import numpy as np
 from shapely.geometry import box as shp_box
 
 from .. import categories as cats
+from .. import knowledge
 from ..conventions import pose_matrix
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
@@ -27,9 +28,12 @@ from .state import SceneState
 
 WALL_GAP = 0.005
 """Gap (m) between a wall object's back and its wall."""
-CENTER_HEIGHT = {"tv": 1.3, "mirror": 1.5, "clock": 1.9, "whiteboard": 1.45, "sconce": 1.7, "wall_shelf": 1.5,
-                 "curtain": 1.25, "wall_cabinet": 1.7, "coat_hook": 1.6}
-"""Preferred height (m) of a wall object's centre; 1.55 m (eye level) otherwise."""
+
+
+def center_height(name: str) -> float:
+    """Preferred height (m) of a wall object's centre: its type's ``wall_height`` in the knowledge base (or its
+    parent's), else the lexicon's eye level (1.55 m)."""
+    return knowledge.current().wall_height(name)
 
 
 def _wall_motif(st: SceneState, r: ObjectRequirement, options: GenerateOptions) -> list[BuiltMotif]:
@@ -161,7 +165,7 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         facing = _facing_object(st, plan, r)
         for bm in _wall_motif(st, r, options):
             w_, h_, d_ = bm.arrangement.dims
-            v_c = CENTER_HEIGHT.get(r.name, 1.55)
+            v_c = center_height(r.name)
             if facing is not None:
                 v_c = min(v_c, max(facing[2].top() - FACING_OVERLAP + h_ / 2, h_ / 2 + 0.05))
             tries = order

@@ -203,8 +203,8 @@ class RulePlanner:
         desc = req.description.lower()
         objs = list(req.objects)
         if len(objs) == 1:
-            node = MotifNodeSpec(motif_type=_phrase_motif(desc, 1, objs[0].amount), description=req.description,
-                                 objects=objs)
+            node = MotifNodeSpec(motif_type=_phrase_motif(desc, 1, objs[0].amount, objs[0].name),
+                                 description=req.description, objects=objs)
             return MotifHierarchy(primary=node, composition=node, reason="one object type")
         primary_objs = objs[:2]
         ptype = _phrase_motif(desc, 2, sum(o.amount for o in primary_objs))
@@ -212,7 +212,8 @@ class RulePlanner:
             ptype = "on_top" if "on top" in desc or " on " in desc else "next_to"
         primary = MotifNodeSpec(motif_type=ptype, description=f"{primary_objs[0].name} and {primary_objs[1].name}",
                                 objects=primary_objs)
-        remaining = [MotifNodeSpec(motif_type=_phrase_motif(desc, 1, o.amount) if o.amount > 1 else "single",
+        remaining = [MotifNodeSpec(motif_type=_phrase_motif(desc, 1, o.amount, o.name) if o.amount > 1
+                                   else "single",
                                    description=o.name, objects=[o]) for o in objs[2:]]
         if not remaining:
             return MotifHierarchy(primary=primary, composition=primary, reason="two object types")
@@ -387,21 +388,22 @@ def _single_motif(o: ObjectRequirement, region: str) -> str:
         return "single"  # each copy on its own, against a wall
     if arr in ("grid", "row") and o.kind != "wall" and not region.startswith("wall"):
         return arr
-    mt = _phrase_motif(o.description.lower(), 1, o.amount)
+    mt = _phrase_motif(o.description.lower(), 1, o.amount, o.name)
     if region.startswith("wall") or o.kind == "wall":
         return WALL_MOTIFS.get(mt, "wall_horizontal_row")
     return mt
 
 
-def _phrase_motif(desc: str, n_types: int, amount: int) -> str:
-    """Motif named by the phrase ("a stack of", "around", "on each side"); a row by default."""
+def _phrase_motif(desc: str, n_types: int, amount: int, name: str | None = None) -> str:
+    """Motif named by the phrase ("a stack of", "around", "on each side"); for several copies of one type a row
+    by default, a stack for the knowledge base's ``piled`` types (books, plates, towels)."""
     for phrase, motif in knowledge.current().lexicon.motif_phrases.items():
         if phrase in desc:
             single = motif in ("stack", "pile", "row", "grid", "pyramid", "wall_vertical_column")
             if (n_types == 1) == single:
                 return motif
     if n_types == 1:
-        if amount > 1 and ("book" in desc or "plate" in desc or "towel" in desc) and "row" not in desc:
+        if amount > 1 and name is not None and _has_role(name, "piled") and "row" not in desc:
             return "stack"
         return "row" if amount > 1 else "single"
     return "next_to"

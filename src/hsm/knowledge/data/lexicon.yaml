@@ -26,6 +26,8 @@ number_words:
   numerous: 8
   dozen: 12
   another: 1
+quantifiers: [a, an, another, both, several, few, many, multiple, some, numerous]
+  # number words that are articles or vague quantifiers: they give a count, but no numeral ("some shelves")
 collectives:
   pair: 2
   couple: 2
@@ -244,3 +246,23 @@ roles:
 - {name: mobility, description: "something on wheels that moves people or goods (wheelchairs, carts, trolleys)"}
 - {name: game, description: "a game table or machine"}
 - {name: retail_fixture, description: "shop fittings that hold or show goods (gondolas, racks, display cases)"}
+- {name: piled, description: "several copies lie in a stack unless the text says otherwise (books, plates, towels)"}
+- {name: place_setting, description: "laid at each seat of a table, one per seat (plates, glasses)"}
+on_furniture_words: [table, desk, tabletop, small, mini, bedside, nightstand, tiny]
+  # words that put a lamp or a plant (a standing variant) on furniture: "a table lamp", "a small plant"
+abstract_suffixes: [tion, sion, ness, ity, ment, ance, ence, ism, ship, hood, ology, ency, acy, ure, ics, dom, ility]
+  # endings of abstract nouns ("functionality"): an unknown noun with one is no object ...
+concrete_words: [apparatus, dispenser, fixture, furniture, ironing, partition, pottery, station, terrarium, ventilation]
+  # ... unless it is one of these or a name of the knowledge base ("cushion", "sculpture")
+wall_height: 1.55  # m, centre of a wall object whose type gives no wall_height (eye level)
+default_density: 550.0  # kg/m3 of the solid parts of wooden furniture
+role_densities:
+  # kg/m3 of a type that gives no density, by the first of its roles listed here
+  textile: 90.0
+  floor_covering: 90.0
+  plant: 350.0
+  tableware: 1500.0
+  lighting: 400.0
+  electronics: 500.0
+  appliance: 500.0
+  wall_display: 600.0

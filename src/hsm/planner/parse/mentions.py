@@ -20,62 +20,6 @@ from typing import Any
 from ...knowledge import KnowledgeBase
 from ...knowledge.words import normalize, singular
 
-ABSTRACT_SUFFIXES = (
-    "tion",
-    "sion",
-    "ness",
-    "ity",
-    "ment",
-    "ance",
-    "ence",
-    "ism",
-    "ship",
-    "hood",
-    "ology",
-    "ency",
-    "acy",
-    "ure",
-    "ics",
-    "dom",
-    "ility",
-)
-"""Endings of abstract nouns ("functionality", "experience", "atmosphere" is in the lexicon)."""
-
-CONCRETE_EXCEPTIONS = frozenset(
-    {
-        "station",
-        "cushion",
-        "ottoman",
-        "furniture",
-        "sculpture",
-        "picture",
-        "fixture",
-        "partition",
-        "dispenser",
-        "aquarium",
-        "terrarium",
-        "cabinet",
-        "vitrine",
-        "credenza",
-        "armoire",
-        "ironing",
-        "bench",
-        "sink",
-        "ventilation",
-        "apparatus",
-        "easel",
-        "mannequin",
-        "television",
-        "lectern",
-        "podium",
-        "treadmill",
-        "locker",
-        "sectional",
-        "pottery",
-        "cooler",
-    }
-)
-
 _STRUCTURE = frozenset(
     {
         "wall",
@@ -265,8 +209,16 @@ def find_known(kb: KnowledgeBase, doc: Any, sent_of: list[int]) -> list[Mention]
     return found
 
 
-def _abstract(word: str) -> bool:
-    return word.endswith(ABSTRACT_SUFFIXES) and word not in CONCRETE_EXCEPTIONS and len(word) > 5
+def _abstract(kb: KnowledgeBase, word: str) -> bool:
+    """A noun with an abstract ending ("functionality"; the lexicon's ``abstract_suffixes``) that is neither one
+    of the lexicon's ``concrete_words`` nor a name the knowledge base knows."""
+    lex = kb.lexicon
+    return (
+        len(word) > 5
+        and word.endswith(tuple(lex.abstract_suffixes))
+        and word not in lex.concrete_words
+        and kb.lookup(word) is None
+    )
 
 
 def find_unknown(
@@ -312,7 +264,12 @@ def find_unknown(
             structural or not compound or singular(word) in _STRUCTURE
         ):
             continue
-        if _abstract(lemma) or _abstract(word) or word.endswith(("ing", "ed", "ly")) and tok.tag_ not in ("NNS",):
+        if (
+            _abstract(kb, lemma)
+            or _abstract(kb, word)
+            or word.endswith(("ing", "ed", "ly"))
+            and tok.tag_ not in ("NNS",)
+        ):
             continue
         if (
             tok.dep_ == "pobj"

@@ -1379,7 +1379,7 @@ def choose_variants(p: Parse) -> None:
                     if r.subject == k and r.relation == Rel.AGAINST_WALL:
                         r.relation = Rel.ON_WALL
                 continue
-        if m.kind == "small" and m.name in lex.standing_variants and not set(m.words) & _ON_FURNITURE_WORDS:
+        if m.kind == "small" and m.name in lex.standing_variants and not set(m.words) & set(lex.on_furniture_words):
             beside = [
                 r
                 for r in p.rels
@@ -1416,10 +1416,6 @@ def choose_variants(p: Parse) -> None:
                 _become(p, k, lex.standing_variants[m.name])
                 m.gov = None
                 p.rels = [r for r in p.rels if not (r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF))]
-
-
-_ON_FURNITURE_WORDS = frozenset({"table", "desk", "tabletop", "small", "mini", "bedside", "nightstand", "tiny"})
-"""Words that put a lamp or a plant on furniture ("a table lamp", "a small plant")."""
 
 
 def _become(p: Parse, k: int, name: str) -> None:
@@ -1534,6 +1530,17 @@ def _group_total(p: Parse, k: int, seen: frozenset[int]) -> int:
     return max(1, m.amount)
 
 
+def _room_prefers(kb: KnowledgeBase, room_type: str, name: str, words: list[str]) -> str:
+    """The room type's more specific type for a generic one the text names by its own word ("a table" in a
+    dining room is a ``dining_table``; the room type's ``prefer``), else ``name``."""
+    rt = kb.rooms.get(room_type)
+    specific = rt.prefer.get(name) if rt is not None else None
+    own = name.split("_")
+    if specific is not None and [singular(w) for w in words[-len(own) :]] == own:
+        return specific
+    return name
+
+
 def build_plan(p: Parse, room_type: str) -> RequirementPlan:
     objs: list[ObjectRequirement] = []
     by_name: dict[str, int] = {}
@@ -1566,8 +1573,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             p.notes.append(f"{m.desc or m.name}: {m.requested} requested, capped at {MAX_AMOUNT}")
         amount = max(1, min(MAX_AMOUNT, total))
         name = m.name
-        if name == "table" and room_type in ("dining room", "kitchen") and m.words[-1] in ("table", "tables"):
-            name = "dining_table"  # a plain table in a dining room is a dining table
+        name = _room_prefers(p.kb, room_type, name, m.words)
         if not m.known:
             p.notes.append(
                 f"'{m.desc or name.replace('_', ' ')}' is not in the knowledge base: placed as an approximate shape"

@@ -59,24 +59,28 @@ objects:
   synonyms: [blackboard, chalk board, black board, greenboard]
   size: {min: [1.2, 0.9, 0.04], typical: [2.4, 1.2, 0.06], max: [4.8, 1.5, 0.1]}
   roles: [wall_display, signage]
+  wall_height: 1.45
   shape: {family: wall_board, params: {surface: chalk}}
 - name: bulletin_board
   kind: wall
   synonyms: [notice board, corkboard, cork board, pinboard, pin board, noticeboard, message board]
   size: {min: [0.6, 0.45, 0.02], typical: [1.2, 0.9, 0.03], max: [2.4, 1.2, 0.05]}
   roles: [wall_display, signage]
+  wall_height: 1.5
   shape: {family: wall_board, params: {surface: cork}}
 - name: smartboard
   kind: wall
   synonyms: [smart board, interactive whiteboard, interactive display, interactive board, interactive screen, digital whiteboard]
   size: {min: [1.2, 0.8, 0.06], typical: [1.9, 1.15, 0.1], max: [2.6, 1.6, 0.15]}
   roles: [wall_display, electronics]
+  wall_height: 1.45
   shape: {family: wall_board, params: {surface: smart, frame: none}}
 - name: map
   kind: wall
   synonyms: [wall map, world map, map of the world, atlas map]
   size: {min: [0.6, 0.4, 0.01], typical: [1.4, 0.9, 0.02], max: [2.4, 1.6, 0.04]}
   roles: [wall_display, decor]
+  wall_height: 1.6
   shape: {family: wall_board, params: {surface: map}}
 - name: library_shelf
   kind: floor

@@ -24,6 +24,9 @@ objects:
     king: [1.95, null, 2.1]
     king-size: [1.95, null, 2.1]
     king-sized: [1.95, null, 2.1]
+  access_sides: [front, left, right]
+  outline: rectangular
+  density: 90
   shape: {family: bed}
 - name: bunk_bed
   kind: floor
@@ -35,6 +38,7 @@ objects:
   against_wall: true
   roles: [bed]
   parent: bed
+  access_sides: [left, right]
   shape: {family: bunk_bed}
 - name: crib
   kind: floor
@@ -46,6 +50,7 @@ objects:
   against_wall: true
   roles: [bed]
   parent: bed
+  access_sides: [left, right]
   shape: {family: crib}
 - name: nightstand
   kind: floor
@@ -62,6 +67,7 @@ objects:
   - {category: table_lamp}
   - {category: alarm_clock}
   - {category: book}
+  access_sides: [front]
   shape: {family: nightstand}
 - name: dresser
   kind: floor
@@ -78,6 +84,7 @@ objects:
   - {category: picture_frame}
   - {category: vase}
   - {category: box}
+  access_sides: [front]
   shape: {family: dresser}
 - name: wardrobe
   kind: floor
@@ -89,6 +96,7 @@ objects:
   against_wall: true
   roles: [storage]
   parent: cabinet
+  access_sides: [front]
   shape: {family: wardrobe}
 - name: desk
   kind: floor
@@ -109,6 +117,8 @@ objects:
   - {category: pen_holder}
   - {category: book}
   - {category: office_chair, motif: in_front_of}
+  access_sides: [front]
+  outline: rectangular
   shape: {family: desk}
 - name: l_shaped_desk
   kind: floor
@@ -128,6 +138,7 @@ objects:
   - {category: desk_lamp}
   - {category: laptop}
   - {category: book}
+  access_sides: [front]
   shape: {family: l_shaped_desk}
 - name: table
   kind: floor
@@ -140,6 +151,7 @@ objects:
   companions:
   - {category: vase}
   - {category: fruit_bowl}
+  access_sides: [front, back, left, right]
   shape: {family: table}
 - name: coffee_table
   kind: floor
@@ -156,6 +168,8 @@ objects:
   - {category: book}
   - {category: remote}
   - {category: candle}
+  access_sides: [front, back]
+  outline: rectangular
   shape: {family: coffee_table}
 - name: side_table
   kind: floor
@@ -170,6 +184,7 @@ objects:
   companions:
   - {category: table_lamp}
   - {category: book}
+  access_sides: [front]
   shape: {family: side_table}
 - name: dining_table
   kind: floor
@@ -186,6 +201,8 @@ objects:
   - {category: vase}
   - {category: glass}
   - {category: chair, motif: surround}
+  access_sides: [front, back, left, right]
+  outline: rectangular
   shape: {family: dining_table}
 - name: console_table
   kind: floor
@@ -201,6 +218,7 @@ objects:
   companions:
   - {category: vase}
   - {category: picture_frame}
+  access_sides: [front]
   shape: {family: console_table}
 - name: kitchen_island
   kind: floor
@@ -216,6 +234,8 @@ objects:
   - {category: fruit_bowl}
   - {category: cutting_board}
   - {category: bar_stool, motif: in_front_of}
+  access_sides: [front, back, left, right]
+  outline: rectangular
   shape: {family: kitchen_island}
 - name: counter
   kind: floor
@@ -233,6 +253,8 @@ objects:
   - {category: cutting_board}
   - {category: coffee_maker}
   - {category: jar}
+  access_sides: [front]
+  outline: rectangular
   shape: {family: counter}
 - name: chair
   kind: floor
@@ -242,6 +264,7 @@ objects:
     typical: [0.48, 0.9, 0.52]
     max: [0.672, 1.26, 0.728]
   roles: [seat]
+  access_sides: [front, back, left, right]
   shape: {family: chair}
 - name: dining_chair
   kind: floor
@@ -252,6 +275,7 @@ objects:
     max: [0.644, 1.288, 0.728]
   roles: [seat]
   parent: chair
+  access_sides: [front, back, left, right]
   shape: {family: dining_chair}
 - name: office_chair
   kind: floor
@@ -262,6 +286,7 @@ objects:
     max: [0.868, 1.47, 0.868]
   roles: [seat]
   parent: chair
+  access_sides: [front, back, left, right]
   shape: {family: office_chair}
 - name: armchair
   kind: floor
@@ -272,6 +297,8 @@ objects:
     max: [1.19, 1.26, 1.19]
   roles: [seat]
   parent: chair
+  access_sides: [front]
+  density: 90
   shape: {family: armchair}
 - name: recliner
   kind: floor
@@ -282,6 +309,7 @@ objects:
     max: [1.26, 1.4, 1.33]
   roles: [seat]
   parent: armchair
+  access_sides: [front]
   shape: {family: recliner}
 - name: sofa
   kind: floor
@@ -294,6 +322,8 @@ objects:
   roles: [seat]
   companions:
   - {category: coffee_table, motif: in_front_of}
+  access_sides: [front]
+  density: 90
   shape: {family: sofa}
 - name: loveseat
   kind: floor
@@ -305,6 +335,7 @@ objects:
   against_wall: true
   roles: [seat]
   parent: sofa
+  access_sides: [front]
   shape: {family: loveseat}
 - name: sectional_sofa
   kind: floor
@@ -316,6 +347,7 @@ objects:
   against_wall: true
   roles: [seat]
   parent: sofa
+  access_sides: [front]
   shape: {family: sectional_sofa}
 - name: bench
   kind: floor
@@ -326,6 +358,7 @@ objects:
     max: [1.68, 0.63, 0.56]
   has_surface: true
   roles: [seat]
+  access_sides: [front, back]
   shape: {family: bench}
 - name: stool
   kind: floor
@@ -336,6 +369,7 @@ objects:
     max: [0.56, 0.63, 0.56]
   roles: [seat]
   parent: chair
+  access_sides: [front, back, left, right]
   shape: {family: stool}
 - name: bar_stool
   kind: floor
@@ -346,6 +380,7 @@ objects:
     max: [0.588, 1.05, 0.588]
   roles: [seat]
   parent: stool
+  access_sides: [front, back, left, right]
   shape: {family: bar_stool}
 - name: cabinet
   kind: floor
@@ -360,6 +395,7 @@ objects:
   companions:
   - {category: vase}
   - {category: box}
+  access_sides: [front]
   shape: {family: cabinet}
 - name: sideboard
   kind: floor
@@ -376,6 +412,7 @@ objects:
   - {category: vase}
   - {category: candle}
   - {category: bowl}
+  access_sides: [front]
   shape: {family: sideboard}
 - name: tv_stand
   kind: floor
@@ -393,6 +430,7 @@ objects:
   - {category: speaker}
   - {category: game_console}
   - {category: book}
+  access_sides: [front]
   shape: {family: tv_stand}
 - name: bookshelf
   kind: floor
@@ -409,6 +447,7 @@ objects:
   - {category: book}
   - {category: vase}
   - {category: picture_frame}
+  access_sides: [front]
   shape: {family: bookshelf}
 - name: shelving_unit
   kind: floor
@@ -425,6 +464,7 @@ objects:
   - {category: box}
   - {category: book}
   - {category: toy}
+  access_sides: [front]
   shape: {family: shelving_unit}
 - name: filing_cabinet
   kind: floor
@@ -440,6 +480,7 @@ objects:
   companions:
   - {category: box}
   - {category: potted_plant}
+  access_sides: [front]
   shape: {family: filing_cabinet}
 - name: toy_chest
   kind: floor
@@ -454,6 +495,7 @@ objects:
   parent: cabinet
   companions:
   - {category: toy}
+  access_sides: [front]
   shape: {family: toy_chest}
 - name: shoe_rack
   kind: floor
@@ -468,6 +510,7 @@ objects:
   parent: cabinet
   companions:
   - {category: box}
+  access_sides: [front]
   shape: {family: shoe_rack}
 - name: coat_rack
   kind: floor
@@ -477,6 +520,7 @@ objects:
     typical: [0.5, 1.8, 0.5]
     max: [0.7, 2.52, 0.7]
   against_wall: true
+  access_sides: [front]
   shape: {family: coat_rack}
 - name: towel_rack
   kind: floor
@@ -489,6 +533,7 @@ objects:
   has_surface: true
   companions:
   - {category: towel}
+  access_sides: [front]
   shape: {family: towel_rack}
 - name: bathtub
   kind: floor
@@ -499,6 +544,8 @@ objects:
     max: [2.38, 0.84, 1.05]
   against_wall: true
   roles: [plumbing]
+  access_sides: [front]
+  density: 1500
   shape: {family: bathtub}
 - name: shower
   kind: floor
@@ -509,6 +556,7 @@ objects:
     max: [1.26, 2.8, 1.26]
   against_wall: true
   roles: [plumbing]
+  access_sides: [front]
   shape: {family: shower}
 - name: toilet
   kind: floor
@@ -519,6 +567,8 @@ objects:
     max: [0.56, 1.092, 0.952]
   against_wall: true
   roles: [plumbing]
+  access_sides: [front]
+  density: 1500
   shape: {family: toilet}
 - name: sink
   kind: floor
@@ -533,6 +583,8 @@ objects:
   companions:
   - {category: soap_dispenser}
   - {category: toothbrush_holder}
+  access_sides: [front]
+  density: 1500
   shape: {family: sink}
 - name: vanity
   kind: floor
@@ -559,6 +611,7 @@ objects:
     max: [1.05, 2.52, 0.98]
   against_wall: true
   roles: [appliance]
+  access_sides: [front]
   shape: {family: refrigerator}
 - name: stove
   kind: floor
@@ -572,6 +625,7 @@ objects:
   roles: [appliance]
   companions:
   - {category: pot}
+  access_sides: [front]
   shape: {family: stove}
 - name: dishwasher
   kind: floor
@@ -582,6 +636,7 @@ objects:
     max: [0.84, 1.19, 0.84]
   against_wall: true
   roles: [appliance]
+  access_sides: [front]
   shape: {family: dishwasher}
 - name: washing_machine
   kind: floor
@@ -592,6 +647,7 @@ objects:
     max: [0.84, 1.19, 0.84]
   against_wall: true
   roles: [appliance]
+  access_sides: [front]
   shape: {family: washing_machine}
 - name: rug
   kind: floor
@@ -602,6 +658,7 @@ objects:
     max: [2.8, 0.004, 1.96]
   floor_covering: true
   roles: [floor_covering]
+  outline: rectangular
   shape: {family: rug}
 - name: floor_lamp
   kind: floor
@@ -634,6 +691,7 @@ objects:
   companions:
   - {category: picture_frame}
   - {category: vase}
+  access_sides: [front]
   shape: {family: piano}
 - name: treadmill
   kind: floor
@@ -644,6 +702,7 @@ objects:
     max: [1.12, 1.96, 2.52]
   against_wall: true
   roles: [exercise]
+  access_sides: [back]
   shape: {family: treadmill}
 - name: exercise_bike
   kind: floor
@@ -654,6 +713,7 @@ objects:
     max: [0.84, 1.68, 1.54]
   against_wall: true
   roles: [exercise]
+  access_sides: [left, right]
   shape: {family: exercise_bike}
 - name: pool_table
   kind: floor
@@ -665,6 +725,8 @@ objects:
   has_surface: true
   roles: [table_like]
   parent: table
+  access_sides: [front, back, left, right]
+  outline: rectangular
   shape: {family: pool_table}
 - name: ping_pong_table
   kind: floor
@@ -676,6 +738,8 @@ objects:
   has_surface: true
   roles: [table_like]
   parent: table
+  access_sides: [front, back, left, right]
+  outline: rectangular
   shape: {family: ping_pong_table}
 - name: play_mat
   kind: floor
@@ -696,6 +760,7 @@ objects:
     typical: [1.0, 1.2, 1.0]
     max: [1.4, 1.68, 1.4]
   roles: [toy]
+  access_sides: [front]
   shape: {family: play_tent}
 - name: bean_bag
   kind: floor
@@ -706,6 +771,8 @@ objects:
     max: [1.12, 0.84, 1.12]
   roles: [seat]
   parent: chair
+  access_sides: [front]
+  density: 90
   shape: {family: bean_bag}
 - name: trash_can
   kind: floor
@@ -729,6 +796,7 @@ objects:
     min: [0.42, 1.12, 0.42]
     typical: [0.6, 1.6, 0.6]
     max: [0.84, 2.24, 0.84]
+  access_sides: [front]
   shape: {family: easel}
 - name: radiator
   kind: floor
@@ -738,6 +806,7 @@ objects:
     typical: [0.9, 0.6, 0.12]
     max: [1.26, 0.84, 0.168]
   against_wall: true
+  density: 500
   shape: {family: radiator}
 - name: rowing_machine
   kind: floor

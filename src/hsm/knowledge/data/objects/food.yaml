@@ -91,6 +91,7 @@ objects:
   synonyms: [menu, chalk menu board, digital menu board, menu display, price board, specials board]
   size: {min: [0.6, 0.4, 0.02], typical: [1.5, 0.9, 0.03], max: [4.0, 1.5, 0.08]}
   roles: [wall_display, signage]
+  wall_height: 1.9
   shape: {family: wall_board, params: {surface: menu}}
 - name: buffet_counter
   kind: floor

@@ -153,12 +153,14 @@ objects:
   synonyms: [snellen chart, vision chart, eye test chart, sight chart]
   size: {min: [0.25, 0.4, 0.005], typical: [0.35, 0.6, 0.01], max: [0.6, 1.0, 0.03]}
   roles: [medical, wall_display]
+  wall_height: 1.5
   shape: {family: wall_board, params: {surface: eye_chart, frame: none}}
 - name: xray_viewer
   kind: wall
   synonyms: [x-ray viewer, x-ray light box, light box, negatoscope, film viewer, x ray viewer]
   size: {min: [0.4, 0.4, 0.06], typical: [0.8, 0.5, 0.1], max: [1.6, 0.6, 0.15]}
   roles: [medical, wall_display]
+  wall_height: 1.5
   shape: {family: wall_board, params: {surface: lightbox, frame: metal}}
 - name: parallel_bars
   kind: floor

@@ -9,6 +9,7 @@ objects:
   roles: [seat]
   front: none
   parent: stool
+  density: 90
   shape: {family: soft_goods, params: {form: pouf}}
 - name: chaise_longue
   kind: floor
@@ -77,6 +78,7 @@ objects:
   size: {min: [0.8, 0.12, 1.8], typical: [1.4, 0.22, 1.95], max: [2.0, 0.35, 2.1]}
   has_surface: true
   roles: [bed]
+  density: 90
   shape: {family: bed_frame, params: {form: mattress}}
 - name: storage_chest
   kind: floor
@@ -92,6 +94,7 @@ objects:
   size: {min: [0.4, 1.4, 0.3], typical: [0.55, 1.7, 0.45], max: [0.9, 2.0, 0.6]}
   against_wall: true
   roles: [decor]
+  density: 600
   shape: {family: rail_frame, params: {form: cheval}}
 - name: room_divider
   kind: floor
@@ -105,6 +108,7 @@ objects:
   size: {min: [0.4, 1.7, 0.25], typical: [0.5, 2.0, 0.3], max: [0.65, 2.3, 0.4]}
   against_wall: true
   roles: [decor]
+  density: 600
   shape: {family: casework, params: {rows: ["panel*2", "glass*2.5"], top: clock, base: plinth, handle: none, items: pendulum}}
 - name: floor_cushion
   kind: floor
@@ -252,6 +256,7 @@ objects:
   synonyms: [cooker hood, extractor hood, extractor fan, exhaust hood, kitchen hood, stove hood]
   size: {min: [0.6, 0.5, 0.4], typical: [0.9, 0.9, 0.5], max: [1.8, 1.2, 0.9]}
   roles: [appliance]
+  wall_height: 2.0
   shape: {family: wall_device, params: {form: range_hood}}
 - name: chest_freezer
   kind: floor
@@ -299,12 +304,14 @@ objects:
   synonyms: [heated towel rail, heated towel rack, towel radiator]
   size: {min: [0.4, 0.6, 0.08], typical: [0.5, 0.9, 0.1], max: [0.7, 1.5, 0.15]}
   roles: [plumbing]
+  wall_height: 1.1
   shape: {family: wall_device, params: {form: towel_warmer}}
 - name: medicine_cabinet
   kind: wall
   synonyms: [medicine cabinet, bathroom cabinet, mirror cabinet, mirrored cabinet]
   size: {min: [0.35, 0.5, 0.1], typical: [0.5, 0.65, 0.15], max: [0.9, 0.9, 0.2]}
   roles: [storage]
+  wall_height: 1.6
   shape: {family: wall_device, params: {form: medicine_cabinet}}
 - name: bath_mat
   kind: floor
@@ -312,6 +319,7 @@ objects:
   size: {min: [0.4, 0.005, 0.35], typical: [0.8, 0.01, 0.5], max: [1.2, 0.02, 0.7]}
   floor_covering: true
   roles: [floor_covering, textile]
+  outline: round
   shape: {family: rug, params: {shape: oval, color: white}}
 - name: doormat
   kind: floor
@@ -332,6 +340,7 @@ objects:
   synonyms: [spice shelf, herb rack]
   size: {min: [0.25, 0.25, 0.07], typical: [0.45, 0.4, 0.1], max: [0.8, 0.7, 0.15]}
   roles: [storage, kitchenware]
+  wall_height: 1.4
   shape: {family: wall_device, params: {form: spice_rack}}
 - name: pot_rack
   kind: ceiling
@@ -400,6 +409,7 @@ objects:
   size: {min: [0.4, 0.12, 0.35], typical: [0.8, 0.22, 0.65], max: [1.2, 0.3, 0.9]}
   roles: [pet]
   front: none
+  density: 90
   shape: {family: bed_frame, params: {form: pet}}
 - name: cat_tree
   kind: floor
@@ -435,6 +445,7 @@ objects:
   roles: [pet, container]
   front: none
   surfaces: [role:floor_covering]
+  density: 1500
   shape: {family: bowl, params: {color: steel}}
 - name: hanging_plant
   kind: ceiling
@@ -661,12 +672,15 @@ objects:
   synonyms: [wall hanging, woven wall hanging, textile hanging]
   size: {min: [0.5, 0.6, 0.01], typical: [1.2, 1.5, 0.03], max: [3.0, 2.5, 0.05]}
   roles: [decor, wall_display, textile]
+  wall_height: 1.6
   shape: {family: wall_board, params: {surface: tapestry, frame: none}}
 - name: calendar
   kind: wall
   synonyms: [wall calendar, wall planner]
   size: {min: [0.25, 0.35, 0.005], typical: [0.35, 0.55, 0.01], max: [0.6, 0.9, 0.02]}
   roles: [wall_display, office_supply]
+  wall_height: 1.5
+  density: 700
   shape: {family: wall_board, params: {surface: calendar, frame: none}}
 - name: dartboard
   kind: wall
@@ -674,12 +688,14 @@ objects:
   size: {min: [0.4, 0.4, 0.03], typical: [0.45, 0.45, 0.05], max: [0.6, 0.6, 0.1]}
   roles: [game, wall_display]
   front: +z
+  wall_height: 1.73
   shape: {family: wall_board, params: {surface: dartboard, frame: none}}
 - name: thermostat
   kind: wall
   synonyms: [heating thermostat, temperature control]
   size: {min: [0.07, 0.07, 0.02], typical: [0.1, 0.12, 0.03], max: [0.15, 0.15, 0.05]}
   roles: [electronics]
+  wall_height: 1.5
   shape: {family: wall_device, params: {form: thermostat}}
 - name: smoke_detector
   kind: ceiling
@@ -693,12 +709,14 @@ objects:
   synonyms: [fuse box, breaker box, circuit breaker panel, consumer unit, distribution board]
   size: {min: [0.3, 0.3, 0.08], typical: [0.45, 0.6, 0.12], max: [0.8, 1.2, 0.25]}
   roles: [safety]
+  wall_height: 1.4
   shape: {family: wall_device, params: {form: electrical_panel}}
 - name: key_cabinet
   kind: wall
   synonyms: [key box, key holder, key rack]
   size: {min: [0.15, 0.15, 0.04], typical: [0.3, 0.35, 0.08], max: [0.5, 0.6, 0.12]}
   roles: [storage]
+  wall_height: 1.5
   shape: {family: wall_device, params: {form: key_box}}
 - name: fire_extinguisher
   kind: wall
@@ -706,12 +724,14 @@ objects:
   size: {min: [0.12, 0.35, 0.12], typical: [0.18, 0.55, 0.18], max: [0.25, 0.8, 0.25]}
   roles: [safety]
   front: none
+  wall_height: 1.1
   shape: {family: wall_device, params: {form: extinguisher}}
 - name: first_aid_kit
   kind: wall
   synonyms: [first aid box, first-aid kit, first aid cabinet, medical kit]
   size: {min: [0.2, 0.15, 0.08], typical: [0.35, 0.3, 0.12], max: [0.5, 0.5, 0.2]}
   roles: [safety, medical]
+  wall_height: 1.4
   shape: {family: wall_device, params: {form: first_aid}}
 - name: jewelry_box
   kind: small
@@ -861,6 +881,7 @@ objects:
   size: {min: [0.06, 0.04, 0.1], typical: [0.12, 0.08, 0.22], max: [0.25, 0.15, 0.45]}
   surfaces: [role:table_like, role:floor_covering, role:storage]
   roles: [toy]
+  density: 90
   shape: {family: toy, params: {form: car}}
 - name: doll
   kind: small
@@ -875,6 +896,7 @@ objects:
   size: {min: [0.3, 0.06, 0.08], typical: [0.5, 0.1, 0.1], max: [1.0, 0.15, 0.15]}
   surfaces: [role:table_like, role:floor_covering]
   roles: [toy]
+  density: 90
   shape: {family: toy, params: {form: train}}
 - name: ball
   kind: small

@@ -63,12 +63,14 @@ objects:
   synonyms: [building directory, lobby directory, wayfinding sign, floor directory, information board]
   size: {min: [0.5, 0.6, 0.02], typical: [0.8, 1.0, 0.03], max: [1.5, 2.0, 0.08]}
   roles: [signage, wall_display]
+  wall_height: 1.5
   shape: {family: wall_board, params: {surface: menu, frame: metal}}
 - name: neon_sign
   kind: wall
   synonyms: [neon light, neon, led neon sign, neon lights]
   size: {min: [0.3, 0.2, 0.03], typical: [0.9, 0.4, 0.05], max: [2.5, 1.2, 0.1]}
   roles: [decor, lighting, signage]
+  wall_height: 1.8
   shape: {family: wall_board, params: {surface: neon, frame: none}}
 - name: disco_ball
   kind: ceiling

@@ -44,6 +44,7 @@ objects:
   surfaces: [lab_bench, role:table_like, role:counter]
   roles: [laboratory, container]
   front: none
+  density: 1500
   shape: {family: labware, params: {form: beaker}}
 - name: flask
   kind: small
@@ -52,6 +53,7 @@ objects:
   surfaces: [lab_bench, role:table_like, role:counter]
   roles: [laboratory, container]
   front: none
+  density: 1500
   shape: {family: labware, params: {form: flask}}
 - name: test_tube_rack
   kind: small

@@ -124,13 +124,15 @@ objects:
   size: {min: [0.03, 0.25, 0.22], typical: [0.06, 0.3, 0.28], max: [0.09, 0.33, 0.3]}
   surfaces: [bookshelf, role:storage, desk, role:table_like]
   roles: [office_supply, stackable]
+  density: 700
   shape: {family: desk_item, params: {form: binder}}
 - name: notebook
   kind: small
   synonyms: [notepad, exercise book, jotter, journal, writing pad, spiral notebook, legal pad]
   size: {min: [0.1, 0.005, 0.15], typical: [0.21, 0.015, 0.29], max: [0.25, 0.03, 0.33]}
   surfaces: [desk, role:table_like, student_desk]
-  roles: [office_supply, stackable]
+  roles: [office_supply, stackable, piled]
+  density: 700
   shape: {family: desk_item, params: {form: notebook}}
 - name: desk_organizer
   kind: small
@@ -151,7 +153,8 @@ objects:
   synonyms: [magazines, periodical, glossy magazine]
   size: {min: [0.15, 0.004, 0.2], typical: [0.21, 0.008, 0.28], max: [0.3, 0.02, 0.4]}
   surfaces: [coffee_table, role:table_like, magazine_rack, role:storage]
-  roles: [stackable]
+  roles: [stackable, piled]
+  density: 700
   shape: {family: desk_item, params: {form: magazine}}
 - name: bookends
   kind: small
@@ -173,6 +176,7 @@ objects:
   size: {min: [0.25, 0.2, 0.3], typical: [0.3, 0.28, 0.38], max: [0.4, 0.35, 0.45]}
   surfaces: [role:storage, desk, role:floor_covering]
   roles: [office_supply, container, stackable]
+  density: 700
   shape: {family: desk_item, params: {form: file_box}}
 - name: desk_calendar
   kind: small
@@ -180,6 +184,7 @@ objects:
   size: {min: [0.12, 0.1, 0.07], typical: [0.18, 0.14, 0.1], max: [0.25, 0.2, 0.14]}
   surfaces: [desk, role:table_like]
   roles: [office_supply]
+  density: 700
   shape: {family: desk_item, params: {form: desk_calendar}}
 - name: hole_punch
   kind: small
@@ -193,6 +198,7 @@ objects:
   synonyms: [sound panel, soundproofing panel, acoustic foam, sound absorber, acoustic tile]
   size: {min: [0.5, 0.5, 0.03], typical: [1.2, 0.6, 0.05], max: [2.4, 1.2, 0.1]}
   roles: [decor]
+  wall_height: 1.6
   shape: {family: wall_board, params: {surface: acoustic, frame: none}}
 - name: panel_light
   kind: ceiling
@@ -241,30 +247,35 @@ objects:
   synonyms: [emergency exit sign, fire exit sign, exit light]
   size: {min: [0.25, 0.1, 0.02], typical: [0.35, 0.15, 0.03], max: [0.5, 0.25, 0.08]}
   roles: [safety, signage]
+  wall_height: 2.2
   shape: {family: wall_board, params: {surface: exit, frame: none}}
 - name: fire_alarm
   kind: wall
   synonyms: [fire alarm call point, manual call point, pull station, fire alarm button]
   size: {min: [0.08, 0.08, 0.04], typical: [0.1, 0.1, 0.05], max: [0.15, 0.15, 0.08]}
   roles: [safety]
+  wall_height: 1.3
   shape: {family: wall_device, params: {form: alarm}}
 - name: paper_towel_dispenser
   kind: wall
   synonyms: [towel dispenser, hand towel dispenser]
   size: {min: [0.25, 0.3, 0.1], typical: [0.3, 0.4, 0.12], max: [0.4, 0.55, 0.2]}
   roles: [plumbing, cleaning]
+  wall_height: 1.3
   shape: {family: wall_device, params: {form: towel_dispenser}}
 - name: sanitizer_dispenser
   kind: wall
   synonyms: [hand sanitizer dispenser, hand sanitiser dispenser, wall soap dispenser, gel dispenser, soap dispenser on the wall]
   size: {min: [0.09, 0.18, 0.08], typical: [0.12, 0.25, 0.1], max: [0.16, 0.32, 0.14]}
   roles: [plumbing, cleaning, medical]
+  wall_height: 1.2
   shape: {family: wall_device, params: {form: dispenser}}
 - name: hand_dryer
   kind: wall
   synonyms: [hand drier, air dryer, dyson airblade]
   size: {min: [0.2, 0.2, 0.15], typical: [0.27, 0.3, 0.2], max: [0.35, 0.7, 0.25]}
   roles: [appliance, plumbing]
+  wall_height: 1.15
   shape: {family: wall_device, params: {form: hand_dryer}}
 - name: sanitizer_station
   kind: floor

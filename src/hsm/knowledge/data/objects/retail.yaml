@@ -207,6 +207,7 @@ objects:
   synonyms: [peg board, tool board, slatwall, pegboard wall]
   size: {min: [0.6, 0.6, 0.05], typical: [1.2, 0.9, 0.1], max: [2.4, 1.8, 0.2]}
   roles: [storage, tool, retail_fixture]
+  wall_height: 1.45
   shape: {family: wall_board, params: {surface: pegboard, frame: none}}
 - name: tool_chest
   kind: floor
@@ -245,6 +246,7 @@ objects:
   surfaces: [role:storage, role:counter, gondola_shelving]
   roles: [medical, container]
   front: none
+  density: 1500
   shape: {family: labware, params: {form: pill_bottle}}
 # --- salons and barbers
 - name: salon_chair
@@ -323,6 +325,7 @@ objects:
   synonyms: [barber's pole, barbers pole]
   size: {min: [0.15, 0.5, 0.18], typical: [0.22, 0.8, 0.25], max: [0.3, 1.2, 0.35]}
   roles: [signage, decor]
+  wall_height: 1.8
   shape: {family: wall_board, params: {surface: barber_pole, frame: none}}
 # --- post office and bank
 - name: mailbox

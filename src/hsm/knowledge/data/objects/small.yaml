@@ -7,7 +7,8 @@ objects:
     min: [0.105, 0.154, 0.021]
     typical: [0.15, 0.22, 0.03]
     max: [0.21, 0.308, 0.042]
-  roles: [stackable]
+  roles: [stackable, piled]
+  density: 700
   shape: {family: book}
 - name: plate
   kind: small
@@ -16,7 +17,7 @@ objects:
     min: [0.182, 0.014, 0.182]
     typical: [0.26, 0.02, 0.26]
     max: [0.364, 0.028, 0.364]
-  roles: [container, stackable, tableware]
+  roles: [container, stackable, piled, tableware, place_setting]
   shape: {family: plate}
 - name: bowl
   kind: small
@@ -62,7 +63,7 @@ objects:
     min: [0.049, 0.091, 0.049]
     typical: [0.07, 0.13, 0.07]
     max: [0.098, 0.182, 0.098]
-  roles: [tableware]
+  roles: [tableware, place_setting]
   parent: cup
   shape: {family: glass}
 - name: bottle
@@ -72,6 +73,7 @@ objects:
     min: [0.049, 0.196, 0.049]
     typical: [0.07, 0.28, 0.07]
     max: [0.098, 0.392, 0.098]
+  density: 1500
   shape: {family: bottle}
 - name: fork
   kind: small
@@ -119,6 +121,7 @@ objects:
     typical: [0.14, 0.3, 0.14]
     max: [0.196, 0.42, 0.196]
   roles: [container, decor]
+  density: 1500
   shape: {family: vase}
 - name: candle
   kind: small
@@ -220,6 +223,7 @@ objects:
     typical: [0.18, 0.22, 0.06]
     max: [0.252, 0.308, 0.084]
   roles: [decor]
+  density: 600
   shape: {family: picture_frame}
 - name: potted_plant
   kind: small
@@ -247,7 +251,8 @@ objects:
     min: [0.21, 0.042, 0.175]
     typical: [0.3, 0.06, 0.25]
     max: [0.42, 0.084, 0.35]
-  roles: [stackable, textile]
+  roles: [stackable, piled, textile]
+  suggested_count: 2
   shape: {family: towel}
 - name: pillow
   kind: small
@@ -257,6 +262,7 @@ objects:
     typical: [0.5, 0.15, 0.35]
     max: [0.7, 0.21, 0.49]
   roles: [textile]
+  suggested_count: 2
   shape: {family: pillow}
 - name: box
   kind: small
@@ -275,6 +281,8 @@ objects:
     typical: [0.15, 0.15, 0.15]
     max: [0.21, 0.21, 0.21]
   roles: [stackable, toy]
+  density: 90
+  suggested_count: 3
   shape: {family: toy}
 - name: speaker
   kind: small
@@ -301,6 +309,7 @@ objects:
     min: [0.084, 0.07, 0.042]
     typical: [0.12, 0.1, 0.06]
     max: [0.168, 0.14, 0.084]
+  density: 600
   shape: {family: alarm_clock}
 - name: pen_holder
   kind: small
@@ -335,6 +344,7 @@ objects:
     typical: [0.26, 0.16, 0.26]
     max: [0.364, 0.224, 0.364]
   roles: [container]
+  density: 1500
   shape: {family: pot}
 - name: jar
   kind: small
@@ -344,6 +354,7 @@ objects:
     typical: [0.1, 0.15, 0.1]
     max: [0.14, 0.21, 0.14]
   roles: [container]
+  density: 1500
   shape: {family: jar}
 - name: soap_dispenser
   kind: small

@@ -8,6 +8,7 @@ objects:
     typical: [0.9, 0.6, 0.04]
     max: [1.26, 0.84, 0.056]
   roles: [decor, wall_display]
+  wall_height: 1.55
   shape: {family: painting}
 - name: poster
   kind: wall
@@ -26,6 +27,7 @@ objects:
     typical: [0.6, 0.9, 0.03]
     max: [0.84, 1.26, 0.042]
   roles: [wall_display]
+  wall_height: 1.5
   shape: {family: mirror}
 - name: tv
   kind: wall
@@ -35,6 +37,8 @@ objects:
     typical: [1.25, 0.72, 0.06]
     max: [1.75, 1.008, 0.084]
   roles: [wall_display]
+  wall_height: 1.3
+  density: 500
   shape: {family: tv}
 - name: clock
   kind: wall
@@ -44,6 +48,7 @@ objects:
     typical: [0.35, 0.35, 0.05]
     max: [0.49, 0.49, 0.07]
   roles: [wall_display]
+  wall_height: 1.9
   shape: {family: clock}
 - name: whiteboard
   kind: wall
@@ -53,6 +58,7 @@ objects:
     typical: [1.2, 0.9, 0.03]
     max: [1.68, 1.26, 0.042]
   roles: [wall_display]
+  wall_height: 1.45
   shape: {family: whiteboard}
 - name: sconce
   kind: wall
@@ -62,6 +68,7 @@ objects:
     typical: [0.15, 0.3, 0.15]
     max: [0.21, 0.42, 0.21]
   roles: [lighting]
+  wall_height: 1.7
   shape: {family: sconce}
 - name: wall_shelf
   kind: wall
@@ -75,6 +82,7 @@ objects:
   companions:
   - {category: book}
   - {category: potted_plant}
+  wall_height: 1.5
   shape: {family: wall_shelf}
 - name: wall_cabinet
   kind: wall
@@ -87,6 +95,7 @@ objects:
   roles: [storage]
   companions:
   - {category: jar}
+  wall_height: 1.7
   shape: {family: wall_cabinet}
 - name: curtain
   kind: wall
@@ -96,6 +105,7 @@ objects:
     typical: [1.4, 2.2, 0.08]
     max: [1.96, 3.08, 0.112]
   roles: [textile]
+  wall_height: 1.25
   shape: {family: curtain}
 - name: coat_hook
   kind: wall
@@ -104,6 +114,7 @@ objects:
     min: [0.35, 0.105, 0.056]
     typical: [0.5, 0.15, 0.08]
     max: [0.7, 0.21, 0.112]
+  wall_height: 1.6
   shape: {family: coat_hook}
 - name: air_conditioner
   kind: wall
@@ -113,6 +124,7 @@ objects:
     typical: [0.9, 0.3, 0.25]
     max: [1.26, 0.42, 0.35]
   roles: [appliance]
+  wall_height: 2.2
   shape: {family: wall_device, params: {form: split_ac}}
 - name: projector_screen
   kind: wall
@@ -122,4 +134,5 @@ objects:
     typical: [2.0, 1.2, 0.05]
     max: [2.8, 1.68, 0.07]
   roles: [wall_display]
+  wall_height: 1.6
   shape: {family: wall_board, params: {surface: roller, frame: none}}

@@ -56,6 +56,7 @@ rooms:
 - name: dining room
   synonyms: [dining area, dining hall, breakfast nook]
   domain: home
+  prefer: {table: dining_table}   # a plain table here is a dining table
   area: {min: 9, typical: 14, max: 30}
   essential:
   - {category: dining_table}
@@ -72,6 +73,7 @@ rooms:
 - name: kitchen
   synonyms: [kitchenette, pantry]
   domain: home
+  prefer: {table: dining_table}   # a plain table here is a dining table
   area: {min: 6, typical: 12, max: 30}
   essential:
   - {category: counter}
