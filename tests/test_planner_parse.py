@@ -128,7 +128,7 @@ def _rels(text: str) -> set[tuple[str, str, str | None]]:
 
 
 def test_a_room_name_that_is_also_an_object_is_the_room_only_alone():
-    """"buffet" names a restaurant and a sideboard: the room only when no other room is named."""
+    """ "buffet" names a restaurant and a sideboard: the room only when no other room is named."""
     dining = parse("A dining room with a buffet along the wall and a table with six chairs")
     assert dining.room_type == "dining room"
     assert "sideboard" in {o.name for o in dining.objects}
@@ -171,9 +171,11 @@ def test_rows_of_a_noun_are_a_grid():
     assert rec.arrangement is not None and rec.arrangement.kind == "grid" and rec.arrangement.rows == 3
     assert rec.amount >= 6 and not rec.exact
     desks = next(o for o in parse("A classroom with two rows of five desks").objects if o.name == "desk")
-    assert desks.amount == 10 and desks.exact and desks.arrangement.rows == 2
-    bottles = next(o for o in parse("A kitchen with a row of three wine bottles on the counter").objects
-                   if "bottle" in o.name)
+    assert desks.amount == 10 and desks.exact
+    assert desks.arrangement is not None and desks.arrangement.rows == 2
+    bottles = next(
+        o for o in parse("A kitchen with a row of three wine bottles on the counter").objects if "bottle" in o.name
+    )
     assert bottles.amount == 3 and bottles.arrangement is None
 
 
