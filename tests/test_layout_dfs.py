@@ -88,7 +88,7 @@ def test_random_problems_keep_every_invariant(shape, seed):
     items = random_items(rng, 8)
     obstacles = [box(0.5, 0.0, 1.5, 1.0)] if shape != "narrow" else [box(0.5, 0.0, 1.5, 0.6)]
     problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly), obstacles=obstacles)
-    cfg = SolverConfig(time_limit_s=3.0, seed=seed)
+    cfg = SolverConfig(seed=seed)
     result = solve_layout(problem, cfg)
     check_invariants(problem, result, cfg)
 
@@ -97,7 +97,7 @@ def test_more_furniture_than_fits_reports_the_rest():
     poly = Polygon([(0, 0), (3, 0), (3, 3), (0, 3)])
     items = [LayoutItem(id=f"b{k}", width=1.2, depth=1.0) for k in range(12)]
     problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly))
-    cfg = SolverConfig(time_limit_s=2.0)
+    cfg = SolverConfig()
     result = solve_layout(problem, cfg)
     check_invariants(problem, result, cfg)
     assert 0 < len(result.placements) < 12
@@ -275,19 +275,37 @@ def test_area_feasible_but_geometrically_impossible_problem_ends_with_a_reason()
     check_invariants(problem, r, cfg)
     assert not r.stats.complete
     assert len(r.placements) == 2 and len(r.unplaced) == 2
-    assert r.stats.node_budget_hit or not r.stats.timed_out
+    assert not r.stats.stopped   # ended by the search or its node budget, never by a clock
     assert solve_layout(problem, cfg).placements.keys() == r.placements.keys()
 
 
-def test_time_limit_is_honoured_and_everything_is_reported():
+def test_an_external_stop_is_honoured_and_everything_is_reported():
     poly = SHAPES["rect"]
     items = random_items(np.random.default_rng(2), 6)
     problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly))
-    cfg = SolverConfig(time_limit_s=1e-4)
+    cfg = SolverConfig(stop=lambda: True)
     r = solve_layout(problem, cfg)
     check_invariants(problem, r, cfg)
-    assert r.stats.timed_out and not r.stats.complete
-    assert all("time limit" in why for key, why in r.unplaced.items() if "#" not in key)
+    assert r.stats.stopped and not r.stats.complete and r.stats.nodes == 0
+    assert len(r.unplaced) == 6
+    assert all("stopped by the caller" in why for key, why in r.unplaced.items() if "#" not in key)
+
+
+def test_budgets_are_nodes_not_seconds(monkeypatch):
+    """A clock that jumps 100 s at every reading (a machine a million times slower) changes nothing."""
+    import time
+
+    poly = SHAPES["L"] if "L" in SHAPES else SHAPES["rect"]
+    items = random_items(np.random.default_rng(5), 8)
+    problem = LayoutProblem(region=poly, items=items, walls=walls_of(poly), obstacles=[box(0.5, 0.0, 1.5, 1.0)])
+    cfg = SolverConfig(max_nodes=200, improve_nodes=50)
+    idle = solve_layout(problem, cfg)
+    ticks = iter(range(10**9))
+    monkeypatch.setattr(time, "perf_counter", lambda: 100.0 * next(ticks))
+    busy = solve_layout(problem, cfg)
+    assert {k: (p.x, p.z, p.yaw_deg) for k, p in busy.placements.items()} == \
+        {k: (p.x, p.z, p.yaw_deg) for k, p in idle.placements.items()}
+    assert busy.unplaced == idle.unplaced and busy.stats.nodes == idle.stats.nodes
 
 
 def test_grid_minkowski_fill_blocks_overlaps_but_allows_touching():

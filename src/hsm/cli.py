@@ -335,15 +335,32 @@ def assets_sheet(
 def layout_bench(
     problem: Path = typer.Argument(..., help="Holodeck layout problem JSON (room in cm, footprints, constraints, door)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
-    time_limit: float = typer.Option(10.0, "--time-limit", help="Solver time limit in seconds."),
+    nodes: int = typer.Option(1000, "--nodes", min=1, help="Node budget of the backtracking search (deterministic)."),
+    time_limit: Optional[float] = typer.Option(
+        None, "--time-limit",
+        help="Also stop after this many seconds of wall time (a benchmarking cap: when it fires, the layout "
+             "depends on the machine's speed; scene generation never uses one)."),
     seed: int = typer.Option(0, "--seed", help="Tie-break seed."),
 ) -> None:
     """Solve a Holodeck floor-layout problem with the DFS solver and judge it with Holodeck's predicates."""
+    import time
+
     from .layout.holodeck import run_bench
     from .layout.types import SolverConfig
 
+    stop = None
+    if time_limit is not None:
+        if not time_limit > 0:
+            _fail("--time-limit must be a positive number of seconds")
+            return
+        deadline = time.perf_counter() + time_limit
+
+        def past_deadline() -> bool:
+            return time.perf_counter() > deadline
+
+        stop = past_deadline
     try:
-        rec = run_bench(problem, SolverConfig(time_limit_s=time_limit, seed=seed))
+        rec = run_bench(problem, SolverConfig(max_nodes=nodes, stop=stop, seed=seed))
     except (HSMError, ValueError) as e:
         _fail(str(e))
         return

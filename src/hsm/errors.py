@@ -11,3 +11,7 @@ class InputError(HSMError, ValueError):
 
 class RoomError(InputError):
     """A room description is unreadable or geometrically invalid."""
+
+
+class LayoutError(InputError):
+    """A layout problem is invalid (empty region, duplicate or unknown item ids, impossible sizes)."""

@@ -9,6 +9,7 @@ paper's σ plus soft relations. :meth:`CandidateGenerator.candidates` returns th
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -95,6 +96,9 @@ class CandidateGenerator:
         minx, minz, maxx, maxz = problem.region.bounds
         res = max(res, max(maxx - minx, maxz - minz) / 600.0)   # cap the raster at ~600 cells a side
         self.space = FreeSpace(problem.region, problem.obstacles, res)
+        tall = bool(problem.tall_obstacles) and any(it.tall_parts for it in problem.items)
+        self.space_tall = FreeSpace(problem.region, [*problem.obstacles, *problem.tall_obstacles], res) if tall else None
+        """The free space of tall members: also clear of the windows' fronts."""
         self.xs = np.arange(minx, maxx + 1e-9, self.step)
         self.zs = np.arange(minz, maxz + 1e-9, self.step)
         c = problem.region.centroid
@@ -149,8 +153,30 @@ class CandidateGenerator:
     def _grid_stack(self, rec: Item) -> np.ndarray:
         """Static masks of ``rec`` (computed on first use), stacked ``(n_yaws, nx, nz)``."""
         if rec.grid_stack is None:
-            rec.grid_stack = np.stack([self._grid_static(rec, y) for y in rec.yaws])
+            rec.grid_stack = np.stack([self._with_tall(self._grid_static(rec, y), rec, y) for y in rec.yaws])
         return rec.grid_stack
+
+    def _with_tall(self, mask: np.ndarray, rec: Item, yaw: float) -> np.ndarray:
+        """``mask`` (grid points) less the points where a tall member of ``rec`` would stand in front of a window."""
+        if self.space_tall is None or not rec.item.tall_parts or not mask.any():
+            return mask
+        X, Z = self._XZ
+        ii, jj = np.nonzero(mask)
+        out = np.zeros_like(mask)
+        out[ii, jj] = self._tall_ok(X[ii, jj], Z[ii, jj], np.full(ii.shape, float(yaw)), rec)
+        return out
+
+    def _tall_ok(self, x: np.ndarray, z: np.ndarray, yaw: np.ndarray, rec: Item) -> np.ndarray:
+        """Poses whose tall members (:attr:`LayoutItem.tall_parts`) all stay out of the tall-free zones."""
+        ok = np.ones(len(x), dtype=bool)
+        if self.space_tall is None or not rec.item.tall_parts or not len(x):
+            return ok
+        t = np.radians(yaw)
+        c, s = np.cos(t), np.sin(t)
+        for (px, pz, pyaw, phw, phd) in rec.item.tall_parts:
+            wx, wz = c * px + s * pz + x, -s * px + c * pz + z
+            ok &= self.space_tall.contains(wx, wz, yaw + pyaw, phw, phd)
+        return ok
 
     def _grid_static(self, rec: Item, yaw: float) -> np.ndarray:
         X, Z = self._XZ
@@ -186,7 +212,7 @@ class CandidateGenerator:
         Grid points rarely put a motif exactly against a wall or obstacle; these poses do, in
         every orientation, at grid steps along each segment.
         """
-        key = (round(rec.hw, 9), round(rec.hd, 9), rec.yaws)
+        key = (round(rec.hw, 9), round(rec.hd, 9), rec.yaws, rec.item.tall_parts if self.space_tall is not None else ())
         if key in self._flush_cache:
             return self._flush_cache[key]
         a, d, length, u = self._seg_samples
@@ -252,6 +278,9 @@ class CandidateGenerator:
             ok[ax] = self.space.aabb_free(c.x[ax] - ex[ax], c.z[ax] - ez[ax], c.x[ax] + ex[ax], c.z[ax] + ez[ax])
         if (~ax).any():
             ok[~ax] = self.space.contains_exact(c.x[~ax], c.z[~ax], c.yaw[~ax], rec.hw, rec.hd)
+        if ok.any() and self.space_tall is not None and rec.item.tall_parts:
+            idx = np.nonzero(ok)[0]
+            ok[idx] = self._tall_ok(c.x[idx], c.z[idx], c.yaw[idx], rec)
         return ok
 
     # --- candidates at one level ------------------------------------------------------
@@ -361,8 +390,10 @@ class CandidateGenerator:
             out += self.cfg.relation_weight * w * np.broadcast_to(sc, out.shape)
         return out
 
-    def candidates(self, k: int, placed: list[Placed], relax: bool) -> list[tuple[float, float, float, int, float]]:
-        """Top-``k`` verified candidates ``(x, z, yaw, wall, score)`` of item ``k``, best first."""
+    def candidates(self, k: int, placed: list[Placed], relax: bool, keep: Callable[[Cands], np.ndarray] | None = None,
+                   limit: int | None = None) -> list[tuple[float, float, float, int, float]]:
+        """Top verified candidates ``(x, z, yaw, wall, score)`` of item ``k``, best first: ``limit`` of them
+        (default ``top_k``), only those ``keep`` accepts when given (a necessary test, before ranking)."""
         rec = self.items[k]
         blockers = self._blockers(placed, rec)
         wall_aligned = rec.wall_mode
@@ -376,24 +407,28 @@ class CandidateGenerator:
                 c = self._free_candidates(rec, k, placed, blockers, force=True)
         else:
             c = self._free_candidates(rec, k, placed, blockers)
+        if keep is not None and len(c):
+            c = c.take(np.nonzero(keep(c))[0])
         if not len(c):
             return []
+        top_k = limit if limit is not None else self.cfg.top_k
         score = self._score(c, rec, k, placed, wall_aligned)
         # ties broken by a seeded permutation, then a stable sort: deterministic
         perm = self.rng.permutation(len(c)) if self.cfg.seed else np.arange(len(c))
-        chunk = max(4 * self.cfg.top_k, 32)
+        chunk = max(4 * top_k, 32)
         order, full = ranked(score, perm, 2 * chunk)
         out: list[tuple[float, float, float, int, float]] = []
         seen: set[tuple[int, int, int]] = set()
         pos = 0
-        while len(out) < self.cfg.top_k and (pos < len(order) or not full):
+        while len(out) < top_k and (pos < len(order) or not full):
             if pos >= len(order):
                 order, full = ranked(score, perm, None)
                 continue
             idx = order[pos:pos + chunk]
             pos += chunk
             sub = c.take(idx)
-            ok = self.space.contains(sub.x, sub.z, sub.yaw, rec.hw, rec.hd) & ~self._collides(sub, rec, blockers)
+            ok = (self.space.contains(sub.x, sub.z, sub.yaw, rec.hw, rec.hd) & ~self._collides(sub, rec, blockers)
+                  & self._tall_ok(sub.x, sub.z, sub.yaw, rec))
             for j in np.nonzero(ok)[0]:
                 key = (round(sub.x[j] * 1000), round(sub.z[j] * 1000), round(wrap_yaw(sub.yaw[j]) * 10))
                 if key in seen:
@@ -401,7 +436,7 @@ class CandidateGenerator:
                 seen.add(key)
                 out.append((float(sub.x[j]), float(sub.z[j]), float(sub.yaw[j]),
                             int(sub.wall[j]) if wall_aligned else -1, float(score[idx[j]])))
-                if len(out) >= self.cfg.top_k:
+                if len(out) >= top_k:
                     break
         return out
 

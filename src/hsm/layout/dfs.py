@@ -9,11 +9,15 @@ orientation at once and returns the best ``top_k`` verified candidates under the
 plus the soft relations to motifs already placed. They are explored depth first; a motif
 without candidates makes the search backtrack.
 
-1. Strict search: hard wall alignment, backtracking within a node budget and 70 % of the
-   time limit; it stops at the first complete layout (optionally refined, ``improve_nodes``).
+1. Strict search: hard wall alignment, backtracking within a node budget (``max_nodes``); it stops
+   at the first complete layout (optionally refined within ``improve_nodes`` more nodes).
 2. If that fails: a pass that skips what does not fit and lets wall-aligned motifs without a
    free wall span stand elsewhere (reported as ``<id>#wall``), then a bottom-left packing pass
-   that wins only by placing more motifs.
+   that wins only by placing more motifs. Both are greedy (at most one node per motif).
+
+Every budget is counted in DFS nodes, never in seconds: the same problem and seed give the same
+layout on an idle and on a busy machine. (``SolverConfig.stop`` is an optional external stop test,
+for benchmarks only; generation never sets it.)
 
 Every motif not placed is reported with its reason; the score is always finite.
 """
@@ -29,13 +33,22 @@ from ..conventions import normalize_yaw
 from .candidates import Cands, CandidateGenerator, Placed
 from .relations import relation_score
 from .types import LayoutProblem, LayoutResult, Placement, SolverConfig, SolverStats
+from .walkways import WalkwayChecker
 
 
-class _Timeout(Exception):
-    pass
+WALK_WIDEN = 10
+"""With the walkway check, this many times ``top_k`` candidates are ranked; the first ``top_k`` that keep
+every walkway are explored."""
+WALK_SPREAD = 0.3
+"""A candidate this close (m, same yaw) to one that cut a walkway is passed over: it would most likely cut it
+too, and the search looks further away instead."""
 
 
-def _improve(solver: CandidateGenerator, todo: list[int], best: dict, dfs, deadline: float) -> None:
+class _Stop(Exception):
+    """The node budget is spent (or the caller's stop test fired)."""
+
+
+def _improve(solver: CandidateGenerator, todo: list[int], best: dict, dfs) -> None:
     """Anytime refinement after the first complete layout (limited discrepancy search).
 
     Level by level, each other top candidate replaces the best layout's choice there and the
@@ -48,8 +61,8 @@ def _improve(solver: CandidateGenerator, todo: list[int], best: dict, dfs, deadl
             for (x, z, yaw, wall, score) in solver.candidates(todo[level], prefix, relax=False):
                 if (x, z, yaw) == (chosen.x, chosen.z, chosen.yaw):
                     continue
-                dfs(level + 1, [*prefix, Placed(todo[level], x, z, yaw, wall, score)], {}, False, deadline)
-    except _Timeout:
+                dfs(level + 1, [*prefix, Placed(todo[level], x, z, yaw, wall, score)], {}, False)
+    except _Stop:
         pass
 
 
@@ -92,36 +105,66 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
         else:
             todo.append(k)
     best: dict = {"placed": [], "score": -math.inf, "skipped": {}}
-    deadline_total = t_start + cfg.time_limit_s
+    walk = _walkway_checker(problem, solver)
+    walk_mode = ["all"]
+
+    def walk_on(k: int) -> bool:
+        """Keep the walkways when placing item ``k``: always in the strict search; afterwards only for items
+        the text did not ask for (a requested object is rather placed, and the cut walkway reported)."""
+        return walk_mode[0] == "all" or not solver.items[k].item.required
 
     def snapshot(placed: list[Placed], skipped: dict[int, str]) -> None:
         sc = sum(q.score for q in placed)
         if (len(placed), sc) > (len(best["placed"]), best["score"]):
             best["placed"], best["score"], best["skipped"] = list(placed), sc, dict(skipped)
 
-    def dfs(level: int, placed: list[Placed], skipped: dict[int, str], allow_skip: bool, deadline: float) -> bool:
-        if time.perf_counter() > deadline or stats.nodes >= stats.nodes_limit:
+    def dfs(level: int, placed: list[Placed], skipped: dict[int, str], allow_skip: bool) -> bool:
+        if stats.nodes >= stats.nodes_limit or (cfg.stop is not None and cfg.stop()):
             snapshot(placed, skipped)
-            raise _Timeout
+            stats.node_budget_hit = stats.nodes >= stats.nodes_limit
+            stats.stopped = not stats.node_budget_hit
+            raise _Stop
         if level == len(todo):
             snapshot(placed, skipped)
             return True
         k = todo[level]
-        cands = solver.candidates(k, placed, relax=allow_skip)
-        if not cands:
-            snapshot(placed, skipped)
-            if allow_skip:
-                skipped[k] = (f"no free spot of {solver.items[k].item.width:.2f} × "
-                              f"{solver.items[k].item.depth:.2f} m left after placing {len(placed)} larger motifs")
-                return dfs(level + 1, placed, skipped, allow_skip, deadline)
-            return False
+        check = walk is not None and walk_on(k)
+        if check and solver.items[k].item.access:
+            # poses whose own access points the walkway cannot reach even now are dropped before ranking, and
+            # more candidates are ranked, as some of them will still cut a walkway
+            reach = walk.field([(q.idx, q.x, q.z, q.yaw) for q in placed])
+            cands = solver.candidates(k, placed, relax=allow_skip, limit=WALK_WIDEN * cfg.top_k,
+                                      keep=lambda c: walk.own_needs_met(reach, k, c.x, c.z, c.yaw))
+        else:
+            cands = solver.candidates(k, placed, relax=allow_skip, limit=WALK_WIDEN * cfg.top_k if check else None)
+        tried = 0
+        cut: list[tuple[float, float, float]] = []
         for (x, z, yaw, wall, score) in cands:
+            if tried >= cfg.top_k:
+                break
+            if cut and any(abs(x - cx) < WALK_SPREAD and abs(z - cz) < WALK_SPREAD and yaw == cy for cx, cz, cy in cut):
+                continue
             stats.nodes += 1
             placed.append(Placed(k, x, z, yaw, wall, score))
-            if dfs(level + 1, placed, skipped, allow_skip, deadline):
+            if check and not walk.ok([(q.idx, q.x, q.z, q.yaw) for q in placed]):
+                placed.pop()
+                stats.walk_rejected += 1
+                cut.append((x, z, yaw))
+                continue
+            tried += 1
+            if dfs(level + 1, placed, skipped, allow_skip):
                 return True
             placed.pop()
             stats.backtracks += 1
+        if tried == 0:
+            if allow_skip:  # the leaf this pass reaches records the layout with the reason
+                it = solver.items[k].item
+                skipped[k] = (f"every free spot of {it.width:.2f} × {it.depth:.2f} m left would cut the "
+                              f"{walk.raster.spec.width:.1f} m walkway from the door" if cands and walk else
+                              f"no free spot of {it.width:.2f} × {it.depth:.2f} m left after placing "
+                              f"{len(placed)} larger motifs")
+                return dfs(level + 1, placed, skipped, allow_skip)
+            snapshot(placed, skipped)
         return False
 
     free_area = solver.space.free.area
@@ -132,34 +175,47 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     if need <= free_area + 1e-9 and wall_need <= wall_have + 1e-9:
         stats.nodes_limit = cfg.max_nodes
         try:
-            complete = dfs(0, [], {}, False, t_start + 0.7 * cfg.time_limit_s)
-        except _Timeout:
-            stats.node_budget_hit = stats.nodes >= stats.nodes_limit
-            stats.timed_out = not stats.node_budget_hit
+            complete = dfs(0, [], {}, False)
+        except _Stop:
+            pass
+    if not complete and walk is not None and any(solver.items[k].item.required for k in todo) \
+            and need <= free_area + 1e-9 and wall_need <= wall_have + 1e-9 and not stats.stopped:
+        # no complete layout keeps every walkway: the requested objects come first, the cut walkways are reported
+        walk_mode[0] = "extras"
+        best.update(placed=[], score=-math.inf, skipped={})
+        stats.nodes_limit = stats.nodes + cfg.max_nodes
+        stats.node_budget_hit = False
+        try:
+            complete = dfs(0, [], {}, False)
+        except _Stop:
+            pass
     if complete:
         stats.strict = True
         stats.time_to_first_complete_s = time.perf_counter() - t_start
-        if cfg.improve_nodes > 0:
+        if cfg.improve_nodes > 0 and not stats.stopped:
             stats.nodes_limit = stats.nodes + cfg.improve_nodes
-            _improve(solver, todo, best, dfs, deadline_total)
+            _improve(solver, todo, best, dfs)
     else:
-        stats.nodes_limit = float("inf")
+        walk_mode[0] = "extras"
         phase1 = (list(best["placed"]), best["score"])
         best.update(placed=[], score=-math.inf, skipped={})
-        deadline2 = deadline_total   # phase 1 stopped at 70 % of the limit at the latest
+        # greedy passes (a motif without candidates is skipped, so the first leaf ends them): at most
+        # one node per motif each, whatever the strict search left
+        stats.nodes_limit = stats.nodes + len(todo) * max(cfg.top_k, 1) + 1
         try:
-            dfs(0, [], {}, True, deadline2)
-        except _Timeout:
-            stats.timed_out = True
-        if len(best["placed"]) < len(todo):
+            dfs(0, [], {}, True)
+        except _Stop:
+            pass
+        if len(best["placed"]) < len(todo) and not stats.stopped:
             # a packing pass (bottom-left) may fit more; it only wins by placing more motifs
             normal = dict(best)
             best.update(placed=[], score=-math.inf, skipped={})
             solver.pack = True
+            stats.nodes_limit = stats.nodes + len(todo) * max(cfg.top_k, 1) + 1
             try:
-                dfs(0, [], {}, True, deadline2)
-            except _Timeout:
-                stats.timed_out = True
+                dfs(0, [], {}, True)
+            except _Stop:
+                pass
             solver.pack = False
             if len(best["placed"]) <= len(normal["placed"]):
                 best.clear()
@@ -188,6 +244,9 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
                        f"({_stop_reason(stats)} after {stats.nodes} nodes)")
             unplaced[it.id] = why
     result.unplaced = unplaced
+    if walk is not None:
+        for k, label in walk.failures([(q.idx, q.x, q.z, q.yaw) for q in best["placed"]]):
+            result.walkways_cut.setdefault(solver.items[k].item.id if k >= 0 else "", []).append(label)
     score = float(sum(q.score for q in best["placed"]))
     result.score = score if math.isfinite(score) else 0.0
     result.relation_scores = _final_relation_scores(solver, best["placed"])
@@ -195,6 +254,15 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     stats.time_s = time.perf_counter() - t_start
     result.stats = stats
     return result
+
+
+def _walkway_checker(problem: LayoutProblem, solver: CandidateGenerator) -> WalkwayChecker | None:
+    """The walkway test of ``problem`` (``None`` when there is nothing to keep reachable or no door)."""
+    spec = problem.walkway
+    if spec is None or not spec.starts or not (spec.fixed or any(it.access for it in problem.items)):
+        return None
+    items = [(r.hw, r.hd, r.item.ignore_collision, r.item.access) for r in solver.items]
+    return WalkwayChecker(problem.region, spec, items)
 
 
 def _rescore(solver: CandidateGenerator, placed: list[Placed]) -> list[Placed]:
@@ -209,8 +277,8 @@ def _rescore(solver: CandidateGenerator, placed: list[Placed]) -> list[Placed]:
 
 
 def _stop_reason(stats: SolverStats) -> str:
-    if stats.timed_out:
-        return "time limit reached"
+    if stats.stopped:
+        return "stopped by the caller"
     if stats.node_budget_hit:
         return "node budget spent"
     return "search exhausted"

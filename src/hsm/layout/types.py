@@ -8,6 +8,7 @@ All lengths are metres, all angles degrees (see :mod:`hsm.conventions`).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -15,7 +16,9 @@ import numpy as np
 from shapely.geometry import MultiPolygon, Polygon
 
 from ..conventions import footprint_corners
+from ..errors import LayoutError
 from ..relations import Rel, parse_name
+from .walkways import AccessNeed, WalkwaySpec
 
 SOLVER_RELATIONS: frozenset[Rel] = frozenset({
     Rel.NEXT_TO, Rel.NEAR, Rel.FAR, Rel.ACROSS_FROM, Rel.LEFT_OF, Rel.RIGHT_OF, Rel.IN_FRONT_OF, Rel.BEHIND,
@@ -46,10 +49,16 @@ class LayoutItem:
     """Preferred yaw (degrees); tried besides the four axis orientations."""
     required: bool = True
     """Explicitly asked for by the text (reported when it cannot be placed)."""
+    tall_parts: tuple[tuple[float, float, float, float, float], ...] = ()
+    """Footprints of the item's tall members (over 1 m), ``(cx, cz, yaw, half width, half depth)`` in the
+    item's frame (metres, degrees): they may not overlap :attr:`LayoutProblem.tall_obstacles`."""
+    access: tuple[AccessNeed, ...] = ()
+    """Members that must stay reachable (seats, bed sides, desk and appliance fronts), access points in
+    the item's frame: checked against :attr:`LayoutProblem.walkway`."""
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.width) and math.isfinite(self.depth) and self.width > 0 and self.depth > 0):
-            raise ValueError(f"item {self.id!r}: width and depth must be finite and positive, "
+            raise LayoutError(f"item {self.id!r}: width and depth must be finite and positive, "
                              f"got {self.width} × {self.depth}")
 
     @property
@@ -81,11 +90,11 @@ class Relation:
         except KeyError:
             kind = None
         if kind not in SOLVER_RELATIONS:
-            raise ValueError(f"unknown relation {self.kind!r} for the layout solver "
+            raise LayoutError(f"unknown relation {self.kind!r} for the layout solver "
                              f"(known: {', '.join(sorted(SOLVER_RELATIONS))})")
         object.__setattr__(self, "kind", kind)
         if self.subject == self.target:
-            raise ValueError(f"relation {self.kind!r} of {self.subject!r} with itself")
+            raise LayoutError(f"relation {self.kind!r} of {self.subject!r} with itself")
 
 
 @dataclass(frozen=True)
@@ -123,20 +132,24 @@ class LayoutProblem:
     kind: Literal["floor", "wall", "ceiling", "surface"] = "floor"
     orientations: tuple[float, ...] | None = None
     """Yaw choices (deg); ``None``: 0, 90, 180, -90 (plus each item's initial yaw)."""
+    tall_obstacles: list[Polygon] = field(default_factory=list)
+    """Zones only the :attr:`LayoutItem.tall_parts` may not overlap (the fronts of windows)."""
+    walkway: WalkwaySpec | None = None
+    """Keep a path from the door to every :attr:`LayoutItem.access` need (floor problems); ``None``: no check."""
 
     def __post_init__(self) -> None:
         if self.region.is_empty or self.region.area <= 0:
-            raise ValueError("layout region is empty")
+            raise LayoutError("layout region is empty")
         ids = [it.id for it in self.items]
         if len(ids) != len(set(ids)):
-            raise ValueError(f"duplicate layout item ids: {sorted({i for i in ids if ids.count(i) > 1})}")
+            raise LayoutError(f"duplicate layout item ids: {sorted({i for i in ids if ids.count(i) > 1})}")
         known = set(ids)
         for r in self.relations:
             if r.subject not in known or r.target not in known:
-                raise ValueError(f"relation {r.subject!r} {r.kind} {r.target!r} names an unknown item")
+                raise LayoutError(f"relation {r.subject!r} {r.kind} {r.target!r} names an unknown item")
         for it in self.items:
             if it.wall_id is not None and not any(w.index == it.wall_id for w in self.walls):
-                raise ValueError(f"item {it.id!r} asks for wall {it.wall_id}, which the region does not have")
+                raise LayoutError(f"item {it.id!r} asks for wall {it.wall_id}, which the region does not have")
 
 
 @dataclass
@@ -147,13 +160,16 @@ class SolverConfig:
     """Grid step (m); ``None``: 0.1 m for floor/wall/ceiling, 0.01 m for furniture surfaces."""
     top_k: int = 10
     """Candidates explored per level (real backtracking over them)."""
-    time_limit_s: float = 10.0
     max_nodes: int = 1000
-    """Node budget of the backtracking phase (deterministic, unlike the time limit; about 1 ms a node)."""
+    """Node budget of the backtracking search (candidate placements tried). Every budget of the solver
+    is counted in nodes, never in seconds, so a layout does not depend on the machine's load."""
     improve_nodes: int = 0
     """After the first complete layout, explore up to this many more DFS nodes for a better-scoring
-    one (0: stop at the first complete layout, as in the paper). A node budget, not a time, keeps
-    the result deterministic; the time limit still caps it."""
+    one (0: stop at the first complete layout, as in the paper)."""
+    stop: Callable[[], bool] | None = None
+    """Optional external stop test, called before each node; the search ends when it returns true.
+    For benchmarks only (``hsm layout-bench --time-limit`` passes a wall-clock cap): a stop test that
+    reads the clock makes the result depend on the machine. Generation never sets one."""
     alpha: float = 5.0
     beta: float = 2.5
     d_init: float = 5.0
@@ -200,7 +216,10 @@ class SolverStats:
     """Every placeable item was placed (wall-aligned ones may have been relaxed: see ``<id>#wall``)."""
     strict: bool = False
     """The backtracking search itself completed the layout (no relaxed or skipped motif)."""
-    timed_out: bool = False
+    walk_rejected: int = 0
+    """Candidates rejected because they would cut a walkway."""
+    stopped: bool = False
+    """The caller's :attr:`SolverConfig.stop` test ended the search."""
     node_budget_hit: bool = False
     time_to_first_complete_s: float | None = None
     time_s: float = 0.0
@@ -214,6 +233,9 @@ class LayoutResult:
     score: float = 0.0
     relation_scores: dict[str, float] = field(default_factory=dict)
     """``"subject kind target"`` -> achieved score in [0, 1] (0 when either side is unplaced)."""
+    walkways_cut: dict[str, list[str]] = field(default_factory=dict)
+    """Item id (``""``: furniture that was already standing) -> labels of its needs no path reaches in
+    the final layout (empty when every walkway is kept)."""
     stats: SolverStats = field(default_factory=SolverStats)
 
     def __post_init__(self) -> None:

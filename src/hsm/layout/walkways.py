@@ -1,0 +1,285 @@
+"""Walkways: a path of a given width from a door to every object that must be reachable.
+
+The floor is rasterised (cells of ``res`` metres): the room minus solid furniture is free
+floor. A walker is a disc of diameter ``width`` (0.8 m by default); its centre may stand on
+a free cell whose distance to the nearest blocked cell (or the room's outline) is at least
+half the width. Walker centres 8-connected to a door threshold (the door's clearance box)
+are *reachable*. An :class:`AccessNeed` (one seat, bed, desk or appliance) is met when one of
+its access points (just outside a functional side) lies within half a walker width of a
+reachable centre: someone walking the path can stand there.
+
+Adding furniture only removes free floor, so a need that fails for a partial layout fails for
+every completion: the DFS solver uses :meth:`WalkwayChecker.ok` to prune, exactly.
+All lengths are metres in the floor's XZ frame.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from scipy import ndimage
+from shapely.geometry import MultiPolygon, Polygon
+
+from .geometry import rect_half_aabb
+
+WALK_WIDTH = 0.8
+"""Width (m) of the path kept free from the door to every functional side."""
+RES = 0.05
+"""Raster cell (m) of the walkway check."""
+MAX_CELLS = 320
+"""At most this many cells along a side of the raster (a coarser cell in large rooms)."""
+
+
+@dataclass(frozen=True)
+class AccessNeed:
+    """One object that must be reachable: at least one of ``points`` (metres: in its motif's frame when
+    attached to a :class:`~hsm.layout.types.LayoutItem`, in the floor frame in
+    :attr:`WalkwaySpec.fixed`)."""
+
+    label: str
+    """Names the object in the report, e.g. ``"the bed's side"``."""
+    points: tuple[tuple[float, float], ...]
+
+
+@dataclass
+class WalkwaySpec:
+    """What the solver keeps walkable on a floor problem."""
+
+    starts: list[Polygon]
+    """Door thresholds (the clearance box inside each door): a path starts in any of them."""
+    solid: list[Polygon] = field(default_factory=list)
+    """Furniture already standing (blocks walking; door and window keep-clear zones do not)."""
+    fixed: list[AccessNeed] = field(default_factory=list)
+    """Needs of the furniture already standing, floor frame: a new motif may not cut them off."""
+    width: float = WALK_WIDTH
+    res: float = RES
+
+
+def local_to_world(points: np.ndarray, x: float, z: float, yaw: float) -> np.ndarray:
+    """``(N, 2)`` item-frame points to the floor frame for an item at ``(x, z)`` turned by ``yaw`` degrees
+    (the rotation of :func:`hsm.conventions.rotate_xz`)."""
+    t = math.radians(yaw)
+    c, s = math.cos(t), math.sin(t)
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    return np.stack([c * p[:, 0] + s * p[:, 1] + x, -s * p[:, 0] + c * p[:, 1] + z], axis=1)
+
+
+@dataclass
+class Reach:
+    """Where a walker gets to in one layout: ``centres`` (reachable walker centres) and ``free`` floor cells."""
+
+    centres: np.ndarray
+    free: np.ndarray
+    reach: float
+    """How far (m) from a reachable centre a point still counts as reached."""
+    res: float
+    _touch: np.ndarray | None = None
+
+    @property
+    def touch(self) -> np.ndarray:
+        """Free cells within :attr:`reach` of a reachable centre (one distance transform, computed on first use)."""
+        if self._touch is None:
+            self._touch = self.free & (ndimage.distance_transform_edt(~self.centres) * self.res <= self.reach + 1e-9)
+        return self._touch
+
+
+class WalkwayRaster:
+    """The floor of one region as cells, with the static part (room, solid furniture, doors) precomputed.
+
+    Furniture the solver places is added per query as rectangles: the cells whose centre lies within
+    half a walker width of a rectangle can hold no walker centre, the cells whose centre lies inside it
+    are not free floor (exact distances, no second distance transform).
+    """
+
+    def __init__(self, region: Polygon | MultiPolygon, spec: WalkwaySpec) -> None:
+        self.spec = spec
+        minx, minz, maxx, maxz = region.bounds
+        self.res = max(spec.res, max(maxx - minx, maxz - minz) / MAX_CELLS)
+        pad = 1
+        self.origin = np.array([minx - pad * self.res, minz - pad * self.res])
+        self.nx = int(math.ceil((maxx - minx) / self.res)) + 2 * pad
+        self.nz = int(math.ceil((maxz - minz) / self.res)) + 2 * pad
+        self._cx = self.origin[0] + (np.arange(self.nx) + 0.5) * self.res
+        self._cz = self.origin[1] + (np.arange(self.nz) + 0.5) * self.res
+        X, Z = np.meshgrid(self._cx, self._cz, indexing="ij")
+        floor = shapely.contains_xy(region, X, Z)
+        for poly in spec.solid:
+            floor &= ~self.fill(poly)
+        self.floor = floor
+        self.half = spec.width / 2
+        # a blocked cell's centre is at most half a cell from what blocks it
+        clear = ndimage.distance_transform_edt(floor) * self.res
+        self.valid = floor & (clear >= self.half + self.res / 2 - 1e-9)
+        start = np.zeros_like(floor)
+        for poly in spec.starts:
+            start |= shapely.contains_xy(poly, X, Z)
+        self.start = start & self.valid
+        r = int(math.ceil((self.half + self.res) / self.res))
+        di, dj = np.meshgrid(np.arange(-r, r + 1), np.arange(-r, r + 1), indexing="ij")
+        disc = (di * self.res) ** 2 + (dj * self.res) ** 2 <= (self.half + self.res) ** 2 + 1e-12
+        self._disc = (di[disc], dj[disc])
+
+    def fill(self, poly: Polygon) -> np.ndarray:
+        """Cells a polygon touches (it is grown by half a cell, so a cell it only grazes counts)."""
+        out = np.zeros((self.nx, self.nz), dtype=bool)
+        g = poly.buffer(self.res / 2, join_style="mitre")
+        x0, z0, x1, z1 = g.bounds
+        i0, i1 = np.searchsorted(self._cx, [x0, x1])
+        j0, j1 = np.searchsorted(self._cz, [z0, z1])
+        if i1 <= i0 or j1 <= j0:
+            return out
+        X, Z = np.meshgrid(self._cx[i0:i1], self._cz[j0:j1], indexing="ij")
+        out[i0:i1, j0:j1] = shapely.contains_xy(g, X, Z)
+        return out
+
+    def reach(self, rects: np.ndarray | None = None) -> Reach:
+        """The walker's reach with rectangles ``(M, 5)`` = ``(cx, cz, yaw, hw, hd)`` standing on the static floor."""
+        valid, free = self.valid, self.floor
+        if rects is not None and len(rects):
+            valid, free = valid.copy(), free.copy()
+            for cx, cz, yaw, hw, hd in rects:
+                ex, ez = rect_half_aabb(np.array([yaw]), np.array([hw]), np.array([hd]))
+                m = self.half
+                i0, i1 = np.searchsorted(self._cx, [cx - ex[0] - m, cx + ex[0] + m])
+                j0, j1 = np.searchsorted(self._cz, [cz - ez[0] - m, cz + ez[0] + m])
+                if i1 <= i0 or j1 <= j0:
+                    continue
+                t = math.radians(yaw)
+                c, s = math.cos(t), math.sin(t)
+                dx, dz = self._cx[i0:i1, None] - cx, self._cz[None, j0:j1] - cz
+                lx, lz = c * dx - s * dz, s * dx + c * dz
+                gx, gz = np.maximum(np.abs(lx) - hw, 0.0), np.maximum(np.abs(lz) - hd, 0.0)
+                d2 = gx * gx + gz * gz
+                valid[i0:i1, j0:j1] &= d2 >= (self.half - 1e-9) ** 2
+                free[i0:i1, j0:j1] &= (np.abs(lx) >= hw - 1e-9) | (np.abs(lz) >= hd - 1e-9)
+        labels, n = ndimage.label(valid, structure=np.ones((3, 3), dtype=int))
+        reach = self.half + self.res
+        if n == 0:
+            return Reach(np.zeros_like(valid), free, reach, self.res)
+        lut = np.zeros(n + 1, dtype=bool)
+        lut[labels[self.start & valid]] = True
+        lut[0] = False
+        return Reach(lut[labels], free, reach, self.res)
+
+    def met_any(self, reach: Reach, points: np.ndarray) -> np.ndarray:
+        """For points ``(..., P, 2)``: does one of each row's ``P`` points lie on free floor within half a walker
+        width (plus a cell) of a reachable walker centre? Shape ``(...)``."""
+        pts = np.asarray(points, dtype=float)
+        if pts.shape[-2] == 0:
+            return np.zeros(pts.shape[:-2], dtype=bool)
+        return np.asarray(self.met_points(reach, pts).any(axis=-1))
+
+    def met_points(self, reach: Reach, points: np.ndarray) -> np.ndarray:
+        """Per point ``(..., 2)``: on free floor within half a walker width (plus a cell) of a reachable centre."""
+        pts = np.asarray(points, dtype=float)
+        i = np.floor((pts[..., 0] - self.origin[0]) / self.res).astype(int)
+        j = np.floor((pts[..., 1] - self.origin[1]) / self.res).astype(int)
+        inside = (i >= 0) & (i < self.nx) & (j >= 0) & (j < self.nz)
+        i, j = np.clip(i, 0, self.nx - 1), np.clip(j, 0, self.nz - 1)
+        if pts[..., 0].size > 64:  # many points: one distance transform beats a disc of lookups per point
+            return inside & reach.touch[i, j]
+        ok = inside & reach.free[i, j]
+        if ok.any():
+            ii = np.clip(i[ok][:, None] + self._disc[0][None, :], 0, self.nx - 1)
+            jj = np.clip(j[ok][:, None] + self._disc[1][None, :], 0, self.nz - 1)
+            ok[ok] = reach.centres[ii, jj].any(axis=1)
+        return ok
+
+    def met(self, reach: Reach, points: np.ndarray) -> bool:
+        return bool(self.met_any(reach, np.asarray(points, dtype=float).reshape(-1, 2)))
+
+
+class WalkwayChecker:
+    """The walkway test of partial layouts for the DFS solver.
+
+    ``items`` are, per solver item index, ``(half width, half depth, ignore_collision, needs)`` with
+    the needs' points in the item's frame. Needs that no path reaches with nothing placed (fixed
+    furniture already cuts them off) are left out: no placement can fix them.
+    """
+
+    def __init__(
+        self,
+        region: Polygon | MultiPolygon,
+        spec: WalkwaySpec,
+        items: Sequence[tuple[float, float, bool, tuple[AccessNeed, ...]]],
+    ) -> None:
+        self.raster = WalkwayRaster(region, spec)
+        self.items = list(items)
+        base = self.raster.reach()
+        self.fixed = [n for n in spec.fixed if self.raster.met(base, np.asarray(n.points, dtype=float))]
+        self._fixed_pts = [np.asarray(n.points, dtype=float).reshape(-1, 2) for n in self.fixed]
+        self._pts = [[np.asarray(n.points, dtype=float).reshape(-1, 2) for n in it[3]] for it in self.items]
+        self.checks = 0
+
+    def field(self, placed: Sequence[tuple[int, float, float, float]]) -> Reach:
+        """The walker's reach in the layout ``placed`` (``(index, x, z, yaw)``)."""
+        rects = [(x, z, y, self.items[k][0], self.items[k][1]) for (k, x, z, y) in placed if not self.items[k][2]]
+        return self.raster.reach(np.array(rects, dtype=float) if rects else None)
+
+    def failures(self, placed: Sequence[tuple[int, float, float, float]]) -> list[tuple[int, str]]:
+        """``(item index, or -1 for furniture already standing, label)`` of every need the layout ``placed``
+        (``(index, x, z, yaw)``) cuts off."""
+        self.checks += 1
+        reach = self.field(placed)
+        who: list[tuple[int, str]] = [(-1, n.label) for n in self.fixed]
+        pts = list(self._fixed_pts)
+        for k, x, z, y in placed:
+            for need, p in zip(self.items[k][3], self._pts[k], strict=True):
+                who.append((k, need.label))
+                pts.append(local_to_world(p, x, z, y))
+        if not who:
+            return []
+        sizes = np.array([len(p) for p in pts])
+        hit = self.raster.met_points(reach, np.concatenate(pts)) if sizes.sum() else np.zeros(0, dtype=bool)
+        met = np.zeros(len(pts), dtype=bool)
+        nz = sizes > 0
+        if nz.any():
+            starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nz]
+            met[nz] = np.logical_or.reduceat(hit, starts)
+        return [w for w, m in zip(who, met, strict=True) if not m]
+
+    def ok(self, placed: Sequence[tuple[int, float, float, float]]) -> bool:
+        return not self.failures(placed)
+
+    def own_needs_met(self, reach: Reach, k: int, x: np.ndarray, z: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+        """For poses of item ``k``: every need of its own has a point the walkway ``reach`` (computed without
+        the item) gets to. Necessary for :meth:`ok` (the item itself only takes floor away), and vectorised:
+        the solver drops the poses that fail it before ranking."""
+        ok = np.ones(len(x), dtype=bool)
+        t = np.radians(yaw)[:, None]
+        c, s = np.cos(t), np.sin(t)
+        for p in self._pts[k]:
+            wx = c * p[None, :, 0] + s * p[None, :, 1] + x[:, None]
+            wz = -s * p[None, :, 0] + c * p[None, :, 1] + z[:, None]
+            ok &= self.raster.met_any(reach, np.stack([wx, wz], axis=-1))
+        return ok
+
+
+def unmet(
+    region: Polygon | MultiPolygon, spec: WalkwaySpec, needs: Sequence[AccessNeed], footprints: Sequence[Polygon] = ()
+) -> list[str]:
+    """Labels of the needs (floor frame) no path of ``spec.width`` reaches, with ``footprints`` standing
+    besides ``spec.solid``."""
+    r = WalkwayRaster(
+        region, WalkwaySpec(starts=spec.starts, solid=[*spec.solid, *footprints], width=spec.width, res=spec.res)
+    )
+    reach = r.reach()
+    return [n.label for n in needs if not r.met(reach, np.asarray(n.points, dtype=float))]
+
+
+__all__ = [
+    "AccessNeed",
+    "MAX_CELLS",
+    "RES",
+    "WALK_WIDTH",
+    "Reach",
+    "WalkwayChecker",
+    "WalkwayRaster",
+    "WalkwaySpec",
+    "local_to_world",
+    "unmet",
+]
