@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import trimesh
+from scipy.spatial import QhullError
 from shapely.geometry import Polygon
 
 from ..scene import Scene, SceneObject, Transform
@@ -173,7 +174,7 @@ def convex_pieces(mesh: trimesh.Trimesh) -> list[tuple[np.ndarray, np.ndarray]]:
     for c in comps or [mesh]:
         try:
             h = c.convex_hull
-        except Exception:  # degenerate (flat) piece: its bounding box stands in
+        except (QhullError, ValueError):  # degenerate (flat or collinear) piece: its bounding box stands in
             h = c.bounding_box
         n = np.round(h.face_normals, 6)
         n = n * np.where((n[:, :1] < 0) | ((n[:, :1] == 0) & (n[:, 1:2] < 0)) |

@@ -17,7 +17,7 @@ from ..assets import AssetLibrary
 from ..errors import HSMError
 from ..motifs.arrangement import Arrangement
 from ..motifs.build import Builder, ObjectSpec
-from ..motifs.calls import MotifCallError, parse_call
+from ..motifs.calls import parse_call
 from ..planner.motif_calls import compose_call
 from ..planner.schema import MOTIF_TYPES, MotifCallRequest, MotifObject, MotifRelation, ObjectRequirement, Relation
 from .state import LeafInfo
@@ -85,7 +85,7 @@ def build_group(st, motif_type: str, members: list[Member], wall: bool = False, 
         answer = st.planner.motif_call(req)
         call = answer.call or compose_call(req.motif_type, req.objects, wall, spacing, req.relations)
         return [_build(call, members, st.assets, st.seed, description)]
-    except (MotifCallError, ValueError, HSMError) as e:
+    except HSMError as e:  # a rejected call or planner step (MotifCallError, PlannerStepError); a bug propagates
         why = str(e).splitlines()[0]
     st.report.warn(f"motif {req.motif_type} for {req.description!r} could not be built ({why}); "
                    f"its objects are placed one by one")

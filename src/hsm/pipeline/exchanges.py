@@ -14,6 +14,8 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from ..errors import HSMError
+
 log = logging.getLogger("hsm.planner.exchange")
 
 MAX_CHARS = 2000
@@ -45,7 +47,7 @@ class LoggedPlanner:
             t0 = time.perf_counter()
             try:
                 out = target(*args, **kwargs)
-            except Exception as e:
+            except HSMError as e:  # a failed step is logged; anything else is a bug and just propagates
                 log.warning("%s.%s failed after %.0f ms: %s | request %s", self.name, attr,
                             (time.perf_counter() - t0) * 1000, str(e).splitlines()[0] if str(e) else type(e).__name__,
                             " ".join(_text(a) for a in args))

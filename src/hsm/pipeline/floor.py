@@ -11,18 +11,22 @@ from __future__ import annotations
 
 import logging
 
+import numpy as np
 from shapely.geometry import Polygon
 
 from .. import categories as cats
 from ..conventions import pose_matrix
+from ..errors import HSMError
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
 from ..layout.types import SOLVER_RELATIONS, Relation as LayoutRelation, SolverConfig
+from ..layout.walkways import WALK_WIDTH, AccessNeed, local_to_world
 from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
                               ObjectRequirement, PlacementRequest, RequirementPlan)
 from ..relations import Rel
 from ..scene import SupportRef
+from .access import access_needs, tall_parts
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
 from .state import SceneState
@@ -47,7 +51,7 @@ def group_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     try:
         grouping = st.planner.group_motifs(MotifGroupingRequest(text=st.text, room_type=plan.room_type, region="floor",
                                                              objects=reqs, relations=plan.relations))
-    except Exception as e:  # a planner step failing must not sink the scene
+    except HSMError as e:  # a planner step failing must not sink the scene (a bug still does)
         st.report.warn(f"floor motif grouping failed ({str(e).splitlines()[0]}); objects placed one by one")
         return _single_groups(reqs)
     covered: dict[int, int] = {}
@@ -155,14 +159,21 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                 corner=corner,
                                 wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
                                 ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
-                                initial_yaw=float(p.rotation) if p else None, required=required))
+                                initial_yaw=float(p.rotation) if p else None, required=required,
+                                tall_parts=tall_parts(bm.arrangement),
+                                access=() if box.ignore_collision else access_needs(bm.arrangement, mid)))
     fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
     if options.use_solver:
-        problem = floor_problem(st.room, items, relations=_relations(plan, motif_of_req))
-        problem.obstacles.extend(fixed)
+        # door swings and window fronts (for tall members) stay clear; so does a walkway from the door to every
+        # seat, bed side, desk and appliance front, the ones already standing included
+        problem = floor_problem(st.room, items, relations=_relations(plan, motif_of_req), obstacles=fixed,
+                                walkway=True, fixed_needs=st.walk_needs)
         # an extra the text did not ask for is left out rather than put in the middle of the room
         result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
         placements, unplaced = dict(result.placements), dict(result.unplaced)
+        for _, labels in sorted(result.walkways_cut.items()):
+            for label in labels:
+                st.report.warn(f"walkway: no {WALK_WIDTH:.1f} m wide path from the door reaches {label}")
         if not required:
             for key in [k for k in unplaced if k.endswith("#wall")]:
                 placements.pop(key[:-5], None)
@@ -195,6 +206,9 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         origin = pose_matrix((p.x, 0.0, p.z), p.yaw_deg)
         st.add_motif(bm, origin, "floor", SupportRef(region_id="floor"), requested=required)
         placed_ids.append(mid)
+        st.walk_needs.extend(AccessNeed(n.label, tuple((float(a), float(b)) for a, b in
+                                                       local_to_world(np.asarray(n.points), p.x, p.z, p.yaw_deg)))
+                             for n in it.access)
     for key, why in unplaced.items():
         if key.endswith("#wall"):
             st.report.warn(f"{key[:-5]}: {why}")
@@ -215,7 +229,7 @@ def _initial_placements(st: SceneState, plan: RequirementPlan, boxes: list[Motif
         resp = st.planner.place_motifs(PlacementRequest(room_type=plan.room_type, room_vertices=room.vertices,
                                                         door_location=door, window_locations=windows, motifs=boxes,
                                                         seed=st.seed))
-    except Exception as e:
+    except HSMError as e:
         st.report.warn(f"initial placement failed ({str(e).splitlines()[0]}); the solver starts from the centre")
         return {}
     return {p.id: p for p in resp.positions}

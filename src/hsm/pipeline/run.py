@@ -12,7 +12,7 @@ import logging
 
 from .. import knowledge
 from ..assets import AssetLibrary
-from ..errors import InputError
+from ..errors import HSMError, InputError
 from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
 from ..planner.parse import people_of
@@ -185,7 +185,7 @@ def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: i
     try:
         ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
-    except Exception as e:
+    except HSMError as e:  # a planner step failing must not sink the scene (a bug still does)
         st.report.warn(f"extra objects step failed ({str(e).splitlines()[0]})")
         return []
     base = max((o.id for o in plan.objects), default=-1) + 1 + 100 * (iteration + 1)

@@ -19,6 +19,7 @@ from shapely.geometry import Polygon
 from .. import categories as cats
 from .. import knowledge
 from ..conventions import pose_matrix
+from ..errors import HSMError, LayoutError
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.types import SOLVER_RELATIONS, LayoutProblem, SolverConfig
@@ -47,6 +48,8 @@ MIN_SURFACE_AREA = 0.03
 """Surfaces narrower (m) or smaller (m²) than this carry no small objects (a headboard's top edge)."""
 """At most this many copies of one suggested object per surface (books on a shelf)."""
 UPRIGHT_ON_SHELVES = ("book",)
+SURFACE_NODES = 500
+"""Node budget of the solver on one furniture surface (nodes, not seconds: the same scene on any machine)."""
 BOOK_GAP = 0.004
 """Gap (m) between books standing in a row on a shelf."""
 
@@ -57,7 +60,7 @@ def _surfaces(st: SceneState, host: SceneObject, cache: dict) -> list:
     if key not in cache:
         try:
             regs = extract_support_regions(st.meshes[host.id])
-        except Exception as e:  # a mesh the extractor cannot read must not sink the scene
+        except HSMError as e:  # a mesh the extractor cannot use (InputError) must not sink the scene
             st.report.warn(f"support regions of {host.id} could not be extracted ({str(e).splitlines()[0]})")
             regs = []
         usable = [r for r in regs if min(_extent(r)) >= MIN_SURFACE_EXTENT and r.area >= MIN_SURFACE_AREA]
@@ -94,7 +97,7 @@ def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions)
             room_type=plan.room_type, text=st.text, furniture=furniture,
             planned={k: [r.name for r in planned.get(h.id, [])] for k, h in enumerate(hosts) if planned.get(h.id)}))
         suggestions = {c.id: c.suggestions for c in choice.hosts}
-    except Exception as e:
+    except HSMError as e:
         st.report.warn(f"choosing furniture for small objects failed ({str(e).splitlines()[0]})")
         suggestions = {}
     next_id = max((o.id for o in plan.objects), default=-1) + 1
@@ -192,7 +195,7 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
             furniture=FurnitureInfo(id=0, name=host.category, dimensions=host.dimensions), room_type=plan.room_type,
             surfaces=infos, objects=wanted))
         assignments = dist.assignments
-    except Exception as e:
+    except HSMError as e:
         st.report.warn(f"distributing small objects on {host.id} failed ({str(e).splitlines()[0]}); "
                        f"all go on its top")
         from ..planner.schema import SurfaceAssignment
@@ -306,10 +309,11 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
             try:
                 problem = LayoutProblem(region=poly, items=items_l, kind="surface", orientations=orientations,
                                         relations=rels)
-                res = solve_layout(problem, SolverConfig(seed=st.seed, time_limit_s=2.0, yaw_weight=0.05))
-                placements, unplaced = res.placements, res.unplaced
-            except ValueError as e:
+            except LayoutError as e:
                 placements, unplaced = {}, {it.id: str(e) for it in items_l}
+                break
+            res = solve_layout(problem, SolverConfig(seed=st.seed, max_nodes=SURFACE_NODES, yaw_weight=0.05))
+            placements, unplaced = res.placements, res.unplaced
             if len(placements) == len(items_l):
                 break
         rid = f"{host.id}/{region.id}"

@@ -44,6 +44,9 @@ class SceneState:
     """Object id -> mesh in the object's own frame."""
     host_regions: dict[str, list] = field(default_factory=dict)
     """Object id -> analytic support regions of its asset (asset frame), when the generator knows them."""
+    walk_needs: list = field(default_factory=list)
+    """Access needs (:class:`hsm.layout.walkways.AccessNeed`, floor frame) of the floor motifs placed so far:
+    later floor solves keep a walkway to them."""
     _counters: dict[str, int] = field(default_factory=dict)
     _motif_count: int = 0
 

@@ -14,6 +14,7 @@ from shapely.geometry import box as shp_box
 
 from .. import categories as cats
 from ..conventions import pose_matrix
+from ..errors import LayoutError
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import ceiling_problem, wall_problem
@@ -183,7 +184,7 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                   initial_yaw=0.0, required=required)
                 try:
                     problem = wall_problem(room, wi, [item], footprints=_footprints(st))
-                except ValueError:
+                except LayoutError:
                     continue
                 problem.obstacles.extend(_wall_objects_on(st, wi))
                 res = solve_layout(problem, SolverConfig(seed=st.seed))
