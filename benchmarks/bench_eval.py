@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -33,17 +34,22 @@ PAPER = {"CNT": 61.3, "ATR": 59.5, "OOR": 40.4, "OAR": 70.3, "COL_ob": 16.4, "CO
          "NAV": 0.9897, "ACC": 0.868, "OOB": 2.1, "objects_per_scene": 20.65}
 
 
-def generate_all(prompts: list[dict], out: Path, seed: int) -> dict[str, float]:
+def generate_all(prompts: list[dict], out: Path, seed: int) -> tuple[dict[str, float], dict[str, float]]:
+    """Wall seconds and CPU seconds (user + system of the child process) per prompt. The CPU time hardly
+    depends on what else the machine runs; the wall time does."""
     env = {**os.environ, "PYTHONPATH": str(REPO / "src") + os.pathsep + os.environ.get("PYTHONPATH", "")}
-    times = {}
+    times, cpu = {}, {}
     for p in prompts:
         t0 = time.perf_counter()
+        c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         r = subprocess.run([sys.executable, "-m", "hsm.cli", "generate", p["text"], "-o", str(out / p["id"]),
                             "--seed", str(seed), "-q"], env=env, capture_output=True, text=True)
+        c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         times[p["id"]] = time.perf_counter() - t0
+        cpu[p["id"]] = (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
         if r.returncode != 0:
             print(f"generate failed for {p['id']}: {r.stderr.strip()}", file=sys.stderr)
-    return times
+    return times, cpu
 
 
 def crosscheck(dirs: list[Path], report) -> None:
@@ -192,6 +198,29 @@ def crosscheck_cv2(dirs: list[Path]) -> None:
           f"mean {np.mean(da) if da else 0:.4f}, max {max(da, default=0):.4f}")
 
 
+def print_openings(report) -> None:
+    """Openings and walkways per scene: windows (count, blocked width %, any blocked), NAV, WALK, doors blocked."""
+    print("\nopenings and walkways (windows: width blocked by furniture over 1 m tall within 0.5 m; WALK: share "
+          "of seats, beds, desks, tables and appliances a 0.8 m path from the door reaches)")
+    head = f"{'scene':<8} {'windows':>7} {'WIN width %':>11} {'blocked':>7} {'NAV':>6} {'WALK':>9} {'doors blocked':>13}"
+    print(head)
+    print("-" * len(head))
+    for s in report.scenes:
+        o, p = s.openings.summary(), s.plausibility.summary()
+        print(f"{Path(s.name).name:<8} {o['n_windows']:>7} {100 * o['WIN_width']:>11.1f} "
+              f"{sum(v > 1e-6 for v in s.openings.window_blocked.values()):>7} {p['NAV']:>6.3f} "
+              f"{sum(s.openings.walk_reachable.values()):>4}/{o['n_walk']:<4} "
+              f"{len(p['doors_blocked']):>6}/{len(s.plausibility.door_occlusion):<6}")
+        for k in o["walk_cut"]:
+            print(f"    no walkway to {k}")
+    a = report.aggregate()
+    print(f"{'ALL':<8} {a['windows']:>7} {a['WIN_width']:>11.1f} {a['WIN_sides']:>6.1f}% {a['NAV']:>6.3f} "
+          f"{a['WALK']:>9.3f} {a['doors_blocked']:>6}/{a['doors']:<6}")
+    print(f"targets: window width blocked <= 15 % ({'met' if a['WIN_width'] <= 15 else 'NOT met'}), windows with "
+          f"any blocked width {a['WIN_sides']:.1f} %; NAV >= 0.98 ({'met' if a['NAV'] >= 0.98 else 'NOT met'}); "
+          f"no door blocked ({'met' if a['doors_blocked'] == 0 else 'NOT met'})")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=None)
@@ -208,7 +237,7 @@ def main() -> None:
     out = args.out or Path(tempfile.mkdtemp(prefix="hsm_bench_eval_"))
     if args.no_generate and args.out is None:
         sys.exit("error: --no-generate needs --out")
-    times = {} if args.no_generate else generate_all(prompts, out, args.seed)
+    times, cpu = ({}, {}) if args.no_generate else generate_all(prompts, out, args.seed)
     dirs = [out / p["id"] for p in prompts if (out / p["id"] / "scene.json").is_file()]
 
     sys.path.insert(0, str(REPO / "src"))
@@ -227,13 +256,15 @@ def main() -> None:
         vs = "—" if v is None else f"{v:.3f}" if k in ("NAV", "ACC") else f"{v:.1f}"
         print(f"{k:<17} {vs:>7}   {op + ' ' + str(t) if t is not None else '':<9}  {PAPER.get(k, ''):>8}"
               f"                          {ok}")
+    print_openings(report)
     have, total = sum(s.surfaces[0] for s in report.scenes), sum(s.surfaces[1] for s in report.scenes)
     print(f"\nsmall objects on furniture with a usable surface: {have}/{total} = "
           f"{agg['furnished_surfaces']:.1f}% (target >= 80%)")
     ts = sorted(times.values())
     if ts:
         print(f"generated {len(dirs)}/{len(prompts)} scenes; seconds per scene (hsm generate, subprocess): "
-              f"median {statistics.median(ts):.2f}, max {max(ts):.2f} (target median <= 30 s)")
+              f"median {statistics.median(ts):.2f}, max {max(ts):.2f} (target median <= 30 s); CPU seconds "
+              f"median {statistics.median(cpu.values()):.2f}, max {max(cpu.values()):.2f}")
     print(f"evaluation: {eval_s:.1f} s for {len(dirs)} scenes ({eval_s / max(len(dirs), 1):.2f} s per scene)")
     if args.crosscheck:
         crosscheck(dirs, report)

@@ -13,6 +13,11 @@ Aggregates (percentages unless noted; every value is defined for empty inputs, n
 * ``ATR_meta`` — attribute specs with a word only metadata can answer (the planner's description,
   asset parameters): reported in their own column, never part of ATR.
 * ``objects_per_scene`` — mean object count.
+* ``WIN_width``, ``WIN_sides`` — window width blocked by furniture over 1 m tall within 0.5 m,
+  pooled over all windows, and the share of windows with any of it blocked (percentages);
+  ``WALK`` — share of seats, beds, tables, desks and appliances a 0.8 m walkway from a door
+  reaches (pooled, in [0, 1]); ``doors_blocked`` — doors whose clearance box is over half covered
+  (see :mod:`.openings` and :func:`.plausibility.door_occlusion`). Not in HSM's table.
 * ``furnished_surfaces`` — share of furniture with a usable surface (a category with
   ``has_surface``, on the floor or a wall) that carries at least one object
   (``support.parent_id``); 0 when there is no such furniture. Not a SceneEval metric.
@@ -33,6 +38,7 @@ from ..scene import Scene
 from .annotations import Annotation, find_annotation, load_annotations
 from .fidelity import FidelityResult, evaluate_fidelity
 from .geometry import build_eval_scene
+from .openings import OpeningsResult, evaluate_openings
 from .plausibility import OOB_RATIO, PlausibilityResult, evaluate_plausibility
 
 EVAL_FILE = "eval.json"
@@ -64,10 +70,12 @@ class SceneEvaluation:
     note: str = ""
     surfaces: tuple[int, int] = (0, 0)
     """(furniture with a usable surface that carries objects, all such furniture)."""
+    openings: OpeningsResult = field(default_factory=OpeningsResult)
 
     def as_dict(self) -> dict:
         d = {"scene": self.name, "method": LABEL,
-             "summary": {**self.plausibility.summary(), "furnished_surfaces": list(self.surfaces)},
+             "summary": {**self.plausibility.summary(), **self.openings.summary(),
+                         "furnished_surfaces": list(self.surfaces)},
              "details": self.plausibility.details(), "note": self.note}
         if self.fidelity is not None:
             d["fidelity"] = {"summary": self.fidelity.summary(), "details": self.fidelity.details()}
@@ -95,6 +103,7 @@ class EvalReport:
             "ACC": float(np.mean(acc)) if acc else 1.0,
             "OOB": 100.0 * oob / n_obj if n_obj else 0.0,
             "furnished_surfaces": _pct(sum(s.surfaces[0] for s in self.scenes), sum(s.surfaces[1] for s in self.scenes)),
+            **_openings([s.openings for s in self.scenes], ps),
             "macro": {
                 "COL_ob": _mean([100.0 * p.col_objects for p in ps], 0.0),
                 "SUP": _mean([100.0 * p.sup for p in ps], 100.0),
@@ -120,6 +129,18 @@ class EvalReport:
                            for s in self.scenes]}
 
 
+def _openings(res: list[OpeningsResult], ps: list[PlausibilityResult]) -> dict:
+    width = sum(sum(r.window_width.values()) for r in res)
+    blocked = sum(sum(r.window_blocked[k] * r.window_width[k] for k in r.window_blocked) for r in res)
+    n_win = sum(len(r.window_blocked) for r in res)
+    walk = [v for r in res for v in r.walk_reachable.values()]
+    return {"WIN_width": 100.0 * blocked / width if width else 0.0,
+            "WIN_sides": 100.0 * sum(v > 1e-6 for r in res for v in r.window_blocked.values()) / n_win if n_win else 0.0,
+            "windows": n_win, "WALK": sum(walk) / len(walk) if walk else 1.0, "n_walk": len(walk),
+            "doors_blocked": sum(len(p.summary()["doors_blocked"]) for p in ps),
+            "doors": sum(len(p.door_occlusion) for p in ps)}
+
+
 def _pct(part: int, whole: int) -> float:
     return 100.0 * part / whole if whole else 0.0
 
@@ -134,7 +155,7 @@ def evaluate_scene(scene: Scene, annotation: Annotation | None = None, assets: A
     es = build_eval_scene(scene, assets)
     fid = evaluate_fidelity(es, annotation) if annotation is not None else None
     return SceneEvaluation(name=name, plausibility=evaluate_plausibility(es), fidelity=fid,
-                           surfaces=furnished_surfaces(scene))
+                           surfaces=furnished_surfaces(scene), openings=evaluate_openings(es))
 
 
 def evaluate_dirs(scene_dirs: list[Path], annotations: str | Path | None = None, write: bool = True,
