@@ -196,9 +196,12 @@ def _resolve_center(vertices: list[tuple[float, float]], raw: dict[str, Any], la
     raw = dict(raw)
     c = raw.pop("center")
     try:
-        p = Point(float(c[0]), float(c[1]))
-    except (TypeError, ValueError, IndexError):
+        x, z = float(c[0]), float(c[1])
+    except (TypeError, ValueError, IndexError, KeyError):
         raise RoomError(f"{label} center must be [x, z], got {c!r}") from None
+    if not (math.isfinite(x) and math.isfinite(z)):
+        raise RoomError(f"{label} center must be finite numbers, got {c!r}")
+    p = Point(x, z)
     n = len(vertices)
     best = None
     for i in range(n):
@@ -224,6 +227,12 @@ def room_from_dict(data: Any) -> Room:
         raise RoomError("room 'vertices' must be a list of [x, z] pairs (metres)")
     if len(verts) < 3:
         raise RoomError(f"room needs at least 3 vertices, got {len(verts)}")
+    try:
+        points = [(float(p[0]), float(p[1])) for p in verts]
+    except (TypeError, ValueError):
+        raise RoomError("room 'vertices' must be [x, z] pairs of numbers (metres)") from None
+    if not all(math.isfinite(x) and math.isfinite(z) for x, z in points):
+        raise RoomError("room vertices must be finite numbers")
     for kind in ("doors", "windows"):
         items = data.get(kind, [])
         if not isinstance(items, list):
@@ -236,7 +245,7 @@ def room_from_dict(data: Any) -> Room:
             o.setdefault("kind", kind[:-1])
             o.setdefault("id", f"{kind[:-1]}_{k}")
             if "center" in o:
-                o = _resolve_center([tuple(map(float, p)) for p in verts], o, f"{kind[:-1]} {k}")
+                o = _resolve_center(points, o, f"{kind[:-1]} {k}")
             fixed.append(o)
         data[kind] = fixed
     try:
