@@ -163,14 +163,21 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                 tall_parts=tall_parts(bm.arrangement),
                                 access=() if box.ignore_collision else access_needs(bm.arrangement, mid)))
     fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
-    if options.use_solver:
+    # a motif taller than the room stands nowhere (its members may, one by one)
+    too_tall = {mid: f"{bm.arrangement.dims[1]:.2f} m tall, the room is {st.room.height:.2f} m high"
+                for mid, bm in zip(ids, built) if bm.arrangement.dims[1] > st.room.height + 1e-6}
+    solvable = [it for it in items if it.id not in too_tall]
+    if not solvable:
+        placements, unplaced = {}, dict(too_tall)
+    elif options.use_solver:
         # door swings and window fronts (for tall members) stay clear; so does a walkway from the door to every
         # seat, bed side, desk and appliance front, the ones already standing included
-        problem = floor_problem(st.room, items, relations=_relations(plan, motif_of_req), obstacles=fixed,
-                                walkway=True, fixed_needs=st.walk_needs)
+        relations = [r for r in _relations(plan, motif_of_req) if r.subject not in too_tall and r.target not in too_tall]
+        problem = floor_problem(st.room, solvable, relations=relations, obstacles=fixed, walkway=True,
+                                fixed_needs=st.walk_needs)
         # an extra the text did not ask for is left out rather than put in the middle of the room
         result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
-        placements, unplaced = dict(result.placements), dict(result.unplaced)
+        placements, unplaced = dict(result.placements), {**result.unplaced, **too_tall}
         for _, labels in sorted(result.walkways_cut.items()):
             for label in labels:
                 st.report.warn(f"walkway: no {WALK_WIDTH:.1f} m wide path from the door reaches {label}")
@@ -180,8 +187,8 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                 unplaced[key[:-5]] = "no free wall span for it"
                 del unplaced[key]
     else:
-        placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in items}
-        unplaced = {}
+        placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in solvable}
+        unplaced = dict(too_tall)
     placed_ids = []
     retry: dict[int, ObjectRequirement] = {}
     for mid, bm, it in zip(ids, built, items):
