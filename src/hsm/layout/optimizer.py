@@ -334,7 +334,9 @@ def _resolve_collisions(u: _Unit, units: dict[str, _Unit], manager, room_poly: P
         u.offset = u.offset + np.array([0.0, lift, 0.0])
         manager.set_transform(u.id, u.transform())
         d2, o2 = _depth_of(u, manager, units, cfg.pen_tol)
-        if d2 <= cfg.pen_tol or not o2:
+        if u.bounds()[1][1] > scene.room.height + 1e-6:   # never up through the ceiling
+            d2, o2 = depth, others
+        elif d2 <= cfg.pen_tol or not o2:
             return None
         if d2 >= depth:
             u.offset = u.offset - np.array([0.0, lift, 0.0])
