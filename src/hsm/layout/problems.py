@@ -90,8 +90,8 @@ def ceiling_problem(room: Room, items: list[LayoutItem], relations: Iterable[Rel
 
 
 def wall_blocked_spans(room: Room, wall_index: int, footprints: Iterable[tuple[np.ndarray, float]] = (),
-                       margin: float = 0.05) -> list[tuple[float, float, float, float]]:
-    """Blocked ``(u0, u1, v0, v1)`` boxes on a wall: its openings and nearby furniture.
+                       margin: float = 0.05, reach: float = WALL_FURNITURE_REACH) -> list[tuple[float, float, float, float]]:
+    """Blocked ``(u0, u1, v0, v1)`` boxes on a wall: its openings and furniture closer than ``reach`` (m).
 
     ``footprints`` are ``(corners (4, 2) world XZ, top height m)`` of floor furniture.
     """
@@ -104,19 +104,24 @@ def wall_blocked_spans(room: Room, wall_index: int, footprints: Iterable[tuple[n
     for corners, top in footprints:
         rel = np.asarray(corners, dtype=float) - w.start
         u, n = rel @ w.direction, rel @ w.inward
-        if n.min() < WALL_FURNITURE_REACH and u.max() > 0 and u.min() < w.length:
+        if n.min() < reach and u.max() > 0 and u.min() < w.length:
             boxes.append((max(0.0, float(u.min())), min(w.length, float(u.max())), 0.0, float(top) + margin))
     return boxes
 
 
 def wall_problem(room: Room, wall_index: int, items: list[LayoutItem],
-                 footprints: Iterable[tuple[np.ndarray, float]] = (), relations: Iterable[Relation] = ()) -> LayoutProblem:
-    """The plane of wall ``wall_index`` with openings and nearby furniture as blocked spans."""
+                 footprints: Iterable[tuple[np.ndarray, float]] = (), relations: Iterable[Relation] = (),
+                 protrusion: float = 0.0) -> LayoutProblem:
+    """The plane of wall ``wall_index`` with openings and nearby furniture as blocked spans; furniture counts as
+    near within :data:`WALL_FURNITURE_REACH`, or within what the items stand out of the wall
+    (``protrusion``, m) when that is more."""
     if not 0 <= wall_index < len(room.walls()):
         raise LayoutError(f"wall {wall_index} does not exist (room has walls 0..{len(room.walls()) - 1})")
     length = room.walls()[wall_index].length
     region = box(0.0, 0.0, length, room.height)
-    obstacles = [box(u0, v0, u1, v1) for (u0, u1, v0, v1) in wall_blocked_spans(room, wall_index, footprints)
+    reach = max(WALL_FURNITURE_REACH, protrusion + 0.05)
+    obstacles = [box(u0, v0, u1, v1) for (u0, u1, v0, v1) in wall_blocked_spans(room, wall_index, footprints,
+                                                                                 reach=reach)
                  if u1 > u0 and v1 > v0]
     return LayoutProblem(region=region, items=items, walls=[], obstacles=obstacles, relations=list(relations),
                          kind="wall", orientations=(0.0,))

@@ -183,7 +183,7 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                                                        else walls[wi].length / 2, v_c),
                                   initial_yaw=0.0, required=required)
                 try:
-                    problem = wall_problem(room, wi, [item], footprints=_footprints(st))
+                    problem = wall_problem(room, wi, [item], footprints=_footprints(st), protrusion=d_)
                 except LayoutError:
                     continue
                 problem.obstacles.extend(_wall_objects_on(st, wi))
