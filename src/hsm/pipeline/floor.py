@@ -178,9 +178,11 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         # an extra the text did not ask for is left out rather than put in the middle of the room
         result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
         placements, unplaced = dict(result.placements), {**result.unplaced, **too_tall}
-        for _, labels in sorted(result.walkways_cut.items()):
-            for label in labels:
-                st.report.warn(f"walkway: no {WALK_WIDTH:.1f} m wide path from the door reaches {label}")
+        cut = [label for _, labels in sorted(result.walkways_cut.items()) for label in labels]
+        for label in sorted(set(cut), key=cut.index):
+            n = cut.count(label)
+            st.report.warn(f"walkway: no {WALK_WIDTH:.1f} m wide path from the door reaches {label}"
+                           + (f" ({n} of them)" if n > 1 else ""))
         if not required:
             for key in [k for k in unplaced if k.endswith("#wall")]:
                 placements.pop(key[:-5], None)
