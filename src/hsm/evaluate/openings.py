@@ -3,8 +3,8 @@
 WIN — window occlusion
     For each window, the zone in front of it on the room side, :data:`WINDOW_DEPTH` deep and as
     wide as the window (SceneEval's opening-clearance box for windows). An object *occludes* it
-    when its top is more than :data:`TALL` above the floor and its footprint (oriented box)
-    enters the zone; the blocked share of the window is the union of those footprints' extents
+    when it is taller than :data:`TALL` (its own box) and its footprint (oriented box) enters
+    the zone; the blocked share of the window is the union of those footprints' extents
     along the window, divided by its width. Scene figure: blocked width over all window width
     (``WIN_width``) and the share of windows with any blocked width (``WIN_sides``).
 WALK — walkway access
@@ -79,7 +79,7 @@ def window_occlusion(es: EvalScene) -> tuple[dict[str, float], dict[str, float]]
     room = es.room
     walls = room.walls()
     blocked, widths = {}, {}
-    tall = [o for o in es.objects if o.top - es.floor_y > TALL]
+    tall = [o for o in es.objects if o.extents[1] > TALL]
     for k, win in enumerate(room.windows):
         key = win.id or f"window_{k}"
         w = walls[win.wall]

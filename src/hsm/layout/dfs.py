@@ -261,7 +261,8 @@ def _walkway_checker(problem: LayoutProblem, solver: CandidateGenerator) -> Walk
     spec = problem.walkway
     if spec is None or not spec.starts or not (spec.fixed or any(it.access for it in problem.items)):
         return None
-    items = [(r.hw, r.hd, r.item.ignore_collision, r.item.access) for r in solver.items]
+    items = [(r.item.solid_parts or ((0.0, 0.0, 0.0, r.hw, r.hd),), r.item.ignore_collision, r.item.access)
+             for r in solver.items]
     return WalkwayChecker(problem.region, spec, items)
 
 

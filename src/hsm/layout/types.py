@@ -55,6 +55,9 @@ class LayoutItem:
     access: tuple[AccessNeed, ...] = ()
     """Members that must stay reachable (seats, bed sides, desk and appliance fronts), access points in
     the item's frame: checked against :attr:`LayoutProblem.walkway`."""
+    solid_parts: tuple[tuple[float, float, float, float, float], ...] = ()
+    """The members' own footprints, ``(cx, cz, yaw, half width, half depth)`` in the item's frame: what blocks a
+    walkway (the floor between them stays walkable); empty: the item's whole rectangle."""
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.width) and math.isfinite(self.depth) and self.width > 0 and self.depth > 0):

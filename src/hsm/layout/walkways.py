@@ -26,6 +26,9 @@ from shapely.geometry import MultiPolygon, Polygon
 
 from .geometry import rect_half_aabb
 
+Rect = tuple[float, float, float, float, float]
+"""A rectangle ``(cx, cz, yaw, half width, half depth)`` (metres, degrees)."""
+
 WALK_WIDTH = 0.8
 """Width (m) of the path kept free from the door to every functional side."""
 RES = 0.05
@@ -196,29 +199,37 @@ class WalkwayRaster:
 class WalkwayChecker:
     """The walkway test of partial layouts for the DFS solver.
 
-    ``items`` are, per solver item index, ``(half width, half depth, ignore_collision, needs)`` with
-    the needs' points in the item's frame. Needs that no path reaches with nothing placed (fixed
-    furniture already cuts them off) are left out: no placement can fix them.
+    ``items`` are, per solver item index, ``(solid parts, ignore_collision, needs)``: the parts (rectangles
+    ``(cx, cz, yaw, hw, hd)``) that block walking and the needs' points, both in the item's frame. Needs
+    that no path reaches with nothing placed (fixed furniture already cuts them off) are left out: no
+    placement can fix them.
     """
 
     def __init__(
         self,
         region: Polygon | MultiPolygon,
         spec: WalkwaySpec,
-        items: Sequence[tuple[float, float, bool, tuple[AccessNeed, ...]]],
+        items: Sequence[tuple[tuple[Rect, ...], bool, tuple[AccessNeed, ...]]],
     ) -> None:
         self.raster = WalkwayRaster(region, spec)
         self.items = list(items)
         base = self.raster.reach()
         self.fixed = [n for n in spec.fixed if self.raster.met(base, np.asarray(n.points, dtype=float))]
         self._fixed_pts = [np.asarray(n.points, dtype=float).reshape(-1, 2) for n in self.fixed]
-        self._pts = [[np.asarray(n.points, dtype=float).reshape(-1, 2) for n in it[3]] for it in self.items]
+        self._pts = [[np.asarray(n.points, dtype=float).reshape(-1, 2) for n in it[2]] for it in self.items]
+        self._parts = [np.asarray(it[0], dtype=float).reshape(-1, 5) for it in self.items]
         self.checks = 0
 
     def field(self, placed: Sequence[tuple[int, float, float, float]]) -> Reach:
         """The walker's reach in the layout ``placed`` (``(index, x, z, yaw)``)."""
-        rects = [(x, z, y, self.items[k][0], self.items[k][1]) for (k, x, z, y) in placed if not self.items[k][2]]
-        return self.raster.reach(np.array(rects, dtype=float) if rects else None)
+        rects = []
+        for k, x, z, y in placed:
+            if self.items[k][1]:
+                continue
+            p = self._parts[k]
+            centre = local_to_world(p[:, :2], x, z, y)
+            rects.append(np.column_stack([centre, p[:, 2] + y, p[:, 3], p[:, 4]]))
+        return self.raster.reach(np.concatenate(rects) if rects else None)
 
     def failures(self, placed: Sequence[tuple[int, float, float, float]]) -> list[tuple[int, str]]:
         """``(item index, or -1 for furniture already standing, label)`` of every need the layout ``placed``
@@ -228,7 +239,7 @@ class WalkwayChecker:
         who: list[tuple[int, str]] = [(-1, n.label) for n in self.fixed]
         pts = list(self._fixed_pts)
         for k, x, z, y in placed:
-            for need, p in zip(self.items[k][3], self._pts[k], strict=True):
+            for need, p in zip(self.items[k][2], self._pts[k], strict=True):
                 who.append((k, need.label))
                 pts.append(local_to_world(p, x, z, y))
         if not who:

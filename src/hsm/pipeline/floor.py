@@ -26,7 +26,7 @@ from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, Mot
                               ObjectRequirement, PlacementRequest, RequirementPlan)
 from ..relations import Rel
 from ..scene import SupportRef
-from .access import access_needs, tall_parts
+from .access import access_needs, solid_parts, tall_parts
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
 from .state import SceneState
@@ -160,7 +160,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                 wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
                                 ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
                                 initial_yaw=float(p.rotation) if p else None, required=required,
-                                tall_parts=tall_parts(bm.arrangement),
+                                tall_parts=tall_parts(bm.arrangement), solid_parts=solid_parts(bm.arrangement),
                                 access=() if box.ignore_collision else access_needs(bm.arrangement, mid)))
     fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
     # a motif taller than the room stands nowhere (its members may, one by one)
