@@ -187,7 +187,7 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
     # "a bookshelf filled with books": at least what fills every shelf
     wanted = [r.model_copy(update={"amount": max(r.amount, _suggested_amount(r.name, regs, seats, filled=True))})
               if "filled" in r.attributes else r for r in wanted]
-    infos = [SurfaceInfo(layer=l, surface=s, height=float(r.height), space_above=max(float(r.clearance), 1e-3),
+    infos = [SurfaceInfo(layer=l, surface=s, height=float(r.height), space_above=max(_clearance(st, host, r), 1e-3),
                          width=max(_extent(r)[0], 1e-3), depth=max(_extent(r)[1], 1e-3))
              for r, (l, s) in zip(regs, layers)]
     try:
@@ -217,6 +217,11 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
             per_surface.setdefault(0, []).append((r, missing))
     for idx in sorted(per_surface):
         _place_on_surface(st, plan, host, regs[idx], per_surface[idx], required_ids)
+
+
+def _clearance(st: SceneState, host: SceneObject, region) -> float:
+    """Free height (m) above a surface: its own clearance, and never more than the room's ceiling allows."""
+    return min(float(region.clearance), st.room.height - float(host.transform.position[1]) - float(region.height))
 
 
 def _extent(region) -> tuple[float, float]:
@@ -283,8 +288,9 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
         poly = Polygon(region.polygon)
     fits, lost = [], []
     for bm, r, n in motifs:
-        if bm.arrangement.dims[1] > region.clearance + 1e-6:
-            lost.append((r, n, f"{bm.arrangement.dims[1]:.2f} m tall, the surface has {region.clearance:.2f} m "
+        clearance = _clearance(st, host, region)
+        if bm.arrangement.dims[1] > clearance + 1e-6:
+            lost.append((r, n, f"{bm.arrangement.dims[1]:.2f} m tall, the surface has {clearance:.2f} m "
                                f"of clearance"))
         else:
             fits.append((bm, r, n))
