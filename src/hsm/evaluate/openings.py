@@ -9,12 +9,13 @@ WIN — window occlusion
     (``WIN_width``) and the share of windows with any blocked width (``WIN_sides``).
 WALK — walkway access
     Every floor object with a role people use (seat, bed, table or desk, appliance) should be
-    reachable from a door by a walker :data:`WALK_WIDTH` wide: footprints of every object whose
-    bottom is below 2 m (floor coverings excepted) block the floor; the walker's centre keeps half
-    its width from them and from the room's outline, and starts in a door's clearance box. An
-    object is reachable when some cell of one of its access strips (SceneEval's ACC strips,
-    :func:`hsm.evaluate.plausibility.side_strip`) is free and within half a walker width of a
-    reachable centre. ``WALK`` is the reachable share (1 when no object needs a walkway).
+    reachable from a door by a walker :data:`WALK_WIDTH` wide: every object whose bottom is below
+    2 m (floor coverings excepted) blocks the floor with its oriented box (exact distances); the
+    walker's centre keeps half its width from them and from the room's outline, and starts in a
+    door's clearance box. An object is reachable when some cell of one of its access strips
+    (SceneEval's ACC strips, :func:`hsm.evaluate.plausibility.side_strip`) is free and within half
+    a walker width of a reachable centre. ``WALK`` is the reachable share (1 when no object needs a
+    walkway).
 
 Both are deterministic and judged on the placed objects' oriented boxes, in this project's Y-up frame.
 """
@@ -131,13 +132,13 @@ def walkway_access(es: EvalScene, width: float = WALK_WIDTH) -> dict[str, bool]:
     ]
     if not needing or not room.doors:
         return {}
-    solid = [
-        o.footprint
+    boxes = [
+        (*o.center[[0, 2]], o.yaw_deg, o.extents[0] / 2, o.extents[2] / 2)
         for o in es.objects
         if o.bottom - es.floor_y < HEIGHT_LIMIT and not cats.is_floor_covering(o.category)
     ]
-    r = WalkwayRaster(es.floor_polygon, WalkwaySpec(starts=door_swing_boxes(room), solid=solid, width=width))
-    reach = r.reach()
+    r = WalkwayRaster(es.floor_polygon, WalkwaySpec(starts=door_swing_boxes(room), width=width))
+    reach = r.reach(np.array(boxes, dtype=float) if boxes else None)
     out = {}
     for o in needing:
         ok = False

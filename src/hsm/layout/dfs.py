@@ -247,6 +247,8 @@ def solve_layout(problem: LayoutProblem, config: SolverConfig | None = None) -> 
     if walk is not None:
         for k, label in walk.failures([(q.idx, q.x, q.z, q.yaw) for q in best["placed"]]):
             result.walkways_cut.setdefault(solver.items[k].item.id if k >= 0 else "", []).append(label)
+        for k, labels in sorted(walk.inside.items()):
+            result.walkways_inside[solver.items[k].item.id] = list(labels)
     score = float(sum(q.score for q in best["placed"]))
     result.score = score if math.isfinite(score) else 0.0
     result.relation_scores = _final_relation_scores(solver, best["placed"])
@@ -261,8 +263,8 @@ def _walkway_checker(problem: LayoutProblem, solver: CandidateGenerator) -> Walk
     spec = problem.walkway
     if spec is None or not spec.starts or not (spec.fixed or any(it.access for it in problem.items)):
         return None
-    items = [(r.item.solid_parts or ((0.0, 0.0, 0.0, r.hw, r.hd),), r.item.ignore_collision, r.item.access)
-             for r in solver.items]
+    items = [(r.item.solid_parts or ((0.0, 0.0, 0.0, r.hw, r.hd),), r.item.ignore_collision, r.item.access,
+              r.hd if r.wall_mode else None) for r in solver.items]
     return WalkwayChecker(problem.region, spec, items)
 
 

@@ -33,6 +33,8 @@ def room_walls(room: Room) -> list[WallSpec]:
                      (float(w.inward[0]), float(w.inward[1]))) for w in room.walls()]
 
 
+WALK_MARGIN = 0.05
+"""The solver's walkway keeps this much (m) more than half its width from furniture on each side."""
 TALL = 1.0
 """Furniture taller than this (m) never stands in front of a window."""
 WINDOW_FRONT = 0.5
@@ -79,7 +81,8 @@ def floor_problem(room: Room, items: list[LayoutItem], relations: Iterable[Relat
     obs = [*doors, *solid]
     if window_clearance:
         obs.extend(window_clearance_boxes(room))
-    spec = WalkwaySpec(starts=doors, solid=solid, fixed=list(fixed_needs), width=walk_width) if walkway else None
+    spec = (WalkwaySpec(starts=doors, solid=solid, fixed=list(fixed_needs), width=walk_width, margin=WALK_MARGIN)
+            if walkway else None)
     return LayoutProblem(region=room.polygon(), items=items, walls=room_walls(room), obstacles=obs,
                          relations=list(relations), kind="floor",
                          tall_obstacles=window_clearance_boxes(room, margin=WINDOW_MARGIN), walkway=spec)

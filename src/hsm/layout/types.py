@@ -239,6 +239,8 @@ class LayoutResult:
     walkways_cut: dict[str, list[str]] = field(default_factory=dict)
     """Item id (``""``: furniture that was already standing) -> labels of its needs no path reaches in
     the final layout (empty when every walkway is kept)."""
+    walkways_inside: dict[str, list[str]] = field(default_factory=dict)
+    """Item id -> labels of its needs that its own members close off (no placement reaches them)."""
     stats: SolverStats = field(default_factory=SolverStats)
 
     def __post_init__(self) -> None:

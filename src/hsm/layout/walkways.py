@@ -60,6 +60,9 @@ class WalkwaySpec:
     """Needs of the furniture already standing, floor frame: a new motif may not cut them off."""
     width: float = WALK_WIDTH
     res: float = RES
+    margin: float = 0.0
+    """Extra clearance (m) the walker keeps from furniture, on each side (the solver keeps a little, so that
+    the optimiser's nudges and the evaluator's rounding never close a path it kept)."""
 
 
 def local_to_world(points: np.ndarray, x: float, z: float, yaw: float) -> np.ndarray:
@@ -116,7 +119,9 @@ class WalkwayRaster:
         self.half = spec.width / 2
         # a blocked cell's centre is at most half a cell from what blocks it
         clear = ndimage.distance_transform_edt(floor) * self.res
-        self.valid = floor & (clear >= self.half + self.res / 2 - 1e-9)
+        self.keep = self.half + spec.margin
+        """How far (m) a walker centre stays from furniture."""
+        self.valid = floor & (clear >= self.keep + self.res / 2 - 1e-9)
         start = np.zeros_like(floor)
         for poly in spec.starts:
             start |= shapely.contains_xy(poly, X, Z)
@@ -146,7 +151,7 @@ class WalkwayRaster:
             valid, free = valid.copy(), free.copy()
             for cx, cz, yaw, hw, hd in rects:
                 ex, ez = rect_half_aabb(np.array([yaw]), np.array([hw]), np.array([hd]))
-                m = self.half
+                m = self.keep
                 i0, i1 = np.searchsorted(self._cx, [cx - ex[0] - m, cx + ex[0] + m])
                 j0, j1 = np.searchsorted(self._cz, [cz - ez[0] - m, cz + ez[0] + m])
                 if i1 <= i0 or j1 <= j0:
@@ -157,7 +162,7 @@ class WalkwayRaster:
                 lx, lz = c * dx - s * dz, s * dx + c * dz
                 gx, gz = np.maximum(np.abs(lx) - hw, 0.0), np.maximum(np.abs(lz) - hd, 0.0)
                 d2 = gx * gx + gz * gz
-                valid[i0:i1, j0:j1] &= d2 >= (self.half - 1e-9) ** 2
+                valid[i0:i1, j0:j1] &= d2 >= (self.keep - 1e-9) ** 2
                 free[i0:i1, j0:j1] &= (np.abs(lx) >= hw - 1e-9) | (np.abs(lz) >= hd - 1e-9)
         labels, n = ndimage.label(valid, structure=np.ones((3, 3), dtype=int))
         reach = self.half + self.res
@@ -199,25 +204,34 @@ class WalkwayRaster:
 class WalkwayChecker:
     """The walkway test of partial layouts for the DFS solver.
 
-    ``items`` are, per solver item index, ``(solid parts, ignore_collision, needs)``: the parts (rectangles
-    ``(cx, cz, yaw, hw, hd)``) that block walking and the needs' points, both in the item's frame. Needs
-    that no path reaches with nothing placed (fixed furniture already cuts them off) are left out: no
-    placement can fix them.
+    ``items`` are, per solver item index, ``(solid parts, ignore_collision, needs, back)``: the parts
+    (rectangles ``(cx, cz, yaw, hw, hd)``) that block walking and the needs' points, both in the item's
+    frame; ``back`` is the item's half depth when it stands with its back against a wall, else ``None``.
+    Needs no placement can meet are left out of the test: those of fixed furniture that no path reaches
+    with nothing placed, and those of an item that no path reaches even with the item alone in open floor
+    (before its wall, if it has one): its own members close them off (:attr:`inside`).
     """
 
     def __init__(
         self,
         region: Polygon | MultiPolygon,
         spec: WalkwaySpec,
-        items: Sequence[tuple[tuple[Rect, ...], bool, tuple[AccessNeed, ...]]],
+        items: Sequence[tuple[tuple[Rect, ...], bool, tuple[AccessNeed, ...], float | None]],
     ) -> None:
         self.raster = WalkwayRaster(region, spec)
         self.items = list(items)
         base = self.raster.reach()
         self.fixed = [n for n in spec.fixed if self.raster.met(base, np.asarray(n.points, dtype=float))]
         self._fixed_pts = [np.asarray(n.points, dtype=float).reshape(-1, 2) for n in self.fixed]
-        self._pts = [[np.asarray(n.points, dtype=float).reshape(-1, 2) for n in it[2]] for it in self.items]
         self._parts = [np.asarray(it[0], dtype=float).reshape(-1, 5) for it in self.items]
+        self.inside: dict[int, list[str]] = {}
+        """Item index -> labels of its needs that its own members close off."""
+        for k, (parts, ignore, needs, back) in enumerate(self.items):
+            shut = _shut_in(self._parts[k], needs, spec, back) if needs else []
+            if shut:
+                self.inside[k] = [n.label for n in shut]
+                self.items[k] = (parts, ignore, tuple(n for n in needs if n not in shut), back)
+        self._pts = [[np.asarray(n.points, dtype=float).reshape(-1, 2) for n in it[2]] for it in self.items]
         self.checks = 0
 
     def field(self, placed: Sequence[tuple[int, float, float, float]]) -> Reach:
@@ -268,6 +282,23 @@ class WalkwayChecker:
             wz = -s * p[None, :, 0] + c * p[None, :, 1] + z[:, None]
             ok &= self.raster.met_any(reach, np.stack([wx, wz], axis=-1))
         return ok
+
+
+def _shut_in(
+    parts: np.ndarray, needs: Sequence[AccessNeed], spec: WalkwaySpec, back: float | None = None
+) -> list[AccessNeed]:
+    """The needs no walkway reaches with the item alone in open floor (with a wall at its back, when ``back``
+    is its half depth), entered from all around."""
+    ext = np.abs(parts[:, :2]).max() + np.hypot(parts[:, 3], parts[:, 4]).max()
+    r = ext + spec.width + 1.0
+    z0 = -r if back is None else -back - 0.01
+    region = Polygon([(-r, z0), (r, z0), (r, r), (-r, r)])
+    ring = region.difference(
+        Polygon([(-ext - 0.5, -ext - 0.5), (ext + 0.5, -ext - 0.5), (ext + 0.5, ext + 0.5), (-ext - 0.5, ext + 0.5)])
+    )
+    raster = WalkwayRaster(region, WalkwaySpec(starts=[ring], width=spec.width, res=spec.res, margin=spec.margin))
+    reach = raster.reach(parts)
+    return [n for n in needs if not raster.met(reach, np.asarray(n.points, dtype=float))]
 
 
 def unmet(

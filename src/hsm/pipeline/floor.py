@@ -179,10 +179,14 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
         placements, unplaced = dict(result.placements), {**result.unplaced, **too_tall}
         cut = [label for _, labels in sorted(result.walkways_cut.items()) for label in labels]
-        for label in sorted(set(cut), key=cut.index):
-            n = cut.count(label)
-            st.report.warn(f"walkway: no {WALK_WIDTH:.1f} m wide path from the door reaches {label}"
-                           + (f" ({n} of them)" if n > 1 else ""))
+        if required:
+            st.walk_cut.extend(cut)   # an auto-sized room grows for them
+        inside = [label for _, labels in sorted(result.walkways_inside.items()) for label in labels]
+        for labels, why in ((cut, f"no {WALK_WIDTH:.1f} m wide path from the door reaches"),
+                            (inside, f"its own motif leaves no {WALK_WIDTH:.1f} m wide way to")):
+            for label in sorted(set(labels), key=labels.index):
+                n = labels.count(label)
+                st.report.warn(f"walkway: {why} {label}" + (f" ({n} of them)" if n > 1 else ""))
         if not required:
             for key in [k for k in unplaced if k.endswith("#wall")]:
                 placements.pop(key[:-5], None)

@@ -88,16 +88,16 @@ def generate(text: str, room: Room | None = None, seed: int = 0, options: Genera
         st.add_region(floor_region(room))
         place_floor(st, plan, by_kind["floor"], options)
         lost = [u.name for u in st.report.unplaced if u.level == "floor"]
-        if not (auto_room and lost) or grown >= ROOM_GROWTH_TRIES:
+        if not (auto_room and (lost or st.walk_cut)) or grown >= ROOM_GROWTH_TRIES:
             break
         # a room the planner sized must hold everything asked for: grow it and solve again
         grown += 1
         room = grow_room(room, ROOM_GROWTH)
         log.info("room grown by %.0f %% (try %d) so that %s fit", (ROOM_GROWTH ** 2 - 1) * 100, grown,
-                 ", ".join(lost))
+                 ", ".join(lost + [f"a walkway to {c}" for c in st.walk_cut]))
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
-                       f"area so that every requested floor object fits")
+                       f"area so that every requested floor object fits, with its walkways")
     rt = kb.rooms.get(plan.room_type)
     missing = essentials(kb, rt, room.polygon().area, people, plan,
                          start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None

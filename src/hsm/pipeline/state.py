@@ -47,6 +47,8 @@ class SceneState:
     walk_needs: list = field(default_factory=list)
     """Access needs (:class:`hsm.layout.walkways.AccessNeed`, floor frame) of the floor motifs placed so far:
     later floor solves keep a walkway to them."""
+    walk_cut: list[str] = field(default_factory=list)
+    """Labels of the access needs of requested objects no walkway reaches (reported as warnings)."""
     _counters: dict[str, int] = field(default_factory=dict)
     _motif_count: int = 0
 
