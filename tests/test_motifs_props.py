@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -15,7 +16,7 @@ from hsm.relations import Side, side_vector
 from hsm.motifs import registry
 from hsm.motifs.arrangement import Arrangement
 from hsm.motifs.build import Builder, estimate_objects
-from hsm.motifs.calls import parse_call
+from hsm.motifs.calls import MotifCallError, parse_call
 from hsm.motifs.generate import max_penetration
 from hsm.motifs.optimize import drop_distance
 
@@ -377,3 +378,65 @@ def test_random_nested_trees(outer, a, b, turn):
     ref = [m for _, m in arr.world_leaves()]
     for x, y in zip(ref, got):
         np.testing.assert_allclose(np.linalg.inv(ref[0]) @ x, np.linalg.inv(got[0]) @ y, atol=1e-9)
+
+
+# --- fuzz: motif calls as a model might write them ------------------------------------------------
+
+LABELS = st.sampled_from(["book", "chair", "plate", "cup", "table", "nightstand", "painting", "box", "lamp"])
+BAD = st.one_of(st.none(), st.booleans(), st.just(float("nan")), st.just(float("inf")), st.just(""), st.just("x" * 80),
+                st.just("__import__('os')"), st.integers(-5, 500), st.floats(-10, 10, allow_nan=False),
+                st.lists(st.integers(), max_size=2), st.just({"motif": "nope"}))
+
+
+@st.composite
+def motif_calls(draw, depth: int = 0) -> dict:
+    """A JSON motif call: mostly well-formed, each argument sometimes missing, out of range or of the wrong type."""
+    prog = registry.get(draw(st.sampled_from(sorted(registry.names()))))
+    args: dict = {}
+    for p in prog.params:
+        roll = draw(st.integers(0, 9))
+        if roll == 0 and not p.required:
+            continue
+        if roll == 1:
+            args[p.name] = draw(BAD)
+        elif p.kind in ("item", "optional_item"):
+            args[p.name] = draw(motif_calls(depth + 1)) if depth < 1 and roll == 2 else draw(LABELS)
+        elif "count" in p.name or p.name in ("rows", "cols"):
+            args[p.name] = draw(st.integers(0, 5))
+        elif p.name in ("gap", "spacing", "clearance", "spacing_x", "spacing_y", "spacing_z", "max_offset"):
+            args[p.name] = draw(st.floats(-0.1, 0.4, allow_nan=False))
+        else:
+            args[p.name] = p.default
+    if draw(st.integers(0, 9)) == 0:
+        args["colour"] = "red"
+    return {"motif": prog.name if draw(st.integers(0, 19)) else "teleport", "args": args}
+
+
+@settings(PROPS, max_examples=25)
+@given(call=motif_calls(), as_text=st.booleans(), cut=st.integers(0, 12))
+def test_any_motif_call_is_built_or_rejected_with_a_reason(call, as_text, cut):
+    """A call is a MotifCallError with a message, or it builds with the estimated count and no interpenetration.
+    The text form is sometimes cut short (a truncated answer)."""
+    source = json.dumps(call, allow_nan=True) if not as_text else _as_text(call)
+    if cut == 0:
+        source = source[: len(source) // 2]
+    try:
+        parsed = parse_call(source)
+    except MotifCallError as e:
+        assert str(e).strip()
+        return
+    try:
+        arr = Builder(seed=0).build(parsed)
+    except MotifCallError as e:
+        assert str(e).strip()
+        return
+    arr.assign_ids()
+    check_common(arr, estimate_objects(parsed))
+
+
+def _as_text(call: dict) -> str:
+    def val(v):
+        if isinstance(v, dict) and "motif" in v:
+            return _as_text(v)
+        return json.dumps(v, allow_nan=True) if not isinstance(v, str) else json.dumps(v)
+    return f"{call['motif']}({', '.join(f'{k}={val(v)}' for k, v in call.get('args', {}).items())})"
