@@ -8,6 +8,15 @@ REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO.parent / "shared"
 
 
+@pytest.fixture(autouse=True)
+def _vlm_cache_in_tmp(monkeypatch, tmp_path_factory):
+    """No test touches the user's home: the VLM response cache of every test (and of the processes it
+    starts) is a fresh temporary folder."""
+    monkeypatch.setenv("HSM_VLM_CACHE", str(tmp_path_factory.mktemp("vlm-cache")))
+    for var in ("HSM_VLM_CACHE_ONLY", "HSM_VLM_CONFIG", "HSM_VLM_FALLBACK", "HSM_VLM_DEADLINE"):
+        monkeypatch.delenv(var, raising=False)
+
+
 @pytest.fixture(scope="session")
 def shared_dir() -> Path:
     if not SHARED.is_dir():
@@ -21,3 +30,13 @@ def bedroom_scene():
 
     return hsm.generate("A bedroom with a double bed against the wall, two nightstands, a wardrobe, a desk with "
                         "an office chair, a rug, a painting, a ceiling lamp and a table lamp on the desk.", seed=3)
+
+
+@pytest.fixture(scope="session")
+def bedroom_dir(bedroom_scene, tmp_path_factory) -> Path:
+    """``bedroom_scene`` written as ``hsm generate`` writes it (scene.json, scene.glb, top.png, views.png)."""
+    from hsm.export import write_outputs
+
+    out = tmp_path_factory.mktemp("bedroom")
+    write_outputs(bedroom_scene, out)
+    return out

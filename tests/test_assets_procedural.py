@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +14,9 @@ from hsm import categories as cats
 from hsm.assets import AssetLibrary
 from hsm.assets.base import TOP_CLEARANCE
 from hsm.assets.procedural import generate, generator_for, procedural_categories
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from asset_sample import category_params  # noqa: E402
 
 ISSUE_NAMES = [
     "bed", "bunk bed", "crib", "nightstand", "dresser", "wardrobe", "desk", "L-shaped desk", "office chair",
@@ -36,7 +41,7 @@ def test_library_covers_at_least_60_part_based_categories():
         assert gen != "plain_box", f"{n} has no part-based generator"
 
 
-@pytest.mark.parametrize("name", cats.names())
+@pytest.mark.parametrize("name", category_params())
 def test_every_category_builds_a_clean_mesh_of_exact_size(name):
     dims = cats.get(name).dims
     a = generate(name, dims, seed=3)
@@ -198,18 +203,16 @@ def test_library_resolve_reads_style_from_attributes_and_records_substitutions()
     assert lib.mesh_for(r.ref, r.dimensions).vertices.shape == r.mesh.vertices.shape
     b = lib.resolve("bookcase", (0.8, 1.8, 0.3), attributes=["5 shelves", "open"])
     assert len([x for x in b.regions if not x.is_top]) == 5
-    u = lib.resolve("flux capacitor", (0.3, 0.3, 0.3))
-    assert u.substitution is not None and u.ref.source == "box"
-    assert np.allclose(u.mesh.extents, (0.3, 0.3, 0.3))
+    u = lib.resolve("flux capacitor", (0.3, 0.3, 0.3))  # unknown: an approximate shape under its own name
+    assert u.substitution is None and u.ref.source == "procedural" and u.category == "flux_capacitor"
+    assert u.approximate is not None and np.allclose(u.mesh.extents, (0.3, 0.3, 0.3))
 
 
-def test_unknown_name_maps_to_nearest_category_by_embedding_and_is_recorded():
+def test_unknown_name_is_never_another_category():
     from hsm.assets.embedding import minilm_dir
 
     if minilm_dir() is None:
         pytest.skip("needs the MiniLM package")
     lib = AssetLibrary()
-    r = lib.resolve("lantern", (0.2, 0.35, 0.2))
-    assert r.category in ("lamp", "table_lamp", "floor_lamp", "pendant_light", "chandelier")
-    assert r.substitution is not None and "text-embedding" in r.substitution.reason
-    assert lib.resolve("quantum entanglement", (0.3, 0.3, 0.3)).ref.source == "box"
+    r = lib.resolve("hookah", (0.3, 0.7, 0.3))
+    assert r.category == "hookah" and r.substitution is None and r.approximate in cats.names()

@@ -1,4 +1,4 @@
-"""Command-line interface: ``hsm generate``, ``hsm plan``.
+"""Command-line interface: ``hsm generate``, ``hsm plan``, ``hsm render``, ``hsm view``, ...
 
 Every deliberate error prints one line ``error: ...`` on stderr and exits
 with status 2, before anything is written.
@@ -6,10 +6,12 @@ with status 2, before anything is written.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 import typer
 
@@ -24,6 +26,83 @@ EXIT_INPUT = 2
 def _fail(msg: str) -> None:
     typer.echo(f"error: {msg}", err=True)
     raise typer.Exit(EXIT_INPUT)
+
+
+def _knowledge_folders(folders: list[Path]) -> tuple[str, ...]:
+    """Knowledge folders as given, checked now so that a bad one is a clear error before any work."""
+    from . import knowledge as kb
+
+    out = tuple(str(Path(f).resolve()) for f in folders)
+    if out:
+        with kb.using(out):
+            pass
+    return out
+# --- the vlm backend's options, shared by generate, plan and motif ---------------------------------
+
+VLM_CONFIG_HELP = "JSON config of the vlm backend (else HSM_VLM_* variables)."
+DEADLINE_HELP = ("With --backend vlm: per-scene deadline in seconds over all model calls (default 900; "
+                 "HSM_VLM_DEADLINE). Past it the run stops with an error, or falls back with --fallback rules.")
+FALLBACK_HELP = ("With --backend vlm: none (default: a failed step fails the run, nothing is written) or rules "
+                 "(the rule planner answers a failed step; every fallback is recorded in scene.report and printed).")
+REPLAY_HELP = ("With --backend vlm: replay mode, answers from the response cache only; a miss is an error "
+               "(for CI; same as HSM_VLM_CACHE_ONLY=1).")
+
+
+def _progress_printer() -> Callable[[Any], None]:
+    """Per-call progress of the vlm backend on stderr: a line per finished call, and every 10 s of a long one."""
+    shown: dict[tuple[str, int], float] = {}
+
+    def show(p: Any) -> None:
+        if p.cached:
+            return
+        if not p.done:
+            key = (p.step, p.attempt)
+            if p.seconds - shown.get(key, 0.0) < 10.0:
+                return
+            shown[key] = p.seconds
+        print(p.line(), file=sys.stderr, flush=True)
+
+    return show
+
+
+def _make_planner(backend: str, vlm_config: Optional[Path], deadline: Optional[float], fallback: Optional[str],
+                  replay: bool, quiet: bool = False) -> Any:
+    from .planner import get_planner
+    from .planner.base import ALIASES
+
+    if ALIASES.get(backend, backend) != "vlm":
+        given = [name for name, v in (("--vlm-config", vlm_config), ("--vlm-deadline", deadline),
+                                      ("--fallback", fallback), ("--vlm-replay", replay or None)) if v is not None]
+        if given:
+            raise InputError(f"{', '.join(given)} only apply to --backend vlm")
+        return get_planner(backend)
+    if fallback is not None and fallback not in ("none", "rules"):
+        raise InputError(f"--fallback must be none or rules, got {fallback!r}")
+    if deadline is not None and deadline <= 0:
+        raise InputError(f"--vlm-deadline must be a positive number of seconds, got {deadline:g}")
+    return get_planner("vlm", config_path=vlm_config, deadline_s=deadline, fallback=fallback,
+                       cache_only=True if replay else None, progress=None if quiet else _progress_printer())
+
+
+def _end_scene(planner: Any) -> Any:
+    """The vlm backend's accounting of the run as a :class:`~hsm.scene.PlannerUsage` (raises a failed step)."""
+    if not hasattr(planner, "end_scene"):
+        return None
+    from .scene import PlannerUsage
+
+    return PlannerUsage.model_validate(planner.end_scene())
+
+
+def _report_planner(usage: Any, quiet: bool) -> None:
+    """Print the fallbacks (always) and the cost line (unless quiet) of a vlm run on stderr."""
+    if usage is None:
+        return
+    for f in usage.fallbacks:
+        typer.echo(f"warning: fallback: {f.step}: {f.reason}; answered by the rule planner instead", err=True)
+    if not quiet:
+        typer.echo(f"vlm: {usage.calls} calls ({usage.cached_calls} from the cache), {usage.prompt_tokens} prompt + "
+                   f"{usage.completion_tokens} completion tokens{' (estimated)' if usage.tokens_estimated else ''}, "
+                   f"{usage.seconds:.1f} s, ${usage.cost_usd:.4f}, {len(usage.fallbacks)} fallbacks", err=True)
 
 
 @app.command()
@@ -42,8 +121,17 @@ def generate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
     assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue (from `hsm assets index`); "
                                           "its models are used first, procedural assets fill in the rest."),
+    assets_only: bool = typer.Option(False, "--assets-only", help="With --assets: use nothing but the pack; a "
+                                     "category it has no asset for is reported as not placed."),
+    knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder (object types, room types, "
+                                         "words) merged over the built-in one; repeatable. See docs/knowledge.md."),
+    no_views: bool = typer.Option(False, "--no-views", help="Skip the shaded views.png (faster)."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
-    """Generate a scene and write OUT/scene.json, scene.glb, top.png and hsm.log."""
+    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
     from .export import write_outputs
     from .io import check_output_dir
     from .logs import capture_log
@@ -59,28 +147,42 @@ def generate(
 
         if assets is not None and not assets.exists():
             raise InputError(f"asset catalogue not found: {assets}")
-        library = AssetLibrary(catalog=assets) if assets is not None else AssetLibrary()
-        from .planner import get_planner
-
-        planner = get_planner(backend)
+        if assets_only and assets is None:
+            raise InputError("--assets-only needs an asset catalogue (--assets CATALOG)")
+        library = AssetLibrary(catalog=assets, assets_only=assets_only) if assets is not None else AssetLibrary()
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
         options = GenerateOptions(backend=backend, assets_catalog=str(assets) if assets else None,
+                                  assets_only=assets_only,
                                   use_motifs=not no_motifs, use_solver=not no_solver,
                                   use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
-                                  extra_objects=not no_extra)
+                                  extra_objects=not no_extra, knowledge=_knowledge_folders(knowledge))
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
             scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
                         progress=progress)
-        paths = write_outputs(scene, out, library,
-                              extra_files={"hsm.log": log_buffer.getvalue().encode("utf-8")})
+            views = {} if no_views or not scene.objects else _render_views(scene, library, progress)  # in hsm.log
+        if not scene.objects:
+            reasons = "; ".join(f"{u.name}: {u.reason}" for u in scene.report.unplaced[:3])
+            typer.echo(f"error: nothing could be placed ({reasons or 'no objects'}); nothing written", err=True)
+            raise typer.Exit(1)
+        paths = write_outputs(scene, out, library, views=False,
+                              extra_files={**views, "hsm.log": log_buffer.getvalue().encode("utf-8")})
     except HSMError as e:
         _fail(str(e))
         return
+    for u in scene.report.unplaced:  # what was left out, and why, also on stderr
+        typer.echo(f"not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}", err=True)
+    _report_planner(scene.report.planner, quiet)
     if not quiet:
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
                    f"({scene.room.room_type}); wrote {', '.join(str(p) for p in paths.values())}")
-        for u in scene.report.unplaced:
-            typer.echo(f"  not placed: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}")
+
+
+def _render_views(scene, library, progress) -> dict[str, bytes]:
+    from .render import views_png
+
+    progress("views")
+    return {"views.png": views_png(scene, library)}
 
 
 @app.command()
@@ -88,21 +190,27 @@ def plan(
     text: str = typer.Argument(..., help="Scene description."),
     as_json: bool = typer.Option(False, "--json", help="Print the plan as one JSON object."),
     backend: str = typer.Option("rules", "--backend", help="Planner backend: rules (offline) or vlm."),
-    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config",
-                                              help="JSON config of the vlm backend (else HSM_VLM_* variables)."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
     usage: bool = typer.Option(False, "--usage", help="With --backend vlm: print token/cost usage on stderr."),
+    knowledge: list[Path] = typer.Option([], "--knowledge", help="Knowledge folder merged over the built-in one."),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Decompose a description into required objects and relations (no geometry)."""
+    from . import knowledge as kb
     from .pipeline import validate_text
-    from .planner import get_planner
 
     try:
-        planner = get_planner(backend, config_path=vlm_config) if backend == "vlm" else get_planner(backend)
-        p = planner.decompose(validate_text(text))
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay)
+        with kb.using(_knowledge_folders(knowledge)):
+            p = planner.decompose(validate_text(text))
+        cost = _end_scene(planner)
     except HSMError as e:
         _fail(str(e))
         return
-    for line in [*getattr(planner, "events", []), *p.notes]:
+    _report_planner(cost, quiet=not usage)
+    for line in p.notes:
         typer.echo(f"warning: {line}", err=True)
     if usage and hasattr(planner, "usage"):
         typer.echo(f"usage: {json.dumps(planner.usage.as_dict())}", err=True)
@@ -119,15 +227,26 @@ def plan(
 
 @app.command()
 def batch(
-    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"seed\"?, \"room\"?} per line."),
-    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/."),
-    workers: int = typer.Option(1, "--workers", "-j", min=1, help="Local worker processes."),
+    jobs_file: Path = typer.Argument(..., help="JSONL: one {\"text\": ..., \"id\"?, \"room\"?, \"seed\"? or "
+                                     "\"seeds\"?, \"options\"?} per line."),
+    out: Path = typer.Option(..., "-o", "--out", help="Output folder; each job goes to OUT/<id>/, the summary "
+                             "to OUT/batch.json."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="Worker processes (a local pool; "
+                                          "with --dask local, the cluster's size). Default 1, or the CPU count "
+                                          "for --dask local."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="Run on dask.distributed: local, local:N (a "
+                                       "LocalCluster of N processes) or a scheduler address tcp://HOST:PORT."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress display, only the final line."),
 ) -> None:
-    """Generate many scenes; jobs already done with the same inputs are skipped (cached)."""
-    from concurrent.futures import ProcessPoolExecutor
+    """Generate many scenes; jobs already done with the same inputs are skipped, so a re-run resumes.
 
-    from .batch import read_jobs, run_jobs
-    from .io import atomic_write_text, check_output_dir
+    Exit status 0 when every job is done or skipped, 1 when any failed, 2 on bad input, 130 when interrupted.
+    """
+    from concurrent.futures import Executor, ProcessPoolExecutor
+
+    from .batch import SUMMARY_FILE, dask_executor, read_jobs, run_batch
+    from .io import check_output_dir
+    from .progress import batch_display
 
     try:
         jobs = read_jobs(jobs_file)
@@ -135,23 +254,31 @@ def batch(
     except HSMError as e:
         _fail(str(e))
         return
-    out.mkdir(parents=True, exist_ok=True)
-    executor = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
-    results = []
-    try:
-        for r in run_jobs(jobs, out, executor):
-            results.append(r)
-            typer.echo(f"{r.id}: {r.status}" + (f" ({r.error})" if r.error else
-                                                 f" {r.objects} objects, {r.unplaced} not placed, {r.seconds:.1f} s"
-                                                 if r.status == "done" else ""))
-    finally:
-        if executor is not None:
-            executor.shutdown()
-    results.sort(key=lambda r: r.id)
-    atomic_write_text(out / "batch_summary.jsonl", "".join(r.model_dump_json() + "\n" for r in results))
-    failed = [r for r in results if r.status == "failed"]
-    typer.echo(f"{len(results) - len(failed)} of {len(results)} jobs ok; summary in {out / 'batch_summary.jsonl'}")
-    if failed:
+    with contextlib.ExitStack() as stack:
+        try:
+            executor: Executor | None
+            if dask is not None:
+                executor, name, n = stack.enter_context(dask_executor(dask, workers))
+            elif (workers or 1) > 1:
+                executor = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+                name, n = f"process pool, {workers} workers", workers or 1
+            else:
+                executor, name, n = None, "in-process", 1
+            display = stack.enter_context(batch_display(len(jobs), enabled=not quiet))
+            summary = run_batch(jobs, out, executor, on_record=display, executor_name=name, workers=n)
+        except HSMError as e:
+            _fail(str(e))
+            return
+        except KeyboardInterrupt:
+            typer.echo(f"interrupted; finished scenes are kept, run the same command again to complete the batch "
+                       f"(summary in {out / SUMMARY_FILE})", err=True)
+            raise typer.Exit(130) from None
+    for r in summary.records:
+        if r.status == "failed":
+            typer.echo(f"failed: {r.id}: {r.error}", err=True)
+    typer.echo(f"{summary.done} done, {summary.skipped} skipped, {summary.failed} failed of {summary.jobs} jobs "
+               f"on {name} ({summary.scenes_per_minute:.1f} scenes/min); summary in {out / SUMMARY_FILE}")
+    if summary.failed:
         raise typer.Exit(1)
 
 
@@ -162,21 +289,27 @@ def motif(
     seed: int = typer.Option(0, "--seed", help="Random seed; same inputs + seed = same motif."),
     backend: str = typer.Option("rules", "--backend", help="Planner: rules (offline default) or vlm/openai."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
+    vlm_config: Optional[Path] = typer.Option(None, "--vlm-config", help=VLM_CONFIG_HELP),
+    vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
+    vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
 ) -> None:
     """Build one scene motif and write OUT/motif.json, OUT/motif.glb and OUT/views.png."""
     from .io import check_output_dir
     from .motifs.generate import generate_motif, write_motif_outputs
-    from .planner import get_planner
     from .planner.motif_seat import PlannerMotifSeat
 
     try:
         check_output_dir(out)
-        seat = None if backend == "rules" else PlannerMotifSeat(get_planner(backend))
+        planner = _make_planner(backend, vlm_config, vlm_deadline, fallback, vlm_replay, quiet)
+        seat = None if backend == "rules" else PlannerMotifSeat(planner)
         result = generate_motif(text, planner=seat, seed=seed)
+        cost = _end_scene(planner)  # raises a failed step
         paths = write_motif_outputs(result, out)
     except HSMError as e:
         _fail(str(e))
         return
+    _report_planner(cost, quiet)
     if not quiet:
         rec = result.record
         typer.echo(f"{len(rec.objects)} objects: {rec.call}; wrote {', '.join(str(p) for p in paths.values())}")
@@ -308,6 +441,8 @@ def assets_sheet(
     out: Path = typer.Option(..., "-o", "--out", help="PNG file to write."),
     catalog: Optional[Path] = typer.Option(None, "--catalog", "-c", help="Draw this catalogue's assets instead "
                                            "of the procedural categories."),
+    family: Optional[str] = typer.Option(None, "--family", "-f", help="Draw only the categories of this shape "
+                                         "family (see `hsm assets list`)."),
     columns: int = typer.Option(12, "--columns", help="Tiles per row."),
     tile: int = typer.Option(150, "--tile", help="Tile size in pixels."),
     seed: int = typer.Option(0, "--seed", help="Style seed of the procedural assets."),
@@ -321,7 +456,9 @@ def assets_sheet(
             raise HSMError(f"the contact sheet is a PNG; give a file name ending in .png, not {out.name}")
         if not (1 <= columns <= 100) or not (32 <= tile <= 1024):
             raise HSMError("--columns must be 1..100 and --tile 32..1024")
-        items, title, skipped = sheet_items(catalog, seed)
+        if family is not None and catalog is not None:
+            raise HSMError("--family draws procedural categories; it cannot be combined with --catalog")
+        items, title, skipped = sheet_items(catalog, seed, family=family)
         for msg in skipped:
             typer.echo(f"warning: {msg}", err=True)
         save_png(contact_sheet(items, columns=columns, tile=tile, title=title), out)
@@ -329,6 +466,29 @@ def assets_sheet(
         _fail(str(e))
         return
     typer.echo(f"drew {len(items)} assets; wrote {out}")
+
+
+@assets_app.command("list")
+def assets_list(
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
+    family: Optional[str] = typer.Option(None, "--family", "-f", help="Only the categories of this shape family."),
+) -> None:
+    """List every category of the knowledge base: its shape family, size prior and placement."""
+    from .assets.search import category_table
+
+    try:
+        rows = category_table(family)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    if as_json:
+        typer.echo(json.dumps({"count": len(rows), "families": len({r["family"] for r in rows}), "categories": rows}))
+        return
+    for r in rows:
+        w, h, d = r["size"]["typical"]
+        typer.echo(f"{r['category']:<24s} {r['family']:<22s} {r['kind']:<8s} {w:.2f} x {h:.2f} x {d:.2f} m  "
+                   f"{r['placement']}")
+    typer.echo(f"{len(rows)} categories, {len({r['family'] for r in rows})} shape families")
 
 
 @app.command("layout-bench")
@@ -381,8 +541,16 @@ def layout_bench(
 def regions(
     mesh_file: Path = typer.Argument(..., help="Furniture mesh: glb, gltf, obj, ply or stl."),
     as_json: bool = typer.Option(False, "--json", help="Print exactly one JSON object with the regions."),
-    plot: Optional[Path] = typer.Option(None, "--plot", help="Write a PNG with each level and its regions."),
+    plot: Optional[Path] = typer.Option(
+        None, "--plot", help="Write a PNG with each level, its regions and its rejected candidates (grey)."
+    ),
     up: str = typer.Option("auto", "--up", help="Up axis of the file: auto, y or z (glTF is always y)."),
+    show_all: bool = typer.Option(
+        False,
+        "--all",
+        help="Also list every rejected candidate with its reason (narrow, low_step, fragment, seen_through_gap, "
+        "covered, object_on_surface); with --json under the key 'rejected'.",
+    ),
 ) -> None:
     """Extract the support regions of a furniture mesh (file frame, metres, +Y up)."""
     from .regions.extract import extract_regions_report
@@ -403,25 +571,145 @@ def regions(
         _fail(str(e))
         return
     if as_json:
-        typer.echo(json.dumps({"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
-                                            "holes": [[list(p) for p in h] for h in r.holes],
-                                            "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
-                                           for r in res.regions]}))
+        out: dict = {"regions": [{"id": r.id, "height": r.height, "polygon": [list(p) for p in r.polygon],
+                                  "holes": [[list(p) for p in h] for h in r.holes],
+                                  "clearance": r.clearance, "is_top": r.is_top, "area": r.area}
+                                 for r in res.regions]}
+        if show_all:
+            out["rejected"] = [{"height": d.height, "area": d.area, "centroid": list(d.centroid), "reason": d.reason,
+                                "detail": d.detail, "polygon": [list(p) for p in d.polygon],
+                                "holes": [[list(p) for p in h] for h in d.holes]} for d in res.dropped]
+        typer.echo(json.dumps(out))
         return
-    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates dropped "
+    typer.echo(f"{mesh_file.name}: {len(res.regions)} regions, {len(res.dropped)} candidates rejected "
                f"({res.n_faces} faces, {res.n_clusters} clusters)")
     for r in res.regions:
         x = [p[0] for p in r.polygon]
         z = [p[1] for p in r.polygon]
         typer.echo(f"  {r.id}: y={r.height:.3f} m, {r.area:.3f} m², clearance {r.clearance:.3f} m"
                    f"{' (top)' if r.is_top else ''}, x {min(x):.3f}..{max(x):.3f}, z {min(z):.3f}..{max(z):.3f}")
-    big = [d for d in res.dropped if d.area >= 0.005]
-    for d in big:
-        typer.echo(f"  dropped at y={d.height:.3f} m ({d.area:.3f} m²): {d.reason}")
-    if len(big) < len(res.dropped):
-        typer.echo(f"  ({len(res.dropped) - len(big)} dropped candidates under 50 cm² not listed)")
+    shown = res.dropped if show_all else [d for d in res.dropped if d.area >= 0.005]
+    for d in shown:
+        typer.echo(f"  rejected at y={d.height:.3f} m ({d.area * 1e4:.0f} cm², near x={d.centroid[0]:.3f}, "
+                   f"z={d.centroid[1]:.3f}): {d.reason}: {d.detail}")
+    if len(shown) < len(res.dropped):
+        typer.echo(f"  ({len(res.dropped) - len(shown)} rejected candidates under 50 cm² not listed; --all lists them)")
     if plot is not None:
         typer.echo(f"wrote {plot}")
+
+
+# --- hsm render / view / export-usd: seeing and exporting a generated scene -------------------
+
+
+@app.command()
+def render(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="PNG to write (default SCENE_DIR/views.png)."),
+    views: str = typer.Option("corner,corner2,top", "--views", help="Comma-separated: corner, corner2, top, front."),
+    size: str = typer.Option("800x600", "--size", help="Size of each view, WIDTHxHEIGHT (the top view is square)."),
+    labels: bool = typer.Option(False, "--labels", help="Write object ids on the floor, wall and ceiling objects."),
+    renderer: str = typer.Option("auto", "--renderer", help="auto (OpenGL through EGL, else the embree ray cast), "
+                                 "gl or raycast."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Shaded perspective views of a scene (near walls and ceiling cut away), headless."""
+    from .export.source import library_for, load_scene_dir
+    from .io import atomic_write_bytes
+    from .render import parse_size, parse_views, render_scene
+
+    try:
+        view_names, wh = parse_views(views), parse_size(size)
+        if renderer not in ("auto", "gl", "raycast"):
+            raise InputError(f"--renderer must be auto, gl or raycast, got {renderer!r}")
+        target = out if out is not None else scene_dir / "views.png"
+        if target.suffix.lower() != ".png" or target.is_dir():
+            raise InputError(f"the output is a PNG file; give a name ending in .png, not {target}")
+        scene = load_scene_dir(scene_dir)
+        library, warnings = library_for(scene, assets)
+        for w in warnings:
+            typer.echo(f"warning: {w}", err=True)
+        result = render_scene(scene, library, view_names, wh, labels=labels, renderer=renderer)  # type: ignore[arg-type]
+        atomic_write_bytes(target, result.png())
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"wrote {target} ({result.image.width}x{result.image.height} px, {result.renderer}, "
+               f"{result.seconds:.2f} s)")
+
+
+@app.command()
+def view(
+    path: Path = typer.Argument(..., help="A scene folder (scene.json, scene.glb) or a batch folder of them."),
+    port: Optional[int] = typer.Option(None, "--port", help="Port on 127.0.0.1 (default 8765, else any free one; "
+                                       "0: any free port)."),
+    no_browser: bool = typer.Option(False, "--no-browser", help="Only serve; do not open a browser."),
+) -> None:
+    """Serve an interactive three.js viewer on http://127.0.0.1 (Ctrl-C to stop)."""
+    from .viewer import ViewerServer
+
+    try:
+        if port is not None and not (0 <= port <= 65535):
+            raise InputError(f"--port must be 0..65535, got {port}")
+        try:
+            server = ViewerServer(path, 8765 if port is None else port)
+        except InputError:
+            if port is not None:
+                raise
+            server = ViewerServer(path, 0)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    typer.echo(f"hsm viewer: {server.url}  ({len(server.scenes)} scene{'s' if len(server.scenes) != 1 else ''}"
+               f" from {path}; Ctrl-C to stop)")
+    sys.stdout.flush()
+    if not no_browser:
+        import webbrowser
+
+        webbrowser.open(server.url)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.close()
+
+
+@app.command("export-usd")
+def export_usd(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="USD file to write: .usda (text) or .usdc (binary)."),
+    up_axis: str = typer.Option("Z", "--up-axis", help="Z (Isaac Sim's default) or Y."),
+    dynamic: str = typer.Option("small", "--dynamic", help="Rigid bodies: small (objects on furniture), none or all; "
+                                "the rest are static colliders."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Export a scene as USD with materials, colliders and masses (metres, Z-up by default)."""
+    from .export.source import library_for, load_scene_dir
+    from .export.usd import write_usd
+
+    try:
+        axis = up_axis.upper()
+        if axis not in ("Y", "Z"):
+            raise InputError(f"--up-axis must be Y or Z, got {up_axis!r}")
+        if dynamic not in ("small", "none", "all"):
+            raise InputError(f"--dynamic must be small, none or all, got {dynamic!r}")
+        if out.suffix.lower() not in (".usda", ".usdc", ".usd"):
+            raise InputError(f"the USD file must end in .usda, .usdc or .usd, not {out.name!r}")
+        scene = load_scene_dir(scene_dir)
+        library, warnings = library_for(scene, assets)
+        for w in warnings:
+            typer.echo(f"warning: {w}", err=True)
+        summary = write_usd(scene, out, library, up_axis=axis, dynamic=dynamic)  # type: ignore[arg-type]
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
+               f"{summary.dynamic} dynamic, {summary.materials} materials ({axis}-up, metres)")
 
 
 def main() -> None:

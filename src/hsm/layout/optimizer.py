@@ -127,6 +127,9 @@ def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]
                 report.unresolved[uid] = why
             else:
                 report.unresolved.pop(uid, None)
+    # a unit that could not move itself may have been freed by a neighbour's later move
+    for uid in [u for u in report.unresolved if not _depth_of(units[u], manager, units, cfg.pen_tol)[1]]:
+        del report.unresolved[uid]
     _validate_support(units, manager, cfg, report)
     _validate_attachment(units, manager, scene, cfg, report)
     pairs = _penetrations(manager, units)
