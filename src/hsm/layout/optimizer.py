@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import trimesh
+from scipy.spatial import QhullError
 from shapely.geometry import Polygon
 
 from ..scene import Scene, SceneObject, Transform
@@ -126,6 +127,9 @@ def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]
                 report.unresolved[uid] = why
             else:
                 report.unresolved.pop(uid, None)
+    # a unit that could not move itself may have been freed by a neighbour's later move
+    for uid in [u for u in report.unresolved if not _depth_of(units[u], manager, units, cfg.pen_tol)[1]]:
+        del report.unresolved[uid]
     _validate_support(units, manager, cfg, report)
     _validate_attachment(units, manager, scene, cfg, report)
     pairs = _penetrations(manager, units)
@@ -173,7 +177,7 @@ def convex_pieces(mesh: trimesh.Trimesh) -> list[tuple[np.ndarray, np.ndarray]]:
     for c in comps or [mesh]:
         try:
             h = c.convex_hull
-        except Exception:  # degenerate (flat) piece: its bounding box stands in
+        except (QhullError, ValueError):  # degenerate (flat or collinear) piece: its bounding box stands in
             h = c.bounding_box
         n = np.round(h.face_normals, 6)
         n = n * np.where((n[:, :1] < 0) | ((n[:, :1] == 0) & (n[:, 1:2] < 0)) |
@@ -333,7 +337,9 @@ def _resolve_collisions(u: _Unit, units: dict[str, _Unit], manager, room_poly: P
         u.offset = u.offset + np.array([0.0, lift, 0.0])
         manager.set_transform(u.id, u.transform())
         d2, o2 = _depth_of(u, manager, units, cfg.pen_tol)
-        if d2 <= cfg.pen_tol or not o2:
+        if u.bounds()[1][1] > scene.room.height + 1e-6:   # never up through the ceiling
+            d2, o2 = depth, others
+        elif d2 <= cfg.pen_tol or not o2:
             return None
         if d2 >= depth:
             u.offset = u.offset - np.array([0.0, lift, 0.0])

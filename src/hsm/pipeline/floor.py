@@ -11,18 +11,22 @@ from __future__ import annotations
 
 import logging
 
+import numpy as np
 from shapely.geometry import Polygon
 
 from .. import categories as cats
 from ..conventions import pose_matrix
+from ..errors import HSMError
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
 from ..layout.types import SOLVER_RELATIONS, Relation as LayoutRelation, SolverConfig
+from ..layout.walkways import WALK_WIDTH, AccessNeed, local_to_world
 from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
                               ObjectRequirement, PlacementRequest, RequirementPlan)
 from ..relations import Rel
 from ..scene import SupportRef
+from .access import access_needs, solid_parts, tall_parts
 from .compose import BuiltMotif, Member, build_group
 from .options import GenerateOptions
 from .state import SceneState
@@ -47,7 +51,7 @@ def group_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     try:
         grouping = st.planner.group_motifs(MotifGroupingRequest(text=st.text, room_type=plan.room_type, region="floor",
                                                              objects=reqs, relations=plan.relations))
-    except Exception as e:  # a planner step failing must not sink the scene
+    except HSMError as e:  # a planner step failing must not sink the scene (a bug still does)
         st.report.warn(f"floor motif grouping failed ({str(e).splitlines()[0]}); objects placed one by one")
         return _single_groups(reqs)
     covered: dict[int, int] = {}
@@ -155,22 +159,42 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                 corner=corner,
                                 wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
                                 ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
-                                initial_yaw=float(p.rotation) if p else None, required=required))
+                                initial_yaw=float(p.rotation) if p else None, required=required,
+                                tall_parts=tall_parts(bm.arrangement), solid_parts=solid_parts(bm.arrangement),
+                                access=() if box.ignore_collision else access_needs(bm.arrangement, mid)))
     fixed = [Polygon(o.footprint()) for o in st.objects if o.level == "floor" and not cats.is_floor_covering(o.category)]
-    if options.use_solver:
-        problem = floor_problem(st.room, items, relations=_relations(plan, motif_of_req))
-        problem.obstacles.extend(fixed)
+    # a motif taller than the room stands nowhere (its members may, one by one)
+    too_tall = {mid: f"{bm.arrangement.dims[1]:.2f} m tall, the room is {st.room.height:.2f} m high"
+                for mid, bm in zip(ids, built) if bm.arrangement.dims[1] > st.room.height + 1e-6}
+    solvable = [it for it in items if it.id not in too_tall]
+    if not solvable:
+        placements, unplaced = {}, dict(too_tall)
+    elif options.use_solver:
+        # door swings and window fronts (for tall members) stay clear; so does a walkway from the door to every
+        # seat, bed side, desk and appliance front, the ones already standing included
+        relations = [r for r in _relations(plan, motif_of_req) if r.subject not in too_tall and r.target not in too_tall]
+        problem = floor_problem(st.room, solvable, relations=relations, obstacles=fixed, walkway=True,
+                                fixed_needs=st.walk_needs)
         # an extra the text did not ask for is left out rather than put in the middle of the room
         result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
-        placements, unplaced = dict(result.placements), dict(result.unplaced)
+        placements, unplaced = dict(result.placements), {**result.unplaced, **too_tall}
+        cut = [label for _, labels in sorted(result.walkways_cut.items()) for label in labels]
+        if required:
+            st.walk_cut.extend(cut)   # an auto-sized room grows for them
+        inside = [label for _, labels in sorted(result.walkways_inside.items()) for label in labels]
+        for labels, why in ((cut, f"no {WALK_WIDTH:.1f} m wide path from the door reaches"),
+                            (inside, f"its own motif leaves no {WALK_WIDTH:.1f} m wide way to")):
+            for label in sorted(set(labels), key=labels.index):
+                n = labels.count(label)
+                st.report.warn(f"walkway: {why} {label}" + (f" ({n} of them)" if n > 1 else ""))
         if not required:
             for key in [k for k in unplaced if k.endswith("#wall")]:
                 placements.pop(key[:-5], None)
                 unplaced[key[:-5]] = "no free wall span for it"
                 del unplaced[key]
     else:
-        placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in items}
-        unplaced = {}
+        placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in solvable}
+        unplaced = dict(too_tall)
     placed_ids = []
     retry: dict[int, ObjectRequirement] = {}
     for mid, bm, it in zip(ids, built, items):
@@ -195,6 +219,9 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         origin = pose_matrix((p.x, 0.0, p.z), p.yaw_deg)
         st.add_motif(bm, origin, "floor", SupportRef(region_id="floor"), requested=required)
         placed_ids.append(mid)
+        st.walk_needs.extend(AccessNeed(n.label, tuple((float(a), float(b)) for a, b in
+                                                       local_to_world(np.asarray(n.points), p.x, p.z, p.yaw_deg)))
+                             for n in it.access)
     for key, why in unplaced.items():
         if key.endswith("#wall"):
             st.report.warn(f"{key[:-5]}: {why}")
@@ -215,7 +242,7 @@ def _initial_placements(st: SceneState, plan: RequirementPlan, boxes: list[Motif
         resp = st.planner.place_motifs(PlacementRequest(room_type=plan.room_type, room_vertices=room.vertices,
                                                         door_location=door, window_locations=windows, motifs=boxes,
                                                         seed=st.seed))
-    except Exception as e:
+    except HSMError as e:
         st.report.warn(f"initial placement failed ({str(e).splitlines()[0]}); the solver starts from the centre")
         return {}
     return {p.id: p for p in resp.positions}

@@ -12,7 +12,7 @@ import logging
 
 from .. import knowledge
 from ..assets import AssetLibrary
-from ..errors import InputError
+from ..errors import HSMError, InputError
 from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
 from ..planner.parse import people_of
@@ -99,17 +99,17 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         st.add_region(floor_region(room))
         place_floor(st, plan, by_kind["floor"], options)
         lost = [u.name for u in st.report.unplaced if u.level == "floor"]
-        if not (auto_room and lost) or grown >= ROOM_GROWTH_TRIES:
+        if not (auto_room and (lost or st.walk_cut)) or grown >= ROOM_GROWTH_TRIES:
             break
         # a room the planner sized must hold everything asked for: grow it and solve again
         grown += 1
         room = grow_room(room, ROOM_GROWTH)
         log.info("room grown by %.0f %% (try %d) so that %s fit", (ROOM_GROWTH ** 2 - 1) * 100, grown,
-                 ", ".join(lost))
+                 ", ".join(lost + [f"a walkway to {c}" for c in st.walk_cut]))
     _report_dropped(st, dropped)
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
-                       f"area so that every requested floor object fits")
+                       f"area so that every requested floor object fits, with its walkways")
     rt = kb.rooms.get(plan.room_type)
     missing = essentials(kb, rt, room.polygon().area, people, plan,
                          start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None
@@ -235,7 +235,7 @@ def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: i
     try:
         ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
-    except Exception as e:
+    except HSMError as e:  # a planner step failing must not sink the scene (a bug still does)
         st.report.warn(f"extra objects step failed ({str(e).splitlines()[0]})")
         return []
     base = max((o.id for o in plan.objects), default=-1) + 1 + 100 * (iteration + 1)

@@ -15,6 +15,7 @@ from shapely.geometry import box as shp_box
 from .. import categories as cats
 from .. import knowledge
 from ..conventions import pose_matrix
+from ..errors import LayoutError
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import ceiling_problem, wall_problem
@@ -186,8 +187,8 @@ def place_walls(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                                                                        else walls[wi].length / 2, v_c),
                                   initial_yaw=0.0, required=required)
                 try:
-                    problem = wall_problem(room, wi, [item], footprints=_footprints(st))
-                except ValueError:
+                    problem = wall_problem(room, wi, [item], footprints=_footprints(st), protrusion=d_)
+                except LayoutError:
                     continue
                 problem.obstacles.extend(_wall_objects_on(st, wi))
                 res = solve_layout(problem, SolverConfig(seed=st.seed))
