@@ -1579,7 +1579,8 @@ def _room_prefers(kb: KnowledgeBase, room_type: str, name: str, words: list[str]
     rt = kb.rooms.get(room_type)
     specific = rt.prefer.get(name) if rt is not None else None
     own = name.split("_")
-    if specific is not None and [singular(w) for w in words[-len(own) :]] == own:
+    # "a table", "a screen": the bare word, not a narrower compound ("a computer screen")
+    if specific is not None and ([singular(w) for w in words[-len(own) :]] == own or len(words) == 1):
         return specific
     return name
 
@@ -1615,8 +1616,9 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
         elif m.requested > MAX_AMOUNT:
             p.notes.append(f"{m.desc or m.name}: {m.requested} requested, capped at {MAX_AMOUNT}")
         amount = max(1, min(MAX_AMOUNT, total))
-        name = m.name
-        name = _room_prefers(p.kb, room_type, name, m.words)
+        name = _room_prefers(p.kb, room_type, m.name, m.words)
+        if name != m.name:
+            _become(p, k, name)
         if not m.known:
             p.notes.append(
                 f"'{m.desc or name.replace('_', ' ')}' is not in the knowledge base: placed as an approximate shape"

@@ -3,6 +3,7 @@ rooms:
 - name: classroom
   synonyms: [class room, schoolroom, school classroom, primary classroom, teaching room, seminar room]
   domain: education
+  prefer: {monitor: projector_screen}
   area: {min: 30, typical: 55, max: 90}
   height: 3.0
   people: 24
@@ -62,6 +63,7 @@ rooms:
 - name: lecture hall
   synonyms: [lecture theatre, lecture theater, auditorium, lecture room, lecture hall, aula]
   domain: education
+  prefer: {monitor: projector_screen}   # "a screen" at the front is a projection screen
   area: {min: 60, typical: 150, max: 600}
   height: 4.0
   people: 80

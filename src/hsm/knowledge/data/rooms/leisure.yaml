@@ -145,6 +145,7 @@ rooms:
 - name: home cinema
   synonyms: [home theater, home theatre, media room, screening room, movie room, cinema room, private cinema, home movie theater]
   domain: home
+  prefer: {monitor: projector_screen}   # "a large screen" here is a projection screen
   area: {min: 12, typical: 25, max: 60}
   height: 2.7
   people: 6

@@ -3,6 +3,7 @@ rooms:
 - name: conference room
   synonyms: [meeting room, boardroom, board room, conference hall, meeting space, huddle room]
   domain: office
+  prefer: {table: conference_table, monitor: tv}   # "a long table", "a screen"
   area: {min: 12, typical: 30, max: 80}
   height: 2.8
   people: 10
