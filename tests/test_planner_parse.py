@@ -182,3 +182,9 @@ def test_rows_of_a_noun_are_a_grid():
 def test_a_screen_on_the_wall_is_a_tv():
     plan = parse("A conference room with a long table, ten chairs and a screen on the wall.")
     assert "tv" in {o.name for o in plan.objects} and "monitor" not in {o.name for o in plan.objects}
+
+
+def test_the_table_is_the_latest_table_named():
+    plan = parse("A living room with a coffee table with books, a dining table with six chairs, plates on the table")
+    plates = next(o for o in plan.objects if o.name == "plate")
+    assert plan.by_id(plates.parent).name == "dining_table"  # type: ignore[arg-type]

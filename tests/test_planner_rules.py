@@ -489,3 +489,17 @@ def test_plan_to_layout_end_to_end():
     assert pos[rug.id].position == pos[rug.under].position and pos[rug.id].ignore_collision
     sofa_box = next(b for b in boxes if "sofa" in b.objects)
     assert sofa_box.facing is not None and "tv_stand" in next(b for b in boxes if b.id == sofa_box.facing).objects
+
+
+def test_a_table_with_six_chairs_is_surrounded():
+    from hsm.planner.rules import RulePlanner
+
+    planner = RulePlanner()
+    plan = planner.decompose("A dining room with a dining table with six chairs")
+    from hsm.planner.schema import MotifGroupingRequest
+
+    floor = [o for o in plan.objects if o.kind == "floor"]
+    grouping = planner.group_motifs(MotifGroupingRequest(text="", room_type=plan.room_type, region="floor",
+                                                         objects=floor, relations=plan.relations))
+    chairs = next(a for a in grouping.arrangements if any(plan.by_id(f.id).name == "chair" for f in a.furniture))
+    assert chairs.motif_type in ("surround", "rectangular_perimeter")

@@ -374,7 +374,9 @@ def _is_flat(name: str) -> bool:
 def _pair_motif(relation: Rel, target: ObjectRequirement, subject: ObjectRequirement) -> str:
     if relation in (Rel.SIDE_OF, Rel.ON_EACH_SIDE, Rel.LEFT_OF, Rel.RIGHT_OF) and _has_role(target.name, "bed"):
         return "bed_setup"
-    if relation in (Rel.SURROUND, Rel.SIDE_OF) and _has_role(target.name, "table_like"):
+    seats_at_table = relation == Rel.NEXT_TO and subject.amount >= 3 and _has_role(subject.name, "seat")
+    if (relation in (Rel.SURROUND, Rel.SIDE_OF) or seats_at_table) and _has_role(target.name, "table_like"):
+        # "a dining table with six chairs": the chairs go round it
         round_ = any(a in ("round", "circular", "oval") for a in target.attributes)
         return "surround" if round_ else "rectangular_perimeter"
     return _PAIR_MOTIF.get(relation, "next_to")

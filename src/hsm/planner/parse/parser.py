@@ -1474,9 +1474,13 @@ def _refers_to(p: Parse, k: int, objs: list[ObjectRequirement]) -> int | None:
     """An earlier object a definite mention names by its category, a broader one or its head noun."""
     m = p.mentions[k]
     head = singular(m.words[-1])
-    for o in objs:
-        if o.kind == "small" and m.kind != "small":
-            continue
+    candidates = [o for o in objs if not (o.kind == "small" and m.kind != "small")]
+    # the same type first; else the latest one it names ("a coffee table ..., a dining table ..., plates on
+    # the table": the dining table)
+    for o in reversed(candidates):
+        if o.name == m.name:
+            return o.id
+    for o in reversed(candidates):
         chain = set(p.kb.ancestors(o.name)) if o.name in p.kb else {o.name}
         words = o.description.split()
         if m.name in chain or (words and singular(words[-1]) == head):
