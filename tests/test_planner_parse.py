@@ -188,3 +188,16 @@ def test_the_table_is_the_latest_table_named():
     plan = parse("A living room with a coffee table with books, a dining table with six chairs, plates on the table")
     plates = next(o for o in plan.objects if o.name == "plate")
     assert plan.by_id(plates.parent).name == "dining_table"  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    "text, room",
+    [
+        ("A bar with a long bar counter, eight bar stools and a few high tables.", "pub"),
+        ("A living room with a bar cart next to the sofa.", "living room"),
+        ("A buffet with two hot food counters, a salad bar and ten tables", "buffet restaurant"),
+        ("An office with an office chair and a desk", "office"),
+    ],
+)
+def test_a_room_word_inside_an_object_name_is_not_the_room(text, room):
+    assert parse(text).room_type == room

@@ -284,6 +284,8 @@ class KnowledgeBase:
         ambiguous = self.ambiguous_room_aliases
         for alias, name in self.room_aliases.items():
             for mt in re.finditer(rf"(?<= ){re.escape(alias)}(?= )", t):
+                if " " not in alias and self.in_object_name(t[1:].split(" "), t[: mt.start()].count(" ") - 1):
+                    continue  # "a bar cart", "a salad bar": not a pub
                 cand = (alias in ambiguous, mt.start(), -len(alias), name)
                 if best is None or cand < best:
                     best = cand
@@ -298,6 +300,26 @@ class KnowledgeBase:
         Such a name is the text's room only when no other room name occurs in it.
         """
         return frozenset(a for a in self.room_aliases if self.lookup(a) is not None)
+
+    @cached_property
+    def object_names_with_room_words(self) -> dict[str, tuple[str, ...]]:
+        """One-word room names and the object names they are a word of ("bar": "bar cart", "salad bar")."""
+        room_words = {a for a in self.room_aliases if " " not in a}
+        out: dict[str, list[str]] = {}
+        for alias in self.aliases:
+            if " " in alias:
+                for w in set(alias.split()) & room_words:
+                    out.setdefault(w, []).append(alias)
+        return {w: tuple(sorted(v, key=len, reverse=True)) for w, v in out.items()}
+
+    def in_object_name(self, words: list[str], i: int) -> bool:
+        """Whether ``words[i]``, a one-word room name, is here a word of an object's name ("a bar cart")."""
+        for name in self.object_names_with_room_words.get(words[i], ()):
+            nw = name.split()
+            for j, w in enumerate(nw):
+                if w == words[i] and i - j >= 0 and words[i - j : i - j + len(nw)] == nw:
+                    return True
+        return False
 
     # --- lexicon --------------------------------------------------------------------------------
 

@@ -231,6 +231,8 @@ def room_spans(kb: KnowledgeBase, doc: Any) -> set[int]:
                 # "a kids bedroom", "the dining room table": only the room's own words
                 if n == 1 and doc[i].dep_ == "compound" and doc[i].head.i > i and p_is_object_head(kb, doc[i].head):
                     break
+                if n == 1 and kb.in_object_name(toks, i):  # "a bar cart", "a salad bar"
+                    break
                 spans.append((range(i, i + n), phrase in ambiguous))
                 i += n - 1
                 break

@@ -600,7 +600,7 @@ objects:
   - {category: vessel_sink}
   - {category: soap_dispenser}
   - {category: toothbrush_holder}
-  parent: sink
+  parent: cabinet  # a sink cabinet: its sinks stand on it (vessel_sink)
   shape: {family: casework, params: {rows: ["door:2"], top: stone}}
 - name: refrigerator
   kind: floor

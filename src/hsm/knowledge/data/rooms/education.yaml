@@ -37,6 +37,7 @@ rooms:
   height: 2.8
   people: 16
   essential:
+  - {category: toy, count: 6, max: 30}
   - {category: kids_table, per_person: 0.25, min: 2, max: 8}
   - {category: kids_chair, per_person: 1.0, min: 4, max: 32}
   - {category: play_mat, count: 1, max: 2}
@@ -119,6 +120,7 @@ rooms:
   height: 3.0
   people: 20
   essential:
+  - {category: projector_screen, count: 1}
   - {category: desk, per_person: 1.0, min: 6, max: 40}
   - {category: monitor, per_person: 1.0, min: 6, max: 40}
   - {category: keyboard, per_person: 1.0, min: 6, max: 40}
@@ -143,6 +145,7 @@ rooms:
   height: 3.2
   people: 16
   essential:
+  - {category: drying_rack, count: 1}
   - {category: easel, per_person: 0.5, min: 2, max: 16}
   - {category: reading_table, per_person: 0.2, min: 1, max: 6}
   - {category: tall_stool, per_person: 1.0, min: 4, max: 30}
@@ -195,6 +198,7 @@ rooms:
   height: 3.0
   people: 16
   essential:
+  - {category: sink, count: 1, max: 4}
   - {category: lab_bench, per_person: 0.2, min: 2, max: 10}
   - {category: tall_stool, per_person: 1.0, min: 4, max: 36}
   - {category: fume_hood, count: 1, max: 3}

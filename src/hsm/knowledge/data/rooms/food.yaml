@@ -59,7 +59,7 @@ rooms:
   - {name: counter, location: service counter along the back wall}
   - {name: seating, location: small tables across the room}
 - name: pub
-  synonyms: [bar room, cocktail bar, wine bar, tavern, sports bar, taproom, tap room, saloon, inn bar, bar and lounge, lounge bar, beer hall]
+  synonyms: [bar, bar room, cocktail bar, wine bar, tavern, sports bar, taproom, tap room, saloon, inn bar, bar and lounge, lounge bar, beer hall]
   domain: food
   area: {min: 30, typical: 80, max: 300}
   height: 3.0

@@ -7,6 +7,7 @@ rooms:
   height: 2.8
   people: 2
   essential:
+  - {category: cabinet, count: 1, max: 2}
   - {category: exam_table, count: 1}
   - {category: desk, count: 1}
   - {category: office_chair, count: 1}

@@ -174,6 +174,7 @@ rooms:
   domain: home
   area: {min: 10, typical: 20, max: 60}
   essential:
+  - {category: dumbbell_rack, count: 1, max: 3}
   - {category: treadmill}
   - {category: exercise_bike}
   - {category: weight_bench}

@@ -37,6 +37,7 @@ rooms:
   height: 3.0
   people: 6
   essential:
+  - {category: guest_chair, count: 3, max: 10}
   - {category: washing_machine, per_area: 0.15, min: 4, max: 30}
   - {category: dryer, per_area: 0.12, min: 3, max: 24}
   - {category: folding_table, count: 1, max: 4}

@@ -7,6 +7,8 @@ rooms:
   height: 3.0
   people: 4
   essential:
+  - {category: display_case, count: 1, max: 4}
+  - {category: guest_chair, count: 2, max: 6}
   - {category: service_counter, count: 1}
   - {category: gondola_shelving, per_area: 0.04, min: 2, max: 12}
   - {category: wall_shelving, per_area: 0.04, min: 2, max: 10}
@@ -90,6 +92,8 @@ rooms:
   height: 3.0
   people: 6
   essential:
+  - {category: display_case, count: 1, max: 4}
+  - {category: oven, count: 1, max: 3}
   - {category: bakery_display, count: 1, max: 3}
   - {category: bread_rack, count: 1, max: 4}
   - {category: checkout_counter, count: 1}
@@ -116,6 +120,7 @@ rooms:
   height: 3.0
   people: 6
   essential:
+  - {category: display_case, count: 1, max: 3}
   - {category: deli_counter, count: 1, max: 3}
   - {category: meat_slicer, count: 1}
   - {category: food_scale, count: 1}
@@ -142,6 +147,7 @@ rooms:
   height: 3.2
   people: 8
   essential:
+  - {category: mirror, count: 1, max: 4}
   - {category: clothing_rack, per_area: 0.06, min: 2, max: 20}
   - {category: mannequin, count: 2, max: 8}
   - {category: display_table, count: 1, max: 6}
@@ -259,6 +265,7 @@ rooms:
   height: 3.0
   people: 4
   essential:
+  - {category: mirror, count: 2, max: 8}
   - {category: styling_station, per_person: 1.0, min: 2, max: 12}
   - {category: salon_chair, per_person: 1.0, min: 2, max: 12}
   - {category: shampoo_station, count: 1, max: 4}

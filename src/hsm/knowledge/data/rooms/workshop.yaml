@@ -115,6 +115,7 @@ rooms:
   height: 2.8
   people: 3
   essential:
+  - {category: desk, count: 1}
   - {category: mixing_console, count: 1}
   - {category: office_chair, count: 1, max: 3}
   - {category: floor_speaker, count: 2}
