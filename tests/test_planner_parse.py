@@ -201,3 +201,11 @@ def test_the_table_is_the_latest_table_named():
 )
 def test_a_room_word_inside_an_object_name_is_not_the_room(text, room):
     assert parse(text).room_type == room
+
+
+def test_a_host_grows_within_its_prior_to_hold_what_the_text_puts_on_it():
+    plan = parse("A bathroom with a small stool with a stack of folded towels")
+    stool = next(o for o in plan.objects if o.name == "stool")
+    towel = next(o for o in plan.objects if o.name == "towel")
+    assert min(stool.dimensions[0], stool.dimensions[2]) >= 1.4 * max(towel.dimensions[0], towel.dimensions[2]) - 1e-6
+    assert stool.dimensions[0] <= knowledge.current().object("stool").size.max[0]

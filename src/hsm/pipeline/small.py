@@ -246,7 +246,7 @@ def _fit_to_surfaces(r: ObjectRequirement, regs: list) -> ObjectRequirement:
                     return True
         return False
 
-    if any((w <= ex and d <= ez) or (d <= ex and w <= ez) for ex, ez in map(_extent, regs)) or fits(w, d):
+    if fits(w, d):
         return r
     for k in range(1, 11):
         nw = max(mw, w - (w - mw) * k / 10)

@@ -1591,6 +1591,29 @@ def _room_prefers(kb: KnowledgeBase, room_type: str, name: str, words: list[str]
     return name
 
 
+HOLD_MARGIN = 1.4
+"""A host's top is at least this many times as wide and deep as an object the text puts on it (a round seat
+holds a square towel only when it is well wider than the towel)."""
+
+
+def _hosts_hold_their_objects(kb: KnowledgeBase, objs: list[ObjectRequirement]) -> None:
+    """Grow a piece of furniture, within its size prior, until what the text puts on it fits on it
+    ("a small stool with a stack of folded towels")."""
+    for i, o in enumerate(objs):
+        if o.kind != "small" or o.parent is None:
+            continue
+        host = objs[o.parent]
+        name = kb.lookup(host.name)
+        if name is None or host.kind != "floor":
+            continue
+        w, h, d = host.dimensions
+        side = HOLD_MARGIN * max(o.dimensions[0], o.dimensions[2])  # the object may turn on it
+        mw, _, md = kb.object(name).size.max
+        nw, nd = min(max(w, side), mw), min(max(d, side), md)
+        if (nw, nd) != (w, d):
+            objs[o.parent] = host.model_copy(update={"dimensions": (round(nw, 3), h, round(nd, 3))})
+
+
 def build_plan(p: Parse, room_type: str) -> RequirementPlan:
     objs: list[ObjectRequirement] = []
     by_name: dict[str, int] = {}
@@ -1648,6 +1671,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
         by_name.setdefault(m.name, rid)
         by_name.setdefault(name, rid)
     _parents(p, objs)
+    _hosts_hold_their_objects(p.kb, objs)
     rels = _relations(p, objs)
     if not objs:
         p.notes.append("no objects recognised in the description")
