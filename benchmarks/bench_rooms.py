@@ -69,8 +69,10 @@ def run(rooms: list[dict], out: Path | None) -> list[dict]:
         box = [o.id for o in scene.objects if o.asset.source == "box" or o.asset.id == "plain_box"]
         subst = [o.id for o in scene.objects if o.asset.substituted_from]
         approx = sorted({o.category for o in scene.objects if o.category not in kb})
-        named = kb.rooms.get(scene.room.room_type) is not None and (
-            scene.room.room_type == r["room_type"] or kb.room_aliases.get(r["room_type"]) == scene.room.room_type
+        got = scene.room.room_type
+        # the expected type, one of its names, or a kind of it ("open plan office" is an "office")
+        named = kb.rooms.get(got) is not None and (
+            got == r["room_type"] or kb.room_aliases.get(r["room_type"]) == got or got.endswith(" " + r["room_type"])
         )
         rows.append(
             {

@@ -15,7 +15,9 @@ from .schema import RequirementPlan, RoomProposal
 
 DOOR_WIDTH = 0.9
 WINDOW_WIDTH = 1.2
-_SIZE_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)?\s*(?:by|x|×)\s*(\d+(?:\.\d+)?)\s*(?:m\b|meters?|metres?)")
+_SIZE_RE = re.compile(
+    r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)?\s*(?:by|x|×)\s*(\d+(?:\.\d+)?)\s*(?:m\b|meters?|metres?)"
+)
 _AREA_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:square meters|square metres|sq m|m2|m²|sqm)")
 
 
@@ -35,8 +37,28 @@ CIRCULATION = 0.5
 
 def circulation_footprint(plan: RequirementPlan) -> float:
     """Floor footprint (m²) of the floor objects with a walking margin around each."""
-    return float(sum((o.dimensions[0] + CIRCULATION) * (o.dimensions[2] + CIRCULATION) * o.amount
-                     for o in _blocking(plan)))
+    return float(
+        sum((o.dimensions[0] + CIRCULATION) * (o.dimensions[2] + CIRCULATION) * o.amount for o in _blocking(plan))
+    )
+
+
+def _room_size_scale(kb: knowledge.KnowledgeBase, text: str) -> float:
+    """0.8 for a "small" room, 1.25 for a "large" one, else 1: the size word must be the room's own ("a small
+    deli"), not an object's ("a deli with a few small tables")."""
+    found = kb.find_room(text)
+    t = " " + re.sub(r" +", " ", re.sub(r"[^a-z0-9' ]+", " ", knowledge.normalize(text))) + " "
+    before = t[: found[1] + 1].split()[-3:] if found is not None else t.split()[:3]
+    words = set(before)
+    if found is not None and "open plan" in " ".join(t[: found[2] + 1].split()[-4:]):
+        words.add("large")  # an open-plan room
+    scales = kb.lexicon.size_scales
+    small = {w for w, f in scales.items() if f[0] < 1 and f[2] < 1} | {"cozy", "cosy"}
+    large = {w for w, f in scales.items() if f[0] > 1 and f[2] > 1}
+    if words & small:
+        return 0.8
+    if words & large:
+        return 1.25
+    return 1.0
 
 
 def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:
@@ -48,7 +70,9 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
     kb = knowledge.current()
     room_type = kb.rooms.get(kb.room_aliases.get(plan.room_type, plan.room_type))
     height = room_type.height if room_type is not None else 2.7
-    hm = re.search(r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)\s+(?:high|tall) ceilings?|ceiling height of (\d+(?:\.\d+)?)", t)
+    hm = re.search(
+        r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)\s+(?:high|tall) ceilings?|ceiling height of (\d+(?:\.\d+)?)", t
+    )
     if hm:
         v = float(hm.group(1) or hm.group(2))
         if 2.0 <= v <= 6.0:
@@ -58,13 +82,14 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
         w, d = float(m.group(1)), float(m.group(2))
         if 1.5 <= w <= 30 and 1.5 <= d <= 30:
             return round(max(w, d), 2), round(min(w, d), 2), height
-    scale = 0.8 if re.search(r"\b(small|tiny|compact|cozy|cosy|narrow)\b", t) else 1.25 if re.search(
-        r"\b(large|big|spacious|huge|open-plan|open plan|grand)\b", t) else 1.0
+    scale = _room_size_scale(kb, text)
     area = max(9.0, 3.2 * furniture_footprint(plan), 1.6 * circulation_footprint(plan)) * scale
     if room_type is not None:
         # a pharmacy is never a 3 x 3 m box: at least the room type's own size ("small" -> its smallest)
         prior = room_type.area
-        area = max(area, prior.min if scale < 1 else prior.typical if scale > 1 else math.sqrt(prior.min * prior.typical))
+        area = max(
+            area, prior.min if scale < 1 else prior.typical if scale > 1 else math.sqrt(prior.min * prior.typical)
+        )
     am = _AREA_RE.search(t)
     if am and 4 <= float(am.group(1)) <= 400:
         area = float(am.group(1))
@@ -88,8 +113,12 @@ def l_proposal(width: float, depth: float, height: float) -> RoomProposal:
     cw, cd = round(width * 0.4, 2), round(depth * 0.4, 2)
     verts = [(0.0, 0.0), (0.0, depth), (width - cw, depth), (width - cw, depth - cd), (width, depth - cd), (width, 0.0)]
     door = (round(width - min(0.9, width / 2), 3), 0.0)
-    return RoomProposal(room_height=height, room_vertices=verts, door_location=door,
-                        window_locations=[(round((width - cw) / 2, 3), depth)])
+    return RoomProposal(
+        room_height=height,
+        room_vertices=verts,
+        door_location=door,
+        window_locations=[(round((width - cw) / 2, 3), depth)],
+    )
 
 
 def _nearest_wall(verts: np.ndarray, p: np.ndarray) -> tuple[int, float, float]:
@@ -119,8 +148,11 @@ def proposal_to_room(p: RoomProposal, room_type: str, snap_tol: float = 0.5) -> 
         if dist > snap_tol:
             raise RoomError(f"{kind} at {list(pt)} is {dist:.2f} m from the nearest wall (must lie on a wall)")
         width = min(width, lengths[wi] * 0.8)
-        u = float(np.clip(u, width / 2 + 0.05, lengths[wi] - width / 2 - 0.05)) if lengths[wi] > width + 0.1 \
+        u = (
+            float(np.clip(u, width / 2 + 0.05, lengths[wi] - width / 2 - 0.05))
+            if lengths[wi] > width + 0.1
             else lengths[wi] / 2
+        )
         return Opening(id=f"{kind}_{k}", kind=kind, wall=wi, position=u, width=width, height=h, sill=sill)
 
     door = opening(p.door_location, "door", 0, DOOR_WIDTH, min(2.1, height - 0.05), 0.0)
@@ -130,5 +162,10 @@ def proposal_to_room(p: RoomProposal, room_type: str, snap_tol: float = 0.5) -> 
         if win.wall == door.wall and abs(win.position - door.position) < (win.width + door.width) / 2 + 0.1:
             raise RoomError(f"window {k} at {list(w)} overlaps the door on wall {door.wall}")
         windows.append(win)
-    return Room(vertices=[tuple(map(float, v)) for v in verts], height=height, doors=[door], windows=windows,
-                room_type=room_type)
+    return Room(
+        vertices=[tuple(map(float, v)) for v in verts],
+        height=height,
+        doors=[door],
+        windows=windows,
+        room_type=room_type,
+    )

@@ -3,6 +3,7 @@ rooms:
 - name: restaurant
   synonyms: [restaurant dining room, dining area of a restaurant, bistro, brasserie, eatery, diner, trattoria, steakhouse, restaurant floor]
   domain: food
+  prefer: {table: dining_table}   # a table here is laid for a meal
   area: {min: 30, typical: 80, max: 400}
   height: 3.0
   people: 32
@@ -121,6 +122,7 @@ rooms:
 - name: pizzeria
   synonyms: [pizza restaurant, pizza place, pizza parlor, pizza parlour, pizza shop, pizza kitchen, pizza bar]
   domain: food
+  prefer: {table: dining_table}   # a table here is laid for a meal
   area: {min: 30, typical: 70, max: 250}
   height: 3.0
   people: 24
@@ -148,6 +150,7 @@ rooms:
 - name: buffet restaurant
   synonyms: [buffet, buffet room, all-you-can-eat restaurant, buffet hall, breakfast room, breakfast buffet, carvery restaurant]
   domain: food
+  prefer: {table: dining_table}   # a table here is laid for a meal
   area: {min: 50, typical: 120, max: 500}
   height: 3.2
   people: 40
@@ -174,6 +177,7 @@ rooms:
 - name: cafeteria
   synonyms: [canteen, school cafeteria, staff canteen, mess hall, lunchroom, lunch room, refectory, staff restaurant, student cafeteria]
   domain: food
+  prefer: {table: dining_table}   # a table here is laid for a meal
   area: {min: 50, typical: 150, max: 800}
   height: 3.2
   people: 60

@@ -32,7 +32,7 @@ rooms:
   - {name: examination, location: "exam table against a wall, lamp beside it"}
   - {name: consultation, location: desk with chairs near the door}
 - name: dental office
-  synonyms: [dentist, dentist's office, dentists office, dental clinic, dental surgery, dental practice, dentistry, dental room, orthodontist]
+  synonyms: [dentist, dentist's, dentist's office, dentist's room, dentist's treatment room, dental treatment room, dentists office, dental clinic, dental surgery, dental practice, dentistry, dental room, orthodontist]
   domain: health
   area: {min: 10, typical: 16, max: 30}
   height: 2.8
