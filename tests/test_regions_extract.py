@@ -426,3 +426,26 @@ def test_what_lies_within_5cm_above_is_cut_out_and_reported():
     assert r.area == pytest.approx(1.6 * 2.0 - ellipse, rel=0.01)
     assert not r.shape().contains(shapely.Point(0, -0.7))
     assert any(d.reason == "covered" and abs(d.height - 0.5) < 1e-6 and d.area > 0.1 for d in res.dropped)
+
+
+def test_prepare_mesh_matches_trimesh_cleaning_steps():
+    """The array steps of prepare_mesh give trimesh's own merge / degenerate / unique / unreferenced
+    cleaning (same vertices, same faces up to winding) and trimesh's face adjacency."""
+    rng = np.random.default_rng(7)
+    parts = [trimesh.creation.icosphere(subdivisions=2), box((1.0, 0.2, 0.5), (2, 0, 0))]
+    m = trimesh.util.concatenate(parts)
+    v, f = m.vertices[m.faces].reshape(-1, 3), np.arange(3 * len(m.faces)).reshape(-1, 3)  # unmerged
+    f = np.vstack([f, f[:5], f[7:9, ::-1], [[0, 0, 1], [3, 4, 3]]])  # repeated, reversed, degenerate
+    v = np.vstack([v, [[9.0, 9.0, 9.0]]])  # unreferenced
+    flip = rng.random(len(f)) < 0.3
+    f[flip] = f[flip][:, ::-1]
+    ref = trimesh.Trimesh(vertices=v, faces=f, process=False)
+    ref.merge_vertices(merge_tex=True, merge_norm=True)
+    ref.update_faces(ref.nondegenerate_faces(height=1e-9))
+    ref.update_faces(ref.unique_faces())
+    ref.remove_unreferenced_vertices()
+    got = prepare_mesh(trimesh.Trimesh(vertices=v, faces=f, process=False))
+    assert np.array_equal(got.vertices, ref.vertices)
+    assert np.array_equal(np.sort(got.faces, axis=1), np.sort(ref.faces, axis=1))
+    adj, edges = trimesh.graph.face_adjacency(got.faces, return_edges=True)
+    assert np.array_equal(got.face_adjacency, adj) and np.array_equal(got.face_adjacency_edges, edges)

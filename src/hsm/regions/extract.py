@@ -57,7 +57,7 @@ from scipy.sparse.csgraph import connected_components
 from ..scene import SupportRegion
 from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
 from .config import RegionConfig
-from .loading import prepare_mesh
+from .loading import parts, prepare_mesh
 from .rule import Reason, close, gap_fill, low_step_flags, polygons, usable_parts
 
 Vec2 = tuple[float, float]
@@ -149,18 +149,28 @@ class _Candidate:
 def extract_support_regions(
     mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig = DEFAULT_CONFIG
 ) -> list[ExtractedRegion]:
-    """Support regions of a furniture mesh (see :func:`extract_regions_report` for the rejected ones)."""
-    return extract_regions_report(mesh, config).regions
+    """Support regions of a furniture mesh (see :func:`extract_regions_report` for the rejected ones).
+
+    The same regions as :func:`extract_regions_report`, without the work that only describes the
+    rejected candidates."""
+    return _extract(mesh, config, None).regions
 
 
 def extract_regions_report(
     mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig = DEFAULT_CONFIG
 ) -> RegionExtraction:
     """Regions plus every rejected candidate with its reason. Raises ``InputError`` on unusable meshes."""
+    return _extract(mesh, config, [])
+
+
+def _extract(
+    mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig, dropped: list[_Drop] | None
+) -> RegionExtraction:
+    """Regions, and the rejected candidates when ``dropped`` is a list (``None``: regions only; every
+    decision is the same, only the records of what is rejected are not made)."""
     m = prepare_mesh(mesh)
     labels = planar_clusters(_arr(m, "face_normals"), m.area_faces, m.face_adjacency, config.t_norm, config.t_adj)
     clusters = fit_clusters(m, labels, config)
-    dropped: list[_Drop] = []
     objects = _objects_on_surfaces(m, clusters, config)
     candidates = _surfaces(m, clusters, objects, config, dropped)
     candidates = _cut_dividers(m, candidates, clusters.of("vertical"), config, dropped)
@@ -170,7 +180,8 @@ def extract_regions_report(
         key=lambda r: (round(r[0].height, 4), round(r[0].shape.centroid.y, 4), round(r[0].shape.centroid.x, 4))
     )
     out = [_region(f"s{k}", c, clr, top) for k, (c, clr, top) in enumerate(regions)]
-    return RegionExtraction(out, _finish(dropped, config), n_faces=len(m.faces), n_clusters=len(clusters))
+    drops = [] if dropped is None else _finish(dropped, config)
+    return RegionExtraction(out, drops, n_faces=len(m.faces), n_clusters=len(clusters))
 
 
 # --- rejected candidates -------------------------------------------------------
@@ -191,8 +202,11 @@ def _ring(r: shapely.LinearRing) -> list[Vec2]:
     return [(x, z) for x, z in shapely.get_coordinates(r)[:-1].tolist()]
 
 
-def _note(dropped: list[_Drop], g: shapely.Geometry, h: float, reason: Reason, detail: str | None) -> None:
-    """List every polygon of ``g`` a person would call a surface (at least ``LISTED_AREA``)."""
+def _note(dropped: list[_Drop] | None, g: shapely.Geometry, h: float, reason: Reason, detail: str | None) -> None:
+    """List every polygon of ``g`` a person would call a surface (at least ``LISTED_AREA``); callers
+    skip the work of making ``g`` when ``dropped`` is ``None`` (no report)."""
+    if dropped is None:
+        return
     for p in polygons(g):
         if p.area >= LISTED_AREA:
             dropped.append(_Drop(float(h), p, reason, detail))
@@ -286,6 +300,10 @@ class _Objects:
 
 
 def _components(m: trimesh.Trimesh) -> np.ndarray:
+    """Connected part per face (the labels :func:`~hsm.regions.loading.prepare_mesh` found, when it has)."""
+    p = parts(m)
+    if p is not None:
+        return p
     n = len(m.faces)
     adj = m.face_adjacency
     g = coo_matrix((np.ones(len(adj), dtype=np.int8), (adj[:, 0], adj[:, 1])), shape=(n, n))
@@ -310,10 +328,11 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
     comp = _components(m)
     k = int(comp.max()) + 1 if len(comp) else 0
     lo, hi = _face_boxes(m)
-    clo = np.full((k, 3), np.inf)
-    chi = np.full((k, 3), -np.inf)
-    np.minimum.at(clo, comp, lo)
-    np.maximum.at(chi, comp, hi)
+    clo, chi = np.zeros((0, 3)), np.zeros((0, 3))
+    if k:
+        by_part, first = _part_faces(m, comp)
+        clo = np.minimum.reduceat(lo[by_part], first[:-1], axis=0)
+        chi = np.maximum.reduceat(hi[by_part], first[:-1], axis=0)
     out = _Objects(comp, np.zeros(k, dtype=bool), lo=clo, hi=chi)
     ups = np.flatnonzero(clusters.code == 1)
     if k < 2 or len(ups) < 2:
@@ -418,11 +437,7 @@ def _footprint(m: trimesh.Trimesh, comp: np.ndarray, c: int) -> shapely.Geometry
     """The XZ footprint of part ``c`` (``comp``: part per face): the convex hull of its projection
     (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper than the
     union of its triangles)."""
-    key = "_hsm_part_faces"
-    if key not in m._cache.cache:
-        order = np.argsort(comp, kind="stable")
-        m._cache.cache[key] = (order, np.searchsorted(comp[order], np.arange(int(comp.max()) + 2)))
-    order, bounds = m._cache.cache[key]
+    order, bounds = _part_faces(m, comp)
     faces = order[bounds[c] : bounds[c + 1]]
     pts = np.asarray(m.vertices)[np.asarray(m.faces)[faces].ravel()][:, [0, 2]]
     if len(pts) >= 3:
@@ -433,6 +448,17 @@ def _footprint(m: trimesh.Trimesh, comp: np.ndarray, c: int) -> shapely.Geometry
         except QhullError:  # all on a line: no area
             pass
     return shapely.MultiPoint(pts).convex_hull
+
+
+def _part_faces(m: trimesh.Trimesh, comp: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Faces sorted by part (``comp``: part per face, every label ``0..k-1`` used) and the ``k + 1``
+    bounds of each part's slice (cached on the mesh)."""
+    key = "_hsm_part_faces"
+    if key not in m._cache.cache:
+        order = np.argsort(comp, kind="stable")
+        m._cache.cache[key] = (order, np.searchsorted(comp[order], np.arange(int(comp.max()) + 2)))
+    order, bounds = m._cache.cache[key]
+    return order, bounds
 
 
 # --- surfaces ---------------------------------------------------------------
@@ -466,11 +492,11 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) ->
 
 
 def _surfaces(
-    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[_Drop]
+    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[_Drop] | None
 ) -> list[_Candidate]:
     """Connected upward surfaces per height level, minus what rests on them."""
     all_ups = clusters.of("up")
-    for c in all_ups:
+    for c in all_ups if dropped is not None else ():
         if objects.owns(c) and c.area >= LISTED_AREA:
             _note(
                 dropped,
@@ -496,7 +522,7 @@ def _surfaces(
         h = sum(c.height * c.area for c in lv) / area
         top_y = max(c.y_range[1] for c in lv)
         if area < smallest:  # cannot hold a region: skip the polygon work
-            if area >= LISTED_AREA:
+            if area >= LISTED_AREA and dropped is not None:
                 g = _tri_shapes(m, lv[0].faces) if len(lv) == 1 else _union_clusters(m, lv)
                 for p in polygons(g):
                     why: Reason = "fragment" if p.area < config.fragment_area else "narrow"
@@ -516,7 +542,7 @@ def _level_shape(
     top_y: float,
     objects: _Objects,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
 ) -> tuple[shapely.Geometry, shapely.Geometry, bool]:
     """The level's upward faces in XZ, and its surface: minus what rests on it, gaps closed.
 
@@ -552,7 +578,8 @@ def _level_shape(
             shape = shapely.union_all(pieces)
     if feet:
         kept = shape.difference(shapely.union_all(feet))
-        _note(dropped, shape.difference(kept), lv[0].height, "covered", "a separate part rests on it")
+        if dropped is not None:
+            _note(dropped, shape.difference(kept), lv[0].height, "covered", "a separate part rests on it")
         shape = kept
     fill = _gap_fill(m, shape, faces, top_y, config)
     if not fill.is_empty:
@@ -682,7 +709,7 @@ def _cut_low_cover(
     h: float,
     top_y: float,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
     face_label: np.ndarray,
 ) -> shapely.Geometry:
     """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
@@ -699,7 +726,8 @@ def _cut_low_cover(
     solid = _rising_solids(m, shapely.union_all(alive), top_y) if alive else shapely.Polygon()
     if not solid.is_empty:
         cut = shape.difference(solid)
-        _note(dropped, shape.difference(cut), h, "covered", "a solid part rises through it")
+        if dropped is not None:
+            _note(dropped, shape.difference(cut), h, "covered", "a solid part rises through it")
         shape = cut
         if shape.is_empty:
             return shape
@@ -728,13 +756,10 @@ def _cut_low_cover(
     if not hit.any():
         return shape
     out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
-    _note(
-        dropped,
-        shape.difference(out),
-        h,
-        "covered",
-        f"geometry less than {config.t_clear * 100:.0f} cm above it",
-    )
+    if dropped is not None:
+        _note(
+            dropped, shape.difference(out), h, "covered", f"geometry less than {config.t_clear * 100:.0f} cm above it"
+        )
     up = hit & (_arr(m, "face_normals")[sel, 1] >= config.t_hzn)
     if not up.any() or config.gap_merge <= 0:
         return out
@@ -743,6 +768,8 @@ def _cut_low_cover(
     keep = []
     for p in polygons(out):
         if p.difference(closed).area <= 0.1 * p.area:
+            if dropped is None:
+                continue
             dy = float(np.median(_arr(m, "triangles")[sel[up]][:, :, 1])) - h
             _note(
                 dropped,
@@ -832,12 +859,14 @@ def _keep_or_drop(
     top_y: float,
     faces: shapely.Geometry | None,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
     out: list[_Candidate],
 ) -> None:
     """Keep the usable parts of ``poly`` (:func:`hsm.regions.rule.usable_parts`); report it when it has none."""
     parts, why = usable_parts(poly, config, faces)
     if why is not None:
+        if dropped is None:
+            return
         if faces is not None and why == "narrow":  # a merge across gaps that was undone: report the pieces
             for piece in polygons(poly.intersection(faces)):
                 _note(
@@ -898,7 +927,7 @@ def _cut_dividers(
     cands: list[_Candidate],
     verticals: list[Cluster],
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
 ) -> list[_Candidate]:
     """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
     d = _dividers(m, verticals)
@@ -983,7 +1012,7 @@ def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray, faces
 
 
 def _clearances(
-    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[_Drop]
+    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[_Drop] | None
 ) -> list[tuple[_Candidate, float, bool]]:
     """Per-region clearance from upward rays; split half-covered surfaces; drop low and enclosed ones.
 
@@ -1044,7 +1073,7 @@ def _covered(
     p: np.ndarray,
     d: np.ndarray,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
     pending: list[tuple[_Candidate, np.ndarray, float]],
 ) -> None:
     """Clearance of a covered surface from its free heights ``d`` (metres); drop it when too low."""
@@ -1062,7 +1091,7 @@ def _covered(
 
 
 def _split_by_cover(
-    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[_Drop]
+    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[_Drop] | None
 ) -> tuple[list[_Candidate], list[_Candidate]]:
     """Covered and open parts of a surface from the grid cells of its covered rays."""
     h = step / 2
@@ -1105,7 +1134,7 @@ def _drop_low_steps(
     regions: list[tuple[_Candidate, float, bool]],
     objects: _Objects,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
 ) -> list[tuple[_Candidate, float, bool]]:
     """Drop the ``low_step`` s among the regions (:func:`hsm.regions.rule.low_step_flags`). The
     object's footprint box, per region, is that of the parts whose boxes meet the region's (so

@@ -115,6 +115,11 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     neighbouring faces share edges), removes degenerate and repeated faces, and
     makes the winding consistent and outward per connected part
     (:func:`orient_outward`), so flipped or mixed normals do not matter.
+
+    The steps are trimesh's (``merge_vertices``, ``nondegenerate_faces(height=1e-9)``,
+    ``unique_faces``, ``remove_unreferenced_vertices``, ``face_adjacency``) done on plain
+    arrays: the same vertices, faces and adjacency, without the bookkeeping of a mesh object
+    per step.
     """
     m = as_trimesh(mesh)
     v, f = np.asarray(m.vertices, dtype=float), np.asarray(m.faces, dtype=np.int64)
@@ -122,21 +127,90 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
         raise InputError("mesh has no faces")
     if f.min() < 0 or f.max() >= len(v):
         raise InputError("mesh faces refer to missing vertices")
-    f = f[np.isfinite(v[f]).all(axis=(1, 2))]
+    finite = np.isfinite(v).all(axis=1)
+    if not finite.all():
+        f = f[finite[f].all(axis=1)]
     if len(f) == 0:
         raise InputError("mesh has no faces with finite vertices")
     used = np.zeros(len(v), dtype=bool)
     used[f] = True
     rank = np.cumsum(used) - 1  # as np.unique(f, return_inverse=True), without the sort
-    m = trimesh.Trimesh(vertices=v[used], faces=rank[f], process=False)
-    m.merge_vertices(merge_tex=True, merge_norm=True)
-    m.update_faces(m.nondegenerate_faces(height=1e-9))
-    m.update_faces(m.unique_faces())
-    m.remove_unreferenced_vertices()
-    if len(m.faces) == 0:
+    v, f = v[used], rank[f]
+    v, f = _merge_vertices(v, f)
+    tri = v[f]
+    keep = trimesh.triangles.nondegenerate(tri, areas=trimesh.triangles.area(tri), height=1e-9)
+    if not keep.all():
+        f = f[keep]
+    f = f[_first_unique_faces(f, len(v))]
+    referenced = np.zeros(len(v), dtype=bool)
+    referenced[f] = True
+    if not referenced.all():
+        v, f = v[referenced], (np.cumsum(referenced) - 1)[f]
+    if len(f) == 0:
         raise InputError("mesh has no non-degenerate faces")
-    orient_outward(m)
+    m = trimesh.Trimesh(vertices=v, faces=f, process=False)
+    adj, edges, agree = _face_adjacency(f, len(v))
+    m._cache.verify()
+    m._cache.cache.update({"face_adjacency": adj, "face_adjacency_edges": edges})
+    _orient(m, agree)
     return m
+
+
+def _merge_vertices(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``trimesh.Trimesh.merge_vertices(merge_tex=True, merge_norm=True)`` on arrays (every vertex
+    referenced): vertices equal at ``tol.merge`` digits become the first of them, in order of first
+    occurrence."""
+    digits = trimesh.util.decimal_to_digits(trimesh.tol.merge)
+    q = (v * (10**digits)).round().astype(np.int64)
+    order = np.lexsort((q[:, 2], q[:, 1], q[:, 0]))  # stable: equal rows keep their order
+    qs = q[order]
+    new = np.ones(len(q), dtype=bool)
+    new[1:] = (qs[1:] != qs[:-1]).any(axis=1)
+    if new.all():
+        return v, f
+    first = order[new]  # first occurrence of each distinct row
+    group = np.cumsum(new) - 1
+    by_first = np.argsort(first, kind="stable")
+    rank = np.empty(len(first), dtype=np.int64)
+    rank[by_first] = np.arange(len(first))
+    inverse = np.empty(len(q), dtype=np.int64)
+    inverse[order] = rank[group]
+    return v[first[by_first]], inverse[f]
+
+
+def _first_unique_faces(f: np.ndarray, n_vertices: int) -> np.ndarray:
+    """``trimesh.Trimesh.unique_faces``: the first occurrence of every face (as a set of vertices)."""
+    s = np.sort(f, axis=1)
+    if n_vertices**3 >= 2**62:
+        return np.asarray(trimesh.grouping.unique_rows(s)[0])
+    key = (s[:, 0] * n_vertices + s[:, 1]) * n_vertices + s[:, 2]
+    return np.sort(np.unique(key, return_index=True)[1])
+
+
+def _face_adjacency(f: np.ndarray, n_vertices: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``trimesh.graph.face_adjacency(return_edges=True)`` of faces ``f`` (no repeated vertex in a face):
+    pairs of faces (sorted) sharing an edge that exactly two faces have, in trimesh's order (by the
+    edge's larger, then smaller vertex), the edges (sorted vertex pairs), and whether the two faces
+    run their edge the same way (then their windings disagree)."""
+    raw = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+    edges = np.sort(raw, axis=1)
+    if n_vertices >= 2**31 - 1:
+        adj, e = trimesh.graph.face_adjacency(f, return_edges=True)
+        return adj, e, _runs(f[adj[:, 0]], e) == _runs(f[adj[:, 1]], e)
+    key = edges[:, 1] * n_vertices + edges[:, 0]
+    order = np.argsort(key, kind="stable")
+    ks = key[order]
+    start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+    count = np.diff(np.r_[start, len(ks)])
+    two = start[count == 2]
+    groups = np.column_stack([order[two], order[two + 1]])
+    adjacency = groups // 3  # the face of each edge
+    ok = adjacency[:, 0] != adjacency[:, 1]
+    adjacency = adjacency[ok]
+    adjacency.sort(axis=1)
+    forward = raw[:, 0] < raw[:, 1]  # the face runs its edge from the smaller vertex
+    same_way = forward[groups[ok, 0]] == forward[groups[ok, 1]]
+    return adjacency, edges[groups[:, 0][ok]], same_way
 
 
 def orient_outward(m: trimesh.Trimesh) -> None:
@@ -151,10 +225,19 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     without volume (a single-sided board) is turned to face upwards.
     Non-orientable parts keep the states reached from their root.
     """
+    f = np.asarray(m.faces)
+    adj, edges = m.face_adjacency, m.face_adjacency_edges
+    _orient(m, _runs(f[adj[:, 0]], edges) == _runs(f[adj[:, 1]], edges) if len(adj) else np.zeros(0, dtype=bool))
+
+
+def _orient(m: trimesh.Trimesh, same_way: np.ndarray) -> None:
+    """:func:`orient_outward` given whether each pair of ``m.face_adjacency`` runs its shared edge the
+    same way. The parts (face labels, in order of their lowest face) are kept in the mesh's cache
+    (:func:`parts`)."""
     f = m.faces.copy()
     n = len(f)
-    adj, edges = m.face_adjacency, m.face_adjacency_edges
-    agree = _runs(f[adj[:, 0]], edges) != _runs(f[adj[:, 1]], edges) if len(adj) else np.ones(0, dtype=bool)
+    adj = m.face_adjacency
+    agree = ~same_way
     if len(adj) and agree.all():
         # already consistent (the common case): the parts are the components of the face graph itself
         # (labelled in order of their lowest face, as below) and no face flips
@@ -191,8 +274,8 @@ def _outward(m: trimesh.Trimesh, f: np.ndarray, part: np.ndarray) -> None:
     sums = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
     centre = sums / np.bincount(part)[:, None]
     t = tri - centre[part][:, None, :]
-    cr = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])  # 2 × area × normal, after the flips
-    vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])))
+    cr = _cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])  # 2 × area × normal, after the flips
+    vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], _cross(t[:, 1], t[:, 2])))
     area = np.bincount(part, weights=np.linalg.norm(cr, axis=1)) / 2
     up = np.bincount(part, weights=cr[:, 1]) / 2
     # a sheet (no enclosed volume: a single-sided board) has no outside; face it upwards
@@ -204,6 +287,29 @@ def _outward(m: trimesh.Trimesh, f: np.ndarray, part: np.ndarray) -> None:
     m.faces = f
     m._cache.verify()
     m._cache.cache.update(kept)
+    m._cache.cache[PARTS] = part
+
+
+PARTS = "_hsm_parts"
+"""Cache key of the connected parts (face labels) that :func:`prepare_mesh` found."""
+
+
+def parts(m: trimesh.Trimesh) -> np.ndarray | None:
+    """Connected part per face (labels in order of each part's lowest face, as
+    ``scipy.sparse.csgraph.connected_components`` of the face adjacency gives them) when
+    :func:`prepare_mesh` made ``m`` and it has not changed since; else ``None``."""
+    m._cache.verify()
+    p = m._cache.cache.get(PARTS)
+    return None if p is None or len(p) != len(m.faces) else np.asarray(p)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of ``(n, 3)`` arrays, as ``np.cross`` computes it (same operations)."""
+    out = np.empty(a.shape)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
 
 
 def _runs(faces: np.ndarray, edges: np.ndarray) -> np.ndarray:
