@@ -58,6 +58,7 @@ from ..scene import SupportRegion
 from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
 from .config import RegionConfig
 from .loading import parts, prepare_mesh
+from .rays import AxisRays
 from .rule import Reason, close, gap_fill, low_step_flags, polygons, usable_parts
 
 Vec2 = tuple[float, float]
@@ -647,7 +648,7 @@ def _open_rays(m: trimesh.Trimesh, pieces: list[shapely.Polygon], y: float, conf
     and does not start inside a part (its first hit is no face seen from behind)."""
     pts = np.array([[q.x, q.y] for q in (p.representative_point() for p in pieces)])
     origins = np.column_stack([pts[:, 0], np.full(len(pts), y + RAY_EPS), pts[:, 1]])
-    d, f = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(pts), 1)), faces=True)
+    d, f = _first_hits(m, origins, 1)
     return np.asarray((d >= config.t_clear) & ~((f >= 0) & (_arr(m, "face_normals")[np.maximum(f, 0), 1] > 0)))
 
 
@@ -987,28 +988,14 @@ def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, f
     return pts, step
 
 
-def _above(m: trimesh.Trimesh, y: float) -> trimesh.Trimesh:
-    """The faces of ``m`` reaching above height ``y`` (metres): all that rays starting at or above ``y``
-    can hit, and a smaller ray scene is quicker to build (table legs, bed frames)."""
-    lo, hi = _face_boxes(m)
-    keep = hi[:, 1] > y
-    cache = getattr(getattr(m, "ray", None), "_cache", None)
-    if keep.all() or (cache is not None and "_scene" in cache.cache):  # the whole mesh's scene is built already
-        return m
-    return trimesh.Trimesh(vertices=m.vertices, faces=m.faces[keep], process=False, validate=False)
-
-
-def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray, faces: bool = False):
-    """Distance along each ray to the first hit (``inf`` when it escapes), and with ``faces`` the
-    face hit (-1 when none)."""
-    dist = np.full(len(origins), np.inf)
-    hit = np.full(len(origins), -1, dtype=np.int64)
-    if len(origins):
-        loc, idx, tri = m.ray.intersects_location(origins, dirs, multiple_hits=False)
-        if len(idx):
-            dist[idx] = np.einsum("ij,ij->i", loc - origins[idx], dirs[idx])
-            hit[idx] = tri
-    return (dist, hit) if faces else dist
+def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, axis: int, sign: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Distance along each ray from ``origins`` along ``sign`` × axis ``axis`` to its first hit
+    (``inf`` when it escapes) and the face hit (-1 when none) (:mod:`hsm.regions.rays`; kept on the mesh)."""
+    key = "_hsm_axis_rays"
+    if key not in m._cache.cache:
+        m._cache.cache[key] = AxisRays(_arr(m, "triangles"), _face_boxes(m))
+    caster: AxisRays = m._cache.cache[key]
+    return caster.first_hits(origins, axis, sign)
 
 
 def _clearances(
@@ -1031,8 +1018,7 @@ def _clearances(
             for (p, _), c in zip(grids, cands, strict=True)
         ]
     )
-    rm = _above(m, min(c.top_y for c in cands))  # every ray below starts at or above its lowest surface
-    dist = _first_hits(rm, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
+    dist = _first_hits(m, origins, 1)[0]
     splits = np.cumsum([len(p) for p, _ in grids])[:-1]
     out: list[tuple[_Candidate, float, bool]] = []
     pending: list[tuple[_Candidate, np.ndarray, float]] = []
@@ -1052,7 +1038,7 @@ def _clearances(
                 _covered(part, p[inside], d[inside], config, dropped, pending)
             out += [(part, config.top_clearance, True) for part in open_]
     if config.drop_enclosed and pending:
-        for (c, _, clr), ok in zip(pending, _open_sides(rm, pending, config), strict=True):
+        for (c, _, clr), ok in zip(pending, _open_sides(m, pending, config), strict=True):
             if ok:
                 out.append((c, clr, False))
             else:
@@ -1110,21 +1096,18 @@ def _open_sides(
     m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]], config: RegionConfig
 ) -> list[bool]:
     """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape."""
-    dirs4 = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 0, 1.0], [0, 0, -1.0]])
-    origins, dirs, owner = [], [], []
+    origins, owner = [], []
     for k, (c, p, clr) in enumerate(pending):
         sel = p[:: max(1, len(p) // 48)]
         y = c.top_y + min(clr / 2, 0.1)
-        o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
-        for j in range(4):
-            origins.append(o)
-            dirs.append(np.tile(dirs4[j], (len(o), 1)))
-            owner.append(np.full(len(o), 4 * k + j))
-    d = _first_hits(m, np.concatenate(origins), np.concatenate(dirs))
-    who = np.concatenate(owner)
-    esc = np.bincount(who, weights=np.isinf(d), minlength=4 * len(pending))
-    tot = np.bincount(who, minlength=4 * len(pending))
-    share = (esc / np.maximum(tot, 1)).reshape(-1, 4)
+        origins.append(np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]]))
+        owner.append(np.full(len(sel), k))
+    o, who = np.concatenate(origins), np.concatenate(owner)
+    tot = np.bincount(who, minlength=len(pending))
+    share = np.zeros((len(pending), 4))
+    for j, (axis, sign) in enumerate(((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0))):
+        esc = np.bincount(who, weights=np.isinf(_first_hits(m, o, axis, sign)[0]), minlength=len(pending))
+        share[:, j] = esc / np.maximum(tot, 1)
     ok = np.asarray(share >= config.open_share).any(axis=1)
     return [bool(v) for v in np.atleast_1d(ok).tolist()]
 

@@ -1,0 +1,59 @@
+"""Axis-aligned first-hit ray casts (hsm.regions.rays) against trimesh's ray tracer."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from hsm.regions.rays import AxisRays, first_hits
+
+
+def _scene() -> trimesh.Trimesh:
+    parts = [trimesh.creation.icosphere(subdivisions=2, radius=0.4), trimesh.creation.box((1.0, 0.05, 0.6))]
+    parts[0].apply_translation([0.1, 0.6, -0.05])
+    parts.append(trimesh.creation.box((0.05, 1.0, 0.6)))
+    parts[-1].apply_translation([-0.45, 0.5, 0])
+    m = trimesh.util.concatenate(parts)
+    assert isinstance(m, trimesh.Trimesh)
+    return m
+
+
+@pytest.mark.parametrize("axis", [0, 1, 2])
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_first_hits_match_trimesh(axis, sign):
+    m = _scene()
+    o = np.random.default_rng(axis).uniform(m.bounds[0] - 0.1, m.bounds[1] + 0.1, (500, 3))
+    d = np.zeros((len(o), 3))
+    d[:, axis] = sign
+    dist, face = AxisRays(m.triangles).first_hits(o, axis, sign)
+    loc, idx, tri = m.ray.intersects_location(o, d, multiple_hits=False)
+    ref = np.full(len(o), np.inf)
+    ref[idx] = np.einsum("ij,ij->i", loc - o[idx], d[idx])
+    assert np.array_equal(np.isfinite(dist), np.isfinite(ref))
+    assert np.allclose(dist[np.isfinite(ref)], ref[np.isfinite(ref)], atol=1e-9)
+    assert np.array_equal(face >= 0, np.isfinite(dist))
+    # the face reported is hit at that distance
+    hit = np.flatnonzero(face >= 0)
+    p = o[hit] + d[hit] * dist[hit, None]
+    closest = trimesh.proximity.closest_point(m, p)[0]
+    assert np.allclose(closest, p, atol=1e-9)
+
+
+def test_edges_and_edge_on_triangles():
+    # two triangles sharing the diagonal of a unit square at y = 1; one standing edge-on at x = 2
+    tri = np.array(
+        [
+            [[0, 1, 0], [1, 1, 0], [1, 1, 1]],
+            [[0, 1, 0], [1, 1, 1], [0, 1, 1]],
+            [[2, 0, 0], [2, 2, 0], [2, 0, 1]],
+        ],
+        dtype=float,
+    )
+    o = np.array([[0.5, 0, 0.5], [1.0, 0, 1.0], [0.2, 1.5, 0.3], [2.0, 0, 0.5], [0.5, 0, 1.5]])
+    dist, face = first_hits(tri, o, 1)
+    assert dist.tolist() == [1.0, 1.0, np.inf, np.inf, np.inf]
+    assert face.tolist() == [0, 0, -1, -1, -1]  # on the shared diagonal, corner: the lowest index
+    dist, face = first_hits(tri, o, 1, -1.0)
+    assert dist[2] == pytest.approx(0.5) and face[2] == 1
+    assert first_hits(tri, np.zeros((0, 3)), 1)[0].shape == (0,)
