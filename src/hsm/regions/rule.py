@@ -99,14 +99,36 @@ def gap_fill(
     if closed is shape:
         return shapely.Polygon()
     rest = closed.difference(shape if faces is None else shapely.union_all([shape, faces]))
-    edge = shapely.union_all([p.boundary for p in polygons(shape)]).buffer(1e-6)
     # a gap lies between pieces (or fills a slit or a hole): almost all its outline is the shape's; what the
     # closing adds in a concave corner (a fillet) touches it along only about half of its outline
-    gaps = [g for g in polygons(rest) if g.area > 1e-8 and g.boundary.intersection(edge).length >= 0.75 * g.length]
+    cand = [g for g in polygons(rest) if g.area > 1e-8]
+    gaps = [g for g, share in zip(cand, _outline_on(cand, polygons(shape)), strict=True) if share >= 0.75]
     if not gaps:
         return shapely.Polygon()
     kept = [g for g in open_parts(gaps) if not g.is_empty]
     return shapely.union_all(kept) if kept else shapely.Polygon()
+
+
+def _outline_on(gaps: list[shapely.Polygon], pieces: list[shapely.Polygon], tol: float = 1e-6) -> np.ndarray:
+    """Share of each gap's outline (all rings) within ``tol`` (metres) of the outlines of ``pieces``.
+
+    The gaps come from an overlay with the pieces, so each edge of a gap's outline runs either along
+    a piece's outline or away from it: an edge counts by its midpoint."""
+    if not gaps:
+        return np.zeros(0)
+    rings, owner = shapely.get_rings(np.asarray(gaps, dtype=object), return_index=True)
+    xy, ring = shapely.get_coordinates(rings, return_index=True)
+    same = ring[1:] == ring[:-1]  # consecutive points of one ring: an edge
+    a, b = xy[:-1][same], xy[1:][same]
+    gap = owner[ring[:-1][same]]
+    length = np.hypot(*(b - a).T)
+    edge = shapely.MultiLineString([r for p in pieces for r in shapely.get_rings(p)])
+    shapely.prepare(edge)
+    mid = (a + b) / 2
+    on = shapely.dwithin(edge, shapely.points(mid), tol)
+    total = np.bincount(gap, weights=length, minlength=len(gaps))
+    along = np.bincount(gap, weights=length * on, minlength=len(gaps))
+    return np.asarray(along / np.maximum(total, 1e-300))
 
 
 def face_cover(poly: shapely.Geometry, faces: shapely.Geometry | None) -> float:
