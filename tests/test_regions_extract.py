@@ -449,3 +449,6 @@ def test_prepare_mesh_matches_trimesh_cleaning_steps():
     assert np.array_equal(np.sort(got.faces, axis=1), np.sort(ref.faces, axis=1))
     adj, edges = trimesh.graph.face_adjacency(got.faces, return_edges=True)
     assert np.array_equal(got.face_adjacency, adj) and np.array_equal(got.face_adjacency_edges, edges)
+    fresh = trimesh.Trimesh(vertices=np.array(got.vertices), faces=np.array(got.faces), process=False)
+    for name in ("triangles", "triangles_cross", "face_normals", "area_faces"):  # cached by prepare_mesh
+        assert np.array_equal(getattr(got, name), getattr(fresh, name)), name

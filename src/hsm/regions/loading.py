@@ -119,10 +119,14 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
     The steps are trimesh's (``merge_vertices``, ``nondegenerate_faces(height=1e-9)``,
     ``unique_faces``, ``remove_unreferenced_vertices``, ``face_adjacency``) done on plain
     arrays: the same vertices, faces and adjacency, without the bookkeeping of a mesh object
-    per step.
+    per step. The mesh's cache holds the triangles, their cross products, face normals and areas
+    (as trimesh computes them), the face adjacency and the connected parts (:func:`parts`).
     """
-    m = as_trimesh(mesh)
-    v, f = np.asarray(m.vertices, dtype=float), np.asarray(m.faces, dtype=np.int64)
+    if isinstance(mesh, trimesh.Trimesh):
+        v, f = np.asarray(mesh.vertices, dtype=float), np.asarray(mesh.faces, dtype=np.int64)
+    else:
+        m0 = as_trimesh(mesh)
+        v, f = np.asarray(m0.vertices, dtype=float), np.asarray(m0.faces, dtype=np.int64)
     if len(f) == 0:
         raise InputError("mesh has no faces")
     if f.min() < 0 or f.max() >= len(v):
@@ -134,56 +138,119 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
         raise InputError("mesh has no faces with finite vertices")
     used = np.zeros(len(v), dtype=bool)
     used[f] = True
-    rank = np.cumsum(used) - 1  # as np.unique(f, return_inverse=True), without the sort
-    v, f = v[used], rank[f]
+    if not used.all():
+        rank = np.cumsum(used) - 1  # as np.unique(f, return_inverse=True), without the sort
+        v, f = v[used], rank[f]
     v, f = _merge_vertices(v, f)
-    tri = v[f]
-    keep = trimesh.triangles.nondegenerate(tri, areas=trimesh.triangles.area(tri), height=1e-9)
+    tri = np.take(v, f, axis=0)
+    cross = _cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 1])  # trimesh.triangles.cross
+    keep = _nondegenerate(tri, cross, 1e-9)
     if not keep.all():
-        f = f[keep]
-    f = f[_first_unique_faces(f, len(v))]
+        f, tri, cross = np.compress(keep, f, axis=0), np.compress(keep, tri, axis=0), np.compress(keep, cross, axis=0)
+    first = _first_unique_faces(f, len(v))
+    if first is not None:
+        f, tri, cross = np.take(f, first, axis=0), np.take(tri, first, axis=0), np.take(cross, first, axis=0)
     referenced = np.zeros(len(v), dtype=bool)
     referenced[f] = True
     if not referenced.all():
-        v, f = v[referenced], (np.cumsum(referenced) - 1)[f]
+        v, f = np.compress(referenced, v, axis=0), np.take(np.cumsum(referenced) - 1, f)
     if len(f) == 0:
         raise InputError("mesh has no non-degenerate faces")
+    adj, edges, same_way = _face_adjacency(f, len(v))
+    unoriented = f
+    f, part = _orient_faces(v, f, adj, ~same_way)
     m = trimesh.Trimesh(vertices=v, faces=f, process=False)
-    adj, edges, agree = _face_adjacency(f, len(v))
     m._cache.verify()
-    m._cache.cache.update({"face_adjacency": adj, "face_adjacency_edges": edges})
-    _orient(m, agree)
+    changed = np.flatnonzero((f != unoriented).any(axis=1))  # faces whose corners were reordered
+    if len(changed):
+        tri[changed] = np.take(v, f[changed], axis=0)
+        t = tri[changed]
+        cross[changed] = _cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 1])
+    normals, valid = trimesh.triangles.normals(crosses=cross)
+    if not valid.all():
+        padded = np.zeros((len(f), 3))
+        padded[valid] = normals
+        normals = padded
+    m._cache.cache.update(
+        {
+            "face_adjacency": adj,
+            "face_adjacency_edges": edges,
+            "triangles": tri,
+            "triangles_cross": cross,
+            "face_normals": normals,
+            "area_faces": np.sqrt((cross**2).sum(axis=1)) / 2.0,
+            PARTS: part,
+        }
+    )
     return m
+
+
+def _nondegenerate(tri: np.ndarray, cross: np.ndarray, height: float) -> np.ndarray:
+    """``trimesh.triangles.nondegenerate(tri, height=height)`` given the triangles' cross products:
+    both sides of each triangle's oriented box (twice the area over each of the two edges from the
+    first corner) exceed ``height``."""
+    area = np.sqrt((cross**2).sum(axis=1)) / 2.0
+    ok = np.ones(len(tri), dtype=bool)
+    for j in (1, 2):
+        e = tri[:, j] - tri[:, 0]
+        length = (e**2).sum(axis=1) ** 0.5
+        side = np.zeros(len(tri))
+        nz = length > trimesh.tol.merge
+        side[nz] = (area[nz] * 2) / length[nz]
+        ok &= side > height
+    return ok
 
 
 def _merge_vertices(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``trimesh.Trimesh.merge_vertices(merge_tex=True, merge_norm=True)`` on arrays (every vertex
     referenced): vertices equal at ``tol.merge`` digits become the first of them, in order of first
-    occurrence."""
+    occurrence. Equal rows are found by sorting a hash of the rounded coordinates (checked: a
+    collision falls back to sorting the rows themselves)."""
     digits = trimesh.util.decimal_to_digits(trimesh.tol.merge)
     q = (v * (10**digits)).round().astype(np.int64)
-    order = np.lexsort((q[:, 2], q[:, 1], q[:, 0]))  # stable: equal rows keep their order
-    qs = q[order]
+    with np.errstate(over="ignore"):
+        h = q[:, 0] * np.int64(-7046029254386353131) + q[:, 1] * np.int64(3874134067223209549) + q[:, 2]
+    order = np.argsort(h)
+    qs = np.take(q, order, axis=0)
     new = np.ones(len(q), dtype=bool)
-    new[1:] = (qs[1:] != qs[:-1]).any(axis=1)
+    new[1:] = h[order[1:]] != h[order[:-1]]
+    same_hash_other_row = ~new[1:] & (qs[1:] != qs[:-1]).any(axis=1)
+    if same_hash_other_row.any():  # a hash collision (practically never): sort the rows
+        order = np.lexsort((q[:, 2], q[:, 1], q[:, 0]))
+        qs = np.take(q, order, axis=0)
+        new[1:] = (qs[1:] != qs[:-1]).any(axis=1)
     if new.all():
         return v, f
-    first = order[new]  # first occurrence of each distinct row
+    starts = np.flatnonzero(new)
+    first = np.minimum.reduceat(order, starts)  # first occurrence of each distinct row
     group = np.cumsum(new) - 1
-    by_first = np.argsort(first, kind="stable")
+    by_first = np.argsort(first)
     rank = np.empty(len(first), dtype=np.int64)
     rank[by_first] = np.arange(len(first))
     inverse = np.empty(len(q), dtype=np.int64)
     inverse[order] = rank[group]
-    return v[first[by_first]], inverse[f]
+    return np.take(v, first[by_first], axis=0), np.take(inverse, f)
 
 
-def _first_unique_faces(f: np.ndarray, n_vertices: int) -> np.ndarray:
-    """``trimesh.Trimesh.unique_faces``: the first occurrence of every face (as a set of vertices)."""
-    s = np.sort(f, axis=1)
+def _sorted3(f: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The three vertex indices of each face in ascending order (as ``np.sort(f, axis=1)``)."""
+    a, b, c = f[:, 0], f[:, 1], f[:, 2]
+    lo, hi = np.minimum(np.minimum(a, b), c), np.maximum(np.maximum(a, b), c)
+    return lo, a + b + c - lo - hi, hi
+
+
+def _first_unique_faces(f: np.ndarray, n_vertices: int) -> np.ndarray | None:
+    """``trimesh.Trimesh.unique_faces``: the first occurrence of every face (as a set of vertices),
+    or ``None`` when no face repeats."""
+    lo, mid, hi = _sorted3(f)
     if n_vertices**3 >= 2**62:
-        return np.asarray(trimesh.grouping.unique_rows(s)[0])
-    key = (s[:, 0] * n_vertices + s[:, 1]) * n_vertices + s[:, 2]
+        s = np.column_stack([lo, mid, hi])
+        idx = np.asarray(trimesh.grouping.unique_rows(s)[0])
+        return None if len(idx) == len(f) else np.sort(idx)
+    key = (lo * n_vertices + mid) * n_vertices + hi
+    ks = np.sort(key)
+    if (ks[1:] != ks[:-1]).all():
+        return None
     return np.sort(np.unique(key, return_index=True)[1])
 
 
@@ -192,25 +259,27 @@ def _face_adjacency(f: np.ndarray, n_vertices: int) -> tuple[np.ndarray, np.ndar
     pairs of faces (sorted) sharing an edge that exactly two faces have, in trimesh's order (by the
     edge's larger, then smaller vertex), the edges (sorted vertex pairs), and whether the two faces
     run their edge the same way (then their windings disagree)."""
-    raw = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
-    edges = np.sort(raw, axis=1)
-    if n_vertices >= 2**31 - 1:
+    u = f.ravel()  # edge j of face i runs from corner j to corner j + 1 (mod 3): rows 3 i + j
+    w = f[:, [1, 2, 0]].ravel()
+    lo, hi = np.minimum(u, w), np.maximum(u, w)
+    n_edges = len(u)
+    if n_vertices >= 2**31 - 1 or float(n_vertices) ** 2 * n_edges >= 2**62:
         adj, e = trimesh.graph.face_adjacency(f, return_edges=True)
         return adj, e, _runs(f[adj[:, 0]], e) == _runs(f[adj[:, 1]], e)
-    key = edges[:, 1] * n_vertices + edges[:, 0]
-    order = np.argsort(key, kind="stable")
-    ks = key[order]
-    start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
-    count = np.diff(np.r_[start, len(ks)])
+    key = (hi * n_vertices + lo) * n_edges + np.arange(n_edges)  # the edge, then its row: one plain sort
+    ks = np.sort(key)
+    edge_key, order = ks // n_edges, ks % n_edges
+    start = np.flatnonzero(np.r_[True, edge_key[1:] != edge_key[:-1]])
+    count = np.diff(np.r_[start, n_edges])
     two = start[count == 2]
-    groups = np.column_stack([order[two], order[two + 1]])
-    adjacency = groups // 3  # the face of each edge
-    ok = adjacency[:, 0] != adjacency[:, 1]
-    adjacency = adjacency[ok]
-    adjacency.sort(axis=1)
-    forward = raw[:, 0] < raw[:, 1]  # the face runs its edge from the smaller vertex
-    same_way = forward[groups[ok, 0]] == forward[groups[ok, 1]]
-    return adjacency, edges[groups[:, 0][ok]], same_way
+    g0, g1 = order[two], order[two + 1]
+    a, b = g0 // 3, g1 // 3  # the face of each edge
+    ok = a != b
+    g0, g1, a, b = g0[ok], g1[ok], a[ok], b[ok]
+    adjacency = np.column_stack([np.minimum(a, b), np.maximum(a, b)])
+    forward = u < w  # the face runs its edge from the smaller vertex
+    same_way = forward[g0] == forward[g1]
+    return adjacency, np.column_stack([lo[g0], hi[g0]]), same_way
 
 
 def orient_outward(m: trimesh.Trimesh) -> None:
@@ -227,25 +296,30 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     """
     f = np.asarray(m.faces)
     adj, edges = m.face_adjacency, m.face_adjacency_edges
-    _orient(m, _runs(f[adj[:, 0]], edges) == _runs(f[adj[:, 1]], edges) if len(adj) else np.zeros(0, dtype=bool))
+    agree = _runs(f[adj[:, 0]], edges) != _runs(f[adj[:, 1]], edges) if len(adj) else np.ones(0, dtype=bool)
+    faces, part = _orient_faces(np.asarray(m.vertices, dtype=float), f, adj, agree)
+    # flipping windings keeps which faces share which edges: keep the adjacency trimesh already built
+    kept = {k: m._cache.cache[k] for k in ("face_adjacency", "face_adjacency_edges") if k in m._cache.cache}
+    m.faces = faces
+    m._cache.verify()
+    m._cache.cache.update(kept)
+    m._cache.cache[PARTS] = part
 
 
-def _orient(m: trimesh.Trimesh, same_way: np.ndarray) -> None:
-    """:func:`orient_outward` given whether each pair of ``m.face_adjacency`` runs its shared edge the
-    same way. The parts (face labels, in order of their lowest face) are kept in the mesh's cache
-    (:func:`parts`)."""
-    f = m.faces.copy()
+def _orient_faces(v: np.ndarray, f: np.ndarray, adj: np.ndarray, agree: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`orient_outward` on arrays: the reoriented faces and the connected part of each face
+    (labels in order of each part's lowest face), given the face adjacency ``adj`` and whether each
+    pair's windings ``agree`` (they run their shared edge in opposite directions)."""
+    f = f.copy()
     n = len(f)
-    adj = m.face_adjacency
-    agree = ~same_way
     if len(adj) and agree.all():
         # already consistent (the common case): the parts are the components of the face graph itself
         # (labelled in order of their lowest face, as below) and no face flips
         part = connected_components(
             coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)), directed=False
         )[1]
-        _outward(m, f, part)
-        return
+        _outward(v, f, part)
+        return f, part
     if len(adj):
         a, b = adj[:, 0], adj[:, 1]
         src = np.concatenate([a, a + n, a, a + n])
@@ -264,30 +338,28 @@ def _orient(m: trimesh.Trimesh, same_way: np.ndarray) -> None:
     root[part[order[first]]] = order[first]  # lowest face index of each part
     flip = (lab2[np.arange(n) + n] == lab2[root[part]]) & (lab2[np.arange(n)] != lab2[root[part]])
     f[flip] = f[flip][:, ::-1]
-    _outward(m, f, part)
+    _outward(v, f, part)
+    return f, part
 
 
-def _outward(m: trimesh.Trimesh, f: np.ndarray, part: np.ndarray) -> None:
-    """Turn parts (labels ``part``, consistently wound faces ``f``) of negative volume inside out; sheets up."""
-    tri = m.vertices[f]
+def _outward(v: np.ndarray, f: np.ndarray, part: np.ndarray) -> None:
+    """Turn parts (labels ``part``, consistently wound faces ``f``, changed in place) of negative
+    volume inside out; sheets up."""
+    tri = np.take(v, f, axis=0)
     fc = (tri[:, 0] + tri[:, 1] + tri[:, 2]) / 3.0
-    sums = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1)
-    centre = sums / np.bincount(part)[:, None]
-    t = tri - centre[part][:, None, :]
+    count = np.bincount(part)
+    centre = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1) / count[:, None]
+    t = tri - np.take(centre, part, axis=0)[:, None, :]
     cr = _cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])  # 2 × area × normal, after the flips
     vol = np.bincount(part, weights=np.einsum("ij,ij->i", t[:, 0], _cross(t[:, 1], t[:, 2])))
     area = np.bincount(part, weights=np.linalg.norm(cr, axis=1)) / 2
     up = np.bincount(part, weights=cr[:, 1]) / 2
     # a sheet (no enclosed volume: a single-sided board) has no outside; face it upwards
     sheet = np.abs(vol) / 6 <= 1e-6 * area**1.5
-    inv = np.where(sheet, up < 0, vol < 0)[part]
-    f[inv] = f[inv][:, ::-1]
-    # flipping windings keeps which faces share which edges: keep the adjacency trimesh already built
-    kept = {k: m._cache.cache[k] for k in ("face_adjacency", "face_adjacency_edges") if k in m._cache.cache}
-    m.faces = f
-    m._cache.verify()
-    m._cache.cache.update(kept)
-    m._cache.cache[PARTS] = part
+    inv = np.where(sheet, up < 0, vol < 0)
+    if inv.any():
+        inv = inv[part]
+        f[inv] = f[inv][:, ::-1]
 
 
 PARTS = "_hsm_parts"

@@ -36,23 +36,16 @@ class AxisRays:
         barycentric weights ``w_i = c[3i] p + c[3i+1] q + c[3i+2]`` (``i`` = 0, 1, 2) and the plane
         ``a = c[9] p + c[10] q + c[11]``."""
         p, q = [i for i in range(3) if i != axis]
-        t = self.triangles[faces]
-        ap, aq, bp, bq, cp, cq = t[:, 0, p], t[:, 0, q], t[:, 1, p], t[:, 1, q], t[:, 2, p], t[:, 2, q]
-        d2 = (bp - ap) * (cq - aq) - (bq - aq) * (cp - ap)  # twice the signed projected area
-        keep = np.flatnonzero(d2 != 0)
-        if len(keep) < len(faces):
-            t, ap, aq, bp, bq, cp, cq, d2 = (
-                t[keep],
-                ap[keep],
-                aq[keep],
-                bp[keep],
-                bq[keep],
-                cp[keep],
-                cq[keep],
-                d2[keep],
-            )
+        t = np.take(self.triangles, faces, axis=0)
+        for _ in range(2):  # once more without the faces seen edge-on, if there are any
+            ap, aq, bp, bq, cp, cq = t[:, 0, p], t[:, 0, q], t[:, 1, p], t[:, 1, q], t[:, 2, p], t[:, 2, q]
+            d2 = (bp - ap) * (cq - aq) - (bq - aq) * (cp - ap)  # twice the signed projected area
+            flat = d2 == 0
+            if not flat.any():
+                break
+            faces, t = np.compress(~flat, faces), np.compress(~flat, t, axis=0)
         inv = 1.0 / d2
-        c = np.empty((len(keep), 12))
+        c = np.empty((len(faces), 12))
         for i, (u, v, s, r) in enumerate(((bp, bq, cp, cq), (cp, cq, ap, aq), (ap, aq, bp, bq))):
             # weight of corner i: the edge function of the opposite edge (u, v) -> (s, r), over d2
             c[:, 3 * i] = (v - r) * inv
@@ -62,7 +55,7 @@ class AxisRays:
         c[:, 9] = c[:, 0] * ya + c[:, 3] * yb + c[:, 6] * yc
         c[:, 10] = c[:, 1] * ya + c[:, 4] * yb + c[:, 7] * yc
         c[:, 11] = c[:, 2] * ya + c[:, 5] * yb + c[:, 8] * yc
-        return faces[keep], c
+        return faces, c
 
     def first_hits(self, origins: np.ndarray, axis: int, sign: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
         """Distance along each ray to the first triangle hit (``inf`` when none) and that triangle
@@ -79,13 +72,14 @@ class AxisRays:
         up = sign > 0
         p, q = [i for i in range(3) if i != axis]
         rp, rq, ra = origins[:, p], origins[:, q], origins[:, axis]
-        lo, hi = self.lo, self.hi
         x0, x1, z0, z1 = rp.min(), rp.max(), rq.min(), rq.max()
+        lo, hi = self.lo, self.hi
         ahead = hi[:, axis] > ra.min() if up else lo[:, axis] < ra.max()
         sel = np.flatnonzero(ahead & (hi[:, p] >= x0) & (lo[:, p] <= x1) & (hi[:, q] >= z0) & (lo[:, q] <= z1))
         if len(sel) == 0:
             return dist, face
         sel, coef = self._coefficients(sel, axis)
+        lo, hi = np.take(lo, sel, axis=0), np.take(hi, sel, axis=0)
         # a grid of about one ray per cell over the rays' bounding box (at most about 3k cells)
         w, h = x1 - x0, z1 - z0
         step = max(float(np.sqrt(w * h / k)), max(w, h) / k, 1e-9)
@@ -93,14 +87,14 @@ class AxisRays:
         ray_cell = np.minimum((rp - x0) // step, nx - 1).astype(np.int64) * nz
         ray_cell += np.minimum((rq - z0) // step, nz - 1).astype(np.int64)
         ray_order = np.argsort(ray_cell, kind="stable")
-        cell_start = np.searchsorted(ray_cell[ray_order], np.arange(nx * nz + 1))
+        cell_start = np.searchsorted(np.take(ray_cell, ray_order), np.arange(nx * nz + 1))
         # the nearest ray origin of each cell: a triangle wholly behind it can hit no ray there
         near = np.full(nx * nz, np.inf if up else -np.inf)
         (np.minimum if up else np.maximum).at(near, ray_cell, ra)
-        i0 = np.clip((lo[sel, p] - x0) // step, 0, nx - 1).astype(np.int64)
-        i1 = np.clip((hi[sel, p] - x0) // step, 0, nx - 1).astype(np.int64)
-        j0 = np.clip((lo[sel, q] - z0) // step, 0, nz - 1).astype(np.int64)
-        j1 = np.clip((hi[sel, q] - z0) // step, 0, nz - 1).astype(np.int64)
+        i0 = np.clip((lo[:, p] - x0) // step, 0, nx - 1).astype(np.int64)
+        i1 = np.clip((hi[:, p] - x0) // step, 0, nx - 1).astype(np.int64)
+        j0 = np.clip((lo[:, q] - z0) // step, 0, nz - 1).astype(np.int64)
+        j1 = np.clip((hi[:, q] - z0) // step, 0, nz - 1).astype(np.int64)
         nj = j1 - j0 + 1
         n_cells = (i1 - i0 + 1) * nj
         if (n_cells == 1).all():
@@ -108,20 +102,20 @@ class AxisRays:
         else:  # (triangle, cell) pairs
             t_of = np.repeat(np.arange(len(sel)), n_cells)
             r = np.arange(len(t_of)) - np.repeat(np.cumsum(n_cells) - n_cells, n_cells)
-            nj_t = nj[t_of]
-            cell = (i0[t_of] + r // nj_t) * nz + j0[t_of] + r % nj_t
-        start = cell_start[cell]
-        count = cell_start[cell + 1] - start
-        reach = hi[sel, axis] if up else lo[sel, axis]
-        busy = (count > 0) & (reach[t_of] > near[cell] if up else reach[t_of] < near[cell])
-        t_of, start, count = t_of[busy], start[busy], count[busy]
+            nj_t = np.take(nj, t_of)
+            cell = (np.take(i0, t_of) + r // nj_t) * nz + np.take(j0, t_of) + r % nj_t
+        start = np.take(cell_start, cell)
+        count = np.take(cell_start, cell + 1) - start
+        reach = np.take(hi[:, axis] if up else lo[:, axis], t_of)
+        busy = (count > 0) & (reach > np.take(near, cell) if up else reach < np.take(near, cell))
+        t_of, start, count = np.compress(busy, t_of), np.compress(busy, start), np.compress(busy, count)
         if len(t_of) == 0:
             return dist, face
         t_pair = np.repeat(t_of, count)  # (triangle, ray) pairs
-        ray = ray_order[np.arange(len(t_pair)) + np.repeat(start - (np.cumsum(count) - count), count)]
-        c = coef[t_pair]
-        px, pz = rp[ray], rq[ray]
-        t = c[:, 9] * px + c[:, 10] * pz + c[:, 11] - ra[ray]
+        ray = np.take(ray_order, np.arange(len(t_pair)) + np.repeat(start - (np.cumsum(count) - count), count))
+        c = np.take(coef, t_pair, axis=0)
+        px, pz = np.take(rp, ray), np.take(rq, ray)
+        t = c[:, 9] * px + c[:, 10] * pz + c[:, 11] - np.take(ra, ray)
         if not up:
             t = -t
         hit = (t > 0) & (c[:, 0] * px + c[:, 1] * pz + c[:, 2] >= -INSIDE_TOL)
@@ -129,11 +123,12 @@ class AxisRays:
         hit &= c[:, 6] * px + c[:, 7] * pz + c[:, 8] >= -INSIDE_TOL
         if not hit.any():
             return dist, face
-        f, ray, t = sel[t_pair[hit]], ray[hit], t[hit]
+        f = np.take(sel, np.compress(hit, t_pair))
+        ray, t = np.compress(hit, ray), np.compress(hit, t)
         np.minimum.at(dist, ray, t)
-        best = t == dist[ray]
+        best = t == np.take(dist, ray)
         face[:] = len(self.triangles)
-        np.minimum.at(face, ray[best], f[best])  # ties: the lowest triangle index
+        np.minimum.at(face, np.compress(best, ray), np.compress(best, f))  # ties: the lowest triangle index
         face[face == len(self.triangles)] = -1
         return dist, face
 
