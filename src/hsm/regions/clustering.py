@@ -52,7 +52,7 @@ def planar_clusters(
     bad[comp[dots < t_norm]] = True
     labels = np.where(bad[comp], -1, comp)
     if bad.any():
-        _split_curved(labels, np.flatnonzero(bad[comp]), normals, areas, edges, t_norm, comp.max() + 1)
+        _split_curved(labels, np.flatnonzero(bad[comp]), comp, normals, areas, edges, t_norm, comp.max() + 1)
     return _relabel_by_seed_area(labels, areas)
 
 
@@ -64,6 +64,7 @@ def _components(n: int, edges: np.ndarray) -> np.ndarray:
 def _split_curved(
     labels: np.ndarray,
     faces: np.ndarray,
+    comp: np.ndarray,
     normals: np.ndarray,
     areas: np.ndarray,
     edges: np.ndarray,
@@ -74,39 +75,46 @@ def _split_curved(
 
     All such components advance together: each round seeds every component
     with its largest unclustered face and takes the faces reachable from it
-    through faces that pass ``t_norm`` against that seed.
+    through faces that pass ``t_norm`` against that seed. ``faces`` (ascending)
+    are those components' faces, ``comp`` the component of every face and
+    ``edges`` the ``t_adj`` edges; the rounds run on the subgraph of ``faces``
+    (local indices keep the faces' order, so ties break as on the whole mesh).
     """
-    n = len(labels)
-    comp = np.full(n, -1, dtype=np.int64)
-    comp[faces] = _components(n, edges)[faces]
-    todo = np.zeros(n, dtype=bool)
-    todo[faces] = True
+    m = len(faces)
+    local = np.full(len(labels), -1, dtype=np.int64)
+    local[faces] = np.arange(m)
+    le = np.take(local, edges)
+    le = le[(le >= 0).all(axis=1)]  # a t_adj edge never leaves its component: both ends are local
+    comp_l, nrm, area = np.take(comp, faces), np.take(normals, faces, axis=0), np.take(areas, faces)
+    out = np.full(m, -1, dtype=np.int64)
+    todo = np.ones(m, dtype=bool)
     rounds = 0
     while todo.any():
         rounds += 1
         if rounds > 8:  # a long tail of seeds in a few big curved parts: finish face by face
-            _seed_loop(labels, todo, normals, areas, edges, t_norm, next_label)
-            return
+            _seed_loop(out, todo, nrm, area, le, t_norm, next_label)
+            break
         idx = np.flatnonzero(todo)
-        order = idx[np.lexsort((idx, -areas[idx], comp[idx]))]
+        order = idx[np.lexsort((idx, -area[idx], comp_l[idx]))]
         first = np.ones(len(order), dtype=bool)
-        first[1:] = comp[order[1:]] != comp[order[:-1]]
+        first[1:] = comp_l[order[1:]] != comp_l[order[:-1]]
         seeds = order[first]
-        seed_of = np.full(comp.max() + 1, -1, dtype=np.int64)
-        seed_of[comp[seeds]] = seeds
+        seed_of = np.full(comp_l.max() + 1, -1, dtype=np.int64)
+        seed_of[comp_l[seeds]] = seeds
         ok = todo.copy()
-        ok[idx] = np.einsum("ij,ij->i", normals[idx], normals[seed_of[comp[idx]]]) >= t_norm
-        e = edges[ok[edges[:, 0]] & ok[edges[:, 1]]]
-        reach = _components(n, e)
-        seed_part = np.full(n + 1, -1, dtype=np.int64)
+        ok[idx] = np.einsum("ij,ij->i", nrm[idx], nrm[seed_of[comp_l[idx]]]) >= t_norm
+        e = le[ok[le[:, 0]] & ok[le[:, 1]]]
+        reach = _components(m, e)
+        seed_part = np.full(m + 1, -1, dtype=np.int64)
         seed_part[reach[seeds]] = seeds
         grab = ok & (seed_part[reach] >= 0)
         grab[seeds] = True
-        new = np.full(n, -1, dtype=np.int64)
+        new = np.full(m, -1, dtype=np.int64)
         new[seeds] = next_label + np.arange(len(seeds))
-        labels[grab] = new[seed_part[reach[grab]]]
+        out[grab] = new[seed_part[reach[grab]]]
         next_label += len(seeds)
         todo &= ~grab
+    labels[faces] = out
 
 
 def _seed_loop(
@@ -118,24 +126,29 @@ def _seed_loop(
     t_norm: float,
     next_label: int,
 ) -> None:
-    """Algorithm 1's seed loop, one seed at a time, on the faces still ``todo`` (in place)."""
+    """Algorithm 1's seed loop, one seed at a time, on the faces still ``todo`` (in place; on the
+    subgraph of those faces, in local indices that keep their order)."""
     from scipy.sparse import csr_matrix
 
-    n = len(labels)
-    e = edges[todo[edges[:, 0]] & todo[edges[:, 1]]]
+    idx = np.flatnonzero(todo)
+    m = len(idx)
+    local = np.full(len(labels), -1, dtype=np.int64)
+    local[idx] = np.arange(m)
+    e = np.take(local, edges)
+    e = e[(e >= 0).all(axis=1)]
     g = csr_matrix(
-        (np.ones(2 * len(e), dtype=np.int8), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
+        (np.ones(2 * len(e), dtype=np.int8), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(m, m)
     )
     indptr, indices = g.indptr.tolist(), g.indices.tolist()
-    idx = np.flatnonzero(todo)
-    free = todo.tolist()
-    nrm = normals.tolist()
-    for seed in idx[np.lexsort((idx, -areas[idx]))].tolist():
+    free = [True] * m
+    nrm = np.take(normals, idx, axis=0).tolist()
+    lab = [-1] * m
+    for seed in np.lexsort((idx, -areas[idx])).tolist():
         if not free[seed]:
             continue
         sx, sy, sz = nrm[seed]
         free[seed] = False
-        labels[seed] = next_label
+        lab[seed] = next_label
         stack = [seed]
         while stack:
             f = stack.pop()
@@ -144,14 +157,17 @@ def _seed_loop(
                     nx, ny, nz = nrm[h]
                     if nx * sx + ny * sy + nz * sz >= t_norm:
                         free[h] = False
-                        labels[h] = next_label
+                        lab[h] = next_label
                         stack.append(h)
         next_label += 1
+    labels[idx] = lab
 
 
 def _relabel_by_seed_area(labels: np.ndarray, areas: np.ndarray) -> np.ndarray:
     """Renumber labels ``0..k-1`` by decreasing cluster area (ties: lowest face index)."""
-    uniq, inv = np.unique(labels, return_inverse=True)
+    present = np.bincount(labels) > 0  # as np.unique(labels, return_inverse=True), without the sort
+    uniq = np.flatnonzero(present)
+    inv = np.take(np.cumsum(present) - 1, labels)
     tot = np.bincount(inv, weights=areas, minlength=len(uniq))
     first_face = np.full(len(uniq), len(labels))
     np.minimum.at(first_face, inv, np.arange(len(labels)))
@@ -242,8 +258,11 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
     cy = (tri[:, 0, 1] + tri[:, 1, 1] + tri[:, 2, 1]) / 3.0
     height = np.bincount(labels, weights=areas * cy, minlength=k) / np.maximum(tot_area, 1e-300)
     starts = bounds[:-1]
-    ymin = np.minimum.reduceat(tri[order, :, 1].min(axis=1), starts) if k else np.zeros(0)
-    ymax = np.maximum.reduceat(tri[order, :, 1].max(axis=1), starts) if k else np.zeros(0)
+    fy = tri[:, :, 1]
+    fy_lo = np.take(np.minimum(np.minimum(fy[:, 0], fy[:, 1]), fy[:, 2]), order)
+    fy_hi = np.take(np.maximum(np.maximum(fy[:, 0], fy[:, 1]), fy[:, 2]), order)
+    ymin = np.minimum.reduceat(fy_lo, starts) if k else np.zeros(0)
+    ymax = np.maximum.reduceat(fy_hi, starts) if k else np.zeros(0)
     single = count == 1
     normal, dims, agree = np.zeros((k, 3)), np.zeros((k, 3)), np.ones(k, dtype=bool)
     multi = np.flatnonzero(~single)
@@ -251,7 +270,7 @@ def fit_clusters(mesh: trimesh.Trimesh, labels: np.ndarray, config: RegionConfig
         sel = order[~single[labels[order]]]
         sub_starts = np.r_[0, np.cumsum(count[multi])[:-1]]
         normal[multi], dims[multi], agree[multi] = _batched_fit(
-            tri[sel].reshape(-1, 3), 3 * sub_starts, count[multi], mean_n[multi], config
+            np.take(tri, sel, axis=0).reshape(-1, 3), 3 * sub_starts, count[multi], mean_n[multi], config
         )
     if single.any():  # a triangle is its own plane
         f = order[bounds[:-1][single]]
@@ -297,11 +316,14 @@ def _batched_fit(
         return np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, dtype=bool)
     lab = np.repeat(np.arange(k), 3 * count)
     mean = np.add.reduceat(pts, starts, axis=0) / (3 * count)[:, None]
-    d = pts - mean[lab]
-    cov = np.add.reduceat(d[:, :, None] * d[:, None, :], starts, axis=0)
+    d = pts - np.take(mean, lab, axis=0)
+    prod = np.empty((len(d), 6))  # the six distinct entries of d dᵀ
+    for j, (a, b) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
+        np.multiply(d[:, a], d[:, b], out=prod[:, j])
+    cov = np.add.reduceat(prod, starts, axis=0)[:, [0, 1, 2, 1, 3, 4, 2, 4, 5]].reshape(k, 3, 3)
     _, vec = np.linalg.eigh(cov)  # columns: axes, ascending variance
     axes = np.transpose(vec, (0, 2, 1))  # rows
-    ext = _ptp_by(np.einsum("ij,ikj->ik", d, axes[lab]), starts)
+    ext = _ptp_by(_project(d, vec, lab), starts)
     p_vol = ext.prod(axis=1)
     i = np.argsort(ext, axis=1)
     p_dims = np.take_along_axis(ext, i, axis=1)
@@ -309,7 +331,7 @@ def _batched_fit(
     # upright: principal axes of the XZ projection, times the Y extent
     _, v2 = np.linalg.eigh(cov[:, [0, 2]][:, :, [0, 2]])
     ax2 = np.transpose(v2, (0, 2, 1))
-    ext2 = _ptp_by(np.einsum("ij,ikj->ik", d[:, [0, 2]], ax2[lab]), starts)
+    ext2 = _ptp_by(_project(d[:, [0, 2]], v2, lab), starts)
     u_ext = np.column_stack([_ptp_by(d[:, 1], starts), ext2])
     u_vol = u_ext.prod(axis=1)
     ui = np.argsort(u_ext, axis=1)
@@ -324,6 +346,21 @@ def _batched_fit(
     normal = np.where(use_up[:, None], u_normal, p_normal)
     dims = np.where(use_up[:, None], u_dims, p_dims)
     return normal, dims, _class_code(u_normal, u_dims, config) == _class_code(p_normal, p_dims, config)
+
+
+def _project(d: np.ndarray, vec: np.ndarray, lab: np.ndarray) -> np.ndarray:
+    """Coordinates of points ``d`` ``(m, n)`` along the axes (columns of ``vec[lab]``, ``(k, n, n)``) of
+    their group: ``d[i] @ vec[lab[i]]``, summed left to right (as ``np.einsum("ij,ikj->ik", d,
+    transposed axes)`` does), per column of ``vec`` gathered with ``np.take``."""
+    n = d.shape[1]
+    cols = vec.reshape(len(vec), n * n)
+    out = np.empty((len(d), n))
+    for a in range(n):
+        acc = d[:, 0] * np.take(cols[:, a], lab)
+        for j in range(1, n):
+            acc += d[:, j] * np.take(cols[:, j * n + a], lab)
+        out[:, a] = acc
+    return out
 
 
 def _class_code(normal: np.ndarray, dims: np.ndarray, config: RegionConfig) -> np.ndarray:
