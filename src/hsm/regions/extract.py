@@ -290,13 +290,10 @@ class _Objects:
             & (lo[:, 2] < z1)
             & ~self.is_object
         )
-        for c in near.tolist():
-            if c in own:
-                continue
-            if c not in self._foot:
-                self._foot[c] = _footprint(m, self.comp, c)
-            if self._foot[c].area < config.object_share * area:
-                out.append(self._foot[c])
+        near_parts = [c for c in near.tolist() if c not in own]
+        missing = [c for c in near_parts if c not in self._foot]
+        self._foot.update(zip(missing, _footprints(m, self.comp, missing), strict=True))
+        out += [self._foot[c] for c in near_parts if self._foot[c].area < config.object_share * area]
         return out
 
 
@@ -400,7 +397,8 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
             if on_top.any():
                 out.is_object[c] = False
                 changed = True
-    out.feet = [(float(clo[c, 1]), _footprint(m, comp, c)) for c in order if out.is_object[c]]
+    objs = [c for c in order if out.is_object[c]]
+    out.feet = [(float(clo[c, 1]), g) for c, g in zip(objs, _footprints(m, comp, objs), strict=True)]
     return out
 
 
@@ -434,21 +432,21 @@ def _free_standing(
     return not others
 
 
-def _footprint(m: trimesh.Trimesh, comp: np.ndarray, c: int) -> shapely.Geometry:
-    """The XZ footprint of part ``c`` (``comp``: part per face): the convex hull of its projection
-    (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper than the
-    union of its triangles)."""
+def _footprints(m: trimesh.Trimesh, comp: np.ndarray, cs: list[int]) -> list[shapely.Geometry]:
+    """The XZ footprints of parts ``cs`` (``comp``: part per face): the convex hull of each part's
+    projection (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper
+    than the union of its triangles), in one vectorised GEOS call."""
+    if not cs:
+        return []
     order, bounds = _part_faces(m, comp)
-    faces = order[bounds[c] : bounds[c + 1]]
-    pts = np.asarray(m.vertices)[np.asarray(m.faces)[faces].ravel()][:, [0, 2]]
-    if len(pts) >= 3:
-        from scipy.spatial import ConvexHull, QhullError
-
-        try:
-            return shapely.Polygon(pts[ConvexHull(pts).vertices])
-        except QhullError:  # all on a line: no area
-            pass
-    return shapely.MultiPoint(pts).convex_hull
+    c = np.asarray(cs, dtype=np.int64)
+    count = bounds[c + 1] - bounds[c]
+    at = np.arange(int(count.sum())) + np.repeat(bounds[c] - (np.cumsum(count) - count), count)
+    faces = np.take(order, at)
+    pts = np.take(np.asarray(m.vertices)[:, [0, 2]], np.take(np.asarray(m.faces), faces, axis=0).ravel(), axis=0)
+    # the hull of a line through the points is theirs, and a line is far cheaper to build than a multipoint
+    lines = shapely.from_ragged_array(shapely.GeometryType.LINESTRING, pts, (np.r_[0, np.cumsum(3 * count)],))
+    return list(shapely.convex_hull(lines))
 
 
 def _part_faces(m: trimesh.Trimesh, comp: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
