@@ -445,7 +445,9 @@ def _footprints(m: trimesh.Trimesh, comp: np.ndarray, cs: list[int]) -> list[sha
     faces = np.take(order, at)
     pts = np.take(np.asarray(m.vertices)[:, [0, 2]], np.take(np.asarray(m.faces), faces, axis=0).ravel(), axis=0)
     # the hull of a line through the points is theirs, and a line is far cheaper to build than a multipoint
-    lines = shapely.from_ragged_array(shapely.GeometryType.LINESTRING, pts, (np.r_[0, np.cumsum(3 * count)],))
+    lines = shapely.from_ragged_array(
+        shapely.GeometryType.LINESTRING, np.ascontiguousarray(pts), (np.r_[0, np.cumsum(3 * count)],)
+    )
     return list(shapely.convex_hull(lines))
 
 
@@ -463,22 +465,34 @@ def _part_faces(m: trimesh.Trimesh, comp: np.ndarray) -> tuple[np.ndarray, np.nd
 # --- surfaces ---------------------------------------------------------------
 
 
+def _triangle_polygons(xz: np.ndarray) -> np.ndarray:
+    """Triangles ``(n, 3, 2)`` (metres) as shapely polygons, as ``shapely.polygons(xz)`` makes them
+    (rings closed on their first corner), built from one ragged array (about twice as fast)."""
+    n = len(xz)
+    rings = np.ascontiguousarray(np.concatenate([xz, xz[:, :1]], axis=1)).reshape(-1, 2)
+    return np.asarray(
+        shapely.from_ragged_array(shapely.GeometryType.POLYGON, rings, (np.arange(0, 4 * n + 1, 4), np.arange(n + 1)))
+    )
+
+
 def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) -> shapely.Geometry:
     """Union of the XZ projections of ``faces``.
 
     A planar cluster's triangles form a coverage, whose union is cheap; if the
     result does not keep the summed area (overlaps), the general union is used.
     """
-    xz = _arr(m, "triangles")[faces][:, :, [0, 2]]
+    xz = np.take(_arr(m, "triangles"), faces, axis=0)[:, :, [0, 2]]
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     a2 = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
-    xz = xz[a2 > 1e-14]
+    big = a2 > 1e-14
+    if not big.all():
+        xz, a2 = np.compress(big, xz, axis=0), np.compress(big, a2)
     if len(xz) == 0:
         return shapely.Polygon()
-    polys = shapely.polygons(xz)
+    polys = _triangle_polygons(xz)
     if len(polys) == 1:
         return polys[0]
-    total = float(a2[a2 > 1e-14].sum()) / 2
+    total = float(a2.sum()) / 2
     if not coverage:
         return shapely.make_valid(shapely.union_all(polys))
     try:
@@ -742,16 +756,20 @@ def _cut_low_cover(
     )
     if len(sel) == 0:
         return shape
-    sel = sel[np.abs(_arr(m, "face_normals")[sel, 1]) > 1e-3]
+    sel = sel[np.abs(np.take(_arr(m, "face_normals")[:, 1], sel)) > 1e-3]
     if len(sel) == 0:
         return shape
-    xz = _arr(m, "triangles")[sel][:, :, [0, 2]]
+    xz = np.take(_arr(m, "triangles"), sel, axis=0)[:, :, [0, 2]]
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     ok = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
-    polys = shapely.polygons(xz[ok])
-    sel = sel[ok]
+    xz, sel = np.compress(ok, xz, axis=0), np.compress(ok, sel)
+    polys = _triangle_polygons(xz)
     shapely.prepare(shape)
-    hit = shapely.intersects(shape, polys)
+    # a corner strictly inside the shape is a hit; only the others need the exact test
+    hit = shapely.contains_xy(shape, xz[:, :, 0].ravel(), xz[:, :, 1].ravel()).reshape(-1, 3).any(axis=1)
+    rest = np.flatnonzero(~hit)
+    if len(rest):
+        hit[rest] = shapely.intersects(shape, np.take(polys, rest))
     if not hit.any():
         return shape
     out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
