@@ -25,6 +25,11 @@ from scipy.sparse.csgraph import connected_components
 from .config import RegionConfig
 
 Orientation = Literal["up", "down", "vertical", "other"]
+MAX_ROUNDS = 8
+"""Vectorised seed rounds of Algorithm 1 on curved parts before the rest goes face by face ..."""
+ROUND_SHARE = 0.25
+"""... while a round clusters at least this share of the faces left (on one big smooth part a
+round takes one cap of it, and the face-by-face loop is cheaper; many small parts go in one round)."""
 
 
 def planar_clusters(
@@ -88,10 +93,12 @@ def _split_curved(
     comp_l, nrm, area = np.take(comp, faces), np.take(normals, faces, axis=0), np.take(areas, faces)
     out = np.full(m, -1, dtype=np.int64)
     todo = np.ones(m, dtype=bool)
-    rounds = 0
+    pos = np.full(m, -1, dtype=np.int64)
+    rounds, took_share = 0, 1.0
     while todo.any():
         rounds += 1
-        if rounds > 8:  # a long tail of seeds in a few big curved parts: finish face by face
+        if rounds > MAX_ROUNDS or took_share < ROUND_SHARE:
+            # a long tail of seeds in a few big curved parts: finish face by face
             _seed_loop(out, todo, nrm, area, le, t_norm, next_label)
             break
         idx = np.flatnonzero(todo)
@@ -101,19 +108,24 @@ def _split_curved(
         seeds = order[first]
         seed_of = np.full(comp_l.max() + 1, -1, dtype=np.int64)
         seed_of[comp_l[seeds]] = seeds
-        ok = todo.copy()
-        ok[idx] = np.einsum("ij,ij->i", nrm[idx], nrm[seed_of[comp_l[idx]]]) >= t_norm
-        e = le[ok[le[:, 0]] & ok[le[:, 1]]]
-        reach = _components(m, e)
-        seed_part = np.full(m + 1, -1, dtype=np.int64)
-        seed_part[reach[seeds]] = seeds
-        grab = ok & (seed_part[reach] >= 0)
-        grab[seeds] = True
+        ok = idx[np.einsum("ij,ij->i", nrm[idx], nrm[seed_of[comp_l[idx]]]) >= t_norm]  # seeds pass
+        # the faces reachable from their seed through faces that pass: components of the graph on `ok`
+        pos[ok] = np.arange(len(ok))
+        pe = np.take(pos, le)
+        pe = pe[(pe >= 0).all(axis=1)]
+        reach = _components(len(ok), pe) if len(pe) else np.arange(len(ok))
+        pos[ok] = -1
+        seed_part = np.full(len(ok), -1, dtype=np.int64)
+        seed_part[reach[np.searchsorted(ok, seeds)]] = seeds
+        took = seed_part[reach]
+        grab = took >= 0
         new = np.full(m, -1, dtype=np.int64)
         new[seeds] = next_label + np.arange(len(seeds))
-        out[grab] = new[seed_part[reach[grab]]]
+        out[ok[grab]] = new[took[grab]]
         next_label += len(seeds)
-        todo &= ~grab
+        todo[ok[grab]] = False
+        took_share = float(grab.sum()) / len(idx)
+        le = le[todo[le[:, 0]] & todo[le[:, 1]]]
     labels[faces] = out
 
 
