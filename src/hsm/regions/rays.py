@@ -18,6 +18,12 @@ import numpy as np
 
 INSIDE_TOL = 1e-12
 """A ray on a triangle's edge (a barycentric weight down to ``-INSIDE_TOL``) hits it."""
+PEEL = 0.25
+"""Triangles starting within this share of the rays' reach beyond a ray's origin are tried on it
+first; the others only if it hits nothing that near."""
+KEY_MARGIN = 1e-9
+"""Slack of the sorted ray keys (a cell's keys span 0.5 over the rays' spread of origins): a ray
+within it of a triangle's reach is paired with it anyway."""
 
 
 class AxisRays:
@@ -64,33 +70,43 @@ class AxisRays:
         Only hits at a positive distance count; ties go to the lowest triangle index.
         """
         origins = np.asarray(origins, dtype=float).reshape(-1, 3)
+        dist = np.full(len(origins), np.inf)
+        face = np.full(len(origins), len(self.triangles), dtype=np.int64)  # none yet
+        if len(origins) and len(self.triangles):
+            self._cast(origins, axis, sign > 0, dist, face)
+        face[face == len(self.triangles)] = -1
+        return dist, face
+
+    def _cast(self, origins: np.ndarray, axis: int, up: bool, dist: np.ndarray, face: np.ndarray) -> None:
+        """:meth:`first_hits` into ``dist`` and ``face`` (in place)."""
         k = len(origins)
-        dist = np.full(k, np.inf)
-        face = np.full(k, -1, dtype=np.int64)
-        if k == 0 or len(self.triangles) == 0:
-            return dist, face
-        up = sign > 0
         p, q = [i for i in range(3) if i != axis]
-        rp, rq, ra = origins[:, p], origins[:, q], origins[:, axis]
+        rp, rq = origins[:, p], origins[:, q]
+        ra = origins[:, axis] if up else -origins[:, axis]  # along the ray: all as if it ran towards +axis
         x0, x1, z0, z1 = rp.min(), rp.max(), rq.min(), rq.max()
         lo, hi = self.lo, self.hi
-        ahead = hi[:, axis] > ra.min() if up else lo[:, axis] < ra.max()
-        sel = np.flatnonzero(ahead & (hi[:, p] >= x0) & (lo[:, p] <= x1) & (hi[:, q] >= z0) & (lo[:, q] <= z1))
+        t_hi = hi[:, axis] if up else -lo[:, axis]  # the triangle's far and near end along the ray
+        sel = np.flatnonzero(
+            (t_hi > ra.min()) & (hi[:, p] >= x0) & (lo[:, p] <= x1) & (hi[:, q] >= z0) & (lo[:, q] <= z1)
+        )
         if len(sel) == 0:
-            return dist, face
+            return
         sel, coef = self._coefficients(sel, axis)
+        t_lo = np.take(lo[:, axis] if up else -hi[:, axis], sel)
+        t_hi = np.take(t_hi, sel)
         lo, hi = np.take(lo, sel, axis=0), np.take(hi, sel, axis=0)
-        # a grid of about one ray per cell over the rays' bounding box (at most about 3k cells)
+        # a grid of about one ray per cell over the rays' bounding box (at most about 3k cells); the rays
+        # sorted by cell, then by where they start along the axis, under keys cell + [0, 0.5)
         w, h = x1 - x0, z1 - z0
         step = max(float(np.sqrt(w * h / k)), max(w, h) / k, 1e-9)
         nx, nz = int(w // step) + 1, int(h // step) + 1
         ray_cell = np.minimum((rp - x0) // step, nx - 1).astype(np.int64) * nz
         ray_cell += np.minimum((rq - z0) // step, nz - 1).astype(np.int64)
-        ray_order = np.argsort(ray_cell, kind="stable")
-        cell_start = np.searchsorted(np.take(ray_cell, ray_order), np.arange(nx * nz + 1))
-        # the nearest ray origin of each cell: a triangle wholly behind it can hit no ray there
-        near = np.full(nx * nz, np.inf if up else -np.inf)
-        (np.minimum if up else np.maximum).at(near, ray_cell, ra)
+        ra0 = float(ra.min())
+        scale = 0.5 / max(float(ra.max()) - ra0, 1e-12)
+        key = ray_cell + (ra - ra0) * scale
+        ray_order = np.argsort(key, kind="stable")
+        keys = np.take(key, ray_order)
         i0 = np.clip((lo[:, p] - x0) // step, 0, nx - 1).astype(np.int64)
         i1 = np.clip((hi[:, p] - x0) // step, 0, nx - 1).astype(np.int64)
         j0 = np.clip((lo[:, q] - z0) // step, 0, nz - 1).astype(np.int64)
@@ -104,33 +120,57 @@ class AxisRays:
             r = np.arange(len(t_of)) - np.repeat(np.cumsum(n_cells) - n_cells, n_cells)
             nj_t = np.take(nj, t_of)
             cell = (np.take(i0, t_of) + r // nj_t) * nz + np.take(j0, t_of) + r % nj_t
-        start = np.take(cell_start, cell)
-        count = np.take(cell_start, cell + 1) - start
-        reach = np.take(hi[:, axis] if up else lo[:, axis], t_of)
-        busy = (count > 0) & (reach > np.take(near, cell) if up else reach < np.take(near, cell))
-        t_of, start, count = np.compress(busy, t_of), np.compress(busy, start), np.compress(busy, count)
-        if len(t_of) == 0:
-            return dist, face
-        t_pair = np.repeat(t_of, count)  # (triangle, ray) pairs
-        ray = np.take(ray_order, np.arange(len(t_pair)) + np.repeat(start - (np.cumsum(count) - count), count))
-        c = np.take(coef, t_pair, axis=0)
-        px, pz = np.take(rp, ray), np.take(rq, ray)
-        t = c[:, 9] * px + c[:, 10] * pz + c[:, 11] - np.take(ra, ray)
-        if not up:
-            t = -t
-        hit = (t > 0) & (c[:, 0] * px + c[:, 1] * pz + c[:, 2] >= -INSIDE_TOL)
-        hit &= c[:, 3] * px + c[:, 4] * pz + c[:, 5] >= -INSIDE_TOL
-        hit &= c[:, 6] * px + c[:, 7] * pz + c[:, 8] >= -INSIDE_TOL
-        if not hit.any():
-            return dist, face
-        f = np.take(sel, np.compress(hit, t_pair))
-        ray, t = np.compress(hit, ray), np.compress(hit, t)
-        np.minimum.at(dist, ray, t)
-        best = t == np.take(dist, ray)
-        face[:] = len(self.triangles)
-        np.minimum.at(face, np.compress(best, ray), np.compress(best, f))  # ties: the lowest triangle index
-        face[face == len(self.triangles)] = -1
-        return dist, face
+
+        # only cells with rays, and of those only where some ray starts before the triangle's far end
+        cell_start = np.searchsorted(keys, np.arange(nx * nz + 1) - 0.25)
+        first_ra = np.take(np.r_[ra, np.inf], np.take(np.r_[ray_order, k], np.minimum(cell_start[:-1], k)))
+        first_ra[cell_start[:-1] == cell_start[1:]] = np.inf
+        busy = np.take(first_ra, cell) < np.take(t_hi, t_of)
+        t_of, cell = np.compress(busy, t_of), np.compress(busy, cell)
+
+        def at(t: np.ndarray) -> np.ndarray:
+            """Keys of the triangles' cells at ``t`` along the axis (clipped inside the cell's key range)."""
+            return cell + np.clip((t - ra0) * scale, -0.25, 0.75)
+
+        # a triangle can only hit the rays of its cell that start before its far end; near triangles first:
+        # those starting less than `depth` beyond a ray's origin (most rays stop there), and the others only
+        # on the rays that hit nothing that near (the others' hits on them are further than `depth`)
+        depth = PEEL * float(t_hi.max() - ra0)
+        end = np.searchsorted(keys, at(np.take(t_hi, t_of)) + KEY_MARGIN, side="right")
+        mid = np.minimum(np.searchsorted(keys, at(np.take(t_lo, t_of) - depth) - KEY_MARGIN, side="left"), end)
+        beg = np.minimum(np.take(cell_start, cell), mid)
+
+        def hits(t_of: np.ndarray, start: np.ndarray, stop: np.ndarray, todo: np.ndarray | None = None) -> None:
+            """Lower ``dist`` and ``face`` by the hits of triangles ``sel[t_of]`` on the sorted rays
+            ``ray_order[start:stop]`` of each (only those with ``todo``)."""
+            count = stop - start
+            t_pair = np.repeat(t_of, count)  # (triangle, ray) pairs
+            ray = np.take(ray_order, np.arange(len(t_pair)) + np.repeat(start - (np.cumsum(count) - count), count))
+            if todo is not None:
+                keep = np.take(todo, ray)
+                t_pair, ray = np.compress(keep, t_pair), np.compress(keep, ray)
+            if len(ray) == 0:
+                return
+            c = np.take(coef, t_pair, axis=0)
+            px, pz = np.take(rp, ray), np.take(rq, ray)
+            t = c[:, 9] * px + c[:, 10] * pz + c[:, 11]
+            t = (t if up else -t) - np.take(ra, ray)
+            hit = (t > 0) & (c[:, 0] * px + c[:, 1] * pz + c[:, 2] >= -INSIDE_TOL)
+            hit &= c[:, 3] * px + c[:, 4] * pz + c[:, 5] >= -INSIDE_TOL
+            hit &= c[:, 6] * px + c[:, 7] * pz + c[:, 8] >= -INSIDE_TOL
+            if not hit.any():
+                return
+            f = np.take(sel, np.compress(hit, t_pair))
+            ray, t = np.compress(hit, ray), np.compress(hit, t)
+            np.minimum.at(dist, ray, t)
+            best = t == np.take(dist, ray)
+            np.minimum.at(face, np.compress(best, ray), np.compress(best, f))  # ties: the lowest triangle index
+
+        near = end > mid
+        hits(np.compress(near, t_of), np.compress(near, mid), np.compress(near, end))
+        far = mid > beg
+        if far.any():
+            hits(np.compress(far, t_of), np.compress(far, beg), np.compress(far, mid), dist > depth)
 
 
 def first_hits(
