@@ -406,7 +406,7 @@ def _fit_plane(
 def _upright_obb(pts: np.ndarray) -> tuple[float, tuple[float, float, float], np.ndarray]:
     """Minimum-area rectangle in XZ × the Y extent; normal along its thinnest side."""
     hy = float(np.ptp(pts[:, 1]))
-    rect = _min_rectangle(pts[:, [0, 2]])
+    rect = min_rectangle(pts[:, [0, 2]])
     if isinstance(rect, shapely.Polygon):
         c = np.asarray(rect.exterior.coords)[:4]
         e1, e2 = c[1] - c[0], c[2] - c[1]
@@ -426,7 +426,7 @@ def _upright_obb(pts: np.ndarray) -> tuple[float, tuple[float, float, float], np
     return dims[0] * dims[1] * dims[2], dims, sides[0][1]
 
 
-def _min_rectangle(pts: np.ndarray) -> shapely.Geometry:
+def min_rectangle(pts: np.ndarray) -> shapely.Geometry:
     """The minimum-area rectangle of 2D points ``(n, 2)``, ``n >= 2`` (GEOS works on their convex
     hull, so a line through them gives the same rectangle as a multipoint, and is far cheaper to build)."""
     return shapely.minimum_rotated_rectangle(shapely.linestrings(np.ascontiguousarray(pts)))
@@ -455,7 +455,7 @@ def _free_obb(pts: np.ndarray, mean_normal: np.ndarray) -> tuple[float, tuple[fl
     bases.append(_basis(mean_normal / max(np.linalg.norm(mean_normal), 1e-300)))
     for n, a, b in bases:
         thick = float(np.ptp(c @ n))
-        r = _min_rectangle(np.column_stack([c @ a, c @ b]))
+        r = min_rectangle(np.column_stack([c @ a, c @ b]))
         if isinstance(r, shapely.Polygon):
             q = np.asarray(r.exterior.coords)
             s1, s2 = float(np.linalg.norm(q[1] - q[0])), float(np.linalg.norm(q[2] - q[1]))

@@ -55,11 +55,11 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 from ..scene import SupportRegion
-from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
+from .clustering import Cluster, ClusterSet, fit_clusters, min_rectangle, planar_clusters
 from .config import RegionConfig
 from .loading import parts, prepare_mesh
 from .rays import AxisRays
-from .rule import Reason, close, gap_fill, low_step_flags, polygons, usable_parts
+from .rule import Reason, close, gap_fill, low_step_flags, polygons, rectangle_sides, usable_parts
 
 Vec2 = tuple[float, float]
 RAY_EPS = 1e-3
@@ -541,11 +541,24 @@ def _surfaces(
                     why: Reason = "fragment" if p.area < config.fragment_area else "narrow"
                     _note(dropped, p, h, why, _why(why, p, config))
             continue
+        if dropped is None and _too_narrow(m, lv, config.min_width):
+            continue
         faces, shape, merged = _level_shape(m, lv, downs, top_y, objects, config, dropped)
         shape = _cut_low_cover(m, shape, h, top_y, config, dropped, face_label)
         for poly in polygons(shape):
             _keep_or_drop(poly, h, top_y, faces if merged else None, config, dropped, out)
     return out
+
+
+def _too_narrow(m: trimesh.Trimesh, lv: list[Cluster], width: float) -> bool:
+    """Whether no ``width`` square (metres) fits in the convex hull of the level's faces in XZ: its
+    minimum rectangle is narrower. Every surface made of the level (gaps closed, parts cut out) lies
+    in that hull, so it can hold no region; only the list of rejected candidates needs its work."""
+    f = np.concatenate([c.faces for c in lv]) if len(lv) > 1 else lv[0].faces
+    if len(f) == 0:
+        return True
+    rect = min_rectangle(np.take(_arr(m, "triangles"), f, axis=0)[:, :, [0, 2]].reshape(-1, 2))
+    return rectangle_sides(rect)[0] < width - 1e-6
 
 
 def _level_shape(
