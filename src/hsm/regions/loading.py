@@ -178,7 +178,7 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
             "triangles": tri,
             "triangles_cross": cross,
             "face_normals": normals,
-            "area_faces": np.sqrt((cross**2).sum(axis=1)) / 2.0,
+            "area_faces": np.sqrt(_dot3(cross, cross)) / 2.0,
             PARTS: part,
         }
     )
@@ -189,11 +189,11 @@ def _nondegenerate(tri: np.ndarray, cross: np.ndarray, height: float) -> np.ndar
     """``trimesh.triangles.nondegenerate(tri, height=height)`` given the triangles' cross products:
     both sides of each triangle's oriented box (twice the area over each of the two edges from the
     first corner) exceed ``height``."""
-    area = np.sqrt((cross**2).sum(axis=1)) / 2.0
+    area = np.sqrt(_dot3(cross, cross)) / 2.0
     ok = np.ones(len(tri), dtype=bool)
     for j in (1, 2):
         e = tri[:, j] - tri[:, 0]
-        length = (e**2).sum(axis=1) ** 0.5
+        length = np.sqrt(_dot3(e, e))
         side = np.zeros(len(tri))
         nz = length > trimesh.tol.merge
         side[nz] = (area[nz] * 2) / length[nz]
@@ -214,8 +214,8 @@ def _merge_vertices(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarra
     qs = np.take(q, order, axis=0)
     new = np.ones(len(q), dtype=bool)
     new[1:] = h[order[1:]] != h[order[:-1]]
-    same_hash_other_row = ~new[1:] & (qs[1:] != qs[:-1]).any(axis=1)
-    if same_hash_other_row.any():  # a hash collision (practically never): sort the rows
+    dup = np.flatnonzero(~new[1:])  # rows equal in hash to the one before
+    if (np.take(qs, dup + 1, axis=0) != np.take(qs, dup, axis=0)).any():  # a hash collision (practically never)
         order = np.lexsort((q[:, 2], q[:, 1], q[:, 0]))
         qs = np.take(q, order, axis=0)
         new[1:] = (qs[1:] != qs[:-1]).any(axis=1)
@@ -263,23 +263,26 @@ def _face_adjacency(f: np.ndarray, n_vertices: int) -> tuple[np.ndarray, np.ndar
     w = f[:, [1, 2, 0]].ravel()
     lo, hi = np.minimum(u, w), np.maximum(u, w)
     n_edges = len(u)
-    if n_vertices >= 2**31 - 1 or float(n_vertices) ** 2 * n_edges >= 2**62:
+    bits = max(int(n_edges - 1).bit_length(), 1)
+    if n_vertices >= 2**31 - 1 or float(n_vertices) ** 2 * 2.0**bits >= 2**62:
         adj, e = trimesh.graph.face_adjacency(f, return_edges=True)
         return adj, e, _runs(f[adj[:, 0]], e) == _runs(f[adj[:, 1]], e)
-    key = (hi * n_vertices + lo) * n_edges + np.arange(n_edges)  # the edge, then its row: one plain sort
+    key = ((hi * n_vertices + lo) << bits) | np.arange(n_edges)  # the edge, then its row: one plain sort
     ks = np.sort(key)
-    edge_key, order = ks // n_edges, ks % n_edges
+    edge_key, order = ks >> bits, ks & ((1 << bits) - 1)
     start = np.flatnonzero(np.r_[True, edge_key[1:] != edge_key[:-1]])
     count = np.diff(np.r_[start, n_edges])
     two = start[count == 2]
-    g0, g1 = order[two], order[two + 1]
-    a, b = g0 // 3, g1 // 3  # the face of each edge
+    g0, g1 = np.take(order, two), np.take(order, two + 1)
+    face_of = np.repeat(np.arange(len(f)), 3)
+    a, b = np.take(face_of, g0), np.take(face_of, g1)  # the face of each edge
     ok = a != b
-    g0, g1, a, b = g0[ok], g1[ok], a[ok], b[ok]
+    if not ok.all():
+        g0, g1, a, b = g0[ok], g1[ok], a[ok], b[ok]
     adjacency = np.column_stack([np.minimum(a, b), np.maximum(a, b)])
     forward = u < w  # the face runs its edge from the smaller vertex
-    same_way = forward[g0] == forward[g1]
-    return adjacency, np.column_stack([lo[g0], hi[g0]]), same_way
+    same_way = np.take(forward, g0) == np.take(forward, g1)
+    return adjacency, np.column_stack([np.take(lo, g0), np.take(hi, g0)]), same_way
 
 
 def orient_outward(m: trimesh.Trimesh) -> None:
@@ -373,6 +376,11 @@ def parts(m: trimesh.Trimesh) -> np.ndarray | None:
     m._cache.verify()
     p = m._cache.cache.get(PARTS)
     return None if p is None or len(p) != len(m.faces) else np.asarray(p)
+
+
+def _dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot product of ``(n, 3)`` arrays summed left to right, as ``(a * b).sum(axis=1)``."""
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
