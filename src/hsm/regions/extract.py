@@ -645,7 +645,7 @@ def open_gaps(
     )
     segs = np.zeros((0, 2, 3))
     if len(sel):
-        segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, plane, 0.0], local_faces=sel)
+        segs = _section(m, plane, sel)
     if len(segs) == 0:
         for k in todo:
             out[k] = gaps[k]
@@ -707,6 +707,29 @@ def _union_by_cluster(polys: np.ndarray, labels: np.ndarray) -> shapely.Geometry
             pass
         pieces.append(shapely.make_valid(shapely.union_all(group)))
     return pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
+
+
+@dataclass
+class _PlainMesh:
+    """What :func:`trimesh.intersections.mesh_plane` reads of a mesh, as plain arrays (a
+    :class:`trimesh.Trimesh` checks its cache on every access)."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+
+
+def _section(m: trimesh.Trimesh, y: float, faces: np.ndarray) -> np.ndarray:
+    """Segments ``(k, 2, 3)`` where the horizontal plane at height ``y`` (metres) cuts ``faces``:
+    :func:`trimesh.intersections.mesh_plane` on the plain arrays, with the vertices' heights above
+    the plane given (the same numbers it computes)."""
+    key = "_hsm_plain"
+    if key not in m._cache.cache:
+        m._cache.cache[key] = _PlainMesh(np.asarray(m.vertices).view(np.ndarray), np.asarray(m.faces).view(np.ndarray))
+    plain: _PlainMesh = m._cache.cache[key]
+    dots = plain.vertices[:, 1] - y
+    return np.asarray(
+        trimesh.intersections.mesh_plane(plain, [0.0, 1.0, 0.0], [0.0, y, 0.0], local_faces=faces, cached_dots=dots)
+    )
 
 
 def _arr(m: trimesh.Trimesh, name: str) -> np.ndarray:
@@ -856,7 +879,7 @@ def _rising_solids(m: trimesh.Trimesh, shape: shapely.Geometry, top_y: float) ->
     )
     if len(sel) < 3:
         return shapely.Polygon()
-    segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, y, 0.0], local_faces=sel)
+    segs = _section(m, y, sel)
     if len(segs) < 3:
         return shapely.Polygon()
     inner = shape.buffer(-1e-3)
