@@ -452,3 +452,16 @@ def test_prepare_mesh_matches_trimesh_cleaning_steps():
     fresh = trimesh.Trimesh(vertices=np.array(got.vertices), faces=np.array(got.faces), process=False)
     for name in ("triangles", "triangles_cross", "face_normals", "area_faces"):  # cached by prepare_mesh
         assert np.array_equal(getattr(got, name), getattr(fresh, name)), name
+
+
+@pytest.mark.parametrize("n", [4, 5000])  # the union-find, and the sparse-graph count for big sections
+def test_has_loop_on_sections(n):
+    from hsm.regions.extract import _has_loop
+
+    t = np.linspace(0, 2 * np.pi, n + 1)
+    ring = np.round(np.column_stack([np.cos(t), np.sin(t)]), 7)
+    ring[-1] = ring[0]
+    closed = np.stack([ring[:-1], ring[1:]], axis=1)
+    assert _has_loop(closed)
+    assert not _has_loop(closed[:-1])  # one segment short: an open polyline
+    assert _has_loop(np.concatenate([closed[:-1], closed[:1]]))  # a repeated segment counts as a loop

@@ -838,15 +838,32 @@ def _cut_low_cover(
 
 
 def _has_loop(segs: np.ndarray) -> bool:
-    """Whether segments ``(k, 2, 2)`` (snapped) close a loop: a graph with a cycle has more edges than
-    nodes minus components (a wall's straight section never does)."""
+    """Whether segments ``(k, 2, 2)`` (snapped to 7 decimals) close a loop: a graph with a cycle has
+    more edges than nodes minus components (a wall's straight section never does). Sections are
+    small: a union-find over the edges stops at the first one inside a component."""
     if len(segs) < 3:
         return False
-    nodes, inv = np.unique(segs.reshape(-1, 2), axis=0, return_inverse=True)
-    e = inv.reshape(-1, 2)
-    g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(len(nodes), len(nodes)))
-    n_comp = connected_components(g, directed=False)[0]
-    return len(e) > len(nodes) - n_comp
+    q = np.rint(segs.reshape(-1, 2) * 1e7).astype(np.int64) + (1 << 31)  # the snapped values, exactly
+    if len(segs) > 4096 or q.min() < 0 or q.max() >= 1 << 32:
+        nodes, inv = np.unique(segs.reshape(-1, 2), axis=0, return_inverse=True)
+        e = inv.reshape(-1, 2)
+        g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(len(nodes), len(nodes)))
+        return len(e) > len(nodes) - connected_components(g, directed=False)[0]
+    inv = np.unique((q[:, 0] << 32) | q[:, 1], return_inverse=True)[1]
+    parent = list(range(int(inv.max()) + 1))
+
+    def root(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for a, b in inv.reshape(-1, 2).tolist():
+        ra, rb = root(a), root(b)
+        if ra == rb:  # an edge within a component (a repeated edge too): a cycle
+            return True
+        parent[ra] = rb
+    return False
 
 
 def _holds_square(p: shapely.Polygon, width: float) -> bool:
