@@ -57,3 +57,16 @@ def test_edges_and_edge_on_triangles():
     dist, face = first_hits(tri, o, 1, -1.0)
     assert dist[2] == pytest.approx(0.5) and face[2] == 1
     assert first_hits(tri, np.zeros((0, 3)), 1)[0].shape == (0,)
+
+
+def test_limiting_faces_to_those_that_can_be_hit_changes_nothing():
+    m = _scene()
+    rays = AxisRays(m.triangles)
+    y = 0.45
+    o = np.column_stack([np.linspace(-0.6, 0.6, 50), np.full(50, y), np.linspace(-0.3, 0.3, 50)])
+    spans = np.flatnonzero((m.triangles[:, :, 1].min(axis=1) <= y) & (m.triangles[:, :, 1].max(axis=1) >= y))
+    for axis, sign in ((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0)):
+        d0, f0 = rays.first_hits(o, axis, sign)
+        d1, f1 = rays.first_hits(o, axis, sign, faces=spans)
+        assert np.array_equal(d0, d1) and np.array_equal(f0, f1)
+        assert np.isfinite(d0).any()

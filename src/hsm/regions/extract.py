@@ -1057,14 +1057,16 @@ def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, f
     return pts, step
 
 
-def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, axis: int, sign: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+def _first_hits(
+    m: trimesh.Trimesh, origins: np.ndarray, axis: int, sign: float = 1.0, faces: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Distance along each ray from ``origins`` along ``sign`` × axis ``axis`` to its first hit
     (``inf`` when it escapes) and the face hit (-1 when none) (:mod:`hsm.regions.rays`; kept on the mesh)."""
     key = "_hsm_axis_rays"
     if key not in m._cache.cache:
         m._cache.cache[key] = AxisRays(_arr(m, "triangles"), _face_boxes(m))
     caster: AxisRays = m._cache.cache[key]
-    return caster.first_hits(origins, axis, sign)
+    return caster.first_hits(origins, axis, sign, faces)
 
 
 def _clearances(
@@ -1164,21 +1166,21 @@ def _split_by_cover(
 def _open_sides(
     m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]], config: RegionConfig
 ) -> list[bool]:
-    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape."""
-    origins, owner = [], []
-    for k, (c, p, clr) in enumerate(pending):
+    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape (the
+    rays of one surface start at one height: only the faces spanning it can stop them)."""
+    lo, hi = _face_boxes(m)
+    out = []
+    for c, p, clr in pending:
         sel = p[:: max(1, len(p) // 48)]
         y = c.top_y + min(clr / 2, 0.1)
-        origins.append(np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]]))
-        owner.append(np.full(len(sel), k))
-    o, who = np.concatenate(origins), np.concatenate(owner)
-    tot = np.bincount(who, minlength=len(pending))
-    share = np.zeros((len(pending), 4))
-    for j, (axis, sign) in enumerate(((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0))):
-        esc = np.bincount(who, weights=np.isinf(_first_hits(m, o, axis, sign)[0]), minlength=len(pending))
-        share[:, j] = esc / np.maximum(tot, 1)
-    ok = np.asarray(share >= config.open_share).any(axis=1)
-    return [bool(v) for v in np.atleast_1d(ok).tolist()]
+        o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
+        faces = np.flatnonzero((lo[:, 1] <= y) & (hi[:, 1] >= y))
+        share = [
+            float(np.isinf(_first_hits(m, o, axis, sign, faces)[0]).mean())
+            for axis, sign in ((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0))
+        ]
+        out.append(max(share) >= config.open_share)
+    return out
 
 
 def _drop_low_steps(

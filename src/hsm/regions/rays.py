@@ -63,21 +63,32 @@ class AxisRays:
         c[:, 11] = c[:, 2] * ya + c[:, 5] * yb + c[:, 8] * yc
         return faces, c
 
-    def first_hits(self, origins: np.ndarray, axis: int, sign: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    def first_hits(
+        self, origins: np.ndarray, axis: int, sign: float = 1.0, faces: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Distance along each ray to the first triangle hit (``inf`` when none) and that triangle
         (``-1`` when none), for rays from ``origins`` ``(k, 3)`` along ``sign`` × axis ``axis``.
 
-        Only hits at a positive distance count; ties go to the lowest triangle index.
+        Only hits at a positive distance count; ties go to the lowest triangle index. ``faces``
+        (indices) limits the triangles looked at, when the caller knows the others cannot be hit.
         """
         origins = np.asarray(origins, dtype=float).reshape(-1, 3)
         dist = np.full(len(origins), np.inf)
         face = np.full(len(origins), len(self.triangles), dtype=np.int64)  # none yet
         if len(origins) and len(self.triangles):
-            self._cast(origins, axis, sign > 0, dist, face)
+            self._cast(origins, axis, sign > 0, dist, face, faces)
         face[face == len(self.triangles)] = -1
         return dist, face
 
-    def _cast(self, origins: np.ndarray, axis: int, up: bool, dist: np.ndarray, face: np.ndarray) -> None:
+    def _cast(
+        self,
+        origins: np.ndarray,
+        axis: int,
+        up: bool,
+        dist: np.ndarray,
+        face: np.ndarray,
+        faces: np.ndarray | None,
+    ) -> None:
         """:meth:`first_hits` into ``dist`` and ``face`` (in place)."""
         k = len(origins)
         p, q = [i for i in range(3) if i != axis]
@@ -85,16 +96,19 @@ class AxisRays:
         ra = origins[:, axis] if up else -origins[:, axis]  # along the ray: all as if it ran towards +axis
         x0, x1, z0, z1 = rp.min(), rp.max(), rq.min(), rq.max()
         lo, hi = self.lo, self.hi
-        t_hi = hi[:, axis] if up else -lo[:, axis]  # the triangle's far and near end along the ray
+        if faces is not None:
+            lo, hi = np.take(lo, faces, axis=0), np.take(hi, faces, axis=0)
+        far_end = hi[:, axis] if up else -lo[:, axis]
         sel = np.flatnonzero(
-            (t_hi > ra.min()) & (hi[:, p] >= x0) & (lo[:, p] <= x1) & (hi[:, q] >= z0) & (lo[:, q] <= z1)
+            (far_end > ra.min()) & (hi[:, p] >= x0) & (lo[:, p] <= x1) & (hi[:, q] >= z0) & (lo[:, q] <= z1)
         )
+        if faces is not None:
+            sel = np.take(faces, sel)
         if len(sel) == 0:
             return
         sel, coef = self._coefficients(sel, axis)
-        t_lo = np.take(lo[:, axis] if up else -hi[:, axis], sel)
-        t_hi = np.take(t_hi, sel)
-        lo, hi = np.take(lo, sel, axis=0), np.take(hi, sel, axis=0)
+        lo, hi = np.take(self.lo, sel, axis=0), np.take(self.hi, sel, axis=0)
+        t_lo, t_hi = (lo[:, axis], hi[:, axis]) if up else (-hi[:, axis], -lo[:, axis])  # near, far end
         # a grid of about one ray per cell over the rays' bounding box (at most about 3k cells); the rays
         # sorted by cell, then by where they start along the axis, under keys cell + [0, 0.5)
         w, h = x1 - x0, z1 - z0
