@@ -1166,21 +1166,25 @@ def _split_by_cover(
 def _open_sides(
     m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]], config: RegionConfig
 ) -> list[bool]:
-    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape (the
-    rays of one surface start at one height: only the faces spanning it can stop them)."""
-    lo, hi = _face_boxes(m)
-    out = []
-    for c, p, clr in pending:
+    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape (each
+    surface's rays start at one height: only faces spanning one of those heights can stop any)."""
+    origins, owner = [], []
+    for k, (c, p, clr) in enumerate(pending):
         sel = p[:: max(1, len(p) // 48)]
         y = c.top_y + min(clr / 2, 0.1)
-        o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
-        faces = np.flatnonzero((lo[:, 1] <= y) & (hi[:, 1] >= y))
-        share = [
-            float(np.isinf(_first_hits(m, o, axis, sign, faces)[0]).mean())
-            for axis, sign in ((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0))
-        ]
-        out.append(max(share) >= config.open_share)
-    return out
+        origins.append(np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]]))
+        owner.append(np.full(len(sel), k))
+    o, who = np.concatenate(origins), np.concatenate(owner)
+    lo, hi = _face_boxes(m)
+    ys = np.unique(o[:, 1])
+    faces = np.flatnonzero(np.searchsorted(ys, lo[:, 1], side="left") < np.searchsorted(ys, hi[:, 1], side="right"))
+    tot = np.bincount(who, minlength=len(pending))
+    share = np.zeros((len(pending), 4))
+    for j, (axis, sign) in enumerate(((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0))):
+        esc = np.isinf(_first_hits(m, o, axis, sign, faces)[0])
+        share[:, j] = np.bincount(who, weights=esc, minlength=len(pending)) / np.maximum(tot, 1)
+    ok = np.asarray(share >= config.open_share).any(axis=1)
+    return [bool(v) for v in np.atleast_1d(ok).tolist()]
 
 
 def _drop_low_steps(
