@@ -153,24 +153,23 @@ def _seed_loop(
     )
     indptr, indices = g.indptr.tolist(), g.indices.tolist()
     free = [True] * m
-    nrm = np.take(normals, idx, axis=0).tolist()
+    nrm = np.take(normals, idx, axis=0)
+    nxs, nys, nzs = nrm[:, 0].tolist(), nrm[:, 1].tolist(), nrm[:, 2].tolist()  # 1D lists: far cheaper to make
     lab = [-1] * m
     for seed in np.lexsort((idx, -areas[idx])).tolist():
         if not free[seed]:
             continue
-        sx, sy, sz = nrm[seed]
+        sx, sy, sz = nxs[seed], nys[seed], nzs[seed]
         free[seed] = False
         lab[seed] = next_label
         stack = [seed]
         while stack:
             f = stack.pop()
             for h in indices[indptr[f] : indptr[f + 1]]:
-                if free[h]:
-                    nx, ny, nz = nrm[h]
-                    if nx * sx + ny * sy + nz * sz >= t_norm:
-                        free[h] = False
-                        lab[h] = next_label
-                        stack.append(h)
+                if free[h] and nxs[h] * sx + nys[h] * sy + nzs[h] * sz >= t_norm:
+                    free[h] = False
+                    lab[h] = next_label
+                    stack.append(h)
         next_label += 1
     labels[idx] = lab
 
