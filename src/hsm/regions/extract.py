@@ -200,7 +200,8 @@ class _Drop:
 
 
 def _ring(r: shapely.LinearRing) -> list[Vec2]:
-    return [(x, z) for x, z in shapely.get_coordinates(r)[:-1].tolist()]
+    xz = shapely.get_coordinates(r)[:-1]
+    return list(zip(xz[:, 0].tolist(), xz[:, 1].tolist(), strict=True))
 
 
 def _note(dropped: list[_Drop] | None, g: shapely.Geometry, h: float, reason: Reason, detail: str | None) -> None:
