@@ -55,7 +55,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 from ..scene import SupportRegion
-from .clustering import Cluster, ClusterSet, fit_clusters, min_rectangle, planar_clusters
+from .clustering import ORIENTATIONS, Cluster, ClusterSet, fit_clusters, min_rectangle, planar_clusters
 from .config import RegionConfig
 from .loading import parts, prepare_mesh
 from .rays import AxisRays
@@ -174,7 +174,7 @@ def _extract(
     clusters = fit_clusters(m, labels, config)
     objects = _objects_on_surfaces(m, clusters, config)
     candidates = _surfaces(m, clusters, objects, config, dropped)
-    candidates = _cut_dividers(m, candidates, clusters.of("vertical"), config, dropped)
+    candidates = _cut_dividers(m, candidates, clusters, config, dropped)
     regions = _clearances(m, candidates, config, dropped)
     regions = _drop_low_steps(m, regions, objects, config, dropped)
     regions.sort(
@@ -971,37 +971,40 @@ class _Dividers:
     y1: np.ndarray
 
 
-def _dividers(m: trimesh.Trimesh, verticals: list[Cluster]) -> _Dividers:
-    k = len(verticals)
+def _dividers(m: trimesh.Trimesh, clusters: ClusterSet) -> _Dividers:
+    """The vertical clusters as :class:`_Dividers` (in cluster order), from the cluster arrays."""
+    idx = np.flatnonzero(clusters.code == ORIENTATIONS.index("vertical"))
+    k = len(idx)
     if k == 0:
         z = np.zeros(0)
         return _Dividers(np.zeros((0, 2)), np.zeros((0, 2)), z, z, z, z, z)
-    n = np.array([[c.normal[0], c.normal[2]] for c in verticals])
+    n = clusters.normal[idx][:, [0, 2]]
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     u = np.column_stack([-n[:, 1], n[:, 0]])
-    faces = np.concatenate([c.faces for c in verticals])
-    lab = np.repeat(np.repeat(np.arange(k), [len(c.faces) for c in verticals]), 3)
-    pts = _arr(m, "triangles")[faces].reshape(-1, 3)[:, [0, 2]]
-    su = np.einsum("ij,ij->i", pts, u[lab])
-    s0 = np.full(k, np.inf)
-    s1 = np.full(k, -np.inf)
-    np.minimum.at(s0, lab, su)
-    np.maximum.at(s1, lab, su)
-    off = np.bincount(lab, weights=np.einsum("ij,ij->i", pts, n[lab]), minlength=k) / np.bincount(lab, minlength=k)
-    return _Dividers(
-        u, n, off, s0, s1, np.array([c.y_range[0] for c in verticals]), np.array([c.y_range[1] for c in verticals])
-    )
+    count = clusters.bounds[idx + 1] - clusters.bounds[idx]
+    at = np.arange(int(count.sum())) + np.repeat(clusters.bounds[idx] - (np.cumsum(count) - count), count)
+    faces = np.take(clusters.order, at)
+    lab = np.repeat(np.repeat(np.arange(k), count), 3)
+    pts = np.take(_arr(m, "triangles"), faces, axis=0).reshape(-1, 3)[:, [0, 2]]
+    su = np.einsum("ij,ij->i", pts, np.take(u, lab, axis=0))
+    starts = 3 * (np.cumsum(count) - count)
+    s0, s1 = np.minimum.reduceat(su, starts), np.maximum.reduceat(su, starts)
+    w = np.einsum("ij,ij->i", pts, np.take(n, lab, axis=0))
+    off = np.bincount(lab, weights=w, minlength=k) / np.bincount(lab, minlength=k)
+    return _Dividers(u, n, off, s0, s1, clusters.ymin[idx].astype(float), clusters.ymax[idx].astype(float))
 
 
 def _cut_dividers(
     m: trimesh.Trimesh,
     cands: list[_Candidate],
-    verticals: list[Cluster],
+    clusters: ClusterSet,
     config: RegionConfig,
     dropped: list[_Drop] | None,
 ) -> list[_Candidate]:
     """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
-    d = _dividers(m, verticals)
+    if not cands:
+        return []
+    d = _dividers(m, clusters)
     out: list[_Candidate] = []
     todo = [(c, 0) for c in cands]
     while todo:  # a piece is checked again: a divider may span 80 % of a piece but not of the whole
