@@ -330,19 +330,19 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
     clo, chi = np.zeros((0, 3)), np.zeros((0, 3))
     if k:
         by_part, first = _part_faces(m, comp)
-        clo = np.minimum.reduceat(lo[by_part], first[:-1], axis=0)
-        chi = np.maximum.reduceat(hi[by_part], first[:-1], axis=0)
+        clo = np.minimum.reduceat(np.take(lo, by_part, axis=0), first[:-1], axis=0)
+        chi = np.maximum.reduceat(np.take(hi, by_part, axis=0), first[:-1], axis=0)
     out = _Objects(comp, np.zeros(k, dtype=bool), lo=clo, hi=chi)
     ups = np.flatnonzero(clusters.code == 1)
     if k < 2 or len(ups) < 2:
         return out
     starts = clusters.bounds[:-1]
-    ulo = np.minimum.reduceat(lo[clusters.order], starts, axis=0)[ups]
-    uhi = np.maximum.reduceat(hi[clusters.order], starts, axis=0)[ups]
+    ulo = np.minimum.reduceat(np.take(lo, clusters.order, axis=0), starts, axis=0)[ups]
+    uhi = np.maximum.reduceat(np.take(hi, clusters.order, axis=0), starts, axis=0)[ups]
     ucomp = comp[clusters.order[starts[ups]]]
     uh = clusters.height[ups]
     uarea = clusters.area[ups]
-    bottom = float(m.bounds[0][1])
+    bottom = float(lo[:, 1].min())  # the mesh's bottom (every vertex is a face's corner)
     tall = chi[:, 1] - clo[:, 1]
     cand = np.zeros(k, dtype=bool)
     cand[ucomp] = True
@@ -417,19 +417,20 @@ def _free_standing(
     of its box above ``lo_y + rest_tol`` (a backrest held by a chair's posts is not free-standing)."""
     key = "_hsm_vertex_comp"
     if key not in m._cache.cache:
-        vc = np.full(len(m.vertices), -1, dtype=np.int64)
-        vc[m.faces.ravel()] = np.repeat(comp, 3)
-        order = np.argsort(m.vertices[:, 0], kind="stable")  # vertices by x, to look at a box's slab only
-        m._cache.cache[key] = (vc, order, m.vertices[order, 0])
-    vcomp, order, xs = m._cache.cache[key]
+        verts = np.asarray(m.vertices).view(np.ndarray)
+        vc = np.full(len(verts), -1, dtype=np.int64)
+        vc[np.asarray(m.faces).ravel()] = np.repeat(comp, 3)
+        order = np.argsort(verts[:, 0], kind="stable")  # vertices by x, to look at a box's slab only
+        by_x = np.take(verts, order, axis=0)
+        m._cache.cache[key] = (np.take(vc, order), by_x, np.ascontiguousarray(by_x[:, 0]))
+    vcomp, v_by_x, xs = m._cache.cache[key]
     pad = 2e-3
     i0, i1 = np.searchsorted(xs, [lo[0] - pad, hi[0] + pad])
-    idx = order[i0:i1]
-    v = m.vertices[idx]
-    a = np.array([lo[0] - pad, lo[1] + config.rest_tol, lo[2] - pad])
-    b = hi + pad
-    inside = np.all((v > a) & (v < b), axis=1)
-    others = set(np.unique(vcomp[idx[inside]]).tolist()) - {c, -1} - allowed
+    v = v_by_x[i0:i1]
+    y0, z0 = lo[1] + config.rest_tol, lo[2] - pad
+    inside = (v[:, 0] > lo[0] - pad) & (v[:, 0] < hi[0] + pad) & (v[:, 1] > y0) & (v[:, 1] < hi[1] + pad)
+    inside &= (v[:, 2] > z0) & (v[:, 2] < hi[2] + pad)
+    others = set(np.unique(vcomp[i0:i1][inside]).tolist()) - {c, -1} - allowed
     return not others
 
 
@@ -1201,7 +1202,8 @@ def _drop_low_steps(
     """Drop the ``low_step`` s among the regions (:func:`hsm.regions.rule.low_step_flags`). The
     object's footprint box, per region, is that of the parts whose boxes meet the region's (so
     stray bits elsewhere in the file do not count)."""
-    (_, y0, _), (_, y1, _) = m.bounds
+    lo_all, hi_all = _face_boxes(m)
+    y0, y1 = lo_all[:, 1].min(), hi_all[:, 1].max()  # the mesh's bounds (every vertex is a face's corner)
     feet = []
     for c, _, _ in regions:
         x0, z0, x1, z1 = c.shape.bounds
