@@ -445,7 +445,7 @@ def _footprints(m: trimesh.Trimesh, comp: np.ndarray, cs: list[int]) -> list[sha
     count = bounds[c + 1] - bounds[c]
     at = np.arange(int(count.sum())) + np.repeat(bounds[c] - (np.cumsum(count) - count), count)
     faces = np.take(order, at)
-    pts = np.take(np.asarray(m.vertices)[:, [0, 2]], np.take(np.asarray(m.faces), faces, axis=0).ravel(), axis=0)
+    pts = np.take(_arr(m, "triangles"), faces, axis=0)[:, :, [0, 2]].reshape(-1, 2)
     # the hull of a line through the points is theirs, and a line is far cheaper to build than a multipoint
     lines = shapely.from_ragged_array(
         shapely.GeometryType.LINESTRING, np.ascontiguousarray(pts), (np.r_[0, np.cumsum(3 * count)],)
