@@ -445,11 +445,13 @@ def _footprints(m: trimesh.Trimesh, comp: np.ndarray, cs: list[int]) -> list[sha
     count = bounds[c + 1] - bounds[c]
     at = np.arange(int(count.sum())) + np.repeat(bounds[c] - (np.cumsum(count) - count), count)
     faces = np.take(order, at)
-    pts = np.take(_arr(m, "triangles"), faces, axis=0)[:, :, [0, 2]].reshape(-1, 2)
+    # each part's distinct vertices (a hull of the corners with their repeats is the same, and slower)
+    nv = len(m.vertices)
+    key = np.unique(np.repeat(np.arange(len(c)), 3 * count) * nv + np.take(np.asarray(m.faces), faces, axis=0).ravel())
+    pts = np.take(np.asarray(m.vertices).view(np.ndarray), key % nv, axis=0)[:, [0, 2]]
+    offsets = np.r_[0, np.cumsum(np.bincount(key // nv, minlength=len(c)))]
     # the hull of a line through the points is theirs, and a line is far cheaper to build than a multipoint
-    lines = shapely.from_ragged_array(
-        shapely.GeometryType.LINESTRING, np.ascontiguousarray(pts), (np.r_[0, np.cumsum(3 * count)],)
-    )
+    lines = shapely.from_ragged_array(shapely.GeometryType.LINESTRING, np.ascontiguousarray(pts), (offsets,))
     return list(shapely.convex_hull(lines))
 
 
