@@ -44,21 +44,29 @@ def planar_clusters(
     if n == 0:
         return np.zeros(0, dtype=np.int64)
     adjacency = np.asarray(adjacency, dtype=np.int64).reshape(-1, 2)
-    keep = np.einsum("ij,ij->i", normals[adjacency[:, 0]], normals[adjacency[:, 1]]) >= t_adj
-    edges = adjacency[keep]
+    a, b = np.take(normals, adjacency[:, 0], axis=0), np.take(normals, adjacency[:, 1], axis=0)
+    edges = adjacency[np.einsum("ij,ij->i", a, b) >= t_adj]
     comp = _components(n, edges)
-    order = np.lexsort((np.arange(n), -areas, comp))  # by component, then largest face first
-    first = np.ones(n, dtype=bool)
-    first[1:] = comp[order[1:]] != comp[order[:-1]]
-    seed_of_comp = np.empty(comp.max() + 1, dtype=np.int64)
-    seed_of_comp[comp[order[first]]] = order[first]
-    dots = np.einsum("ij,ij->i", normals, normals[seed_of_comp[comp]])
+    seed_of_comp = _largest(np.arange(n), comp, areas, int(comp.max()) + 1)
+    dots = np.einsum("ij,ij->i", normals, np.take(normals, np.take(seed_of_comp, comp), axis=0))
     bad = np.zeros(len(seed_of_comp), dtype=bool)
     bad[comp[dots < t_norm]] = True
     labels = np.where(bad[comp], -1, comp)
     if bad.any():
         _split_curved(labels, np.flatnonzero(bad[comp]), comp, normals, areas, edges, t_norm, comp.max() + 1)
     return _relabel_by_seed_area(labels, areas)
+
+
+def _largest(faces: np.ndarray, group: np.ndarray, areas: np.ndarray, k: int) -> np.ndarray:
+    """Per group ``0..k-1``, the face of ``faces`` (ascending; ``group`` and ``areas`` per face) with
+    the largest area, ties to the lowest index: Algorithm 1's seed (the int64 maximum for a group
+    without faces). Two unbuffered reductions instead of a sort."""
+    best = np.full(k, -np.inf)
+    np.maximum.at(best, group, areas)
+    top = np.flatnonzero(areas == np.take(best, group))
+    out = np.full(k, np.iinfo(np.int64).max, dtype=np.int64)
+    np.minimum.at(out, np.take(group, top), np.take(faces, top))
+    return out
 
 
 def _components(n: int, edges: np.ndarray) -> np.ndarray:
@@ -102,12 +110,8 @@ def _split_curved(
             _seed_loop(out, todo, nrm, area, le, t_norm, next_label)
             break
         idx = np.flatnonzero(todo)
-        order = idx[np.lexsort((idx, -area[idx], comp_l[idx]))]
-        first = np.ones(len(order), dtype=bool)
-        first[1:] = comp_l[order[1:]] != comp_l[order[:-1]]
-        seeds = order[first]
-        seed_of = np.full(comp_l.max() + 1, -1, dtype=np.int64)
-        seed_of[comp_l[seeds]] = seeds
+        seed_of = _largest(idx, comp_l[idx], area[idx], int(comp_l.max()) + 1)
+        seeds = seed_of[seed_of < m]  # ascending by component
         ok = idx[np.einsum("ij,ij->i", nrm[idx], nrm[seed_of[comp_l[idx]]]) >= t_norm]  # seeds pass
         # the faces reachable from their seed through faces that pass: components of the graph on `ok`
         pos[ok] = np.arange(len(ok))
