@@ -158,7 +158,7 @@ def prepare_mesh(mesh: trimesh.Trimesh | trimesh.Scene) -> trimesh.Trimesh:
         raise InputError("mesh has no non-degenerate faces")
     adj, edges, same_way = _face_adjacency(f, len(v))
     unoriented = f
-    f, part = _orient_faces(v, f, adj, ~same_way)
+    f, part = _orient_faces(v, f, adj, ~same_way, tri)
     m = trimesh.Trimesh(vertices=v, faces=f, process=False)
     m._cache.verify()
     changed = np.flatnonzero((f != unoriented).any(axis=1))  # faces whose corners were reordered
@@ -309,10 +309,13 @@ def orient_outward(m: trimesh.Trimesh) -> None:
     m._cache.cache[PARTS] = part
 
 
-def _orient_faces(v: np.ndarray, f: np.ndarray, adj: np.ndarray, agree: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _orient_faces(
+    v: np.ndarray, f: np.ndarray, adj: np.ndarray, agree: np.ndarray, tri: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """:func:`orient_outward` on arrays: the reoriented faces and the connected part of each face
     (labels in order of each part's lowest face), given the face adjacency ``adj`` and whether each
-    pair's windings ``agree`` (they run their shared edge in opposite directions)."""
+    pair's windings ``agree`` (they run their shared edge in opposite directions); ``tri``: the
+    faces' corners ``v[f]`` when known."""
     f = f.copy()
     n = len(f)
     if len(adj) and agree.all():
@@ -321,7 +324,7 @@ def _orient_faces(v: np.ndarray, f: np.ndarray, adj: np.ndarray, agree: np.ndarr
         part = connected_components(
             coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)), directed=False
         )[1]
-        _outward(v, f, part)
+        _outward(v, f, part, tri)
         return f, part
     if len(adj):
         a, b = adj[:, 0], adj[:, 1]
@@ -345,10 +348,11 @@ def _orient_faces(v: np.ndarray, f: np.ndarray, adj: np.ndarray, agree: np.ndarr
     return f, part
 
 
-def _outward(v: np.ndarray, f: np.ndarray, part: np.ndarray) -> None:
-    """Turn parts (labels ``part``, consistently wound faces ``f``, changed in place) of negative
-    volume inside out; sheets up."""
-    tri = np.take(v, f, axis=0)
+def _outward(v: np.ndarray, f: np.ndarray, part: np.ndarray, tri: np.ndarray | None = None) -> None:
+    """Turn parts (labels ``part``, consistently wound faces ``f``, changed in place; ``tri``: their
+    corners, when known) of negative volume inside out; sheets up."""
+    if tri is None:
+        tri = np.take(v, f, axis=0)
     fc = (tri[:, 0] + tri[:, 1] + tri[:, 2]) / 3.0
     count = np.bincount(part)
     centre = np.stack([np.bincount(part, weights=fc[:, j]) for j in range(3)], axis=1) / count[:, None]
