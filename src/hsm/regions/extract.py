@@ -803,31 +803,37 @@ def _cut_low_cover(
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     ok = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
     xz, sel = np.compress(ok, xz, axis=0), np.compress(ok, sel)
-    polys = _triangle_polygons(xz)
     shapely.prepare(shape)
-    # a corner strictly inside the shape is a hit; only the others need the exact test
-    hit = shapely.contains_xy(shape, xz[:, :, 0].ravel(), xz[:, :, 1].ravel()).reshape(-1, 3).any(axis=1)
-    rest = np.flatnonzero(~hit)
-    if len(rest):
-        hit[rest] = shapely.intersects(shape, np.take(polys, rest))
+    # a corner strictly inside the shape is a hit; all three strictly inside one convex hole of it (the
+    # footprint of what rests there), a miss; only the others need the exact test
+    px, pz = xz[:, :, 0].ravel(), xz[:, :, 1].ravel()
+    hit = shapely.contains_xy(shape, px, pz).reshape(-1, 3).any(axis=1)
+    rest = ~hit
+    for hole in _convex_holes(shape) if rest.any() else ():
+        rest &= ~shapely.contains_xy(hole, px, pz).reshape(-1, 3).all(axis=1)
+    rest_idx = np.flatnonzero(rest)
+    if len(rest_idx):
+        hit[rest_idx] = shapely.intersects(shape, _triangle_polygons(np.take(xz, rest_idx, axis=0)))
     if not hit.any():
         return shape
-    out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
+    polys = _triangle_polygons(np.compress(hit, xz, axis=0))
+    hit_idx = np.flatnonzero(hit)
+    out = shape.difference(_union_by_cluster(polys, face_label[sel[hit_idx]]))
     if dropped is not None:
         _note(
             dropped, shape.difference(out), h, "covered", f"geometry less than {config.t_clear * 100:.0f} cm above it"
         )
-    up = hit & (_arr(m, "face_normals")[sel, 1] >= config.t_hzn)
+    up = _arr(m, "face_normals")[sel[hit_idx], 1] >= config.t_hzn  # among the hits
     if not up.any() or config.gap_merge <= 0:
         return out
-    planks = _union_by_cluster(polys[up], face_label[sel[up]])
+    planks = _union_by_cluster(polys[up], face_label[sel[hit_idx[up]]])
     closed = close(planks, config.gap_merge, force=True)
     keep = []
     for p in polygons(out):
         if p.difference(closed).area <= 0.1 * p.area:
             if dropped is None:
                 continue
-            dy = float(np.median(_arr(m, "triangles")[sel[up]][:, :, 1])) - h
+            dy = float(np.median(_arr(m, "triangles")[sel[hit_idx[up]]][:, :, 1])) - h
             _note(
                 dropped,
                 p,
@@ -839,6 +845,27 @@ def _cut_low_cover(
         else:
             keep.append(p)
     return shapely.union_all(keep) if keep else shapely.Polygon()
+
+
+def _convex_holes(shape: shapely.Geometry) -> list[shapely.Polygon]:
+    """The holes of ``shape`` that are convex and hold no other piece of it (a triangle with its
+    corners strictly inside one lies in it, off the shape), prepared for point tests."""
+    pieces = polygons(shape)
+    inner = None
+    out = []
+    for p in pieces:
+        for ring in p.interiors:
+            hole = shapely.Polygon(ring)
+            if hole.area <= 0 or not shapely.equals(hole, hole.convex_hull):
+                continue
+            if len(pieces) > 1:
+                if inner is None:  # a point inside each piece: a piece within a hole has its point there
+                    inner = shapely.get_coordinates(shapely.point_on_surface(np.asarray(pieces, dtype=object)))
+                if shapely.contains_xy(hole, inner[:, 0], inner[:, 1]).any():
+                    continue
+            shapely.prepare(hole)
+            out.append(hole)
+    return out
 
 
 def _has_loop(segs: np.ndarray) -> bool:
