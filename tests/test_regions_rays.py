@@ -70,3 +70,24 @@ def test_limiting_faces_to_those_that_can_be_hit_changes_nothing():
         d1, f1 = rays.first_hits(o, axis, sign, faces=spans)
         assert np.array_equal(d0, d1) and np.array_equal(f0, f1)
         assert np.isfinite(d0).any()
+
+
+def test_inner_edges_are_hit_and_outlines_grazed_with_neighbors():
+    # a unit square at y = 1 in two triangles sharing its diagonal (x = z), facing up, and its copy
+    # at y = 2: rays on the diagonal hit; rays on the outline graze it and miss
+    sq = np.array([[0, 1, 0], [1, 1, 0], [1, 1, 1], [0, 1, 1]], dtype=float)
+    tri = np.array([sq[[0, 2, 1]], sq[[0, 3, 2]], (sq + [0, 1, 0])[[0, 2, 1]], (sq + [0, 1, 0])[[0, 3, 2]]])
+    neighbors = np.array([[-1, -1, 1], [-1, 0, -1], [-1, -1, 3], [-1, 2, -1]])  # across the diagonal
+    on_diagonal = np.array([[0.25, 0, 0.25], [0.5, 0, 0.5], [0.9, 0, 0.9]])
+    outline = np.array([[0.5, 0, 0.0], [1.0, 0, 0.5], [0.0, 0, 0.3], [0.0, 0, 0.0], [1.0, 0, 1.0]])
+    inside = np.array([[0.3, 0, 0.6], [0.7, 0, 0.2]])
+    rays = AxisRays(tri, neighbors=neighbors)
+    d, f = rays.first_hits(on_diagonal, 1)
+    assert np.allclose(d, 1.0) and set(f.tolist()) <= {0, 1}
+    d, f = rays.first_hits(on_diagonal + [0, 3, 0], 1, -1.0)  # down from above: the upper square
+    assert np.allclose(d, 1.0) and set(f.tolist()) <= {2, 3}
+    assert np.isinf(rays.first_hits(outline, 1)[0]).all()
+    assert np.allclose(rays.first_hits(inside, 1)[0], 1.0)
+    assert np.allclose(AxisRays(tri).first_hits(outline, 1)[0], 1.0)  # without neighbours every edge counts
+    alone = AxisRays(tri[:1], neighbors=np.full((1, 3), -1))  # one triangle: the diagonal is its outline
+    assert np.isinf(alone.first_hits(on_diagonal, 1)[0]).all()

@@ -1098,9 +1098,23 @@ def _first_hits(
     (``inf`` when it escapes) and the face hit (-1 when none) (:mod:`hsm.regions.rays`; kept on the mesh)."""
     key = "_hsm_axis_rays"
     if key not in m._cache.cache:
-        m._cache.cache[key] = AxisRays(_arr(m, "triangles"), _face_boxes(m))
+        m._cache.cache[key] = AxisRays(_arr(m, "triangles"), _face_boxes(m), _edge_neighbors(m))
     caster: AxisRays = m._cache.cache[key]
     return caster.first_hits(origins, axis, sign, faces)
+
+
+def _edge_neighbors(m: trimesh.Trimesh) -> np.ndarray:
+    """``(n, 3)``: the face across the edge opposite each corner of each face (-1 for an edge that is
+    not shared by exactly two faces), from the face adjacency."""
+    f = np.asarray(m.faces)
+    out = np.full((len(f), 3), -1, dtype=np.int64)
+    adj, edges = np.asarray(m.face_adjacency), np.asarray(m.face_adjacency_edges)
+    if len(adj):
+        for j in (0, 1):
+            fj = np.take(f, adj[:, j], axis=0)
+            corner = np.argmax((fj != edges[:, :1]) & (fj != edges[:, 1:]), axis=1)  # the corner off the edge
+            out[adj[:, j], corner] = adj[:, 1 - j]
+    return out
 
 
 def _clearances(

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 INSIDE_TOL = 1e-12
-"""A ray on a triangle's edge (a barycentric weight down to ``-INSIDE_TOL``) hits it."""
+"""A ray within this barycentric weight of a triangle's edge is on the edge (see :class:`AxisRays`)."""
 PEEL = 0.25
 """Triangles starting within this share of the rays' reach beyond a ray's origin are tried on it
 first; the others only if it hits nothing that near."""
@@ -27,20 +27,45 @@ within it of a triangle's reach is paired with it anyway."""
 
 
 class AxisRays:
-    """Axis-aligned ray casts on fixed triangles ``(n, 3, 3)`` (metres); their boxes are kept."""
+    """Axis-aligned ray casts on fixed triangles ``(n, 3, 3)`` (metres); their boxes are kept.
 
-    def __init__(self, triangles: np.ndarray, boxes: tuple[np.ndarray, np.ndarray] | None = None) -> None:
-        """``boxes``: the triangles' ``(lo, hi)`` corners, ``(n, 3)`` each, when known already."""
+    A ray exactly on a triangle's edge (in projection along the ray) hits it, unless ``neighbors``
+    are given: then an edge shared with a triangle facing the same way along the ray is claimed by
+    exactly one of the two (a top-left rule: a ray through a surface's inner edge or vertex hits it
+    once), and a ray on the outline of a surface as seen along the ray (an edge with no such
+    neighbour) grazes it and misses. Sample grids often line up with the edges of low-poly models,
+    so the rule decides whole rows of rays along a rail or a board's edge.
+    """
+
+    def __init__(
+        self,
+        triangles: np.ndarray,
+        boxes: tuple[np.ndarray, np.ndarray] | None = None,
+        neighbors: np.ndarray | None = None,
+    ) -> None:
+        """``boxes``: the triangles' ``(lo, hi)`` corners, ``(n, 3)`` each, when known already;
+        ``neighbors``: ``(n, 3)`` the triangle across the edge opposite each corner (-1: none)."""
         self.triangles = np.asarray(triangles, dtype=float).reshape(-1, 3, 3)
         if boxes is None:
             a, b, c = self.triangles[:, 0], self.triangles[:, 1], self.triangles[:, 2]
             boxes = (np.minimum(np.minimum(a, b), c), np.maximum(np.maximum(a, b), c))
         self.lo, self.hi = boxes
+        self.neighbors = neighbors
+        self._area: dict[int, np.ndarray] = {}
+
+    def _signed_area(self, axis: int) -> np.ndarray:
+        """Twice the signed projected area of every triangle across ``axis`` (cached)."""
+        if axis not in self._area:
+            p, q = [i for i in range(3) if i != axis]
+            t = self.triangles
+            ap, aq, bp, bq, cp, cq = t[:, 0, p], t[:, 0, q], t[:, 1, p], t[:, 1, q], t[:, 2, p], t[:, 2, q]
+            self._area[axis] = (bp - ap) * (cq - aq) - (bq - aq) * (cp - ap)
+        return self._area[axis]
 
     def _coefficients(self, faces: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
-        """The ``faces`` with a projected area across ``axis`` and, per such face, 12 coefficients:
-        barycentric weights ``w_i = c[3i] p + c[3i+1] q + c[3i+2]`` (``i`` = 0, 1, 2) and the plane
-        ``a = c[9] p + c[10] q + c[11]``."""
+        """The ``faces`` with a projected area across ``axis`` and, per such face, 15 coefficients:
+        barycentric weights ``w_i = c[3i] p + c[3i+1] q + c[3i+2]`` (``i`` = 0, 1, 2), the plane
+        ``a = c[9] p + c[10] q + c[11]`` and the least weight ``c[12 + i]`` that is inside."""
         p, q = [i for i in range(3) if i != axis]
         t = np.take(self.triangles, faces, axis=0)
         for _ in range(2):  # once more without the faces seen edge-on, if there are any
@@ -51,7 +76,7 @@ class AxisRays:
                 break
             faces, t = np.compress(~flat, faces), np.compress(~flat, t, axis=0)
         inv = 1.0 / d2
-        c = np.empty((len(faces), 12))
+        c = np.empty((len(faces), 15))
         for i, (u, v, s, r) in enumerate(((bp, bq, cp, cq), (cp, cq, ap, aq), (ap, aq, bp, bq))):
             # weight of corner i: the edge function of the opposite edge (u, v) -> (s, r), over d2
             c[:, 3 * i] = (v - r) * inv
@@ -61,6 +86,18 @@ class AxisRays:
         c[:, 9] = c[:, 0] * ya + c[:, 3] * yb + c[:, 6] * yc
         c[:, 10] = c[:, 1] * ya + c[:, 4] * yb + c[:, 7] * yc
         c[:, 11] = c[:, 2] * ya + c[:, 5] * yb + c[:, 8] * yc
+        c[:, 12:] = -INSIDE_TOL
+        if self.neighbors is not None:
+            # edge i runs from corner i + 1 to corner i + 2; counter-clockwise in (p, q) once flipped with d2
+            nb = np.take(self.neighbors, faces, axis=0)
+            area = self._signed_area(axis)
+            s = np.sign(d2)
+            same = (nb >= 0) & (np.sign(np.take(area, np.maximum(nb, 0))) == s[:, None])
+            corners = ((bp, bq, cp, cq), (cp, cq, ap, aq), (ap, aq, bp, bq))
+            for i, (up_, uq, vp, vq) in enumerate(corners):
+                ep, eq = (vp - up_) * s, (vq - uq) * s
+                claims = (ep > 0) | ((ep == 0) & (eq > 0))  # of the two triangles on an inner edge, one
+                c[:, 12 + i] = np.where(same[:, i] & claims, -INSIDE_TOL, INSIDE_TOL)
         return faces, c
 
     def first_hits(
@@ -169,9 +206,9 @@ class AxisRays:
             px, pz = np.take(rp, ray), np.take(rq, ray)
             t = c[:, 9] * px + c[:, 10] * pz + c[:, 11]
             t = (t if up else -t) - np.take(ra, ray)
-            hit = (t > 0) & (c[:, 0] * px + c[:, 1] * pz + c[:, 2] >= -INSIDE_TOL)
-            hit &= c[:, 3] * px + c[:, 4] * pz + c[:, 5] >= -INSIDE_TOL
-            hit &= c[:, 6] * px + c[:, 7] * pz + c[:, 8] >= -INSIDE_TOL
+            hit = (t > 0) & (c[:, 0] * px + c[:, 1] * pz + c[:, 2] >= c[:, 12])
+            hit &= c[:, 3] * px + c[:, 4] * pz + c[:, 5] >= c[:, 13]
+            hit &= c[:, 6] * px + c[:, 7] * pz + c[:, 8] >= c[:, 14]
             if not hit.any():
                 return
             f = np.take(sel, np.compress(hit, t_pair))
