@@ -1110,9 +1110,12 @@ def _edge_neighbors(m: trimesh.Trimesh) -> np.ndarray:
     out = np.full((len(f), 3), -1, dtype=np.int64)
     adj, edges = np.asarray(m.face_adjacency), np.asarray(m.face_adjacency_edges)
     if len(adj):
+        u, v = edges[:, 0], edges[:, 1]
         for j in (0, 1):
             fj = np.take(f, adj[:, j], axis=0)
-            corner = np.argmax((fj != edges[:, :1]) & (fj != edges[:, 1:]), axis=1)  # the corner off the edge
+            off0 = (fj[:, 0] != u) & (fj[:, 0] != v)
+            off1 = (fj[:, 1] != u) & (fj[:, 1] != v)
+            corner = np.where(off0, 0, np.where(off1, 1, 2))  # the corner off the shared edge
             out[adj[:, j], corner] = adj[:, 1 - j]
     return out
 

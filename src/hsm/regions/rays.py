@@ -62,19 +62,14 @@ class AxisRays:
             self._area[axis] = (bp - ap) * (cq - aq) - (bq - aq) * (cp - ap)
         return self._area[axis]
 
-    def _coefficients(self, faces: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
-        """The ``faces`` with a projected area across ``axis`` and, per such face, 15 coefficients:
+    def _coefficients(self, faces: np.ndarray, axis: int) -> np.ndarray:
+        """Per face of ``faces`` (each with a projected area across ``axis``), 15 coefficients:
         barycentric weights ``w_i = c[3i] p + c[3i+1] q + c[3i+2]`` (``i`` = 0, 1, 2), the plane
         ``a = c[9] p + c[10] q + c[11]`` and the least weight ``c[12 + i]`` that is inside."""
         p, q = [i for i in range(3) if i != axis]
         t = np.take(self.triangles, faces, axis=0)
-        for _ in range(2):  # once more without the faces seen edge-on, if there are any
-            ap, aq, bp, bq, cp, cq = t[:, 0, p], t[:, 0, q], t[:, 1, p], t[:, 1, q], t[:, 2, p], t[:, 2, q]
-            d2 = (bp - ap) * (cq - aq) - (bq - aq) * (cp - ap)  # twice the signed projected area
-            flat = d2 == 0
-            if not flat.any():
-                break
-            faces, t = np.compress(~flat, faces), np.compress(~flat, t, axis=0)
+        ap, aq, bp, bq, cp, cq = t[:, 0, p], t[:, 0, q], t[:, 1, p], t[:, 1, q], t[:, 2, p], t[:, 2, q]
+        d2 = np.take(self._signed_area(axis), faces)  # twice the signed projected area
         inv = 1.0 / d2
         c = np.empty((len(faces), 15))
         for i, (u, v, s, r) in enumerate(((bp, bq, cp, cq), (cp, cq, ap, aq), (ap, aq, bp, bq))):
@@ -98,7 +93,7 @@ class AxisRays:
                 ep, eq = (vp - up_) * s, (vq - uq) * s
                 claims = (ep > 0) | ((ep == 0) & (eq > 0))  # of the two triangles on an inner edge, one
                 c[:, 12 + i] = np.where(same[:, i] & claims, -INSIDE_TOL, INSIDE_TOL)
-        return faces, c
+        return c
 
     def first_hits(
         self, origins: np.ndarray, axis: int, sign: float = 1.0, faces: np.ndarray | None = None
@@ -136,14 +131,19 @@ class AxisRays:
         if faces is not None:
             lo, hi = np.take(lo, faces, axis=0), np.take(hi, faces, axis=0)
         far_end = hi[:, axis] if up else -lo[:, axis]
+        area = self._signed_area(axis) if faces is None else np.take(self._signed_area(axis), faces)
         sel = np.flatnonzero(
-            (far_end > ra.min()) & (hi[:, p] >= x0) & (lo[:, p] <= x1) & (hi[:, q] >= z0) & (lo[:, q] <= z1)
+            (far_end > ra.min())
+            & (hi[:, p] >= x0)
+            & (lo[:, p] <= x1)
+            & (hi[:, q] >= z0)
+            & (lo[:, q] <= z1)
+            & (area != 0)  # seen edge-on: no hit
         )
         if faces is not None:
             sel = np.take(faces, sel)
         if len(sel) == 0:
             return
-        sel, coef = self._coefficients(sel, axis)
         lo, hi = np.take(self.lo, sel, axis=0), np.take(self.hi, sel, axis=0)
         t_lo, t_hi = (lo[:, axis], hi[:, axis]) if up else (-hi[:, axis], -lo[:, axis])  # near, far end
         # a grid of about one ray per cell over the rays' bounding box (at most about 3k cells); the rays
@@ -191,6 +191,12 @@ class AxisRays:
         mid = np.minimum(np.searchsorted(keys, at(np.take(t_lo, t_of) - depth) - KEY_MARGIN, side="left"), end)
         beg = np.minimum(np.take(cell_start, cell), mid)
 
+        # the plane and edge coefficients, only for the triangles still paired with rays
+        used = np.flatnonzero(np.bincount(t_of, minlength=len(sel)))
+        coef = self._coefficients(np.take(sel, used), axis)
+        row = np.zeros(len(sel), dtype=np.int64)
+        row[used] = np.arange(len(used))
+
         def hits(t_of: np.ndarray, start: np.ndarray, stop: np.ndarray, todo: np.ndarray | None = None) -> None:
             """Lower ``dist`` and ``face`` by the hits of triangles ``sel[t_of]`` on the sorted rays
             ``ray_order[start:stop]`` of each (only those with ``todo``)."""
@@ -202,7 +208,7 @@ class AxisRays:
                 t_pair, ray = np.compress(keep, t_pair), np.compress(keep, ray)
             if len(ray) == 0:
                 return
-            c = np.take(coef, t_pair, axis=0)
+            c = np.take(coef, np.take(row, t_pair), axis=0)
             px, pz = np.take(rp, ray), np.take(rq, ray)
             t = c[:, 9] * px + c[:, 10] * pz + c[:, 11]
             t = (t if up else -t) - np.take(ra, ray)
