@@ -806,12 +806,12 @@ def _cut_low_cover(
     shapely.prepare(shape)
     # a corner strictly inside the shape is a hit; all three strictly inside one convex hole of it (the
     # footprint of what rests there), a miss; only the others need the exact test
-    px, pz = xz[:, :, 0].ravel(), xz[:, :, 1].ravel()
-    hit = shapely.contains_xy(shape, px, pz).reshape(-1, 3).any(axis=1)
-    rest = ~hit
-    for hole in _convex_holes(shape) if rest.any() else ():
-        rest &= ~shapely.contains_xy(hole, px, pz).reshape(-1, 3).all(axis=1)
-    rest_idx = np.flatnonzero(rest)
+    hit = shapely.contains_xy(shape, xz[:, :, 0].ravel(), xz[:, :, 1].ravel()).reshape(-1, 3).any(axis=1)
+    rest_idx = np.flatnonzero(~hit)
+    for hole in _convex_holes(shape) if len(rest_idx) else ():
+        rx = np.take(xz, rest_idx, axis=0)
+        inside = shapely.contains_xy(hole, rx[:, :, 0].ravel(), rx[:, :, 1].ravel()).reshape(-1, 3).all(axis=1)
+        rest_idx = rest_idx[~inside]
     if len(rest_idx):
         hit[rest_idx] = shapely.intersects(shape, _triangle_polygons(np.take(xz, rest_idx, axis=0)))
     if not hit.any():
