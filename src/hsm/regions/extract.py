@@ -55,10 +55,11 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 from ..scene import SupportRegion
-from .clustering import Cluster, ClusterSet, fit_clusters, planar_clusters
+from .clustering import ORIENTATIONS, Cluster, ClusterSet, fit_clusters, min_rectangle, planar_clusters
 from .config import RegionConfig
-from .loading import prepare_mesh
-from .rule import Reason, close, gap_fill, low_step_flags, polygons, usable_parts
+from .loading import parts, prepare_mesh
+from .rays import AxisRays
+from .rule import Reason, close, gap_fill, low_step_flags, polygons, rectangle_sides, usable_parts
 
 Vec2 = tuple[float, float]
 RAY_EPS = 1e-3
@@ -149,28 +150,39 @@ class _Candidate:
 def extract_support_regions(
     mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig = DEFAULT_CONFIG
 ) -> list[ExtractedRegion]:
-    """Support regions of a furniture mesh (see :func:`extract_regions_report` for the rejected ones)."""
-    return extract_regions_report(mesh, config).regions
+    """Support regions of a furniture mesh (see :func:`extract_regions_report` for the rejected ones).
+
+    The same regions as :func:`extract_regions_report`, without the work that only describes the
+    rejected candidates."""
+    return _extract(mesh, config, None).regions
 
 
 def extract_regions_report(
     mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig = DEFAULT_CONFIG
 ) -> RegionExtraction:
     """Regions plus every rejected candidate with its reason. Raises ``InputError`` on unusable meshes."""
+    return _extract(mesh, config, [])
+
+
+def _extract(
+    mesh: trimesh.Trimesh | trimesh.Scene, config: RegionConfig, dropped: list[_Drop] | None
+) -> RegionExtraction:
+    """Regions, and the rejected candidates when ``dropped`` is a list (``None``: regions only; every
+    decision is the same, only the records of what is rejected are not made)."""
     m = prepare_mesh(mesh)
     labels = planar_clusters(_arr(m, "face_normals"), m.area_faces, m.face_adjacency, config.t_norm, config.t_adj)
     clusters = fit_clusters(m, labels, config)
-    dropped: list[_Drop] = []
     objects = _objects_on_surfaces(m, clusters, config)
     candidates = _surfaces(m, clusters, objects, config, dropped)
-    candidates = _cut_dividers(m, candidates, clusters.of("vertical"), config, dropped)
+    candidates = _cut_dividers(m, candidates, clusters, config, dropped)
     regions = _clearances(m, candidates, config, dropped)
     regions = _drop_low_steps(m, regions, objects, config, dropped)
     regions.sort(
         key=lambda r: (round(r[0].height, 4), round(r[0].shape.centroid.y, 4), round(r[0].shape.centroid.x, 4))
     )
     out = [_region(f"s{k}", c, clr, top) for k, (c, clr, top) in enumerate(regions)]
-    return RegionExtraction(out, _finish(dropped, config), n_faces=len(m.faces), n_clusters=len(clusters))
+    drops = [] if dropped is None else _finish(dropped, config)
+    return RegionExtraction(out, drops, n_faces=len(m.faces), n_clusters=len(clusters))
 
 
 # --- rejected candidates -------------------------------------------------------
@@ -188,11 +200,15 @@ class _Drop:
 
 
 def _ring(r: shapely.LinearRing) -> list[Vec2]:
-    return [(x, z) for x, z in shapely.get_coordinates(r)[:-1].tolist()]
+    xz = shapely.get_coordinates(r)[:-1]
+    return list(zip(xz[:, 0].tolist(), xz[:, 1].tolist(), strict=True))
 
 
-def _note(dropped: list[_Drop], g: shapely.Geometry, h: float, reason: Reason, detail: str | None) -> None:
-    """List every polygon of ``g`` a person would call a surface (at least ``LISTED_AREA``)."""
+def _note(dropped: list[_Drop] | None, g: shapely.Geometry, h: float, reason: Reason, detail: str | None) -> None:
+    """List every polygon of ``g`` a person would call a surface (at least ``LISTED_AREA``); callers
+    skip the work of making ``g`` when ``dropped`` is ``None`` (no report)."""
+    if dropped is None:
+        return
     for p in polygons(g):
         if p.area >= LISTED_AREA:
             dropped.append(_Drop(float(h), p, reason, detail))
@@ -275,17 +291,18 @@ class _Objects:
             & (lo[:, 2] < z1)
             & ~self.is_object
         )
-        for c in near.tolist():
-            if c in own:
-                continue
-            if c not in self._foot:
-                self._foot[c] = _footprint(m, self.comp, c)
-            if self._foot[c].area < config.object_share * area:
-                out.append(self._foot[c])
+        near_parts = [c for c in near.tolist() if c not in own]
+        missing = [c for c in near_parts if c not in self._foot]
+        self._foot.update(zip(missing, _footprints(m, self.comp, missing), strict=True))
+        out += [self._foot[c] for c in near_parts if self._foot[c].area < config.object_share * area]
         return out
 
 
 def _components(m: trimesh.Trimesh) -> np.ndarray:
+    """Connected part per face (the labels :func:`~hsm.regions.loading.prepare_mesh` found, when it has)."""
+    p = parts(m)
+    if p is not None:
+        return p
     n = len(m.faces)
     adj = m.face_adjacency
     g = coo_matrix((np.ones(len(adj), dtype=np.int8), (adj[:, 0], adj[:, 1])), shape=(n, n))
@@ -310,21 +327,22 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
     comp = _components(m)
     k = int(comp.max()) + 1 if len(comp) else 0
     lo, hi = _face_boxes(m)
-    clo = np.full((k, 3), np.inf)
-    chi = np.full((k, 3), -np.inf)
-    np.minimum.at(clo, comp, lo)
-    np.maximum.at(chi, comp, hi)
+    clo, chi = np.zeros((0, 3)), np.zeros((0, 3))
+    if k:
+        by_part, first = _part_faces(m, comp)
+        clo = np.minimum.reduceat(np.take(lo, by_part, axis=0), first[:-1], axis=0)
+        chi = np.maximum.reduceat(np.take(hi, by_part, axis=0), first[:-1], axis=0)
     out = _Objects(comp, np.zeros(k, dtype=bool), lo=clo, hi=chi)
     ups = np.flatnonzero(clusters.code == 1)
     if k < 2 or len(ups) < 2:
         return out
     starts = clusters.bounds[:-1]
-    ulo = np.minimum.reduceat(lo[clusters.order], starts, axis=0)[ups]
-    uhi = np.maximum.reduceat(hi[clusters.order], starts, axis=0)[ups]
+    ulo = np.minimum.reduceat(np.take(lo, clusters.order, axis=0), starts, axis=0)[ups]
+    uhi = np.maximum.reduceat(np.take(hi, clusters.order, axis=0), starts, axis=0)[ups]
     ucomp = comp[clusters.order[starts[ups]]]
     uh = clusters.height[ups]
     uarea = clusters.area[ups]
-    bottom = float(m.bounds[0][1])
+    bottom = float(lo[:, 1].min())  # the mesh's bottom (every vertex is a face's corner)
     tall = chi[:, 1] - clo[:, 1]
     cand = np.zeros(k, dtype=bool)
     cand[ucomp] = True
@@ -380,7 +398,8 @@ def _objects_on_surfaces(m: trimesh.Trimesh, clusters: ClusterSet, config: Regio
             if on_top.any():
                 out.is_object[c] = False
                 changed = True
-    out.feet = [(float(clo[c, 1]), _footprint(m, comp, c)) for c in order if out.is_object[c]]
+    objs = [c for c in order if out.is_object[c]]
+    out.feet = [(float(clo[c, 1]), g) for c, g in zip(objs, _footprints(m, comp, objs), strict=True)]
     return out
 
 
@@ -398,44 +417,66 @@ def _free_standing(
     of its box above ``lo_y + rest_tol`` (a backrest held by a chair's posts is not free-standing)."""
     key = "_hsm_vertex_comp"
     if key not in m._cache.cache:
-        vc = np.full(len(m.vertices), -1, dtype=np.int64)
-        vc[m.faces.ravel()] = np.repeat(comp, 3)
-        order = np.argsort(m.vertices[:, 0], kind="stable")  # vertices by x, to look at a box's slab only
-        m._cache.cache[key] = (vc, order, m.vertices[order, 0])
-    vcomp, order, xs = m._cache.cache[key]
+        verts = np.asarray(m.vertices).view(np.ndarray)
+        vc = np.full(len(verts), -1, dtype=np.int64)
+        vc[np.asarray(m.faces).ravel()] = np.repeat(comp, 3)
+        order = np.argsort(verts[:, 0], kind="stable")  # vertices by x, to look at a box's slab only
+        by_x = np.take(verts, order, axis=0)
+        m._cache.cache[key] = (np.take(vc, order), by_x, np.ascontiguousarray(by_x[:, 0]))
+    vcomp, v_by_x, xs = m._cache.cache[key]
     pad = 2e-3
     i0, i1 = np.searchsorted(xs, [lo[0] - pad, hi[0] + pad])
-    idx = order[i0:i1]
-    v = m.vertices[idx]
-    a = np.array([lo[0] - pad, lo[1] + config.rest_tol, lo[2] - pad])
-    b = hi + pad
-    inside = np.all((v > a) & (v < b), axis=1)
-    others = set(np.unique(vcomp[idx[inside]]).tolist()) - {c, -1} - allowed
+    v = v_by_x[i0:i1]
+    y0, z0 = lo[1] + config.rest_tol, lo[2] - pad
+    inside = (v[:, 0] > lo[0] - pad) & (v[:, 0] < hi[0] + pad) & (v[:, 1] > y0) & (v[:, 1] < hi[1] + pad)
+    inside &= (v[:, 2] > z0) & (v[:, 2] < hi[2] + pad)
+    others = set(np.unique(vcomp[i0:i1][inside]).tolist()) - {c, -1} - allowed
     return not others
 
 
-def _footprint(m: trimesh.Trimesh, comp: np.ndarray, c: int) -> shapely.Geometry:
-    """The XZ footprint of part ``c`` (``comp``: part per face): the convex hull of its projection
-    (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper than the
-    union of its triangles)."""
+def _footprints(m: trimesh.Trimesh, comp: np.ndarray, cs: list[int]) -> list[shapely.Geometry]:
+    """The XZ footprints of parts ``cs`` (``comp``: part per face): the convex hull of each part's
+    projection (exact for the boxes, books, cushions and pillows that rest on surfaces; much cheaper
+    than the union of its triangles), in one vectorised GEOS call."""
+    if not cs:
+        return []
+    order, bounds = _part_faces(m, comp)
+    c = np.asarray(cs, dtype=np.int64)
+    count = bounds[c + 1] - bounds[c]
+    at = np.arange(int(count.sum())) + np.repeat(bounds[c] - (np.cumsum(count) - count), count)
+    faces = np.take(order, at)
+    # each part's distinct vertices (a hull of the corners with their repeats is the same, and slower)
+    nv = len(m.vertices)
+    key = np.unique(np.repeat(np.arange(len(c)), 3 * count) * nv + np.take(np.asarray(m.faces), faces, axis=0).ravel())
+    pts = np.take(np.asarray(m.vertices).view(np.ndarray), key % nv, axis=0)[:, [0, 2]]
+    offsets = np.r_[0, np.cumsum(np.bincount(key // nv, minlength=len(c)))]
+    # the hull of a line through the points is theirs, and a line is far cheaper to build than a multipoint
+    lines = shapely.from_ragged_array(shapely.GeometryType.LINESTRING, np.ascontiguousarray(pts), (offsets,))
+    return list(shapely.convex_hull(lines))
+
+
+def _part_faces(m: trimesh.Trimesh, comp: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Faces sorted by part (``comp``: part per face, every label ``0..k-1`` used) and the ``k + 1``
+    bounds of each part's slice (cached on the mesh)."""
     key = "_hsm_part_faces"
     if key not in m._cache.cache:
         order = np.argsort(comp, kind="stable")
         m._cache.cache[key] = (order, np.searchsorted(comp[order], np.arange(int(comp.max()) + 2)))
     order, bounds = m._cache.cache[key]
-    faces = order[bounds[c] : bounds[c + 1]]
-    pts = np.asarray(m.vertices)[np.asarray(m.faces)[faces].ravel()][:, [0, 2]]
-    if len(pts) >= 3:
-        from scipy.spatial import ConvexHull, QhullError
-
-        try:
-            return shapely.Polygon(pts[ConvexHull(pts).vertices])
-        except QhullError:  # all on a line: no area
-            pass
-    return shapely.MultiPoint(pts).convex_hull
+    return order, bounds
 
 
 # --- surfaces ---------------------------------------------------------------
+
+
+def _triangle_polygons(xz: np.ndarray) -> np.ndarray:
+    """Triangles ``(n, 3, 2)`` (metres) as shapely polygons, as ``shapely.polygons(xz)`` makes them
+    (rings closed on their first corner), built from one ragged array (about twice as fast)."""
+    n = len(xz)
+    rings = np.ascontiguousarray(np.concatenate([xz, xz[:, :1]], axis=1)).reshape(-1, 2)
+    return np.asarray(
+        shapely.from_ragged_array(shapely.GeometryType.POLYGON, rings, (np.arange(0, 4 * n + 1, 4), np.arange(n + 1)))
+    )
 
 
 def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) -> shapely.Geometry:
@@ -444,16 +485,18 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) ->
     A planar cluster's triangles form a coverage, whose union is cheap; if the
     result does not keep the summed area (overlaps), the general union is used.
     """
-    xz = _arr(m, "triangles")[faces][:, :, [0, 2]]
+    xz = np.take(_arr(m, "triangles"), faces, axis=0)[:, :, [0, 2]]
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     a2 = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
-    xz = xz[a2 > 1e-14]
+    big = a2 > 1e-14
+    if not big.all():
+        xz, a2 = np.compress(big, xz, axis=0), np.compress(big, a2)
     if len(xz) == 0:
         return shapely.Polygon()
-    polys = shapely.polygons(xz)
+    polys = _triangle_polygons(xz)
     if len(polys) == 1:
         return polys[0]
-    total = float(a2[a2 > 1e-14].sum()) / 2
+    total = float(a2.sum()) / 2
     if not coverage:
         return shapely.make_valid(shapely.union_all(polys))
     try:
@@ -466,11 +509,11 @@ def _tri_shapes(m: trimesh.Trimesh, faces: np.ndarray, coverage: bool = True) ->
 
 
 def _surfaces(
-    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[_Drop]
+    m: trimesh.Trimesh, clusters: ClusterSet, objects: _Objects, config: RegionConfig, dropped: list[_Drop] | None
 ) -> list[_Candidate]:
     """Connected upward surfaces per height level, minus what rests on them."""
     all_ups = clusters.of("up")
-    for c in all_ups:
+    for c in all_ups if dropped is not None else ():
         if objects.owns(c) and c.area >= LISTED_AREA:
             _note(
                 dropped,
@@ -496,17 +539,30 @@ def _surfaces(
         h = sum(c.height * c.area for c in lv) / area
         top_y = max(c.y_range[1] for c in lv)
         if area < smallest:  # cannot hold a region: skip the polygon work
-            if area >= LISTED_AREA:
+            if area >= LISTED_AREA and dropped is not None:
                 g = _tri_shapes(m, lv[0].faces) if len(lv) == 1 else _union_clusters(m, lv)
                 for p in polygons(g):
                     why: Reason = "fragment" if p.area < config.fragment_area else "narrow"
                     _note(dropped, p, h, why, _why(why, p, config))
+            continue
+        if dropped is None and _too_narrow(m, lv, config.min_width):
             continue
         faces, shape, merged = _level_shape(m, lv, downs, top_y, objects, config, dropped)
         shape = _cut_low_cover(m, shape, h, top_y, config, dropped, face_label)
         for poly in polygons(shape):
             _keep_or_drop(poly, h, top_y, faces if merged else None, config, dropped, out)
     return out
+
+
+def _too_narrow(m: trimesh.Trimesh, lv: list[Cluster], width: float) -> bool:
+    """Whether no ``width`` square (metres) fits in the convex hull of the level's faces in XZ: its
+    minimum rectangle is narrower. Every surface made of the level (gaps closed, parts cut out) lies
+    in that hull, so it can hold no region; only the list of rejected candidates needs its work."""
+    f = np.concatenate([c.faces for c in lv]) if len(lv) > 1 else lv[0].faces
+    if len(f) == 0:
+        return True
+    rect = min_rectangle(np.take(_arr(m, "triangles"), f, axis=0)[:, :, [0, 2]].reshape(-1, 2))
+    return rectangle_sides(rect)[0] < width - 1e-6
 
 
 def _level_shape(
@@ -516,7 +572,7 @@ def _level_shape(
     top_y: float,
     objects: _Objects,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
 ) -> tuple[shapely.Geometry, shapely.Geometry, bool]:
     """The level's upward faces in XZ, and its surface: minus what rests on it, gaps closed.
 
@@ -552,7 +608,8 @@ def _level_shape(
             shape = shapely.union_all(pieces)
     if feet:
         kept = shape.difference(shapely.union_all(feet))
-        _note(dropped, shape.difference(kept), lv[0].height, "covered", "a separate part rests on it")
+        if dropped is not None:
+            _note(dropped, shape.difference(kept), lv[0].height, "covered", "a separate part rests on it")
         shape = kept
     fill = _gap_fill(m, shape, faces, top_y, config)
     if not fill.is_empty:
@@ -592,7 +649,7 @@ def open_gaps(
     )
     segs = np.zeros((0, 2, 3))
     if len(sel):
-        segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, plane, 0.0], local_faces=sel)
+        segs = _section(m, plane, sel)
     if len(segs) == 0:
         for k in todo:
             out[k] = gaps[k]
@@ -620,7 +677,7 @@ def _open_rays(m: trimesh.Trimesh, pieces: list[shapely.Polygon], y: float, conf
     and does not start inside a part (its first hit is no face seen from behind)."""
     pts = np.array([[q.x, q.y] for q in (p.representative_point() for p in pieces)])
     origins = np.column_stack([pts[:, 0], np.full(len(pts), y + RAY_EPS), pts[:, 1]])
-    d, f = _first_hits(m, origins, np.tile([0.0, 1.0, 0.0], (len(pts), 1)), faces=True)
+    d, f = _first_hits(m, origins, 1)
     return np.asarray((d >= config.t_clear) & ~((f >= 0) & (_arr(m, "face_normals")[np.maximum(f, 0), 1] > 0)))
 
 
@@ -656,6 +713,29 @@ def _union_by_cluster(polys: np.ndarray, labels: np.ndarray) -> shapely.Geometry
     return pieces[0] if len(pieces) == 1 else shapely.union_all(pieces)
 
 
+@dataclass
+class _PlainMesh:
+    """What :func:`trimesh.intersections.mesh_plane` reads of a mesh, as plain arrays (a
+    :class:`trimesh.Trimesh` checks its cache on every access)."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+
+
+def _section(m: trimesh.Trimesh, y: float, faces: np.ndarray) -> np.ndarray:
+    """Segments ``(k, 2, 3)`` where the horizontal plane at height ``y`` (metres) cuts ``faces``:
+    :func:`trimesh.intersections.mesh_plane` on the plain arrays, with the vertices' heights above
+    the plane given (the same numbers it computes)."""
+    key = "_hsm_plain"
+    if key not in m._cache.cache:
+        m._cache.cache[key] = _PlainMesh(np.asarray(m.vertices).view(np.ndarray), np.asarray(m.faces).view(np.ndarray))
+    plain: _PlainMesh = m._cache.cache[key]
+    dots = plain.vertices[:, 1] - y
+    return np.asarray(
+        trimesh.intersections.mesh_plane(plain, [0.0, 1.0, 0.0], [0.0, y, 0.0], local_faces=faces, cached_dots=dots)
+    )
+
+
 def _arr(m: trimesh.Trimesh, name: str) -> np.ndarray:
     """``m.triangles`` or ``m.face_normals`` as a plain array, looked up once (trimesh checks its cache
     on every access, which adds up over hundreds of calls); kept in the mesh's cache, so any change to
@@ -682,7 +762,7 @@ def _cut_low_cover(
     h: float,
     top_y: float,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
     face_label: np.ndarray,
 ) -> shapely.Geometry:
     """``shape`` minus the XZ footprint of faces reaching into the ``t_clear`` layer just above it.
@@ -699,7 +779,8 @@ def _cut_low_cover(
     solid = _rising_solids(m, shapely.union_all(alive), top_y) if alive else shapely.Polygon()
     if not solid.is_empty:
         cut = shape.difference(solid)
-        _note(dropped, shape.difference(cut), h, "covered", "a solid part rises through it")
+        if dropped is not None:
+            _note(dropped, shape.difference(cut), h, "covered", "a solid part rises through it")
         shape = cut
         if shape.is_empty:
             return shape
@@ -715,35 +796,44 @@ def _cut_low_cover(
     )
     if len(sel) == 0:
         return shape
-    sel = sel[np.abs(_arr(m, "face_normals")[sel, 1]) > 1e-3]
+    sel = sel[np.abs(np.take(_arr(m, "face_normals")[:, 1], sel)) > 1e-3]
     if len(sel) == 0:
         return shape
-    xz = _arr(m, "triangles")[sel][:, :, [0, 2]]
+    xz = np.take(_arr(m, "triangles"), sel, axis=0)[:, :, [0, 2]]
     e1, e2 = xz[:, 1] - xz[:, 0], xz[:, 2] - xz[:, 0]
     ok = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) > 1e-14
-    polys = shapely.polygons(xz[ok])
-    sel = sel[ok]
+    xz, sel = np.compress(ok, xz, axis=0), np.compress(ok, sel)
     shapely.prepare(shape)
-    hit = shapely.intersects(shape, polys)
+    # a corner strictly inside the shape is a hit; all three strictly inside one convex hole of it (the
+    # footprint of what rests there), a miss; only the others need the exact test
+    hit = shapely.contains_xy(shape, xz[:, :, 0].ravel(), xz[:, :, 1].ravel()).reshape(-1, 3).any(axis=1)
+    rest_idx = np.flatnonzero(~hit)
+    for hole in _convex_holes(shape) if len(rest_idx) else ():
+        rx = np.take(xz, rest_idx, axis=0)
+        inside = shapely.contains_xy(hole, rx[:, :, 0].ravel(), rx[:, :, 1].ravel()).reshape(-1, 3).all(axis=1)
+        rest_idx = rest_idx[~inside]
+    if len(rest_idx):
+        hit[rest_idx] = shapely.intersects(shape, _triangle_polygons(np.take(xz, rest_idx, axis=0)))
     if not hit.any():
         return shape
-    out = shape.difference(_union_by_cluster(polys[hit], face_label[sel[hit]]))
-    _note(
-        dropped,
-        shape.difference(out),
-        h,
-        "covered",
-        f"geometry less than {config.t_clear * 100:.0f} cm above it",
-    )
-    up = hit & (_arr(m, "face_normals")[sel, 1] >= config.t_hzn)
+    polys = _triangle_polygons(np.compress(hit, xz, axis=0))
+    hit_idx = np.flatnonzero(hit)
+    out = shape.difference(_union_by_cluster(polys, face_label[sel[hit_idx]]))
+    if dropped is not None:
+        _note(
+            dropped, shape.difference(out), h, "covered", f"geometry less than {config.t_clear * 100:.0f} cm above it"
+        )
+    up = _arr(m, "face_normals")[sel[hit_idx], 1] >= config.t_hzn  # among the hits
     if not up.any() or config.gap_merge <= 0:
         return out
-    planks = _union_by_cluster(polys[up], face_label[sel[up]])
+    planks = _union_by_cluster(polys[up], face_label[sel[hit_idx[up]]])
     closed = close(planks, config.gap_merge, force=True)
     keep = []
     for p in polygons(out):
         if p.difference(closed).area <= 0.1 * p.area:
-            dy = float(np.median(_arr(m, "triangles")[sel[up]][:, :, 1])) - h
+            if dropped is None:
+                continue
+            dy = float(np.median(_arr(m, "triangles")[sel[hit_idx[up]]][:, :, 1])) - h
             _note(
                 dropped,
                 p,
@@ -757,16 +847,54 @@ def _cut_low_cover(
     return shapely.union_all(keep) if keep else shapely.Polygon()
 
 
+def _convex_holes(shape: shapely.Geometry) -> list[shapely.Polygon]:
+    """The holes of ``shape`` that are convex and hold no other piece of it (a triangle with its
+    corners strictly inside one lies in it, off the shape), prepared for point tests."""
+    pieces = polygons(shape)
+    inner = None
+    out = []
+    for p in pieces:
+        for ring in p.interiors:
+            hole = shapely.Polygon(ring)
+            if hole.area <= 0 or not shapely.equals(hole, hole.convex_hull):
+                continue
+            if len(pieces) > 1:
+                if inner is None:  # a point inside each piece: a piece within a hole has its point there
+                    inner = shapely.get_coordinates(shapely.point_on_surface(np.asarray(pieces, dtype=object)))
+                if shapely.contains_xy(hole, inner[:, 0], inner[:, 1]).any():
+                    continue
+            shapely.prepare(hole)
+            out.append(hole)
+    return out
+
+
 def _has_loop(segs: np.ndarray) -> bool:
-    """Whether segments ``(k, 2, 2)`` (snapped) close a loop: a graph with a cycle has more edges than
-    nodes minus components (a wall's straight section never does)."""
+    """Whether segments ``(k, 2, 2)`` (snapped to 7 decimals) close a loop: a graph with a cycle has
+    more edges than nodes minus components (a wall's straight section never does). Sections are
+    small: a union-find over the edges stops at the first one inside a component."""
     if len(segs) < 3:
         return False
-    nodes, inv = np.unique(segs.reshape(-1, 2), axis=0, return_inverse=True)
-    e = inv.reshape(-1, 2)
-    g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(len(nodes), len(nodes)))
-    n_comp = connected_components(g, directed=False)[0]
-    return len(e) > len(nodes) - n_comp
+    q = np.rint(segs.reshape(-1, 2) * 1e7).astype(np.int64) + (1 << 31)  # the snapped values, exactly
+    if len(segs) > 4096 or q.min() < 0 or q.max() >= 1 << 32:
+        nodes, inv = np.unique(segs.reshape(-1, 2), axis=0, return_inverse=True)
+        e = inv.reshape(-1, 2)
+        g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(len(nodes), len(nodes)))
+        return len(e) > len(nodes) - connected_components(g, directed=False)[0]
+    inv = np.unique((q[:, 0] << 32) | q[:, 1], return_inverse=True)[1]
+    parent = list(range(int(inv.max()) + 1))
+
+    def root(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for a, b in inv.reshape(-1, 2).tolist():
+        ra, rb = root(a), root(b)
+        if ra == rb:  # an edge within a component (a repeated edge too): a cycle
+            return True
+        parent[ra] = rb
+    return False
 
 
 def _holds_square(p: shapely.Polygon, width: float) -> bool:
@@ -799,7 +927,7 @@ def _rising_solids(m: trimesh.Trimesh, shape: shapely.Geometry, top_y: float) ->
     )
     if len(sel) < 3:
         return shapely.Polygon()
-    segs = trimesh.intersections.mesh_plane(m, [0.0, 1.0, 0.0], [0.0, y, 0.0], local_faces=sel)
+    segs = _section(m, y, sel)
     if len(segs) < 3:
         return shapely.Polygon()
     inner = shape.buffer(-1e-3)
@@ -832,12 +960,14 @@ def _keep_or_drop(
     top_y: float,
     faces: shapely.Geometry | None,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
     out: list[_Candidate],
 ) -> None:
     """Keep the usable parts of ``poly`` (:func:`hsm.regions.rule.usable_parts`); report it when it has none."""
     parts, why = usable_parts(poly, config, faces)
     if why is not None:
+        if dropped is None:
+            return
         if faces is not None and why == "narrow":  # a merge across gaps that was undone: report the pieces
             for piece in polygons(poly.intersection(faces)):
                 _note(
@@ -871,37 +1001,40 @@ class _Dividers:
     y1: np.ndarray
 
 
-def _dividers(m: trimesh.Trimesh, verticals: list[Cluster]) -> _Dividers:
-    k = len(verticals)
+def _dividers(m: trimesh.Trimesh, clusters: ClusterSet) -> _Dividers:
+    """The vertical clusters as :class:`_Dividers` (in cluster order), from the cluster arrays."""
+    idx = np.flatnonzero(clusters.code == ORIENTATIONS.index("vertical"))
+    k = len(idx)
     if k == 0:
         z = np.zeros(0)
         return _Dividers(np.zeros((0, 2)), np.zeros((0, 2)), z, z, z, z, z)
-    n = np.array([[c.normal[0], c.normal[2]] for c in verticals])
+    n = clusters.normal[idx][:, [0, 2]]
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     u = np.column_stack([-n[:, 1], n[:, 0]])
-    faces = np.concatenate([c.faces for c in verticals])
-    lab = np.repeat(np.repeat(np.arange(k), [len(c.faces) for c in verticals]), 3)
-    pts = _arr(m, "triangles")[faces].reshape(-1, 3)[:, [0, 2]]
-    su = np.einsum("ij,ij->i", pts, u[lab])
-    s0 = np.full(k, np.inf)
-    s1 = np.full(k, -np.inf)
-    np.minimum.at(s0, lab, su)
-    np.maximum.at(s1, lab, su)
-    off = np.bincount(lab, weights=np.einsum("ij,ij->i", pts, n[lab]), minlength=k) / np.bincount(lab, minlength=k)
-    return _Dividers(
-        u, n, off, s0, s1, np.array([c.y_range[0] for c in verticals]), np.array([c.y_range[1] for c in verticals])
-    )
+    count = clusters.bounds[idx + 1] - clusters.bounds[idx]
+    at = np.arange(int(count.sum())) + np.repeat(clusters.bounds[idx] - (np.cumsum(count) - count), count)
+    faces = np.take(clusters.order, at)
+    lab = np.repeat(np.repeat(np.arange(k), count), 3)
+    pts = np.take(_arr(m, "triangles"), faces, axis=0).reshape(-1, 3)[:, [0, 2]]
+    su = np.einsum("ij,ij->i", pts, np.take(u, lab, axis=0))
+    starts = 3 * (np.cumsum(count) - count)
+    s0, s1 = np.minimum.reduceat(su, starts), np.maximum.reduceat(su, starts)
+    w = np.einsum("ij,ij->i", pts, np.take(n, lab, axis=0))
+    off = np.bincount(lab, weights=w, minlength=k) / np.bincount(lab, minlength=k)
+    return _Dividers(u, n, off, s0, s1, clusters.ymin[idx].astype(float), clusters.ymax[idx].astype(float))
 
 
 def _cut_dividers(
     m: trimesh.Trimesh,
     cands: list[_Candidate],
-    verticals: list[Cluster],
+    clusters: ClusterSet,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
 ) -> list[_Candidate]:
     """Split surfaces along vertical surfaces that stand on them and span ``t_seg`` of their extent."""
-    d = _dividers(m, verticals)
+    if not cands:
+        return []
+    d = _dividers(m, clusters)
     out: list[_Candidate] = []
     todo = [(c, 0) for c in cands]
     while todo:  # a piece is checked again: a divider may span 80 % of a piece but not of the whole
@@ -958,32 +1091,37 @@ def _samples(poly: shapely.Polygon, config: RegionConfig) -> tuple[np.ndarray, f
     return pts, step
 
 
-def _above(m: trimesh.Trimesh, y: float) -> trimesh.Trimesh:
-    """The faces of ``m`` reaching above height ``y`` (metres): all that rays starting at or above ``y``
-    can hit, and a smaller ray scene is quicker to build (table legs, bed frames)."""
-    lo, hi = _face_boxes(m)
-    keep = hi[:, 1] > y
-    cache = getattr(getattr(m, "ray", None), "_cache", None)
-    if keep.all() or (cache is not None and "_scene" in cache.cache):  # the whole mesh's scene is built already
-        return m
-    return trimesh.Trimesh(vertices=m.vertices, faces=m.faces[keep], process=False, validate=False)
+def _first_hits(
+    m: trimesh.Trimesh, origins: np.ndarray, axis: int, sign: float = 1.0, faces: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Distance along each ray from ``origins`` along ``sign`` × axis ``axis`` to its first hit
+    (``inf`` when it escapes) and the face hit (-1 when none) (:mod:`hsm.regions.rays`; kept on the mesh)."""
+    key = "_hsm_axis_rays"
+    if key not in m._cache.cache:
+        m._cache.cache[key] = AxisRays(_arr(m, "triangles"), _face_boxes(m), _edge_neighbors(m))
+    caster: AxisRays = m._cache.cache[key]
+    return caster.first_hits(origins, axis, sign, faces)
 
 
-def _first_hits(m: trimesh.Trimesh, origins: np.ndarray, dirs: np.ndarray, faces: bool = False):
-    """Distance along each ray to the first hit (``inf`` when it escapes), and with ``faces`` the
-    face hit (-1 when none)."""
-    dist = np.full(len(origins), np.inf)
-    hit = np.full(len(origins), -1, dtype=np.int64)
-    if len(origins):
-        loc, idx, tri = m.ray.intersects_location(origins, dirs, multiple_hits=False)
-        if len(idx):
-            dist[idx] = np.einsum("ij,ij->i", loc - origins[idx], dirs[idx])
-            hit[idx] = tri
-    return (dist, hit) if faces else dist
+def _edge_neighbors(m: trimesh.Trimesh) -> np.ndarray:
+    """``(n, 3)``: the face across the edge opposite each corner of each face (-1 for an edge that is
+    not shared by exactly two faces), from the face adjacency."""
+    f = np.asarray(m.faces)
+    out = np.full((len(f), 3), -1, dtype=np.int64)
+    adj, edges = np.asarray(m.face_adjacency), np.asarray(m.face_adjacency_edges)
+    if len(adj):
+        u, v = edges[:, 0], edges[:, 1]
+        for j in (0, 1):
+            fj = np.take(f, adj[:, j], axis=0)
+            off0 = (fj[:, 0] != u) & (fj[:, 0] != v)
+            off1 = (fj[:, 1] != u) & (fj[:, 1] != v)
+            corner = np.where(off0, 0, np.where(off1, 1, 2))  # the corner off the shared edge
+            out[adj[:, j], corner] = adj[:, 1 - j]
+    return out
 
 
 def _clearances(
-    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[_Drop]
+    m: trimesh.Trimesh, cands: list[_Candidate], config: RegionConfig, dropped: list[_Drop] | None
 ) -> list[tuple[_Candidate, float, bool]]:
     """Per-region clearance from upward rays; split half-covered surfaces; drop low and enclosed ones.
 
@@ -1002,8 +1140,7 @@ def _clearances(
             for (p, _), c in zip(grids, cands, strict=True)
         ]
     )
-    rm = _above(m, min(c.top_y for c in cands))  # every ray below starts at or above its lowest surface
-    dist = _first_hits(rm, origins, np.tile([0.0, 1.0, 0.0], (len(origins), 1)))
+    dist = _first_hits(m, origins, 1)[0]
     splits = np.cumsum([len(p) for p, _ in grids])[:-1]
     out: list[tuple[_Candidate, float, bool]] = []
     pending: list[tuple[_Candidate, np.ndarray, float]] = []
@@ -1023,7 +1160,7 @@ def _clearances(
                 _covered(part, p[inside], d[inside], config, dropped, pending)
             out += [(part, config.top_clearance, True) for part in open_]
     if config.drop_enclosed and pending:
-        for (c, _, clr), ok in zip(pending, _open_sides(rm, pending, config), strict=True):
+        for (c, _, clr), ok in zip(pending, _open_sides(m, pending, config), strict=True):
             if ok:
                 out.append((c, clr, False))
             else:
@@ -1044,7 +1181,7 @@ def _covered(
     p: np.ndarray,
     d: np.ndarray,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
     pending: list[tuple[_Candidate, np.ndarray, float]],
 ) -> None:
     """Clearance of a covered surface from its free heights ``d`` (metres); drop it when too low."""
@@ -1062,7 +1199,7 @@ def _covered(
 
 
 def _split_by_cover(
-    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[_Drop]
+    c: _Candidate, covered_pts: np.ndarray, step: float, config: RegionConfig, dropped: list[_Drop] | None
 ) -> tuple[list[_Candidate], list[_Candidate]]:
     """Covered and open parts of a surface from the grid cells of its covered rays."""
     h = step / 2
@@ -1080,22 +1217,23 @@ def _split_by_cover(
 def _open_sides(
     m: trimesh.Trimesh, pending: list[tuple[_Candidate, np.ndarray, float]], config: RegionConfig
 ) -> list[bool]:
-    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape."""
-    dirs4 = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 0, 1.0], [0, 0, -1.0]])
-    origins, dirs, owner = [], [], []
+    """Whether each surface can be reached sideways: ±X or ±Z rays from above it mostly escape (each
+    surface's rays start at one height: only faces spanning one of those heights can stop any)."""
+    origins, owner = [], []
     for k, (c, p, clr) in enumerate(pending):
         sel = p[:: max(1, len(p) // 48)]
         y = c.top_y + min(clr / 2, 0.1)
-        o = np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]])
-        for j in range(4):
-            origins.append(o)
-            dirs.append(np.tile(dirs4[j], (len(o), 1)))
-            owner.append(np.full(len(o), 4 * k + j))
-    d = _first_hits(m, np.concatenate(origins), np.concatenate(dirs))
-    who = np.concatenate(owner)
-    esc = np.bincount(who, weights=np.isinf(d), minlength=4 * len(pending))
-    tot = np.bincount(who, minlength=4 * len(pending))
-    share = (esc / np.maximum(tot, 1)).reshape(-1, 4)
+        origins.append(np.column_stack([sel[:, 0], np.full(len(sel), y), sel[:, 1]]))
+        owner.append(np.full(len(sel), k))
+    o, who = np.concatenate(origins), np.concatenate(owner)
+    lo, hi = _face_boxes(m)
+    ys = np.unique(o[:, 1])
+    faces = np.flatnonzero(np.searchsorted(ys, lo[:, 1], side="left") < np.searchsorted(ys, hi[:, 1], side="right"))
+    tot = np.bincount(who, minlength=len(pending))
+    share = np.zeros((len(pending), 4))
+    for j, (axis, sign) in enumerate(((0, 1.0), (0, -1.0), (2, 1.0), (2, -1.0))):
+        esc = np.isinf(_first_hits(m, o, axis, sign, faces)[0])
+        share[:, j] = np.bincount(who, weights=esc, minlength=len(pending)) / np.maximum(tot, 1)
     ok = np.asarray(share >= config.open_share).any(axis=1)
     return [bool(v) for v in np.atleast_1d(ok).tolist()]
 
@@ -1105,12 +1243,13 @@ def _drop_low_steps(
     regions: list[tuple[_Candidate, float, bool]],
     objects: _Objects,
     config: RegionConfig,
-    dropped: list[_Drop],
+    dropped: list[_Drop] | None,
 ) -> list[tuple[_Candidate, float, bool]]:
     """Drop the ``low_step`` s among the regions (:func:`hsm.regions.rule.low_step_flags`). The
     object's footprint box, per region, is that of the parts whose boxes meet the region's (so
     stray bits elsewhere in the file do not count)."""
-    (_, y0, _), (_, y1, _) = m.bounds
+    lo_all, hi_all = _face_boxes(m)
+    y0, y1 = lo_all[:, 1].min(), hi_all[:, 1].max()  # the mesh's bounds (every vertex is a face's corner)
     feet = []
     for c, _, _ in regions:
         x0, z0, x1, z1 = c.shape.bounds
