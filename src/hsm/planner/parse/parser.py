@@ -177,8 +177,12 @@ def find_mentions(p: Parse) -> None:
         for t in s:
             p.sent_of[t.i] = k
     known = find_known(p.kb, doc, p.sent_of)
-    known = [m for m in known if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known)]
-    unknown = find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens)
+    known = [
+        m
+        for m in known
+        if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known) and not _possessor(p, m)
+    ]
+    unknown = [m for m in find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens) if not _possessor(p, m)]
     taken = set(p.room_tokens)
     for m in (*known, *unknown):
         taken.update(range(m.start, m.end))
@@ -191,6 +195,13 @@ def find_mentions(p: Parse) -> None:
             o = p.kb.object(m.name)
             m.kind = o.kind
             m.dims = o.size.typical
+
+
+def _possessor(p: Parse, m: Mention) -> bool:
+    """The owner named in a possessive ("a librarian's desk", "the children's table"): says whose the object
+    is, it is no object of its own."""
+    head = p.doc[m.head]
+    return head.dep_ == "poss" and head.head.i > head.i and head.head.pos_ in ("NOUN", "PROPN")
 
 
 def _feature(p: Parse, m: Mention, known: list[Mention]) -> bool:
@@ -393,6 +404,16 @@ def _per(p: Parse, k: int) -> None:
     """ "four chairs per table", "two lamps for each desk": the count is per instance of the other object."""
     m = p.mentions[k]
     doc = p.doc
+    if m.end < len(doc) and doc[m.end].lower_ == "each" and p.at.get(m.end) is None and m.amount >= 1:
+        # "six tables with four chairs each": four for every table, the plural the phrase hangs on
+        hosts = [
+            j
+            for j, o in enumerate(p.mentions[:k])
+            if o.sentence == m.sentence and (o.amount >= 2 or o.group) and not o.negated
+        ]
+        if hosts:
+            p.distributive[k] = hosts[-1]
+            return
     for t in doc[m.end : min(len(doc), m.end + 3)]:
         if (
             t.lower_ == "per"
@@ -1230,8 +1251,10 @@ def _verb_relation(p: Parse, verb: Any) -> None:
                 continue
             if k is not None:
                 subjects = _list_from(p, subj) if _clause_dep(p, subj) in ("nsubj",) else [subj]
-                for s_ in subjects:
-                    p.add(s_, Rel.FACE_TO, k)
+                # "seats facing a lectern and a projection screen": both are faced
+                for t_ in [k, *(j for j in _list_from(p, k)[1:] if j != subj)]:
+                    for s_ in subjects:
+                        p.add(s_, Rel.FACE_TO, t_)
             elif c.lower_ in ROOM_NOUNS and ROOM_NOUNS[c.lower_] == "window":
                 p.add(subj, Rel.NEXT_TO_WINDOW)
             elif c.lower_ in PRONOUNS:

@@ -144,7 +144,7 @@ objects:
   shape: {family: container, params: {form: bucket, contents: flowers, handle: false, material: metal}}
 - name: cooler
   kind: floor
-  synonyms: [drinks fridge, beverage cooler, display fridge, reach-in cooler, glass door fridge, drinks cooler, soda fridge, upright cooler, fridge with glass door]
+  synonyms: [drinks fridge, beverage cooler, display fridge, reach-in cooler, glass door fridge, drinks cooler, soda fridge, upright cooler, fridge with glass door, refrigerated display, refrigerated display unit, refrigerated shelf, chiller cabinet, chilled display, upright chiller]
   size: {min: [0.6, 1.6, 0.6], typical: [0.7, 2.0, 0.75], max: [2.0, 2.2, 0.9]}
   against_wall: true
   roles: [appliance, retail_fixture]
