@@ -37,15 +37,37 @@ def _dims(o: MotifObject) -> tuple[float, float, float]:
 
 
 AISLE_EVERY = 8
-"""Rows of seats get an aisle (one empty column) after every this many seats."""
-UNIT_GAP = 0.9
+"""Rows of seats get an aisle after every this many seats."""
+SHELF_RUN = 5
+"""Shelving units (and other furniture used from the front) stand end to end in runs of at most this many,
+with a cross aisle between runs."""
+AISLE = 1.2
+"""Free width (m) of an aisle between blocks of seats and between rows of shelving: a 0.8 m walkway with room
+to spare."""
+UNIT_GAP = 1.2
 """Free gap (m) between repeated units of a grid (tables with their chairs, desks with theirs): a walkway."""
 SEAT_ROW_GAP = 0.45
 """Free gap (m) between rows of seats (leg room)."""
+ROW_MAX = 12
+"""More copies than this in one arrangement form a grid, not a single row."""
+FRONT_ROW_GAP = 1.5
+"""Free distance (m) between a lectern, stage or screen and the first row of the seats facing it."""
+FRONT_USED = ("storage", "retail_fixture", "display_surface", "appliance", "counter", "table_like")
+"""Knowledge-base tags and roles of furniture used from its front: in rows, an aisle in front of every row."""
+
+
+def front_used(name: str) -> bool:
+    """Floor furniture people use from its front (shelving, displays, appliances, counters, desks)."""
+    c, _ = cats.lookup(name)
+    if c is None or c.kind != "floor":
+        return False
+    kb = knowledge.current()
+    return bool(set(c.tags) & set(FRONT_USED)) or any(kb.has_role(c.name, r) for r in FRONT_USED if c.name in kb)
 
 
 def grid_shape(n: int, spec: ArrangementSpec | None = None, aspect: float = 1.6) -> tuple[int, int]:
-    """``(rows, cols)`` for ``n`` copies: the text's rows or columns, else about ``aspect`` times as wide as deep."""
+    """``(rows, cols)`` for ``n`` copies: the text's rows or columns, else about ``aspect`` times as wide as deep
+    (an exact rows × cols when one is close to that, so that no row is short)."""
     rows = spec.rows if spec is not None and spec.rows else None
     cols = spec.cols if spec is not None and spec.cols else None
     if rows and cols and rows * cols >= n:
@@ -55,6 +77,9 @@ def grid_shape(n: int, spec: ArrangementSpec | None = None, aspect: float = 1.6)
     if cols:
         return min(50, math.ceil(n / cols)), cols
     rows = max(1, round(math.sqrt(n / aspect)))
+    exact = [r for r in range(max(1, rows - 1), rows + 2) if n % r == 0 and n // r <= 50]
+    if exact:
+        rows = min(exact, key=lambda r: abs(n / r / r - aspect))
     cols = math.ceil(n / rows)
     while cols > 50:
         rows += 1
@@ -63,43 +88,62 @@ def grid_shape(n: int, spec: ArrangementSpec | None = None, aspect: float = 1.6)
 
 
 def grid_layout(n: int, dims: tuple[float, float, float], seat: bool = False, unit: bool = False,
-                spec: ArrangementSpec | None = None) -> tuple[int, int, float, float, list[str] | None]:
-    """Rows, columns, gaps (x, z) and the mask (``None``: every cell) of a grid of ``n`` copies.
+                spec: ArrangementSpec | None = None, front: bool = False
+                ) -> tuple[int, int, float, float, list[str] | None, int]:
+    """Rows, columns, gaps (x, z), the mask (``None``: every cell) and the columns between aisles (0: none) of a
+    grid of ``n`` copies.
 
-    Seats get leg room between rows and an aisle column every :data:`AISLE_EVERY` seats; repeated units
-    (a table with its chairs) get a walkway of :data:`UNIT_GAP` all round; the last row may be short.
+    Seats get leg room between rows and an aisle of :data:`AISLE` after every :data:`AISLE_EVERY` seats;
+    furniture used from the front (``front``: shelving, displays) stands in runs of :data:`SHELF_RUN` with an
+    aisle in front of every row and between runs; repeated units (a table with its chairs) get a walkway of
+    :data:`UNIT_GAP` all round; the last row may be short.
     """
     rows, cols = grid_shape(n, spec, aspect=1.0 if unit else 1.6)
-    gx, gz = (UNIT_GAP, UNIT_GAP) if unit else ((0.05, SEAT_ROW_GAP) if seat else (0.1, 0.1))
-    aisles = (cols - 1) // AISLE_EVERY if seat and not unit else 0
-    while cols + aisles > 50 and aisles:
-        aisles -= 1
-    total_cols = cols + aisles
-    if rows * cols == n and not aisles:
-        return rows, cols, gx, gz, None
-    mask = []
+    every = 0
+    if unit:
+        gx, gz = UNIT_GAP, UNIT_GAP
+    elif seat:
+        gx, gz = 0.05, SEAT_ROW_GAP
+        every = _blocks(cols, AISLE_EVERY)
+    elif front:
+        gx, gz = 0.05, AISLE
+        every = _blocks(cols, SHELF_RUN)
+    else:
+        gx, gz = 0.1, 0.1
+    if rows * cols == n:
+        return rows, cols, gx, gz, None, every
     left = n
+    mask = []
     for _ in range(rows):
-        row = []
-        placed = 0
-        for c in range(total_cols):
-            aisle = aisles and (c + 1) % (AISLE_EVERY + 1) == 0
-            if aisle or placed >= cols or left <= 0:
-                row.append(".")
-            else:
-                row.append("#")
-                placed += 1
-                left -= 1
-        mask.append("".join(row))
-    return rows, total_cols, gx, gz, mask
+        k = min(cols, left)
+        mask.append("#" * k + "." * (cols - k))
+        left -= k
+    return rows, cols, gx, gz, mask, every
+
+
+def _blocks(cols: int, most: int) -> int:
+    """Columns per block when ``cols`` columns are split into blocks of at most ``most`` as even as can be
+    (0: one block, no aisle)."""
+    if cols <= most:
+        return 0
+    return math.ceil(cols / math.ceil(cols / most))
+
+
+def grid_extent(n: int, dims: tuple[float, float, float], seat: bool = False, unit: bool = False,
+                spec: ArrangementSpec | None = None, front: bool = False) -> tuple[float, float]:
+    """Width and depth (m) of the grid :func:`grid_layout` gives ``n`` copies of an object of ``dims``."""
+    rows, cols, gx, gz, _, every = grid_layout(n, dims, seat, unit, spec, front)
+    aisles = (cols - 1) // every if every else 0
+    return cols * (dims[0] + gx) - gx + aisles * (AISLE - gx), rows * (dims[2] + gz) - gz
 
 
 def grid_call(obj: str, n: int, dims: tuple[float, float, float], seat: bool = False, unit: bool = False,
-              spec: ArrangementSpec | None = None) -> str:
+              spec: ArrangementSpec | None = None, front: bool = False) -> str:
     """A ``grid`` call of ``n`` copies of ``obj`` (a label in quotes, or a nested call)."""
-    rows, cols, gx, gz, mask = grid_layout(n, dims, seat, unit, spec)
+    rows, cols, gx, gz, mask, every = grid_layout(n, dims, seat, unit, spec, front)
     m = f", mask={mask!r}".replace("'", '"') if mask else ""
-    return f"grid(obj={obj}, rows={rows}, cols={cols}, spacing_x={gx}, spacing_z={gz}{m})"
+    a = f", aisle_every={every}, aisle={AISLE}" if every else ""
+    return f"grid(obj={obj}, rows={rows}, cols={cols}, spacing_x={gx}, spacing_z={gz}{m}{a})"
 
 
 def _repeated(motif_type: str, objects: list[MotifObject], rels: list) -> str | None:
@@ -120,8 +164,18 @@ def _repeated(motif_type: str, objects: list[MotifObject], rels: list) -> str | 
     return grid_call(call, n, _dims(anchor), unit=True, spec=spec)
 
 
+def _many(o: MotifObject) -> bool:
+    """Copies that form a grid: the text says so, or too many for one row."""
+    return o.amount > 1 and ((o.arrangement is not None and o.arrangement.kind == "grid") or o.amount > ROW_MAX)
+
+
 def _unit(o: MotifObject) -> str:
-    return f'"{o.name}"' if o.amount == 1 else f'row(obj="{o.name}", count={o.amount}, spacing=0.05)'
+    if o.amount == 1:
+        return f'"{o.name}"'
+    if _many(o):
+        return grid_call(f'"{o.name}"', o.amount, _dims(o), seat=is_seat(o.name), spec=o.arrangement,
+                         front=front_used(o.name))
+    return f'row(obj="{o.name}", count={o.amount}, spacing=0.05)'
 
 
 def side_between(relations: list[MotifRelation], subject: str, reference: str) -> Side | None:
@@ -163,8 +217,9 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
             return f'wall_horizontal_row(obj="{o.name}", count={o.amount}, spacing=0.15)'
         if motif_type in ("stack", "pile", "pyramid"):
             return f'{motif_type}(obj="{o.name}", count={o.amount})'
-        if (motif_type == "grid" or (o.arrangement is not None and o.arrangement.kind == "grid")) and o.amount >= 2:
-            return grid_call(f'"{o.name}"', o.amount, _dims(o), seat=is_seat(o.name), spec=o.arrangement)
+        if (motif_type == "grid" or _many(o)) and o.amount >= 2:
+            return grid_call(f'"{o.name}"', o.amount, _dims(o), seat=is_seat(o.name), spec=o.arrangement,
+                             front=front_used(o.name))
         return f'row(obj="{o.name}", count={o.amount}, spacing={0.1 if spacing is None else spacing})'
     repeated = _repeated(motif_type, objects, rels)
     if repeated is not None:
@@ -183,8 +238,9 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
     elif motif_type == "on_each_side" and first.amount == 2:
         call = f'on_each_side(primary={a}, secondary="{first.name}", gap=0.05)'
     elif is_seat(first.name) and not is_seat(anchor.name):
-        # seats at a desk or table: in front of it, facing it
-        call = f'in_front_of(primary={a}, secondary={_unit(first)}, gap=0.05, face_primary=True)'
+        # seats at a desk or table: in front of it, facing it; rows of seats facing a lectern leave room before it
+        gap = FRONT_ROW_GAP if _many(first) else 0.05
+        call = f'in_front_of(primary={a}, secondary={_unit(first)}, gap={gap}, face_primary=True)'
     elif motif_type == "face_to_face":
         call = f'face_to_face(primary={a}, secondary={_unit(first)}, gap=1.0)'
     elif any(r.subject == first.name and r.target == anchor.name and r.relation == Rel.BEHIND for r in rels):

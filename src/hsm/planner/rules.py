@@ -18,7 +18,7 @@ from .. import categories as cats
 from .. import knowledge
 from ..relations import Rel
 from ..room import Room
-from .motif_calls import grid_layout, is_seat
+from .motif_calls import front_used, grid_extent, is_seat
 from .parse import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
@@ -429,8 +429,8 @@ def _footprint(members: list[int], objs: dict[int, ObjectRequirement], mtype: st
             return (min(20.0, (w + 0.05) * n), h, d)
         if mtype in ("grid", "wall_grid"):
             o = objs[main]
-            rows, cols, gx, gz, _ = grid_layout(n, o.dimensions, seat=is_seat(o.name), spec=o.arrangement)
-            return (min(30.0, cols * (w + gx) - gx), h, min(30.0, rows * (d + gz) - gz))
+            gw, gd = grid_extent(n, o.dimensions, seat=is_seat(o.name), spec=o.arrangement, front=front_used(o.name))
+            return (min(30.0, gw), h, min(30.0, gd))
         return (w, h, d)
     W, D, H = w, d, h
     for i in members:
