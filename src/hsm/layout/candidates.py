@@ -99,6 +99,9 @@ class CandidateGenerator:
         tall = bool(problem.tall_obstacles) and any(it.tall_parts for it in problem.items)
         self.space_tall = FreeSpace(problem.region, [*problem.obstacles, *problem.tall_obstacles], res) if tall else None
         """The free space of tall members: also clear of the windows' fronts."""
+        self._tall_boxes = (np.array([o.bounds for o in problem.tall_obstacles], dtype=float).reshape(-1, 4)
+                            if tall else np.zeros((0, 4)))
+        """World boxes ``(minx, minz, maxx, maxz)`` of the zones tall members keep out of."""
         self.xs = np.arange(minx, maxx + 1e-9, self.step)
         self.zs = np.arange(minz, maxz + 1e-9, self.step)
         c = problem.region.centroid
@@ -167,15 +170,25 @@ class CandidateGenerator:
         return out
 
     def _tall_ok(self, x: np.ndarray, z: np.ndarray, yaw: np.ndarray, rec: Item) -> np.ndarray:
-        """Poses whose tall members (:attr:`LayoutItem.tall_parts`) all stay out of the tall-free zones."""
+        """Poses whose tall members (:attr:`LayoutItem.tall_parts`) all stay out of the tall-free zones.
+
+        Every caller also requires the whole motif in :attr:`space`, so a member whose box keeps clear of every
+        zone's box passes without the exact test (most poses: the zones are the strips before the windows)."""
         ok = np.ones(len(x), dtype=bool)
         if self.space_tall is None or not rec.item.tall_parts or not len(x):
             return ok
         t = np.radians(yaw)
         c, s = np.cos(t), np.sin(t)
+        zb = self._tall_boxes
+        yaw = np.broadcast_to(np.asarray(yaw, dtype=float), np.shape(x))
         for (px, pz, pyaw, phw, phd) in rec.item.tall_parts:
             wx, wz = c * px + s * pz + x, -s * px + c * pz + z
-            ok &= self.space_tall.contains(wx, wz, yaw + pyaw, phw, phd)
+            ex, ez = rect_half_aabb(yaw + pyaw, np.full(len(x), phw), np.full(len(x), phd))
+            near = ((wx - ex)[:, None] < zb[None, :, 2] + 1e-6) & ((wx + ex)[:, None] > zb[None, :, 0] - 1e-6)
+            near &= ((wz - ez)[:, None] < zb[None, :, 3] + 1e-6) & ((wz + ez)[:, None] > zb[None, :, 1] - 1e-6)
+            idx = np.nonzero(near.any(axis=1) & ok)[0]
+            if len(idx):
+                ok[idx] = self.space_tall.contains(wx[idx], wz[idx], yaw[idx] + pyaw, phw, phd)
         return ok
 
     def _grid_static(self, rec: Item, yaw: float) -> np.ndarray:

@@ -480,7 +480,13 @@ def _support_gap(u: _Unit, units: dict[str, _Unit], cfg: OptimizerConfig) -> flo
     origins = np.array([[x, y0 + lift, z] for x, z in zip(xs, zs)])
     dirs = np.tile([0.0, -1.0, 0.0], (len(origins), 1))
     best = y0 if y0 >= -cfg.support_tol else None   # the floor plane y = 0
-    others = [v for v in units.values() if v.id != u.id]
+    # only what lies under the base can be hit by rays straight down from it
+    others = []
+    for v in units.values():
+        vb = v.bounds()
+        if v.id != u.id and vb[0][0] <= x1 and vb[1][0] >= x0 and vb[0][2] <= z1 and vb[1][2] >= z0 \
+                and vb[0][1] <= y0 + lift:
+            others.append(v)
     if others:
         target = trimesh.util.concatenate([v.mesh.copy().apply_translation(v.offset) for v in others])
         locs, ray_idx, _ = target.ray.intersects_location(origins, dirs, multiple_hits=True)
