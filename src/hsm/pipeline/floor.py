@@ -122,13 +122,31 @@ def _relations(plan: RequirementPlan, motif_of_req: dict[int, list[str]]) -> lis
     return out
 
 
+GROW_MARGIN = 1.0
+"""Free floor (m) beside a motif, in each direction, that a grown room gives it (a walkway past it)."""
+GROW_STEP = 1.15
+"""Smallest linear growth of a room that is too small."""
+
+
+def grow_factor(room_bounds: tuple[float, float, float, float], width: float, depth: float) -> float:
+    """Linear factor by which a room of these bounds must grow so that a ``width`` × ``depth`` m motif fits in it,
+    turned either way, with :data:`GROW_MARGIN` of floor beside it; at least :data:`GROW_STEP`."""
+    minx, minz, maxx, maxz = room_bounds
+    W, D = max(maxx - minx, 1e-6), max(maxz - minz, 1e-6)
+    m = GROW_MARGIN
+    need = min(max((width + m) / W, (depth + m) / D), max((depth + m) / W, (width + m) / D))
+    return max(GROW_STEP, need)
+
+
 def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,
-                required: bool = True, split: bool = False) -> list[str]:
+                required: bool = True, split: bool = False, can_grow: bool = False) -> list[str]:
     """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed.
 
     A motif of requested objects that fits nowhere is split: its members are placed one by one,
     their relations kept as soft constraints (``split=True`` is that second round). Only what still
-    does not fit is reported.
+    does not fit is reported. With ``can_grow`` (a room the planner sized, which the caller enlarges and
+    solves again) a motif that does not fit is not split: its members are reported, and
+    :attr:`SceneState.grow` says how much larger the room must be.
     """
     if not reqs:
         return []
@@ -181,6 +199,8 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         cut = [label for _, labels in sorted(result.walkways_cut.items()) for label in labels]
         if required:
             st.walk_cut.extend(cut)   # an auto-sized room grows for them
+            if cut:
+                st.grow = max(st.grow, GROW_STEP)
         inside = [label for _, labels in sorted(result.walkways_inside.items()) for label in labels]
         for labels, why in ((cut, f"no {WALK_WIDTH:.1f} m wide path from the door reaches"),
                             (inside, f"its own motif leaves no {WALK_WIDTH:.1f} m wide way to")):
@@ -201,6 +221,13 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         p = placements.get(mid)
         if p is None:
             why = unplaced.get(mid, "the solver found no free spot")
+            if required and can_grow and mid not in too_tall:
+                # the room grows instead: a motif that fits nowhere sets by how much
+                st.grow = max(st.grow, grow_factor(st.room.polygon().bounds, it.width, it.depth))
+                for m in bm.members:
+                    st.report.add_unplaced(name=m.req.name, requested=m.amount, level="floor", stage="layout",
+                                           reason=why, requirement_id=m.req.id)
+                continue
             if required and not split and (len(bm.members) > 1 or bm.members[0].amount > 1):
                 for m in bm.members:  # the group does not fit: its members try one by one
                     prev = retry.get(m.req.id)
@@ -227,7 +254,8 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
             st.report.warn(f"{key[:-5]}: {why}")
     _rest_on_rugs(st)
     if retry:
-        placed_ids += place_floor(st, plan, sorted(retry.values(), key=lambda r: r.id), options, required, split=True)
+        placed_ids += place_floor(st, plan, sorted(retry.values(), key=lambda r: r.id), options, required, split=True,
+                                  can_grow=can_grow)
     return placed_ids
 
 

@@ -91,25 +91,27 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     by_kind = {k: [o for o in plan.objects if o.kind == k] for k in ("floor", "wall", "ceiling", "small")}
 
     step("floor")
-    grown = 0
+    grown, area0 = 0, room.polygon().area
     while True:
         log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
                  room.height)
         st = SceneState(text=text, seed=seed, options=options.as_dict(), room=room, assets=assets, planner=planner)
         st.add_region(floor_region(room))
-        place_floor(st, plan, by_kind["floor"], options)
+        # a room the planner sized must hold everything asked for: what does not fit makes it grow (no split)
+        can_grow = auto_room and grown < ROOM_GROWTH_TRIES
+        place_floor(st, plan, by_kind["floor"], options, can_grow=can_grow)
         lost = [u.name for u in st.report.unplaced if u.level == "floor"]
-        if not (auto_room and (lost or st.walk_cut)) or grown >= ROOM_GROWTH_TRIES:
+        if not (can_grow and st.grow > 0 and (lost or st.walk_cut)):
             break
-        # a room the planner sized must hold everything asked for: grow it and solve again
         grown += 1
-        room = grow_room(room, ROOM_GROWTH)
-        log.info("room grown by %.0f %% (try %d) so that %s fit", (ROOM_GROWTH ** 2 - 1) * 100, grown,
+        factor = max(ROOM_GROWTH, st.grow)
+        room = grow_room(room, factor)
+        log.info("room grown by %.0f %% (try %d) so that %s fit", (factor ** 2 - 1) * 100, grown,
                  ", ".join(lost + [f"a walkway to {c}" for c in st.walk_cut]))
     _report_dropped(st, dropped)
     if grown:
-        st.report.warn(f"the room was enlarged {grown} time(s) by {(ROOM_GROWTH ** 2 - 1) * 100:.0f} % of its "
-                       f"area so that every requested floor object fits, with its walkways")
+        st.report.warn(f"the room was enlarged {grown} time(s), by {(room.polygon().area / area0 - 1) * 100:.0f} % "
+                       f"of its area, so that every requested floor object fits, with its walkways")
     rt = kb.rooms.get(plan.room_type)
     missing = essentials(kb, rt, room.polygon().area, people, plan,
                          start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None

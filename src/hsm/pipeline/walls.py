@@ -55,9 +55,18 @@ def _facing_object(st: SceneState, plan: RequirementPlan, r: ObjectRequirement):
         if rel.relation != Rel.FACE_TO:
             continue
         other = rel.subject if rel.target == r.id else rel.target if rel.subject == r.id else None
-        for obj in st.objects:
-            if other is None or obj.requirement_id != other or obj.level != "floor":
-                continue
+        found = [o for o in st.objects if other is not None and o.requirement_id == other and o.level == "floor"]
+        if not found:
+            continue
+        # many copies facing the same way (rows of seats): the ray from their middle
+        yaw = found[0].transform.yaw_deg
+        same = [o for o in found if abs((o.transform.yaw_deg - yaw + 180.0) % 360.0 - 180.0) < 1.0]
+        if len(same) > 1:
+            mid = np.mean([[o.transform.position[0], o.transform.position[2]] for o in same], axis=0)
+            hit = _ray_from(st, mid, yaw)
+            if hit is not None:
+                return hit[0], hit[1], same[0]
+        for obj in found:
             hit = _ray_to_wall(st, obj)
             if hit is not None:
                 return hit[0], hit[1], obj
@@ -72,10 +81,14 @@ them horizontally) -- a seated viewer's TV height."""
 
 def _ray_to_wall(st: SceneState, obj) -> tuple[int, float] | None:
     """First wall (index, u) hit by the ray from an object's centre along its front."""
+    return _ray_from(st, np.array([obj.transform.position[0], obj.transform.position[2]]), obj.transform.yaw_deg)
+
+
+def _ray_from(st: SceneState, o: np.ndarray, yaw: float) -> tuple[int, float] | None:
+    """First wall (index, u) hit by the ray from floor point ``o`` (x, z) along the front of ``yaw`` degrees."""
     from ..conventions import front_vector
 
-    f = front_vector(obj.transform.yaw_deg)
-    o = np.array([obj.transform.position[0], obj.transform.position[2]])
+    f = front_vector(yaw)
     d = np.array([f[0], f[2]])
     best = None
     for w in st.room.walls():
