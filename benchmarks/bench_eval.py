@@ -221,6 +221,26 @@ def print_openings(report) -> None:
           f"no door blocked ({'met' if a['doors_blocked'] == 0 else 'NOT met'})")
 
 
+def print_requests(dirs: list[Path], report) -> None:
+    """What was asked for (issue 12): requested objects not placed (from each scene's report) and the
+    scene-level counts judged from the placed objects' own categories (CNT: a substitute or an extra is a miss)."""
+    print("\nwhat was asked for: requested objects not placed (scene report) and CNT per scene")
+    lost_total = 0
+    for d, s in zip(dirs, report.scenes, strict=True):
+        rep = json.loads((d / "scene.json").read_text())["report"]
+        lost = [(u["name"], u["requested"] - u["placed"], u["reason"]) for u in rep["unplaced"]]
+        lost_total += sum(n for _, n, _ in lost)
+        f = s.fidelity.summary() if s.fidelity else {}
+        missed = [r.spec for r in (s.fidelity.cnt if s.fidelity else []) if not r.satisfied]
+        cnt = "—" if f.get("CNT") is None else f"{100 * f['CNT']:.0f}"
+        print(f"  {d.name:<8} unplaced {sum(n for _, n, _ in lost):>2}  CNT {cnt:>4}"
+              + (f"  missed {missed}" if missed else "")
+              + "".join(f"\n      not placed: {name} x{n}: {why}" for name, n, why in lost))
+    a = report.aggregate()
+    print(f"ALL: {lost_total} requested objects not placed (target 0: {'met' if lost_total == 0 else 'NOT met'}); "
+          f"CNT {a['CNT']:.1f} % (target >= 95 %: {'met' if a['CNT'] >= 95 else 'NOT met'})")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=None)
@@ -257,6 +277,7 @@ def main() -> None:
         print(f"{k:<17} {vs:>7}   {op + ' ' + str(t) if t is not None else '':<9}  {PAPER.get(k, ''):>8}"
               f"                          {ok}")
     print_openings(report)
+    print_requests(dirs, report)
     have, total = sum(s.surfaces[0] for s in report.scenes), sum(s.surfaces[1] for s in report.scenes)
     print(f"\nsmall objects on furniture with a usable surface: {have}/{total} = "
           f"{agg['furnished_surfaces']:.1f}% (target >= 80%)")

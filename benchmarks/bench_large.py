@@ -63,7 +63,7 @@ def run_one(text: str, out: Path) -> dict:
         row["objects"] = len(scene["objects"])
         row["floor"] = sum(o.get("level") == "floor" for o in scene["objects"])
         row["unplaced"] = sum(u["requested"] - u["placed"] for u in scene["report"]["unplaced"])
-        row["room"] = scene["room_type"]
+        row["room"] = scene["room"].get("room_type") or "?"
     else:
         row["error"] = log.strip().splitlines()[-1:] or ["?"]
     return row
