@@ -110,7 +110,7 @@ def test_huge_object_totals_are_rejected_before_building():
     from hsm.motifs.build import Builder
 
     call = parse_call('row(obj=grid(obj="cup", rows=50, cols=50), count=50)')
-    with pytest.raises(MotifCallError, match="more than the limit of 200"):
+    with pytest.raises(MotifCallError, match="more than the limit of 500"):
         Builder(optimize=False).build(call)
 
 

@@ -26,8 +26,9 @@ MAX_COUNT = 50
 """Largest count a single motif call may ask for."""
 MAX_DISTANCE = 5.0
 """Largest gap, spacing or offset in metres a motif call may ask for."""
-MAX_OBJECTS = 200
-"""Largest number of objects one scene-motif call tree may create."""
+MAX_OBJECTS = 500
+"""Largest number of objects one scene-motif call tree may create (a requirement may ask for 200 copies, and a
+motif may hold two such with their anchor: 200 chairs in rows before a lectern)."""
 
 Item = Leaf | Arrangement
 """An object argument: an object (label) or a nested arrangement (motif call)."""

@@ -74,7 +74,8 @@ def _request(motif_type: str, members: list[Member], wall: bool, description: st
 
 def build_group(st, motif_type: str, members: list[Member], wall: bool = False, description: str = "",
                 spacing: float | None = None, relations: list[Relation] | None = None) -> list[BuiltMotif]:
-    """Build a group as one motif, or, when that fails, each member on its own (said in the report).
+    """Build a group as one motif; when that fails, each kind of member as a motif of its own, and a kind that
+    still fails copy by copy (said in the report).
 
     The planner writes the motif call (``motif_call`` step), told the plan's ``relations`` between
     the members ("the nightstand to the left of the bed"); the call is parsed and validated against
@@ -88,15 +89,36 @@ def build_group(st, motif_type: str, members: list[Member], wall: bool = False, 
         return [_build(call, members, st.assets, st.seed, description)]
     except HSMError as e:  # a rejected call or planner step (MotifCallError, PlannerStepError); a bug propagates
         why = str(e).splitlines()[0]
+    out = []
+    if len(members) > 1:
+        # a smaller group first: each type on its own, its copies still one motif (a grid of seats)
+        st.report.warn(f"motif {req.motif_type} for {req.description!r} could not be built ({why}); "
+                       f"each kind of object is a motif of its own")
+        for m in members:
+            one = [Member(m.req, m.amount)]
+            label_members(one)
+            try:
+                call = compose_call("single", _request("single", one, wall, "", spacing).objects, wall, spacing)
+                out.append(_build(call, one, st.assets, st.seed, m.req.description))
+            except HSMError as e:
+                out.extend(_singles(st, m, wall, str(e).splitlines()[0]))
+        label_members(members)
+        return out
     st.report.warn(f"motif {req.motif_type} for {req.description!r} could not be built ({why}); "
                    f"its objects are placed one by one")
+    return _singles(st, members[0], wall)
+
+
+def _singles(st, m: Member, wall: bool, why: str | None = None) -> list[BuiltMotif]:
+    """Each copy of a member as a motif of its own."""
+    if why is not None:
+        st.report.warn(f"{m.amount} {m.req.name} could not be one motif ({why}); placed one by one")
     out = []
-    for m in members:
-        for _ in range(m.amount):
-            single = [Member(m.req, 1)]
-            label_members(single)
-            call = compose_call("single", _request("single", single, wall, "", None).objects, wall)
-            out.append(_build(call, single, st.assets, st.seed, m.req.description))
+    for _ in range(m.amount):
+        single = [Member(m.req, 1)]
+        label_members(single)
+        call = compose_call("single", _request("single", single, wall, "", None).objects, wall)
+        out.append(_build(call, single, st.assets, st.seed, m.req.description))
     return out
 
 

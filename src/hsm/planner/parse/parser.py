@@ -382,21 +382,33 @@ def _phrase_start(doc: Any, m: Mention) -> int:
     return start
 
 
+_SIDES = r"(?:on|at|along) (?:each|either|both) (?:(long|short|longer|shorter|narrow|wide) )?(side|sides|end|ends)\b"
+
+
 def _each_side(p: Parse, k: int) -> None:
-    """ "nightstands on each side of the bed": two; "three chairs on each long side": six."""
+    """ "nightstands on each side of the bed": two; "three chairs on each long side": six; "two chairs on
+    each long side and one on each short side": six."""
     m = p.mentions[k]
     doc = p.doc
-    after = " ".join(t.lower_ for t in doc[m.end : m.end + 7])
-    if re.match(
-        r"^(?:(?:placed|arranged|set|sitting|standing|one)\s+)?(?:on|at|along) (?:each|either|both) "
-        r"(?:\w+ )?(?:side|sides|end|ends)\b",
-        after,
-    ):
-        if not m.explicit:
-            m.amount = m.requested = 2
-            m.exact = True
-        elif m.amount != 2 and re.search(r"\b(?:each|both) (?:long |short )?(?:side|sides|end|ends)\b", after):
-            m.amount = min(MAX_AMOUNT, m.amount * 2)
+    after = " ".join(t.lower_ for t in doc[m.end : m.end + 16])
+    first = re.match(r"^(?:(?:placed|arranged|set|sitting|standing|one)\s+)?" + _SIDES, after)
+    if first is None:
+        return
+    # a count per long or short side, or per end, is per side; "two nightstands on each side": one a side
+    per_side = first.group(1) is not None or first.group(2).startswith("end")
+    if not m.explicit:
+        m.amount = m.requested = 2
+        m.exact = True
+    elif m.amount != 2 or per_side:
+        m.amount = min(MAX_AMOUNT, m.amount * 2)
+        m.requested = m.amount
+    # "... and one on each short side": more of the same, on the other sides
+    rest = after[first.end() :].lstrip(" ,")
+    more = re.match(r"^(?:of (?:the|it|its) \w+ )?(?:, )?and (\w+) (?:more )?" + _SIDES, rest)
+    if more is not None:
+        n = _word_number(p.kb, more.group(1))
+        if n is not None and (more.group(2) is not None or more.group(3).startswith("end")):
+            m.amount = min(MAX_AMOUNT, m.amount + 2 * n)
             m.requested = m.amount
 
 

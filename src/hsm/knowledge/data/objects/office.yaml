@@ -88,6 +88,8 @@ objects:
   size: {min: [0.45, 1.0, 0.4], typical: [0.6, 1.2, 0.5], max: [0.9, 1.3, 0.7]}
   has_surface: true
   roles: [table_like]
+  companions:
+  - {category: chair, motif: in_front_of}
   shape: {family: podium, params: {form: lectern}}
 - name: conference_phone
   kind: small

@@ -60,7 +60,7 @@ rooms:
   - {name: story corner, location: a mat with cushions in a corner}
   - {name: play, location: toys and shelves along the walls}
 - name: lecture hall
-  synonyms: [lecture theatre, lecture theater, auditorium, lecture room, lecture hall, aula]
+  synonyms: [lecture theatre, lecture theater, auditorium, lecture room, lecture hall, aula, conference hall, assembly hall]
   domain: education
   area: {min: 60, typical: 150, max: 600}
   height: 4.0

@@ -1,7 +1,7 @@
 # Room types of offices (see docs/knowledge.md for the format).
 rooms:
 - name: conference room
-  synonyms: [meeting room, boardroom, board room, conference hall, meeting space, huddle room]
+  synonyms: [meeting room, boardroom, board room, meeting space, huddle room]
   domain: office
   area: {min: 12, typical: 30, max: 80}
   height: 2.8
