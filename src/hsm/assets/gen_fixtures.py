@@ -213,7 +213,7 @@ def bin_(w, h, d, s: Style):
 
 @generator("coat_rack", "towel_rack", keys=())
 def rack(w, h, d, s: Style):
-    """Coat stand (pole with hooks) or towel rack (two uprights with bars)."""
+    """Coat stand (pole with hooks) or towel rack (two uprights with bars and a shelf on top)."""
     c = s.color("wood") if s.category == "coat_rack" else s.color("metal")
     if s.category == "coat_rack":
         r = min(w, d) / 2
@@ -230,8 +230,10 @@ def rack(w, h, d, s: Style):
                            c, "foot"),
                   box_span((sx * w / 2 - 0.015 - sx * 0.015, 0.03, -0.015), (sx * w / 2 + 0.015 - sx * 0.015, h, 0.015),
                            c, "upright")]
-    for y in (h * 0.55, h * 0.8, h - 0.02):
+    for y in (h * 0.45, h * 0.7):
         parts.append(rod((-w / 2 + 0.03, y, 0), (w / 2 - 0.03, y, 0), 0.01, c, "bar", 10))
+    # a shelf on top of the uprights: folded towels lie on it
+    parts.append(box_span((-w / 2, h - 0.02, -d / 2 + 0.01), (w / 2, h, d / 2 - 0.01), c, "shelf"))
     return parts, []
 
 

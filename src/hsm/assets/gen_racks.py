@@ -533,6 +533,8 @@ def _ladder(w, h, d, s: Style, items: str):
                     "towel",
                 )
             )
+    # a board across the top of the rails (a ladder shelf): folded towels or blankets lie on it
+    parts.append(box_span((-w / 2, h - 0.02, -d / 2), (w / 2, h, -d / 2 + min(d, 0.32)), c, "shelf"))
     return parts
 
 

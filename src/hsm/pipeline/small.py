@@ -186,7 +186,8 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
              wanted: list[ObjectRequirement], required_ids: set[int]) -> None:
     layers = _layers(regs)
     seats = len(_seats_at(st, host))
-    # "a bookshelf filled with books": at least what fills every shelf
+    # "a bookshelf filled with books": at least what fills every shelf; only the amount asked for is owed
+    owed = {r.id: r.amount for r in wanted if "filled" in r.attributes}
     wanted = [r.model_copy(update={"amount": max(r.amount, _suggested_amount(r.name, regs, seats, filled=True))})
               if "filled" in r.attributes else r for r in wanted]
     infos = [SurfaceInfo(layer=l, surface=s, height=float(r.height), space_above=max(_clearance(st, host, r), 1e-3),
@@ -217,8 +218,24 @@ def _furnish(st: SceneState, plan: RequirementPlan, host: SceneObject, regs: lis
         missing = r.amount - assigned.get(r.id, 0)
         if missing > 0:
             per_surface.setdefault(0, []).append((r, missing))
+    lost: list[tuple[ObjectRequirement, int, str]] = []
     for idx in sorted(per_surface):
-        _place_on_surface(st, plan, host, regs[idx], per_surface[idx], required_ids)
+        lost += _place_on_surface(st, plan, host, regs[idx], per_surface[idx], required_ids)
+    for r, n, why in lost:
+        if r.id in owed:
+            # what fills the shelves beyond the amount asked for is not missing when it does not fit
+            have = sum(1 for o in st.objects if o.requirement_id == r.id and o.support is not None
+                       and o.support.parent_id == host.id)
+            short = min(n, max(0, owed[r.id] - have))
+            owed[r.id] -= short
+            if short < n:
+                log.info("filled %s: %d more did not fit on %s (%s)", r.name, n - short, host.id, why)
+            n = short
+        if n and r.id in required_ids:
+            st.report.add_unplaced(name=r.name, requested=n, level="small", stage="layout",
+                                   reason=f"on {host.id}: {why}", requirement_id=r.id)
+        elif n:
+            log.info("suggested %s x%d not placed on %s: %s", r.name, n, host.id, why)
 
 
 def _clearance(st: SceneState, host: SceneObject, region) -> float:
@@ -279,7 +296,8 @@ def _chunks(n: int, size: int) -> list[int]:
 
 def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, region,
                       items: list[tuple[ObjectRequirement, int]],
-                      required_ids: set[int]) -> None:
+                      required_ids: set[int]) -> list[tuple[ObjectRequirement, int, str]]:
+    """Place ``items`` on one surface of ``host``; returns what did not fit, with the reason."""
     ids = {r.id for r, _ in items}
     related = frozenset(i for rel in plan.relations if rel.target in ids and rel.subject in ids
                         and rel.subject != rel.target and Rel(rel.relation) in SOLVER_RELATIONS
@@ -341,12 +359,7 @@ def _place_on_surface(st: SceneState, plan: RequirementPlan, host: SceneObject, 
                                         holes=[[tuple(map(float, q)) for q in h] for h in getattr(region, "holes", [])],
                                         clearance=float(region.clearance), is_top=bool(region.is_top),
                                         area=float(region.area)))
-    for r, n, why in lost:
-        if r.id in required_ids:
-            st.report.add_unplaced(name=r.name, requested=n, level="small", stage="layout",
-                                   reason=f"on {host.id}: {why}", requirement_id=r.id)
-        else:
-            log.info("suggested %s x%d not placed on %s: %s", r.name, n, host.id, why)
+    return lost
 
 
 SETTING_ITEMS = ("plate", "glass")
