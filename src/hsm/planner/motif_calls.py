@@ -165,8 +165,13 @@ def _repeated(motif_type: str, objects: list[MotifObject], rels: list) -> str | 
 
 
 def _many(o: MotifObject) -> bool:
-    """Copies that form a grid: the text says so, or too many for one row."""
-    return o.amount > 1 and ((o.arrangement is not None and o.arrangement.kind == "grid") or o.amount > ROW_MAX)
+    """Copies that form a grid: the text says so, or too many floor objects for one row (books stay in rows)."""
+    if o.amount < 2:
+        return False
+    if o.arrangement is not None and o.arrangement.kind == "grid":
+        return True
+    c, _ = cats.lookup(o.name)
+    return o.amount > ROW_MAX and c is not None and c.kind == "floor"
 
 
 def _unit(o: MotifObject) -> str:
@@ -217,7 +222,7 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
             return f'wall_horizontal_row(obj="{o.name}", count={o.amount}, spacing=0.15)'
         if motif_type in ("stack", "pile", "pyramid"):
             return f'{motif_type}(obj="{o.name}", count={o.amount})'
-        if (motif_type == "grid" or _many(o)) and o.amount >= 2:
+        if (motif_type == "grid" or (motif_type != "row" and _many(o))) and o.amount >= 2:
             return grid_call(f'"{o.name}"', o.amount, _dims(o), seat=is_seat(o.name), spec=o.arrangement,
                              front=front_used(o.name))
         return f'row(obj="{o.name}", count={o.amount}, spacing={0.1 if spacing is None else spacing})'

@@ -1263,8 +1263,15 @@ def _verb_relation(p: Parse, verb: Any) -> None:
                 continue
             if k is not None:
                 subjects = _list_from(p, subj) if _clause_dep(p, subj) in ("nsubj",) else [subj]
-                # "seats facing a lectern and a projection screen": both are faced
-                for t_ in [k, *(j for j in _list_from(p, k)[1:] if j != subj)]:
+                # "seats facing a lectern and a projection screen": both are faced (not "facing a TV stand, and
+                # a coffee table between them": a new clause)
+                faced = [k]
+                for j in _list_from(p, k)[1:]:
+                    gap = [t.lower_ for t in p.doc[p.mentions[faced[-1]].end : _phrase_start(p.doc, p.mentions[j])]]
+                    if j == subj or gap not in (["and"], ["or"]):
+                        break
+                    faced.append(j)
+                for t_ in faced:
                     for s_ in subjects:
                         p.add(s_, Rel.FACE_TO, t_)
             elif c.lower_ in ROOM_NOUNS and ROOM_NOUNS[c.lower_] == "window":
