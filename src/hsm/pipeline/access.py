@@ -4,8 +4,8 @@
   their footprints go to :attr:`LayoutItem.tall_parts`.
 * The members' own footprints (:attr:`LayoutItem.solid_parts`) are what blocks a walkway; the floor
   between them (beside a nightstand, under a pulled-out chair) stays walkable.
-* Members that people use — seats, beds, tables and desks, appliances (roles of the knowledge
-  base) — must stay reachable from the door: one :class:`AccessNeed` per member, whose access
+* Members that people use — seats, beds, tables and desks, appliances, shop fixtures (roles of the
+  knowledge base) — must stay reachable from the door: one :class:`AccessNeed` per member, whose access
   points lie on the middle line of each functional side's access strip
   (:func:`hsm.evaluate.judges.functional_sides` and the strips SceneEval's accessibility scores:
   0.2 m deep, 0.05 m off the side), those inside another member left out.
@@ -26,8 +26,8 @@ from ..layout.walkways import AccessNeed
 from ..motifs.arrangement import Arrangement
 from ..relations import side_vector_xz
 
-ACCESS_ROLES = ("seat", "bed", "table_like", "appliance")
-"""Roles of the members that must stay reachable."""
+ACCESS_ROLES = ("seat", "bed", "table_like", "appliance", "retail_fixture")
+"""Roles of the members that must stay reachable (shop fixtures too: shelving, counters, displays)."""
 SAMPLE_STEP = 0.1
 """Spacing (m) of the access points along a side."""
 STRIP_OFFSET, STRIP_DEPTH = 0.05, 0.2

@@ -56,6 +56,17 @@ FRONT_USED = ("storage", "retail_fixture", "display_surface", "appliance", "coun
 """Knowledge-base tags and roles of furniture used from its front: in rows, an aisle in front of every row."""
 
 
+LANE = 1.0
+"""Free width (m) of the lane between counters in a row (checkouts): a walker passes."""
+
+
+def _lanes(name: str) -> bool:
+    """Counters people pass between when there are several (checkouts, tills)."""
+    c, _ = cats.lookup(name)
+    kb = knowledge.current()
+    return c is not None and c.kind == "floor" and c.name in kb and kb.has_role(c.name, "counter")
+
+
 def front_used(name: str) -> bool:
     """Floor furniture people use from its front (shelving, displays, appliances, counters, desks)."""
     c, _ = cats.lookup(name)
@@ -225,7 +236,8 @@ def compose_call(motif_type: str, objects: list[MotifObject], wall: bool = False
         if (motif_type == "grid" or (motif_type != "row" and _many(o))) and o.amount >= 2:
             return grid_call(f'"{o.name}"', o.amount, _dims(o), seat=is_seat(o.name), spec=o.arrangement,
                              front=front_used(o.name))
-        return f'row(obj="{o.name}", count={o.amount}, spacing={0.1 if spacing is None else spacing})'
+        gap = spacing if spacing is not None else LANE if _lanes(o.name) else 0.1
+        return f'row(obj="{o.name}", count={o.amount}, spacing={gap})'
     repeated = _repeated(motif_type, objects, rels)
     if repeated is not None:
         return repeated
