@@ -100,6 +100,11 @@ def _against_wall(plan: RequirementPlan, bm: BuiltMotif) -> bool:
     return bool(cat and cat.against_wall)
 
 
+def _near_door(plan: RequirementPlan, bm: BuiltMotif) -> bool:
+    ids = {m.req.id for m in bm.members}
+    return any(r.relation == Rel.NEXT_TO_DOOR and r.subject in ids for r in plan.relations)
+
+
 def _flat(bm: BuiltMotif) -> bool:
     """Flat floor coverings (rugs) may lie under other motifs."""
     return all(cats.is_floor_covering(m.req.name) for m in bm.members)
@@ -166,7 +171,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     boxes = [MotifBox(id=mid, extents=tuple(float(v) for v in bm.arrangement.dims),
                       objects=[m.req.name for m in bm.members],
                       against_wall=(_against_wall(plan, bm) or not required) and not _flat(bm),
-                      ignore_collision=_flat(bm)) for mid, bm in zip(ids, built)]
+                      ignore_collision=_flat(bm), near_door=_near_door(plan, bm)) for mid, bm in zip(ids, built)]
     initial = _initial_placements(st, plan, boxes)
     items = []
     for mid, bm, box in zip(ids, built, boxes):

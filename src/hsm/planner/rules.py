@@ -477,11 +477,15 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
         w_, _, d_ = m.extents
         if m.against_wall:
             best = None
-            for wall, u in ((wall, u) for wall in walls for u in _free_spots(occupied[wall.index], wall.length, w_)):
+            step = 0.25 if m.near_door else None  # by the door: every spot along the walls, the nearest wins
+            for wall, u in ((wall, u) for wall in walls
+                            for u in _free_spots(occupied[wall.index], wall.length, w_, every=step)):
                 p = wall.point_at(u) + wall.inward * (d_ / 2 + 0.01)
                 score = -0.5 * wall.length + 0.2 * abs(u - wall.length / 2)
                 if door is not None and np.linalg.norm(p - door) < 1.0 + w_ / 2:
                     score += 5.0  # keep the door swing free
+                elif door is not None and m.near_door:
+                    score += float(np.linalg.norm(p - door))  # "by the door": the nearest free spot
                 for other in partners[m.id]:
                     if other in wall_of:  # facing motifs go on opposite walls
                         score += 3.0 * (1.0 + float(wall.inward @ walls[wall_of[other]].inward)) / 2.0
@@ -500,8 +504,13 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
         if anchored is not None:
             out[m.id] = anchored
             continue
-        p = free_slots[slot % len(free_slots)] if free_slots else centre
-        slot += 1
+        if m.near_door and door is not None:
+            # beside the door swing, a step into the room
+            inward = centre - door
+            p = door + inward / max(float(np.linalg.norm(inward)), 1e-9) * (1.3 + max(w_, d_) / 2)
+        else:
+            p = free_slots[slot % len(free_slots)] if free_slots else centre
+            slot += 1
         out[m.id] = MotifPlacement(id=m.id, position=(round(float(p[0]), 3), round(float(p[1]), 3)), rotation=0.0,
                                    ignore_collision=m.ignore_collision, rationale="free-standing, spread inwards")
     # facing: turn a motif towards the one it faces
@@ -550,9 +559,10 @@ def _under(m, placed: dict[str, MotifPlacement]) -> MotifPlacement | None:
                           rationale=f"under {m.under}")
 
 
-def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1) -> list[float]:
+def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1,
+                every: float | None = None) -> list[float]:
     """Candidate centres ``u`` (m along a wall) of free spans for ``width``: each span's point nearest the
-    wall's middle, and its two ends."""
+    wall's middle, and its two ends (and with ``every``, points this far apart (m) between them)."""
     gaps, a = [], margin
     for t0, t1 in sorted(taken):
         gaps.append((a, t0))
@@ -564,6 +574,8 @@ def _free_spots(taken: list[tuple[float, float]], length: float, width: float, m
             continue
         lo, hi = g0 + width / 2, g1 - width / 2
         out.extend(dict.fromkeys([float(np.clip(length / 2, lo, hi)), lo, hi]))
+        if every:
+            out.extend(float(u) for u in np.arange(lo + every, hi, every))
     return out
 
 

@@ -415,6 +415,8 @@ class MotifBox(_Model):
     """Id of a motif whose front this one stands in (a coffee table in front of a sofa)."""
     under: str | None = None
     """Id of a motif this one lies under, centred on it (a rug under the coffee table)."""
+    near_door: bool = False
+    """The text puts it by the door ("a reception desk by the entrance")."""
 
 
 class PlacementRequest(_Model):
