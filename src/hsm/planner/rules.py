@@ -18,7 +18,7 @@ from .. import categories as cats
 from .. import knowledge
 from ..relations import Rel
 from ..room import Room
-from .motif_calls import grid_layout, is_seat
+from .motif_calls import front_used, grid_extent, is_seat
 from .parse import parse, room_type_of
 from .roomfit import fit_rectangle, l_proposal, proposal_to_room, rectangle_proposal
 from .schema import (
@@ -433,8 +433,8 @@ def _footprint(members: list[int], objs: dict[int, ObjectRequirement], mtype: st
             return (min(20.0, (w + 0.05) * n), h, d)
         if mtype in ("grid", "wall_grid"):
             o = objs[main]
-            rows, cols, gx, gz, _ = grid_layout(n, o.dimensions, seat=is_seat(o.name), spec=o.arrangement)
-            return (min(30.0, cols * (w + gx) - gx), h, min(30.0, rows * (d + gz) - gz))
+            gw, gd = grid_extent(n, o.dimensions, seat=is_seat(o.name), spec=o.arrangement, front=front_used(o.name))
+            return (min(30.0, gw), h, min(30.0, gd))
         return (w, h, d)
     W, D, H = w, d, h
     for i in members:
@@ -481,11 +481,15 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
         w_, _, d_ = m.extents
         if m.against_wall:
             best = None
-            for wall, u in ((wall, u) for wall in walls for u in _free_spots(occupied[wall.index], wall.length, w_)):
+            step = 0.25 if m.near_door else None  # by the door: every spot along the walls, the nearest wins
+            for wall, u in ((wall, u) for wall in walls
+                            for u in _free_spots(occupied[wall.index], wall.length, w_, every=step)):
                 p = wall.point_at(u) + wall.inward * (d_ / 2 + 0.01)
                 score = -0.5 * wall.length + 0.2 * abs(u - wall.length / 2)
                 if door is not None and np.linalg.norm(p - door) < 1.0 + w_ / 2:
                     score += 5.0  # keep the door swing free
+                elif door is not None and m.near_door:
+                    score += float(np.linalg.norm(p - door))  # "by the door": the nearest free spot
                 for other in partners[m.id]:
                     if other in wall_of:  # facing motifs go on opposite walls
                         score += 3.0 * (1.0 + float(wall.inward @ walls[wall_of[other]].inward)) / 2.0
@@ -504,8 +508,13 @@ def layout_motifs(req: PlacementRequest) -> list[MotifPlacement]:
         if anchored is not None:
             out[m.id] = anchored
             continue
-        p = free_slots[slot % len(free_slots)] if free_slots else centre
-        slot += 1
+        if m.near_door and door is not None:
+            # beside the door swing, a step into the room
+            inward = centre - door
+            p = door + inward / max(float(np.linalg.norm(inward)), 1e-9) * (1.3 + max(w_, d_) / 2)
+        else:
+            p = free_slots[slot % len(free_slots)] if free_slots else centre
+            slot += 1
         out[m.id] = MotifPlacement(id=m.id, position=(round(float(p[0]), 3), round(float(p[1]), 3)), rotation=0.0,
                                    ignore_collision=m.ignore_collision, rationale="free-standing, spread inwards")
     # facing: turn a motif towards the one it faces
@@ -554,9 +563,10 @@ def _under(m, placed: dict[str, MotifPlacement]) -> MotifPlacement | None:
                           rationale=f"under {m.under}")
 
 
-def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1) -> list[float]:
+def _free_spots(taken: list[tuple[float, float]], length: float, width: float, margin: float = 0.1,
+                every: float | None = None) -> list[float]:
     """Candidate centres ``u`` (m along a wall) of free spans for ``width``: each span's point nearest the
-    wall's middle, and its two ends."""
+    wall's middle, and its two ends (and with ``every``, points this far apart (m) between them)."""
     gaps, a = [], margin
     for t0, t1 in sorted(taken):
         gaps.append((a, t0))
@@ -568,6 +578,8 @@ def _free_spots(taken: list[tuple[float, float]], length: float, width: float, m
             continue
         lo, hi = g0 + width / 2, g1 - width / 2
         out.extend(dict.fromkeys([float(np.clip(length / 2, lo, hi)), lo, hi]))
+        if every:
+            out.extend(float(u) for u in np.arange(lo + every, hi, every))
     return out
 
 

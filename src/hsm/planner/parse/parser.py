@@ -177,8 +177,12 @@ def find_mentions(p: Parse) -> None:
         for t in s:
             p.sent_of[t.i] = k
     known = find_known(p.kb, doc, p.sent_of)
-    known = [m for m in known if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known)]
-    unknown = find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens)
+    known = [
+        m
+        for m in known
+        if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known) and not _possessor(p, m)
+    ]
+    unknown = [m for m in find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens) if not _possessor(p, m)]
     taken = set(p.room_tokens)
     for m in (*known, *unknown):
         taken.update(range(m.start, m.end))
@@ -191,6 +195,13 @@ def find_mentions(p: Parse) -> None:
             o = p.kb.object(m.name)
             m.kind = o.kind
             m.dims = o.size.typical
+
+
+def _possessor(p: Parse, m: Mention) -> bool:
+    """The owner named in a possessive ("a librarian's desk", "the children's table"): says whose the object
+    is, it is no object of its own."""
+    head = p.doc[m.head]
+    return head.dep_ == "poss" and head.head.i > head.i and head.head.pos_ in ("NOUN", "PROPN")
 
 
 def _feature(p: Parse, m: Mention, known: list[Mention]) -> bool:
@@ -389,21 +400,33 @@ def _phrase_start(doc: Any, m: Mention) -> int:
     return start
 
 
+_SIDES = r"(?:on|at|along) (?:each|either|both) (?:(long|short|longer|shorter|narrow|wide) )?(side|sides|end|ends)\b"
+
+
 def _each_side(p: Parse, k: int) -> None:
-    """ "nightstands on each side of the bed": two; "three chairs on each long side": six."""
+    """ "nightstands on each side of the bed": two; "three chairs on each long side": six; "two chairs on
+    each long side and one on each short side": six."""
     m = p.mentions[k]
     doc = p.doc
-    after = " ".join(t.lower_ for t in doc[m.end : m.end + 7])
-    if re.match(
-        r"^(?:(?:placed|arranged|set|sitting|standing|one)\s+)?(?:on|at|along) (?:each|either|both) "
-        r"(?:\w+ )?(?:side|sides|end|ends)\b",
-        after,
-    ):
-        if not m.explicit:
-            m.amount = m.requested = 2
-            m.exact = True
-        elif m.amount != 2 and re.search(r"\b(?:each|both) (?:long |short )?(?:side|sides|end|ends)\b", after):
-            m.amount = min(MAX_AMOUNT, m.amount * 2)
+    after = " ".join(t.lower_ for t in doc[m.end : m.end + 16])
+    first = re.match(r"^(?:(?:placed|arranged|set|sitting|standing|one)\s+)?" + _SIDES, after)
+    if first is None:
+        return
+    # a count per long or short side, or per end, is per side; "two nightstands on each side": one a side
+    per_side = first.group(1) is not None or first.group(2).startswith("end")
+    if not m.explicit:
+        m.amount = m.requested = 2
+        m.exact = True
+    elif m.amount != 2 or per_side:
+        m.amount = min(MAX_AMOUNT, m.amount * 2)
+        m.requested = m.amount
+    # "... and one on each short side": more of the same, on the other sides
+    rest = after[first.end() :].lstrip(" ,")
+    more = re.match(r"^(?:of (?:the|it|its) \w+ )?(?:, )?and (\w+) (?:more )?" + _SIDES, rest)
+    if more is not None:
+        n = _word_number(p.kb, more.group(1))
+        if n is not None and (more.group(2) is not None or more.group(3).startswith("end")):
+            m.amount = min(MAX_AMOUNT, m.amount + 2 * n)
             m.requested = m.amount
 
 
@@ -411,6 +434,16 @@ def _per(p: Parse, k: int) -> None:
     """ "four chairs per table", "two lamps for each desk": the count is per instance of the other object."""
     m = p.mentions[k]
     doc = p.doc
+    if m.end < len(doc) and doc[m.end].lower_ == "each" and p.at.get(m.end) is None and m.amount >= 1:
+        # "six tables with four chairs each": four for every table, the plural the phrase hangs on
+        hosts = [
+            j
+            for j, o in enumerate(p.mentions[:k])
+            if o.sentence == m.sentence and (o.amount >= 2 or o.group) and not o.negated
+        ]
+        if hosts:
+            p.distributive[k] = hosts[-1]
+            return
     for t in doc[m.end : min(len(doc), m.end + 3)]:
         if (
             t.lower_ == "per"
@@ -1264,8 +1297,17 @@ def _verb_relation(p: Parse, verb: Any) -> None:
                 continue
             if k is not None:
                 subjects = _list_from(p, subj) if _clause_dep(p, subj) in ("nsubj",) else [subj]
-                for s_ in subjects:
-                    p.add(s_, Rel.FACE_TO, k)
+                # "seats facing a lectern and a projection screen": both are faced (not "facing a TV stand, and
+                # a coffee table between them": a new clause)
+                faced = [k]
+                for j in _list_from(p, k)[1:]:
+                    gap = [t.lower_ for t in p.doc[p.mentions[faced[-1]].end : _phrase_start(p.doc, p.mentions[j])]]
+                    if j == subj or gap not in (["and"], ["or"]):
+                        break
+                    faced.append(j)
+                for t_ in faced:
+                    for s_ in subjects:
+                        p.add(s_, Rel.FACE_TO, t_)
             elif c.lower_ in ROOM_NOUNS and ROOM_NOUNS[c.lower_] == "window":
                 p.add(subj, Rel.NEXT_TO_WINDOW)
             elif c.lower_ in PRONOUNS:
