@@ -1641,7 +1641,7 @@ holds a square towel only when it is well wider than the towel)."""
 def _hosts_hold_their_objects(kb: KnowledgeBase, objs: list[ObjectRequirement]) -> None:
     """Grow a piece of furniture, within its size prior, until what the text puts on it fits on it
     ("a small stool with a stack of folded towels")."""
-    for i, o in enumerate(objs):
+    for o in objs:
         if o.kind != "small" or o.parent is None:
             continue
         host = objs[o.parent]
