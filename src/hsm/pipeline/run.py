@@ -139,7 +139,13 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         st.add_region(ceiling_region(room))
         step("walls")
         place_walls(st, plan, by_kind["wall"], options)
-        if options.extra_objects and not by_kind["wall"]:
+        # the room type's wall and ceiling essentials the text did not name (a classroom's whiteboard, a
+        # home cinema's projector), after everything it asked for
+        spare = missing.objects if options.extra_objects and missing is not None else []
+        wall_missing = _available(st, [o for o in spare if o.kind == "wall"])
+        if wall_missing:
+            place_walls(st, plan, wall_missing, options, required=False)
+        if options.extra_objects and not by_kind["wall"] and not wall_missing:
             place_walls(st, plan, _available(st, _default_extra(plan, "painting", "wall", "a framed painting")),
                         options, required=False)
         _optimise(st, options, "wall")
@@ -148,6 +154,9 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         if options.extra_objects and not ceiling:
             ceiling = _available(st, _default_extra(plan, "ceiling_lamp", "ceiling", "a ceiling light"))
         place_ceiling(st, plan, ceiling, options, required=bool(by_kind["ceiling"]))
+        ceiling_missing = _available(st, [o for o in spare if o.kind == "ceiling"])
+        if ceiling_missing:
+            place_ceiling(st, plan, ceiling_missing, options, required=False)
         _optimise(st, options, "ceiling")
     else:
         for r in by_kind["wall"] + by_kind["ceiling"]:

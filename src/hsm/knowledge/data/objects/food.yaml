@@ -241,6 +241,7 @@ objects:
   shape: {family: worktable, params: {base: frame, top: steel, shelf: true, splash: true, frame_color: chrome}}
 - name: commercial_sink
   kind: floor
+  parent: sink
   synonyms: [three compartment sink, prep sink, pot sink, utility sink, steel sink, catering sink]
   size: {min: [0.6, 0.9, 0.5], typical: [1.5, 1.2, 0.6], max: [2.5, 1.3, 0.75]}
   against_wall: true
