@@ -84,6 +84,8 @@ rooms:
   area: {min: 6, typical: 20, max: 200}
   height: 3.0
   essential:
+  - {category: desk, count: 1}
+  - {category: office_chair, count: 1}
   - {category: server_rack, per_area: 0.12, min: 2, max: 40}
   - {category: air_conditioner, count: 1, max: 4}
   - {category: fire_extinguisher, count: 1}

@@ -120,6 +120,7 @@ rooms:
   height: 3.0
   people: 6
   essential:
+  - {category: bistro_chair, count: 4, max: 8}
   - {category: display_case, count: 1, max: 3}
   - {category: deli_counter, count: 1, max: 3}
   - {category: meat_slicer, count: 1}
@@ -130,7 +131,6 @@ rooms:
   optional:
   - {category: checkout_counter, count: 1}
   - {category: bistro_table, count: 1, max: 4}
-  - {category: bistro_chair, count: 2, max: 8}
   - {category: menu_board, count: 1}
   - {category: prep_table, count: 1}
   - {category: bread_rack, count: 1}
