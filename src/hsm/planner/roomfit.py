@@ -42,23 +42,6 @@ def circulation_footprint(plan: RequirementPlan) -> float:
     )
 
 
-def essentials_footprint(kb: knowledge.KnowledgeBase, room_type: knowledge.RoomType, plan: RequirementPlan) -> float:
-    """Floor footprint (m², with walking margins) of the room type's floor essentials the plan does not
-    name: they are added after what the text asks for, and the room must have space for them too."""
-    named = [o.name for o in plan.objects]
-    total = 0.0
-    for e in room_type.essential:
-        if e.category not in kb.objects or kb.objects[e.category].kind != "floor":
-            continue
-        if any(
-            n == e.category or (n in kb.objects and (kb.is_a(n, e.category) or kb.is_a(e.category, n))) for n in named
-        ):
-            continue
-        w, _, d = kb.objects[e.category].size.typical
-        total += (w + CIRCULATION) * (d + CIRCULATION) * e.amount(room_type.area.typical, room_type.people)
-    return float(total)
-
-
 def _room_size_scale(kb: knowledge.KnowledgeBase, text: str) -> float:
     """0.8 for a "small" room, 1.25 for a "large" one, else 1: the size word must be the room's own ("a small
     deli"), not an object's ("a deli with a few small tables")."""
@@ -100,8 +83,7 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
         if 1.5 <= w <= 30 and 1.5 <= d <= 30:
             return round(max(w, d), 2), round(min(w, d), 2), height
     scale = _room_size_scale(kb, text)
-    extra = essentials_footprint(kb, room_type, plan) if room_type is not None else 0.0
-    area = max(9.0, 3.2 * furniture_footprint(plan), 1.6 * (circulation_footprint(plan) + extra)) * scale
+    area = max(9.0, 3.2 * furniture_footprint(plan), 1.6 * circulation_footprint(plan)) * scale
     if room_type is not None:
         # a pharmacy is never a 3 x 3 m box: at least the room type's own size ("small" -> its smallest)
         prior = room_type.area
