@@ -23,6 +23,12 @@ class KnowledgeError(InputError):
     """The knowledge base files are invalid (a bad record, a dangling reference)."""
 
 
+def room_search_text(text: str) -> str:
+    """``text`` normalised to single-spaced words of letters, digits and apostrophes, with a space at each end
+    (room names are searched in it as ``" name "``)."""
+    return re.sub(r" +", " ", " " + re.sub(r"[^a-z0-9' ]+", " ", normalize(text)) + " ")
+
+
 @dataclass(frozen=True, eq=False)
 class KnowledgeBase:
     """Object types, room types and lexicon (compared and hashed by identity)."""
@@ -276,10 +282,10 @@ class KnowledgeBase:
     def find_room(self, text: str) -> tuple[str, int, int] | None:
         """The room type named earliest in ``text`` (longest name at that place).
 
-        Returns ``(room type, start, end)`` as character offsets into ``normalize(text)``, or ``None``.
+        Returns ``(room type, start, end)`` as character offsets into ``room_search_text(text)[1:]``, or
+        ``None``.
         """
-        t = " " + re.sub(r"[^a-z0-9' ]+", " ", normalize(text)) + " "
-        t = re.sub(r" +", " ", t)
+        t = room_search_text(text)
         best: tuple[bool, int, int, str] | None = None
         ambiguous = self.ambiguous_room_aliases
         for alias, name in self.room_aliases.items():

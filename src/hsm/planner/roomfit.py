@@ -10,6 +10,7 @@ import numpy as np
 from .. import categories as cats
 from .. import knowledge
 from ..errors import RoomError
+from ..knowledge.base import room_search_text
 from ..room import Opening, Room
 from .schema import RequirementPlan, RoomProposal
 
@@ -46,7 +47,7 @@ def _room_size_scale(kb: knowledge.KnowledgeBase, text: str) -> float:
     """0.8 for a "small" room, 1.25 for a "large" one, else 1: the size word must be the room's own ("a small
     deli"), not an object's ("a deli with a few small tables")."""
     found = kb.find_room(text)
-    t = " " + re.sub(r" +", " ", re.sub(r"[^a-z0-9' ]+", " ", knowledge.normalize(text))) + " "
+    t = room_search_text(text)
     before = t[: found[1] + 1].split()[-3:] if found is not None else t.split()[:3]
     words = set(before)
     if found is not None and "open plan" in " ".join(t[: found[2] + 1].split()[-4:]):
