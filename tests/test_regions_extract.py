@@ -404,13 +404,14 @@ def test_single_sided_board_facing_down_is_turned_up():
 
 
 def test_thin_cushion_keeps_its_top_and_walls_are_cut_from_the_floor_only():
-    """A 1 mm cushion on a seat is one surface with the seat; posts standing on the seat are cut out."""
+    """A 1 mm cushion on a seat is one surface with the seat, at the cushion's top (what stands on it rests on
+    its highest part); posts standing on the seat are cut out."""
     seat = box((0.5, 0.03, 0.5), (0, 0.435, 0))
     cushion = box((0.4, 0.001, 0.4), (0, 0.4505, 0))
     posts = [box((0.04, 0.4, 0.04), (sx * 0.23, 0.65, -0.23)) for sx in (-1, 1)]
     legs = [box((0.04, 0.42, 0.04), (sx * 0.23, 0.21, sz * 0.23)) for sx in (-1, 1) for sz in (-1, 1)]
     (r,) = extract_support_regions(trimesh.util.concatenate([seat, cushion, *posts, *legs]))
-    assert r.height == pytest.approx(0.45, abs=1e-3) and r.is_top
+    assert r.height == pytest.approx(0.451, abs=1e-4) and r.is_top
     assert r.area == pytest.approx(0.25 - 2 * 0.04 * 0.04, rel=1e-6)
 
 

@@ -143,15 +143,37 @@ def grow_factor(room_bounds: tuple[float, float, float, float], width: float, de
     return max(GROW_STEP, need)
 
 
+ESSENTIALS_MAX_GROWTH = 1.35
+"""Largest linear growth of an auto-sized room for the room type's essentials the text did not name."""
+
+
+def essentials_growth(room, missing: list[tuple[tuple[float, float, float], int]]) -> float:
+    """Linear factor by which ``room`` grows so that it has the floor for ``missing`` (``(dimensions, count)``
+    of the room type's essentials that found no place) with a walkway round each: the area of each footprint
+    widened by :data:`hsm.layout.walkways.WALK_WIDTH`, added to the room's; between :data:`GROW_STEP` and
+    :data:`ESSENTIALS_MAX_GROWTH`.
+
+    >>> from hsm.room import Room
+    >>> room = Room(vertices=[(0, 0), (0, 3), (4, 3), (4, 0)], height=2.7)
+    >>> round(essentials_growth(room, [((1.2, 2.0, 0.6), 1)]), 3)
+    1.15
+    """
+    area = max(room.polygon().area, 1e-6)
+    need = sum((d[0] + WALK_WIDTH) * (d[2] + WALK_WIDTH) * n for d, n in missing)
+    return float(min(ESSENTIALS_MAX_GROWTH, max(GROW_STEP, (1.0 + need / area) ** 0.5)))
+
+
 def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirement], options: GenerateOptions,
-                required: bool = True, split: bool = False, can_grow: bool = False) -> list[str]:
+                required: bool = True, split: bool = False, can_grow: bool = False, any_wall: bool = False
+                ) -> list[str]:
     """Place ``reqs`` (floor requirements) on the floor; returns the ids of the motifs placed.
 
     A motif of requested objects that fits nowhere is split: its members are placed one by one,
     their relations kept as soft constraints (``split=True`` is that second round). Only what still
     does not fit is reported. With ``can_grow`` (a room the planner sized, which the caller enlarges and
     solves again) a motif that does not fit is not split: its members are reported, and
-    :attr:`SceneState.grow` says how much larger the room must be.
+    :attr:`SceneState.grow` says how much larger the room must be. A motif that stands against a wall stands
+    against the one the planner proposed, or with ``any_wall`` against any (the room type's essentials).
     """
     if not reqs:
         return []
@@ -180,7 +202,9 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         corner = any(r.relation == Rel.CORNER_OF_ROOM and r.subject in ids_in for r in plan.relations)
         items.append(LayoutItem(id=mid, width=box.extents[0], depth=box.extents[2], against_wall=box.against_wall,
                                 corner=corner,
-                                wall_id=p.wall_alignment_id if p is not None and box.against_wall else None,
+                                # with any_wall, any wall will do (the proposed one is nearest the initial pose)
+                                wall_id=p.wall_alignment_id if p is not None and box.against_wall and not any_wall
+                                else None,
                                 ignore_collision=box.ignore_collision, initial=tuple(p.position) if p else None,
                                 initial_yaw=float(p.rotation) if p else None, required=required,
                                 tall_parts=tall_parts(bm.arrangement), solid_parts=solid_parts(bm.arrangement),
@@ -260,7 +284,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     _rest_on_rugs(st)
     if retry:
         placed_ids += place_floor(st, plan, sorted(retry.values(), key=lambda r: r.id), options, required, split=True,
-                                  can_grow=can_grow)
+                                  can_grow=can_grow, any_wall=any_wall)
     return placed_ids
 
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import logging
 
+from collections import Counter
+
 from .. import knowledge
 from ..assets import AssetLibrary
 from ..errors import HSMError, InputError
@@ -21,7 +23,7 @@ from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room, grow_room
 from ..scene import PlannerUsage, Scene
 from .exchanges import LoggedPlanner
-from .floor import floor_occupancy, place_floor
+from .floor import essentials_growth, floor_occupancy, place_floor
 from .complete import complete, essentials
 from .options import GenerateOptions, ProgressFn
 from .relation_report import check_relations
@@ -92,6 +94,10 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
 
     step("floor")
     grown, area0 = 0, room.polygon().area
+    rt = kb.rooms.get(plan.room_type)
+    missing: RequirementPlan | None = None
+    floor_missing: list[ObjectRequirement] = []
+    before_growth: tuple[SceneState, Room, int] | None = None
     while True:
         log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
                  room.height)
@@ -101,26 +107,53 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         can_grow = auto_room and grown < ROOM_GROWTH_TRIES
         place_floor(st, plan, by_kind["floor"], options, can_grow=can_grow)
         lost = [u.name for u in st.report.unplaced if u.level == "floor"]
-        if not (can_grow and st.grow > 0 and (lost or st.walk_cut)):
+        if can_grow and st.grow > 0 and (lost or st.walk_cut):
+            grown += 1
+            factor = max(ROOM_GROWTH, st.grow)
+            room = grow_room(room, factor)
+            log.info("room grown by %.0f %% (try %d) so that %s fit", (factor ** 2 - 1) * 100, grown,
+                     ", ".join(lost + [f"a walkway to {c}" for c in st.walk_cut]))
+            continue
+        if missing is None:
+            # the room type's essentials the text did not name (counted for the room that holds the request)
+            missing = (essentials(kb, rt, room.polygon().area, people, plan,
+                                  start_id=max((o.id for o in plan.objects), default=-1) + 500)
+                       if rt and named_objects else RequirementPlan(room_type=plan.room_type, objects=[]))
+            floor_missing = _available(st, [o for o in missing.objects if o.kind == "floor"]) \
+                if options.extra_objects else []
+            if floor_missing:
+                log.info("room-type essentials not named in the text: %s",
+                         [f"{o.name}x{o.amount}" for o in floor_missing])
+        if not floor_missing:
             break
-        grown += 1
-        factor = max(ROOM_GROWTH, st.grow)
-        room = grow_room(room, factor)
-        log.info("room grown by %.0f %% (try %d) so that %s fit", (factor ** 2 - 1) * 100, grown,
-                 ", ".join(lost + [f"a walkway to {c}" for c in st.walk_cut]))
+        # after everything the text asked for
+        placed_before = Counter(o.category for o in st.objects)
+        place_floor(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), floor_missing,
+                    options, required=False, any_wall=True)
+        placed = Counter(o.category for o in st.objects) - placed_before
+        short = [(o, o.amount - placed[o.name]) for o in floor_missing if placed[o.name] < o.amount]
+        n_short = sum(n for _, n in short)
+        if before_growth is None and short and auto_room:
+            # an auto-sized room grows once for the essentials that found no place, and keeps the larger room
+            # only if more of them stand in it
+            before_growth = (st, room, n_short)
+            factor = essentials_growth(room, [(o.dimensions, n) for o, n in short])
+            room = grow_room(room, factor)
+            log.info("room grown by %.0f %% so that the room type's %s fit", (factor ** 2 - 1) * 100,
+                     ", ".join(o.name.replace("_", " ") for o, _ in short))
+            continue
+        if before_growth is not None:
+            if n_short >= before_growth[2]:
+                st, room = before_growth[0], before_growth[1]
+                log.info("the larger room held no more of the room type's essentials: the smaller one is kept")
+            else:
+                st.report.warn(f"the room was enlarged by {(room.polygon().area / before_growth[1].polygon().area - 1) * 100:.0f} % "
+                               f"of its area so that the room type's essentials fit")
+        break
     _report_dropped(st, dropped)
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s), by {(room.polygon().area / area0 - 1) * 100:.0f} % "
                        f"of its area, so that every requested floor object fits, with its walkways")
-    rt = kb.rooms.get(plan.room_type)
-    missing = essentials(kb, rt, room.polygon().area, people, plan,
-                         start_id=max((o.id for o in plan.objects), default=-1) + 500) if rt and named_objects else None
-    if options.extra_objects and missing is not None and missing.objects:
-        # the room type's essentials the text did not name, after everything it asked for
-        floor_missing = _available(st, [o for o in missing.objects if o.kind == "floor"])
-        log.info("room-type essentials not named in the text: %s", [f"{o.name}x{o.amount}" for o in floor_missing])
-        place_floor(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), floor_missing,
-                    options, required=False)
     if options.extra_objects:
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)

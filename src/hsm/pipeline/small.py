@@ -127,12 +127,25 @@ def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions)
             _furnish(st, plan, host, regs, wanted, required_ids={r.id for r in planned.get(host.id, [])})
 
 
+def _users_noun(kb: knowledge.KnowledgeBase, description: str) -> str | None:
+    """The type the text's own noun names, adjectives left out: "a small round table" asks for a table (its
+    category may be a narrower one, a bistro table)."""
+    lx = kb.lexicon
+    adjectives = ({w for ws in lx.attribute_words.values() for w in ws} | set(lx.size_scales) | set(lx.number_words)
+                  | set(lx.quantifiers))
+    words = [w for w in description.lower().split() if w not in adjectives]
+    return kb.lookup(" ".join(words)) if words else None
+
+
 def requested_category(plan: RequirementPlan, name: str) -> bool:
-    """The text asked for objects of this category, a broader or a narrower one (extras leave it alone)."""
+    """The text asked for objects of this category, a broader or a narrower one, or one of the kind its own
+    noun names ("a small round table": no desk, which is a table, is added) (extras leave it alone)."""
     kb = knowledge.current()
     for o in plan.objects:
-        if o.name == name or (name in kb and o.name in kb and (kb.is_a(name, o.name) or kb.is_a(o.name, name))):
-            return True
+        asked = {o.name} | ({n} if o.description and (n := _users_noun(kb, o.description)) else set())
+        for a in asked:
+            if a == name or (name in kb and a in kb and (kb.is_a(name, a) or kb.is_a(a, name))):
+                return True
     return False
 
 

@@ -536,7 +536,7 @@ def _surfaces(
     smallest = max(config.min_area, config.min_width**2 * (1 - 1e-9), config.fragment_area)
     for lv in levels:
         area = sum(c.area for c in lv)
-        h = sum(c.height * c.area for c in lv) / area
+        h = max(c.height for c in lv)  # what stands on it rests on its highest part (burners on a cooktop)
         top_y = max(c.y_range[1] for c in lv)
         if area < smallest:  # cannot hold a region: skip the polygon work
             if area >= LISTED_AREA and dropped is not None:

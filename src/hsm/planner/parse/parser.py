@@ -1626,9 +1626,9 @@ def _room_prefers(kb: KnowledgeBase, room_type: str, name: str, words: list[str]
     dining room is a ``dining_table``; the room type's ``prefer``), else ``name``."""
     rt = kb.rooms.get(room_type)
     specific = rt.prefer.get(name) if rt is not None else None
-    own = name.split("_")
-    # "a table", "a screen": the bare word, not a narrower compound ("a computer screen")
-    if specific is not None and ([singular(w) for w in words[-len(own) :]] == own or len(words) == 1):
+    # "a table", "a screen", "a lamp": the bare word, not a compound that names a type ("a computer monitor",
+    # "a floor lamp")
+    if specific is not None and len(words) == 1:
         return specific
     return name
 
@@ -1687,7 +1687,11 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
         elif m.requested > MAX_AMOUNT:
             p.notes.append(f"{m.desc or m.name}: {m.requested} requested, capped at {MAX_AMOUNT}")
         amount = max(1, min(MAX_AMOUNT, total))
-        name = _room_prefers(p.kb, room_type, m.name, m.words)
+        # what the text puts on a piece of furniture stays what it is ("a lamp on the desk" is no ceiling light)
+        hosted = any(
+            r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) and r.target is not None for r in p.rels
+        )
+        name = m.name if hosted else _room_prefers(p.kb, room_type, m.name, m.words)
         if name != m.name:
             _become(p, k, name)
         if not m.known:

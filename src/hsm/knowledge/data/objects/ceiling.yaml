@@ -29,7 +29,7 @@ objects:
   shape: {family: ceiling_fan}
 - name: ceiling_lamp
   kind: ceiling
-  synonyms: [ceiling lamp, ceiling light, light fixture, overhead light, flush mount light]
+  synonyms: [ceiling lamp, ceiling light, light fixture, overhead light, overhead lamp, flush mount light]
   size:
     min: [0.315, 0.105, 0.315]
     typical: [0.45, 0.15, 0.45]

@@ -100,7 +100,8 @@ objects:
   shape: {family: pole_stand, params: {base: star, head: lamp}}
 - name: surgical_light
   kind: ceiling
-  synonyms: [operating light, surgical lamp, operating lamp, or light, theatre light]
+  synonyms: [operating light, surgical lamp, operating lamp, or light, theatre light, dental light, dental lamp,
+    dentist's lamp, dentist lamp, operatory light]
   size: {min: [0.8, 0.6, 0.5], typical: [1.6, 1.0, 0.7], max: [2.2, 1.4, 0.9]}
   roles: [medical, lighting]
   shape: {family: ceiling_fixture, params: {form: surgical}}

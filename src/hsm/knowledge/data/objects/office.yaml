@@ -66,7 +66,7 @@ objects:
   synonyms: [server cabinet, network rack, server, data rack, rack cabinet, servers]
   size: {min: [0.5, 1.2, 0.6], typical: [0.6, 2.0, 1.0], max: [0.8, 2.3, 1.2]}
   against_wall: true
-  roles: [electronics]
+  roles: [electronics, appliance]
   shape: {family: appliance, params: {rows: [units], color: black, base: feet}}
 - name: safe
   kind: floor

@@ -37,6 +37,7 @@ rooms:
   area: {min: 10, typical: 16, max: 30}
   height: 2.8
   people: 3
+  prefer: {table_lamp: surgical_light, floor_lamp: surgical_light}   # its lamp hangs over the chair
   essential:
   - {category: dentist_chair, count: 1}
   - {category: medical_cart, count: 1}

@@ -1,0 +1,85 @@
+"""A room type's essentials the text did not name: they find a wall, and an auto-sized room grows once for them.
+
+Also what keeps them from doubling what the text asked for, and the room type's preferred types.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+import hsm
+from hsm.planner.parse import parse
+from hsm.pipeline.floor import GROW_STEP, ESSENTIALS_MAX_GROWTH, essentials_growth
+from hsm.pipeline.small import requested_category
+from hsm.room import Room
+
+
+def _room(w: float, d: float) -> Room:
+    return Room(vertices=[(0, 0), (0, d), (w, d), (w, 0)], height=2.7)
+
+
+def test_essentials_growth_is_the_area_they_need_with_walkways_within_bounds():
+    room = _room(4.0, 3.0)
+    assert essentials_growth(room, []) == GROW_STEP
+    # a 1.2 x 0.6 m wardrobe with 0.8 m round it: 2.0 x 1.4 = 2.8 m2 more than 12 m2
+    assert essentials_growth(room, [((1.2, 2.0, 0.6), 1)]) == pytest.approx(max(GROW_STEP, (1 + 2.8 / 12) ** 0.5))
+    assert essentials_growth(room, [((2.0, 1.0, 2.0), 10)]) == ESSENTIALS_MAX_GROWTH
+
+
+@pytest.mark.parametrize(
+    "text, needed",
+    [
+        ("A server room with rows of server racks.", {"server_rack", "desk", "office_chair"}),
+        ("A teenager's bedroom with a loft bed, a gaming desk and a bean bag.", {"loft_bed", "desk", "bean_bag",
+                                                                                "wardrobe", "nightstand"}),
+        ("A dentist's treatment room with a dental chair, an overhead lamp and a cabinet with instruments.",
+         {"dentist_chair", "cabinet", "commercial_sink", "rolling_stool"}),
+    ],
+)
+def test_the_room_types_essentials_stand_beside_what_the_text_asked_for(text, needed):
+    scene = hsm.generate(text, seed=0)
+    cats = {o.category for o in scene.objects}
+    assert needed <= cats, needed - cats
+    assert not scene.report.unplaced
+
+
+def test_server_racks_in_rows_face_an_aisle():
+    scene = hsm.generate("A server room with rows of server racks.", seed=0)
+    racks = [o for o in scene.objects if o.category == "server_rack"]
+    assert len(racks) >= 4
+    # two rows facing the same way, a walkway (>= 0.8 m) between the front of one and the back of the next
+    yaws = {round(o.transform.yaw_deg) % 360 for o in racks}
+    assert len(yaws) == 1
+    import math
+
+    t = math.radians(yaws.pop())
+    fwd = (math.sin(t), math.cos(t))
+    depth = {round(o.transform.position[0] * fwd[0] + o.transform.position[2] * fwd[1], 2) for o in racks}
+    assert len(depth) == 2
+    a, b = sorted(depth)
+    assert b - a - racks[0].dimensions[2] >= 0.8
+
+
+def test_an_extra_never_adds_one_more_of_the_users_noun():
+    plan = parse("A kids room with a small round table and two chairs.")
+    assert [o.name for o in plan.objects][0] == "bistro_table"
+    assert requested_category(plan, "desk")  # a desk is a table: the text asked for one table
+    assert not requested_category(plan, "rug")
+    plan = parse("A living room with a sofa and a coffee table.")
+    assert not requested_category(plan, "side_table")  # "coffee table" names a coffee table, not any table
+
+
+@pytest.mark.parametrize(
+    "text, name",
+    [
+        ("A dental office with a dental chair and a lamp.", "surgical_light"),
+        ("A dental office with a dental chair and a floor lamp.", "floor_lamp"),
+        ("A dental office with a desk and a lamp on it.", "table_lamp"),
+        ("A room with an overhead lamp and a cabinet.", "ceiling_lamp"),
+        ("A classroom with a computer monitor.", "monitor"),
+        ("A classroom with a screen.", "projector_screen"),
+    ],
+)
+def test_a_room_types_preference_takes_the_bare_word_only(text, name):
+    names = [o.name for o in parse(text).objects]
+    assert name in names, names
