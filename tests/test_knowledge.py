@@ -44,6 +44,21 @@ def test_room_types_are_found_in_text():
     assert kb.find_room("hello there") is None
 
 
+@pytest.mark.parametrize(
+    "text, room",
+    [
+        ("A basement home gym with a treadmill.", "gym"),  # a room name before another modifies it
+        ("An office kitchen with a fridge.", "kitchen"),
+        ("A kindergarten playroom for 15 children.", "kindergarten"),  # a home's room in an institution
+        ("A living room and a kitchen.", "living room"),  # two rooms named apart: the first
+        ("A hotel lobby.", "hotel lobby"),
+    ],
+)
+def test_the_head_of_a_compound_room_name_decides(text, room):
+    found = knowledge.current().find_room(text)
+    assert found is not None and found[0] == room
+
+
 def _write(p: Path, text: str) -> None:
     p.parent.mkdir(parents=True, exist_ok=True)
     p.write_text(text)

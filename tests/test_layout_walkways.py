@@ -26,7 +26,9 @@ def _world_needs(problem, result):
             continue
         for n in it.access:
             out.append(
-                AccessNeed(n.label, tuple(map(tuple, local_to_world(np.asarray(n.points), p.x, p.z, p.yaw_deg))))
+                AccessNeed(
+                    n.label, tuple(map(tuple, local_to_world(np.asarray(n.points), p.x, p.z, p.yaw_deg))), n.share
+                )
             )
     return out
 
@@ -54,6 +56,28 @@ def test_a_need_on_the_near_side_is_reached_and_a_point_inside_furniture_is_not(
     assert unmet(region, spec, [AccessNeed("inside", ((3.0, 1.5),))]) == ["inside"]
     r = WalkwayRaster(region, spec)
     assert r.start.any() and not r.floor[r.fill(box(2.8, 0, 3.2, 3))].any()
+
+
+def test_a_one_sided_need_asks_for_a_share_of_its_points():
+    """A front that the walker reaches at one corner only: enough for a chair (any point), not for a stove."""
+    region, spec, _ = _corridor(0.0)
+    pts = ((2.0, 1.5), (3.0, 0.5), (3.0, 1.0), (3.0, 1.5))  # one on open floor, three inside the furniture
+    assert unmet(region, spec, [AccessNeed("any", pts)]) == []
+    assert unmet(region, spec, [AccessNeed("half", pts, 0.5)]) == ["half"]
+    assert unmet(region, spec, [AccessNeed("quarter", pts, 0.25)]) == []
+    assert AccessNeed("x", pts, 0.5).least() == 2 and AccessNeed("x", pts).least() == 1
+
+
+def test_access_needs_of_a_one_sided_member_ask_for_half_its_front():
+    from hsm.motifs.build import build_call
+    from hsm.pipeline.access import ONE_SIDE_SHARE, access_needs
+
+    arr, _ = build_call('row(obj="stove", count=1)')
+    (need,) = access_needs(arr, "m")
+    assert need.share == ONE_SIDE_SHARE and need.label == "m: stove (front)"
+    for seat in ("chair", "armchair"):  # sat down on from beside it
+        arr, _ = build_call(f'row(obj="{seat}", count=1)')
+        assert [n.share for n in access_needs(arr)] == [0.0]
 
 
 # --- window fronts and door swings -------------------------------------------------------------------

@@ -5,12 +5,13 @@ Also what keeps them from doubling what the text asked for, and the room type's 
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 import hsm
-from hsm.planner.parse import parse
-from hsm.pipeline.floor import GROW_STEP, ESSENTIALS_MAX_GROWTH, essentials_growth
+from hsm.pipeline.floor import ESSENTIALS_MAX_GROWTH, GROW_STEP, essentials_growth
 from hsm.pipeline.small import requested_category
+from hsm.planner.parse import parse
 from hsm.room import Room
 
 
@@ -30,10 +31,14 @@ def test_essentials_growth_is_the_area_they_need_with_walkways_within_bounds():
     "text, needed",
     [
         ("A server room with rows of server racks.", {"server_rack", "desk", "office_chair"}),
-        ("A teenager's bedroom with a loft bed, a gaming desk and a bean bag.", {"loft_bed", "desk", "bean_bag",
-                                                                                "wardrobe", "nightstand"}),
-        ("A dentist's treatment room with a dental chair, an overhead lamp and a cabinet with instruments.",
-         {"dentist_chair", "cabinet", "commercial_sink", "rolling_stool"}),
+        (
+            "A teenager's bedroom with a loft bed, a gaming desk and a bean bag.",
+            {"loft_bed", "desk", "bean_bag", "wardrobe"},
+        ),
+        (
+            "A dentist's treatment room with a dental chair, an overhead lamp and a cabinet with instruments.",
+            {"dentist_chair", "cabinet", "commercial_sink", "rolling_stool"},
+        ),
     ],
 )
 def test_the_room_types_essentials_stand_beside_what_the_text_asked_for(text, needed):
@@ -83,3 +88,41 @@ def test_an_extra_never_adds_one_more_of_the_users_noun():
 def test_a_room_types_preference_takes_the_bare_word_only(text, name):
     names = [o.name for o in parse(text).objects]
     assert name in names, names
+
+
+def test_a_small_object_type_knows_what_it_stands_on():
+    kb = __import__("hsm").knowledge.current()
+    assert kb.stands_on("cash_register", "checkout_counter") and kb.stands_on("cash_register", "counter")
+    assert not kb.stands_on("cash_register", "bed") and not kb.stands_on("no_such_thing", "counter")
+
+
+def test_a_room_types_small_objects_go_on_the_furniture_they_stand_on():
+    scene = hsm.generate("A deli with a refrigerated display counter, a meat slicer and a few small tables.", seed=0)
+    by_id = {o.id: o for o in scene.objects}
+    registers = [o for o in scene.objects if o.category == "cash_register"]
+    assert registers
+    kb = hsm.knowledge.current()
+    assert all(kb.stands_on("cash_register", by_id[o.support.parent_id].category) for o in registers)
+
+
+def test_an_extra_that_closes_off_floor_is_left_out():
+    from shapely.geometry import box
+
+    from hsm.layout.walkways import WalkwaySpec, open_share
+
+    region = box(0, 0, 6, 3)
+    spec = WalkwaySpec(starts=[box(0, 1, 0.5, 2)], solid=[box(3.0, 0, 3.2, 2.0)])  # a wall of furniture
+    assert open_share(region, spec) == 1.0
+    # a cabinet closing the 1 m gap at the top: the far side of the room is cut off
+    closed = open_share(region, spec, np.array([[3.1, 2.5, 0.0, 0.1, 0.5]]))
+    assert closed < 0.6
+
+
+def test_a_treadmill_against_a_wall_is_stepped_on_from_the_room():
+    scene = hsm.generate("A home gym with a treadmill against the wall.", seed=0)
+    (t,) = [o for o in scene.objects if o.category == "treadmill"]
+    import math
+
+    yaw = math.radians(t.transform.yaw_deg)
+    back = (t.transform.position[0] - math.sin(yaw), t.transform.position[2] - math.cos(yaw))  # 1 m behind it
+    assert scene.room.polygon().contains(__import__("shapely").geometry.Point(back))

@@ -119,6 +119,24 @@ class KnowledgeBase:
         """True when the object type, or one of its ancestors, has ``role``."""
         return any(role in self.objects[a].roles for a in self.ancestors(name))
 
+    def stands_on(self, name: str, host: str) -> bool:
+        """Whether the small object type ``name`` usually stands on furniture of type ``host``: the host, or one
+        of its ancestors, is one of its ``surfaces``, or has a ``role:`` named there.
+
+        >>> from hsm.knowledge import current
+        >>> current().stands_on("cash_register", "checkout_counter"), current().stands_on("cash_register", "bed")
+        (True, False)
+        """
+        if name not in self.objects or host not in self.objects:
+            return False
+        up = self.ancestors(host)
+        for s in self.objects[name].surfaces:
+            if s.startswith("role:") and self.has_role(host, s.removeprefix("role:")):
+                return True
+            if s in up:
+                return True
+        return False
+
     def with_role(self, role: str) -> list[str]:
         return [o.name for o in self.objects.values() if self.has_role(o.name, role)]
 
@@ -286,17 +304,26 @@ class KnowledgeBase:
         ``None``.
         """
         t = room_search_text(text)
-        best: tuple[bool, int, int, str] | None = None
+        found: list[tuple[bool, int, int, str]] = []
         ambiguous = self.ambiguous_room_aliases
         for alias, name in self.room_aliases.items():
             for mt in re.finditer(rf"(?<= ){re.escape(alias)}(?= )", t):
                 if " " not in alias and self.in_object_name(t[1:].split(" "), t[: mt.start()].count(" ") - 1):
                     continue  # "a bar cart", "a salad bar": not a pub
-                cand = (alias in ambiguous, mt.start(), -len(alias), name)
-                if best is None or cand < best:
-                    best = cand
-        if best is None:
+                found.append((alias in ambiguous, mt.start(), -len(alias), name))
+        if not found:
             return None
+        best = min(found)
+        # a room name right before another modifies it: "a basement home gym" is a gym, the head decides; but
+        # a home's room in an institution is the institution's ("a kindergarten playroom" is a kindergarten's)
+        while True:
+            after = [c for c in found if c[1] == best[1] - best[2] + 1 and not c[0]]
+            if not after:
+                break
+            head = min(after)
+            if self.rooms[head[3]].domain == "home" and self.rooms[best[3]].domain != "home":
+                break
+            best = head
         return best[3], best[1] - 1, best[1] - 1 - best[2]
 
     @cached_property

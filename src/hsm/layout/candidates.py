@@ -74,6 +74,10 @@ class Item:
     wall_static: Cands | None = None
     wall_mode: bool = False
     relaxed: bool = False
+    wall_other: Cands | None = None
+    """Back-against-wall poses along the walls other than the item's ``wall_id`` (lazy): tried when none on that
+    wall is free, before the item leaves the walls."""
+    other_walls: bool = False
 
 
 @dataclass
@@ -248,6 +252,8 @@ class CandidateGenerator:
 
     def _walls_for(self, rec: Item) -> list[WallSpec]:
         if rec.item.wall_id is not None:
+            if rec.other_walls:
+                return [w for w in self.p.walls if w.index != rec.item.wall_id]
             return [w for w in self.p.walls if w.index == rec.item.wall_id]
         return list(self.p.walls)
 
@@ -415,6 +421,15 @@ class CandidateGenerator:
             if blockers and len(base):
                 base = base.take(np.nonzero(~self._collides(base, rec, blockers))[0])
             c = Cands.concat([base, self._extra(rec, k, placed, blockers)])
+            if not len(c) and rec.item.wall_id is not None:
+                # the proposed wall is full: another wall before the middle of the room
+                if rec.wall_other is None:
+                    rec.other_walls = True
+                    rec.wall_other = self._wall_candidates(rec)
+                    rec.other_walls = False
+                c = rec.wall_other
+                if blockers and len(c):
+                    c = c.take(np.nonzero(~self._collides(c, rec, blockers))[0])
             if not len(c) and relax and self.cfg.relax_wall_alignment:
                 wall_aligned = False
                 c = self._free_candidates(rec, k, placed, blockers, force=True)

@@ -46,6 +46,14 @@ class AccessNeed:
     label: str
     """Names the object in the report, e.g. ``"the bed's side"``."""
     points: tuple[tuple[float, float], ...]
+    share: float = 0.0
+    """Least share of ``points`` a walker must reach (0: any one of them). An object used from one side only
+    (a stove, a shelf) asks for half its front: a corner of it is not enough to use it."""
+
+    def least(self, n: int | None = None) -> int:
+        """How many of its ``n`` points (default: all of them) must be reached."""
+        n = len(self.points) if n is None else n
+        return max(1, math.ceil(self.share * n - 1e-9))
 
 
 @dataclass
@@ -146,6 +154,19 @@ class WalkwayRaster:
 
     def reach(self, rects: np.ndarray | None = None) -> Reach:
         """The walker's reach with rectangles ``(M, 5)`` = ``(cx, cz, yaw, hw, hd)`` standing on the static floor."""
+        valid, free = self.cells(rects)
+        labels, n = ndimage.label(valid, structure=np.ones((3, 3), dtype=int))
+        reach = self.half + self.res
+        if n == 0:
+            return Reach(np.zeros_like(valid), free, reach, self.res)
+        lut = np.zeros(n + 1, dtype=bool)
+        lut[labels[self.start & valid]] = True
+        lut[0] = False
+        return Reach(lut[labels], free, reach, self.res)
+
+    def cells(self, rects: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """``(valid, free)`` with rectangles ``(M, 5)`` standing: the cells that can hold a walker centre, and
+        the free floor cells."""
         valid, free = self.valid, self.floor
         if rects is not None and len(rects):
             valid, free = valid.copy(), free.copy()
@@ -164,14 +185,7 @@ class WalkwayRaster:
                 d2 = gx * gx + gz * gz
                 valid[i0:i1, j0:j1] &= d2 >= (self.keep - 1e-9) ** 2
                 free[i0:i1, j0:j1] &= (np.abs(lx) >= hw - 1e-9) | (np.abs(lz) >= hd - 1e-9)
-        labels, n = ndimage.label(valid, structure=np.ones((3, 3), dtype=int))
-        reach = self.half + self.res
-        if n == 0:
-            return Reach(np.zeros_like(valid), free, reach, self.res)
-        lut = np.zeros(n + 1, dtype=bool)
-        lut[labels[self.start & valid]] = True
-        lut[0] = False
-        return Reach(lut[labels], free, reach, self.res)
+        return valid, free
 
     def met_any(self, reach: Reach, points: np.ndarray) -> np.ndarray:
         """For points ``(..., P, 2)``: does one of each row's ``P`` points lie on free floor within half a walker
@@ -200,6 +214,13 @@ class WalkwayRaster:
     def met(self, reach: Reach, points: np.ndarray) -> bool:
         return bool(self.met_any(reach, np.asarray(points, dtype=float).reshape(-1, 2)))
 
+    def need_met(self, reach: Reach, need: AccessNeed) -> bool:
+        """Whether the walker reaches at least :meth:`AccessNeed.least` of the need's points (floor frame)."""
+        pts = np.asarray(need.points, dtype=float).reshape(-1, 2)
+        if not len(pts):
+            return False
+        return int(self.met_points(reach, pts).sum()) >= need.least()
+
 
 class WalkwayChecker:
     """The walkway test of partial layouts for the DFS solver.
@@ -221,16 +242,21 @@ class WalkwayChecker:
         self.raster = WalkwayRaster(region, spec)
         self.items = list(items)
         base = self.raster.reach()
-        self.fixed = [n for n in spec.fixed if self.raster.met(base, np.asarray(n.points, dtype=float))]
+        # a need counts the points a walker can reach at best: of furniture already standing, those reached
+        # with nothing new placed (a new motif may not make it worse); of an item, those reached with the
+        # item alone in open floor
+        self.fixed = [t for n in spec.fixed if (t := _reachable_part(self.raster, base, n)) is not None]
         self._fixed_pts = [np.asarray(n.points, dtype=float).reshape(-1, 2) for n in self.fixed]
         self._parts = [np.asarray(it[0], dtype=float).reshape(-1, 5) for it in self.items]
         self.inside: dict[int, list[str]] = {}
         """Item index -> labels of its needs that its own members close off."""
         for k, (parts, ignore, needs, back) in enumerate(self.items):
-            shut = _shut_in(self._parts[k], needs, spec, back) if needs else []
+            if not needs:
+                continue
+            kept, shut = _alone(self._parts[k], needs, spec, back)
             if shut:
                 self.inside[k] = [n.label for n in shut]
-                self.items[k] = (parts, ignore, tuple(n for n in needs if n not in shut), back)
+            self.items[k] = (parts, ignore, tuple(kept), back)
         self._pts = [[np.asarray(n.points, dtype=float).reshape(-1, 2) for n in it[2]] for it in self.items]
         self.checks = 0
 
@@ -252,10 +278,12 @@ class WalkwayChecker:
         reach = self.field(placed)
         who: list[tuple[int, str]] = [(-1, n.label) for n in self.fixed]
         pts = list(self._fixed_pts)
+        least = [n.least() for n in self.fixed]
         for k, x, z, y in placed:
             for need, p in zip(self.items[k][2], self._pts[k], strict=True):
                 who.append((k, need.label))
                 pts.append(local_to_world(p, x, z, y))
+                least.append(need.least())
         if not who:
             return []
         sizes = np.array([len(p) for p in pts])
@@ -264,7 +292,7 @@ class WalkwayChecker:
         nz = sizes > 0
         if nz.any():
             starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nz]
-            met[nz] = np.logical_or.reduceat(hit, starts)
+            met[nz] = np.add.reduceat(hit.astype(np.int64), starts) >= np.asarray(least)[nz]
         return [w for w, m in zip(who, met, strict=True) if not m]
 
     def ok(self, placed: Sequence[tuple[int, float, float, float]]) -> bool:
@@ -284,11 +312,32 @@ class WalkwayChecker:
         return ok
 
 
-def _shut_in(
+def _reachable_part(raster: WalkwayRaster, reach: Reach, need: AccessNeed) -> AccessNeed | None:
+    """The need with only its points that ``reach`` gets to (``None`` when it gets to none)."""
+    pts = np.asarray(need.points, dtype=float).reshape(-1, 2)
+    hit = raster.met_points(reach, pts) if len(pts) else np.zeros(0, dtype=bool)
+    if not hit.any():
+        return None
+    return AccessNeed(need.label, tuple((float(a), float(b)) for a, b in pts[hit]), need.share)
+
+
+def _alone(
     parts: np.ndarray, needs: Sequence[AccessNeed], spec: WalkwaySpec, back: float | None = None
-) -> list[AccessNeed]:
-    """The needs no walkway reaches with the item alone in open floor (with a wall at its back, when ``back``
-    is its half depth), entered from all around."""
+) -> tuple[list[AccessNeed], list[AccessNeed]]:
+    """``(kept, shut)``: each need cut to the points a walkway reaches with the item alone in open floor (with
+    a wall at its back, when ``back`` is its half depth), entered from all around; the needs it reaches none
+    of are ``shut``."""
+    reach, raster = _alone_reach(parts, spec, back)
+    kept: list[AccessNeed] = []
+    shut: list[AccessNeed] = []
+    for n in needs:
+        t = _reachable_part(raster, reach, n)
+        (kept if t is not None else shut).append(t if t is not None else n)
+    return kept, shut
+
+
+def _alone_reach(parts: np.ndarray, spec: WalkwaySpec, back: float | None) -> tuple[Reach, WalkwayRaster]:
+    """The walker's reach round the item alone in open floor, and the raster it is on (item frame)."""
     ext = np.abs(parts[:, :2]).max() + np.hypot(parts[:, 3], parts[:, 4]).max()
     r = ext + spec.width + 1.0
     z0 = -r if back is None else -back - 0.01
@@ -297,8 +346,21 @@ def _shut_in(
         Polygon([(-ext - 0.5, -ext - 0.5), (ext + 0.5, -ext - 0.5), (ext + 0.5, ext + 0.5), (-ext - 0.5, ext + 0.5)])
     )
     raster = WalkwayRaster(region, WalkwaySpec(starts=[ring], width=spec.width, res=spec.res, margin=spec.margin))
-    reach = raster.reach(parts)
-    return [n for n in needs if not raster.met(reach, np.asarray(n.points, dtype=float))]
+    return raster.reach(parts), raster
+
+
+OPEN_WIDTH = 0.2
+"""Width (m) of the walker for :func:`open_share` (SceneEval's navigability robot)."""
+
+
+def open_share(region: Polygon | MultiPolygon, spec: WalkwaySpec, rects: np.ndarray | None = None) -> float:
+    """Share of the walker-centre cells a :data:`OPEN_WIDTH` walker reaches from the doors of ``spec`` (its
+    ``solid`` standing, and the rectangles ``rects`` ``(M, 5)`` = ``(cx, cz, yaw, hw, hd)``): below 1 when
+    furniture closes off a pocket of floor."""
+    r = WalkwayRaster(region, WalkwaySpec(starts=spec.starts, solid=spec.solid, width=OPEN_WIDTH, res=spec.res))
+    valid, _ = r.cells(rects)
+    total = int(valid.sum())
+    return float(r.reach(rects).centres.sum() / total) if total else 1.0
 
 
 def unmet(
@@ -310,7 +372,7 @@ def unmet(
         region, WalkwaySpec(starts=spec.starts, solid=[*spec.solid, *footprints], width=spec.width, res=spec.res)
     )
     reach = r.reach()
-    return [n.label for n in needs if not r.met(reach, np.asarray(n.points, dtype=float))]
+    return [n.label for n in needs if not r.need_met(reach, n)]
 
 
 __all__ = [
@@ -323,5 +385,6 @@ __all__ = [
     "WalkwayRaster",
     "WalkwaySpec",
     "local_to_world",
+    "open_share",
     "unmet",
 ]

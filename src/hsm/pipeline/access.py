@@ -26,12 +26,17 @@ from ..layout.walkways import AccessNeed
 from ..motifs.arrangement import Arrangement
 from ..relations import side_vector_xz
 
-ACCESS_ROLES = ("seat", "bed", "table_like", "appliance", "retail_fixture")
-"""Roles of the members that must stay reachable (shop fixtures too: shelving, counters, displays)."""
+ACCESS_ROLES = ("seat", "bed", "table_like", "appliance", "retail_fixture", "exercise")
+"""Roles of the members that must stay reachable (shop fixtures too: shelving, counters, displays; exercise
+machines)."""
 SAMPLE_STEP = 0.1
 """Spacing (m) of the access points along a side."""
 STRIP_OFFSET, STRIP_DEPTH = 0.05, 0.2
 """The access strip in front of a side: this far off it (m), this deep (m) (SceneEval's accessibility)."""
+ONE_SIDE_SHARE = 0.5
+"""A member used from one side only (an appliance, a shelf, a desk) needs this share of that side's access
+points reached (SceneEval scores the free share of the strip); a seat, or one used from several sides, needs
+one point (an armchair is sat down on from beside it)."""
 
 Rect = tuple[float, float, float, float, float]
 
@@ -106,7 +111,8 @@ def access_needs(arr: Arrangement, name: str = "") -> tuple[AccessNeed, ...]:
             points += [(round(float(p[0]), 4), round(float(p[1]), 4)) for p in pts[~blocked]]
         if points:
             who = f"{name}: " if name else ""
-            out.append(AccessNeed(f"{who}{label.replace('_', ' ')} ({', '.join(sides)})", tuple(points)))
+            share = ONE_SIDE_SHARE if len(sides) == 1 and not knowledge.current().has_role(cat, "seat") else 0.0
+            out.append(AccessNeed(f"{who}{label.replace('_', ' ')} ({', '.join(sides)})", tuple(points), share))
     return tuple(out)
 
 

@@ -15,15 +15,26 @@ import numpy as np
 from shapely.geometry import Polygon
 
 from .. import categories as cats
-from ..conventions import pose_matrix
+from ..conventions import normalize_yaw, pose_matrix
 from ..errors import HSMError
+from ..evaluate.judges import functional_sides
 from ..layout import LayoutItem
 from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
-from ..layout.types import SOLVER_RELATIONS, Relation as LayoutRelation, SolverConfig
-from ..layout.walkways import WALK_WIDTH, AccessNeed, local_to_world
-from ..planner.schema import (Arrangement as Group, MotifBox, MotifGrouping, MotifGroupingRequest, ObjectRef,
-                              ObjectRequirement, PlacementRequest, RequirementPlan)
+from ..layout.types import SOLVER_RELATIONS, SolverConfig
+from ..layout.types import Relation as LayoutRelation
+from ..layout.walkways import WALK_WIDTH, AccessNeed, local_to_world, open_share
+from ..motifs.arrangement import Arrangement, Leaf, Pose
+from ..planner.schema import Arrangement as Group
+from ..planner.schema import (
+    MotifBox,
+    MotifGrouping,
+    MotifGroupingRequest,
+    ObjectRef,
+    ObjectRequirement,
+    PlacementRequest,
+    RequirementPlan,
+)
 from ..relations import Rel
 from ..scene import SupportRef
 from .access import access_needs, solid_parts, tall_parts
@@ -98,6 +109,17 @@ def _against_wall(plan: RequirementPlan, bm: BuiltMotif) -> bool:
     anchor = max(bm.members, key=lambda m: m.req.dimensions[0] * m.req.dimensions[2])
     cat, _ = cats.lookup(anchor.req.name)
     return bool(cat and cat.against_wall)
+
+
+def _turn_back_used(arr: Arrangement) -> None:
+    """Turn in place (about its footprint centre) every member used from its back only, in a motif that
+    stands against a wall: a treadmill is stepped on from behind, so its console faces the wall."""
+    for m in arr.members:
+        if isinstance(m, Leaf):
+            if functional_sides(m.category, "floor") == ("back",):
+                m.pose = Pose(m.pose.position, normalize_yaw(m.pose.yaw_deg + 180.0))
+        else:
+            _turn_back_used(m)
 
 
 def _near_door(plan: RequirementPlan, bm: BuiltMotif) -> bool:
@@ -184,6 +206,9 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
     built = build_floor_motifs(st, reqs, grouping, plan.relations)
     if not built:
         return []
+    for bm in built:
+        if _against_wall(plan, bm) or not required:
+            _turn_back_used(bm.arrangement)
     ids = [f"floor_{len(st.motifs)}_{k}" for k in range(len(built))]
     motif_of_req: dict[int, list[str]] = {}
     for mid, bm in zip(ids, built):
@@ -241,6 +266,9 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                 placements.pop(key[:-5], None)
                 unplaced[key[:-5]] = "no free wall span for it"
                 del unplaced[key]
+            for mid in _closing_off(st, problem, placements, items):
+                placements.pop(mid)
+                unplaced[mid] = "it would close off part of the floor"
     else:
         placements = {it.id: _as_placement(it, initial.get(it.id), st) for it in solvable}
         unplaced = dict(too_tall)
@@ -276,7 +304,8 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         st.add_motif(bm, origin, "floor", SupportRef(region_id="floor"), requested=required)
         placed_ids.append(mid)
         st.walk_needs.extend(AccessNeed(n.label, tuple((float(a), float(b)) for a, b in
-                                                       local_to_world(np.asarray(n.points), p.x, p.z, p.yaw_deg)))
+                                                       local_to_world(np.asarray(n.points), p.x, p.z, p.yaw_deg)),
+                                        n.share)
                              for n in it.access)
     for key, why in unplaced.items():
         if key.endswith("#wall"):
@@ -286,6 +315,37 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         placed_ids += place_floor(st, plan, sorted(retry.values(), key=lambda r: r.id), options, required, split=True,
                                   can_grow=can_grow, any_wall=any_wall)
     return placed_ids
+
+
+OPEN_DROP = 0.01
+"""An extra the text did not ask for is left out when it lowers the share of floor reachable from the door
+(:func:`hsm.layout.walkways.open_share`) by more than this."""
+
+
+def _closing_off(st: SceneState, problem, placements: dict, items: list[LayoutItem]) -> list[str]:
+    """The placed extras (in item order) that would close off a pocket of floor, each judged with the
+    furniture standing and the extras kept before it."""
+    spec = problem.walkway
+    if spec is None or not placements:
+        return []
+    region = problem.region
+    kept: list[np.ndarray] = []
+    share = open_share(region, spec)
+    out = []
+    for it in items:
+        p = placements.get(it.id)
+        if p is None or it.ignore_collision or not it.solid_parts:
+            continue
+        parts = np.asarray(it.solid_parts, dtype=float).reshape(-1, 5)
+        world = np.column_stack([local_to_world(parts[:, :2], p.x, p.z, p.yaw_deg), parts[:, 2] + p.yaw_deg,
+                                 parts[:, 3], parts[:, 4]])
+        after = open_share(region, spec, np.concatenate([*kept, world]))
+        if after < share - OPEN_DROP:
+            out.append(it.id)
+            continue
+        kept.append(world)
+        share = after
+    return out
 
 
 def _initial_placements(st: SceneState, plan: RequirementPlan, boxes: list[MotifBox]) -> dict:

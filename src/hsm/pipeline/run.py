@@ -9,7 +9,6 @@ ceiling one default piece (a painting, a ceiling light) when the text names none
 from __future__ import annotations
 
 import logging
-
 from collections import Counter
 
 from .. import knowledge
@@ -22,9 +21,9 @@ from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, Requirement
 from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room, grow_room
 from ..scene import PlannerUsage, Scene
+from .complete import complete, essentials
 from .exchanges import LoggedPlanner
 from .floor import essentials_growth, floor_occupancy, place_floor
-from .complete import complete, essentials
 from .options import GenerateOptions, ProgressFn
 from .relation_report import check_relations
 from .small import place_small, requested_category
@@ -97,7 +96,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     rt = kb.rooms.get(plan.room_type)
     missing: RequirementPlan | None = None
     floor_missing: list[ObjectRequirement] = []
-    before_growth: tuple[SceneState, Room, int] | None = None
+    before_growth: tuple[SceneState, Room, int, int] | None = None
     while True:
         log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
                  room.height)
@@ -136,19 +135,21 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         if before_growth is None and short and auto_room:
             # an auto-sized room grows once for the essentials that found no place, and keeps the larger room
             # only if more of them stand in it
-            before_growth = (st, room, n_short)
+            before_growth = (st, room, n_short, _off_wall(st))
             factor = essentials_growth(room, [(o.dimensions, n) for o, n in short])
             room = grow_room(room, factor)
             log.info("room grown by %.0f %% so that the room type's %s fit", (factor ** 2 - 1) * 100,
                      ", ".join(o.name.replace("_", " ") for o, _ in short))
             continue
         if before_growth is not None:
-            if n_short >= before_growth[2]:
+            if n_short >= before_growth[2] or _off_wall(st) > before_growth[3]:
                 st, room = before_growth[0], before_growth[1]
-                log.info("the larger room held no more of the room type's essentials: the smaller one is kept")
+                log.info("the larger room held no more of the room type's essentials, or it moved a requested "
+                         "object off its wall: the smaller one is kept")
             else:
-                st.report.warn(f"the room was enlarged by {(room.polygon().area / before_growth[1].polygon().area - 1) * 100:.0f} % "
-                               f"of its area so that the room type's essentials fit")
+                more = (room.polygon().area / before_growth[1].polygon().area - 1) * 100
+                st.report.warn(f"the room was enlarged by {more:.0f} % of its area so that the room type's essentials "
+                               f"fit")
         break
     _report_dropped(st, dropped)
     if grown:
@@ -220,6 +221,11 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))
     return scene
+
+
+def _off_wall(st: SceneState) -> int:
+    """How many motifs meant for a wall the layout had to place away from the walls."""
+    return sum("placed away from the walls" in w for w in st.report.warnings)
 
 
 def _only_available(assets: AssetLibrary,

@@ -112,7 +112,7 @@ def place_small(st: SceneState, plan: RequirementPlan, options: GenerateOptions)
                 st.report.add_unplaced(name=r.name, requested=r.amount, level="small", stage="regions",
                                        reason=f"{host.id} has no usable surface", requirement_id=r.id)
             continue
-        if options.suggested_small and not wanted:
+        if options.suggested_small:
             for name in suggestions.get(k, []):
                 cat, _ = cats.lookup(name)
                 missing = getattr(st.assets, "missing", None)

@@ -280,6 +280,7 @@ class RulePlanner:
                 hosts.append(HostChoice(id=f.id, suggestions=list(req.planned[f.id])))
             elif small_companions(key):
                 hosts.append(HostChoice(id=f.id, suggestions=small_companions(key)))
+        _room_small_objects(req, hosts)
         return SmallHosts(hosts=hosts)
 
     def distribute_small(self, req: SmallDistributionRequest) -> SmallDistribution:
@@ -344,6 +345,31 @@ def room_priors(room_type: str) -> list[str]:
         if ro.category in kb and kb.object(ro.category).kind == "floor" and ro.category not in out:
             out.append(ro.category)
     return out
+
+
+def _room_small_objects(req: SmallHostsRequest, hosts: list[HostChoice]) -> None:
+    """The room type's own small objects (a deli's cash register, a dental room's monitor), each on the first
+    piece of furniture it usually stands on, unless the text already puts one somewhere."""
+    kb = knowledge.current()
+    rt = kb.rooms.get(req.room_type)
+    if rt is None:
+        return
+    planned = {n for names in req.planned.values() for n in names}
+    by_id = {h.id: h for h in hosts}
+    for ro in [*rt.essential, *rt.optional]:
+        name = ro.category
+        if name not in kb or kb.object(name).kind != "small" or name in planned:
+            continue
+        for f in req.furniture:
+            c = _category(f.name)
+            if f.has_surface and c is not None and kb.stands_on(name, c.name):
+                h = by_id.get(f.id)
+                if h is None:
+                    h = by_id[f.id] = HostChoice(id=f.id)
+                    hosts.append(h)
+                if name not in h.suggestions:
+                    h.suggestions.append(name)
+                break
 
 
 def small_companions(name: str) -> list[str]:

@@ -71,7 +71,7 @@ rooms:
   - {name: dining, location: table in the middle of the room}
   - {name: serving, location: sideboard against a wall}
 - name: kitchen
-  synonyms: [kitchenette, pantry]
+  synonyms: [kitchenette, pantry, office kitchen, staff kitchen, break room, breakroom, tea kitchen]
   domain: home
   prefer: {table: dining_table}   # a plain table here is a dining table
   area: {min: 6, typical: 12, max: 30}
