@@ -102,7 +102,8 @@ def test_a_room_types_small_objects_go_on_the_furniture_they_stand_on():
     registers = [o for o in scene.objects if o.category == "cash_register"]
     assert registers
     kb = hsm.knowledge.current()
-    assert all(kb.stands_on("cash_register", by_id[o.support.parent_id].category) for o in registers)
+    hosts = [o.support.parent_id if o.support is not None else None for o in registers]
+    assert all(h is not None and kb.stands_on("cash_register", by_id[h].category) for h in hosts)
 
 
 def test_an_extra_that_closes_off_floor_is_left_out():
