@@ -45,8 +45,10 @@ def test_a_failed_planner_step_is_a_report_entry(step):
 @pytest.mark.parametrize("step", ["group_motifs", "place_motifs", "motif_call", "extra_objects"])
 def test_a_programming_error_in_a_step_surfaces(step):
     options = GenerateOptions(small_objects=False, wall_and_ceiling=False)
+    # a roomy floor, so that the extras step is asked too (a full room asks for no extras)
+    text = TEXT if step != "extra_objects" else "a living room of 8 m by 6 m with a sofa"
     with pytest.raises(ZeroDivisionError):
-        hsm.generate(TEXT, seed=0, options=options, planner=Broken(step, ZeroDivisionError("bug")))
+        hsm.generate(text, seed=0, options=options, planner=Broken(step, ZeroDivisionError("bug")))
 
 
 @pytest.mark.parametrize("step", ["small_hosts", "distribute_small"])

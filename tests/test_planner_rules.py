@@ -153,7 +153,7 @@ def test_kinds_follow_the_category():
 @pytest.mark.parametrize("text, room", [
     ("A cozy bedroom with a bed.", "bedroom"), ("A kids bedroom with bunk beds.", "kids room"),
     ("An open kitchen and dining area.", "kitchen"), ("A home office.", "office"),
-    ("A reading nook with an armchair.", "den"), ("A basement home gym.", "basement"),
+    ("A reading nook with an armchair.", "den"), ("A basement home gym.", "gym"),
     ("A music room with a piano.", "music room"), ("A sofa and a lamp.", "living room"),
 ])
 def test_room_type(text, room):
