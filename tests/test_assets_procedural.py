@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
+from shapely.geometry import MultiPoint, Point
 
 from hsm import categories as cats
 from hsm.assets import AssetLibrary
@@ -29,6 +30,10 @@ ISSUE_NAMES = [
     "keyboard", "mouse", "phone", "remote", "picture frame", "potted plant", "tray", "towel", "pillow", "box", "toy",
     "fruit bowl",
 ]
+
+
+LEANING = ("towel_ladder",)
+"""Categories that lean against a wall by design (they do not stand on their own)."""
 
 
 def test_library_covers_at_least_60_part_based_categories():
@@ -64,6 +69,11 @@ def test_every_category_builds_a_clean_mesh_of_exact_size(name):
     if cats.get(name).kind == "floor" and not cats.get(name).ignore_collision and name not in (
             "bean_bag", "trash_can", "laundry_basket"):
         assert len(m.metadata["parts"]) >= 3, f"{name} looks like a box"
+    if cats.get(name).kind in ("floor", "small") and name not in LEANING:
+        # it stands: its centroid lies over what it stands on (the vertices within SceneEval's 1 cm support band)
+        low = m.vertices[m.vertices[:, 1] < 0.01][:, [0, 2]]
+        base = MultiPoint([tuple(p) for p in low]).convex_hull
+        assert base.distance(Point(m.centroid[0], m.centroid[2])) < 0.005, f"{name} would topple"
 
 
 def test_generation_is_deterministic_and_seed_changes_style():

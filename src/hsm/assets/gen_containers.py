@@ -475,6 +475,9 @@ def container(w, h, d, s: Style):
             box_span((-w / 2 - 0.0, case_h * 0.5, -d / 2), (w / 2, case_h * 0.52, d / 2), DARK, "zip"),
             wheel_x(0.025, 0.02, (-w / 2 + 0.04, 0.025, -d / 2 + 0.04)),
             wheel_x(0.025, 0.02, (w / 2 - 0.04, 0.025, -d / 2 + 0.04)),
+            # feet at the front: it stands upright on wheels and feet
+            box_span((-w / 2 + 0.02, 0, d / 2 - 0.05), (-w / 2 + 0.06, 0.05, d / 2 - 0.01), DARK, "foot"),
+            box_span((w / 2 - 0.06, 0, d / 2 - 0.05), (w / 2 - 0.02, 0.05, d / 2 - 0.01), DARK, "foot"),
             rod((-w * 0.3, case_h, -d / 2 + 0.03), (-w * 0.3, h - 0.02, -d / 2 + 0.03), 0.008, CHROME, "telescope"),
             rod((w * 0.3, case_h, -d / 2 + 0.03), (w * 0.3, h - 0.02, -d / 2 + 0.03), 0.008, CHROME, "telescope"),
             box_span((-w * 0.32, h - 0.03, -d / 2 + 0.015), (w * 0.32, h, -d / 2 + 0.045), BLACK, "pull_handle"),

@@ -128,7 +128,9 @@ def kitchenware(w, h, d, s: Style):
         return parts, []
     if form == "knife_block":
         wood = s.color("wood")
-        parts.append(tilted_box((w, h * 0.8, d * 0.8), (0, h * 0.4, 0.0), -15, (1, 0, 0), wood, "block"))
+        # a slanted block on a flat foot (it stands on the foot, not on one edge)
+        parts.append(box_span((-w / 2, 0, -d / 2), (w / 2, h * 0.08, d / 2), wood, "foot"))
+        parts.append(tilted_box((w, h * 0.8, d * 0.8), (0, h * 0.4 + h * 0.06, 0.0), -15, (1, 0, 0), wood, "block"))
         for k in range(5):
             x = -w * 0.35 + w * 0.7 * k / 4
             parts.append(tilted_box((0.018, h * 0.3, 0.025), (x, h * 0.85, -d * 0.08), -15, (1, 0, 0), BLACK, "handle"))
@@ -1085,8 +1087,14 @@ def device(w, h, d, s: Style):
             cylinder(pr * 0.3, h * 0.005, (-w * 0.08, h * 0.63, 0), s.accent("paper"), "label", 20),
             rod((w * 0.38, h * 0.62, -d * 0.3), (w * 0.05, h * 0.65, d * 0.15), 0.005, CHROME, "tonearm", 6),
             cylinder(0.02, h * 0.08, (w * 0.38, h * 0.55, -d * 0.3), CHROME, "pivot", 12),
+            # the open dust cover stands up from the plinth's back edge (it does not reach below the plinth)
             tilted_box(
-                (w, h * 0.02, d * 0.95), (0, h * 0.9, -d * 0.35), 75, (1, 0, 0), (215, 225, 235, 80), "dust_cover"
+                (w, h * 0.02, d * 0.95),
+                (0, h * 0.55 + d * 0.475 * 0.966, -d / 2 + d * 0.475 * 0.259),
+                75,
+                (1, 0, 0),
+                (215, 225, 235, 80),
+                "dust_cover",
             ),
         ]
         return parts, []
@@ -1523,6 +1531,8 @@ def accessory(w, h, d, s: Style):
                 c if s.get("color") else BLACK,
                 "grip",
             ),
+            # a flat heel under the grip that reaches under the barrel: it stands without toppling
+            box_span((-w * 0.1 - 0.05, 0, -d * 0.4), (w * 0.2, 0.012, d * 0.4), DARK, "base"),
         ]
         return parts, []
     # hat

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 from collections import Counter
+from collections.abc import Iterable
 
 from .. import knowledge
 from ..assets import AssetLibrary
@@ -156,14 +157,16 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         st.report.warn(f"the room was enlarged {grown} time(s), by {(room.polygon().area / area0 - 1) * 100:.0f} % "
                        f"of its area, so that every requested floor object fits, with its walkways")
     if options.extra_objects:
+        tried = {o.name for o in floor_missing}  # an extra that found no place is not asked for again
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)
             if occ >= FLOOR_OCC:
                 break
-            extra = _available(st, _extra(st, plan, occ, it))
+            extra = _available(st, _extra(st, plan, occ, it, tried))
             log.info("floor occupancy %.2f < %.2f: adding %s", occ, FLOOR_OCC, [o.name for o in extra])
             if not extra:
                 break
+            tried |= {o.name for o in extra}
             place_floor(st, plan, extra, options, required=False)
     _optimise(st, options, "floor")
 
@@ -279,9 +282,11 @@ def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
              rep.max_penetration_before, rep.max_penetration_after)
 
 
-def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int) -> list[ObjectRequirement]:
-    # what is placed and everything the text asked for, placed or not: an extra never adds to a count
-    existing = sorted({o.category for o in st.objects} | {o.name for o in plan.objects})
+def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int,
+           tried: Iterable[str] = ()) -> list[ObjectRequirement]:
+    # what is placed, everything the text asked for, placed or not (an extra never adds to a count), and the
+    # extras already tried
+    existing = sorted({o.category for o in st.objects} | {o.name for o in plan.objects} | set(tried))
     try:
         ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
