@@ -127,3 +127,17 @@ def test_a_treadmill_against_a_wall_is_stepped_on_from_the_room():
     yaw = math.radians(t.transform.yaw_deg)
     back = (t.transform.position[0] - math.sin(yaw), t.transform.position[2] - math.cos(yaw))  # 1 m behind it
     assert scene.room.polygon().contains(__import__("shapely").geometry.Point(back))
+
+
+def test_an_essential_is_left_out_when_the_text_gives_an_alternative():
+    from hsm.pipeline.complete import essentials
+
+    kb = hsm.knowledge.current()
+    rt = kb.rooms["bathroom"]
+    with_shower = essentials(kb, rt, 6.0, None, parse("A bathroom with a shower and a toilet."), start_id=100)
+    assert "bathtub" not in {o.name for o in with_shower.objects}
+    plain = essentials(kb, rt, 6.0, None, parse("A bathroom with a toilet."), start_id=100)
+    assert "bathtub" in {o.name for o in plain.objects}
+    scene = hsm.generate("A bathroom with a shower, a toilet and a sink.", seed=0)
+    cats = {o.category for o in scene.objects}
+    assert "bathtub" not in cats and "vanity" not in cats  # a vanity is a sink's alternative

@@ -72,6 +72,9 @@ class KnowledgeBase:
             for ro in (*rt.essential, *rt.optional):
                 if ro.category not in self.objects:
                     problems.append(f"room {rt.name}: unknown object {ro.category!r}")
+                for a in ro.alternatives:
+                    if a not in self.objects:
+                        problems.append(f"room {rt.name}: {ro.category} names an unknown alternative {a!r}")
             for t in rt.templates:
                 for cat in t.objects:
                     if cat not in self.objects:

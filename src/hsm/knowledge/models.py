@@ -171,6 +171,9 @@ class RoomObject(_Record):
     min: int = Field(1, ge=0)
     max: int = Field(300, ge=1)
     attributes: list[str] = Field(default_factory=list)
+    alternatives: list[str] = Field(default_factory=list)
+    """Object types that serve the same purpose: with one of them in the room this one is not added (a shower
+    instead of a bathtub, a sink instead of a vanity)."""
 
     @model_validator(mode="after")
     def _one_rule(self) -> RoomObject:

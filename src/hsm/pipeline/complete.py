@@ -46,7 +46,7 @@ def essentials(
     rels: list[Relation] = []
     by_name: dict[str, int] = {}
     for ro in rt.essential:
-        if ro.category not in kb or _requested(kb, plan, ro.category):
+        if ro.category not in kb or any(_requested(kb, plan, c) for c in (ro.category, *ro.alternatives)):
             continue
         n = ro.amount(area, people)
         if n <= 0:

@@ -256,6 +256,7 @@ class RulePlanner:
 
     def extra_objects(self, req: ExtraObjectsRequest) -> ExtraObjects:
         have = {cats.lookup(n)[0].name if cats.lookup(n)[0] else n for n in req.existing}
+        have |= _served(req.room_type, have)
         priors = room_priors(req.room_type)
         n_new = min(req.max_new, 3 if req.occupancy < 0.2 else 2 if req.occupancy < 0.35 else 1)
         out = []
@@ -332,6 +333,19 @@ def _zones(room_type: str) -> list:
     if rt is None or not rt.zones:
         rt = kb.rooms[kb.lexicon.default_room_type]
     return list(rt.zones)
+
+
+def _served(room_type: str, have: set[str]) -> set[str]:
+    """The room type's objects whose purpose one of ``have`` already serves (their ``alternatives``)."""
+    kb = knowledge.current()
+    rt = kb.rooms.get(room_type) or kb.rooms.get(room_type_of(room_type))
+    if rt is None:
+        return set()
+    out = set()
+    for ro in (*rt.essential, *rt.optional):
+        if any(h == a or (h in kb and a in kb and kb.is_a(h, a)) for h in have for a in ro.alternatives):
+            out.add(ro.category)
+    return out
 
 
 def room_priors(room_type: str) -> list[str]:

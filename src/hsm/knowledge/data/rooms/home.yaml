@@ -100,10 +100,10 @@ rooms:
   essential:
   - {category: toilet}
   - {category: sink}
-  - {category: bathtub}
+  - {category: bathtub, alternatives: [shower]}
   - {category: mirror}
   optional:
-  - {category: vanity}
+  - {category: vanity, alternatives: [sink]}
   - {category: towel_rack}
   - {category: towel_warmer}
   - {category: laundry_basket}
