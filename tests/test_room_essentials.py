@@ -141,3 +141,10 @@ def test_an_essential_is_left_out_when_the_text_gives_an_alternative():
     scene = hsm.generate("A bathroom with a shower, a toilet and a sink.", seed=0)
     cats = {o.category for o in scene.objects}
     assert "bathtub" not in cats and "vanity" not in cats  # a vanity is a sink's alternative
+
+
+def test_essentials_counted_for_people_stand_in_smaller_numbers_when_all_do_not_fit():
+    scene = hsm.generate("A computer room with a conference table and twelve computers.", seed=0)
+    cats = {o.category for o in scene.objects}
+    assert {"conference_table", "desk", "office_chair"} <= cats
+    assert any("smaller numbers than counted" in w for w in scene.report.warnings)

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import logging
 from collections import Counter
-from collections.abc import Iterable
 
 from .. import knowledge
 from ..assets import AssetLibrary
@@ -97,7 +96,8 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     rt = kb.rooms.get(plan.room_type)
     missing: RequirementPlan | None = None
     floor_missing: list[ObjectRequirement] = []
-    before_growth: tuple[SceneState, Room, int, int] | None = None
+    before_growth: tuple[SceneState, Room, int, int, list[tuple[ObjectRequirement, int]]] | None = None
+    short: list[tuple[ObjectRequirement, int]] = []
     while True:
         log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
                  room.height)
@@ -136,7 +136,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         if before_growth is None and short and auto_room:
             # an auto-sized room grows once for the essentials that found no place, and keeps the larger room
             # only if more of them stand in it
-            before_growth = (st, room, n_short, _off_wall(st))
+            before_growth = (st, room, n_short, _off_wall(st), short)
             factor = essentials_growth(room, [(o.dimensions, n) for o, n in short])
             room = grow_room(room, factor)
             log.info("room grown by %.0f %% so that the room type's %s fit", (factor ** 2 - 1) * 100,
@@ -144,7 +144,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
             continue
         if before_growth is not None:
             if n_short >= before_growth[2] or _off_wall(st) > before_growth[3]:
-                st, room = before_growth[0], before_growth[1]
+                st, room, short = before_growth[0], before_growth[1], before_growth[4]
                 log.info("the larger room held no more of the room type's essentials, or it moved a requested "
                          "object off its wall: the smaller one is kept")
             else:
@@ -152,21 +152,22 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
                 st.report.warn(f"the room was enlarged by {more:.0f} % of its area so that the room type's essentials "
                                f"fit")
         break
+    if short and missing is not None:
+        _fewer_essentials(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), short,
+                          options)
     _report_dropped(st, dropped)
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s), by {(room.polygon().area / area0 - 1) * 100:.0f} % "
                        f"of its area, so that every requested floor object fits, with its walkways")
     if options.extra_objects:
-        tried = {o.name for o in floor_missing}  # an extra that found no place is not asked for again
         for it in range(FLOOR_ITERS):
             occ = floor_occupancy(st)
             if occ >= FLOOR_OCC:
                 break
-            extra = _available(st, _extra(st, plan, occ, it, tried))
+            extra = _available(st, _extra(st, plan, occ, it))
             log.info("floor occupancy %.2f < %.2f: adding %s", occ, FLOOR_OCC, [o.name for o in extra])
             if not extra:
                 break
-            tried |= {o.name for o in extra}
             place_floor(st, plan, extra, options, required=False)
     _optimise(st, options, "floor")
 
@@ -226,6 +227,24 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     return scene
 
 
+def _fewer_essentials(st: SceneState, plan: RequirementPlan, short: list[tuple[ObjectRequirement, int]],
+                      options: GenerateOptions) -> None:
+    """Essentials counted for the room's people or floor (twenty desks in a computer room) that found no place:
+    half as many, then half again, until they stand or one of each did not."""
+    todo = short
+    while any(n > 1 for _, n in todo):
+        reqs = [o.model_copy(update={"amount": max(1, n // 2)}) for o, n in todo]
+        before, said = Counter(o.category for o in st.objects), len(st.report.warnings)
+        place_floor(st, plan, reqs, options, required=False, any_wall=True)
+        got = Counter(o.category for o in st.objects) - before
+        if any(got[r.name] for r in reqs):
+            st.report.warn("room-type essentials placed in smaller numbers than counted: "
+                           + ", ".join(f"{got[r.name]} {r.name.replace('_', ' ')}" for r in reqs if got[r.name]))
+            return
+        st.report.warnings = st.report.warnings[:said]  # a try that placed nothing says nothing new
+        todo = [(r, r.amount) for r in reqs]
+
+
 def _off_wall(st: SceneState) -> int:
     """How many motifs meant for a wall the layout had to place away from the walls."""
     return sum("placed away from the walls" in w for w in st.report.warnings)
@@ -282,11 +301,10 @@ def _optimise(st: SceneState, options: GenerateOptions, level: str) -> None:
              rep.max_penetration_before, rep.max_penetration_after)
 
 
-def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int,
-           tried: Iterable[str] = ()) -> list[ObjectRequirement]:
-    # what is placed, everything the text asked for, placed or not (an extra never adds to a count), and the
-    # extras already tried
-    existing = sorted({o.category for o in st.objects} | {o.name for o in plan.objects} | set(tried))
+def _extra(st: SceneState, plan: RequirementPlan, occupancy: float, iteration: int) -> list[ObjectRequirement]:
+    # what is placed and everything the text asked for, placed or not: an extra never adds to a count (an extra
+    # that found no place is asked for again: alone in the next round it may fit)
+    existing = sorted({o.category for o in st.objects} | {o.name for o in plan.objects})
     try:
         ans = st.planner.extra_objects(ExtraObjectsRequest(room_type=plan.room_type, existing=existing,
                                                         occupancy=round(occupancy, 3)))
