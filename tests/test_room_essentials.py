@@ -148,3 +148,40 @@ def test_essentials_counted_for_people_stand_in_smaller_numbers_when_all_do_not_
     cats = {o.category for o in scene.objects}
     assert {"conference_table", "desk", "office_chair"} <= cats
     assert any("smaller numbers than counted" in w for w in scene.report.warnings)
+
+
+@pytest.mark.parametrize(
+    "text, seat, n",
+    [
+        ("A computer room with a conference table.", "office_chair", None),
+        ("A bedroom with a bed and a desk.", "office_chair", 1),
+        ("A dining room with a dining table.", "chair", 6),
+        ("A kitchen with an island.", "bar_stool", 1),
+    ],
+)
+def test_a_table_the_text_names_comes_with_its_seats(text, seat, n):
+    from hsm.pipeline.complete import with_seats
+
+    kb = hsm.knowledge.current()
+    plan = with_seats(kb, parse(text))
+    added = [o for o in plan.objects if o.name == seat]
+    assert len(added) == 1 and (n is None or added[0].amount == n)
+    assert any("the text names no seat" in note for note in plan.notes)
+
+
+def test_seats_the_text_names_are_not_doubled():
+    from hsm.pipeline.complete import with_seats
+
+    kb = hsm.knowledge.current()
+    for text in ("An office with a desk and an office chair.", "A dining room with a table and four chairs."):
+        plan = parse(text)
+        assert with_seats(kb, plan) == plan
+
+
+def test_a_broader_seat_the_text_names_serves_the_table():
+    from hsm.pipeline.complete import with_seats
+
+    plan = parse("A bedroom with a bed and a desk with a chair in front of it.")
+    assert with_seats(hsm.knowledge.current(), plan) == plan
+    plan = parse("A teenager's bedroom with a loft bed, a gaming desk and a bean bag.")
+    assert "office_chair" in {o.name for o in with_seats(hsm.knowledge.current(), plan).objects}

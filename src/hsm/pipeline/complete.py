@@ -25,6 +25,78 @@ _ROOM_RELATION = {
 """Templates that put their objects in one place of the room."""
 
 
+SEAT_WIDTH = 0.6
+"""Table edge (m) one seat takes, for the seats a table comes with."""
+
+
+def _seats_for(motif: str, table: ObjectRequirement) -> int:
+    """How many seats a table of this size comes with: one in front of a desk or an island; along a bar
+    counter one per :data:`SEAT_WIDTH`; round a table one per :data:`SEAT_WIDTH` of each long side and one at
+    each short side 0.8 m or wider (a 1.6 x 0.9 m dining table seats 6)."""
+    w, _, d = table.dimensions
+    long, short = max(w, d), min(w, d)
+    if motif == "in_front_of":
+        return 1
+    if motif == "row":
+        return max(1, int(long / SEAT_WIDTH))
+    return max(2, 2 * int(long / SEAT_WIDTH) + (2 if short >= 0.8 else 0))
+
+
+def with_seats(kb: KnowledgeBase, plan: RequirementPlan) -> RequirementPlan:
+    """The plan with the seats a table, desk or counter it names usually comes with (its knowledge-base
+    companion seat with a motif: chairs round a conference table, a chair at a desk, stools at a bar), when
+    the text names no seat of that kind; round a table only where the room type seats people so (a dining
+    room's chairs, not a kitchen's); said in the plan's notes."""
+    objs = list(plan.objects)
+    notes = list(plan.notes)
+    next_id = max((o.id for o in objs), default=-1) + 1
+    for o in plan.objects:
+        if o.kind != "floor" or o.amount != 1 or o.name not in kb:
+            continue
+        comp = next(
+            (
+                c
+                for a in kb.ancestors(o.name)
+                for c in kb.object(a).companions
+                if c.motif is not None and c.category in kb and kb.has_role(c.category, "seat")
+            ),
+            None,
+        )
+        if comp is None:
+            continue
+        if any(x.name in kb and (kb.is_a(x.name, comp.category) or kb.is_a(comp.category, x.name)) for x in objs):
+            continue  # the text names such seats ("a chair", "four dining chairs"; a bean bag is no desk chair)
+        rt = kb.rooms.get(plan.room_type)
+        if (
+            comp.motif != "in_front_of"
+            and rt is not None
+            and not any(
+                ro.category in kb and kb.is_a(ro.category, comp.category) for ro in (*rt.essential, *rt.optional)
+            )
+        ):
+            continue  # a table in a room whose type seats nobody round it (a kitchen's work table)
+        n = _seats_for(comp.motif or "", o)
+        seat = kb.object(comp.category)
+        objs.append(
+            ObjectRequirement(
+                id=next_id,
+                name=seat.name,
+                kind=seat.kind,
+                amount=n,
+                dimensions=seat.size.typical,
+                description=seat.name.replace("_", " "),
+                exact=True,
+            )
+        )
+        notes.append(
+            f"{n} {seat.name.replace('_', ' ')} added at the {o.description or o.name}: the text names no seat for it"
+        )
+        next_id += 1
+    if len(objs) == len(plan.objects):
+        return plan
+    return plan.model_copy(update={"objects": objs, "notes": notes})
+
+
 def room_type(kb: KnowledgeBase, plan: RequirementPlan) -> RoomType | None:
     return kb.rooms.get(plan.room_type)
 

@@ -21,7 +21,7 @@ from ..planner.schema import ExtraObjectsRequest, ObjectRequirement, Requirement
 from ..regions import ceiling_region, floor_region, wall_regions
 from ..room import Room, grow_room
 from ..scene import PlannerUsage, Scene
-from .complete import complete, essentials
+from .complete import complete, essentials, with_seats
 from .exchanges import LoggedPlanner
 from .floor import essentials_growth, floor_occupancy, place_floor
 from .options import GenerateOptions, ProgressFn
@@ -81,7 +81,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     kb = knowledge.current()
     people = people_of(text, kb)
     named_objects = bool(plan.objects)
-    plan = complete(kb, plan, room.polygon().area if room is not None else None, people)
+    plan = with_seats(kb, complete(kb, plan, room.polygon().area if room is not None else None, people))
     if not named_objects and plan.objects:
         log.info("plan completed from the room type: %s", plan.notes[-1])
     auto_room = room is None
@@ -135,7 +135,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         n_short = sum(n for _, n in short)
         if before_growth is None and short and auto_room:
             # an auto-sized room grows once for the essentials that found no place, and keeps the larger room
-            # only if more of them stand in it
+            # only if more of them stand in it, and more than requested motifs it moves off their wall
             before_growth = (st, room, n_short, _off_wall(st), short)
             factor = essentials_growth(room, [(o.dimensions, n) for o, n in short])
             room = grow_room(room, factor)
@@ -143,10 +143,13 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
                      ", ".join(o.name.replace("_", " ") for o, _ in short))
             continue
         if before_growth is not None:
-            if n_short >= before_growth[2] or _off_wall(st) > before_growth[3]:
+            off = _off_wall(st)
+            # worth it when more essentials stand than requested motifs had to leave their wall
+            if n_short >= before_growth[2] or off - before_growth[3] >= before_growth[2] - n_short:
+                log.info("the larger room held no more of the room type's essentials (%d not placed, %d before), or "
+                         "it moved a requested object off its wall (%d, %d before): the smaller one is kept", n_short,
+                         before_growth[2], off, before_growth[3])
                 st, room, short = before_growth[0], before_growth[1], before_growth[4]
-                log.info("the larger room held no more of the room type's essentials, or it moved a requested "
-                         "object off its wall: the smaller one is kept")
             else:
                 more = (room.polygon().area / before_growth[1].polygon().area - 1) * 100
                 st.report.warn(f"the room was enlarged by {more:.0f} % of its area so that the room type's essentials "
