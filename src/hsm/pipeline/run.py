@@ -135,20 +135,21 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         n_short = sum(n for _, n in short)
         if before_growth is None and short and auto_room:
             # an auto-sized room grows once for the essentials that found no place, and keeps the larger room
-            # only if more of them stand in it, and more than requested motifs it moves off their wall
-            before_growth = (st, room, n_short, _off_wall(st), short)
+            # only if more of them stand in it than requested objects lose their wall or a relation there
+            before_growth = (st, room, n_short, _off_wall(st) + _relations_missed(plan, st), short)
             factor = essentials_growth(room, [(o.dimensions, n) for o, n in short])
             room = grow_room(room, factor)
             log.info("room grown by %.0f %% so that the room type's %s fit", (factor ** 2 - 1) * 100,
                      ", ".join(o.name.replace("_", " ") for o, _ in short))
             continue
         if before_growth is not None:
-            off = _off_wall(st)
-            # worth it when more essentials stand than requested motifs had to leave their wall
+            off = _off_wall(st) + _relations_missed(plan, st)
+            # worth it when more essentials stand than requested objects lose their wall or a relation (both
+            # are reported: the warnings, report.relations)
             if n_short >= before_growth[2] or off - before_growth[3] >= before_growth[2] - n_short:
-                log.info("the larger room held no more of the room type's essentials (%d not placed, %d before), or "
-                         "it moved a requested object off its wall (%d, %d before): the smaller one is kept", n_short,
-                         before_growth[2], off, before_growth[3])
+                log.info("the larger room placed too few more of the room type's essentials (%d not placed, %d "
+                         "before) for what it cost requested objects (%d walls or relations lost, %d before): the "
+                         "smaller one is kept", n_short, before_growth[2], off, before_growth[3])
                 st, room, short = before_growth[0], before_growth[1], before_growth[4]
             else:
                 more = (room.polygon().area / before_growth[1].polygon().area - 1) * 100
@@ -246,6 +247,12 @@ def _fewer_essentials(st: SceneState, plan: RequirementPlan, short: list[tuple[O
             return
         st.report.warnings = st.report.warnings[:said]  # a try that placed nothing says nothing new
         todo = [(r, r.amount) for r in reqs]
+
+
+def _relations_missed(plan: RequirementPlan, st: SceneState) -> int:
+    """How many instances of the plan's relations between floor objects (and the room) the layout misses."""
+    floor = [o for o in st.objects if o.level == "floor"]
+    return sum(len(c.objects) - c.satisfied for c in check_relations(plan, floor, st.room, st.motifs))
 
 
 def _off_wall(st: SceneState) -> int:
