@@ -109,13 +109,14 @@ def test_a_room_types_small_objects_go_on_the_furniture_they_stand_on():
 def test_an_extra_that_closes_off_floor_is_left_out():
     from shapely.geometry import box
 
-    from hsm.layout.walkways import WalkwaySpec, open_share
+    from hsm.layout.walkways import WalkwaySpec, open_raster, open_share
 
     region = box(0, 0, 6, 3)
     spec = WalkwaySpec(starts=[box(0, 1, 0.5, 2)], solid=[box(3.0, 0, 3.2, 2.0)])  # a wall of furniture
-    assert open_share(region, spec) == 1.0
+    raster = open_raster(region, spec)
+    assert open_share(raster) == 1.0
     # a cabinet closing the 1 m gap at the top: the far side of the room is cut off
-    closed = open_share(region, spec, np.array([[3.1, 2.5, 0.0, 0.1, 0.5]]))
+    closed = open_share(raster, np.array([[3.1, 2.5, 0.0, 0.1, 0.5]]))
     assert closed < 0.6
 
 

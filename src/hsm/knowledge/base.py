@@ -118,6 +118,10 @@ class KnowledgeBase:
     def is_a(self, name: str, ancestor: str) -> bool:
         return ancestor in self.ancestors(name)
 
+    def same_kind(self, a: str, b: str) -> bool:
+        """``a`` and ``b`` are the same type, or one is a kind of the other ("chair" and "office_chair")."""
+        return a == b or (a in self.objects and b in self.objects and (self.is_a(a, b) or self.is_a(b, a)))
+
     def has_role(self, name: str, role: str) -> bool:
         """True when the object type, or one of its ancestors, has ``role``."""
         return any(role in self.objects[a].roles for a in self.ancestors(name))

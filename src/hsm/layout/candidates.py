@@ -77,7 +77,6 @@ class Item:
     wall_other: Cands | None = None
     """Back-against-wall poses along the walls other than the item's ``wall_id`` (lazy): tried when none on that
     wall is free, before the item leaves the walls."""
-    other_walls: bool = False
 
 
 @dataclass
@@ -250,17 +249,17 @@ class CandidateGenerator:
         self._flush_cache[key] = c
         return c
 
-    def _walls_for(self, rec: Item) -> list[WallSpec]:
+    def _walls_for(self, rec: Item, others: bool = False) -> list[WallSpec]:
+        """The walls the item may stand against: its ``wall_id`` (with ``others``, every other wall), or all."""
         if rec.item.wall_id is not None:
-            if rec.other_walls:
-                return [w for w in self.p.walls if w.index != rec.item.wall_id]
-            return [w for w in self.p.walls if w.index == rec.item.wall_id]
+            return [w for w in self.p.walls if (w.index != rec.item.wall_id) == others]
         return list(self.p.walls)
 
-    def _wall_candidates(self, rec: Item, extra_u: dict[int, list[float]] | None = None) -> Cands:
+    def _wall_candidates(self, rec: Item, extra_u: dict[int, list[float]] | None = None, others: bool = False
+                         ) -> Cands:
         """Back-against-wall poses along each allowed wall (front into the region), statically valid."""
         idx, us = [], []
-        for w in self._walls_for(rec):
+        for w in self._walls_for(rec, others):
             length = self._wall_len[w.index]
             if length < rec.item.width:
                 continue
@@ -424,9 +423,7 @@ class CandidateGenerator:
             if not len(c) and rec.item.wall_id is not None:
                 # the proposed wall is full: another wall before the middle of the room
                 if rec.wall_other is None:
-                    rec.other_walls = True
-                    rec.wall_other = self._wall_candidates(rec)
-                    rec.other_walls = False
+                    rec.wall_other = self._wall_candidates(rec, others=True)
                 c = rec.wall_other
                 if blockers and len(c):
                     c = c.take(np.nonzero(~self._collides(c, rec, blockers))[0])

@@ -154,7 +154,10 @@ class WalkwayRaster:
 
     def reach(self, rects: np.ndarray | None = None) -> Reach:
         """The walker's reach with rectangles ``(M, 5)`` = ``(cx, cz, yaw, hw, hd)`` standing on the static floor."""
-        valid, free = self.cells(rects)
+        return self._reach(*self.cells(rects))
+
+    def _reach(self, valid: np.ndarray, free: np.ndarray) -> Reach:
+        """The walker's reach over the walker-centre cells ``valid`` (and the free floor ``free``) from the doors."""
         labels, n = ndimage.label(valid, structure=np.ones((3, 3), dtype=int))
         reach = self.half + self.res
         if n == 0:
@@ -353,14 +356,19 @@ OPEN_WIDTH = 0.2
 """Width (m) of the walker for :func:`open_share` (SceneEval's navigability robot)."""
 
 
-def open_share(region: Polygon | MultiPolygon, spec: WalkwaySpec, rects: np.ndarray | None = None) -> float:
-    """Share of the walker-centre cells a :data:`OPEN_WIDTH` walker reaches from the doors of ``spec`` (its
-    ``solid`` standing, and the rectangles ``rects`` ``(M, 5)`` = ``(cx, cz, yaw, hw, hd)``): below 1 when
-    furniture closes off a pocket of floor."""
-    r = WalkwayRaster(region, WalkwaySpec(starts=spec.starts, solid=spec.solid, width=OPEN_WIDTH, res=spec.res))
-    valid, _ = r.cells(rects)
+def open_raster(region: Polygon | MultiPolygon, spec: WalkwaySpec) -> WalkwayRaster:
+    """The floor of ``region`` for a :data:`OPEN_WIDTH` walker from the doors of ``spec``, its ``solid``
+    standing (for :func:`open_share`; built once, queried per layout)."""
+    return WalkwayRaster(region, WalkwaySpec(starts=spec.starts, solid=spec.solid, width=OPEN_WIDTH, res=spec.res))
+
+
+def open_share(raster: WalkwayRaster, rects: np.ndarray | None = None) -> float:
+    """Share of the walker-centre cells of :func:`open_raster`'s ``raster`` its walker reaches from the doors,
+    with the rectangles ``rects`` ``(M, 5)`` = ``(cx, cz, yaw, hw, hd)`` standing: below 1 when furniture
+    closes off a pocket of floor."""
+    valid, free = raster.cells(rects)
     total = int(valid.sum())
-    return float(r.reach(rects).centres.sum() / total) if total else 1.0
+    return float(raster._reach(valid, free).centres.sum() / total) if total else 1.0
 
 
 def unmet(
@@ -385,6 +393,7 @@ __all__ = [
     "WalkwayRaster",
     "WalkwaySpec",
     "local_to_world",
+    "open_raster",
     "open_share",
     "unmet",
 ]

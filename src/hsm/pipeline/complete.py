@@ -50,6 +50,7 @@ def with_seats(kb: KnowledgeBase, plan: RequirementPlan) -> RequirementPlan:
     objs = list(plan.objects)
     notes = list(plan.notes)
     next_id = max((o.id for o in objs), default=-1) + 1
+    rt = kb.rooms.get(plan.room_type)
     for o in plan.objects:
         if o.kind != "floor" or o.amount != 1 or o.name not in kb:
             continue
@@ -64,9 +65,8 @@ def with_seats(kb: KnowledgeBase, plan: RequirementPlan) -> RequirementPlan:
         )
         if comp is None:
             continue
-        if any(x.name in kb and (kb.is_a(x.name, comp.category) or kb.is_a(comp.category, x.name)) for x in objs):
+        if any(kb.same_kind(x.name, comp.category) for x in objs):
             continue  # the text names such seats ("a chair", "four dining chairs"; a bean bag is no desk chair)
-        rt = kb.rooms.get(plan.room_type)
         if (
             comp.motif != "in_front_of"
             and rt is not None
@@ -103,7 +103,7 @@ def room_type(kb: KnowledgeBase, plan: RequirementPlan) -> RoomType | None:
 
 def _requested(kb: KnowledgeBase, plan: RequirementPlan, name: str) -> bool:
     for o in plan.objects:
-        if o.name == name or (o.name in kb and name in kb and (kb.is_a(o.name, name) or kb.is_a(name, o.name))):
+        if kb.same_kind(o.name, name):
             return True
     return False
 

@@ -23,7 +23,7 @@ from ..layout.dfs import solve_layout
 from ..layout.problems import floor_problem
 from ..layout.types import SOLVER_RELATIONS, SolverConfig
 from ..layout.types import Relation as LayoutRelation
-from ..layout.walkways import WALK_WIDTH, AccessNeed, local_to_world, open_share
+from ..layout.walkways import WALK_WIDTH, AccessNeed, local_to_world, open_raster, open_share
 from ..motifs.arrangement import Arrangement, Leaf, Pose
 from ..planner.schema import Arrangement as Group
 from ..planner.schema import (
@@ -309,6 +309,7 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
                              for n in it.access)
     for key, why in unplaced.items():
         if key.endswith("#wall"):
+            st.off_wall.append(key[:-5])
             st.report.warn(f"{key[:-5]}: {why}")
     _rest_on_rugs(st)
     if retry:
@@ -328,9 +329,9 @@ def _closing_off(st: SceneState, problem, placements: dict, items: list[LayoutIt
     spec = problem.walkway
     if spec is None or not placements:
         return []
-    region = problem.region
+    raster = open_raster(problem.region, spec)
     kept: list[np.ndarray] = []
-    share = open_share(region, spec)
+    share = open_share(raster)
     out = []
     for it in items:
         p = placements.get(it.id)
@@ -339,7 +340,7 @@ def _closing_off(st: SceneState, problem, placements: dict, items: list[LayoutIt
         parts = np.asarray(it.solid_parts, dtype=float).reshape(-1, 5)
         world = np.column_stack([local_to_world(parts[:, :2], p.x, p.z, p.yaw_deg), parts[:, 2] + p.yaw_deg,
                                  parts[:, 3], parts[:, 4]])
-        after = open_share(region, spec, np.concatenate([*kept, world]))
+        after = open_share(raster, np.concatenate([*kept, world]))
         if after < share - OPEN_DROP:
             out.append(it.id)
             continue

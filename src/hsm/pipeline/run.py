@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 from collections import Counter
+from dataclasses import dataclass
 
 from .. import knowledge
 from ..assets import AssetLibrary
@@ -94,9 +95,10 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     step("floor")
     grown, area0 = 0, room.polygon().area
     rt = kb.rooms.get(plan.room_type)
-    missing: RequirementPlan | None = None
+    missing: RequirementPlan | None = None  # the room type's essentials the text did not name
+    placing = plan  # the plan with the essentials' relations too, to place them by
     floor_missing: list[ObjectRequirement] = []
-    before_growth: tuple[SceneState, Room, int, int, list[tuple[ObjectRequirement, int]]] | None = None
+    before_growth: _Attempt | None = None
     short: list[tuple[ObjectRequirement, int]] = []
     while True:
         log.info("room: %d vertices, %.2f m² floor, height %.2f m", len(room.vertices), room.polygon().area,
@@ -115,10 +117,11 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
                      ", ".join(lost + [f"a walkway to {c}" for c in st.walk_cut]))
             continue
         if missing is None:
-            # the room type's essentials the text did not name (counted for the room that holds the request)
+            # counted for the room that holds the request
             missing = (essentials(kb, rt, room.polygon().area, people, plan,
                                   start_id=max((o.id for o in plan.objects), default=-1) + 500)
                        if rt and named_objects else RequirementPlan(room_type=plan.room_type, objects=[]))
+            placing = plan.model_copy(update={"relations": [*plan.relations, *missing.relations]})
             floor_missing = _available(st, [o for o in missing.objects if o.kind == "floor"]) \
                 if options.extra_objects else []
             if floor_missing:
@@ -127,38 +130,34 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         if not floor_missing:
             break
         # after everything the text asked for
-        placed_before = Counter(o.category for o in st.objects)
-        place_floor(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), floor_missing,
-                    options, required=False, any_wall=True)
-        placed = Counter(o.category for o in st.objects) - placed_before
+        placed = _place_essentials(st, placing, floor_missing, options)
         short = [(o, o.amount - placed[o.name]) for o in floor_missing if placed[o.name] < o.amount]
-        n_short = sum(n for _, n in short)
+        now = _Attempt(st, room, short, len(st.off_wall) + _relations_missed(plan, st))
         if before_growth is None and short and auto_room:
             # an auto-sized room grows once for the essentials that found no place, and keeps the larger room
             # only if more of them stand in it than requested objects lose their wall or a relation there
-            before_growth = (st, room, n_short, _off_wall(st) + _relations_missed(plan, st), short)
+            before_growth = now
             factor = essentials_growth(room, [(o.dimensions, n) for o, n in short])
             room = grow_room(room, factor)
             log.info("room grown by %.0f %% so that the room type's %s fit", (factor ** 2 - 1) * 100,
                      ", ".join(o.name.replace("_", " ") for o, _ in short))
             continue
         if before_growth is not None:
-            off = _off_wall(st) + _relations_missed(plan, st)
             # worth it when more essentials stand than requested objects lose their wall or a relation (both
             # are reported: the warnings, report.relations)
-            if n_short >= before_growth[2] or off - before_growth[3] >= before_growth[2] - n_short:
+            b = before_growth
+            if now.n_short >= b.n_short or now.cost - b.cost >= b.n_short - now.n_short:
                 log.info("the larger room placed too few more of the room type's essentials (%d not placed, %d "
                          "before) for what it cost requested objects (%d walls or relations lost, %d before): the "
-                         "smaller one is kept", n_short, before_growth[2], off, before_growth[3])
-                st, room, short = before_growth[0], before_growth[1], before_growth[4]
+                         "smaller one is kept", now.n_short, b.n_short, now.cost, b.cost)
+                st, room, short = b.st, b.room, b.short
             else:
-                more = (room.polygon().area / before_growth[1].polygon().area - 1) * 100
+                more = (room.polygon().area / b.room.polygon().area - 1) * 100
                 st.report.warn(f"the room was enlarged by {more:.0f} % of its area so that the room type's essentials "
                                f"fit")
         break
-    if short and missing is not None:
-        _fewer_essentials(st, plan.model_copy(update={"relations": [*plan.relations, *missing.relations]}), short,
-                          options)
+    if short:
+        _fewer_essentials(st, placing, short, options)
     _report_dropped(st, dropped)
     if grown:
         st.report.warn(f"the room was enlarged {grown} time(s), by {(room.polygon().area / area0 - 1) * 100:.0f} % "
@@ -231,16 +230,39 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
     return scene
 
 
-def _fewer_essentials(st: SceneState, plan: RequirementPlan, short: list[tuple[ObjectRequirement, int]],
+@dataclass
+class _Attempt:
+    """One layout of the essentials: its scene, room, the essentials short (with how many of each are missing)
+    and what it cost the requested objects (motifs off their wall plus relation instances missed)."""
+
+    st: SceneState
+    room: Room
+    short: list[tuple[ObjectRequirement, int]]
+    cost: int
+
+    @property
+    def n_short(self) -> int:
+        return sum(n for _, n in self.short)
+
+
+def _place_essentials(st: SceneState, placing: RequirementPlan, reqs: list[ObjectRequirement],
+                      options: GenerateOptions) -> Counter[str]:
+    """Place essentials (``placing``: the plan with their relations too) against any wall, as extras; how many
+    of each category were added."""
+    before = Counter(o.category for o in st.objects)
+    place_floor(st, placing, reqs, options, required=False, any_wall=True)
+    return Counter(o.category for o in st.objects) - before
+
+
+def _fewer_essentials(st: SceneState, placing: RequirementPlan, short: list[tuple[ObjectRequirement, int]],
                       options: GenerateOptions) -> None:
     """Essentials counted for the room's people or floor (twenty desks in a computer room) that found no place:
     half as many, then half again, until they stand or one of each did not."""
     todo = short
     while any(n > 1 for _, n in todo):
         reqs = [o.model_copy(update={"amount": max(1, n // 2)}) for o, n in todo]
-        before, said = Counter(o.category for o in st.objects), len(st.report.warnings)
-        place_floor(st, plan, reqs, options, required=False, any_wall=True)
-        got = Counter(o.category for o in st.objects) - before
+        said = len(st.report.warnings)
+        got = _place_essentials(st, placing, reqs, options)
         if any(got[r.name] for r in reqs):
             st.report.warn("room-type essentials placed in smaller numbers than counted: "
                            + ", ".join(f"{got[r.name]} {r.name.replace('_', ' ')}" for r in reqs if got[r.name]))
@@ -253,11 +275,6 @@ def _relations_missed(plan: RequirementPlan, st: SceneState) -> int:
     """How many instances of the plan's relations between floor objects (and the room) the layout misses."""
     floor = [o for o in st.objects if o.level == "floor"]
     return sum(len(c.objects) - c.satisfied for c in check_relations(plan, floor, st.room, st.motifs))
-
-
-def _off_wall(st: SceneState) -> int:
-    """How many motifs meant for a wall the layout had to place away from the walls."""
-    return sum("placed away from the walls" in w for w in st.report.warnings)
 
 
 def _only_available(assets: AssetLibrary,

@@ -131,9 +131,9 @@ def _users_noun(kb: knowledge.KnowledgeBase, description: str) -> str | None:
     """The type the text's own noun names, adjectives left out: "a small round table" asks for a table (its
     category may be a narrower one, a bistro table)."""
     lx = kb.lexicon
-    adjectives = ({w for ws in lx.attribute_words.values() for w in ws} | set(lx.size_scales) | set(lx.number_words)
-                  | set(lx.quantifiers))
-    words = [w for w in description.lower().split() if w not in adjectives]
+    words = [w for w in description.lower().split()
+             if w not in kb.attribute_words and w not in lx.size_scales and w not in lx.number_words
+             and w not in lx.quantifiers]
     return kb.lookup(" ".join(words)) if words else None
 
 
@@ -143,9 +143,8 @@ def requested_category(plan: RequirementPlan, name: str) -> bool:
     kb = knowledge.current()
     for o in plan.objects:
         asked = {o.name} | ({n} if o.description and (n := _users_noun(kb, o.description)) else set())
-        for a in asked:
-            if a == name or (name in kb and a in kb and (kb.is_a(name, a) or kb.is_a(a, name))):
-                return True
+        if any(kb.same_kind(a, name) for a in asked):
+            return True
     return False
 
 

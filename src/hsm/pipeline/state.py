@@ -49,6 +49,8 @@ class SceneState:
     later floor solves keep a walkway to them."""
     walk_cut: list[str] = field(default_factory=list)
     """Labels of the access needs of requested objects no walkway reaches (reported as warnings)."""
+    off_wall: list[str] = field(default_factory=list)
+    """Floor motifs meant for a wall that the layout placed away from the walls (reported as warnings)."""
     grow: float = 0.0
     """Linear factor by which a larger room would let the requested floor objects that did not fit stand, with
     their walkways (0: nothing a larger floor would fix)."""
