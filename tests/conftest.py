@@ -1,11 +1,23 @@
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO.parent / "shared"
+
+# No test writes to the user's cache: the compiled knowledge base and every other user-cache entry of this test
+# session (and of the processes it starts) go to one temporary folder, set before any test module imports hsm.
+_CACHE = tempfile.mkdtemp(prefix="hsm-test-cache-")
+os.environ["HSM_CACHE"] = _CACHE
+
+
+def pytest_unconfigure(config):
+    shutil.rmtree(_CACHE, ignore_errors=True)
 
 
 @pytest.fixture(autouse=True)

@@ -92,7 +92,7 @@ def _clear_caches():
 
     embedding.get_embedder.cache_clear()
     embedding._load_minilm.cache_clear()
-    importlib.import_module("hsm.assets.search")._category_vectors.cache_clear()  # keyed by embedder name
+    importlib.import_module("hsm.assets.search")._vectors_of.cache_clear()  # keyed by embedder name and knowledge
 
 
 @pytest.fixture
@@ -192,3 +192,20 @@ def test_minilm_truncates_to_256_tokens_like_sentence_transformers(minilm):
     assert len(enc.ids) == 256 and enc.ids[0] == 101 and enc.ids[-1] == 102
     v = minilm.embed([long, "chair " * 254])  # 254 words + [CLS]/[SEP] = the same 256 tokens
     assert float(v[0] @ v[1]) > 0.99999
+
+
+def test_category_vectors_follow_the_knowledge_base_in_use(tmp_path):
+    """A type added with ``knowledge.using`` is found by name, even after a search outside it (no stale cache)."""
+    from hsm import knowledge
+    from hsm.assets.search import nearest_category
+
+    (tmp_path / "objects.yaml").write_text(
+        "objects:\n- name: theremin\n  kind: small\n  size: {min: [0.4, 0.3, 0.2], typical: [0.6, 0.45, 0.3], "
+        "max: [0.8, 0.6, 0.4]}\n  surfaces: [role:table_like]\n  shape: {family: device}\n"
+    )
+    outside = nearest_category("theremin")
+    assert outside is None or outside[0] != "theremin"
+    with knowledge.using([tmp_path]):
+        inside = nearest_category("theremin")
+    assert inside is not None and inside[0] == "theremin"
+    assert nearest_category("theremin") == outside

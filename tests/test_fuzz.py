@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections import Counter
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -30,6 +31,9 @@ from hsm.room import Room, room_from_dict
 from hsm.scene import Scene
 
 FUZZ = settings(deadline=None, derandomize=True, suppress_health_check=list(HealthCheck), database=None)
+MIN_SCENES = 0.5
+"""The share of fuzzed examples that must end in a checked scene (not a clean rejection): a test that only
+ever rejects its inputs checks nothing."""
 QUICK = GenerateOptions(suggested_small=False, extra_objects=False)
 """Every level, without the suggested and extra objects the text did not ask for (speed)."""
 LIB = AssetLibrary()
@@ -83,18 +87,23 @@ ODD = st.one_of(st.none(), st.text(max_size=3), st.lists(st.integers(), max_size
 
 
 @st.composite
-def openings(draw, n_walls: int, kind: str, sane: bool) -> list:
+def openings(draw, verts: list, kind: str, sane: bool, room_height: float = 2.7) -> list:
+    n_walls = len(verts)
     out = []
     for _ in range(draw(st.integers(0, 2 if kind == "door" else 3))):
-        if sane:
+        if sane:  # an opening that fits its wall and the room's height (they may still overlap each other)
+            wall = draw(st.integers(0, n_walls - 1))
+            length = math.dist(verts[wall], verts[(wall + 1) % n_walls])
+            width = min(draw(st.floats(0.3, 1.6)), 0.9 * length)
+            sill = draw(st.floats(0.0, min(1.2, 0.5 * room_height))) if kind == "window" else 0.0
             o = {
-                "wall": draw(st.integers(0, n_walls - 1)),
-                "position": draw(st.floats(0.2, 3.0)),
-                "width": draw(st.floats(0.3, 1.6)),
-                "height": draw(st.floats(0.5, 2.2)),
+                "wall": wall,
+                "position": draw(st.floats(width / 2, length - width / 2)),
+                "width": width,
+                "height": draw(st.floats(min(0.5, room_height - sill), room_height - sill)),
             }
             if kind == "window":
-                o["sill"] = draw(st.floats(0.0, 1.2))
+                o["sill"] = sill
         else:
             o = {
                 "wall": draw(st.one_of(st.integers(-2, n_walls + 1), ODD)),
@@ -118,8 +127,8 @@ def room_dicts(draw, sane: bool = False):
     a, b = draw(st.floats(lo, 9.0)), draw(st.floats(lo, 9.0))
     verts = _polygon(kind, a, b, draw(st.floats(0.3, 0.8)), draw(st.integers(5, 9)))
     data: dict = {"vertices": verts, "height": draw(st.floats(1.0 if sane else 0.2, 4.0))}
-    data["doors"] = draw(openings(len(verts), "door", sane))
-    data["windows"] = draw(openings(len(verts), "window", sane))
+    data["doors"] = draw(openings(verts, "door", sane, data["height"]))
+    data["windows"] = draw(openings(verts, "window", sane, data["height"]))
     if not sane:
         mess = draw(st.integers(0, 7))
         if mess == 1:
@@ -146,16 +155,24 @@ def test_room_json_is_a_room_or_a_room_error(data):
     assert isinstance(room, Room) and room.polygon().is_valid and room.height > 0
 
 
-@settings(FUZZ, max_examples=8)
-@given(data=room_dicts(sane=True), seed=st.integers(0, 3))
-def test_generate_in_any_valid_room_keeps_every_invariant(data, seed):
-    try:
-        room = room_from_dict(data)
-    except RoomError:
-        return
-    text = "a bedroom with a bed, a wardrobe, a desk with a chair in front of it and a lamp on the desk"
-    scene = hsm.generate(text, room=room, seed=seed, options=QUICK)
-    check_scene(scene, get_planner().decompose(text))
+def test_generate_in_any_valid_room_keeps_every_invariant():
+    seen: Counter[str] = Counter()
+
+    @settings(FUZZ, max_examples=8)
+    @given(data=room_dicts(sane=True), seed=st.integers(0, 3))
+    def fuzz(data, seed):
+        try:
+            room = room_from_dict(data)
+        except RoomError:
+            seen["room error"] += 1
+            return
+        text = "a bedroom with a bed, a wardrobe, a desk with a chair in front of it and a lamp on the desk"
+        scene = hsm.generate(text, room=room, seed=seed, options=QUICK)
+        check_scene(scene, get_planner().decompose(text))
+        seen["scene"] += 1
+
+    fuzz()
+    assert seen["scene"] >= MIN_SCENES * sum(seen.values()), seen  # a sane room is mostly a room
 
 
 @settings(FUZZ, max_examples=10)
@@ -269,15 +286,23 @@ class Replayed(RulePlanner):
         return DecomposeResponse.model_validate(self.answer).to_plan("bedroom")
 
 
-@settings(FUZZ, max_examples=10)
-@given(answer=decompositions(), seed=st.integers(0, 3))
-def test_a_model_plan_is_rejected_by_the_schema_or_generates_a_valid_scene(answer, seed):
-    try:
-        plan = DecomposeResponse.model_validate(answer).to_plan("bedroom")
-    except (ValidationError, ValueError):
-        return  # the VLM backend feeds this back to the model and retries
-    scene = hsm.generate("a room", seed=seed, options=QUICK, planner=Replayed(answer))
-    check_scene(scene, plan)
+def test_a_model_plan_is_rejected_by_the_schema_or_generates_a_valid_scene():
+    seen: Counter[str] = Counter()
+
+    @settings(FUZZ, max_examples=10)
+    @given(answer=decompositions(), seed=st.integers(0, 3))
+    def fuzz(answer, seed):
+        try:
+            plan = DecomposeResponse.model_validate(answer).to_plan("bedroom")
+        except (ValidationError, ValueError):
+            seen["rejected"] += 1
+            return  # the VLM backend feeds this back to the model and retries
+        scene = hsm.generate("a room", seed=seed, options=QUICK, planner=Replayed(answer))
+        check_scene(scene, plan)
+        seen["scene"] += 1
+
+    fuzz()
+    assert seen["scene"] >= MIN_SCENES * sum(seen.values()), seen
 
 
 # --- prompts from a small grammar -------------------------------------------------------------------
@@ -327,15 +352,24 @@ def prompts(draw) -> str:
     return text + "."
 
 
-@settings(FUZZ, max_examples=10)
-@given(text=prompts(), seed=st.integers(0, 3))
-def test_a_generated_prompt_gives_a_valid_scene_or_an_input_error(text, seed):
-    try:
-        plan = get_planner().decompose(text)
-    except InputError:
-        return
-    try:
-        scene = hsm.generate(text, seed=seed, options=QUICK)
-    except InputError:
-        return
-    check_scene(scene, plan)
+def test_a_generated_prompt_gives_a_valid_scene_or_an_input_error():
+    seen: Counter[str] = Counter()
+
+    @settings(FUZZ, max_examples=10)
+    @given(text=prompts(), seed=st.integers(0, 3))
+    def fuzz(text, seed):
+        try:
+            plan = get_planner().decompose(text)
+        except InputError:
+            seen["plan error"] += 1
+            return
+        try:
+            scene = hsm.generate(text, seed=seed, options=QUICK)
+        except InputError:
+            seen["scene error"] += 1
+            return
+        check_scene(scene, plan)
+        seen["scene"] += 1
+
+    fuzz()
+    assert seen["scene"] >= MIN_SCENES * sum(seen.values()), seen  # the grammar's prompts are all sensible

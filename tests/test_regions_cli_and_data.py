@@ -155,10 +155,13 @@ def test_every_external_asset_extracts_without_crash():
     files = sorted((SHARED / "assets_external").rglob("*.gl[bt]*"))
     files = [f for f in files if f.suffix in (".glb", ".gltf")]
     assert len(files) > 100
+    refused = []
     for f in files:
         try:
             res = extract_regions_report(load_mesh_file(f))
         except InputError:
+            refused.append(f.name)
             continue
         for r in res.regions:
             assert r.area > 0 and r.clearance >= 0.05 and len(r.polygon) >= 3
+    assert len(refused) <= 0.02 * len(files), refused  # a real asset pack is read, not refused

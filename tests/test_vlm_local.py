@@ -80,10 +80,12 @@ def test_plan_without_fallback_is_a_valid_plan_or_one_clean_error(server, tmp_pa
     r = _hsm(["plan", TEXT, "--backend", "vlm", "--json", "--vlm-deadline", "90"], server, tmp_path / "cache")
     if r.returncode == 0:
         RequirementPlan.model_validate(json.loads(r.stdout))
-    else:
+    else:  # the small local model often fails: then the one error line says where and why, nothing else
         assert r.returncode == 2 and r.stdout == ""
         errors = [x for x in r.stderr.splitlines() if x.startswith("error: ")]
         assert len(errors) == 1 and "\n" not in errors[0]
+        assert server in errors[0] or "deadline" in errors[0], errors[0]  # the endpoint, or the deadline it hit
+        assert any(step in errors[0] for step in ("decompose", "room_type", "requirements")), errors[0]
 
 
 def test_generate_through_the_real_server(server, tmp_path):

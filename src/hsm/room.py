@@ -21,14 +21,15 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
-from shapely.geometry import LineString, Point, Polygon
-from shapely.validation import explain_validity
 
 from .errors import RoomError
+
+if TYPE_CHECKING:
+    from shapely.geometry import Polygon
 
 ON_WALL_TOL = 0.02
 """How far (m) an opening's ``center`` may be from a wall and still count as on it."""
@@ -99,6 +100,8 @@ class Room(BaseModel):
 
     # --- derived geometry -------------------------------------------------
     def polygon(self) -> Polygon:
+        from shapely.geometry import Polygon
+
         return Polygon(self.vertices)
 
     def signed_area(self) -> float:
@@ -128,6 +131,8 @@ class Room(BaseModel):
 
     def door_clearance_boxes(self, depth: float = 1.0, width: float | None = None) -> list[Polygon]:
         """The keep-clear zone in front of each door (default 1 m × max(1 m, door width))."""
+        from shapely.geometry import Polygon
+
         boxes = []
         for d in self.doors:
             w = self.walls()[d.wall]
@@ -170,6 +175,9 @@ def validate_room(room: Room) -> None:
     for i in range(len(arr)):
         if np.linalg.norm(arr[(i + 1) % len(arr)] - arr[i]) < 1e-6:
             raise RoomError(f"room vertices {i} and {(i + 1) % len(arr)} coincide (zero-length wall)")
+    from shapely.geometry import Polygon
+    from shapely.validation import explain_validity
+
     poly = Polygon(v)
     if not poly.is_valid:
         raise RoomError(f"room polygon is invalid: {explain_validity(poly)} (self-intersecting?)")
@@ -201,6 +209,8 @@ def _resolve_center(vertices: list[tuple[float, float]], raw: dict[str, Any], la
         raise RoomError(f"{label} center must be [x, z], got {c!r}") from None
     if not (math.isfinite(x) and math.isfinite(z)):
         raise RoomError(f"{label} center must be finite numbers, got {c!r}")
+    from shapely.geometry import LineString, Point
+
     p = Point(x, z)
     n = len(vertices)
     best = None

@@ -10,6 +10,7 @@ checked for finite, non-empty, non-zero-size geometry.
 from __future__ import annotations
 
 import json
+import logging
 import struct
 from pathlib import Path
 from urllib.parse import unquote
@@ -18,6 +19,8 @@ import numpy as np
 import trimesh
 
 from ..errors import InputError
+
+log = logging.getLogger("hsm.assets")
 
 MODEL_SUFFIXES = (".glb", ".gltf", ".obj")
 MAX_FILE_BYTES = 512 * 1024 * 1024
@@ -110,12 +113,15 @@ def _to_face_colors(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
                 return trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, face_colors=colors, process=False)
             try:
                 colors = vis.to_color().face_colors
-            except Exception:  # missing/unreadable texture image: fall back to the material colour
+            except Exception as e:  # missing/unreadable texture image: fall back to the material colour
+                log.warning("texture of a mesh could not be sampled (%s: %s): its material colour is used",
+                            type(e).__name__, str(e)[:120])
                 main = getattr(mat, "main_color", None)
                 colors = np.tile(np.asarray(main if main is not None else GREY, dtype=np.uint8), (n, 1))
         elif vis.kind in ("face", "vertex"):
             colors = vis.face_colors
-    except Exception:
+    except Exception as e:  # trimesh raises many types for odd materials
+        log.warning("material of a mesh could not be read (%s: %s): it is drawn grey", type(e).__name__, str(e)[:120])
         colors = None
     if colors is None or len(colors) != n:
         colors = np.tile(GREY, (n, 1))

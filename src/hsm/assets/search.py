@@ -27,14 +27,21 @@ def search_catalog(catalog_path: str | Path, query: str, dims: tuple[float, floa
              "path": m.entry.path, "description": m.entry.description} for m in matches]
 
 
-@lru_cache(maxsize=2)
 def _category_vectors(embedder_name: str) -> tuple[list[str], np.ndarray]:
-    """Every category and the unit vector of its name and synonyms (MiniLM's read from the package when the
-    texts have not changed, see :mod:`hsm.assets.approximate`)."""
+    """Every category of the knowledge base in use and the unit vector of its name and synonyms (MiniLM's read
+    from the package when the texts have not changed, see :mod:`hsm.assets.approximate`)."""
+    from .. import knowledge
+
+    return _vectors_of(embedder_name, knowledge.active_folders())
+
+
+@lru_cache(maxsize=4)
+def _vectors_of(embedder_name: str, folders: tuple[str, ...]) -> tuple[list[str], np.ndarray]:
+    """:func:`_category_vectors` of the built-in knowledge with ``folders`` merged over it (the cache key)."""
     from .. import knowledge
     from .approximate import _index
 
-    names, vecs = _index(knowledge.current(), embedder_name)
+    names, vecs = _index(knowledge.load(folders), embedder_name)
     return list(names), vecs
 
 

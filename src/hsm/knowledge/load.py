@@ -24,9 +24,11 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import pydantic
 import yaml
 from pydantic import ValidationError
 
+from ..cache import content_key, load_pickle, store_pickle
 from .base import KnowledgeBase, KnowledgeError
 from .models import Lexicon, ObjectType, RoomType
 
@@ -152,22 +154,44 @@ def _validate(model: type[ObjectType] | type[RoomType], rec: dict[str, Any], whe
 
 @lru_cache(maxsize=8)
 def load(extra: tuple[str, ...] = ()) -> KnowledgeBase:
-    """The built-in knowledge base with the folders ``extra`` merged over it, in order."""
-    # tens of thousands of small objects are made and kept: the cyclic collector would scan them again and again
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        return _load(extra)
-    finally:
-        if enabled:
-            gc.enable()
+    """The built-in knowledge base with the folders ``extra`` merged over it, in order.
 
-
-def _load(extra: tuple[str, ...]) -> KnowledgeBase:
+    Validated once: the result is kept in the user cache (:mod:`hsm.cache`) under a key of every file it was
+    read from and of the code that reads it, and a later process loads it from there (10x faster).
+    """
     folders = [_builtin_dir(), *(Path(p) for p in extra)]
     for f in folders[1:]:
         if not f.is_dir():
             raise KnowledgeError(f"knowledge folder {f} does not exist")
+    key = _source_key(folders)
+    # tens of thousands of small objects are made and kept: the cyclic collector would scan them again and again
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        kb = load_pickle("knowledge", key)
+        if isinstance(kb, KnowledgeBase):
+            return kb
+        kb = _load(folders, extra)
+    finally:
+        if enabled:
+            gc.enable()
+    store_pickle("knowledge", key, kb)
+    return kb
+
+
+def _source_key(folders: list[Path]) -> str:
+    """A content key of the knowledge files in ``folders`` (in order), the code that loads them and pydantic."""
+    parts: list[bytes | str] = [pydantic.VERSION]
+    for py in sorted(Path(__file__).parent.glob("*.py")):
+        parts += [py.name, py.read_bytes()]
+    for folder in folders:
+        parts.append(str(folder.resolve()))
+        for f in sorted(folder.rglob("*.yaml")):
+            parts += [f.relative_to(folder).as_posix(), f.read_bytes()]
+    return content_key(parts)
+
+
+def _load(folders: list[Path], extra: tuple[str, ...]) -> KnowledgeBase:
     raw: dict[str, dict[str, tuple[Path, dict[str, Any]]]] = {"objects": {}, "rooms": {}}
     lexicon: dict[str, Any] = {}
     for folder in folders:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from .. import knowledge
 from ..assets import AssetLibrary
-from ..errors import HSMError, InputError
+from ..errors import HSMError
 from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
 from ..planner.parse import people_of
@@ -29,23 +29,15 @@ from .options import GenerateOptions, ProgressFn
 from .relation_report import check_relations
 from .small import place_small, requested_category
 from .state import SceneState
+from .text import validate_text
 from .walls import place_ceiling, place_walls
 
 log = logging.getLogger("hsm.pipeline")
 
-MAX_TEXT = 20_000
 FLOOR_OCC, FLOOR_ITERS = 0.3, 2
 ROOM_GROWTH, ROOM_GROWTH_TRIES = 1.15, 4
 """An auto-sized room that cannot hold every requested floor object grows by this linear factor, at most
 this many times."""
-
-
-def validate_text(text: str) -> str:
-    if not isinstance(text, str) or not text.strip():
-        raise InputError("the scene description is empty")
-    if len(text) > MAX_TEXT:
-        raise InputError(f"the scene description is too long ({len(text)} characters, at most {MAX_TEXT})")
-    return text.strip()
 
 
 def generate(text: str, room: Room | None = None, seed: int = 0, options: GenerateOptions | None = None,

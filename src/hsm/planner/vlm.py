@@ -871,7 +871,10 @@ class VLMPlanner:
                     ]
         with self.client._lock:
             self.client.usage.failed_steps += 1
-        raise PlannerStepError(f"{step}: no valid answer after {self.config.max_retries + 1} tries: {error}")
+        raise PlannerStepError(
+            f"{step}: no valid answer after {self.config.max_retries + 1} tries "
+            f"(endpoint {self.client.url}, model {self.config.model}): {error}"
+        )
 
     def _run(self, step: str, req: BaseModel, fallback: Callable[[], Any], check=None) -> Any:
         with self._state:

@@ -26,16 +26,18 @@ ceiling at the room height. As in SceneEval the floor height is the lowest objec
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from shapely.geometry import Point, Polygon
 
 from . import thresholds as T
 from .geometry import Boxes, box_gap, side_share
 from .names import Rel, info
 from .score import DISTANCE_RANGES, range_scores
 from .sides import Side
+
+if TYPE_CHECKING:
+    from shapely.geometry import Polygon
 
 WALL_THICKNESS = 0.001
 
@@ -123,6 +125,8 @@ def _wall_score(b: Boxes, room: RoomFrame, lo: float, hi: float, sigma: float) -
 
 
 def inside_room_score(b: Boxes, room: RoomFrame) -> float:
+    from shapely.geometry import Point, Polygon
+
     x, z = b.corners_xz()
     fp = Polygon(np.stack([x.ravel(), z.ravel()], axis=1))
     return (
@@ -135,6 +139,8 @@ def inside_room_score(b: Boxes, room: RoomFrame) -> float:
 def _corner_score(b: Boxes, room: RoomFrame) -> float:
     if inside_room_score(b, room) < T.HOLDS_ABOVE:
         return 0.0
+    from shapely.geometry import Point
+
     walls = [
         w
         for w in room.walls
@@ -173,6 +179,8 @@ def _middle_score(b: Boxes, room: RoomFrame) -> float:
 
 
 def _ceiling_score(b: Boxes, room: RoomFrame) -> float:
+    from shapely.geometry import Polygon
+
     x, z = b.corners_xz()
     fp = Polygon(np.stack([x.ravel(), z.ravel()], axis=1))
     horizontal = float(fp.distance(room.floor))
