@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, SerializationInfo, field_validator, model_serializer, model_validator
 
 from .conventions import footprint_corners, pose_matrix
 from .room import Room
@@ -72,6 +72,45 @@ class SupportRef(_Model):
     """Object that owns the region, ``None`` for the room (floor, walls, ceiling)."""
 
 
+class Joint(_Model):
+    """A movable part of an object (a door, a drawer, a lid) and how it moves relative to its parent link.
+
+    Everything is in the object's own frame (metres, +Y up, front +Z, after scaling to
+    :attr:`SceneObject.dimensions`), with the part closed. ``limits`` are metres for a ``prismatic`` joint and
+    degrees for a ``revolute`` one, about ``axis`` by the right-hand rule; 0 is closed.
+    """
+
+    name: str
+    type: Literal["revolute", "prismatic"]
+    parent: str
+    """Link the part hangs on: ``body`` (the object's fixed part) or another part."""
+    child: str
+    """The moving link, e.g. ``drawer_0``, ``door_1``, ``lid_0``."""
+    axis: Vec3
+    """Unit axis: the hinge line (revolute) or the slide direction (prismatic)."""
+    origin: Vec3
+    """A point on the hinge line (revolute) or the part's centre when closed (prismatic)."""
+    limits: tuple[float, float]
+    handle: Vec3 | None = None
+    """Where a gripper pulls: the centre of the part's handle or knob (else of its front)."""
+    parts: list[str] = Field(default_factory=list)
+    """Names of the mesh parts that move with the child link (the panel, its handle, its window)."""
+
+    @field_validator("axis")
+    @classmethod
+    def _unit_axis(cls, v: Vec3) -> Vec3:
+        n = float(np.linalg.norm(v))
+        if not np.isfinite(n) or abs(n - 1.0) > 1e-6:
+            raise ValueError(f"a joint axis must be a unit vector, got {v}")
+        return v
+
+    @model_validator(mode="after")
+    def _ordered_limits(self) -> Joint:
+        if not self.limits[0] < self.limits[1]:
+            raise ValueError(f"joint {self.name}: lower limit must be below the upper one, got {self.limits}")
+        return self
+
+
 class SceneObject(_Model):
     """One placed object."""
 
@@ -90,6 +129,15 @@ class SceneObject(_Model):
     requirement_id: int | None = None
     """Id of the plan requirement this object was generated for, ``None`` for extras."""
     attributes: list[str] = Field(default_factory=list)
+    articulation: list[Joint] = Field(default_factory=list)
+    """Joints of the movable parts (procedural doors, drawers and lids); left out of scene.json when empty."""
+
+    @model_serializer(mode="wrap")
+    def _omit_empty_articulation(self, handler: Any, info: SerializationInfo) -> dict[str, Any]:
+        out: dict[str, Any] = handler(self)
+        if not self.articulation:
+            out.pop("articulation", None)
+        return out
 
     @field_validator("dimensions")
     @classmethod
@@ -222,6 +270,17 @@ class PlannerUsage(_Model):
     fallbacks: list[PlannerFallback] = Field(default_factory=list)
 
 
+class SettleRecord(_Model):
+    """``hsm generate --settle``: small objects were simulated and keep their rested poses."""
+
+    seconds: float
+    """Simulated time."""
+    settled: list[str] = Field(default_factory=list)
+    """``<id>: moved <cm> cm, turned <deg>°`` for each small object whose pose was replaced."""
+    kept: list[str] = Field(default_factory=list)
+    """Small objects that did not come to rest upright (fell, tipped, exploded) and keep their placed pose."""
+
+
 class Report(_Model):
     """What the pipeline could not do, so nothing is dropped silently."""
 
@@ -234,6 +293,15 @@ class Report(_Model):
     """Each relation of the plan and whether the finished scene satisfies it (SceneEval's definitions)."""
     planner: PlannerUsage | None = None
     """Calls, tokens, time, cost and fallbacks of the planner backend (``vlm`` only)."""
+    settle: SettleRecord | None = None
+    """What ``--settle`` changed; left out of scene.json without the flag."""
+
+    @model_serializer(mode="wrap")
+    def _omit_no_settle(self, handler: Any, info: SerializationInfo) -> dict[str, Any]:
+        out: dict[str, Any] = handler(self)
+        if self.settle is None:
+            out.pop("settle", None)
+        return out
 
     def add_unplaced(self, **kw: Any) -> None:
         self.unplaced = [*self.unplaced, UnplacedItem(**kw)]

@@ -11,7 +11,7 @@ module that needs to know what a "bookshelf" or a "pharmacy" is reads it from he
 """
 
 from .base import KnowledgeBase, KnowledgeError
-from .load import active_folders, current, load, using
+from .load import active_folders, current, load, load_materials, materials, using
 from .models import Companion, Kind, Lexicon, ObjectType, RoomObject, RoomType, ShapeSpec, SizePrior, Template
 from .words import fold, normalize, phrase_plural, phrase_singular, plural, singular
 
@@ -31,6 +31,8 @@ __all__ = [
     "current",
     "fold",
     "load",
+    "load_materials",
+    "materials",
     "normalize",
     "phrase_plural",
     "phrase_singular",

@@ -30,7 +30,7 @@ from pydantic import ValidationError
 
 from ..cache import content_key, load_pickle, store_pickle
 from .base import KnowledgeBase, KnowledgeError
-from .models import Lexicon, ObjectType, RoomType
+from .models import Lexicon, MaterialTable, ObjectType, RoomType
 
 try:  # the C loader is ~10x faster; PyYAML wheels ship it
     _Loader: Any = yaml.CSafeLoader
@@ -225,6 +225,31 @@ _ACTIVE: contextvars.ContextVar[tuple[str, ...]] = contextvars.ContextVar("hsm_k
 def current() -> KnowledgeBase:
     """The knowledge base in use: the built-in one, or with the folders of :func:`using` merged over it."""
     return load(_ACTIVE.get())
+
+
+@lru_cache(maxsize=8)
+def load_materials(extra: tuple[str, ...] = ()) -> MaterialTable:
+    """The built-in ``materials.yaml`` with those of the folders ``extra`` merged over it (mappings updated)."""
+    merged: dict[str, Any] = {}
+    for folder in [_builtin_dir(), *(Path(p) for p in extra)]:
+        path = folder / "materials.yaml"
+        if not path.is_file():
+            continue
+        doc = _read(path) or {}
+        if not isinstance(doc, dict):
+            raise KnowledgeError(f"{path}: expected a mapping")
+        for key, value in doc.items():
+            merged[key] = {**merged[key], **value} if isinstance(value, dict) and key in merged else value
+    try:
+        return MaterialTable.model_validate(merged)
+    except ValidationError as e:
+        first = e.errors()[0]
+        raise KnowledgeError(f"materials: {'.'.join(str(x) for x in first['loc'])}: {first['msg']}") from None
+
+
+def materials() -> MaterialTable:
+    """The material table in use (the built-in one, or with the folders of :func:`using` merged over it)."""
+    return load_materials(_ACTIVE.get())
 
 
 def active_folders() -> tuple[str, ...]:

@@ -317,3 +317,27 @@ class Lexicon(_Record):
     def numerals(self) -> dict[str, int]:
         """Number words that state an exact count ("five", "a dozen"), without articles and vague quantifiers."""
         return {w: n for w, n in self.number_words.items() if w not in self.quantifiers}
+
+
+class Material(_Record):
+    """Contact properties of a material (``materials.yaml``)."""
+
+    friction: float = Field(gt=0.0, le=2.0)
+    """Coulomb sliding friction coefficient."""
+    restitution: float = Field(ge=0.0, le=1.0)
+    """Coefficient of restitution."""
+
+
+class MaterialTable(_Record):
+    """``materials.yaml``: the materials, the material of each role, and the default one."""
+
+    materials: dict[str, Material]
+    role_materials: dict[str, str] = Field(default_factory=dict)
+    default: str = "wood"
+
+    @model_validator(mode="after")
+    def _known(self) -> MaterialTable:
+        bad = sorted({m for m in [*self.role_materials.values(), self.default] if m not in self.materials})
+        if bad:
+            raise ValueError(f"unknown materials {bad}; known: {sorted(self.materials)}")
+        return self

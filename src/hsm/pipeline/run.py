@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from .. import knowledge
 from ..assets import AssetLibrary
+from ..assets.articulation import with_articulation
 from ..errors import HSMError
 from ..layout.optimizer import optimize_scene
 from ..planner import Planner, get_planner
@@ -216,7 +217,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         log.warning("%s", w)
     if hasattr(inner, "end_scene"):  # raises when a model step failed without a fallback: no scene
         st.report.planner = PlannerUsage.model_validate(inner.end_scene())
-    scene = st.snapshot()
+    scene = with_articulation(st.snapshot(), assets)
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))
     return scene
