@@ -130,6 +130,8 @@ def generate(
     vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
     fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
     vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
+    settle: bool = typer.Option(False, "--settle", help="Simulate 3 s in MuJoCo and keep the rested poses of small "
+                                "objects (recorded in the report)."),
 ) -> None:
     """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
     from .export import write_outputs
@@ -159,6 +161,11 @@ def generate(
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
             scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
                         progress=progress)
+            if settle and scene.objects:
+                from .simulate import settle as settle_scene
+
+                progress("settle")
+                scene, _ = settle_scene(scene, library)
             views = {} if no_views or not scene.objects else _render_views(scene, library, progress)  # in hsm.log
         if not scene.objects:
             reasons = "; ".join(f"{u.name}: {u.reason}" for u in scene.report.unplaced[:3])
@@ -710,6 +717,117 @@ def export_usd(
         return
     typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
                f"{summary.dynamic} dynamic, {summary.materials} materials ({axis}-up, metres)")
+
+
+# --- simulation-ready exports: MJCF, URDF, and a MuJoCo check of the scene ------------------------
+
+
+def _load_for_export(scene_dir: Path, assets: Optional[Path]):
+    from .export.source import library_for, load_scene_dir
+
+    scene = load_scene_dir(scene_dir)
+    library, warnings = library_for(scene, assets)
+    for w in warnings:
+        typer.echo(f"warning: {w}", err=True)
+    return scene, library
+
+
+@app.command("export-mjcf")
+def export_mjcf(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="MJCF file to write (.xml); its meshes/ folder goes beside it."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Export a scene for MuJoCo: free bodies, jointed doors and drawers, masses, inertias, friction (Z-up, metres)."""
+    from .export.mjcf import write_mjcf
+
+    try:
+        if out.suffix.lower() != ".xml":
+            raise InputError(f"the MJCF file must end in .xml, not {out.name!r}")
+        scene, library = _load_for_export(scene_dir, assets)
+        model = write_mjcf(scene, out, library)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    for n in model.notes:
+        typer.echo(f"note: {n}", err=True)
+    typer.echo(f"wrote {out}: {len(model.bodies)} objects, {model.n_free} free bodies, {model.n_joints} joints, "
+               f"{len(model.meshes)} meshes (Z-up, metres, degrees)")
+
+
+@app.command("export-urdf")
+def export_urdf(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="Folder to write: one <id>.urdf per object, meshes/, "
+                             "scene.json of poses."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with."),
+) -> None:
+    """Export one URDF per object (links, joints, masses, inertias) and the poses that place them (Z-up, metres)."""
+    from .export.urdf import write_urdf
+
+    try:
+        if out.exists() and not out.is_dir():
+            raise InputError(f"output {out} is a file; give a folder")
+        scene, library = _load_for_export(scene_dir, assets)
+        summary = write_urdf(scene, out, library)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    typer.echo(f"wrote {out}: {summary.objects} URDF files, {summary.joints} joints, {summary.meshes} meshes "
+               f"(Z-up, metres, radians)")
+
+
+@app.command()
+def simulate(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    seconds: float = typer.Option(3.0, "--seconds", help="Simulated seconds."),
+    shake: bool = typer.Option(False, "--shake", help="Tilt gravity back and forth for the first half."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Report file (default SCENE_DIR/simulation.json)."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with."),
+    as_json: bool = typer.Option(False, "--json", help="Print the report as JSON."),
+) -> None:
+    """Run the scene in MuJoCo and report, per object, how far it moved and turned, and what fell, slid or tipped."""
+    from .io import atomic_write_text
+    from .simulate import simulate as run_sim
+
+    try:
+        if not (0 < seconds <= 600):
+            raise InputError(f"--seconds must be in (0, 600], got {seconds}")
+        scene, library = _load_for_export(scene_dir, assets)
+        target = out or ((scene_dir if scene_dir.is_dir() else scene_dir.parent) / "simulation.json")
+        if target.is_dir():
+            raise InputError(f"output {target} is a folder; give a file name")
+        report = run_sim(scene, library, seconds=seconds, shake=shake).report
+        atomic_write_text(target, report.model_dump_json(indent=1) + "\n")
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write the report: {e.strerror or e.__class__.__name__}")
+        return
+    if as_json:
+        typer.echo(report.model_dump_json(indent=1))
+        return
+    for o in report.objects:
+        moved = "n/a" if o.moved_m is None else f"{o.moved_m * 100:.1f} cm"
+        turned = "n/a" if o.turned_deg is None else f"{o.turned_deg:.1f}°"
+        typer.echo(f"{o.id:<28} {o.verdict:<9} moved {moved:>9}  turned {turned:>7}")
+    bad = report.unstable()
+    for verdict in ("exploded", "sank", "fell", "tipped", "slid", "turned"):
+        names = [o.id for o in bad if o.verdict == verdict]
+        if names:
+            typer.echo(f"{verdict}: {', '.join(names)}")
+    state = "EXPLODED (non-finite or far outside the room)" if report.exploded else \
+        f"{report.stable}/{report.free_bodies} free bodies stable ({report.stable_share * 100:.1f} %)"
+    typer.echo(f"{report.seconds:g} s{' with shaking' if shake else ''}: {state}, {report.joints} joints; "
+               f"wrote {target}")
 
 
 def main() -> None:

@@ -1,16 +1,26 @@
-"""Physics of an exported object: convex collision pieces and a mass from a density prior.
+"""Physics of an exported object: convex collision pieces, mass, centre of mass, inertia and contact material.
 
 Procedural assets are assembled from convex-ish parts (boxes, cylinders, lathed
 profiles), so the convex hull of each part is an exact-enough convex
 decomposition that keeps shelves and drawers open. A mesh without part
 information (an asset-pack model) is split into connected pieces; a piece that
-is far from convex goes through V-HACD (``vhacdx``, installed with trimesh).
-All in the asset's own frame, metres.
+is far from convex goes through CoACD (``coacd``; V-HACD from ``vhacdx`` when it
+is missing), cached per mesh in the user's cache folder (``$HSM_COACD_CACHE``, else
+``$XDG_CACHE_HOME/hsm/coacd``, else ``~/.cache/hsm/coacd``).
+
+The mass is the category's density times the mesh's volume; the centre of mass
+and the inertia tensor come from the mesh too (trimesh). A mesh that is not
+watertight takes them from its convex hull, and :attr:`ObjectPhysics.notes` says so.
+An articulated object is split into links (its body and each door, drawer and lid),
+each with its own pieces and mass properties. All in the asset's own frame, metres.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import trimesh
@@ -18,6 +28,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from .. import categories as cats
 from .. import knowledge
+from ..scene import Joint
 
 MIN_THICKNESS = 0.002
 """Metres; a flat part's collider is a box at least this thick."""
@@ -28,16 +39,52 @@ MIN_MASS, MAX_MASS = 0.02, 400.0
 """Kilograms."""
 
 
+COACD_THRESHOLD = 0.05
+"""CoACD's concavity threshold (lower: more, tighter hulls)."""
+
+
+@dataclass
+class LinkPhysics:
+    """One rigid link of an object: its body, or a door, drawer or lid."""
+
+    name: str
+    mesh: trimesh.Trimesh
+    """The link's visual mesh, asset frame."""
+    hulls: list[trimesh.Trimesh]
+    mass: float
+    """kg."""
+    com: np.ndarray
+    """Centre of mass, asset frame, metres."""
+    inertia: np.ndarray
+    """3x3 inertia tensor about the centre of mass, asset axes, kg m²."""
+    volume: float
+    from_hull: bool = False
+    """Volume and inertia come from the convex hull: the mesh is not watertight."""
+
+
 @dataclass
 class ObjectPhysics:
     hulls: list[trimesh.Trimesh]
     """Convex collision pieces, asset frame."""
     volume: float
-    """m³ of material used for the mass (sum of the pieces' volumes)."""
+    """m³ of material used for the mass (the mesh's volume, its convex hull's when not watertight)."""
     density: float
     """kg/m³ prior for the category."""
     mass: float
     """kg, ``density * volume`` clamped to [MIN_MASS, MAX_MASS]."""
+    material: str = "wood"
+    friction: float = 0.5
+    restitution: float = 0.2
+    links: list[LinkPhysics] = field(default_factory=list)
+    """The body first, then one link per joint, in the order of the joints."""
+    notes: list[str] = field(default_factory=list)
+    """What a user should know: volumes taken from a convex hull."""
+
+    @property
+    def com(self) -> np.ndarray:
+        """Centre of mass of the whole object, asset frame."""
+        m = np.array([lk.mass for lk in self.links])
+        return np.asarray((np.stack([lk.com for lk in self.links]) * m[:, None]).sum(axis=0) / m.sum())
 
 
 def density_for(category: str) -> float:
@@ -89,10 +136,45 @@ def convex_pieces(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     for piece in mesh.split(only_watertight=False) or [mesh]:
         hull = _hull(piece.vertices)
         if piece.is_watertight and piece.volume < CONVEX_ENOUGH * hull_volume(hull):
-            out.extend(_vhacd(piece) or [hull])
+            out.extend(_decompose(piece) or [hull])
         else:
             out.append(hull)
     return out
+
+
+def coacd_cache_dir() -> Path:
+    """``$HSM_COACD_CACHE``, else ``$XDG_CACHE_HOME/hsm/coacd``, else ``~/.cache/hsm/coacd``."""
+    env = os.environ.get("HSM_COACD_CACHE")
+    if env:
+        return Path(env)
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    return (Path(xdg) if xdg else Path.home() / ".cache") / "hsm" / "coacd"
+
+
+def _decompose(piece: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+    """Convex pieces of a far-from-convex mesh: CoACD (cached per mesh), else V-HACD."""
+    try:
+        import coacd
+    except ImportError:
+        return _vhacd(piece)
+    v = np.ascontiguousarray(piece.vertices, dtype=np.float64)
+    f = np.ascontiguousarray(piece.faces, dtype=np.int32)
+    key = hashlib.sha256(v.tobytes() + f.tobytes() + repr(COACD_THRESHOLD).encode()).hexdigest()[:32]
+    path = coacd_cache_dir() / f"{key}.npz"
+    if path.is_file():
+        with np.load(path) as z:
+            return [_hull(z[f"v{k}"]) for k in range(int(z["n"]))]
+    coacd.set_log_level("error")
+    parts = coacd.run_coacd(coacd.Mesh(v, f), threshold=COACD_THRESHOLD, max_convex_hull=MAX_VHACD_HULLS, seed=0)
+    hulls = [np.asarray(pv, dtype=float) for pv, _ in parts]
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
+        np.savez(tmp, n=len(hulls), **{f"v{k}": h for k, h in enumerate(hulls)})
+        os.replace(tmp, path)
+    except OSError:
+        pass  # a read-only cache only costs time
+    return [_hull(h) for h in hulls]
 
 
 def _vhacd(piece: trimesh.Trimesh) -> list[trimesh.Trimesh]:
@@ -105,10 +187,79 @@ def _vhacd(piece: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     return [_hull(np.asarray(p["vertices"] if isinstance(p, dict) else p.vertices)) for p in parts]
 
 
-def object_physics(mesh: trimesh.Trimesh, category: str) -> ObjectPhysics:
-    """Collision pieces and mass of one object's mesh (asset frame, metres)."""
-    hulls = convex_pieces(mesh)
-    volume = float(sum(hull_volume(h) for h in hulls))
+def material_for(category: str, style_material: str | None = None) -> str:
+    """The contact material of an object: its asset's style material when the table knows it, else the material
+    of its first role in ``role_materials``, else the default (``materials.yaml``)."""
+    table = knowledge.materials()
+    if style_material in table.materials:
+        return str(style_material)
+    kb = knowledge.current()
+    name = category if category in kb else (getattr(cats.lookup(category)[0], "name", None))
+    if name is not None and name in kb.objects:
+        for role, mat in table.role_materials.items():
+            if kb.has_role(name, role):
+                return mat
+    return table.default
+
+
+def _submesh(mesh: trimesh.Trimesh, faces: np.ndarray) -> trimesh.Trimesh:
+    used, inv = np.unique(mesh.faces[faces], return_inverse=True)
+    sub = trimesh.Trimesh(vertices=mesh.vertices[used], faces=inv.reshape(-1, 3), process=False)
+    colors = getattr(mesh.visual, "face_colors", None)
+    if colors is not None and len(colors) == len(mesh.faces):
+        sub.visual.face_colors = np.asarray(colors)[faces]
+    fp = mesh.metadata.get("face_part")
+    if fp is not None and len(fp) == len(mesh.faces):
+        sub.metadata["face_part"] = np.asarray(fp)[faces]
+        sub.metadata["parts"] = mesh.metadata.get("parts")
+    return sub
+
+
+def mass_properties(mesh: trimesh.Trimesh, hulls: list[trimesh.Trimesh]) -> tuple[float, np.ndarray, np.ndarray, bool]:
+    """Volume (m³), centre of mass and inertia tensor about it for unit density, and whether they come from the
+    convex hull (the mesh is not watertight or encloses no volume)."""
+    if len(mesh.faces) and mesh.is_watertight:
+        v = float(mesh.volume)
+        if v > 1e-9:
+            return v, np.asarray(mesh.center_mass, dtype=float), np.asarray(mesh.moment_inertia, dtype=float), False
+        if v < -1e-9:
+            inv = mesh.copy()
+            inv.invert()
+            return -v, np.asarray(inv.center_mass, dtype=float), np.asarray(inv.moment_inertia, dtype=float), False
+    pts = np.concatenate([h.vertices for h in hulls]) if hulls else np.asarray(mesh.vertices)
+    hull = _hull(pts)
+    v = max(hull_volume(hull), 1e-9)
+    return v, np.asarray(hull.center_mass, dtype=float), np.asarray(hull.moment_inertia, dtype=float), True
+
+
+def object_physics(
+    mesh: trimesh.Trimesh, category: str, joints: list[Joint] | None = None, style_material: str | None = None
+) -> ObjectPhysics:
+    """Collision pieces, mass properties and contact material of one object's mesh (asset frame, metres);
+    with ``joints``, split into its body and moving links."""
+    from ..assets.articulation import link_of_faces
+
+    joints = joints or []
     rho = density_for(category)
+    owner = link_of_faces(mesh, joints) if joints else np.zeros(len(mesh.faces), dtype=int)
+    names = ["body", *(j.child for j in joints)]
+    raw = []
+    for i, name in enumerate(names):
+        faces = np.nonzero(owner == i)[0]
+        if len(faces) == 0:
+            continue
+        sub = _submesh(mesh, faces) if joints else mesh
+        hulls = convex_pieces(sub)
+        raw.append((name, sub, hulls, *mass_properties(sub, hulls)))
+    volume = float(sum(r[3] for r in raw))
     mass = float(np.clip(rho * volume, MIN_MASS, MAX_MASS))
-    return ObjectPhysics(hulls=hulls, volume=volume, density=rho, mass=mass)
+    scale = mass / max(volume, 1e-12)  # kg per m³ after the clamp
+    links = [LinkPhysics(name=n, mesh=sub, hulls=h, mass=scale * v, com=c, inertia=scale * inertia, volume=v,
+                         from_hull=fh) for n, sub, h, v, c, inertia, fh in raw]
+    notes = [f"{lk.name}: volume and inertia from its convex hull (the mesh is not watertight)"
+             for lk in links if lk.from_hull]
+    mat = material_for(category, style_material)
+    props = knowledge.materials().materials[mat]
+    return ObjectPhysics(hulls=[h for lk in links for h in lk.hulls], volume=volume, density=rho, mass=mass,
+                         material=mat, friction=props.friction, restitution=props.restitution, links=links,
+                         notes=notes)
