@@ -716,7 +716,7 @@ def export_usd(
         _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
         return
     typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
-               f"{summary.dynamic} dynamic, {summary.materials} materials ({axis}-up, metres)")
+               f"{summary.dynamic} dynamic, {summary.joints} joints, {summary.materials} materials ({axis}-up, metres)")
 
 
 # --- simulation-ready exports: MJCF, URDF, and a MuJoCo check of the scene ------------------------

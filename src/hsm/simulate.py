@@ -124,9 +124,16 @@ def simulate(scene: Scene, assets: AssetLibrary | None = None, seconds: float = 
     exploded = any(m.verdict == "exploded" for m in motions)
     n_stable = sum(m.verdict == "stable" for m in motions)
     report = SimReport(
-        seconds=seconds, shake=shake, timestep=TIMESTEP, free_bodies=len(free), joints=mj.n_joints,
-        stable=n_stable, stable_share=round(n_stable / len(free), 4) if free else 1.0, exploded=exploded,
-        objects=motions, notes=mj.notes,
+        seconds=seconds,
+        shake=shake,
+        timestep=TIMESTEP,
+        free_bodies=len(free),
+        joints=mj.n_joints,
+        stable=n_stable,
+        stable_share=round(n_stable / len(free), 4) if free else 1.0,
+        exploded=exploded,
+        objects=motions,
+        notes=mj.notes,
     )
     return SimResult(report=report, final=final)
 
@@ -139,11 +146,17 @@ def _room_box(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
-def _judge(oid: str, category: str, p0: np.ndarray, q0: np.ndarray, p1: np.ndarray, q1: np.ndarray,
-           bounds: tuple[np.ndarray, np.ndarray]) -> ObjectMotion:
+def _judge(
+    oid: str,
+    category: str,
+    p0: np.ndarray,
+    q0: np.ndarray,
+    p1: np.ndarray,
+    q1: np.ndarray,
+    bounds: tuple[np.ndarray, np.ndarray],
+) -> ObjectMotion:
     if not (np.all(np.isfinite(p1)) and np.all(np.isfinite(q1))):
-        return ObjectMotion(id=oid, category=category, moved_m=None, turned_deg=None, tilt_deg=None,
-                            verdict="exploded")
+        return ObjectMotion(id=oid, category=category, moved_m=None, turned_deg=None, tilt_deg=None, verdict="exploded")
     moved = float(np.linalg.norm(p1 - p0))
     turned = _angle(q0, q1)
     tilt = _tilt(q1, q0)
@@ -162,8 +175,14 @@ def _judge(oid: str, category: str, p0: np.ndarray, q0: np.ndarray, p1: np.ndarr
         verdict = "turned"
     else:
         verdict = "stable"
-    return ObjectMotion(id=oid, category=category, moved_m=round(moved, 4), turned_deg=round(turned, 2),
-                        tilt_deg=round(tilt, 2), verdict=verdict)
+    return ObjectMotion(
+        id=oid,
+        category=category,
+        moved_m=round(moved, 4),
+        turned_deg=round(turned, 2),
+        tilt_deg=round(tilt, 2),
+        verdict=verdict,
+    )
 
 
 SETTLE_MAX_TILT = 2.0
@@ -194,8 +213,9 @@ def settle(scene: Scene, assets: AssetLibrary | None = None, seconds: float = 3.
         if moved < 1e-4 and turn < 0.01:
             objects.append(obj)
             continue
-        t = Transform(position=(round(x, 5), round(y, 5), round(z, 5)), yaw_deg=round(yaw, 3),
-                      scale=obj.transform.scale)
+        t = Transform(
+            position=(round(x, 5), round(y, 5), round(z, 5)), yaw_deg=round(yaw, 3), scale=obj.transform.scale
+        )
         objects.append(obj.model_copy(update={"transform": t}))
         settled.append(f"{obj.id}: moved {moved * 100:.1f} cm, turned {turn:.1f}°")
     report = scene.report.model_copy(update={"settle": SettleRecord(seconds=seconds, settled=settled, kept=kept)})

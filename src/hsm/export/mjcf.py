@@ -111,10 +111,25 @@ class _Builder:
         self.bodies: dict[str, BodyInfo] = {}
         self.notes: list[str] = []
         self.root = ET.Element("mujoco", model=_safe(scene.text[:60]) or "hsm")
-        ET.SubElement(self.root, "compiler", angle="degree", inertiafromgeom="false", balanceinertia="true",
-                      boundmass="0.001", boundinertia="1e-7", autolimits="true")
-        ET.SubElement(self.root, "option", timestep=_f(TIMESTEP), gravity="0 0 -9.81", integrator="implicitfast",
-                      cone="elliptic", impratio="10")
+        ET.SubElement(
+            self.root,
+            "compiler",
+            angle="degree",
+            inertiafromgeom="false",
+            balanceinertia="true",
+            boundmass="0.001",
+            boundinertia="1e-7",
+            autolimits="true",
+        )
+        ET.SubElement(
+            self.root,
+            "option",
+            timestep=_f(TIMESTEP),
+            gravity="0 0 -9.81",
+            integrator="implicitfast",
+            cone="elliptic",
+            impratio="10",
+        )
         default = ET.SubElement(self.root, "default")
         ET.SubElement(default, "geom", condim="4", solref="0.005 1", solimp="0.95 0.99 0.001", margin="0")
         vis = ET.SubElement(default, "default", attrib={"class": "visual"})
@@ -130,10 +145,18 @@ class _Builder:
         return name
 
     def room(self) -> None:
-        ET.SubElement(self.world, "light", pos=f"0 0 {_f(self.scene.room.height + 1)}", dir="0 0 -1",
-                      directional="true")
-        ET.SubElement(self.world, "geom", name="floor", type="plane", size="0 0 0.05", rgba="0.8 0.8 0.78 1",
-                      friction="0.6 0.005 0.0001")
+        ET.SubElement(
+            self.world, "light", pos=f"0 0 {_f(self.scene.room.height + 1)}", dir="0 0 -1", directional="true"
+        )
+        ET.SubElement(
+            self.world,
+            "geom",
+            name="floor",
+            type="plane",
+            size="0 0 0.05",
+            rgba="0.8 0.8 0.78 1",
+            friction="0.6 0.005 0.0001",
+        )
         for name, mesh in room_meshes(self.scene).items():
             if name == "room/floor":
                 continue
@@ -142,11 +165,19 @@ class _Builder:
             lo, hi = m.bounds
             key = name.replace("/", "_")
             if _box_like(m):
-                ET.SubElement(self.world, "geom", name=key, type="box", pos=_v((lo + hi) / 2), size=_v((hi - lo) / 2),
-                              rgba="0.9 0.9 0.88 1")
+                ET.SubElement(
+                    self.world,
+                    "geom",
+                    name=key,
+                    type="box",
+                    pos=_v((lo + hi) / 2),
+                    size=_v((hi - lo) / 2),
+                    rgba="0.9 0.9 0.88 1",
+                )
             else:
-                ET.SubElement(self.world, "geom", name=key, type="mesh", mesh=self.mesh_asset(key, m),
-                              rgba="0.9 0.9 0.88 1")
+                ET.SubElement(
+                    self.world, "geom", name=key, type="mesh", mesh=self.mesh_asset(key, m), rgba="0.9 0.9 0.88 1"
+                )
 
     def add(self, obj: SceneObject) -> None:
         mesh = self.assets.mesh_for(obj.asset, obj.dimensions)
@@ -163,8 +194,9 @@ class _Builder:
         R = Y_TO_Z @ S
         pos = Y_TO_Z @ np.asarray(obj.transform.position, dtype=float)
         half = math.radians(obj.transform.yaw_deg) / 2
-        body = ET.SubElement(self.world, "body", name=name, pos=_v(pos),
-                             quat=_v((math.cos(half), 0.0, 0.0, math.sin(half))))
+        body = ET.SubElement(
+            self.world, "body", name=name, pos=_v(pos), quat=_v((math.cos(half), 0.0, 0.0, math.sin(half)))
+        )
         if free:
             ET.SubElement(body, "freejoint", name=f"{name}/free")
         info = BodyInfo(object_id=obj.id, body=name, free=free, mass=phys.mass)
@@ -196,20 +228,41 @@ class _Builder:
         axis = R @ np.asarray(j.axis, dtype=float)
         axis = axis / np.linalg.norm(axis)
         kind = "hinge" if j.type == "revolute" else "slide"
-        ET.SubElement(child, "joint", name=f"{name}/{_safe(j.name)}", type=kind, axis=_v(axis), pos="0 0 0",
-                      range=f"{_f(j.limits[0])} {_f(j.limits[1])}", limited="true",
-                      damping=_f(JOINT_DAMPING[j.type]), armature=_f(ARMATURE))
+        ET.SubElement(
+            child,
+            "joint",
+            name=f"{name}/{_safe(j.name)}",
+            type=kind,
+            axis=_v(axis),
+            pos="0 0 0",
+            range=f"{_f(j.limits[0])} {_f(j.limits[1])}",
+            limited="true",
+            damping=_f(JOINT_DAMPING[j.type]),
+            armature=_f(ARMATURE),
+        )
         if j.handle is not None:
             handle = R @ np.asarray(j.handle, dtype=float) - R @ np.asarray(j.origin, dtype=float)
             ET.SubElement(child, "site", name=f"{name}/{_safe(j.child)}/handle", pos=_v(handle), size="0.01")
 
-    def _link(self, el: ET.Element, name: str, lk: LinkPhysics, R: np.ndarray, origin: np.ndarray,
-              phys: ObjectPhysics, collide: bool) -> None:
+    def _link(
+        self,
+        el: ET.Element,
+        name: str,
+        lk: LinkPhysics,
+        R: np.ndarray,
+        origin: np.ndarray,
+        phys: ObjectPhysics,
+        collide: bool,
+    ) -> None:
         com = R @ lk.com - origin
         inertia = R @ lk.inertia @ R.T
-        ET.SubElement(el, "inertial", pos=_v(com), mass=_f(max(lk.mass, 1e-4)),
-                      fullinertia=_v((inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2],
-                                      inertia[1, 2])))
+        ET.SubElement(
+            el,
+            "inertial",
+            pos=_v(com),
+            mass=_f(max(lk.mass, 1e-4)),
+            fullinertia=_v((inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2])),
+        )
         friction = f"{_f(phys.friction)} 0.005 0.0001"
         for k, hull in enumerate(lk.hulls):
             v = np.asarray(hull.vertices) @ R.T - origin
@@ -219,28 +272,36 @@ class _Builder:
             m = trimesh.Trimesh(vertices=v, faces=hull.faces, process=False)
             if _box_like(m):
                 lo, hi = m.bounds
-                ET.SubElement(el, "geom", type="box", pos=_v((lo + hi) / 2), size=_v((hi - lo) / 2), **attrs)
+                ET.SubElement(el, "geom", type="box", pos=_v((lo + hi) / 2), size=_v((hi - lo) / 2), attrib=attrs)
             else:
                 mesh_name = self.mesh_asset(f"{name.replace('/', '__')}_c{k}", m)
-                ET.SubElement(el, "geom", type="mesh", mesh=mesh_name, **attrs)
+                ET.SubElement(el, "geom", type="mesh", mesh=mesh_name, attrib=attrs)
         if self.visual and len(lk.mesh.faces):
             v = np.asarray(lk.mesh.vertices) @ R.T - origin
             vm = trimesh.Trimesh(vertices=v, faces=lk.mesh.faces, process=False)
             colors = getattr(lk.mesh.visual, "face_colors", None)
             rgba = (np.asarray(colors, dtype=float)[:, :4].mean(axis=0) / 255.0) if colors is not None else (0.7,) * 4
-            ET.SubElement(el, "geom", attrib={"class": "visual"}, type="mesh",
-                          mesh=self.mesh_asset(f"{name.replace('/', '__')}_visual", vm), rgba=_v((*rgba[:3], 1.0)))
+            ET.SubElement(
+                el,
+                "geom",
+                attrib={"class": "visual"},
+                type="mesh",
+                mesh=self.mesh_asset(f"{name.replace('/', '__')}_visual", vm),
+                rgba=_v((*rgba[:3], 1.0)),
+            )
 
     def xml(self) -> str:
         for section in (self.contact, self.custom, self.asset_el):
             if len(section) == 0:
                 self.root.remove(section)
         ET.indent(self.root, space=" ")
-        header = ("<!-- hsm scene for MuJoCo. Units: metres, kilograms, seconds; angles in degrees. Up axis: +Z "
-                  "(hsm's +Y-up frame turned +90 deg about X: (x, y, z) -> (x, -z, y)); gravity -Z; floor z = 0. "
-                  "An object's front faces -Y at yaw 0. Bodies are named by object id; doors, drawers and lids are "
-                  "child bodies '<id>/<link>' with joints '<id>/<joint>' (hinge ranges in degrees, slides in metres). "
-                  "-->\n")
+        header = (
+            "<!-- hsm scene for MuJoCo. Units: metres, kilograms, seconds; angles in degrees. Up axis: +Z "
+            "(hsm's +Y-up frame turned +90 deg about X: (x, y, z) -> (x, -z, y)); gravity -Z; floor z = 0. "
+            "An object's front faces -Y at yaw 0. Bodies are named by object id; doors, drawers and lids are "
+            "child bodies '<id>/<link>' with joints '<id>/<joint>' (hinge ranges in degrees, slides in metres). "
+            "-->\n"
+        )
         return header + ET.tostring(self.root, encoding="unicode") + "\n"
 
 

@@ -170,7 +170,8 @@ def _decompose(piece: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
-        np.savez(tmp, n=len(hulls), **{f"v{k}": h for k, h in enumerate(hulls)})
+        arrays: dict[str, np.ndarray] = {"n": np.asarray(len(hulls)), **{f"v{k}": h for k, h in enumerate(hulls)}}
+        np.savez(tmp, **arrays)  # type: ignore[arg-type]
         os.replace(tmp, path)
     except OSError:
         pass  # a read-only cache only costs time
@@ -207,7 +208,7 @@ def _submesh(mesh: trimesh.Trimesh, faces: np.ndarray) -> trimesh.Trimesh:
     sub = trimesh.Trimesh(vertices=mesh.vertices[used], faces=inv.reshape(-1, 3), process=False)
     colors = getattr(mesh.visual, "face_colors", None)
     if colors is not None and len(colors) == len(mesh.faces):
-        sub.visual.face_colors = np.asarray(colors)[faces]
+        sub.visual.face_colors = np.asarray(colors)[faces]  # type: ignore[union-attr]
     fp = mesh.metadata.get("face_part")
     if fp is not None and len(fp) == len(mesh.faces):
         sub.metadata["face_part"] = np.asarray(fp)[faces]
@@ -254,12 +255,25 @@ def object_physics(
     volume = float(sum(r[3] for r in raw))
     mass = float(np.clip(rho * volume, MIN_MASS, MAX_MASS))
     scale = mass / max(volume, 1e-12)  # kg per m³ after the clamp
-    links = [LinkPhysics(name=n, mesh=sub, hulls=h, mass=scale * v, com=c, inertia=scale * inertia, volume=v,
-                         from_hull=fh) for n, sub, h, v, c, inertia, fh in raw]
-    notes = [f"{lk.name}: volume and inertia from its convex hull (the mesh is not watertight)"
-             for lk in links if lk.from_hull]
+    links = [
+        LinkPhysics(name=n, mesh=sub, hulls=h, mass=scale * v, com=c, inertia=scale * inertia, volume=v, from_hull=fh)
+        for n, sub, h, v, c, inertia, fh in raw
+    ]
+    notes = [
+        f"{lk.name}: volume and inertia from its convex hull (the mesh is not watertight)"
+        for lk in links
+        if lk.from_hull
+    ]
     mat = material_for(category, style_material)
     props = knowledge.materials().materials[mat]
-    return ObjectPhysics(hulls=[h for lk in links for h in lk.hulls], volume=volume, density=rho, mass=mass,
-                         material=mat, friction=props.friction, restitution=props.restitution, links=links,
-                         notes=notes)
+    return ObjectPhysics(
+        hulls=[h for lk in links for h in lk.hulls],
+        volume=volume,
+        density=rho,
+        mass=mass,
+        material=mat,
+        friction=props.friction,
+        restitution=props.restitution,
+        links=links,
+        notes=notes,
+    )

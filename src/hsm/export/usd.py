@@ -7,10 +7,15 @@ Layout of the stage (``/World`` is the default prim)::
     /World/Room/floor, wall_<i>_<k> the room shell: static colliders
     /World/Objects/<id>            one Xform per object (translate, orient, scale), with
         hsm:id, hsm:category, hsm:description, hsm:level, hsm:supportParent, hsm:supportRegion,
-        MassAPI (mass from a density prior), RigidBodyAPI when dynamic
+        MassAPI (mass from a density prior), RigidBodyAPI when dynamic, a physics material
+        (friction, restitution), ArticulationRootAPI when it has doors, drawers or lids
       visual                       Mesh: points, flat normals, displayColor, GeomSubsets per material
       collision/hull_<k>           convex Meshes with CollisionAPI + MeshCollisionAPI(convexHull),
                                    purpose "guide" (not rendered)
+      <link>                       a door, drawer or lid: Xform at its joint's origin, RigidBodyAPI,
+                                   MassAPI (mass, centre of mass, principal inertia), visual, collision
+      joints/<name>                PhysicsRevoluteJoint (limits in degrees) or PhysicsPrismaticJoint
+                                   (metres), body0 the object, body1 the link
 
 Units are metres (``metersPerUnit = 1``, ``kilogramsPerUnit = 1``). With ``up_axis="Z"``
 (Isaac Sim's default) the project's +Y-up frame is turned by +90° about X:
@@ -35,9 +40,9 @@ import trimesh
 from ..assets import AssetLibrary
 from ..errors import InputError
 from ..render.geometry import face_colors
-from ..scene import Scene, SceneObject
+from ..scene import Joint, Scene, SceneObject
 from .glb import room_meshes
-from .physics import object_physics
+from .physics import LinkPhysics, object_physics
 
 UpAxis = Literal["Y", "Z"]
 Dynamic = Literal["small", "none", "all"]
@@ -54,6 +59,7 @@ class UsdSummary:
     colliders: int
     dynamic: int
     materials: int
+    joints: int = 0
 
 
 def _frame(up_axis: UpAxis) -> np.ndarray:
@@ -167,6 +173,66 @@ class _Writer:
         return out
 
 
+def _mass(prim: Any, link: LinkPhysics | None, mass: float, C: np.ndarray, offset: np.ndarray | None = None) -> None:
+    """MassAPI: the mass, and with a link its centre of mass and principal inertia (stage frame)."""
+    from pxr import Gf, UsdPhysics
+
+    api = UsdPhysics.MassAPI.Apply(prim)
+    api.CreateMassAttr(float(mass))
+    if link is None:
+        return
+    com = C @ link.com - (offset if offset is not None else 0.0)
+    api.CreateCenterOfMassAttr(Gf.Vec3f(*map(float, com)))
+    inertia = C @ link.inertia @ C.T
+    moments, axes = np.linalg.eigh(0.5 * (inertia + inertia.T))
+    if np.linalg.det(axes) < 0:
+        axes[:, 0] = -axes[:, 0]
+    from scipy.spatial.transform import Rotation
+
+    x, y, z, qw = Rotation.from_matrix(axes).as_quat()  # principal frame -> local frame
+    api.CreateDiagonalInertiaAttr(Gf.Vec3f(*map(float, np.maximum(moments, 1e-9))))
+    api.CreatePrincipalAxesAttr(Gf.Quatf(float(qw), float(x), float(y), float(z)))
+
+
+def _material(stage: Any, w: _Writer, prim: Any, friction: float, restitution: float) -> None:
+    """A physics material (friction, restitution) bound to the object's colliders."""
+    from pxr import Sdf, UsdPhysics, UsdShade
+
+    key = f"/World/Looks/Physics_f{int(round(friction * 100)):03d}_r{int(round(restitution * 100)):03d}"
+    if not stage.GetPrimAtPath(key):
+        mat = UsdShade.Material.Define(stage, Sdf.Path(key))
+        api = UsdPhysics.MaterialAPI.Apply(mat.GetPrim())
+        api.CreateStaticFrictionAttr(float(friction))
+        api.CreateDynamicFrictionAttr(float(friction))
+        api.CreateRestitutionAttr(float(restitution))
+    UsdShade.MaterialBindingAPI.Apply(prim).Bind(
+        UsdShade.Material.Get(stage, Sdf.Path(key)), UsdShade.Tokens.weakerThanDescendants, "physics"
+    )
+
+
+_AXIS = {0: "X", 1: "Y", 2: "Z"}
+
+
+def _joint(stage: Any, path: str, body0: Any, body1: Any, origin: np.ndarray, j: Joint, C: np.ndarray) -> None:
+    """A revolute or prismatic UsdPhysics joint at the link's origin; a negative axis flips the limits."""
+    from pxr import Gf, UsdPhysics
+
+    axis = C @ np.asarray(j.axis, dtype=float)
+    k = int(np.argmax(np.abs(axis)))
+    sign = float(np.sign(axis[k]))
+    lo, hi = (j.limits[0], j.limits[1]) if sign > 0 else (-j.limits[1], -j.limits[0])
+    joint = (UsdPhysics.RevoluteJoint if j.type == "revolute" else UsdPhysics.PrismaticJoint).Define(stage, path)
+    joint.CreateAxisAttr(_AXIS[k])
+    joint.CreateBody0Rel().SetTargets([body0])
+    joint.CreateBody1Rel().SetTargets([body1])
+    joint.CreateLocalPos0Attr(Gf.Vec3f(*map(float, origin)))
+    joint.CreateLocalRot0Attr(Gf.Quatf(1.0, 0.0, 0.0, 0.0))
+    joint.CreateLocalPos1Attr(Gf.Vec3f(0.0, 0.0, 0.0))
+    joint.CreateLocalRot1Attr(Gf.Quatf(1.0, 0.0, 0.0, 0.0))
+    joint.CreateLowerLimitAttr(float(lo))
+    joint.CreateUpperLimitAttr(float(hi))
+
+
 def _is_dynamic(obj: SceneObject, dynamic: Dynamic) -> bool:
     return dynamic == "all" or (dynamic == "small" and obj.level == "small")
 
@@ -198,7 +264,7 @@ def build_stage(
         n_colliders += 1
     UsdGeom.Xform.Define(stage, "/World/Objects")
     taken: set[str] = set()
-    n_dynamic = 0
+    n_dynamic = n_joints = 0
     for obj in scene.objects:
         path = f"/World/Objects/{prim_name(obj.id, taken)}"
         x = UsdGeom.Xform.Define(stage, path)
@@ -223,20 +289,54 @@ def build_stage(
         for key, value in attrs.items():
             prim.CreateAttribute(key, Sdf.ValueTypeNames.String, custom=True).Set(value)
         mesh = assets.mesh_for(obj.asset, obj.dimensions)
-        w.mesh(f"{path}/visual", w.to_stage(mesh), with_materials=True)
-        phys = object_physics(mesh, obj.category)
+        joints = list(obj.articulation)
+        phys = object_physics(mesh, obj.category, joints, obj.asset.params.get("material"))
+        links = {lk.name: lk for lk in phys.links}
+        body = links.get("body") or phys.links[0]
+        w.mesh(f"{path}/visual", w.to_stage(body.mesh), with_materials=True)
         UsdGeom.Scope.Define(stage, f"{path}/collision")
-        for k, hull in enumerate(phys.hulls):
+        for k, hull in enumerate(body.hulls):
             w.collider(f"{path}/collision/hull_{k}", w.to_stage(hull), "convexHull")
-        n_colliders += len(phys.hulls)
-        mass_api = UsdPhysics.MassAPI.Apply(prim)
-        mass_api.CreateMassAttr(phys.mass)
+        n_colliders += len(body.hulls)
+        _mass(prim, body, body.mass if joints else phys.mass, w.C)
         prim.CreateAttribute("hsm:density", Sdf.ValueTypeNames.Float, custom=True).Set(phys.density)
+        prim.CreateAttribute("hsm:material", Sdf.ValueTypeNames.String, custom=True).Set(phys.material)
+        _material(stage, w, prim, phys.friction, phys.restitution)
         if _is_dynamic(obj, dynamic):
             UsdPhysics.RigidBodyAPI.Apply(prim)
             n_dynamic += 1
+        if joints:
+            UsdPhysics.ArticulationRootAPI.Apply(prim)
+            UsdGeom.Scope.Define(stage, f"{path}/joints")
+        for j in joints:
+            lk = links.get(j.child)
+            if lk is None:
+                continue
+            origin = w.C @ np.asarray(j.origin, dtype=float)
+            lpath = f"{path}/{prim_name(j.child, set())}"
+            lx = UsdGeom.Xform.Define(stage, lpath)
+            lx.AddTranslateOp().Set(Gf.Vec3d(*map(float, origin)))
+            shifted = w.to_stage(lk.mesh)
+            shifted.vertices = np.asarray(shifted.vertices) - origin
+            w.mesh(f"{lpath}/visual", shifted, with_materials=True)
+            UsdGeom.Scope.Define(stage, f"{lpath}/collision")
+            for k, hull in enumerate(lk.hulls):
+                h = w.to_stage(hull)
+                h.vertices = np.asarray(h.vertices) - origin
+                w.collider(f"{lpath}/collision/hull_{k}", h, "convexHull")
+            n_colliders += len(lk.hulls)
+            lprim = lx.GetPrim()
+            UsdPhysics.RigidBodyAPI.Apply(lprim)
+            _mass(lprim, lk, lk.mass, w.C, offset=origin)
+            _joint(stage, f"{path}/joints/{prim_name(j.name, set())}", prim.GetPath(), lprim.GetPath(), origin, j, w.C)
+            n_joints += 1
     return stage, UsdSummary(
-        path=Path(), objects=len(scene.objects), colliders=n_colliders, dynamic=n_dynamic, materials=len(w.materials)
+        path=Path(),
+        objects=len(scene.objects),
+        colliders=n_colliders,
+        dynamic=n_dynamic,
+        materials=len(w.materials),
+        joints=n_joints,
     )
 
 

@@ -1,0 +1,191 @@
+"""Simulation-ready scenes: MJCF loads in MuJoCo, articulated parts open under a pull, scenes stand still."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hsm import knowledge
+from hsm.assets import AssetLibrary
+from hsm.assets.articulation import with_articulation
+from hsm.export.mjcf import build_mjcf, write_mjcf
+from hsm.room import Room
+from hsm.scene import Level, Scene, SceneObject, Transform
+from hsm.simulate import simulate
+
+mujoco = pytest.importorskip("mujoco")
+
+ARTICULATED = [
+    "wardrobe",
+    "dresser",
+    "cabinet",
+    "nightstand",
+    "refrigerator",
+    "oven",
+    "dishwasher",
+    "microwave",
+    "washing_machine",
+    "toy_chest",
+    "chest_freezer",
+    "filing_cabinet",
+    "desk",
+    "vanity",
+    "sideboard",
+    "kitchen_island",
+]
+PULL_N = 15.0
+"""Newtons, plus the weight of a lid or a fold-down door it must lift."""
+
+
+def single(category: str, level: Level = "floor", lib: AssetLibrary | None = None) -> Scene:
+    """A 6 x 6 m room with ``category`` standing in its middle."""
+    lib = lib or AssetLibrary()
+    dims = knowledge.current().objects[category].size.typical
+    r = lib.resolve(category, dims, 0)
+    assert not isinstance(r, str), r
+    obj = SceneObject(
+        id=f"{category}_0",
+        category=category,
+        level=level,
+        asset=r.ref,
+        transform=Transform(position=(3.0, 0.0, 3.0), yaw_deg=30.0),
+        dimensions=r.dimensions,
+    )
+    scene = Scene(
+        text=category,
+        room=Room(vertices=[(0, 0), (0, 6), (6, 6), (6, 0)], height=3.0),
+        objects=[obj],
+    )
+    return with_articulation(scene, lib)
+
+
+def _pull_open(scene: Scene, lib: AssetLibrary, seconds: float = 2.0) -> tuple[list[float], float]:
+    """Pull every handle along its opening direction; the share of its range each joint reached and the body's
+    tilt in degrees."""
+    mj = build_mjcf(scene, lib, visual=False)
+    model = mujoco.MjModel.from_xml_string(mj.xml, assets=mj.meshes)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    obj = scene.objects[0]
+    root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, obj.id)
+    q0 = data.xquat[root].copy()
+    links = []
+    for j in obj.articulation:
+        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{obj.id}/{j.name}")
+        bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{obj.id}/{j.child}")
+        sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"{obj.id}/{j.child}/handle")
+        links.append((j, jid, bid, sid))
+    for _ in range(int(seconds / model.opt.timestep)):
+        data.qfrc_applied[:] = 0
+        for j, jid, bid, sid in links:
+            axis = data.xaxis[jid]
+            handle = data.site_xpos[sid]
+            if j.type == "prismatic":
+                direction = axis.copy()
+            else:
+                direction = np.cross(axis, handle - data.xanchor[jid])
+            direction /= max(np.linalg.norm(direction), 1e-9)
+            force = PULL_N + 1.5 * 9.81 * float(model.body_mass[bid])
+            mujoco.mj_applyFT(model, data, force * direction, np.zeros(3), handle, bid, data.qfrc_applied)
+        mujoco.mj_step(model, data)
+    reached = []
+    for j, jid, _, _ in links:
+        q = float(data.qpos[model.jnt_qposadr[jid]])
+        span = j.limits[1] - j.limits[0]
+        reached.append((math.degrees(q) if j.type == "revolute" else q) / span)
+    up0, up1 = np.zeros(3), np.zeros(3)
+    mujoco.mju_rotVecQuat(up0, np.array([0.0, 0.0, 1.0]), q0)
+    mujoco.mju_rotVecQuat(up1, np.array([0.0, 0.0, 1.0]), data.xquat[root])
+    return reached, math.degrees(math.acos(float(np.clip(up0 @ up1, -1, 1))))
+
+
+@pytest.mark.parametrize("category", ARTICULATED)
+def test_every_articulated_category_opens_under_a_pull_without_tipping(category: str) -> None:
+    lib = AssetLibrary()
+    scene = single(category, lib=lib)
+    assert scene.objects[0].articulation
+    reached, tilt = _pull_open(scene, lib)
+    assert min(reached) >= 0.8, (category, reached)
+    assert max(reached) <= 1.02
+    assert tilt < 5.0, (category, tilt)
+
+
+def test_closed_parts_stay_closed_and_the_object_stands_still() -> None:
+    lib = AssetLibrary()
+    scene = single("wardrobe", lib=lib)
+    report = simulate(scene, lib, seconds=1.0).report
+    assert report.free_bodies == 1 and report.joints == len(scene.objects[0].articulation)
+    assert report.objects[0].verdict == "stable"
+
+
+def test_mjcf_file_loads_with_meshes_beside_it(tmp_path: Path) -> None:
+    lib = AssetLibrary()
+    scene = single("dresser", lib=lib)
+    out = tmp_path / "x" / "scene.xml"
+    model = write_mjcf(scene, out, lib)
+    text = out.read_text()
+    assert "Up axis: +Z" in text and "metres" in text
+    m = mujoco.MjModel.from_xml_path(str(out))
+    assert m.njnt == 1 + len(scene.objects[0].articulation)  # the free joint and the drawers
+    assert m.nbody == 2 + len(scene.objects[0].articulation)
+    for rel in model.meshes:
+        assert (out.parent / rel).is_file()
+    # the object's yaw became a turn about +Z, its position (x, y, z) -> (x, -z, y)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "dresser_0")
+    assert np.allclose(d.xpos[bid], (3.0, -3.0, 0.0), atol=1e-6)
+    assert np.allclose(d.xquat[bid], (math.cos(math.radians(15)), 0, 0, math.sin(math.radians(15))), atol=1e-6)
+
+
+def test_a_floating_cup_is_caught(bedroom_scene) -> None:
+    lib = AssetLibrary()
+    objs = []
+    cup = None
+    for o in bedroom_scene.objects:
+        if cup is None and o.level == "small":
+            cup = o.id
+            p = o.transform.position
+            o = o.model_copy(
+                update={"transform": o.transform.model_copy(update={"position": (p[0], p[1] + 0.4, p[2])})}
+            )
+        objs.append(o)
+    assert cup is not None
+    floating = with_articulation(bedroom_scene.model_copy(update={"objects": objs}), lib)
+    report = simulate(floating, lib, seconds=1.5).report
+    verdicts = {o.id: o.verdict for o in report.objects}
+    assert verdicts[cup] == "fell"
+    assert report.stable == report.free_bodies - 1
+
+
+def test_a_generated_bedroom_stands_still(bedroom_scene) -> None:
+    lib = AssetLibrary()
+    report = simulate(bedroom_scene, lib, seconds=3.0).report
+    assert report.free_bodies >= 8 and report.joints >= 3
+    assert not report.exploded
+    assert report.stable == report.free_bodies, report.unstable()
+
+
+def test_a_generated_kitchen_stands_still() -> None:
+    import hsm
+
+    scene = hsm.generate(
+        "A kitchen with a refrigerator, an oven, a dishwasher, counters along the walls, a kitchen "
+        "island with three stools, a microwave on the counter, a kettle, plates and cups.",
+        seed=1,
+    )
+    report = simulate(scene, AssetLibrary(), seconds=3.0).report
+    assert report.joints >= 4 and not report.exploded
+    assert report.stable == report.free_bodies, report.unstable()
+
+
+def test_an_exploding_scene_is_reported_as_such() -> None:
+    lib = AssetLibrary()
+    scene = single("mug", level="small", lib=lib)
+    # two mugs in the same place: pushed apart violently, never 'stable'
+    twin = scene.objects[0].model_copy(update={"id": "mug_1"})
+    report = simulate(scene.model_copy(update={"objects": [scene.objects[0], twin]}), lib, seconds=0.5).report
+    assert report.stable < 2
