@@ -25,7 +25,6 @@ def _vlm_cache_in_tmp(monkeypatch, tmp_path_factory):
     """No test touches the user's home: the VLM response cache of every test (and of the processes it
     starts) is a fresh temporary folder."""
     monkeypatch.setenv("HSM_VLM_CACHE", str(tmp_path_factory.mktemp("vlm-cache")))
-    monkeypatch.setenv("HSM_COACD_CACHE", str(tmp_path_factory.mktemp("coacd-cache")))
     for var in ("HSM_VLM_CACHE_ONLY", "HSM_VLM_CONFIG", "HSM_VLM_FALLBACK", "HSM_VLM_DEADLINE"):
         monkeypatch.delenv(var, raising=False)
 

@@ -93,3 +93,53 @@ def test_simulate_command_prints_and_writes_the_report(bedroom_dir: Path, tmp_pa
     assert "free bodies stable" in r.output.splitlines()[-1]
     r = runner.invoke(app, ["simulate", str(bedroom_dir), "--seconds", "-1", "-o", str(tmp_path / "x.json")])
     assert r.exit_code == 2 and not (tmp_path / "x.json").exists()
+
+
+def test_real_meshes_are_decomposed_by_coacd_and_cached(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    pytest.importorskip("coacd")
+    import trimesh
+
+    from hsm.export.physics import convex_pieces, object_physics
+
+    monkeypatch.setenv("HSM_CACHE", str(tmp_path / "cache"))
+    # a U-shaped bracket without part names (an asset-pack mesh): far from convex
+    u = trimesh.util.concatenate(
+        [
+            trimesh.creation.box((0.6, 0.05, 0.3)),
+            trimesh.creation.box((0.05, 0.4, 0.3), trimesh.transformations.translation_matrix((-0.275, 0.225, 0))),
+            trimesh.creation.box((0.05, 0.4, 0.3), trimesh.transformations.translation_matrix((0.275, 0.225, 0))),
+        ]
+    )
+    bracket = trimesh.boolean.union(u.split(), engine="manifold")
+    assert bracket.is_watertight
+    pieces = convex_pieces(bracket)
+    assert len(pieces) >= 3
+    cached = list((tmp_path / "cache" / "coacd").glob("*.npz"))
+    assert len(cached) == 1
+    again = convex_pieces(bracket)
+    assert [len(p.vertices) for p in again] == [len(p.vertices) for p in pieces]
+    # the open side stays open: no piece fills the space between the arms
+    assert not any(p.contains([[0.0, 0.25, 0.0]])[0] for p in pieces)
+    open_mesh = bracket.copy()
+    open_mesh.update_faces(np.arange(len(open_mesh.faces)) != 0)  # one face missing: not watertight
+    phys = object_physics(open_mesh, "box")
+    assert phys.notes and "convex hull" in phys.notes[0]
+
+
+def test_generate_settle_keeps_rested_small_objects_and_says_so(tmp_path: Path) -> None:
+    pytest.importorskip("mujoco")
+    text = "A study with a desk, an office chair and a bookshelf, a lamp and a mug on the desk."
+    plain, settled = tmp_path / "plain", tmp_path / "settled"
+    for out, extra in ((plain, []), (settled, ["--settle"])):
+        r = runner.invoke(app, ["generate", text, "-o", str(out), "--no-views", "-q", *extra])
+        assert r.exit_code == 0, r.output
+    a, b = Scene.load(plain / "scene.json"), Scene.load(settled / "scene.json")
+    assert a.report.settle is None and "settle" not in (plain / "scene.json").read_text()
+    assert b.report.settle is not None and b.report.settle.seconds == 3.0
+    assert len(a.objects) == len(b.objects)
+    for oa, ob in zip(a.objects, b.objects, strict=True):
+        if oa.level != "small":
+            assert oa == ob
+        else:
+            assert np.linalg.norm(np.subtract(oa.transform.position, ob.transform.position)) < 0.02
+    assert a.report.warnings == b.report.warnings

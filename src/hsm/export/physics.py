@@ -5,8 +5,7 @@ profiles), so the convex hull of each part is an exact-enough convex
 decomposition that keeps shelves and drawers open. A mesh without part
 information (an asset-pack model) is split into connected pieces; a piece that
 is far from convex goes through CoACD (``coacd``; V-HACD from ``vhacdx`` when it
-is missing), cached per mesh in the user's cache folder (``$HSM_COACD_CACHE``, else
-``$XDG_CACHE_HOME/hsm/coacd``, else ``~/.cache/hsm/coacd``).
+is missing), cached per mesh in the user's cache folder (``<cache>/coacd``, see :mod:`hsm.cache`).
 
 The mass is the category's density times the mesh's volume; the centre of mass
 and the inertia tensor come from the mesh too (trimesh). A mesh that is not
@@ -142,13 +141,12 @@ def convex_pieces(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     return out
 
 
-def coacd_cache_dir() -> Path:
-    """``$HSM_COACD_CACHE``, else ``$XDG_CACHE_HOME/hsm/coacd``, else ``~/.cache/hsm/coacd``."""
-    env = os.environ.get("HSM_COACD_CACHE")
-    if env:
-        return Path(env)
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    return (Path(xdg) if xdg else Path.home() / ".cache") / "hsm" / "coacd"
+def coacd_cache_dir() -> Path | None:
+    """``<user cache>/coacd`` (:func:`hsm.cache.cache_root`), or None when caches are off."""
+    from ..cache import cache_root
+
+    root = cache_root()
+    return None if root is None else root / "coacd"
 
 
 def _decompose(piece: trimesh.Trimesh) -> list[trimesh.Trimesh]:
@@ -160,13 +158,16 @@ def _decompose(piece: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     v = np.ascontiguousarray(piece.vertices, dtype=np.float64)
     f = np.ascontiguousarray(piece.faces, dtype=np.int32)
     key = hashlib.sha256(v.tobytes() + f.tobytes() + repr(COACD_THRESHOLD).encode()).hexdigest()[:32]
-    path = coacd_cache_dir() / f"{key}.npz"
-    if path.is_file():
+    folder = coacd_cache_dir()
+    path = (folder or Path(".")) / f"{key}.npz"
+    if folder is not None and path.is_file():
         with np.load(path) as z:
             return [_hull(z[f"v{k}"]) for k in range(int(z["n"]))]
     coacd.set_log_level("error")
     parts = coacd.run_coacd(coacd.Mesh(v, f), threshold=COACD_THRESHOLD, max_convex_hull=MAX_VHACD_HULLS, seed=0)
     hulls = [np.asarray(pv, dtype=float) for pv, _ in parts]
+    if folder is None:
+        return [_hull(h) for h in hulls]
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
