@@ -103,14 +103,12 @@ def test_real_meshes_are_decomposed_by_coacd_and_cached(tmp_path: Path, monkeypa
 
     monkeypatch.setenv("HSM_CACHE", str(tmp_path / "cache"))
     # a U-shaped bracket without part names (an asset-pack mesh): far from convex
-    u = trimesh.util.concatenate(
-        [
-            trimesh.creation.box((0.6, 0.05, 0.3)),
-            trimesh.creation.box((0.05, 0.4, 0.3), trimesh.transformations.translation_matrix((-0.275, 0.225, 0))),
-            trimesh.creation.box((0.05, 0.4, 0.3), trimesh.transformations.translation_matrix((0.275, 0.225, 0))),
-        ]
-    )
-    bracket = trimesh.boolean.union(u.split(), engine="manifold")
+    boxes = [
+        trimesh.creation.box((0.6, 0.05, 0.3)),
+        trimesh.creation.box((0.05, 0.4, 0.3), trimesh.transformations.translation_matrix((-0.275, 0.225, 0))),
+        trimesh.creation.box((0.05, 0.4, 0.3), trimesh.transformations.translation_matrix((0.275, 0.225, 0))),
+    ]
+    bracket = trimesh.boolean.union(boxes, engine="manifold")
     assert bracket.is_watertight
     pieces = convex_pieces(bracket)
     assert len(pieces) >= 3
