@@ -28,6 +28,7 @@ ARTICULATED = [
     "desk",
     "wall_cabinet",
     "vanity",
+    "toilet",
 ]
 
 

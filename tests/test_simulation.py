@@ -33,6 +33,7 @@ ARTICULATED = [
     "filing_cabinet",
     "desk",
     "vanity",
+    "toilet",
     "sideboard",
     "kitchen_island",
 ]

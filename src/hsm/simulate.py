@@ -11,6 +11,7 @@ room). ``shake`` tilts gravity back and forth for the first half of the run, the
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -73,6 +74,10 @@ class SimResult:
     report: SimReport
     final: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)
     """Object id -> (position, quaternion w x y z) of its body at the end, MuJoCo's Z-up world."""
+    export_seconds: float = 0.0
+    """CPU seconds of the MJCF export and the model compile (for benchmarks; never in a scene)."""
+    sim_seconds: float = 0.0
+    """CPU seconds of the stepping."""
 
 
 def _angle(q0: np.ndarray, q1: np.ndarray) -> float:
@@ -95,8 +100,10 @@ def simulate(scene: Scene, assets: AssetLibrary | None = None, seconds: float = 
 
     from .export.mjcf import TIMESTEP, build_mjcf
 
+    t0 = time.process_time()
     mj = build_mjcf(scene, assets, visual=False)
     model = mujoco.MjModel.from_xml_string(mj.xml, assets=mj.meshes)
+    t1 = time.process_time()
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     free = {oid: b for oid, b in mj.bodies.items() if b.free}
@@ -112,6 +119,7 @@ def simulate(scene: Scene, assets: AssetLibrary | None = None, seconds: float = 
         mujoco.mj_step(model, data)
         if k % 100 == 0 and not np.all(np.isfinite(data.qpos)):
             break
+    t2 = time.process_time()
     bounds = _room_box(scene)
     cats = {o.id: o.category for o in scene.objects}
     motions: list[ObjectMotion] = []
@@ -135,7 +143,7 @@ def simulate(scene: Scene, assets: AssetLibrary | None = None, seconds: float = 
         objects=motions,
         notes=mj.notes,
     )
-    return SimResult(report=report, final=final)
+    return SimResult(report=report, final=final, export_seconds=t1 - t0, sim_seconds=t2 - t1)
 
 
 def _room_box(scene: Scene) -> tuple[np.ndarray, np.ndarray]:

@@ -31,7 +31,7 @@ def bathtub(w, h, d, s: Style):
 
 @generator("toilet", keys=())
 def toilet(w, h, d, s: Style):
-    """Toilet: pedestal, bowl and seat at the front; a cistern with a lid against the wall (-Z)."""
+    """Toilet: pedestal, bowl, seat and a hinged lid at the front; a cistern with a lid against the wall (-Z)."""
     c = s.color("ceramic") if s.get("color") else WHITE
     tank_d = min(0.2, d * 0.3)
     seat_h = min(0.42, h * 0.55)
@@ -42,6 +42,8 @@ def toilet(w, h, d, s: Style):
                     (0, seat_h - 0.03)], (0, 0, bz), c, "bowl", 40, (sx, 1.0)),
              lathe([(0, seat_h - 0.03), (bowl_d * 0.5, seat_h - 0.03), (bowl_d * 0.5, seat_h), (0, seat_h)],
                    (0, 0, bz), c, "seat", 40, (sx, 1.0)),
+             lathe([(0, seat_h), (bowl_d * 0.46, seat_h), (bowl_d * 0.46, seat_h + 0.02), (0, seat_h + 0.02)],
+                   (0, 0, bz + bowl_d * 0.02), c, "lid", 40, (sx, 1.0)),
              box_span((-w * 0.25, 0, -d / 2 + tank_d * 0.5), (w * 0.25, seat_h - 0.03, bz), c, "pedestal"),
              box_span((-w / 2, seat_h - 0.03, -d / 2), (w / 2, h - 0.03, -d / 2 + tank_d), c, "tank"),
              box_span((-w / 2, h - 0.03, -d / 2), (w / 2, h, -d / 2 + tank_d + 0.01), c, "tank_lid"),
