@@ -186,7 +186,38 @@ def test_a_generated_kitchen_stands_still() -> None:
 def test_an_exploding_scene_is_reported_as_such() -> None:
     lib = AssetLibrary()
     scene = single("mug", level="small", lib=lib)
-    # two mugs in the same place: pushed apart violently, never 'stable'
-    twin = scene.objects[0].model_copy(update={"id": "mug_1"})
-    report = simulate(scene.model_copy(update={"objects": [scene.objects[0], twin]}), lib, seconds=0.5).report
-    assert report.stable < 2
+    mug = scene.objects[0]
+    # 30 cm inside the floor: the contact shoots it out of the room, which is never 'stable'
+    buried = mug.model_copy(update={"transform": mug.transform.model_copy(update={"position": (3.0, -0.3, 3.0)})})
+    report = simulate(scene.model_copy(update={"objects": [buried]}), lib, seconds=1.0).report
+    assert report.exploded and report.stable == 0
+    assert report.objects[0].verdict == "exploded"
+
+
+def test_a_cup_on_an_inner_shelf_stays_on_it() -> None:
+    lib = AssetLibrary()
+    shelf_scene = single("bookshelf", lib=lib)
+    shelf = shelf_scene.objects[0]
+    dims = knowledge.current().objects["bookshelf"].size.typical
+    inner = [r for r in lib.resolve("bookshelf", dims, 0).regions if not r.is_top]
+    assert inner
+    region = min(inner, key=lambda r: r.height)
+    xs, zs = zip(*region.polygon, strict=True)
+    cx, cz = (min(xs) + max(xs)) / 2, (min(zs) + max(zs)) / 2
+    r = lib.resolve("mug", knowledge.current().objects["mug"].size.typical, 0)
+    # the shelf stands at (3, 0, 3) turned 30°: the cup's world position on its lowest inner shelf
+    yaw = math.radians(shelf.transform.yaw_deg)
+    wx = 3.0 + cx * math.cos(yaw) + cz * math.sin(yaw)
+    wz = 3.0 - cx * math.sin(yaw) + cz * math.cos(yaw)
+    cup = SceneObject(
+        id="mug_0",
+        category="mug",
+        level="small",
+        asset=r.ref,
+        dimensions=r.dimensions,
+        transform=Transform(position=(wx, region.height, wz), yaw_deg=shelf.transform.yaw_deg),
+    )
+    scene = shelf_scene.model_copy(update={"objects": [shelf, cup]})
+    report = simulate(scene, lib, seconds=2.0).report
+    verdicts = {o.id: o.verdict for o in report.objects}
+    assert verdicts == {"bookshelf_0": "stable", "mug_0": "stable"}, report.objects
