@@ -236,7 +236,10 @@ def kitchenware(w, h, d, s: Style):
         ]
         return parts, []
     if form == "bread":
-        parts.append(ellipsoid((w / 2, h / 2, d / 2), (0, h / 2, 0), (200, 140, 70, 255), "loaf", 2))
+        # a loaf stands on a flat bottom: an ellipsoid resting on a facet beside its pole rocks on a shelf
+        loaf = ellipsoid((w / 2, h * 0.55, d / 2), (0, h * 0.45, 0), (200, 140, 70, 255), "loaf", 2)
+        loaf.vertices[:, 1] = np.maximum(loaf.vertices[:, 1], 0.0)
+        parts.append(loaf)
         for k in range(3):
             x = -w * 0.25 + w * 0.25 * k
             parts.append(
