@@ -63,40 +63,38 @@ def single(category: str, level: Level = "floor", lib: AssetLibrary | None = Non
     return with_articulation(scene, lib)
 
 
-def _pull_open(scene: Scene, lib: AssetLibrary, seconds: float = 2.0) -> tuple[list[float], float]:
-    """Pull every handle along its opening direction; the share of its range each joint reached and the body's
-    tilt in degrees."""
-    mj = build_mjcf(scene, lib, visual=False)
-    model = mujoco.MjModel.from_xml_string(mj.xml, assets=mj.meshes)
+def _pull_open(model, which: int, joints, obj_id: str, seconds: float = 2.0) -> tuple[float, float]:
+    """Pull the handle of ``joints[which]`` along its opening direction from a fresh start until it is open: the
+    share of its range the joint reached and the body's tilt in degrees. A part that gravity holds shut (a lid) is
+    pulled harder by what lifting it takes."""
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    obj = scene.objects[0]
-    root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, obj.id)
+    root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, obj_id)
     q0 = data.xquat[root].copy()
-    links = []
-    for j in obj.articulation:
-        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{obj.id}/{j.name}")
-        bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{obj.id}/{j.child}")
-        sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"{obj.id}/{j.child}/handle")
-        links.append((j, jid, bid, sid))
+    j = joints[which]
+    jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{obj_id}/{j.name}")
+    bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{obj_id}/{j.child}")
+    sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"{obj_id}/{j.child}/handle")
     for _ in range(int(seconds / model.opt.timestep)):
         data.qfrc_applied[:] = 0
-        for j, jid, bid, sid in links:
-            axis = data.xaxis[jid]
-            handle = data.site_xpos[sid]
-            if j.type == "prismatic":
-                direction = axis.copy()
-            else:
-                direction = np.cross(axis, handle - data.xanchor[jid])
-            direction /= max(np.linalg.norm(direction), 1e-9)
-            force = PULL_N + 1.5 * 9.81 * float(model.body_mass[bid])
-            mujoco.mj_applyFT(model, data, force * direction, np.zeros(3), handle, bid, data.qfrc_applied)
-        mujoco.mj_step(model, data)
-    reached = []
-    for j, jid, _, _ in links:
+        axis, anchor, handle = data.xaxis[jid], data.xanchor[jid], data.site_xpos[sid]
+        force = PULL_N
+        if j.type == "prismatic":
+            direction = axis.copy()
+        else:
+            direction = np.cross(axis, handle - anchor)
+            weight = float(model.body_mass[bid]) * model.opt.gravity
+            closing = float(np.cross(data.xipos[bid] - anchor, weight) @ axis)
+            if closing < 0:
+                force += 1.2 * -closing / max(float(np.linalg.norm(handle - anchor)), 1e-3)
+        direction /= max(np.linalg.norm(direction), 1e-9)
         q = float(data.qpos[model.jnt_qposadr[jid]])
-        span = j.limits[1] - j.limits[0]
-        reached.append((math.degrees(q) if j.type == "revolute" else q) / span)
+        if (math.degrees(q) if j.type == "revolute" else q) >= 0.95 * j.limits[1]:
+            force = 0.0  # open: the hand lets go instead of pushing against the stop
+        mujoco.mj_applyFT(model, data, force * direction, np.zeros(3), handle, bid, data.qfrc_applied)
+        mujoco.mj_step(model, data)
+    q = float(data.qpos[model.jnt_qposadr[jid]])
+    reached = (math.degrees(q) if j.type == "revolute" else q) / (j.limits[1] - j.limits[0])
     up0, up1 = np.zeros(3), np.zeros(3)
     mujoco.mju_rotVecQuat(up0, np.array([0.0, 0.0, 1.0]), q0)
     mujoco.mju_rotVecQuat(up1, np.array([0.0, 0.0, 1.0]), data.xquat[root])
@@ -107,11 +105,14 @@ def _pull_open(scene: Scene, lib: AssetLibrary, seconds: float = 2.0) -> tuple[l
 def test_every_articulated_category_opens_under_a_pull_without_tipping(category: str) -> None:
     lib = AssetLibrary()
     scene = single(category, lib=lib)
-    assert scene.objects[0].articulation
-    reached, tilt = _pull_open(scene, lib)
-    assert min(reached) >= 0.8, (category, reached)
-    assert max(reached) <= 1.02
-    assert tilt < 5.0, (category, tilt)
+    obj = scene.objects[0]
+    assert obj.articulation
+    mj = build_mjcf(scene, lib, visual=False)
+    model = mujoco.MjModel.from_xml_string(mj.xml, assets=mj.meshes)
+    for k, j in enumerate(obj.articulation):  # one part at a time, as a hand opens them
+        reached, tilt = _pull_open(model, k, obj.articulation, obj.id)
+        assert 0.8 <= reached <= 1.02, (category, j.name, reached)
+        assert tilt < 5.0, (category, j.name, tilt)
 
 
 def test_closed_parts_stay_closed_and_the_object_stands_still() -> None:

@@ -41,7 +41,9 @@ Y_TO_Z = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 """The project's +Y-up frame to MuJoCo's +Z-up one (+90° about X)."""
 TIMESTEP = 0.002
 JOINT_DAMPING = {"revolute": 0.5, "prismatic": 5.0}
-"""N·m·s/rad and N·s/m: doors and drawers come to rest instead of swinging."""
+"""Least damping, N·m·s/rad and N·s/m: doors and drawers come to rest instead of swinging."""
+DAMPING_TIME = 0.5
+"""Seconds; a heavier part is damped by its inertia about the joint (mass for a slide) over this."""
 ARMATURE = 0.01
 BOX_FIT = 1e-3
 """A convex piece whose volume is its bounding box's within this fraction is written as a box geom."""
@@ -211,7 +213,7 @@ class _Builder:
                 continue
             origin = R @ np.asarray(j.origin, dtype=float)
             child = ET.SubElement(body, "body", name=f"{name}/{_safe(j.child)}", pos=_v(origin))
-            self._joint(child, name, j, R)
+            self._joint(child, name, j, R, joint_damping(j, lk))
             self._link(child, f"{name}/{_safe(j.child)}", lk, R, origin, phys, collide)
             info.links.append(f"{name}/{_safe(j.child)}")
             info.joints.append(f"{name}/{_safe(j.name)}")
@@ -224,7 +226,7 @@ class _Builder:
             self.notes.append(f"{obj.id}: rigid (its asset pack declares no joints)")
         self.bodies[obj.id] = info
 
-    def _joint(self, child: ET.Element, name: str, j: Joint, R: np.ndarray) -> None:
+    def _joint(self, child: ET.Element, name: str, j: Joint, R: np.ndarray, damping: float) -> None:
         axis = R @ np.asarray(j.axis, dtype=float)
         axis = axis / np.linalg.norm(axis)
         kind = "hinge" if j.type == "revolute" else "slide"
@@ -237,7 +239,7 @@ class _Builder:
             pos="0 0 0",
             range=f"{_f(j.limits[0])} {_f(j.limits[1])}",
             limited="true",
-            damping=_f(JOINT_DAMPING[j.type]),
+            damping=_f(damping),
             armature=_f(ARMATURE),
         )
         if j.handle is not None:
@@ -303,6 +305,18 @@ class _Builder:
             "-->\n"
         )
         return header + ET.tostring(self.root, encoding="unicode") + "\n"
+
+
+def joint_damping(j: Joint, lk: LinkPhysics) -> float:
+    """Damping of a joint: the link's inertia about the hinge (its mass for a slide) over ``DAMPING_TIME``, at least
+    ``JOINT_DAMPING``; a heavy lid then opens and settles without slamming its stop."""
+    if j.type == "prismatic":
+        return max(JOINT_DAMPING["prismatic"], lk.mass / DAMPING_TIME)
+    axis = np.asarray(j.axis, dtype=float)
+    r = lk.com - np.asarray(j.origin, dtype=float)
+    r_perp = r - (r @ axis) * axis
+    inertia = float(axis @ lk.inertia @ axis) + lk.mass * float(r_perp @ r_perp)
+    return max(JOINT_DAMPING["revolute"], inertia / DAMPING_TIME)
 
 
 def _safe(name: str) -> str:

@@ -217,17 +217,75 @@ def _submesh(mesh: trimesh.Trimesh, faces: np.ndarray) -> trimesh.Trimesh:
     return sub
 
 
+HOLLOW_PARTS = ("carcass", "body", "cabinet", "tank", "pedestal")
+"""Procedural part names of casework and appliance bodies: built as solid blocks, made of panels."""
+SHELL_T = 0.018
+"""Metres; the panel thickness of a hollow body."""
+SHELL_MIN = 0.15
+"""Metres; a box part at least this big along every axis is a hollow body, when named as one."""
+SHELL_INERTIA = 5.0 / 3.0
+"""Inertia of a thin shell over that of the solid of the same mass (exact for a sphere)."""
+
+
+def _solid(m: trimesh.Trimesh) -> tuple[float, np.ndarray, np.ndarray] | None:
+    if not len(m.faces) or not m.is_watertight:
+        return None
+    v = float(m.volume)
+    if abs(v) <= 1e-12:
+        return None
+    if v < 0:
+        m = m.copy()
+        m.invert()
+    return abs(v), np.asarray(m.center_mass, dtype=float), np.asarray(m.moment_inertia, dtype=float)
+
+
+def _part_mass(mesh: trimesh.Trimesh, name: str) -> tuple[float, np.ndarray, np.ndarray] | None:
+    """Unit-density volume, centre of mass and inertia of one procedural part; a big box named as a body is a
+    hollow shell of ``SHELL_T`` panels."""
+    solid = _solid(mesh)
+    if solid is None:
+        return None
+    v, c, inertia = solid
+    lo, hi = mesh.bounds
+    ext = hi - lo
+    if name in HOLLOW_PARTS and ext.min() >= SHELL_MIN and abs(v - float(np.prod(ext))) <= 0.02 * v:
+        shell = float(mesh.area) * SHELL_T
+        if shell < v:
+            return shell, c, inertia * (shell / v) * SHELL_INERTIA
+    return v, c, inertia
+
+
+def _combine(pieces: list[tuple[float, np.ndarray, np.ndarray]]) -> tuple[float, np.ndarray, np.ndarray]:
+    """Total volume, centre and inertia about it of pieces (parallel-axis theorem)."""
+    vol = sum(p[0] for p in pieces)
+    com = sum(p[0] * p[1] for p in pieces) / vol
+    inertia = np.zeros((3, 3))
+    for v, c, i in pieces:
+        d = c - com
+        inertia += i + v * (float(d @ d) * np.eye(3) - np.outer(d, d))
+    return float(vol), np.asarray(com, dtype=float), inertia
+
+
 def mass_properties(mesh: trimesh.Trimesh, hulls: list[trimesh.Trimesh]) -> tuple[float, np.ndarray, np.ndarray, bool]:
     """Volume (m³), centre of mass and inertia tensor about it for unit density, and whether they come from the
-    convex hull (the mesh is not watertight or encloses no volume)."""
-    if len(mesh.faces) and mesh.is_watertight:
-        v = float(mesh.volume)
-        if v > 1e-9:
-            return v, np.asarray(mesh.center_mass, dtype=float), np.asarray(mesh.moment_inertia, dtype=float), False
-        if v < -1e-9:
-            inv = mesh.copy()
-            inv.invert()
-            return -v, np.asarray(inv.center_mass, dtype=float), np.asarray(inv.moment_inertia, dtype=float), False
+    convex hull (the mesh is not watertight or encloses no volume). A procedural mesh sums its parts, with
+    casework and appliance bodies as hollow shells."""
+    fp, names = mesh.metadata.get("face_part"), mesh.metadata.get("parts")
+    if fp is not None and names is not None and len(fp) == len(mesh.faces):
+        fp = np.asarray(fp)
+        pieces: list[tuple[float, np.ndarray, np.ndarray]] = []
+        for k in np.unique(fp):
+            sub = _submesh(mesh, np.nonzero(fp == k)[0])
+            got = _part_mass(sub, str(names[k]))
+            if got is None:
+                pieces = []
+                break
+            pieces.append(got)
+        if pieces:
+            return (*_combine(pieces), False)
+    solid = _solid(mesh)
+    if solid is not None:
+        return (*solid, False)
     pts = np.concatenate([h.vertices for h in hulls]) if hulls else np.asarray(mesh.vertices)
     hull = _hull(pts)
     v = max(hull_volume(hull), 1e-9)

@@ -30,7 +30,7 @@ import trimesh
 
 from ..assets import AssetLibrary
 from ..scene import Scene
-from .mjcf import JOINT_DAMPING, Y_TO_Z, _box_like, _safe, is_free
+from .mjcf import Y_TO_Z, _box_like, _safe, is_free, joint_damping
 from .physics import object_physics
 
 
@@ -117,7 +117,7 @@ def object_urdf(scene: Scene, index: int, assets: AssetLibrary) -> tuple[str, di
         ET.SubElement(joint, "axis", xyz=_v(axis / np.linalg.norm(axis)))
         lo, hi = (math.radians(x) for x in j.limits) if j.type == "revolute" else j.limits
         ET.SubElement(joint, "limit", lower=f"{lo:.6g}", upper=f"{hi:.6g}", effort="50", velocity="2")
-        ET.SubElement(joint, "dynamics", damping=f"{JOINT_DAMPING[j.type]:g}", friction="0")
+        ET.SubElement(joint, "dynamics", damping=f"{joint_damping(j, links[j.child]):.4g}", friction="0")
         n += 1
     ET.indent(robot, space=" ")
     header = (

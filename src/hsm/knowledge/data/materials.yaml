@@ -20,6 +20,7 @@ role_materials:
   clothing: fabric
   bed: fabric
   tableware: ceramic
+  plumbing: ceramic
   kitchenware: metal
   plant: ceramic
   appliance: metal
