@@ -37,6 +37,12 @@ def test_urdf_files_parse_and_carry_the_joints(bedroom_dir: Path, tmp_path: Path
         assert all(link.inertial.mass > 0 for link in robot.robot.links)
     wardrobe = yourdfpy.URDF.load(str(out / "wardrobe_0.urdf"), mesh_dir=str(out))
     assert len(wardrobe.actuated_joint_names) == len(scene.object("wardrobe_0").articulation)
+    # exporting again into the same folder replaces the files, and leaves what else is there alone
+    (out / "notes.txt").write_text("mine")
+    before = (out / "wardrobe_0.urdf").read_bytes()
+    r = runner.invoke(app, ["export-urdf", str(bedroom_dir), "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    assert (out / "wardrobe_0.urdf").read_bytes() == before and (out / "notes.txt").read_text() == "mine"
 
 
 def test_usd_has_joints_with_limits_mass_properties_and_articulation_roots(bedroom_dir: Path, tmp_path: Path) -> None:

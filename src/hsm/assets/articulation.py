@@ -17,6 +17,7 @@ panel first, and :func:`link_of_faces` maps a mesh's faces back to links.
 
 from __future__ import annotations
 
+import logging
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -26,6 +27,8 @@ from ..scene import Joint, Scene
 
 if TYPE_CHECKING:
     from .library import AssetLibrary
+
+log = logging.getLogger("hsm.assets")
 
 DRAWER_TRAVEL = 0.8
 """A drawer opens this fraction of the object's depth."""
@@ -211,6 +214,9 @@ def link_of_faces(mesh: trimesh.Trimesh, joints: list[Joint]) -> np.ndarray:
 def with_articulation(scene: Scene, assets: AssetLibrary) -> Scene:
     """``scene`` with the joints of every procedural object's movable parts (others stay rigid)."""
     objects = []
+    rigid = [o.id for o in scene.objects if o.asset.source == "catalog"]
+    if rigid:
+        log.info("rigid (their asset pack declares no joints): %s", ", ".join(rigid))
     for obj in scene.objects:
         joints = articulation(assets.mesh_for(obj.asset, obj.dimensions)) if obj.asset.source == "procedural" else []
         objects.append(obj.model_copy(update={"articulation": joints}) if joints else obj)

@@ -344,8 +344,8 @@ def build_mjcf(scene: Scene, assets: AssetLibrary | None = None, visual: bool = 
 
 
 def write_mjcf(scene: Scene, path: str | Path, assets: AssetLibrary | None = None) -> MjcfModel:
-    """Write ``path`` (an ``.xml`` file) with its ``meshes/`` folder beside it, atomically: both appear at once
-    or neither does."""
+    """Write ``path`` (an ``.xml`` file) with its meshes in ``meshes/`` beside it. Everything is built first; each
+    file is then replaced whole (a failure while building writes nothing), the model last."""
     p = Path(path)
     if p.suffix.lower() != ".xml":
         raise InputError(f"the MJCF file must end in .xml, not {p.name!r}")
@@ -360,12 +360,10 @@ def write_mjcf(scene: Scene, path: str | Path, assets: AssetLibrary | None = Non
             f.parent.mkdir(parents=True, exist_ok=True)
             f.write_bytes(data)
         (stage / p.name).write_text(model.xml, encoding="utf-8")
-        mesh_dir = p.parent / MESH_DIR
-        if model.meshes:
-            if mesh_dir.exists():
-                shutil.rmtree(mesh_dir)
-            os.replace(stage / MESH_DIR, mesh_dir)
-        os.replace(stage / p.name, p)
+        for rel in model.meshes:  # each file replaced whole; other files in meshes/ are left alone
+            (p.parent / rel).parent.mkdir(parents=True, exist_ok=True)
+            os.replace(stage / rel, p.parent / rel)
+        os.replace(stage / p.name, p)  # last: the model names only meshes already in place
     finally:
         shutil.rmtree(stage, ignore_errors=True)
     return model

@@ -168,11 +168,10 @@ def write_urdf(scene: Scene, out_dir: str | Path, assets: AssetLibrary | None = 
             f.write_bytes(data)
         if not out.exists():
             os.replace(stage, out)
-        else:
-            if (out / "meshes").exists():
-                shutil.rmtree(out / "meshes")
-            for entry in stage.iterdir():
-                os.replace(entry, out / entry.name)
+        else:  # each file replaced whole, the URDFs and the poses after their meshes
+            for rel in sorted(blobs, key=lambda r: (not r.endswith(".stl"), r == "scene.json", r)):
+                (out / rel).parent.mkdir(parents=True, exist_ok=True)
+                os.replace(stage / rel, out / rel)
     finally:
         shutil.rmtree(stage, ignore_errors=True)
     n_meshes = sum(1 for k in blobs if k.endswith(".stl"))
