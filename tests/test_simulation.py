@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
@@ -222,3 +223,55 @@ def test_a_cup_on_an_inner_shelf_stays_on_it() -> None:
     report = simulate(scene, lib, seconds=2.0).report
     verdicts = {o.id: o.verdict for o in report.objects}
     assert verdicts == {"bookshelf_0": "stable", "mug_0": "stable"}, report.objects
+
+
+def _pack(folder: Path) -> Path:
+    """An asset pack of two cabinets: one whose manifest declares its door's hinge, one without joints."""
+    import trimesh
+
+    folder.mkdir()
+    for name in ("hinged", "plain"):
+        s = trimesh.Scene()
+        carcass = trimesh.creation.box((0.6, 0.8, 0.38), trimesh.transformations.translation_matrix((0, 0.4, -0.01)))
+        door = trimesh.creation.box((0.58, 0.76, 0.02), trimesh.transformations.translation_matrix((0, 0.4, 0.19)))
+        s.add_geometry(carcass, node_name="carcass", geom_name="carcass")
+        s.add_geometry(door, node_name="door", geom_name="door")
+        s.export(folder / f"{name}.glb")
+    hinge = {
+        "child": "door_0",
+        "type": "revolute",
+        "axis": [0, -1, 0],
+        "origin": [-0.29, 0.4, 0.2],
+        "limits": [0, 100],
+        "handle": [0.25, 0.4, 0.2],
+        "parts": ["door"],
+    }
+    manifest = {
+        "entries": [
+            {"file": "hinged.glb", "category": "cabinet", "joints": [hinge]},
+            {"file": "plain.glb", "category": "nightstand"},
+        ]
+    }
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+    return folder
+
+
+def test_an_asset_pack_declares_joints_in_its_manifest(tmp_path: Path) -> None:
+    from hsm.assets.indexer import index_folder
+
+    catalog = index_folder(_pack(tmp_path / "pack"), embedder="lexical")
+    assert not catalog.warnings, catalog.warnings
+    path = catalog.save(tmp_path / "catalog.json")
+    assert json.loads(path.read_text())["entries"][1].get("joints") is None  # no empty field
+    lib = AssetLibrary(catalog=path, assets_only=True)
+    scene = single("cabinet", lib=lib)
+    obj = scene.objects[0]
+    assert obj.asset.source == "catalog" and [j.name for j in obj.articulation] == ["door_0"]
+    mj = build_mjcf(scene, lib, visual=False)
+    model = mujoco.MjModel.from_xml_string(mj.xml, assets=mj.meshes)
+    reached, tilt = _pull_open(model, 0, obj.articulation, obj.id)
+    assert reached >= 0.8 and tilt < 5.0
+    assert not any("rigid" in n for n in mj.notes)
+    rigid = single("nightstand", lib=lib)
+    assert rigid.objects[0].asset.source == "catalog" and not rigid.objects[0].articulation
+    assert any("rigid (its asset pack declares no joints)" in n for n in build_mjcf(rigid, lib, visual=False).notes)

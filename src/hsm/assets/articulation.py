@@ -24,6 +24,7 @@ import numpy as np
 import trimesh
 
 from ..scene import Joint, Scene
+from ..scene import SceneObject as SceneObjectT
 
 if TYPE_CHECKING:
     from .library import AssetLibrary
@@ -203,6 +204,12 @@ def link_of_faces(mesh: trimesh.Trimesh, joints: list[Joint]) -> np.ndarray:
     out = np.zeros(len(mesh.faces), dtype=int)
     if not joints:
         return out
+    nodes, face_node = mesh.metadata.get("nodes"), mesh.metadata.get("face_node")
+    if nodes is not None and face_node is not None and len(face_node) == len(mesh.faces):  # an asset-pack model
+        names = np.asarray(nodes, dtype=object)[np.asarray(face_node)]
+        for i, j in enumerate(joints):
+            out[np.isin(names, j.parts)] = i + 1
+        return out
     parts = np.asarray(mesh.metadata["face_part"])
     found = {j.child: ks for j, ks in find_links(mesh)}
     for i, j in enumerate(joints):
@@ -214,10 +221,38 @@ def link_of_faces(mesh: trimesh.Trimesh, joints: list[Joint]) -> np.ndarray:
 def with_articulation(scene: Scene, assets: AssetLibrary) -> Scene:
     """``scene`` with the joints of every procedural object's movable parts (others stay rigid)."""
     objects = []
-    rigid = [o.id for o in scene.objects if o.asset.source == "catalog"]
+    rigid = []
+    for obj in scene.objects:
+        if obj.asset.source == "procedural":
+            joints = articulation(assets.mesh_for(obj.asset, obj.dimensions))
+        elif obj.asset.source == "catalog":
+            joints = _declared(obj, assets)
+            if not joints:
+                rigid.append(obj.id)
+        else:
+            joints = []
+        objects.append(obj.model_copy(update={"articulation": joints}) if joints else obj)
     if rigid:
         log.info("rigid (their asset pack declares no joints): %s", ", ".join(rigid))
-    for obj in scene.objects:
-        joints = articulation(assets.mesh_for(obj.asset, obj.dimensions)) if obj.asset.source == "procedural" else []
-        objects.append(obj.model_copy(update={"articulation": joints}) if joints else obj)
     return scene.model_copy(update={"objects": objects})
+
+
+def _declared(obj: SceneObjectT, assets: AssetLibrary) -> list[Joint]:
+    """The joints an asset pack's manifest declares for ``obj``'s model, scaled as the object is; those whose
+    nodes the file does not have are left out."""
+    catalog = getattr(assets, "catalog", None)
+    entry = catalog.entry(obj.asset.id) if catalog is not None else None
+    if entry is None or not entry.joints:
+        return []
+    nodes = set(assets.mesh_for(obj.asset, obj.dimensions).metadata.get("nodes") or [])
+    k = float(obj.asset.scale)
+    out = []
+    for j in entry.joints:
+        if not set(j.parts) & nodes:
+            log.info("%s: joint %s names no node of the model (%s); left out", obj.id, j.name, ", ".join(j.parts))
+            continue
+        limits = (j.limits[0] * k, j.limits[1] * k) if j.type == "prismatic" else j.limits
+        update = {"origin": tuple(x * k for x in j.origin), "limits": limits,
+                  "handle": None if j.handle is None else tuple(x * k for x in j.handle)}
+        out.append(j.model_copy(update=update))
+    return out

@@ -12,13 +12,15 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import trimesh
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_serializer
 
 from ..errors import InputError
 from ..io import atomic_write_text
+from ..scene import Joint
 
 CATALOG_VERSION = 1
 
@@ -45,6 +47,17 @@ class CatalogEntry(BaseModel):
     source: str = "manifest"
     """``manifest``, ``hssd`` or ``folder`` (category guessed from the file name)."""
     license: str | None = None
+    joints: list[Joint] = Field(default_factory=list)
+    """Movable parts the manifest declares, in the asset frame (metres, +Y up, front +Z, origin at the bottom
+    centre, the file's own size); ``parts`` names the file's nodes that move with each child link. Left out of the
+    catalogue file when empty."""
+
+    @model_serializer(mode="wrap")
+    def _omit_no_joints(self, handler: Any) -> dict[str, Any]:
+        out: dict[str, Any] = handler(self)
+        if not self.joints:
+            out.pop("joints", None)
+        return out
 
 
 class Catalog(BaseModel):

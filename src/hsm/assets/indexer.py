@@ -38,12 +38,13 @@ import numpy as np
 from .. import categories as cats
 from .. import knowledge
 from ..errors import InputError
+from ..scene import Joint
 from .catalog import Catalog, CatalogEntry, inside
 from .meshio import MODEL_SUFFIXES, read_model
 
 KNOWN_ENTRY_FIELDS = frozenset({
     "file", "path", "id", "name", "category", "category_guess", "wnsynset", "wnsynsetkey", "main_category",
-    "up", "front", "unit", "scale", "description", "synonyms", "license",
+    "up", "front", "unit", "scale", "description", "synonyms", "license", "joints",
     # informational fields of common manifests, accepted and not used
     "bbox_min_m", "bbox_max_m", "extents_m", "triangles", "bytes", "heuristic_horizontal_levels",
     "multi_level_guess", "normals_look_inverted", "support_notes", "source_file", "pack", "origin",
@@ -64,6 +65,7 @@ class _Item:
     synonyms: list[str] = field(default_factory=list)
     license: str | None = None
     source: str = "manifest"
+    joints: list[Joint] = field(default_factory=list)
 
 
 # --- category and text helpers ---------------------------------------------------------------
@@ -191,8 +193,30 @@ def _parse_manifest(path: Path, warn: Callable[[str], None]) -> list[_Item]:
         items.append(_Item(path.parent / f, str(e.get("name") or Path(f).stem), str(raw), up, front, unit,
                            str(e.get("description") or ""), [str(s) for s in syn] if isinstance(syn, list) else [],
                            e.get("license") if isinstance(e.get("license"), str) else defaults.get("license")
-                           if isinstance(defaults.get("license"), str) else None, "manifest"))
+                           if isinstance(defaults.get("license"), str) else None, "manifest",
+                           _manifest_joints(e.get("joints"), label, warn)))
     return items
+
+
+def _manifest_joints(spec: object, label: str, warn: Callable[[str], None]) -> list[Joint]:
+    """The joints a manifest entry declares (``parent`` defaults to ``body``); one bad joint makes the model rigid,
+    with a warning."""
+    if spec is None:
+        return []
+    if not isinstance(spec, list):
+        warn(f"{label}: 'joints' must be a list; the model is rigid")
+        return []
+    out = []
+    for k, j in enumerate(spec):
+        try:
+            if not isinstance(j, dict) or not j.get("parts"):
+                raise ValueError("a joint needs 'parts': the names of the file's nodes that move")
+            out.append(Joint.model_validate({"parent": "body", "name": j.get("child"), **j}))
+        except (ValueError, TypeError) as err:
+            first = str(err).strip().splitlines()[0][:160]
+            warn(f"{label}: joint {k}: {first}; the model is rigid")
+            return []
+    return out
 
 
 def _model_files(folder: Path) -> list[Path]:
@@ -304,7 +328,7 @@ def index_item(item: _Item, root: Path, warn: Callable[[str], None]) -> CatalogE
                         synonyms=item.synonyms or (list(cats.get(category).synonyms) if known else []),
                         description=item.description or describe(item.name, category, known),
                         dimensions=dims, transform=np.round(t, 9).tolist(), triangles=int(len(mesh.faces)),
-                        source=item.source, license=item.license)
+                        source=item.source, license=item.license, joints=item.joints)
 
 
 def index_folder(folder: str | Path, embedder: str = "auto",

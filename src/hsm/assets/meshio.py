@@ -148,6 +148,7 @@ def read_model(path: Path, root: Path) -> trimesh.Trimesh:
     except Exception as e:  # trimesh raises many types for corrupt files
         raise InputError(f"cannot be read ({type(e).__name__}: {str(e).splitlines()[0][:120] if str(e) else ''})") from None
     meshes = []
+    nodes: list[str] = []
     try:
         for node in scene.graph.nodes_geometry:
             transform, geom_name = scene.graph[node]
@@ -157,6 +158,7 @@ def read_model(path: Path, root: Path) -> trimesh.Trimesh:
             m = _to_face_colors(g)
             m.apply_transform(transform)
             meshes.append(m)
+            nodes.append(str(node))
     except Exception as e:
         raise InputError(f"cannot be read ({type(e).__name__})") from None
     if not meshes:
@@ -170,4 +172,8 @@ def read_model(path: Path, root: Path) -> trimesh.Trimesh:
     ext = verts.max(0) - verts.min(0)
     if not (ext > 1e-6).all():
         raise InputError(f"has zero size along an axis (extent {np.round(ext, 6).tolist()})")
-    return trimesh.Trimesh(vertices=verts, faces=faces, face_colors=colors, process=False)
+    out = trimesh.Trimesh(vertices=verts, faces=faces, face_colors=colors, process=False)
+    # which node each face came from: a manifest's joints name the nodes that move (hsm.assets.articulation)
+    out.metadata["nodes"] = nodes
+    out.metadata["face_node"] = np.concatenate([np.full(len(m.faces), k) for k, m in enumerate(meshes)])
+    return out

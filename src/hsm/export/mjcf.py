@@ -222,7 +222,7 @@ class _Builder:
             for b in range(a + 1, len(link_names)):
                 ET.SubElement(self.contact, "exclude", body1=link_names[a], body2=link_names[b])
         ET.SubElement(self.custom, "numeric", name=f"{name}/restitution", data=_f(phys.restitution))
-        if obj.asset.source == "catalog":
+        if obj.asset.source == "catalog" and not joints:
             self.notes.append(f"{obj.id}: rigid (its asset pack declares no joints)")
         self.bodies[obj.id] = info
 
