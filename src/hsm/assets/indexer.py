@@ -8,7 +8,8 @@ Three layouts are understood, and may be mixed in sub-folders:
   ``name``, ``category`` / ``category_guess`` / ``wnsynset``, ``up`` and
   ``front`` (the file's up and front axes, default ``+Y`` / ``+Z``),
   ``unit`` (metres per file unit, default 1), ``description``, ``synonyms``,
-  ``license``. Informational fields written by common tools (bounding boxes,
+  ``license``, ``joints`` (movable parts: :class:`hsm.scene.Joint` fields plus
+  ``parts``, the file's node names; see docs/simulation.md). Informational fields written by common tools (bounding boxes,
   levels, notes) are accepted; any other field is reported and ignored.
 * **HSSD-style metadata**: a ``*.csv`` with an ``id`` column and ``category``
   or ``wnsynset``/``wnsynsetkey`` (plus optional ``name``, ``up``, ``front``
