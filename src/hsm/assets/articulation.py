@@ -252,7 +252,10 @@ def _declared(obj: SceneObjectT, assets: AssetLibrary) -> list[Joint]:
             log.info("%s: joint %s names no node of the model (%s); left out", obj.id, j.name, ", ".join(j.parts))
             continue
         limits = (j.limits[0] * k, j.limits[1] * k) if j.type == "prismatic" else j.limits
-        update = {"origin": tuple(x * k for x in j.origin), "limits": limits,
-                  "handle": None if j.handle is None else tuple(x * k for x in j.handle)}
+        update = {
+            "origin": tuple(x * k for x in j.origin),
+            "limits": limits,
+            "handle": None if j.handle is None else tuple(x * k for x in j.handle),
+        }
         out.append(j.model_copy(update=update))
     return out
