@@ -90,8 +90,7 @@ def test_small_object_sunk_into_its_support_is_lifted():
                          options=hsm.pipeline.GenerateOptions(wall_and_ceiling=False))
     meshes = _meshes(scene)
     small = [o for o in scene.objects if o.level == "small"]
-    if not small:
-        pytest.skip("planner placed no small object")
+    assert small, "the planner placed no small object: this test needs one (a regression, not a skip)"
     oid = small[0].id
     bad = _shift(scene, oid, dy=-0.02)
     rep = optimize_scene(bad, meshes, "small")
@@ -135,8 +134,7 @@ def test_wall_objects_slide_along_their_wall():
                          options=hsm.pipeline.GenerateOptions(small_objects=False))
     meshes = _meshes(scene)
     wall = [o for o in scene.objects if o.level == "wall"]
-    if len(wall) < 2:
-        pytest.skip("planner placed fewer than two wall objects")
+    assert len(wall) >= 2, "the planner placed fewer than two wall objects (a regression, not a skip)"
     a, b = wall[0], wall[1]
     # hang b onto a (same wall, same height, same pose): a deep overlap
     s = scene.model_copy(deep=True)
@@ -194,8 +192,7 @@ def test_wall_and_ceiling_objects_stay_attached():
     meshes = _meshes(scene)
     tv = next((o for o in scene.objects if o.level == "wall"), None)
     lamp = next((o for o in scene.objects if o.level == "ceiling"), None)
-    if tv is None or lamp is None:
-        pytest.skip("planner placed no wall or ceiling object")
+    assert tv is not None and lamp is not None, "the planner placed no wall or no ceiling object (a regression)"
     w = scene.room.walls()[int(tv.support.region_id.split("_")[1])]
     away = _shift(scene, tv.id, dx=0.2 * float(w.inward[0]), dz=0.2 * float(w.inward[1]))
     rep = optimize_scene(away, meshes, "wall")

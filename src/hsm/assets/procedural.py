@@ -19,9 +19,11 @@ Style keys (all optional): ``color`` (a name such as ``"oak"``/``"red"`` or
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import math
-from dataclasses import dataclass, field
+from collections import OrderedDict
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -118,8 +120,28 @@ def _check_dims(dims) -> tuple[float, float, float]:
     return w, h, d
 
 
+GENERATED_CACHE_SIZE = 256
+"""Built assets remembered per process (least recently used dropped first); each call gets its own copy."""
+_GENERATED: OrderedDict[tuple, ProceduralAsset] = OrderedDict()
+
+
 def generate(category: str, dims: tuple[float, float, float], seed: int = 0, family: str | None = None,
              params: dict[str, Any] | None = None, **style: Any) -> ProceduralAsset:
+    """:func:`build`, remembered: the same arguments under the same knowledge base give a copy of the same
+    asset (a scene's six chairs are built once)."""
+    key = (knowledge.current(), category, repr(tuple(dims)), seed, family, repr(params), repr(sorted(style.items())))
+    hit = _GENERATED.get(key)
+    if hit is None:
+        hit = _GENERATED[key] = build(category, dims, seed, family, params, **style)
+        while len(_GENERATED) > GENERATED_CACHE_SIZE:
+            _GENERATED.popitem(last=False)
+    else:
+        _GENERATED.move_to_end(key)
+    return replace(hit, mesh=hit.mesh.copy(), regions=copy.deepcopy(hit.regions), params=copy.deepcopy(hit.params))
+
+
+def build(category: str, dims: tuple[float, float, float], seed: int = 0, family: str | None = None,
+          params: dict[str, Any] | None = None, **style: Any) -> ProceduralAsset:
     """Build the mesh of ``category`` with extent ``dims = (w, h, d)`` metres.
 
     The builder is the category's knowledge-base shape family, fed with its shape

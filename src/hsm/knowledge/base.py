@@ -314,6 +314,9 @@ class KnowledgeBase:
         found: list[tuple[bool, int, int, str]] = []
         ambiguous = self.ambiguous_room_aliases
         for alias, name in self.room_aliases.items():
+            # the pattern below needs exactly this; most aliases fail it (and compile no pattern)
+            if f" {alias} " not in t:
+                continue
             for mt in re.finditer(rf"(?<= ){re.escape(alias)}(?= )", t):
                 if " " not in alias and self.in_object_name(t[1:].split(" "), t[: mt.start()].count(" ") - 1):
                     continue  # "a bar cart", "a salad bar": not a pub

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from functools import lru_cache
 
 _NUMBER_SUFFIX = re.compile(r"[_\s-]*\d+$")
 
@@ -87,12 +88,14 @@ IRREGULAR_SINGULAR = {
 _UNCOUNTABLE_S = ("ss", "us", "is", "ics")
 
 
+@lru_cache(maxsize=1 << 16)  # a pure function of a string, called for every name and phrase
 def fold(text: str) -> str:
     """Lower case, curly quotes and dashes made plain, accents removed ("Café" -> "cafe")."""
     t = text.lower().replace("’", "'").replace("–", "-").replace("—", "-")
     return "".join(ch for ch in unicodedata.normalize("NFKD", t) if not unicodedata.combining(ch))
 
 
+@lru_cache(maxsize=1 << 16)  # a pure function of a string, called for every name and phrase
 def normalize(text: str) -> str:
     """Folded, single-spaced, ``_`` as space, hyphens between words as spaces, a trailing index removed.
 
@@ -104,6 +107,7 @@ def normalize(text: str) -> str:
     return re.sub(r"[\s_]+", " ", t).strip()
 
 
+@lru_cache(maxsize=1 << 16)  # a pure function of a string, called for every name and phrase
 def singular(word: str) -> str:
     """English singular of one lower-case word.
 
@@ -145,6 +149,7 @@ def plural(word: str) -> str:
     return w + "s"
 
 
+@lru_cache(maxsize=1 << 16)  # a pure function of a string, called for every name and phrase
 def phrase_plural(phrase: str) -> str:
     """Plural of a noun phrase: its last word is pluralised ("coffee table" -> "coffee tables").
 
@@ -157,6 +162,7 @@ def phrase_plural(phrase: str) -> str:
     return " ".join([*words[:-1], plural(words[-1])])
 
 
+@lru_cache(maxsize=1 << 16)  # a pure function of a string, called for every name and phrase
 def phrase_singular(phrase: str) -> str:
     words = phrase.split()
     if "of" in words[1:]:

@@ -22,7 +22,9 @@ front +Z); the object's :class:`~hsm.scene.Transform` places them.
 
 from __future__ import annotations
 
+import hashlib
 import math
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -107,7 +109,7 @@ def optimize_scene(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]
     if not report.checked:
         report.scene = scene.model_copy(deep=True)
         return report
-    manager = trimesh.collision.CollisionManager()
+    manager = _Manager()
     for u in units.values():
         manager.add_object(u.id, u.mesh, transform=u.transform())
     pairs = _penetrations(manager, units)
@@ -152,7 +154,7 @@ def _units(scene: Scene, meshes: dict[str, trimesh.Trimesh], level: str) -> dict
         groups.setdefault(o.motif_id or o.id, []).append(o)
     units = {}
     for uid, objs in groups.items():
-        parts = [meshes[o.id].copy().apply_transform(o.transform.matrix()) for o in objs]
+        parts = [_bare(meshes[o.id]).apply_transform(o.transform.matrix()) for o in objs]
         mesh = trimesh.util.concatenate(parts) if len(parts) > 1 else parts[0]
         lvl = objs[0].level
         pieces = []
@@ -164,29 +166,88 @@ def _units(scene: Scene, meshes: dict[str, trimesh.Trimesh], level: str) -> dict
     return units
 
 
-_PIECES: dict[int, tuple[trimesh.Trimesh, list[tuple[np.ndarray, np.ndarray]]]] = {}
+PIECES_CACHE_SIZE = 1024
+"""Meshes whose convex pieces are remembered (by content, least recently used dropped first)."""
+_PIECES: OrderedDict[bytes, list[tuple[np.ndarray, np.ndarray]]] = OrderedDict()
+
+
+def _mesh_key(mesh: trimesh.Trimesh) -> bytes:
+    """A digest of a mesh's vertices and faces: equal meshes (an asset placed many times) share one entry."""
+    v, f = np.ascontiguousarray(mesh.vertices), np.ascontiguousarray(mesh.faces)
+    h = hashlib.blake2b(digest_size=20)
+    for arr in (v, f):
+        h.update(f"{arr.dtype.str}{arr.shape}".encode())
+        h.update(arr.tobytes())
+    return h.digest()
 
 
 def convex_pieces(mesh: trimesh.Trimesh) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Connected components of a mesh as convex hulls: ``(vertices, unique face normals)`` (cached)."""
-    hit = _PIECES.get(id(mesh))
-    if hit is not None and hit[0] is mesh:
-        return hit[1]
-    comps = mesh.split(only_watertight=False) if len(mesh.faces) else []
+    """Connected components of a mesh as convex hulls: ``(vertices, unique face normals)``.
+
+    Cached by the mesh's content (:data:`PIECES_CACHE_SIZE` meshes at most, none kept alive); callers must not
+    modify the arrays.
+    """
+    key = _mesh_key(mesh)
+    hit = _PIECES.get(key)
+    if hit is not None:
+        _PIECES.move_to_end(key)
+        return hit
     out = []
-    for c in comps or [mesh]:
+    for c in _components(mesh):
         try:
-            h = c.convex_hull
+            h = trimesh.convex.convex_hull(c.vertices)  # what ``c.convex_hull`` computes, without its cache
         except (QhullError, ValueError):  # degenerate (flat or collinear) piece: its bounding box stands in
             h = c.bounding_box
         n = np.round(h.face_normals, 6)
         n = n * np.where((n[:, :1] < 0) | ((n[:, :1] == 0) & (n[:, 1:2] < 0)) |
                          ((n[:, :1] == 0) & (n[:, 1:2] == 0) & (n[:, 2:3] < 0)), -1.0, 1.0)
         out.append((np.asarray(h.vertices, dtype=float), np.unique(n, axis=0)))
-    if len(_PIECES) > 4096:
-        _PIECES.clear()
-    _PIECES[id(mesh)] = (mesh, out)
+    _PIECES[key] = out
+    while len(_PIECES) > PIECES_CACHE_SIZE:
+        _PIECES.popitem(last=False)
     return out
+
+
+def _components(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+    """The face-connected components of ``mesh`` with their vertices in the order ``mesh.split()`` gives them
+    (geometry only: no colours, no metadata, no hole filling, which changes no vertex); ``[mesh]`` for none."""
+    if not len(mesh.faces):
+        return [mesh]
+    faces, verts = mesh.faces.view(np.ndarray), mesh.vertices.view(np.ndarray)
+    comps = trimesh.graph.connected_components(edges=mesh.face_adjacency, nodes=np.arange(len(faces)), min_len=1)
+    out = []
+    for index in comps:
+        current = faces[np.asanyarray(index)]
+        if not len(current):
+            continue
+        unique, inverse = np.unique(current.reshape(-1), return_inverse=True)
+        out.append(trimesh.Trimesh(vertices=verts[unique], faces=inverse.reshape(-1, 3), process=False))
+    return out or [mesh]
+
+
+def _bare(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """A copy of ``mesh``'s vertices and faces only: what collisions and rays read (``copy()`` would also deep-copy
+    the colours and the per-face part names)."""
+    return trimesh.Trimesh(vertices=np.array(mesh.vertices), faces=np.array(mesh.faces), process=False)
+
+
+class _Manager(trimesh.collision.CollisionManager):
+    """trimesh's collision manager with each mesh's fcl geometry (BVH or convex) built once, not per query.
+
+    The optimiser removes, queries and re-adds a unit for every trial move; the unit's mesh never changes (only
+    its transform does), so its geometry is the same each time and the answers are those of the plain manager.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._geoms: dict[int, tuple[trimesh.Trimesh, object]] = {}
+
+    def _get_fcl_obj(self, mesh: trimesh.Trimesh) -> object:
+        hit = self._geoms.get(id(mesh))
+        if hit is None or hit[0] is not mesh:
+            hit = (mesh, super()._get_fcl_obj(mesh))  # the mesh is held, so its id stays its own
+            self._geoms[id(mesh)] = hit
+        return hit[1]
 
 
 def _unit_rows(n: np.ndarray) -> np.ndarray:
@@ -531,7 +592,7 @@ def _apply(scene: Scene, units: dict[str, _Unit], report: OptimizeReport) -> Sce
 def max_penetration(scene: Scene, meshes_by_object_id: dict[str, trimesh.Trimesh]) -> tuple[float, tuple[str, str] | None]:
     """Deepest interpenetration (m) between any two motifs of ``scene``, and that pair."""
     units = _units(scene, meshes_by_object_id, level="")
-    manager = trimesh.collision.CollisionManager()
+    manager = _Manager()
     for u in units.values():
         manager.add_object(u.id, u.mesh)
     pairs = _penetrations(manager, units)

@@ -26,25 +26,35 @@ def outline_keys(items: list[Item]) -> np.ndarray:
 
 
 def finish(rgb: np.ndarray, item: np.ndarray, keys: np.ndarray, factor: int = 1) -> tuple[np.ndarray, np.ndarray]:
-    """Background, outlines and the ``factor``× box downsample of one view (uint8 RGB, int32 items)."""
-    bg = item < 0
-    col = np.where(bg[:, :, None], np.asarray(BACKGROUND, dtype=np.uint8), rgb)
+    """Background, outlines and the ``factor``× box downsample of one view (uint8 RGB, int32 items).
+
+    Integer arithmetic throughout (in place, in uint16), so the result is exact whatever the order of the sums.
+    """
     k = keys[item]
-    edge = np.zeros(item.shape, dtype=bool)
     dx = k[:, 1:] != k[:, :-1]
     dy = k[1:, :] != k[:-1, :]
-    edge[:, 1:] |= dx
+    edge = np.zeros(item.shape, dtype=bool)
+    edge[:, 1:] = dx
     edge[:, :-1] |= dx
     edge[1:, :] |= dy
     edge[:-1, :] |= dy
-    scale = np.where(edge, np.uint16(round(OUTLINE * 256)), np.uint16(256))
-    col = (col.astype(np.uint16) * scale[:, :, None]) >> 8
+    col = rgb.astype(np.uint16)
+    col[item < 0] = BACKGROUND
+    scale = np.full(item.shape, 256, dtype=np.uint16)
+    scale[edge] = round(OUTLINE * 256)
+    col *= scale[:, :, None]
+    col >>= 8
     if factor > 1:
         h, w = item.shape[0] // factor, item.shape[1] // factor
-        acc = np.zeros((h, w, 3), dtype=np.uint16)
-        for oy in range(factor):
-            for ox in range(factor):
-                acc += col[oy : h * factor : factor, ox : w * factor : factor]
-        col = (acc + factor * factor // 2) // (factor * factor)
+        col = col[: h * factor, : w * factor]
+        rows = col[0::factor].copy()
+        for oy in range(1, factor):
+            rows += col[oy::factor]
+        acc = rows[:, 0::factor].copy()
+        for ox in range(1, factor):
+            acc += rows[:, ox::factor]
+        acc += factor * factor // 2
+        acc //= factor * factor
+        col = acc
         item = item[factor // 2 :: factor, factor // 2 :: factor][:h, :w]
     return col.astype(np.uint8), np.ascontiguousarray(item)
