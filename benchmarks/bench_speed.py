@@ -25,6 +25,7 @@ import argparse
 import json
 import os
 import platform
+import signal
 import statistics
 import subprocess
 import sys
@@ -89,7 +90,12 @@ def run_once(src: Path, args: list[str], out: Path | None) -> Run:
     proc = subprocess.Popen(
         cmd, cwd=tempfile.gettempdir(), env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
     )
-    _, status, usage = os.wait4(proc.pid, 0)
+    try:
+        _, status, usage = os.wait4(proc.pid, 0)
+    except BaseException:  # interrupted: take the child down with us
+        proc.kill()
+        proc.wait()
+        raise
     wall = time.perf_counter() - t0
     objects = None
     if out is not None and (out / "scene.json").is_file():
@@ -210,6 +216,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-views", action="store_true", help="generate without views.png")
     ap.add_argument("--out", type=Path, help="keep the first round's scene folders here")
     args = ap.parse_args(argv)
+    signal.signal(signal.SIGTERM, lambda signum, _frame: sys.exit(128 + signum))  # so the worktree is removed
     only = set(args.only.split(","))
     views = ["--no-views"] if args.no_views else []
     cases: list[Case] = []

@@ -231,21 +231,39 @@ def _bare(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     return trimesh.Trimesh(vertices=np.array(mesh.vertices), faces=np.array(mesh.faces), process=False)
 
 
+GEOMETRY_CACHE_SIZE = 512
+"""fcl geometries (BVH or convex) remembered across calls by their mesh's content: a unit that has not moved
+since the last level has the same world mesh, so the same geometry."""
+_GEOMS: OrderedDict[bytes, object] = OrderedDict()
+
+
 class _Manager(trimesh.collision.CollisionManager):
     """trimesh's collision manager with each mesh's fcl geometry (BVH or convex) built once, not per query.
 
     The optimiser removes, queries and re-adds a unit for every trial move; the unit's mesh never changes (only
     its transform does), so its geometry is the same each time and the answers are those of the plain manager.
+    Equal meshes share a geometry across managers, never within one (the manager names contacts by geometry).
     """
 
     def __init__(self) -> None:
         super().__init__()
         self._geoms: dict[int, tuple[trimesh.Trimesh, object]] = {}
+        self._handed: set[int] = set()
 
     def _get_fcl_obj(self, mesh: trimesh.Trimesh) -> object:
         hit = self._geoms.get(id(mesh))
         if hit is None or hit[0] is not mesh:
-            hit = (mesh, super()._get_fcl_obj(mesh))  # the mesh is held, so its id stays its own
+            key = _mesh_key(mesh)
+            geom = _GEOMS.get(key)
+            if geom is None or id(geom) in self._handed:
+                geom = super()._get_fcl_obj(mesh)
+                _GEOMS[key] = geom
+                while len(_GEOMS) > GEOMETRY_CACHE_SIZE:
+                    _GEOMS.popitem(last=False)
+            else:
+                _GEOMS.move_to_end(key)
+            self._handed.add(id(geom))
+            hit = (mesh, geom)  # the mesh is held, so its id stays its own
             self._geoms[id(mesh)] = hit
         return hit[1]
 
@@ -490,6 +508,7 @@ def _validate_support(units: dict[str, _Unit], manager, cfg: OptimizerConfig, re
     movable = [u for u in units.values() if u.movable and u.level in ("floor", "small")]
     if not movable:
         return
+    targets: dict[tuple, trimesh.Trimesh] = {}  # the meshes below a base, by who they are and where
     for u in sorted(movable, key=lambda v: v.id):
         b = u.bounds()
         base = b[0][1]
@@ -497,7 +516,7 @@ def _validate_support(units: dict[str, _Unit], manager, cfg: OptimizerConfig, re
             u.offset = u.offset + np.array([0.0, -base, 0.0])
             manager.set_transform(u.id, u.transform())
             continue
-        drop = _support_gap(u, units, cfg)
+        drop = _support_gap(u, units, cfg, targets)
         if drop is None:
             if u.id not in report.unresolved:
                 report.unresolved[u.id] = "nothing below it to stand on"
@@ -530,8 +549,12 @@ def _validate_attachment(units: dict[str, _Unit], manager, scene: Scene, cfg: Op
             manager.set_transform(u.id, u.transform())
 
 
-def _support_gap(u: _Unit, units: dict[str, _Unit], cfg: OptimizerConfig) -> float | None:
-    """Smallest distance (m) from the unit's base sample points down to a surface (floor or another unit)."""
+def _support_gap(u: _Unit, units: dict[str, _Unit], cfg: OptimizerConfig,
+                 targets: dict[tuple, trimesh.Trimesh] | None = None) -> float | None:
+    """Smallest distance (m) from the unit's base sample points down to a surface (floor or another unit).
+
+    ``targets`` keeps the combined mesh (and so its ray intersector) of each set of units under a base at their
+    offsets: the small objects on one shelf all cast onto the same one."""
     b = u.bounds()
     (x0, y0, z0), (x1, _, z1) = b
     inset = 0.01
@@ -549,7 +572,12 @@ def _support_gap(u: _Unit, units: dict[str, _Unit], cfg: OptimizerConfig) -> flo
                 and vb[0][1] <= y0 + lift:
             others.append(v)
     if others:
-        target = trimesh.util.concatenate([v.mesh.copy().apply_translation(v.offset) for v in others])
+        key = tuple((v.id, v.offset.tobytes()) for v in others)
+        target = None if targets is None else targets.get(key)
+        if target is None:
+            target = trimesh.util.concatenate([v.mesh.copy().apply_translation(v.offset) for v in others])
+            if targets is not None:
+                targets[key] = target
         locs, ray_idx, _ = target.ray.intersects_location(origins, dirs, multiple_hits=True)
         if len(locs):
             dist = origins[ray_idx, 1] - locs[:, 1] - lift

@@ -25,12 +25,18 @@ def outline_keys(items: list[Item]) -> np.ndarray:
     return np.asarray([*keys, 0], dtype=np.int32)
 
 
+_BACKGROUND = np.asarray(BACKGROUND, dtype=np.uint8)
+_SHADED = ((np.arange(256, dtype=np.uint16) * np.uint16(round(OUTLINE * 256))) >> 8).astype(np.uint8)
+"""Each channel value of an outline pixel: ``(value * round(OUTLINE * 256)) >> 8``."""
+
+
 def finish(rgb: np.ndarray, item: np.ndarray, keys: np.ndarray, factor: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """Background, outlines and the ``factor``× box downsample of one view (uint8 RGB, int32 items).
 
-    Integer arithmetic throughout (in place, in uint16), so the result is exact whatever the order of the sums.
+    Integer arithmetic throughout (outline pixels looked up, box sums in uint16), so the result is exact.
     """
-    k = keys[item]
+    narrow = len(keys) < 2**15 and int(keys.max(initial=0)) < 2**15
+    k = np.take(keys.astype(np.int16) if narrow else keys, item)
     dx = k[:, 1:] != k[:, :-1]
     dy = k[1:, :] != k[:-1, :]
     edge = np.zeros(item.shape, dtype=bool)
@@ -38,16 +44,14 @@ def finish(rgb: np.ndarray, item: np.ndarray, keys: np.ndarray, factor: int = 1)
     edge[:, :-1] |= dx
     edge[1:, :] |= dy
     edge[:-1, :] |= dy
-    col = rgb.astype(np.uint16)
-    col[item < 0] = BACKGROUND
-    scale = np.full(item.shape, 256, dtype=np.uint16)
-    scale[edge] = round(OUTLINE * 256)
-    col *= scale[:, :, None]
-    col >>= 8
+    col = rgb.copy()
+    np.copyto(col, _BACKGROUND, where=(item < 0)[:, :, None])
+    ys, xs = np.nonzero(edge)
+    col[ys, xs] = _SHADED[col[ys, xs]]
     if factor > 1:
         h, w = item.shape[0] // factor, item.shape[1] // factor
         col = col[: h * factor, : w * factor]
-        rows = col[0::factor].copy()
+        rows = col[0::factor].astype(np.uint16)
         for oy in range(1, factor):
             rows += col[oy::factor]
         acc = rows[:, 0::factor].copy()
