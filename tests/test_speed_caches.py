@@ -34,6 +34,7 @@ def test_convex_pieces_match_split_and_hull():
     parts = [trimesh.creation.box((0.4, 0.1, 0.4)), trimesh.creation.cylinder(0.05, 0.7, sections=12)]
     parts[1].apply_translation((0.0, -0.4, 0.0))
     mesh = trimesh.util.concatenate(parts)
+    assert isinstance(mesh, trimesh.Trimesh)
     got = convex_pieces(mesh)
     want = [c.convex_hull for c in mesh.split(only_watertight=False)]
     assert len(got) == len(want) == 2
