@@ -12,14 +12,11 @@ from .. import knowledge
 from ..errors import RoomError
 from ..knowledge.base import room_search_text
 from ..room import Opening, Room
+from .parse.sizes import stated_size
 from .schema import RequirementPlan, RoomProposal
 
 DOOR_WIDTH = 0.9
 WINDOW_WIDTH = 1.2
-_SIZE_RE = re.compile(
-    r"(\d+(?:\.\d+)?)\s*(?:m|meters?|metres?)?\s*(?:by|x|×)\s*(\d+(?:\.\d+)?)\s*(?:m\b|meters?|metres?)"
-)
-_AREA_RE = re.compile(r"(\d+(?:\.\d+)?)\s*(?:square meters|square metres|sq m|m2|m²|sqm)")
 
 
 def _blocking(plan: RequirementPlan) -> list:
@@ -62,6 +59,12 @@ def _room_size_scale(kb: knowledge.KnowledgeBase, text: str) -> float:
     return 1.0
 
 
+def _object_words(kb: knowledge.KnowledgeBase) -> frozenset[str]:
+    """The last words of the knowledge base's object names and their plurals ("rug", "rugs")."""
+    words = {a.split()[-1] for a in kb.aliases}
+    return frozenset(words | {w + "s" for w in words})
+
+
 def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:
     """``(width, depth, height)`` m: an explicit size in the text, else ~3.2× the furniture footprint or 1.6× the
     footprint with walking margins, whichever is larger (≥ 3 × 2.6 m), and at least the room type's area
@@ -78,11 +81,9 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
         v = float(hm.group(1) or hm.group(2))
         if 2.0 <= v <= 6.0:
             height = v
-    m = _SIZE_RE.search(t)
-    if m:
-        w, d = float(m.group(1)), float(m.group(2))
-        if 1.5 <= w <= 30 and 1.5 <= d <= 30:
-            return round(max(w, d), 2), round(min(w, d), 2), height
+    stated = stated_size(text, _object_words(kb))
+    if stated is not None and stated.dims is not None:
+        return stated.dims[0], stated.dims[1], height
     scale = _room_size_scale(kb, text)
     area = max(9.0, 3.2 * furniture_footprint(plan), 1.6 * circulation_footprint(plan)) * scale
     if room_type is not None:
@@ -91,10 +92,13 @@ def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float
         area = max(
             area, prior.min if scale < 1 else prior.typical if scale > 1 else math.sqrt(prior.min * prior.typical)
         )
-    am = _AREA_RE.search(t)
-    if am and 4 <= float(am.group(1)) <= 400:
-        area = float(am.group(1))
+    if stated is not None and stated.area is not None:
+        area = stated.area
     longest = max((max(o.dimensions[0], o.dimensions[2]) for o in plan.objects if o.kind == "floor"), default=2.0)
+    if stated is not None and stated.width is not None:
+        # "a 3.5-metre-wide hall": that width, and as long as its furniture needs
+        short = stated.width
+        return max(short, math.ceil(max(area / short, longest + 1.2) * 4) / 4), short, height
     width = max(3.0, longest + 1.2, math.sqrt(area * 1.25))
     depth = max(2.6, area / width)
     # the paper rounds to 0.25 m
