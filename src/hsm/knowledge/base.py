@@ -81,6 +81,13 @@ class KnowledgeBase:
                         problems.append(f"room {rt.name}: template {t.arrangement} names unknown object {cat!r}")
         if self.lexicon.default_room_type not in self.rooms:
             problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
+        for phrase, items in self.lexicon.contents.items():
+            for item in items:
+                parts = item.split()
+                if not parts or parts[-1] not in self.objects or (len(parts) == 2 and not parts[0].isdigit()) or len(
+                    parts
+                ) > 2:
+                    problems.append(f"lexicon: contents of {phrase!r}: {item!r} is not '[count] object_type'")
         seen: dict[str, str] = {}
         for o in self.objects.values():
             for alias in sorted(self._declared_names(o)):
@@ -93,6 +100,17 @@ class KnowledgeBase:
                 + "; ".join(problems[:12])
                 + (f" (and {len(problems) - 12} more)" if len(problems) > 12 else "")
             )
+
+    def contents(self, phrase: str) -> list[tuple[int, str]] | None:
+        """What a container phrase holds ("dj" for "a DJ setup"): ``(count, object type)`` pairs, else ``None``."""
+        items = self.lexicon.contents.get(normalize(phrase))
+        if items is None:
+            return None
+        out = []
+        for item in items:
+            parts = item.split()
+            out.append((int(parts[0]) if len(parts) == 2 else 1, parts[-1]))
+        return out
 
     # --- object types ---------------------------------------------------------------------------
 

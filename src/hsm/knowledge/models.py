@@ -302,6 +302,13 @@ class Lexicon(_Record):
     """Density (kg/m³) of a type that gives none, by its first role listed here (textiles, tableware, ...)."""
     default_density: float = Field(default=550.0, gt=1.0, le=20000.0)
     """kg/m³ of the solid parts of wooden furniture, for everything else."""
+    part_nouns: list[str] = Field(default_factory=list)
+    """Parts of furniture ("a bed with a padded *backboard*"): attributes of their host, never objects."""
+    container_nouns: list[str] = Field(default_factory=list)
+    """Nouns that stand for what they hold ("a DJ *setup*", "a reading *corner*", "a plant *collection*")."""
+    contents: dict[str, list[str]] = Field(default_factory=dict)
+    """What a container phrase holds, keyed by its modifier ("dj": ``[dj_table, 2 record_player, ...]``): object
+    types, each with an optional count before it; the first floor type is the host the others stand on."""
 
     @model_validator(mode="after")
     def _quantifiers_are_number_words(self) -> Lexicon:

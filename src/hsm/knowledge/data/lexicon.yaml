@@ -272,3 +272,9 @@ role_densities:
   electronics: 500.0
   appliance: 500.0
   wall_display: 600.0
+part_nouns: [backboard, headboard, footboard, headrest, armrest, backrest, shade, lampshade, drawer, leg, door, shelf,
+  cushion, seat, base, top, tabletop, frame, handle, knob, pull, caster, castor, wheel, hutch, trundle, canopy, canopies,
+  skirt, plinth, panel, tier, compartment, upholstery, finish, feet, mattress]
+  # parts of furniture: "a bed with a padded backboard", "a lamp with a linen shade", "a sofa with deep cushions" are
+  # attributes of their host, never objects (a part noun that also names an object, "cushion", "mattress", is a part
+  # only when it has no place of its own: "a stool with a cushion on it" is a cushion)

@@ -123,6 +123,13 @@ class Mention:
 
     head_at: int | None = None
     """The head noun's token when it is not the last one ("*chest* of drawers")."""
+    label: str = ""
+    """The text's whole phrase as the object's own name when the knowledge base knows only its head ("a
+    *puzzle table*": a ``table`` named ``puzzle_table``); ``name`` stays the known type that shapes it."""
+    parts: list[str] = field(default_factory=list)
+    """Parts of this object the text describes ("a padded backboard"): attributes, never objects."""
+    container: str = ""
+    """The container noun this mention was read from ("a DJ *setup*"), when it stands for what it holds."""
 
     @property
     def head(self) -> int:
@@ -196,6 +203,13 @@ def find_known(kb: KnowledgeBase, doc: Any, sent_of: list[int]) -> list[Mention]
                 continue  # "picture books": the head noun decides
             words = [t.lower_ for t in toks[i : i + n]]
             m = Mention(i, i + n, name, True, words, sent_of[i])
+            run = _name_modifiers(kb, toks, i, i + n, taken, sent_of)
+            if run:
+                # "a puzzle table": a table that keeps its whole name
+                head_words = [*words[:-1], singular(words[-1])]
+                m.start = run[0]
+                m.words = [toks[k].lower_ for k in run] + words
+                m.label = "_".join(re.sub(r"[^a-z0-9]", "", w) for w in [*(toks[k].lower_ for k in run), *head_words])
             if "of" in words[1:-1]:
                 m.head_at = i + words.index("of") - 1
                 last = toks[m.head_at]
@@ -203,10 +217,54 @@ def find_known(kb: KnowledgeBase, doc: Any, sent_of: list[int]) -> list[Mention]
                 singular(last.lower_) != last.lower_ and last.lower_ not in ("glass", "canvas", "series")
             )
             found.append(m)
-            for k in range(i, i + n):
+            for k in range(m.start, i + n):
                 taken[k] = True
             break
     return found
+
+
+def _name_modifier_blocked(kb: KnowledgeBase, tok: Any) -> bool:
+    """A modifier that stays an attribute rather than part of the name: an attribute word, a room or structure
+    word, people, a number or unit ("a *kitchen* table", "a *corner* sofa", "a *guest* chair")."""
+    w = tok.lower_
+    lex = kb.lexicon
+    return (
+        w in kb.attribute_words
+        or w in kb.non_objects
+        or w in kb.room_aliases
+        or singular(w) in _STRUCTURE
+        or w in UNITS
+        or w in lex.people_nouns
+        or singular(w) in lex.people_nouns
+        or w in lex.number_words
+        or w in lex.collectives
+        or w in lex.group_nouns
+        or tok.like_num
+        or not re.fullmatch(r"[a-z][a-z0-9']*", w)
+        or len(w) < 2
+    )
+
+
+def _name_modifiers(kb: KnowledgeBase, toks: list[Any], start: int, end: int, taken: list[bool],
+                    sent_of: list[int]) -> list[int]:
+    """Tokens right before a known phrase that modify it as a compound ("*puzzle* table", "*racing car* bed"):
+    nouns, names and gerunds the knowledge base does not fold into the phrase; attribute words end the run."""
+    run: list[int] = []
+    k = start - 1
+    inside = set(range(start, end))
+    while k >= 0 and not taken[k] and sent_of[k] == sent_of[start]:
+        t = toks[k]
+        compound = t.dep_ in ("compound", "nmod") or (t.dep_ == "amod" and t.tag_ == "VBG")
+        if not compound or t.head.i not in inside or t.pos_ not in ("NOUN", "PROPN", "VERB") or t.whitespace_ == "":
+            break
+        if t.pos_ == "VERB" and not t.lower_.endswith("ing"):
+            break
+        if _name_modifier_blocked(kb, t):
+            break
+        run.insert(0, k)
+        inside.add(k)
+        k -= 1
+    return run
 
 
 def _abstract(kb: KnowledgeBase, word: str) -> bool:

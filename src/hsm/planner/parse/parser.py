@@ -33,6 +33,7 @@ from ...knowledge.words import singular
 from ...relations import Rel
 from ..schema import MAX_AMOUNT, ArrangementSpec, ObjectRequirement, Relation, RequirementPlan
 from .mentions import Mention, find_group_nouns, find_known, find_unknown
+from .parts import read_parts
 from .vocabulary import KEEP_IN_PATH, ROOM_NOUNS, STRUCTURE_NOUNS
 
 PRONOUNS = frozenset({"it", "them", "they", "both", "which", "that", "one", "each", "these", "those", "either"})
@@ -148,6 +149,8 @@ class Parse:
     rels: list[Link] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     room_tokens: set[int] = field(default_factory=set)
+    part_tokens: set[int] = field(default_factory=set)
+    """Tokens of parts of furniture ("padded backboard"): attributes of their host."""
     sent_of: list[int] = field(default_factory=list)
     at: dict[int, int] = field(default_factory=dict)
     """Token index -> mention index, for every token inside a mention's name."""
@@ -183,7 +186,12 @@ def find_mentions(p: Parse) -> None:
         if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known) and not _possessor(p, m)
     ]
     unknown = [m for m in find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens) if not _possessor(p, m)]
-    taken = set(p.room_tokens)
+    # parts of furniture ("a bed with a padded backboard") are the host's attributes, never objects
+    part_tokens = read_parts(p.kb, doc, [*known, *unknown])
+    known = [m for m in known if m.head not in part_tokens]
+    unknown = [m for m in unknown if m.head not in part_tokens]
+    p.part_tokens = part_tokens
+    taken = set(p.room_tokens) | part_tokens
     for m in (*known, *unknown):
         taken.update(range(m.start, m.end))
     groups = find_group_nouns(p.kb, doc, p.sent_of, taken)
@@ -528,16 +536,16 @@ def read_attributes(p: Parse) -> None:
         head = doc[m.head]
         start = _phrase_start(doc, m)
         mods = [doc[i] for i in range(start, m.start)] + [doc[i] for i in range(m.start, m.end - 1)]
-        attrs = list(m.attrs)
+        attrs = [*m.attrs, *m.parts]
         for t in mods:
             w = t.lower_
             if (
                 w in words
                 or ("-" in w and w.rsplit("-", 1)[-1] in suffixes)
                 or (
-                    t.pos_ == "ADJ"
+                    (t.pos_ == "ADJ" or t.pos_ == "VERB" and t.tag_ in ("VBN", "VBD", "VBG") and t.dep_ == "amod")
                     and t.dep_ in ("amod", "compound")
-                    and w.isalpha()
+                    and w.replace("-", "").isalpha()
                     and len(w) > 2
                     and w
                     not in (
@@ -1659,13 +1667,15 @@ def _hosts_hold_their_objects(kb: KnowledgeBase, objs: list[ObjectRequirement]) 
 def build_plan(p: Parse, room_type: str) -> RequirementPlan:
     objs: list[ObjectRequirement] = []
     by_name: dict[str, int] = {}
+    labels: dict[int, str] = {}
+    """Object id -> its own name, for objects the knowledge base knows only by their head ("puzzle_table")."""
     for k, m in enumerate(p.mentions):
         if m.group:
             continue
         if m.negated:
             p.notes.append(f"left out as the text asks: no {m.desc or m.name.replace('_', ' ')}")
             continue
-        existing = by_name.get(m.name)
+        existing = by_name.get(m.label or m.name)
         if existing is not None and m.definite and m.attrs:
             same = [o.id for o in objs if o.name == objs[existing].name and set(m.attrs) <= set(o.attributes)]
             existing = same[-1] if same else existing
@@ -1676,7 +1686,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             or after_per
             or (not m.indefinite and not m.explicit and any(r.target == k for r in p.rels))
         )
-        if existing is None and refer and not m.explicit:
+        if existing is None and refer and not m.explicit and not m.label:
             existing = _refers_to(p, k, objs)
         if existing is not None and refer and not m.explicit:
             m.obj = existing
@@ -1691,7 +1701,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
         hosted = any(
             r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) and r.target is not None for r in p.rels
         )
-        name = m.name if hosted else _room_prefers(p.kb, room_type, m.name, m.words)
+        name = m.name if hosted or m.label else _room_prefers(p.kb, room_type, m.name, m.words)
         if name != m.name:
             _become(p, k, name)
         if not m.known:
@@ -1699,6 +1709,12 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
                 f"'{m.desc or name.replace('_', ' ')}' is not in the knowledge base: placed as an approximate shape"
             )
         rid = len(objs)
+        if m.label:
+            labels[rid] = m.label
+            p.notes.append(
+                f"approximate: '{m.label.replace('_', ' ')}' is not in the knowledge base: planned as a "
+                f"{name.replace('_', ' ')} named {m.label}"
+            )
         arrangement = ArrangementSpec.model_validate(m.arrangement) if m.arrangement else None
         objs.append(
             ObjectRequirement(
@@ -1714,11 +1730,13 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             )
         )
         m.obj = rid
-        by_name.setdefault(m.name, rid)
-        by_name.setdefault(name, rid)
+        by_name.setdefault(m.label or m.name, rid)
+        if not m.label:
+            by_name.setdefault(name, rid)
     _parents(p, objs)
     _hosts_hold_their_objects(p.kb, objs)
     rels = _relations(p, objs)
+    objs = [o.model_copy(update={"name": labels[o.id]}) if o.id in labels else o for o in objs]
     if not objs:
         p.notes.append("no objects recognised in the description")
     return RequirementPlan(room_type=room_type, objects=objs, relations=rels, notes=p.notes)
