@@ -544,7 +544,7 @@ def read_attributes(p: Parse) -> None:
                 or ("-" in w and w.rsplit("-", 1)[-1] in suffixes)
                 or (
                     (t.pos_ == "ADJ" or t.pos_ == "VERB" and t.tag_ in ("VBN", "VBD", "VBG") and t.dep_ == "amod")
-                    and t.dep_ in ("amod", "compound")
+                    and t.dep_ in ("amod", "compound", "nmod")
                     and w.replace("-", "").isalpha()
                     and len(w) > 2
                     and w
@@ -569,8 +569,8 @@ def read_attributes(p: Parse) -> None:
                 )
             ):
                 attrs.append(w)
-            elif t.i < m.start and t.pos_ in ("NOUN", "PROPN") and t.dep_ == "compound" and (w in words or not m.known):
-                attrs.append(w)
+            elif t.i < m.start and t.pos_ in ("NOUN", "PROPN") and t.dep_ in ("compound", "nmod") and t.is_alpha:
+                attrs.append(w)  # "a *back* counter", "a *slouchy* linen sofa": never dropped
         # "a sofa in grey linen", "made of oak"
         for c in head.rights:
             if c.dep_ == "prep" and c.lower_ in ("in", "of", "from") or (c.lower_ == "made"):

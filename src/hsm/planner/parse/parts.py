@@ -35,12 +35,13 @@ def _owner_token(doc: Any, tok: Any) -> Any | None:
         return verb.head if verb.dep_ == "relcl" else None
     if t.dep_ in ("pobj", "dobj") and t.head.lower_ in _ATTACH:
         prep = t.head
-        if prep.pos_ in ("VERB", "AUX"):  # "the bed has brass legs"
-            subj = [c for c in prep.children if c.dep_ in ("nsubj", "nsubjpass")]
+        owner = prep if prep.pos_ in ("VERB", "AUX") else prep.head
+        if owner.pos_ in ("VERB", "AUX"):  # "the bed has brass legs", "the bed sits ... with a rattan headboard"
+            subj = [c for c in owner.children if c.dep_ in ("nsubj", "nsubjpass")]
             if subj:
                 return subj[0]
-            return prep.head if prep.dep_ in ("relcl", "acl") else None
-        return prep.head
+            return owner.head if owner.dep_ in ("relcl", "acl") else None
+        return owner
     if t.dep_ in ("nsubj", "nsubjpass") and t.head.lemma_ in ("have",):
         return None
     return None
@@ -75,6 +76,10 @@ def read_parts(kb: KnowledgeBase, doc: Any, mentions: list[Mention]) -> set[int]
             continue  # a modifier of a longer name ("drawer unit")
         owner = _owner_token(doc, tok)
         host = at.get(owner.i) if owner is not None else None
+        if host is None and owner is not None and tok.head.lower_ in _ATTACH and tok.head.i > 0:
+            # the parse gave the phrase to the room ("a bedroom with a bed with a linen headboard"): the object
+            # named right before it owns it
+            host = at.get(tok.head.i - 1)
         if host is None or host is here or not host.known and not host.label:
             continue
         if here is not None and here.known and (_placed(tok) or not kb.has_role(host.name, "seat")):

@@ -580,7 +580,7 @@ objects:
   shape: {family: countertop_appliance, params: {form: sewing_machine}}
 - name: sewing_table
   kind: floor
-  synonyms: [sewing desk, sewing cabinet, craft table]
+  synonyms: [sewing desk, sewing cabinet]
   size: {min: [0.8, 0.72, 0.45], typical: [1.1, 0.76, 0.55], max: [1.6, 0.8, 0.8]}
   against_wall: true
   has_surface: true
