@@ -81,6 +81,9 @@ class KnowledgeBase:
                         problems.append(f"room {rt.name}: template {t.arrangement} names unknown object {cat!r}")
         if self.lexicon.default_room_type not in self.rooms:
             problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
+        for noun, host in self.lexicon.container_hosts.items():
+            if host not in self.objects:
+                problems.append(f"lexicon: container_hosts: {noun!r} names unknown object {host!r}")
         for phrase, items in self.lexicon.contents.items():
             for item in items:
                 parts = item.split()

@@ -306,6 +306,8 @@ class Lexicon(_Record):
     """Parts of furniture ("a bed with a padded *backboard*"): attributes of their host, never objects."""
     container_nouns: list[str] = Field(default_factory=list)
     """Nouns that stand for what they hold ("a DJ *setup*", "a reading *corner*", "a plant *collection*")."""
+    container_hosts: dict[str, str] = Field(default_factory=dict)
+    """The furniture a container noun of small things is ("display": ``display_table``, "stand": ``stand``)."""
     contents: dict[str, list[str]] = Field(default_factory=dict)
     """What a container phrase holds, keyed by its modifier ("dj": ``[dj_table, 2 record_player, ...]``): object
     types, each with an optional count before it; the first floor type is the host the others stand on."""

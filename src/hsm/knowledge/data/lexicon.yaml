@@ -278,3 +278,56 @@ part_nouns: [backboard, headboard, footboard, headrest, armrest, backrest, shade
   # parts of furniture: "a bed with a padded backboard", "a lamp with a linen shade", "a sofa with deep cushions" are
   # attributes of their host, never objects (a part noun that also names an object, "cushion", "mattress", is a part
   # only when it has no place of its own: "a stool with a cushion on it" is a cushion)
+container_nouns: [setup, set, station, display, corner, area, collection, nook, zone, stand]
+  # nouns that stand for what they hold: "a DJ setup" is its contents (below); "a beanbag area" is bean bags;
+  # "an aquarium stand" is a stand with an aquarium on it; a container the text fills itself ("a reading corner
+  # with an armchair") adds nothing; one the knowledge base cannot fill is an approximate object, reported
+container_hosts: {display: display_table, stand: stand}
+  # the furniture a container of small things is ("a hat display": a display table with hats on it)
+contents:
+  # what a container phrase holds, keyed by its modifier: [count] object type, the host first
+  dj: [dj_table, 2 record_player, dj_mixer, 2 speaker]
+  podcast: [table, 2 microphone, 2 headphones, 2 chair]
+  podcasting: [table, 2 microphone, 2 headphones, 2 chair]
+  recording: [desk, microphone, headphones, 2 speaker, office_chair]
+  gaming: [desk, monitor, keyboard, mouse, headphones, gaming_chair]
+  video conferencing: [tv, conference_phone]
+  video conference: [tv, conference_phone]
+  coffee: [coffee_maker, 2 mug]
+  tea: [teapot, 4 cup]
+  dinner: [4 plate, 4 glass]
+  bistro: [bistro_table, 2 bistro_chair]
+  patio: [table, 4 chair]
+  reading: [armchair, floor_lamp, side_table]
+  play: [play_mat, 3 toy]
+  seating: [sofa, 2 armchair, coffee_table]
+  lounge: [sofa, 2 armchair, coffee_table]
+  work: [desk, office_chair]
+  study: [desk, chair, desk_lamp]
+  home office: [desk, office_chair]
+  homework: [desk, chair, desk_lamp]
+  dining: [dining_table, 4 chair]
+  breakfast: [table, 2 chair]
+  music: [music_stand, chair]
+  sound: [amplifier, 2 speaker]
+  stereo: [2 speaker, amplifier]
+  hifi: [2 speaker, amplifier, record_player]
+  pizza: [pizza_oven, prep_table]
+  drinks: [bar_cart, 4 glass]
+  cocktail: [bar_cart, 4 glass]
+  juice: [blender, 4 glass]
+  changing: [changing_table, diaper_pail]
+  nursing: [rocking_chair, side_table]
+  makeup: [dressing_table, mirror, stool]
+  vanity: [dressing_table, mirror, stool]
+  exercise: [yoga_mat, dumbbell_rack]
+  workout: [yoga_mat, dumbbell_rack]
+  craft: [table, 2 storage_bin]
+  art: [easel, table]
+  sewing: [sewing_table, sewing_machine, chair]
+  computer: [desk, monitor, keyboard, mouse, office_chair]
+  charging: [table, 2 tablet]
+  printing: [printer, paper_shredder]
+  printer: [printer]
+  kids: [play_mat, 3 toy]
+  toy: [toy_chest, 3 toy]

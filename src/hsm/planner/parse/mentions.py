@@ -130,6 +130,12 @@ class Mention:
     """Parts of this object the text describes ("a padded backboard"): attributes, never objects."""
     container: str = ""
     """The container noun this mention was read from ("a DJ *setup*"), when it stands for what it holds."""
+    contents: list[tuple[int, str]] = field(default_factory=list)
+    """What comes with it as the container's contents: ``(count per instance, object type)``."""
+    container_count: int = 1
+    """Instances of the mention's own type one container stands for ("a plant collection": 3 plants)."""
+    unread: str = ""
+    """What the planner could not read of this mention, for the report."""
 
     @property
     def head(self) -> int:

@@ -33,6 +33,7 @@ from ...knowledge.words import singular
 from ...relations import Rel
 from ..schema import MAX_AMOUNT, ArrangementSpec, ObjectRequirement, Relation, RequirementPlan
 from .mentions import Mention, find_group_nouns, find_known, find_unknown
+from .containers import resolve_containers
 from .parts import read_parts
 from .vocabulary import KEEP_IN_PATH, ROOM_NOUNS, STRUCTURE_NOUNS
 
@@ -191,11 +192,24 @@ def find_mentions(p: Parse) -> None:
     known = [m for m in known if m.head not in part_tokens]
     unknown = [m for m in unknown if m.head not in part_tokens]
     p.part_tokens = part_tokens
+    # container nouns ("a DJ setup", "a plant collection") stand for what they hold
+    # the first room name is the room; a later one that is a container ("a kindergarten with a reading corner")
+    # may stand for what it holds
+    first_room: set[int] = set()
+    for i in sorted(p.room_tokens):
+        if first_room and i != max(first_room) + 1:
+            break
+        first_room.add(i)
+    found, unread = resolve_containers(p.kb, doc, [*known, *unknown], p.sent_of, part_tokens | first_room)
+    p.notes.extend(unread)
+    for m in found:
+        if m.container:
+            p.room_tokens -= set(range(m.start, m.end))
     taken = set(p.room_tokens) | part_tokens
-    for m in (*known, *unknown):
+    for m in found:
         taken.update(range(m.start, m.end))
     groups = find_group_nouns(p.kb, doc, p.sent_of, taken)
-    p.mentions = sorted([*known, *unknown, *groups], key=lambda m: m.start)
+    p.mentions = sorted([*found, *groups], key=lambda m: m.start)
     for k, m in enumerate(p.mentions):
         for t in range(m.start, m.end):
             p.at[t] = k
@@ -572,10 +586,11 @@ def read_attributes(p: Parse) -> None:
             elif t.i < m.start and t.pos_ in ("NOUN", "PROPN") and t.dep_ in ("compound", "nmod") and t.is_alpha:
                 attrs.append(w)  # "a *back* counter", "a *slouchy* linen sofa": never dropped
         # "a sofa in grey linen", "made of oak"
+        later = next((_phrase_start(doc, x) for x in p.mentions if x.start > m.head), len(doc))
         for c in head.rights:
             if c.dep_ == "prep" and c.lower_ in ("in", "of", "from") or (c.lower_ == "made"):
                 for t in c.subtree:
-                    if t.lower_ in words and words[t.lower_] in ("material", "colour"):
+                    if t.i < later and t.lower_ in words and words[t.lower_] in ("material", "colour"):
                         attrs.append(t.lower_)
         # "a bookshelf with five shelves": a feature, not objects; "a desk 1.8 m wide": its size
         nxt = next((x.start for x in p.mentions if x.start >= m.end), len(doc))
@@ -1696,11 +1711,22 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             p.notes.append(f"{m.desc or m.name}: {total} requested, capped at {MAX_AMOUNT}")
         elif m.requested > MAX_AMOUNT:
             p.notes.append(f"{m.desc or m.name}: {m.requested} requested, capped at {MAX_AMOUNT}")
+        if m.container_count > 1 and not m.explicit:
+            total *= m.container_count  # "a plant collection": several plants
+            m.exact = False
         amount = max(1, min(MAX_AMOUNT, total))
         # what the text puts on a piece of furniture stays what it is ("a lamp on the desk" is no ceiling light)
         hosted = any(
             r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) and r.target is not None for r in p.rels
         )
+        if m.contents and hosted and m.kind != "small":
+            # "a podcast setup on a round table": the table is the text's, the setup its small things
+            smalls = [(n, t) for n, t in m.contents if p.kb.object(t).kind == "small"]
+            if smalls:
+                _become(p, k, smalls[0][1])
+                m.contents, m.label = smalls[1:], ""
+                if not m.explicit:
+                    amount = max(1, min(MAX_AMOUNT, amount * smalls[0][0]))
         name = m.name if hosted or m.label else _room_prefers(p.kb, room_type, m.name, m.words)
         if name != m.name:
             _become(p, k, name)
@@ -1709,6 +1735,8 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
                 f"'{m.desc or name.replace('_', ' ')}' is not in the knowledge base: placed as an approximate shape"
             )
         rid = len(objs)
+        if m.unread:
+            p.notes.append(m.unread)
         if m.label:
             labels[rid] = m.label
             p.notes.append(
@@ -1736,10 +1764,50 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
     _parents(p, objs)
     _hosts_hold_their_objects(p.kb, objs)
     rels = _relations(p, objs)
+    _add_contents(p, objs, rels)
     objs = [o.model_copy(update={"name": labels[o.id]}) if o.id in labels else o for o in objs]
     if not objs:
         p.notes.append("no objects recognised in the description")
     return RequirementPlan(room_type=room_type, objects=objs, relations=rels, notes=p.notes)
+
+
+def _add_contents(p: Parse, objs: list[ObjectRequirement], rels: list[Relation]) -> None:
+    """The contents of each container mention ("a DJ setup": the decks, the mixer and the speakers with the DJ
+    table), as many per container as the knowledge base says; small ones on the container's furniture."""
+    kb = p.kb
+    for m in p.mentions:
+        if not m.contents or m.obj is None or m.negated:
+            continue
+        host = objs[m.obj]
+        surface = host.kind == "floor" and host.name in kb and kb.object(host.name).has_surface
+        added = []
+        for n, t in m.contents:
+            o = kb.object(t)
+            parent = (host.id if surface else host.parent) if o.kind == "small" else None
+            if any(x.name == t and (x.parent == host.id or x.parent is None and parent is None) for x in objs):
+                continue  # the text names it itself ("an aquarium stand holding a fish tank")
+            if any(x.parent == host.id and kb.same_kind(x.name, t) for x in objs):
+                continue
+            rid = len(objs)
+            objs.append(
+                ObjectRequirement(
+                    id=rid,
+                    name=t,
+                    kind=o.kind,
+                    amount=max(1, min(MAX_AMOUNT, n * host.amount)),
+                    parent=parent,
+                    dimensions=o.size.typical,
+                    description=f"{t.replace('_', ' ')} of the {m.desc or m.name}",
+                )
+            )
+            if parent is not None:
+                rels.append(Relation(subject=rid, relation=Rel.ON_TOP, target=parent))
+            added.append(f"{n * host.amount} {t.replace('_', ' ')}" if n * host.amount > 1 else t.replace("_", " "))
+        if added:
+            p.notes.append(
+                f"contents: '{m.desc or m.name}' is a {host.name.replace('_', ' ')} with " + ", ".join(added)
+                + " (the knowledge base's contents)"
+            )
 
 
 def _host_of(p: Parse, k: int, objs: list[ObjectRequirement], seen: frozenset[int] = frozenset()) -> int | None:
