@@ -304,6 +304,9 @@ class Lexicon(_Record):
     """kg/m³ of the solid parts of wooden furniture, for everything else."""
     part_nouns: list[str] = Field(default_factory=list)
     """Parts of furniture ("a bed with a padded *backboard*"): attributes of their host, never objects."""
+    room_head_nouns: list[str] = Field(default_factory=list)
+    """Nouns that name a room or a business by their head ("a jewellery *shop*", "a tattoo *studio*"): never
+    objects, even when the knowledge base has no room type of that name."""
     container_nouns: list[str] = Field(default_factory=list)
     """Nouns that stand for what they hold ("a DJ *setup*", "a reading *corner*", "a plant *collection*")."""
     container_hosts: dict[str, str] = Field(default_factory=dict)

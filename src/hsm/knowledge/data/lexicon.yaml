@@ -15,8 +15,22 @@ number_words:
   ten: 10
   eleven: 11
   twelve: 12
+  thirteen: 13
+  fourteen: 14
   fifteen: 15
+  sixteen: 16
+  seventeen: 17
+  eighteen: 18
+  nineteen: 19
   twenty: 20
+  thirty: 30
+  forty: 40
+  fifty: 50
+  sixty: 60
+  seventy: 70
+  eighty: 80
+  ninety: 90
+  hundred: 100
   both: 2
   several: 4
   few: 3
@@ -331,3 +345,8 @@ contents:
   printer: [printer]
   kids: [play_mat, 3 toy]
   toy: [toy_chest, 3 toy]
+room_head_nouns: [shop, store, studio, workshop, hall, lab, laboratory, office, salon, parlour, parlor, boutique,
+  clinic, gallery, centre, center, restaurant, lounge, suite, showroom, taproom, brewery, bakery, pharmacy, surgery,
+  foyer, lobby, reception, dojo, arcade, cafe, cafeteria, canteen, diner, bistro, pub, tavern, chapel, church, museum,
+  ward, dorm, dormitory, classroom, nursery, daycare, kitchenette, garage, basement, attic, loft, pantry, closet]
+  # the head of a room's own name ("a jewellery shop", "a tattoo studio"): the room, never an object

@@ -313,6 +313,8 @@ def find_unknown(
         lemma = tok.lemma_.lower()
         if not re.fullmatch(r"[a-z][a-z'-]*[a-z]", word) or len(word) < 3:
             continue
+        if singular(word) in lex.room_head_nouns and not any(c.dep_ == "nummod" for c in tok.lefts):
+            continue  # "a jewellery shop": the room
         compound = [
             c
             for c in tok.lefts

@@ -290,7 +290,13 @@ def _number(kb: KnowledgeBase, tok: Any) -> int | None:
     w = tok.lower_.replace(",", "")
     if re.fullmatch(r"\d+", w):
         return int(w)
-    return kb.lexicon.number_words.get(w)
+    words = kb.lexicon.number_words
+    if "-" in w:  # "twenty-four"
+        tens, _, unit = w.partition("-")
+        t, u = words.get(tens), words.get(unit)
+        if t is not None and u is not None and t % 10 == 0 and 20 <= t <= 90 and 1 <= u <= 9:
+            return t + u
+    return words.get(w)
 
 
 def read_quantities(p: Parse) -> None:
@@ -314,6 +320,10 @@ def read_quantities(p: Parse) -> None:
                 m.definite = True
             elif w in ("a", "an", "another", "single") and count is None:
                 count, m.indefinite = 1, True
+            elif w == "hundred" and count is not None and m.explicit:
+                count *= 100  # "one hundred and twenty"
+            elif n is not None and count is not None and m.explicit and count % 100 == 0 and n < 100:
+                count += n
             elif n is not None and w not in ("a", "an", "another", "single"):
                 count, m.explicit = n, True
                 if w in ("several", "few", "many", "some", "multiple", "numerous"):
@@ -1612,6 +1622,14 @@ def _referent(p: Parse, k: int) -> int:
             and not x.negated
             and (x.name == m.name or (x.known and m.known and p.kb.is_a(x.name, m.name)))
         ):
+            return j
+    # "six lab benches ... a microscope on each bench": the earlier mention its head word names
+    head = singular(m.words[-1]) if m.words else ""
+    for j in range(k):
+        x = p.mentions[j]
+        if not x.group and not x.definite and not x.each and not x.negated and x.words and singular(
+            x.words[-1]
+        ) == head:
             return j
     return k
 
