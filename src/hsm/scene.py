@@ -234,6 +234,10 @@ class Report(_Model):
     """Each relation of the plan and whether the finished scene satisfies it (SceneEval's definitions)."""
     planner: PlannerUsage | None = None
     """Calls, tokens, time, cost and fallbacks of the planner backend (``vlm`` only)."""
+    understanding: list[str] = Field(default_factory=list)
+    """What the planner could not read as the text says, one line each: approximate objects ("a puzzle table"
+    planned as a table named puzzle_table), container contents it added, typos it corrected, words it ignored
+    or did not understand (the plan's notes)."""
 
     def add_unplaced(self, **kw: Any) -> None:
         self.unplaced = [*self.unplaced, UnplacedItem(**kw)]

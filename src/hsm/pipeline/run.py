@@ -224,6 +224,7 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
         log.warning("%s", w)
     if hasattr(inner, "end_scene"):  # raises when a model step failed without a fallback: no scene
         st.report.planner = PlannerUsage.model_validate(inner.end_scene())
+    st.report.understanding = list(plan.notes)
     scene = st.snapshot()
     log.info("scene: %d objects, %d not placed", len(scene.objects),
              sum(u.requested - u.placed for u in scene.report.unplaced))

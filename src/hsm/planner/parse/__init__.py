@@ -16,7 +16,7 @@ import re
 from ...errors import InputError
 from ...knowledge import KnowledgeBase, current
 from ..schema import RequirementPlan
-from .nlp import analyse, prepare
+from .nlp import analyse, pipeline, prepare
 from .parser import (
     Parse,
     build_plan,
@@ -30,6 +30,8 @@ from .parser import (
     room_spans,
     unknown_kinds,
 )
+from .typos import correct
+from .unread import unread_words
 
 __all__ = ["parse", "room_type_of", "people_of", "NotUnderstood", "check_english"]
 
@@ -171,9 +173,12 @@ def parse(text: str, room_type: str | None = None, kb: KnowledgeBase | None = No
     """
     kb = kb or current()
     check_english(text)
+    text, typos = correct(prepare(text), kb, pipeline().vocab.strings)
     p = _parse(text, kb)
+    p.notes[:0] = typos
     choose_variants(p)
     named_room = _room_type(kb, text)
+    p.notes.extend(unread_words(p))
     plan = build_plan(p, room_type or named_room or kb.lexicon.default_room_type)
     if not plan.objects and named_room is None and room_type is None:
         raise NotUnderstood(

@@ -315,6 +315,8 @@ def find_unknown(
             continue
         if singular(word) in lex.room_head_nouns and not any(c.dep_ == "nummod" for c in tok.lefts):
             continue  # "a jewellery shop": the room
+        if "-" in word and word.rsplit("-", 1)[-1] in ("in", "up", "out", "on", "off", "over", "down"):
+            continue  # "lived-in", "built-in": a description, not a thing
         compound = [
             c
             for c in tok.lefts

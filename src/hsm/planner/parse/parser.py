@@ -549,6 +549,28 @@ def _word_number(kb: KnowledgeBase, w: str) -> int | None:
 
 # --- 3. attributes --------------------------------------------------------------------------------
 
+_NOT_ATTRIBUTES = frozenset(
+    {
+        "few",
+        "other",
+        "many",
+        "several",
+        "more",
+        "most",
+        "same",
+        "each",
+        "such",
+        "own",
+        "next",
+        "last",
+        "first",
+        "only",
+        "additional",
+        "extra",
+    }
+)
+"""Adjectives that quantify or order, never an object's attribute."""
+
 _AXES = {"wide": 0, "long": 0, "width": 0, "length": 0, "tall": 1, "high": 1, "height": 1, "deep": 2, "depth": 2}
 
 
@@ -563,6 +585,10 @@ def read_attributes(p: Parse) -> None:
         attrs = [*m.attrs, *m.parts]
         for t in mods:
             w = t.lower_
+            if m.label and m.start <= t.i < m.end:
+                continue  # in the object's own name ("a puzzle table")
+            if t.pos_ == "VERB" and any(doc[x].pos_ == "DET" for x in range(t.i + 1, m.start)):
+                continue  # "a sofa *facing* the TV": a verb, not the TV's attribute
             if (
                 w in words
                 or ("-" in w and w.rsplit("-", 1)[-1] in suffixes)
@@ -571,30 +597,22 @@ def read_attributes(p: Parse) -> None:
                     and t.dep_ in ("amod", "compound", "nmod")
                     and w.replace("-", "").isalpha()
                     and len(w) > 2
-                    and w
-                    not in (
-                        "few",
-                        "other",
-                        "many",
-                        "several",
-                        "more",
-                        "most",
-                        "same",
-                        "each",
-                        "such",
-                        "own",
-                        "next",
-                        "last",
-                        "first",
-                        "only",
-                        "additional",
-                        "extra",
-                    )
+                    and w not in _NOT_ATTRIBUTES
                 )
             ):
                 attrs.append(w)
             elif t.i < m.start and t.pos_ in ("NOUN", "PROPN") and t.dep_ in ("compound", "nmod") and t.is_alpha:
                 attrs.append(w)  # "a *back* counter", "a *slouchy* linen sofa": never dropped
+        # words right before the name the parse gave elsewhere ("a *leather* reading chair"): never dropped
+        j = min(start, m.start) - 1
+        while j >= 0 and j not in p.at and j not in p.room_tokens and doc[j].is_alpha:
+            t = doc[j]
+            if t.pos_ not in ("ADJ", "NOUN", "PROPN", "VERB") or t.pos_ == "VERB" and t.tag_ not in ("VBG", "VBN"):
+                break
+            if t.lower_ in _NOT_ATTRIBUTES or t.lower_ in kb.lexicon.number_words or t.lower_ in kb.non_objects:
+                break
+            attrs.insert(0, t.lower_)
+            j -= 1
         # "a sofa in grey linen", "made of oak"
         later = next((_phrase_start(doc, x) for x in p.mentions if x.start > m.head), len(doc))
         for c in head.rights:
