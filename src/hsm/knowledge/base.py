@@ -87,9 +87,12 @@ class KnowledgeBase:
         for phrase, items in self.lexicon.contents.items():
             for item in items:
                 parts = item.split()
-                if not parts or parts[-1] not in self.objects or (len(parts) == 2 and not parts[0].isdigit()) or len(
-                    parts
-                ) > 2:
+                if (
+                    not parts
+                    or parts[-1] not in self.objects
+                    or (len(parts) == 2 and not parts[0].isdigit())
+                    or len(parts) > 2
+                ):
                     problems.append(f"lexicon: contents of {phrase!r}: {item!r} is not '[count] object_type'")
         seen: dict[str, str] = {}
         for o in self.objects.values():

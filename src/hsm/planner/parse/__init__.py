@@ -16,7 +16,7 @@ import re
 from ...errors import InputError
 from ...knowledge import KnowledgeBase, current
 from ..schema import RequirementPlan
-from .nlp import analyse, pipeline, prepare
+from .nlp import analyse, model_words, prepare
 from .parser import (
     Parse,
     build_plan,
@@ -173,7 +173,7 @@ def parse(text: str, room_type: str | None = None, kb: KnowledgeBase | None = No
     """
     kb = kb or current()
     check_english(text)
-    text, typos = correct(prepare(text), kb, pipeline().vocab.strings)
+    text, typos = correct(prepare(text), kb, model_words())
     p = _parse(text, kb)
     p.notes[:0] = typos
     choose_variants(p)

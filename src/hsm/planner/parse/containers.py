@@ -99,7 +99,11 @@ def resolve_containers(
         items = _contents(kb, words)
         known = kb.lookup(" ".join(words)) or kb.lookup(singular(" ".join(words)))
         others = [x for x in out if x is not here and (x.end <= start or x.start >= end) and x.known]
-        if items and any(kb.same_kind(x.name, items[0][1]) or kb.same_kind(items[0][1], x.name) for x in others):
+        if (
+            items
+            and c in _SOFT
+            and any(kb.same_kind(x.name, items[0][1]) or kb.same_kind(items[0][1], x.name) for x in others)
+        ):
             if here is not None:  # "a kitchen and dining area: ... a dining table with six chairs"
                 out.remove(here)
             continue

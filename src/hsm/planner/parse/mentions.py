@@ -251,8 +251,9 @@ def _name_modifier_blocked(kb: KnowledgeBase, tok: Any) -> bool:
     )
 
 
-def _name_modifiers(kb: KnowledgeBase, toks: list[Any], start: int, end: int, taken: list[bool],
-                    sent_of: list[int]) -> list[int]:
+def _name_modifiers(
+    kb: KnowledgeBase, toks: list[Any], start: int, end: int, taken: list[bool], sent_of: list[int]
+) -> list[int]:
     """Tokens right before a known phrase that modify it as a compound ("*puzzle* table", "*racing car* bed"):
     nouns, names and gerunds the knowledge base does not fold into the phrase; attribute words end the run."""
     run: list[int] = []

@@ -29,9 +29,21 @@ def pipeline() -> Any:
     except ImportError as e:  # pragma: no cover - a broken install
         raise ParserUnavailable(f"spaCy is not installed ({e}); run scripts/setup.sh") from None
     try:
-        return spacy.load(MODEL, exclude=["ner"])
+        nlp = spacy.load(MODEL, exclude=["ner"])
     except OSError as e:  # pragma: no cover - a broken install
         raise ParserUnavailable(f"the spaCy model {MODEL} is not installed ({e}); run scripts/setup.sh") from None
+    _WORDS.append(frozenset(s.lower() for s in nlp.vocab.strings))
+    return nlp
+
+
+_WORDS: list[frozenset[str]] = []
+
+
+def model_words() -> frozenset[str]:
+    """The words of the model's vocabulary as loaded, lower case (a fixed set: the store grows with every text
+    parsed, this does not)."""
+    pipeline()
+    return _WORDS[0]
 
 
 _L_SHAPED = re.compile(r"\b([lu])\s+shaped\b")

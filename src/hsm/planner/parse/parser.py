@@ -32,8 +32,8 @@ from ...knowledge import KnowledgeBase
 from ...knowledge.words import singular
 from ...relations import Rel
 from ..schema import MAX_AMOUNT, ArrangementSpec, ObjectRequirement, Relation, RequirementPlan
-from .mentions import Mention, find_group_nouns, find_known, find_unknown
 from .containers import resolve_containers
+from .mentions import Mention, find_group_nouns, find_known, find_unknown
 from .parts import read_parts
 from .vocabulary import KEEP_IN_PATH, ROOM_NOUNS, STRUCTURE_NOUNS
 
@@ -605,7 +605,8 @@ def read_attributes(p: Parse) -> None:
                 attrs.append(w)  # "a *back* counter", "a *slouchy* linen sofa": never dropped
         # words right before the name the parse gave elsewhere ("a *leather* reading chair"): never dropped
         j = min(start, m.start) - 1
-        while j >= 0 and j not in p.at and j not in p.room_tokens and doc[j].is_alpha:
+        opened = doc[min(start, m.start)].pos_ in ("DET", "NUM", "PRON") or doc[min(start, m.start)].like_num
+        while not opened and j >= 0 and j not in p.at and j not in p.room_tokens and doc[j].is_alpha:
             t = doc[j]
             if t.pos_ not in ("ADJ", "NOUN", "PROPN", "VERB") or t.pos_ == "VERB" and t.tag_ not in ("VBG", "VBN"):
                 break
@@ -1645,9 +1646,14 @@ def _referent(p: Parse, k: int) -> int:
     head = singular(m.words[-1]) if m.words else ""
     for j in range(k):
         x = p.mentions[j]
-        if not x.group and not x.definite and not x.each and not x.negated and x.words and singular(
-            x.words[-1]
-        ) == head:
+        if (
+            not x.group
+            and not x.definite
+            and not x.each
+            and not x.negated
+            and x.words
+            and singular(x.words[-1]) == head
+        ):
             return j
     return k
 
@@ -1841,7 +1847,8 @@ def _add_contents(p: Parse, objs: list[ObjectRequirement], rels: list[Relation])
             added.append(f"{n * host.amount} {t.replace('_', ' ')}" if n * host.amount > 1 else t.replace("_", " "))
         if added:
             p.notes.append(
-                f"contents: '{m.desc or m.name}' is a {host.name.replace('_', ' ')} with " + ", ".join(added)
+                f"contents: '{m.desc or m.name}' is a {host.name.replace('_', ' ')} with "
+                + ", ".join(added)
                 + " (the knowledge base's contents)"
             )
 

@@ -22,7 +22,9 @@ _ATTACH = frozenset({"with", "has", "have", "having", "featuring", "features", "
 def _is_part_word(kb: KnowledgeBase, tok: Any) -> bool:
     lex = kb.lexicon
     w = singular(tok.lower_)
-    return tok.pos_ in ("NOUN", "PROPN") and (w in lex.part_nouns or w in lex.feature_nouns or tok.lower_ in lex.part_nouns)
+    return tok.pos_ in ("NOUN", "PROPN") and (
+        w in lex.part_nouns or w in lex.feature_nouns or tok.lower_ in lex.part_nouns
+    )
 
 
 def _owner_token(doc: Any, tok: Any) -> Any | None:
@@ -55,8 +57,11 @@ def _placed(tok: Any) -> bool:
 def _part_text(doc: Any, tok: Any, kb: KnowledgeBase) -> str:
     """The part with its modifiers ("tall tufted headboard"), and for "whose P is upholstered in green velvet"
     the attribute words after it."""
-    words = [t.lower_ for t in doc[tok.left_edge.i : tok.i + 1] if t.dep_ not in ("det", "poss", "nummod", "cc")
-             and t.lower_ not in ("whose", "a", "an", "the", "its", "their")]
+    words = [
+        t.lower_
+        for t in doc[tok.left_edge.i : tok.i + 1]
+        if t.dep_ not in ("det", "poss", "nummod", "cc") and t.lower_ not in ("whose", "a", "an", "the", "its", "their")
+    ]
     if any(c.lower_ == "whose" for c in tok.children):
         after = [t.lower_ for t in tok.head.subtree if t.i > tok.i and t.lower_ in kb.attribute_words]
         words += after

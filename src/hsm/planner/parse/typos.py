@@ -43,6 +43,15 @@ def _vocabulary(kb: KnowledgeBase) -> frozenset[str]:
     return frozenset(words)
 
 
+@lru_cache(maxsize=4)
+def _lexicon_words(kb: KnowledgeBase) -> frozenset[str]:
+    """The lexicon's own words (parts, containers, people, attributes, non-objects): never misspelt names."""
+    lex = kb.lexicon
+    words = {*kb.attribute_words, *kb.non_objects, *lex.part_nouns, *lex.feature_nouns, *lex.container_nouns}
+    words |= {*lex.room_head_nouns, *lex.people_nouns, *lex.collectives, *lex.number_words}
+    return frozenset(words | {w + "s" for w in words})
+
+
 def correct(text: str, kb: KnowledgeBase, known: Container[str]) -> tuple[str, list[str]]:
     """``text`` with its typos in names corrected, and one note per correction. ``known``: the words of the
     language model's vocabulary (never corrected)."""
@@ -52,8 +61,8 @@ def correct(text: str, kb: KnowledgeBase, known: Container[str]) -> tuple[str, l
     last = 0
     for m in _WORD.finditer(text):
         w = m.group(0)
-        if w in vocab or w in known or w in kb.attribute_words or w in kb.non_objects or w.endswith(("ed", "ing", "ly")):
-            continue  # a known word, or a participle or adverb ("beaded"): not a misspelt name
+        if w in vocab or w in known or w in _lexicon_words(kb) or w.endswith("ly"):
+            continue  # a known word or an adverb: not a misspelt name
         found = sorted(v for v in vocab if v[0] == w[0] and _one_edit(w, v))
         if len(found) != 1:
             continue
