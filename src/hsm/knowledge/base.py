@@ -130,10 +130,22 @@ class KnowledgeBase:
     def __iter__(self) -> Iterator[_Object]:
         return iter(self.objects.values())
 
+    def head_type(self, name: str) -> str | None:
+        """The object type a name stands for: itself when known, else the type its head noun names (the planner's
+        own name for "a puzzle table", ``puzzle_table``, is a ``table``); ``None`` when even the head is unknown."""
+        if name in self.objects:
+            return name
+        cache: dict[str, str | None] = self.__dict__.setdefault("_head_types", {})
+        if name not in cache:
+            phrase = name.replace("_", " ")
+            cache[name] = self.lookup(phrase) or self.head_lookup(phrase)[0]
+        return cache[name]
+
     def ancestors(self, name: str) -> list[str]:
-        """``name`` and its parents, nearest first."""
+        """``name`` and its parents, nearest first (for a name the knowledge base knows only by its head, the
+        head's type and its parents: :meth:`head_type`)."""
         out: list[str] = []
-        cur: str | None = name
+        cur: str | None = self.head_type(name)
         while cur is not None and cur in self.objects and cur not in out:
             out.append(cur)
             cur = self.objects[cur].parent
@@ -144,7 +156,15 @@ class KnowledgeBase:
 
     def same_kind(self, a: str, b: str) -> bool:
         """``a`` and ``b`` are the same type, or one is a kind of the other ("chair" and "office_chair")."""
-        return a == b or (a in self.objects and b in self.objects and (self.is_a(a, b) or self.is_a(b, a)))
+        return a == b or (
+            a in self.objects
+            and b in self.objects
+            and (self.is_a(a, b) or self.is_a(b, a))
+            or b in self.objects
+            and self.is_a(a, b)
+            or a in self.objects
+            and self.is_a(b, a)
+        )
 
     def has_role(self, name: str, role: str) -> bool:
         """True when the object type, or one of its ancestors, has ``role``."""

@@ -52,7 +52,7 @@ def with_seats(kb: KnowledgeBase, plan: RequirementPlan) -> RequirementPlan:
     next_id = max((o.id for o in objs), default=-1) + 1
     rt = kb.rooms.get(plan.room_type)
     for o in plan.objects:
-        if o.kind != "floor" or o.amount != 1 or o.name not in kb:
+        if o.kind != "floor" or o.amount != 1 or not kb.ancestors(o.name):  # known, or known by its head
             continue
         comp = next(
             (
