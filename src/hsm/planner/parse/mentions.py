@@ -359,7 +359,7 @@ def find_unknown(
         start = tok.i
         while (
             start - 1 >= 0
-            and doc[start - 1].dep_ == "compound"
+            and (doc[start - 1].dep_ == "compound" or doc[start - 1].dep_ == "amod" and doc[start - 1].tag_ == "VBG")
             and doc[start - 1].head.i == tok.i
             and doc[start - 1].i not in covered
             and doc[start - 1].lower_ not in kb.attribute_words
