@@ -60,9 +60,11 @@ def _room_size_scale(kb: knowledge.KnowledgeBase, text: str) -> float:
 
 
 def _object_words(kb: knowledge.KnowledgeBase) -> frozenset[str]:
-    """The last words of the knowledge base's object names and their plurals ("rug", "rugs")."""
+    """The last words of the knowledge base's object names and their plurals ("rug", "rugs"), less the one-word
+    room names."""
     words = {a.split()[-1] for a in kb.aliases}
-    return frozenset(words | {w + "s" for w in words})
+    rooms = {a for a in kb.room_aliases if " " not in a}  # "a 9 x 12 m gym" is the room, not a multi gym
+    return frozenset((words | {w + "s" for w in words}) - rooms)
 
 
 def fit_rectangle(text: str, plan: RequirementPlan) -> tuple[float, float, float]:
