@@ -81,6 +81,19 @@ class KnowledgeBase:
                         problems.append(f"room {rt.name}: template {t.arrangement} names unknown object {cat!r}")
         if self.lexicon.default_room_type not in self.rooms:
             problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
+        for noun, host in self.lexicon.container_hosts.items():
+            if host not in self.objects:
+                problems.append(f"lexicon: container_hosts: {noun!r} names unknown object {host!r}")
+        for phrase, items in self.lexicon.contents.items():
+            for item in items:
+                parts = item.split()
+                if (
+                    not parts
+                    or parts[-1] not in self.objects
+                    or (len(parts) == 2 and not parts[0].isdigit())
+                    or len(parts) > 2
+                ):
+                    problems.append(f"lexicon: contents of {phrase!r}: {item!r} is not '[count] object_type'")
         seen: dict[str, str] = {}
         for o in self.objects.values():
             for alias in sorted(self._declared_names(o)):
@@ -94,6 +107,17 @@ class KnowledgeBase:
                 + (f" (and {len(problems) - 12} more)" if len(problems) > 12 else "")
             )
 
+    def contents(self, phrase: str) -> list[tuple[int, str]] | None:
+        """What a container phrase holds ("dj" for "a DJ setup"): ``(count, object type)`` pairs, else ``None``."""
+        items = self.lexicon.contents.get(normalize(phrase))
+        if items is None:
+            return None
+        out = []
+        for item in items:
+            parts = item.split()
+            out.append((int(parts[0]) if len(parts) == 2 else 1, parts[-1]))
+        return out
+
     # --- object types ---------------------------------------------------------------------------
 
     def object(self, name: str) -> _Object:
@@ -106,10 +130,22 @@ class KnowledgeBase:
     def __iter__(self) -> Iterator[_Object]:
         return iter(self.objects.values())
 
+    def head_type(self, name: str) -> str | None:
+        """The object type a name stands for: itself when known, else the type its head noun names (the planner's
+        own name for "a puzzle table", ``puzzle_table``, is a ``table``); ``None`` when even the head is unknown."""
+        if name in self.objects:
+            return name
+        cache: dict[str, str | None] = self.__dict__.setdefault("_head_types", {})
+        if name not in cache:
+            phrase = name.replace("_", " ")
+            cache[name] = self.lookup(phrase) or self.head_lookup(phrase)[0]
+        return cache[name]
+
     def ancestors(self, name: str) -> list[str]:
-        """``name`` and its parents, nearest first."""
+        """``name`` and its parents, nearest first (for a name the knowledge base knows only by its head, the
+        head's type and its parents: :meth:`head_type`)."""
         out: list[str] = []
-        cur: str | None = name
+        cur: str | None = self.head_type(name)
         while cur is not None and cur in self.objects and cur not in out:
             out.append(cur)
             cur = self.objects[cur].parent
@@ -120,7 +156,15 @@ class KnowledgeBase:
 
     def same_kind(self, a: str, b: str) -> bool:
         """``a`` and ``b`` are the same type, or one is a kind of the other ("chair" and "office_chair")."""
-        return a == b or (a in self.objects and b in self.objects and (self.is_a(a, b) or self.is_a(b, a)))
+        return a == b or (
+            a in self.objects
+            and b in self.objects
+            and (self.is_a(a, b) or self.is_a(b, a))
+            or b in self.objects
+            and self.is_a(a, b)
+            or a in self.objects
+            and self.is_a(b, a)
+        )
 
     def has_role(self, name: str, role: str) -> bool:
         """True when the object type, or one of its ancestors, has ``role``."""

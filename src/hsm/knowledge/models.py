@@ -302,6 +302,18 @@ class Lexicon(_Record):
     """Density (kg/m³) of a type that gives none, by its first role listed here (textiles, tableware, ...)."""
     default_density: float = Field(default=550.0, gt=1.0, le=20000.0)
     """kg/m³ of the solid parts of wooden furniture, for everything else."""
+    part_nouns: list[str] = Field(default_factory=list)
+    """Parts of furniture ("a bed with a padded *backboard*"): attributes of their host, never objects."""
+    room_head_nouns: list[str] = Field(default_factory=list)
+    """Nouns that name a room or a business by their head ("a jewellery *shop*", "a tattoo *studio*"): never
+    objects, even when the knowledge base has no room type of that name."""
+    container_nouns: list[str] = Field(default_factory=list)
+    """Nouns that stand for what they hold ("a DJ *setup*", "a reading *corner*", "a plant *collection*")."""
+    container_hosts: dict[str, str] = Field(default_factory=dict)
+    """The furniture a container noun of small things is ("display": ``display_table``, "stand": ``stand``)."""
+    contents: dict[str, list[str]] = Field(default_factory=dict)
+    """What a container phrase holds, keyed by its modifier ("dj": ``[dj_table, 2 record_player, ...]``): object
+    types, each with an optional count before it; the first floor type is the host the others stand on."""
 
     @model_validator(mode="after")
     def _quantifiers_are_number_words(self) -> Lexicon:
