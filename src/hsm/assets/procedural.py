@@ -80,6 +80,8 @@ def generator_for(category: str, family: str | None = None) -> tuple[str, Builde
     ancestor's; a box last."""
     if family is not None and family in GENERATORS:
         return family, GENERATORS[family]
+    if category == "plain_box":  # the box itself, never the type its head noun names (a storage box)
+        return "plain_box", _fallback
     kb = knowledge.current()
     for name in kb.ancestors(category) or [category]:
         fam = kb.objects[name].shape.family if name in kb.objects else name
