@@ -13,7 +13,7 @@ from functools import cached_property
 from typing import Any
 
 from ..errors import InputError
-from .models import Lexicon, ObjectType, RoomType
+from .models import BuildingRules, Lexicon, ObjectType, RoomType
 from .words import normalize, phrase_plural, phrase_singular, singular
 
 _Object = ObjectType
@@ -38,6 +38,8 @@ class KnowledgeBase:
     lexicon: Lexicon
     sources: tuple[str, ...] = field(default=())
     """The folders it was loaded from, built-in first."""
+    buildings: BuildingRules = field(default_factory=BuildingRules)
+    """Room rules, adjacency and building kinds of multi-room buildings (``buildings.yaml``)."""
 
     # --- checks -------------------------------------------------------------------------------
 
@@ -81,6 +83,7 @@ class KnowledgeBase:
                         problems.append(f"room {rt.name}: template {t.arrangement} names unknown object {cat!r}")
         if self.lexicon.default_room_type not in self.rooms:
             problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
+        problems.extend(self._building_problems())
         seen: dict[str, str] = {}
         for o in self.objects.values():
             for alias in sorted(self._declared_names(o)):
@@ -93,6 +96,15 @@ class KnowledgeBase:
                 + "; ".join(problems[:12])
                 + (f" (and {len(problems) - 12} more)" if len(problems) > 12 else "")
             )
+
+    def _building_problems(self) -> list[str]:
+        """Room types ``buildings.yaml`` names that the knowledge base does not have."""
+        b = self.buildings
+        named = [(f"buildings rule {r.name}", n) for r in b.rooms for n in (r.name, *r.attach_to)]
+        named += [(f"buildings adjacency {a.a}-{a.b}", n) for a in b.adjacency for n in (a.a, a.b)]
+        named += [(f"building kind {k.name}", n) for k in b.kinds
+                  for n in (*k.default_rooms, *k.room_map.values(), *k.marker_rooms, k.corridor)]
+        return [f"{where}: unknown room type {n!r}" for where, n in named if n not in self.rooms]
 
     # --- object types ---------------------------------------------------------------------------
 

@@ -28,7 +28,7 @@ import yaml
 from pydantic import ValidationError
 
 from .base import KnowledgeBase, KnowledgeError
-from .models import Lexicon, ObjectType, RoomType
+from .models import BuildingRules, Lexicon, ObjectType, RoomType
 
 try:  # the C loader is ~10x faster; PyYAML wheels ship it
     _Loader: Any = yaml.CSafeLoader
@@ -170,7 +170,9 @@ def _load(extra: tuple[str, ...]) -> KnowledgeBase:
             raise KnowledgeError(f"knowledge folder {f} does not exist")
     raw: dict[str, dict[str, tuple[Path, dict[str, Any]]]] = {"objects": {}, "rooms": {}}
     lexicon: dict[str, Any] = {}
+    buildings: dict[str, Any] = {}
     for folder in folders:
+        buildings = _merge_buildings(buildings, folder / "buildings.yaml")
         for section in ("objects", "rooms"):
             for path, rec in _records(folder, section):
                 old = raw[section].get(rec["name"])
@@ -188,11 +190,44 @@ def _load(extra: tuple[str, ...]) -> KnowledgeBase:
     except ValidationError as e:
         first = e.errors()[0]
         raise KnowledgeError(f"lexicon: {'.'.join(str(x) for x in first['loc'])}: {first['msg']}") from None
+    try:
+        rules = BuildingRules.model_validate(buildings)
+    except ValidationError as e:
+        first = e.errors()[0]
+        raise KnowledgeError(f"buildings: {'.'.join(str(x) for x in first['loc'])}: {first['msg']}") from None
     kb = KnowledgeBase(
-        objects=objects, rooms=rooms, lexicon=lex, sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra))
+        objects=objects,
+        rooms=rooms,
+        lexicon=lex,
+        sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra)),
+        buildings=rules,
     )
     kb.check()
     return kb
+
+
+def _merge_buildings(base: dict[str, Any], path: Path) -> dict[str, Any]:
+    """``buildings.yaml`` of one folder merged over what came before: room rules and kinds by name (field by
+    field), adjacency rules added, other values replaced."""
+    if not path.is_file():
+        return base
+    doc = _read(path) or {}
+    if not isinstance(doc, dict):
+        raise KnowledgeError(f"{path}: expected a mapping")
+    out = dict(base)
+    for k, v in doc.items():
+        if k in ("rooms", "kinds") and isinstance(v, list):
+            by_name = {r["name"]: r for r in out.get(k, []) if isinstance(r, dict) and "name" in r}
+            for rec in v:
+                if not isinstance(rec, dict) or not isinstance(rec.get("name"), str):
+                    raise KnowledgeError(f"{path}: every entry under {k!r} needs a 'name', got {rec!r:.80}")
+                by_name[rec["name"]] = {**by_name.get(rec["name"], {}), **rec}
+            out[k] = list(by_name.values())
+        elif k == "adjacency" and isinstance(v, list):
+            out[k] = [*out.get(k, []), *v]
+        else:
+            out[k] = v
+    return out
 
 
 _ACTIVE: contextvars.ContextVar[tuple[str, ...]] = contextvars.ContextVar("hsm_knowledge", default=())

@@ -317,3 +317,95 @@ class Lexicon(_Record):
     def numerals(self) -> dict[str, int]:
         """Number words that state an exact count ("five", "a dozen"), without articles and vague quantifiers."""
         return {w: n for w, n in self.number_words.items() if w not in self.quantifiers}
+
+
+# --- buildings: room rules, adjacency, building kinds (knowledge/data/buildings.yaml) ---------------
+
+
+class BuildingRoomRule(_Record):
+    """How a room type behaves inside a building (``buildings.yaml``, ``rooms``)."""
+
+    name: str = Field(min_length=1)
+    """A room type of the knowledge base."""
+    public: bool = False
+    """Visitors enter it first: placed near the entrance (living room, reception, lobby)."""
+    circulation: bool = False
+    """A hallway or corridor: connects many rooms, holds the entrance when there is one."""
+    private: bool = False
+    """Entered from a circulation or public room, never through another private room (bedrooms)."""
+    needs_window: bool = True
+    """Must touch an exterior wall, which gets a window."""
+    attach_to: list[str] = Field(default_factory=list)
+    """Room types it opens off when the text attaches it ("an en-suite bathroom": its bedroom)."""
+    area: AreaPrior | None = None
+    """Floor area in a building, when it differs from the room type's own prior."""
+    door_width: float = Field(0.9, ge=0.6, le=2.0)
+    min_side: float = Field(1.6, ge=0.8, le=10.0)
+    """Shortest side (m) the floor-plan solver gives the room."""
+
+
+class AdjacencyRule(_Record):
+    """Two room types the floor plan should put side by side (``buildings.yaml``, ``adjacency``)."""
+
+    a: str
+    b: str
+    weight: float = Field(1.0, gt=0, le=100)
+    door: bool = True
+    """Joined by a door when they share a wall (the kitchen and the dining room)."""
+
+
+class BuildingKind(_Record):
+    """A kind of building a text may name ("an apartment", "a clinic")."""
+
+    name: str = Field(min_length=1)
+    nouns: list[str] = Field(min_length=1)
+    """Words that name it (lower case; plurals are derived)."""
+    default_rooms: list[str] = Field(default_factory=list)
+    """Rooms of a text that names the building and no room."""
+    room_map: dict[str, str] = Field(default_factory=dict)
+    """Room types read as another in this building (a restaurant's kitchen is a restaurant kitchen)."""
+    marker_rooms: list[str] = Field(default_factory=list)
+    """Room types that make a text without a building noun this kind of building (an exam room: a clinic)."""
+    corridor: str = "hallway"
+    """The room type that joins the rooms when a corridor is needed."""
+    corridor_width: float = Field(1.4, ge=0.9, le=4.0)
+    corridor_from: int = Field(5, ge=2, le=100)
+    """A corridor is added (and said) from this many rooms on, when the text names none."""
+
+
+class BuildingRules(_Record):
+    """Everything the building reader and the floor-plan solver know (``buildings.yaml``)."""
+
+    wall_thickness: float = Field(0.12, gt=0.02, le=0.6)
+    exterior_wall_thickness: float = Field(0.2, gt=0.02, le=0.8)
+    room_height: float = Field(2.7, gt=1.8, le=6.0)
+    door_height: float = Field(2.1, gt=1.5, le=3.0)
+    entrance_width: float = Field(1.0, ge=0.7, le=3.0)
+    door_corner_clearance: float = Field(0.15, ge=0.0, le=1.0)
+    window_width: float = Field(1.2, gt=0.2, le=5.0)
+    window_height: float = Field(1.2, gt=0.2, le=3.0)
+    window_sill: float = Field(0.9, ge=0.0, le=2.0)
+    content_area_factor: float = Field(3.0, ge=1.0, le=10.0)
+    """A room is at least this many times the footprint of the furniture it must hold."""
+    rooms: list[BuildingRoomRule] = Field(default_factory=list)
+    adjacency: list[AdjacencyRule] = Field(default_factory=list)
+    kinds: list[BuildingKind] = Field(default_factory=list)
+    attach_words: list[str] = Field(default_factory=list)
+    """Words before a room that attach it to the room named before ("en-suite", "attached", "its own")."""
+    reference_phrases: list[str] = Field(default_factory=list)
+    """Phrases before a room that make it a reference, not the subject ("adjacent to the", "next to the")."""
+    ordinals: dict[str, int] = Field(default_factory=dict)
+    """Ordinal words ("first": 1) that pick one of several rooms of a type."""
+
+    def rule(self, room_type: str) -> BuildingRoomRule:
+        """The rule of ``room_type`` (a default one when the file gives none)."""
+        for r in self.rooms:
+            if r.name == room_type:
+                return r
+        return BuildingRoomRule(name=room_type)
+
+    def kind(self, name: str) -> BuildingKind:
+        for k in self.kinds:
+            if k.name == name:
+                return k
+        raise KeyError(name)
