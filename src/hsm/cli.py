@@ -130,14 +130,47 @@ def generate(
     vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
     fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
     vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
+    house: Optional[Path] = typer.Option(None, "--house", help="A floor plan JSON (rooms as polygons with types "
+                                         "and doors): furnish every room. See docs/buildings.md."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="A building's rooms on this many "
+                                          "local processes (default 1)."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="A building's rooms on dask.distributed: local, "
+                                       "local:N or tcp://HOST:PORT."),
 ) -> None:
-    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
+    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log.
+
+    A text that describes a building (several rooms, or "an apartment with ...") or a --house plan gives a
+    building: every room furnished, a floor plan, OUT/rooms/<id>/ for each room.
+    """
     from .export import write_outputs
     from .io import check_output_dir
     from .logs import capture_log
     from .pipeline import GenerateOptions, generate as run, validate_text
     from .progress import stage_display
     from .room import load_room
+
+    if house is not None or room is None:
+        from .building.parse import read_building
+
+        try:
+            validate_text(text)
+            check_output_dir(out)
+            with kb_using(_knowledge_folders(knowledge)):
+                building_text = house is not None or read_building(text.strip()) is not None
+        except HSMError as e:
+            _fail(str(e))
+            return
+        if building_text:
+            if backend != "rules" or assets is not None or vlm_config or vlm_deadline or fallback or vlm_replay:
+                _fail("a building is furnished with the rule planner and the built-in assets (the vlm backend "
+                      "and --assets apply to one-room scenes)")
+            options = GenerateOptions(use_motifs=not no_motifs, use_solver=not no_solver,
+                                      use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
+                                      extra_objects=not no_extra, knowledge=_knowledge_folders(knowledge))
+            _generate_house(text.strip(), out, seed, options, house, workers, dask, no_views, quiet)
+            return
+    elif workers is not None or dask is not None:
+        _fail("-j and --dask furnish the rooms of a building; a --room scene has one room")
 
     try:
         validate_text(text)
@@ -176,6 +209,56 @@ def generate(
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
                    f"({scene.room.room_type}); wrote {', '.join(str(p) for p in paths.values())}")
+
+
+def kb_using(folders: tuple[str, ...]) -> Any:
+    from . import knowledge as kb
+
+    return kb.using(folders)
+
+
+def _generate_house(text: str, out: Path, seed: int, options: Any, house: Optional[Path], workers: Optional[int],
+                    dask: Optional[str], no_views: bool, quiet: bool) -> None:
+    """A building: plan (or read --house), furnish every room on the chosen executor, check, write."""
+    from concurrent.futures import Executor, ProcessPoolExecutor
+
+    from .assets import AssetLibrary
+    from .batch import dask_executor
+    from .building.house import generate_house
+    from .building.plan_file import load_plan
+    from .building.write import house_files
+    from .io import atomic_write_bytes
+    from .logs import capture_log
+
+    try:
+        with kb_using(options.knowledge):
+            plan, plan_text = load_plan(house) if house is not None else (None, "")
+        with contextlib.ExitStack() as stack:
+            executor: Executor | None = None
+            if dask is not None:
+                executor, _name, _n = stack.enter_context(dask_executor(dask, workers))
+            elif (workers or 1) > 1:
+                executor = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+            with capture_log() as log_buffer:
+                result = generate_house(text or plan_text, plan, seed=seed, options=options, executor=executor)
+        library = AssetLibrary()
+        files = house_files(result.scene, result.rooms, library, views=not no_views, log=log_buffer.getvalue())
+    except HSMError as e:
+        _fail(str(e))
+        return
+    for name, data in files.items():
+        atomic_write_bytes(out / name, data)
+    scene = result.scene
+    for u in scene.report.unplaced:
+        typer.echo(f"not placed: {u.room_id}: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}", err=True)
+    failed = [c for c in scene.report.checks or [] if not c.passed]
+    for c in failed:
+        typer.echo(f"check failed: {c.name}: {c.detail}", err=True)
+    if not quiet:
+        typer.echo(f"{scene.room.room_type}: {len(scene.rooms or [])} rooms, {len(scene.doors or [])} doors, "
+                   f"{len(scene.objects)} objects; checks {len(scene.report.checks or []) - len(failed)}/"
+                   f"{len(scene.report.checks or [])} passed; wrote {out}/scene.json, scene.glb, top.png"
+                   f"{'' if no_views else ', views.png'}, rooms/")
 
 
 def _render_views(scene, library, progress) -> dict[str, bytes]:

@@ -90,6 +90,8 @@ class SceneObject(_Model):
     requirement_id: int | None = None
     """Id of the plan requirement this object was generated for, ``None`` for extras."""
     attributes: list[str] = Field(default_factory=list)
+    room_id: str | None = None
+    """The room of a building it stands in (``None``, and absent from ``scene.json``, in a one-room scene)."""
 
     @field_validator("dimensions")
     @classmethod
@@ -165,6 +167,8 @@ class UnplacedItem(_Model):
     """Pipeline stage that gave up (``plan``, ``assets``, ``motif``, ``layout``, ...)."""
     reason: str
     requirement_id: int | None = None
+    room_id: str | None = None
+    """The building's room it was asked for (absent in a one-room scene)."""
 
 
 class Substitution(_Model):
@@ -222,6 +226,45 @@ class PlannerUsage(_Model):
     fallbacks: list[PlannerFallback] = Field(default_factory=list)
 
 
+class HouseCheck(_Model):
+    """One check of a building (:mod:`hsm.building.checks`): no overlap, connectivity, walkways, ..."""
+
+    name: str
+    passed: bool
+    detail: str = ""
+
+
+class HouseWindow(_Model):
+    id: str
+    position: Vec2
+    """Centre of the opening in the middle of its wall (x, z)."""
+    width: float
+    height: float
+    sill: float
+
+
+class HouseRoom(_Model):
+    """A room of a building scene."""
+
+    id: str
+    room_type: str
+    vertices: list[Vec2]
+    height: float
+    text: str = ""
+    """The room's own description, which the single-room pipeline furnished."""
+    windows: list[HouseWindow] = Field(default_factory=list)
+
+
+class HouseDoor(_Model):
+    """A door of a building: ``connects`` two room ids, or ``"outside"`` and the room of an entrance."""
+
+    id: str
+    connects: tuple[str, str]
+    position: Vec2
+    width: float
+    height: float = 2.1
+
+
 class Report(_Model):
     """What the pipeline could not do, so nothing is dropped silently."""
 
@@ -234,6 +277,8 @@ class Report(_Model):
     """Each relation of the plan and whether the finished scene satisfies it (SceneEval's definitions)."""
     planner: PlannerUsage | None = None
     """Calls, tokens, time, cost and fallbacks of the planner backend (``vlm`` only)."""
+    checks: list[HouseCheck] | None = None
+    """A building's checks (absent in a one-room scene)."""
 
     def add_unplaced(self, **kw: Any) -> None:
         self.unplaced = [*self.unplaced, UnplacedItem(**kw)]
@@ -255,6 +300,10 @@ class Scene(_Model):
     motifs: list[MotifNode] = Field(default_factory=list)
     regions: list[SupportRegion] = Field(default_factory=list)
     report: Report = Field(default_factory=Report)
+    rooms: list[HouseRoom] | None = None
+    """A building's rooms; ``room`` is then its footprint (absent in a one-room scene)."""
+    doors: list[HouseDoor] | None = None
+    """A building's doors, the entrance among them (absent in a one-room scene)."""
 
     @model_validator(mode="after")
     def _unique_ids(self) -> Scene:
@@ -272,7 +321,7 @@ class Scene(_Model):
 
     def to_json(self) -> str:
         """Canonical JSON text (sorted keys inside dicts of free-form args kept as given)."""
-        return json.dumps(self.model_dump(mode="json"), indent=1, sort_keys=False,
+        return json.dumps(_omit_absent(self.model_dump(mode="json")), indent=1, sort_keys=False,
                           allow_nan=False) + "\n"
 
     @classmethod
@@ -291,6 +340,21 @@ class Scene(_Model):
     @classmethod
     def load(cls, path: str | Path) -> Scene:
         return cls.from_json(Path(path).read_text(encoding="utf-8"))
+
+
+def _omit_absent(data: dict[str, Any]) -> dict[str, Any]:
+    """The building fields left out where they are ``None``: a one-room scene's file is as it always was."""
+    for key in ("rooms", "doors"):
+        if data.get(key) is None:
+            data.pop(key, None)
+    report = data.get("report") or {}
+    if report.get("checks") is None:
+        report.pop("checks", None)
+    for items in (data.get("objects") or [], report.get("unplaced") or []):
+        for item in items:
+            if item.get("room_id") is None:
+                item.pop("room_id", None)
+    return data
 
 
 MotifNode.model_rebuild()

@@ -11,6 +11,7 @@ import numpy as np
 import trimesh
 
 from ..assets import AssetLibrary
+from ..room import Room
 from ..scene import Scene
 
 FLOOR_COLOR = (200, 195, 185, 255)
@@ -19,8 +20,23 @@ WALL_T = 0.1
 
 
 def room_meshes(scene: Scene) -> dict[str, trimesh.Trimesh]:
-    """Floor slab and wall pieces (walls split around doors and windows), world frame."""
-    room = scene.room
+    """Floor slab and wall pieces (walls split around doors and windows), world frame; a building's scene has
+    every room's shell, named ``<room id>/room/...``."""
+    if scene.rooms is None:
+        return shell_meshes(scene.room)
+    from ..building.geometry import door_reach, single_room
+    from ..building.merge import building_of
+
+    building = building_of(scene)
+    reach = door_reach(building)
+    out: dict[str, trimesh.Trimesh] = {}
+    for r in scene.rooms:
+        out.update(shell_meshes(single_room(building, r.id, reach), prefix=f"{r.id}/room"))
+    return out
+
+
+def shell_meshes(room: Room, prefix: str = "room") -> dict[str, trimesh.Trimesh]:
+    """One room's floor slab and wall pieces, named ``<prefix>/floor`` and ``<prefix>/wall_<i>_<k>``."""
     out: dict[str, trimesh.Trimesh] = {}
     poly = room.polygon()
     floor = trimesh.creation.extrude_polygon(poly, 0.02)
@@ -29,7 +45,7 @@ def room_meshes(scene: Scene) -> dict[str, trimesh.Trimesh]:
     floor.apply_transform(np.array([[1, 0, 0, 0], [0, 0, 1, -0.02], [0, 1, 0, 0], [0, 0, 0, 1.0]]))
     floor.invert()
     floor.visual.face_colors = FLOOR_COLOR
-    out["room/floor"] = floor
+    out[f"{prefix}/floor"] = floor
     for w in room.walls():
         cuts = sorted((o.position - o.width / 2, o.position + o.width / 2, o.sill, o.sill + o.height)
                       for o in room.openings() if o.wall == w.index)
@@ -45,7 +61,7 @@ def room_meshes(scene: Scene) -> dict[str, trimesh.Trimesh]:
             m.apply_transform(rot)
             m.apply_translation([c[0], (v0 + v1) / 2, c[1]])
             m.visual.face_colors = WALL_COLOR
-            out[f"room/wall_{w.index}_{k}"] = m
+            out[f"{prefix}/wall_{w.index}_{k}"] = m
     return out
 
 

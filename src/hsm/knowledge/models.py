@@ -396,6 +396,10 @@ class BuildingRules(_Record):
     """Phrases before a room that make it a reference, not the subject ("adjacent to the", "next to the")."""
     ordinals: dict[str, int] = Field(default_factory=dict)
     """Ordinal words ("first": 1) that pick one of several rooms of a type."""
+    size_words: dict[str, float] = Field(default_factory=dict)
+    """Qualifiers that scale a room's area ("small": 0.8, "large": 1.3)."""
+    search_nodes: int = Field(4096, ge=1, le=1_000_000)
+    """Node budget of the floor-plan search (layouts scored)."""
 
     def rule(self, room_type: str) -> BuildingRoomRule:
         """The rule of ``room_type`` (a default one when the file gives none)."""

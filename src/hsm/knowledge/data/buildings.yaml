@@ -16,6 +16,9 @@ reference_phrases: [adjacent to, next to, beside, "off", opposite, across from, 
   opening onto, leads to, leading to, behind, beyond, between]
 ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7, eighth: 8, ninth: 9,
   tenth: 10, last: -1}
+size_words: {small: 0.8, tiny: 0.65, compact: 0.8, large: 1.3, big: 1.3, spacious: 1.35, huge: 1.6, master: 1.25,
+  grand: 1.5}
+search_nodes: 4096            # layouts the floor-plan search scores at most (deterministic, never a time limit)
 
 rooms:
 - {name: living room, public: true}
@@ -66,12 +69,12 @@ kinds:
   nouns: [apartment, flat, condo, condominium, studio apartment, penthouse]
   default_rooms: [living room, kitchen, bedroom, bathroom]
   corridor_from: 6
-  corridor_width: 1.2
+  corridor_width: 1.3
 - name: house
   nouns: [house, family home, cottage, bungalow, villa, townhouse, farmhouse]
   default_rooms: [living room, kitchen, dining room, bedroom, bedroom, bathroom]
   corridor_from: 6
-  corridor_width: 1.2
+  corridor_width: 1.3
 - name: clinic
   marker_rooms: [exam room, dental office, waiting room]
   nouns: [clinic, medical practice, doctor's office, doctors office, health centre, health center, surgery]
