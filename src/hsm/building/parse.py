@@ -315,7 +315,7 @@ def _assemble(kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_M
     reqs = [RoomRequest(id=ids[k], room_type=r.room_type, text=_room_text(kb, r), qualifier=r.qualifier,
                         attached_to=ids[r.attached_to] if r.attached_to is not None else None, named=r.named)
             for k, r in enumerate(rooms)]
-    pairs = sorted({(ids[min(a, b)], ids[max(a, b)]) for a, b in adjacent})
+    pairs = sorted({(min(ids[a], ids[b]), max(ids[a], ids[b])) for a, b in adjacent})
     return BuildingRequest(kind=kind.name, text=text, rooms=reqs, adjacent=pairs, notes=notes)
 
 
