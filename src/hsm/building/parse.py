@@ -54,6 +54,8 @@ class _Mention:
     each: bool = False
     """"each exam room": every room of the type named so far."""
     reference: bool = False
+    modifier: bool = False
+    """"a two-bedroom flat": it says what the building holds, it is not a room of its own."""
     qualifier: list[str] = field(default_factory=list)
     rooms: list[int] = field(default_factory=list)
     """Indexes of the rooms it stands for."""
@@ -128,12 +130,16 @@ def _read_before(kb: KnowledgeBase, s: str, lo: int, start: int, m: _Mention) ->
     attachment words and a reference phrase before them."""
     rules = kb.buildings
     numbers = kb.lexicon.numerals
+    cut = max(s.rfind(c, lo, start) for c in ",;:(")
+    lo = max(lo, cut + 1)
     seg = s[lo:start]
     words = [(w.group(), lo + w.start()) for w in _WORD.finditer(seg)]
     attach = sorted((a.replace("-", " ").split() for a in rules.attach_words), key=len, reverse=True)
     k = len(words)
     first = start
     qual: list[str] = []
+    # read backwards: qualifiers, then a count or an ordinal, then an article (and attachment words anywhere)
+    stage = 0
     while k > 0:
         w, pos = words[k - 1]
         hit = next((a for a in attach if len(a) <= k and [x for x, _ in words[k - len(a): k]] == a), None)
@@ -146,18 +152,26 @@ def _read_before(kb: KnowledgeBase, s: str, lo: int, start: int, m: _Mention) ->
             continue
         if w in ("each", "every", "all"):
             m.each = True
-        elif w in rules.ordinals:
+            stage = 2
+        elif w in rules.ordinals and stage < 2:
             m.ordinal = rules.ordinals[w]
-        elif w in numbers or w.isdigit():
+            stage = 2
+        elif (w in numbers or w.isdigit()) and stage < 2:
             if w not in ("a", "an"):
                 m.count = int(w) if w.isdigit() else numbers[w]
+                stage = 2
+            else:
+                m.definite = False
+                k -= 1
+                first = pos
+                break
         elif w in _DETERMINERS:
             m.definite = w not in ("a", "an")
             m.possessive = w in _POSSESSIVE
             k -= 1
             first = pos
             break
-        elif w in _BREAK or w in kb.lexicon.number_words:
+        elif w in _BREAK or w in kb.lexicon.number_words or stage >= 2:
             break
         else:
             qual.insert(0, w)
@@ -198,10 +212,12 @@ def _merged_names(kb: KnowledgeBase, s: str) -> list[tuple[int, int, str, bool, 
 def _mentions(kb: KnowledgeBase, s: str) -> list[_Mention]:
     out: list[_Mention] = []
     lo = 0
+    noun_starts = {a for a, _b, _k in _building_nouns(kb, s)}
     for a, b, rtype, plural, attached in _merged_names(kb, s):
         m = _Mention(start=a, name_start=a, end=b, room_type=rtype, plural=plural)
         _read_before(kb, s, lo, a, m)
         m.attached = m.attached or attached
+        m.modifier = (b + len(s[b:]) - len(s[b:].lstrip())) in noun_starts
         out.append(m)
         lo = b
     return out
@@ -247,7 +263,8 @@ def read_building(text: str, kb: KnowledgeBase | None = None) -> BuildingRequest
     subjects = [m for _, _, ms in parsed for m in ms if not m.reference]
     # without a building noun, only rooms named with their own article or count make it a building: "an open
     # kitchen and dining area" is one room
-    types = {m.room_type for _, s, ms in parsed for m in ms if m.start < m.name_start or m.count or m.ordinal}
+    types = {m.room_type for _, s, ms in parsed for m in ms
+             if (m.start < m.name_start or m.count or m.ordinal) and not m.modifier}
     several = any((m.count or 0) >= 2 or (m.plural and m.count is None and not m.definite) for m in subjects)
     if kind is None and len(types) < 2 and not several:
         return None
@@ -270,9 +287,13 @@ def _assemble(kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_M
     adjacent: list[tuple[int, int]] = []
     focus: list[int] = []
     last_hosts: list[int] = []
-    for sent, s, ms in parsed:
-        for m in ms:
+    at_least: dict[str, int] = {}
+    for sent, s, ms_all in parsed:
+        for m in ms_all:
             m.room_type = kind.room_map.get(m.room_type, m.room_type)
+            if m.modifier:
+                at_least[m.room_type] = max(at_least.get(m.room_type, 0), m.count or 1)
+        ms = [m for m in ms_all if not m.modifier]
         subject_rooms: list[int] = []
         for i, m in enumerate(ms):
             m.rooms = _resolve(kb, m, rooms, last_hosts, ms[i - 1] if i else None)
@@ -303,6 +324,9 @@ def _assemble(kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_M
                     rooms[r].contents.append(content)
         if subject_rooms:
             focus = subject_rooms
+    for rtype, n in at_least.items():  # "a three-bedroom house" that names fewer bedrooms
+        have = sum(r.room_type == rtype for r in rooms)
+        rooms.extend(_Room(room_type=rtype) for _ in range(n - have))
     if not rooms:
         rooms = [_Room(room_type=t, named=False) for t in kind.default_rooms]
         notes.append(f"the text names no room: a {kind.name} gets {', '.join(kind.default_rooms)}")

@@ -77,7 +77,7 @@ kinds:
   corridor_width: 1.3
 - name: clinic
   marker_rooms: [exam room, dental office, waiting room]
-  nouns: [clinic, medical practice, doctor's office, doctors office, health centre, health center, surgery]
+  nouns: [clinic, dental practice, dental clinic, medical practice, doctor's office, doctors office, health centre, health center, surgery]
   default_rooms: [waiting room, exam room, exam room, bathroom]
   corridor_from: 4
   corridor_width: 1.6
