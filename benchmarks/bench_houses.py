@@ -32,13 +32,23 @@ def _hsm() -> list[str]:
 def run_house(case: dict, out: Path, jobs: int) -> dict:
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    proc = subprocess.run([*_hsm(), "generate", case["text"], "-o", str(out), "-j", str(jobs), "--no-views", "-q"],
-                          capture_output=True, text=True, env=os.environ.copy())
+    proc = subprocess.run(
+        [*_hsm(), "generate", case["text"], "-o", str(out), "-j", str(jobs), "--no-views", "-q"],
+        capture_output=True,
+        text=True,
+        env=os.environ.copy(),
+    )
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    rec = {"id": case["id"], "rc": proc.returncode, "wall_s": wall, "cpu_s": cpu, "peak_mb": after.ru_maxrss / 1024,
-           "error": proc.stderr.strip().splitlines()[-1] if proc.returncode else ""}
+    rec = {
+        "id": case["id"],
+        "rc": proc.returncode,
+        "wall_s": wall,
+        "cpu_s": cpu,
+        "peak_mb": after.ru_maxrss / 1024,
+        "error": proc.stderr.strip().splitlines()[-1] if proc.returncode else "",
+    }
     if proc.returncode:
         return rec
     scene = json.loads((out / "scene.json").read_text())
@@ -57,13 +67,18 @@ def run_house(case: dict, out: Path, jobs: int) -> dict:
         else:
             missing.append(f"{cat} in {rtype}")
     asked = case["rooms"]
-    rec.update(asked=sum(asked.values()), made=sum(made.values()),
-               rooms_ok=all(made.get(t, 0) >= n for t, n in asked.items()),
-               rooms_missing=[f"{t} {made.get(t, 0)}/{n}" for t, n in asked.items() if made.get(t, 0) < n],
-               checks={c["name"]: c["passed"] for c in scene["report"].get("checks") or []},
-               check_detail=[f"{c['name']}: {c['detail']}" for c in scene["report"].get("checks") or []
-                             if not c["passed"]],
-               named=len(case["objects"]), found=found, missing=missing, objects=len(scene["objects"]))
+    rec.update(
+        asked=sum(asked.values()),
+        made=sum(made.values()),
+        rooms_ok=all(made.get(t, 0) >= n for t, n in asked.items()),
+        rooms_missing=[f"{t} {made.get(t, 0)}/{n}" for t, n in asked.items() if made.get(t, 0) < n],
+        checks={c["name"]: c["passed"] for c in scene["report"].get("checks") or []},
+        check_detail=[f"{c['name']}: {c['detail']}" for c in scene["report"].get("checks") or [] if not c["passed"]],
+        named=len(case["objects"]),
+        found=found,
+        missing=missing,
+        objects=len(scene["objects"]),
+    )
     return rec
 
 
@@ -80,8 +95,10 @@ def main() -> None:
     recs = []
     with tempfile.TemporaryDirectory(prefix="bench-houses-") as tmp:
         root = args.keep or Path(tmp)
-        print(f"{'house':20s} {'rooms':>7s} {'checks':>6s} {'named':>7s} {'objs':>5s} {'wall s':>7s} {'cpu s':>7s} "
-              f"{'MB':>6s}  notes")
+        print(
+            f"{'house':20s} {'rooms':>7s} {'checks':>6s} {'named':>7s} {'objs':>5s} {'wall s':>7s} {'cpu s':>7s} "
+            f"{'MB':>6s}  notes"
+        )
         for c in cases:
             r = run_house(c, root / c["id"], args.jobs)
             recs.append(r)
@@ -90,17 +107,22 @@ def main() -> None:
                 continue
             ok = sum(r["checks"].values())
             notes = "; ".join(r["rooms_missing"] + r["missing"] + r["check_detail"])
-            print(f"{c['id']:20s} {r['made']:>3d}/{r['asked']:<3d} {ok:>3d}/{len(r['checks']):<2d} "
-                  f"{r['found']:>3d}/{r['named']:<3d} {r['objects']:>5d} {r['wall_s']:7.1f} {r['cpu_s']:7.1f} "
-                  f"{r['peak_mb']:6.0f}  {notes}", flush=True)
+            print(
+                f"{c['id']:20s} {r['made']:>3d}/{r['asked']:<3d} {ok:>3d}/{len(r['checks']):<2d} "
+                f"{r['found']:>3d}/{r['named']:<3d} {r['objects']:>5d} {r['wall_s']:7.1f} {r['cpu_s']:7.1f} "
+                f"{r['peak_mb']:6.0f}  {notes}",
+                flush=True,
+            )
     good = [r for r in recs if not r["rc"]]
     named = sum(r["named"] for r in good)
     found = sum(r["found"] for r in good)
     passed = sum(all(r["checks"].values()) and r["rooms_ok"] for r in good)
-    print(f"\n{len(good)}/{len(recs)} houses generated; {passed} with every asked room and every check passed; "
-          f"named per-room objects in a room of their kind: {found}/{named} ({100 * found / max(named, 1):.1f} %); "
-          f"{sum(r['objects'] for r in good)} objects; wall {sum(r['wall_s'] for r in recs):.0f} s, CPU "
-          f"{sum(r['cpu_s'] for r in recs):.0f} s, peak {max((r['peak_mb'] for r in recs), default=0):.0f} MB")
+    print(
+        f"\n{len(good)}/{len(recs)} houses generated; {passed} with every asked room and every check passed; "
+        f"named per-room objects in a room of their kind: {found}/{named} ({100 * found / max(named, 1):.1f} %); "
+        f"{sum(r['objects'] for r in good)} objects; wall {sum(r['wall_s'] for r in recs):.0f} s, CPU "
+        f"{sum(r['cpu_s'] for r in recs):.0f} s, peak {max((r['peak_mb'] for r in recs), default=0):.0f} MB"
+    )
     if args.json:
         args.json.write_text(json.dumps(recs, indent=1))
 

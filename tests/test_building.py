@@ -19,9 +19,11 @@ from hsm.knowledge import current
 
 REPO = Path(__file__).resolve().parents[1]
 
-FAMILY = ("A family home with two kids bedrooms, a master bedroom with an attached walk-in closet and an en-suite "
-          "bathroom, a living room, a kitchen next to the dining room and a hallway. The kitchen has a fridge, a "
-          "stove and a dishwasher. The first kids bedroom has a bunk bed; the second has a single bed and a desk.")
+FAMILY = (
+    "A family home with two kids bedrooms, a master bedroom with an attached walk-in closet and an en-suite "
+    "bathroom, a living room, a kitchen next to the dining room and a hallway. The kitchen has a fridge, a "
+    "stove and a dishwasher. The first kids bedroom has a bunk bed; the second has a single bed and a desk."
+)
 HOTEL = "A small hotel with a lobby and four guest bedrooms with en-suite bathrooms."
 CLINIC = "A clinic with a waiting room, four exam rooms and a corridor. Each exam room has an exam table and a sink."
 FLAT = "A small apartment with a bedroom, a living room with a sofa, a kitchen and a bathroom."
@@ -37,17 +39,20 @@ def _rooms(text: str) -> dict[str, tuple[str, str | None, str]]:
 # --- reading ------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("text", [
-    "A bedroom with a double bed and two nightstands.",
-    "An open kitchen and dining area: a kitchen island with four bar stools.",
-    "A basement home gym with a treadmill.",
-    "A bedroom in a beach house with a bed.",
-    "A primary school classroom of 6 x 8 m with colourful mats.",
-    "A clinic exam room.",
-    "A hotel lobby with a reception desk and sofas.",
-    "A kitchen with a dining table and a bathroom cabinet.",
-    "A kindergarten playroom for 15 children.",
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A bedroom with a double bed and two nightstands.",
+        "An open kitchen and dining area: a kitchen island with four bar stools.",
+        "A basement home gym with a treadmill.",
+        "A bedroom in a beach house with a bed.",
+        "A primary school classroom of 6 x 8 m with colourful mats.",
+        "A clinic exam room.",
+        "A hotel lobby with a reception desk and sofas.",
+        "A kitchen with a dining table and a bathroom cabinet.",
+        "A kindergarten playroom for 15 children.",
+    ],
+)
 def test_one_room_texts_stay_one_room(text: str) -> None:
     assert read_building(text) is None
 
@@ -64,16 +69,29 @@ def test_every_room_benchmark_text_stays_one_room(shared_dir: Path) -> None:
 
 def test_rooms_with_contents() -> None:
     rooms = _rooms(FLAT)
-    assert {k: v[0] for k, v in rooms.items()} == {"bedroom": "bedroom", "living_room": "living room",
-                                                   "kitchen": "kitchen", "bathroom": "bathroom"}
+    assert {k: v[0] for k, v in rooms.items()} == {
+        "bedroom": "bedroom",
+        "living_room": "living room",
+        "kitchen": "kitchen",
+        "bathroom": "bathroom",
+    }
     assert rooms["living_room"][2] == "A living room with a sofa."
     assert rooms["bedroom"][2] == "A bedroom."
 
 
 def test_counts_ordinals_attachments_and_sentences() -> None:
     rooms = _rooms(FAMILY)
-    assert sorted(rooms) == ["bathroom", "bedroom", "dining_room", "hallway", "kids_room_1", "kids_room_2",
-                             "kitchen", "living_room", "walk_in_closet"]
+    assert sorted(rooms) == [
+        "bathroom",
+        "bedroom",
+        "dining_room",
+        "hallway",
+        "kids_room_1",
+        "kids_room_2",
+        "kitchen",
+        "living_room",
+        "walk_in_closet",
+    ]
     assert rooms["walk_in_closet"][1] == "bedroom" and rooms["bathroom"][1] == "bedroom"
     assert "bunk bed" in rooms["kids_room_1"][2] and "single bed and a desk" in rooms["kids_room_2"][2]
     assert "bunk bed" not in rooms["kids_room_2"][2]
@@ -84,7 +102,7 @@ def test_counts_ordinals_attachments_and_sentences() -> None:
 
 def test_en_suite_bathrooms_one_per_bedroom_and_building_room_map() -> None:
     rooms = _rooms(HOTEL)
-    hosts = sorted(a for t, a, _ in rooms.values() if t == "bathroom")
+    hosts = sorted(str(a) for t, a, _ in rooms.values() if t == "bathroom")
     assert hosts == ["hotel_room_1", "hotel_room_2", "hotel_room_3", "hotel_room_4"]
     assert rooms["hotel_lobby"][0] == "hotel lobby"
     assert "hallway" in rooms  # a hotel floor of this size gets a corridor, said in the notes
@@ -104,8 +122,7 @@ def test_each_and_its() -> None:
 
 
 def test_reference_is_a_neighbour_not_the_subject() -> None:
-    req = read_building("A bedroom, a kitchen and a bathroom. Adjacent to the bedroom, the bathroom features a "
-                        "shower.")
+    req = read_building("A bedroom, a kitchen and a bathroom. Adjacent to the bedroom, the bathroom features a shower.")
     assert req is not None
     by_id = {r.id: r for r in req.rooms}
     assert "shower" in by_id["bathroom"].text and "shower" not in by_id["bedroom"].text
@@ -161,8 +178,12 @@ def test_floor_plan_invariants(text: str) -> None:
     for r in b.rooms:
         if rules.rule(r.room_type).private:
             ways = [x for d in b.doors if r.id in d.connects for x in d.connects if x != r.id]
-            assert any(x == attached[r.id] or x != OUTSIDE and (rules.rule(b.room(x).room_type).circulation
-                       or rules.rule(b.room(x).room_type).public) for x in ways), (r.id, ways)
+            assert any(
+                x == attached[r.id]
+                or x != OUTSIDE
+                and (rules.rule(b.room(x).room_type).circulation or rules.rule(b.room(x).room_type).public)
+                for x in ways
+            ), (r.id, ways)
 
 
 def test_floor_plan_is_deterministic() -> None:
@@ -185,11 +206,21 @@ def test_rooms_are_as_large_as_their_priors_and_contents() -> None:
 
 # --- --house plan files -------------------------------------------------------------------------------
 
-PLAN = {"rooms": [{"id": "living", "room_type": "living room", "vertices": [[0, 0], [0, 4], [5, 4], [5, 0]]},
-                  {"id": "bed", "room_type": "bedroom", "text": "A bedroom with a double bed.",
-                   "vertices": [[5.1, 0], [5.1, 4], [9, 4], [9, 0]]}],
-        "doors": [{"id": "entrance", "connects": ["outside", "living"], "position": [0, 2], "width": 1.0},
-                  {"connects": ["living", "bed"], "position": [5.05, 2]}]}
+PLAN = {
+    "rooms": [
+        {"id": "living", "room_type": "living room", "vertices": [[0, 0], [0, 4], [5, 4], [5, 0]]},
+        {
+            "id": "bed",
+            "room_type": "bedroom",
+            "text": "A bedroom with a double bed.",
+            "vertices": [[5.1, 0], [5.1, 4], [9, 4], [9, 0]],
+        },
+    ],
+    "doors": [
+        {"id": "entrance", "connects": ["outside", "living"], "position": [0, 2], "width": 1.0},
+        {"connects": ["living", "bed"], "position": [5.05, 2]},
+    ],
+}
 
 
 def test_plan_file_reads_and_places_windows_outside() -> None:

@@ -70,9 +70,11 @@ def room_areas(req: BuildingRequest, kb: KnowledgeBase) -> list[float]:
         scale = math.prod(rules.size_words.get(w, 1.0) for w in r.qualifier.split())
         plan = parse(r.text, room_type=r.room_type, kb=kb)
         named = {o.name for o in plan.objects}
-        fp = sum(o.dimensions[0] * o.dimensions[2] * o.amount for o in plan.objects
-                 if o.kind == "floor" and not kb.objects.get(o.name, None) is None
-                 and not kb.objects[o.name].floor_covering)
+        fp = sum(
+            o.dimensions[0] * o.dimensions[2] * o.amount
+            for o in plan.objects
+            if o.kind == "floor" and (o.name not in kb.objects or not kb.objects[o.name].floor_covering)
+        )
         for ro in kb.rooms[r.room_type].essential:
             if ro.category not in named and ro.category in kb.objects and kb.objects[ro.category].kind == "floor":
                 t = kb.objects[ro.category].size.typical
@@ -153,7 +155,7 @@ def _splits(rest: list[_Group], areas: list[float], budget: int) -> list[tuple[i
     if n == 0:
         return [()]
     free = 1
-    while free < n and 2 ** free <= budget // 4:
+    while free < n and 2**free <= budget // 4:
         free += 1
     out = []
     for mask in range(2 ** (free - 1)):
@@ -190,14 +192,21 @@ def _pair_weight(rules: BuildingRules, a: str, b: str) -> float:
     return sum(r.weight for r in rules.adjacency if {r.a, r.b} == {a, b} or (r.a == r.b == a == b))
 
 
-def _widths(north: list[_Group], south: list[_Group], middle: list[int], rooms: list[RoomRequest],
-            areas: list[float], rules: BuildingRules) -> list[float]:
+def _widths(
+    north: list[_Group],
+    south: list[_Group],
+    middle: list[int],
+    rooms: list[RoomRequest],
+    areas: list[float],
+    rules: BuildingRules,
+) -> list[float]:
     """Candidate footprint widths: band depths from 3 to 7 m, and a square footprint."""
     band = max(sum(_group_area(g, areas) for g in north), sum(_group_area(g, areas) for g in south), 1.0)
     total = sum(areas)
     out = {round(band / d, 2) for d in (3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0)} | {round(math.sqrt(total), 2)}
-    need = sum(rules.rule(rooms[k].room_type).min_side for k in middle) if not _is_corridor(middle, rooms, rules) \
-        else 0.0
+    need = (
+        sum(rules.rule(rooms[k].room_type).min_side for k in middle) if not _is_corridor(middle, rooms, rules) else 0.0
+    )
     for groups in (north, south):
         need = max(need, sum(rules.rule(rooms[k].room_type).min_side for g in groups for k in g.members()))
     return sorted(w for w in out if w >= need - EPS) or [round(need, 2)]
@@ -207,8 +216,16 @@ def _is_corridor(middle: list[int], rooms: list[RoomRequest], rules: BuildingRul
     return all(rules.rule(rooms[k].room_type).circulation for k in middle)
 
 
-def _layout(north: list[_Group], middle: list[int], south: list[_Group], width: float, rooms: list[RoomRequest],
-            areas: list[float], rules: BuildingRules, corridor: float = 1.4) -> _Layout:
+def _layout(
+    north: list[_Group],
+    middle: list[int],
+    south: list[_Group],
+    width: float,
+    rooms: list[RoomRequest],
+    areas: list[float],
+    rules: BuildingRules,
+    corridor: float = 1.4,
+) -> _Layout:
     rects: dict[int, Rect] = {}
     a_n = sum(_group_area(g, areas) for g in north)
     a_s = sum(_group_area(g, areas) for g in south)
@@ -239,8 +256,13 @@ def _layout(north: list[_Group], middle: list[int], south: list[_Group], width: 
             x0, z0_, _x1, z1 = rects[last]
             rects[last] = (x0, z0_, max(width, x0 + 0.3), z1)
     depths = (d_n, d_m, d_s)
-    return _Layout(width=max(width, max(r[2] for r in rects.values())), depths=depths,
-                   bands=(north, middle, south), rects=rects, score=0.0)
+    return _Layout(
+        width=max(width, max(r[2] for r in rects.values())),
+        depths=depths,
+        bands=(north, middle, south),
+        rects=rects,
+        score=0.0,
+    )
 
 
 def _shared(a: Rect, b: Rect) -> tuple[str, float, float, float] | None:
@@ -281,8 +303,9 @@ def _door_need(rules: BuildingRules, width: float) -> float:
     return width + 2 * rules.door_corner_clearance + rules.wall_thickness
 
 
-def _score(lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], areas: list[float],
-           rules: BuildingRules) -> float:
+def _score(
+    lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], areas: list[float], rules: BuildingRules
+) -> float:
     width, depth = lay.width, sum(lay.depths)
     north, middle, south = lay.bands
     pen = 0.0
@@ -310,16 +333,16 @@ def _score(lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], areas: 
         if _shared_length(lay.rects[middle[i]], lay.rects[middle[i + 1]]) < _door_need(rules, 0.9):
             pen += 30.0
     types = [r.room_type for r in rooms]
-    for rule in rules.adjacency:
+    for adj in rules.adjacency:
         for i, t in enumerate(types):
-            if t != rule.a:
+            if t != adj.a:
                 continue
-            others = [j for j, u in enumerate(types) if u == rule.b and j != i]
+            others = [j for j, u in enumerate(types) if u == adj.b and j != i]
             if others and not any(_shared_length(lay.rects[i], lay.rects[j]) >= 1.0 for j in others):
-                pen += rule.weight
+                pen += adj.weight
     ids = {r.id: k for k, r in enumerate(rooms)}
-    for a, b in req.adjacent:
-        if _shared_length(lay.rects[ids[a]], lay.rects[ids[b]]) < 1.0:
+    for ra, rb in req.adjacent:
+        if _shared_length(lay.rects[ids[ra]], lay.rects[ids[rb]]) < 1.0:
             pen += 3.0
     aspect = max(width, depth) / max(min(width, depth), EPS)
     pen += 0.5 * max(0.0, aspect - 2.5)
@@ -340,10 +363,17 @@ def _build(lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], kb: Kno
         x0, z0, x1, z1 = cells[k]
         h = t / 2
         verts = [(x0 + h, z0 + h), (x0 + h, z1 - h), (x1 - h, z1 - h), (x1 - h, z0 + h)]
-        out_rooms.append(BuildingRoom(id=rooms[k].id, room_type=rooms[k].room_type, text=rooms[k].text,
-                                      vertices=[(round(x, 4), round(z, 4)) for x, z in verts],
-                                      height=kb.rooms[rooms[k].room_type].height))
+        out_rooms.append(
+            BuildingRoom(
+                id=rooms[k].id,
+                room_type=rooms[k].room_type,
+                text=rooms[k].text,
+                vertices=[(round(x, 4), round(z, 4)) for x, z in verts],
+                height=kb.rooms[rooms[k].room_type].height,
+            )
+        )
     doors = _Doors(cells, rooms, rules)
+    doors.middle_z = (lay.depths[0], lay.depths[0] + lay.depths[1])
     # the entrance: on the first middle room's outside wall (its west end, else its free side)
     first = middle[0]
     ext = sorted(_exterior(cells[first], width, depth), key=lambda e: (e[0] != "x", e[1] != 0.0, -(e[3] - e[2])))
@@ -362,11 +392,21 @@ def _build(lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], kb: Kno
     for groups in (north, south):
         for g in groups:
             host_rule = rules.rule(rooms[g.host].room_type)
-            options = sorted(middle, key=lambda m: (
-                rooms[m].id != rooms[g.host].attached_to,
-                0 if rules.rule(rooms[m].room_type).circulation else 1 if rules.rule(rooms[m].room_type).public
-                else 3 if rules.rule(rooms[m].room_type).private else 2,
-                -_shared_length(cells[g.host], cells[m]), m))
+            options = sorted(
+                middle,
+                key=lambda m: (
+                    rooms[m].id != rooms[g.host].attached_to,
+                    0
+                    if rules.rule(rooms[m].room_type).circulation
+                    else 1
+                    if rules.rule(rooms[m].room_type).public
+                    else 3
+                    if rules.rule(rooms[m].room_type).private
+                    else 2,
+                    -_shared_length(cells[g.host], cells[m]),
+                    m,
+                ),
+            )
             if not any(doors.connect(g.host, m, host_rule.door_width) for m in options):
                 # no middle room to open onto: the band neighbour that already has a door
                 for j in _band_neighbours(g, groups, cells):
@@ -378,13 +418,19 @@ def _build(lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], kb: Kno
                 nb = [seq[i] for i in range(len(seq)) if abs(i - seq.index(a)) == 1]
                 target = g.host if g.host in nb else nb[0]
                 doors.connect(a, target, rule.door_width)
-    for rule in rules.adjacency:
-        if not rule.door:
+    for adj in rules.adjacency:
+        if not adj.door:
             continue
         for i, r in enumerate(rooms):
             for j, s in enumerate(rooms):
-                if r.room_type == rule.a and s.room_type == rule.b and i != j and not doors.joined(i, j) \
-                        and not rules.rule(r.room_type).private and not rules.rule(s.room_type).private:
+                if (
+                    r.room_type == adj.a
+                    and s.room_type == adj.b
+                    and i != j
+                    and not doors.joined(i, j)
+                    and not rules.rule(r.room_type).private
+                    and not rules.rule(s.room_type).private
+                ):
                     doors.connect(i, j, 0.9)
     _link_unreached(doors, cells, rooms, rules)
     windows = _windows(cells, rooms, rules, width, depth, doors)
@@ -406,8 +452,9 @@ def _link_unreached(doors: _Doors, cells: dict[int, Rect], rooms: list[RoomReque
         linked = False
         for k in todo:
             for j in sorted(reached, key=lambda j: (rules.rule(rooms[j].room_type).private, j)):
-                if _shared_length(cells[k], cells[j]) > 0 and doors.connect(k, j, rules.rule(rooms[k].room_type)
-                                                                            .door_width):
+                if _shared_length(cells[k], cells[j]) > 0 and doors.connect(
+                    k, j, rules.rule(rooms[k].room_type).door_width
+                ):
                     linked = True
                     break
             if linked:
@@ -425,6 +472,8 @@ class _Doors:
         self.zones: dict[int, list[Rect]] = {}
         self.links: list[tuple[int, int]] = []
         self.entrance: int | None = None
+        self.middle_z: tuple[float, float] | None = None
+        """The middle band's z range: a door between two band rooms goes near it, not mid-room."""
 
     def joined(self, a: int, b: int) -> bool:
         return (a, b) in self.links or (b, a) in self.links
@@ -459,9 +508,15 @@ class _Doors:
         if hi < lo - EPS:
             return False
         mid = (lo + hi) / 2
+        if axis == "x" and self.middle_z is not None and isinstance(a, int) and hi > lo:
+            # a side door between rooms of a band: at the end by the middle band, out of the rooms' middle
+            near = min(self.middle_z, key=lambda m: min(abs(m - lo), abs(m - hi)))
+            mid = lo if abs(near - lo) < abs(near - hi) else hi
         steps = int((hi - lo) / 0.05) + 1
-        cands = sorted({round(min(max(mid + s * 0.05 * sign, lo), hi), 4) for s in range(steps + 1)
-                        for sign in (1, -1)}, key=lambda u: (abs(u - mid), u))
+        cands = sorted(
+            {round(min(max(mid + s * 0.05 * sign, lo), hi), 4) for s in range(steps + 1) for sign in (1, -1)},
+            key=lambda u: (abs(u - mid), u),
+        )
         rooms = [r for r in (a, b) if isinstance(r, int)]
         for u in cands:
             zones = {r: self._zone(r, axis, c, u, width) for r in rooms}
@@ -471,10 +526,19 @@ class _Doors:
                 pos = (c, u) if axis == "x" else (u, c)
                 ida = OUTSIDE if not isinstance(a, int) else self.rooms[a].id
                 n = len(self.doors)
-                self.doors.append(BuildingDoor(id=f"door_{n}" if ida != OUTSIDE else "entrance" if not any(
-                    OUTSIDE in d.connects for d in self.doors) else f"entrance_{n}",
-                    connects=(ida, self.rooms[b].id), position=(round(pos[0], 4), round(pos[1], 4)), width=width,
-                    height=self.rules.door_height))
+                self.doors.append(
+                    BuildingDoor(
+                        id=f"door_{n}"
+                        if ida != OUTSIDE
+                        else "entrance"
+                        if not any(OUTSIDE in d.connects for d in self.doors)
+                        else f"entrance_{n}",
+                        connects=(ida, self.rooms[b].id),
+                        position=(round(pos[0], 4), round(pos[1], 4)),
+                        width=width,
+                        height=self.rules.door_height,
+                    )
+                )
                 if isinstance(a, int):
                     self.links.append((a, b))
                 elif self.entrance is None:
@@ -499,9 +563,10 @@ def _overlap(a: Rect, b: Rect) -> bool:
     return min(a[2], b[2]) - max(a[0], b[0]) > 1e-4 and min(a[3], b[3]) - max(a[1], b[1]) > 1e-4
 
 
-def _windows(cells: dict[int, Rect], rooms: list[RoomRequest], rules: BuildingRules, width: float, depth: float,
-             doors: _Doors) -> list[BuildingWindow]:
-    out = []
+def _windows(
+    cells: dict[int, Rect], rooms: list[RoomRequest], rules: BuildingRules, width: float, depth: float, doors: _Doors
+) -> list[BuildingWindow]:
+    out: list[BuildingWindow] = []
     t = rules.wall_thickness
     for k in sorted(cells):
         rule = rules.rule(rooms[k].room_type)
@@ -525,7 +590,14 @@ def _windows(cells: dict[int, Rect], rooms: list[RoomRequest], rules: BuildingRu
             w = round(min(rules.window_width, hi - lo), 3)
             u = (lo + hi) / 2
             pos = (c, u) if axis == "x" else (u, c)
-            out.append(BuildingWindow(id=f"window_{len(out)}", room_id=rooms[k].id,
-                                      position=(round(pos[0], 4), round(pos[1], 4)), width=w,
-                                      height=rules.window_height, sill=rules.window_sill))
+            out.append(
+                BuildingWindow(
+                    id=f"window_{len(out)}",
+                    room_id=rooms[k].id,
+                    position=(round(pos[0], 4), round(pos[1], 4)),
+                    width=w,
+                    height=rules.window_height,
+                    sill=rules.window_sill,
+                )
+            )
     return out

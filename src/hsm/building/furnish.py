@@ -36,14 +36,32 @@ class RoomResult(BaseModel):
     scene: str
     """The room's ``scene.json`` text."""
     log: str = ""
+    tries: int = 1
+    """Seeds tried: a room whose floor objects cut the way between its doors is furnished again with the next
+    seed, at most :data:`TRIES` times (the last try is kept, and the house's checks say so)."""
+
+
+TRIES = 3
 
 
 def room_jobs(building: Building, seed: int, options: dict[str, Any], reach: float) -> list[RoomJob]:
+    """One job per room; a passage (a hallway) is furnished without extra objects, so that it stays walkable."""
+    from ..knowledge import current
+
+    rules = current().buildings
     out = []
     for r in building.rooms:
         room = single_room(building, r.id, reach)
-        out.append(RoomJob(room_id=r.id, text=r.text or f"A {r.room_type}.", room=room.model_dump(mode="json"),
-                           seed=seed, options=options))
+        opts = dict(options, extra_objects=False) if rules.rule(r.room_type).passage else options
+        out.append(
+            RoomJob(
+                room_id=r.id,
+                text=r.text or f"A {r.room_type}.",
+                room=room.model_dump(mode="json"),
+                seed=seed,
+                options=opts,
+            )
+        )
     return out
 
 
@@ -52,11 +70,19 @@ def furnish_room(job: RoomJob) -> RoomResult:
     from ..logs import capture_log
     from ..pipeline import GenerateOptions, generate
     from ..room import room_from_dict
+    from .checks import room_passable
 
-    with capture_log() as log:
-        scene = generate(job.text, room=room_from_dict(job.room), seed=job.seed,
-                         options=GenerateOptions(**job.options))
-    return RoomResult(room_id=job.room_id, scene=scene.to_json(), log=log.getvalue())
+    room = room_from_dict(job.room)
+    logs = []
+    for k in range(TRIES):
+        with capture_log() as log:
+            scene = generate(job.text, room=room, seed=job.seed + k, options=GenerateOptions(**job.options))
+        logs.append(log.getvalue())
+        why = room_passable(room, scene.objects)
+        if why is None:
+            break
+        logs.append(f"building: {job.room_id} with seed {job.seed + k}: {why}; furnished again with the next seed\n")
+    return RoomResult(room_id=job.room_id, scene=scene.to_json(), log="".join(logs), tries=k + 1)
 
 
 def furnish(jobs: list[RoomJob], executor: Executor | None = None) -> list[tuple[Scene, str]]:

@@ -19,8 +19,9 @@ ON_WALL = 0.02
 def clockwise(vertices: list[Vec2]) -> list[Vec2]:
     """The polygon clockwise seen from above (positive shoelace area in (x, z), as the planner's rooms)."""
     n = len(vertices)
-    area = 0.5 * sum(vertices[i][0] * vertices[(i + 1) % n][1] - vertices[(i + 1) % n][0] * vertices[i][1]
-                     for i in range(n))
+    area = 0.5 * sum(
+        vertices[i][0] * vertices[(i + 1) % n][1] - vertices[(i + 1) % n][0] * vertices[i][1] for i in range(n)
+    )
     return list(vertices) if area > 0 else list(reversed(vertices))
 
 
@@ -51,10 +52,17 @@ def door_opening(room: BuildingRoom, door: BuildingDoor, reach: float) -> Openin
     verts = clockwise(room.vertices)
     hit = wall_hit(verts, door.position, reach)
     if hit is None or not opening_fits(verts, hit[0], hit[1], door.width):
-        raise RoomError(f"door {door.id} ({door.position[0]:.2f}, {door.position[1]:.2f}) is not on a wall of room "
-                        f"{room.id}")
-    return Opening(id=door.id, kind="door", wall=hit[0], position=round(hit[1], 4), width=door.width,
-                   height=min(door.height, room.height - 0.05))
+        raise RoomError(
+            f"door {door.id} ({door.position[0]:.2f}, {door.position[1]:.2f}) is not on a wall of room {room.id}"
+        )
+    return Opening(
+        id=door.id,
+        kind="door",
+        wall=hit[0],
+        position=round(hit[1], 4),
+        width=door.width,
+        height=min(door.height, room.height - 0.05),
+    )
 
 
 def window_opening(room: BuildingRoom, window: BuildingWindow, reach: float) -> Opening:
@@ -62,8 +70,15 @@ def window_opening(room: BuildingRoom, window: BuildingWindow, reach: float) -> 
     hit = wall_hit(verts, window.position, reach)
     if hit is None or not opening_fits(verts, hit[0], hit[1], window.width):
         raise RoomError(f"window {window.id} is not on a wall of room {room.id}")
-    return Opening(id=window.id, kind="window", wall=hit[0], position=round(hit[1], 4), width=window.width,
-                   height=window.height, sill=window.sill)
+    return Opening(
+        id=window.id,
+        kind="window",
+        wall=hit[0],
+        position=round(hit[1], 4),
+        width=window.width,
+        height=window.height,
+        sill=window.sill,
+    )
 
 
 def single_room(building: Building, room_id: str, reach: float) -> Room:

@@ -36,13 +36,24 @@ def plan_building(req: BuildingRequest) -> Building:
     kb = current()
     areas = room_areas(req, kb)
     for r, a in zip(req.rooms, areas, strict=True):
-        log.info("room %s: %s, %.1f m² wanted, text %r%s", r.id, r.room_type, a, r.text,
-                 f", opens off {r.attached_to}" if r.attached_to else "")
+        log.info(
+            "room %s: %s, %.1f m² wanted, text %r%s",
+            r.id,
+            r.room_type,
+            a,
+            r.text,
+            f", opens off {r.attached_to}" if r.attached_to else "",
+        )
     return plan_floor(req, kb, areas)
 
 
-def generate_house(text: str, building: Building | None = None, seed: int = 0,
-                   options: GenerateOptions | None = None, executor: Executor | None = None) -> House:
+def generate_house(
+    text: str,
+    building: Building | None = None,
+    seed: int = 0,
+    options: GenerateOptions | None = None,
+    executor: Executor | None = None,
+) -> House:
     """The furnished building ``text`` describes (or the floor plan ``building``, furnished)."""
     options = options or GenerateOptions()
     with using(options.knowledge):
@@ -61,8 +72,9 @@ def generate_house(text: str, building: Building | None = None, seed: int = 0,
         jobs = room_jobs(building, seed, options.as_dict(), reach)
     results = furnish(jobs, executor)
     with using(options.knowledge):
-        house = house_scene(text, seed, options.as_dict(), building, [s for s, _ in results],
-                            kb.buildings.wall_thickness / 2)
+        house = house_scene(
+            text, seed, options.as_dict(), building, [s for s, _ in results], kb.buildings.wall_thickness / 2
+        )
         checks = check_building(building, house)
     house.report.checks = checks
     for c in checks:

@@ -31,15 +31,26 @@ def _p(room_id: str, value: str | None) -> str | None:
 
 
 def _object(room_id: str, o: SceneObject) -> SceneObject:
-    support = None if o.support is None else o.support.model_copy(update={
-        "region_id": _p(room_id, o.support.region_id), "parent_id": _p(room_id, o.support.parent_id)})
-    return o.model_copy(update={"id": _p(room_id, o.id), "support": support, "motif_id": _p(room_id, o.motif_id),
-                                "room_id": room_id})
+    support = (
+        None
+        if o.support is None
+        else o.support.model_copy(
+            update={"region_id": _p(room_id, o.support.region_id), "parent_id": _p(room_id, o.support.parent_id)}
+        )
+    )
+    return o.model_copy(
+        update={"id": _p(room_id, o.id), "support": support, "motif_id": _p(room_id, o.motif_id), "room_id": room_id}
+    )
 
 
 def _motif(room_id: str, m: MotifNode) -> MotifNode:
-    return m.model_copy(update={"id": _p(room_id, m.id), "object_ids": [f"{room_id}/{i}" for i in m.object_ids],
-                                "children": [_motif(room_id, c) for c in m.children]})
+    return m.model_copy(
+        update={
+            "id": _p(room_id, m.id),
+            "object_ids": [f"{room_id}/{i}" for i in m.object_ids],
+            "children": [_motif(room_id, c) for c in m.children],
+        }
+    )
 
 
 def _region(room_id: str, r: SupportRegion) -> SupportRegion:
@@ -47,9 +58,14 @@ def _region(room_id: str, r: SupportRegion) -> SupportRegion:
 
 
 def _relation(room_id: str, c: RelationCheck) -> RelationCheck:
-    return c.model_copy(update={"subject": f"{room_id}/{c.subject}", "target": _p(room_id, c.target),
-                                "extra_target": _p(room_id, c.extra_target),
-                                "objects": [f"{room_id}/{i}" for i in c.objects]})
+    return c.model_copy(
+        update={
+            "subject": f"{room_id}/{c.subject}",
+            "target": _p(room_id, c.target),
+            "extra_target": _p(room_id, c.extra_target),
+            "objects": [f"{room_id}/{i}" for i in c.objects],
+        }
+    )
 
 
 def footprint(building: Building, margin: float) -> Room:
@@ -57,20 +73,26 @@ def footprint(building: Building, margin: float) -> Room:
     xs = [x for r in building.rooms for x, _ in r.vertices]
     zs = [z for r in building.rooms for _, z in r.vertices]
     x0, z0, x1, z1 = min(xs) - margin, min(zs) - margin, max(xs) + margin, max(zs) + margin
-    verts = [(round(x0, 4), round(z0, 4)), (round(x0, 4), round(z1, 4)), (round(x1, 4), round(z1, 4)),
-             (round(x1, 4), round(z0, 4))]
+    verts = [
+        (round(x0, 4), round(z0, 4)),
+        (round(x0, 4), round(z1, 4)),
+        (round(x1, 4), round(z1, 4)),
+        (round(x1, 4), round(z0, 4)),
+    ]
     doors = []
     for d in building.entrances():
         hit = wall_hit(verts, d.position, 0.02)
         if hit is not None:
-            doors.append(Opening(id=d.id, kind="door", wall=hit[0], position=round(hit[1], 4), width=d.width,
-                                 height=d.height))
+            doors.append(
+                Opening(id=d.id, kind="door", wall=hit[0], position=round(hit[1], 4), width=d.width, height=d.height)
+            )
     height = max(r.height for r in building.rooms)
     return Room(vertices=verts, height=height, doors=doors, room_type=building.kind)
 
 
-def house_scene(text: str, seed: int, options: dict[str, Any], building: Building, scenes: list[Scene],
-                margin: float) -> Scene:
+def house_scene(
+    text: str, seed: int, options: dict[str, Any], building: Building, scenes: list[Scene], margin: float
+) -> Scene:
     """The building's scene: every room's objects, motifs and regions under prefixed ids, and the plan."""
     objects: list[SceneObject] = []
     motifs: list[MotifNode] = []
@@ -86,14 +108,37 @@ def house_scene(text: str, seed: int, options: dict[str, Any], building: Buildin
         report.warnings += [f"{r.id}: {w}" for w in rep.warnings]
         report.moved += [f"{r.id}/{m}" for m in rep.moved]
         report.relations += [_relation(r.id, c) for c in rep.relations]
-    rooms = [HouseRoom(id=r.id, room_type=r.room_type, vertices=r.vertices, height=r.height, text=r.text,
-                       windows=[HouseWindow(id=w.id, position=w.position, width=w.width, height=w.height,
-                                            sill=w.sill) for w in building.windows if w.room_id == r.id])
-             for r in building.rooms]
-    doors = [HouseDoor(id=d.id, connects=d.connects, position=d.position, width=d.width, height=d.height)
-             for d in building.doors]
-    return Scene(text=text, seed=seed, options=options, room=footprint(building, margin), objects=objects,
-                 motifs=motifs, regions=regions, report=report, rooms=rooms, doors=doors)
+    rooms = [
+        HouseRoom(
+            id=r.id,
+            room_type=r.room_type,
+            vertices=r.vertices,
+            height=r.height,
+            text=r.text,
+            windows=[
+                HouseWindow(id=w.id, position=w.position, width=w.width, height=w.height, sill=w.sill)
+                for w in building.windows
+                if w.room_id == r.id
+            ],
+        )
+        for r in building.rooms
+    ]
+    doors = [
+        HouseDoor(id=d.id, connects=d.connects, position=d.position, width=d.width, height=d.height)
+        for d in building.doors
+    ]
+    return Scene(
+        text=text,
+        seed=seed,
+        options=options,
+        room=footprint(building, margin),
+        objects=objects,
+        motifs=motifs,
+        regions=regions,
+        report=report,
+        rooms=rooms,
+        doors=doors,
+    )
 
 
 def building_of(scene: Scene) -> Building:
@@ -101,13 +146,22 @@ def building_of(scene: Scene) -> Building:
     from .models import BuildingDoor, BuildingRoom, BuildingWindow
 
     assert scene.rooms is not None
-    return Building(kind=scene.room.room_type,
-                    rooms=[BuildingRoom(id=r.id, room_type=r.room_type, text=r.text, vertices=r.vertices,
-                                        height=r.height) for r in scene.rooms],
-                    doors=[BuildingDoor(id=d.id, connects=d.connects, position=d.position, width=d.width,
-                                        height=d.height) for d in scene.doors or []],
-                    windows=[BuildingWindow(id=w.id, room_id=r.id, position=w.position, width=w.width,
-                                            height=w.height, sill=w.sill) for r in scene.rooms for w in r.windows])
+    return Building(
+        kind=scene.room.room_type,
+        rooms=[
+            BuildingRoom(id=r.id, room_type=r.room_type, text=r.text, vertices=r.vertices, height=r.height)
+            for r in scene.rooms
+        ],
+        doors=[
+            BuildingDoor(id=d.id, connects=d.connects, position=d.position, width=d.width, height=d.height)
+            for d in scene.doors or []
+        ],
+        windows=[
+            BuildingWindow(id=w.id, room_id=r.id, position=w.position, width=w.width, height=w.height, sill=w.sill)
+            for r in scene.rooms
+            for w in r.windows
+        ],
+    )
 
 
 __all__ = ["UnplacedItem", "building_of", "footprint", "house_scene"]

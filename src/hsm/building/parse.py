@@ -31,9 +31,39 @@ _CONTENT_LEAD = re.compile(
 _TRAILING = re.compile(r"(?:\s|,|;|:|\band\b|\bor\b|\bplus\b|\bwith\b|\bthen\b|\balso\b)+$")
 _DETERMINERS = frozenset({"a", "an", "the", "this", "that", "its", "their", "his", "her", "our", "my", "your"})
 _POSSESSIVE = frozenset({"its", "their"})
-_BREAK = frozenset({"with", "and", "or", "has", "have", "had", "features", "feature", "contains", "holds", "is",
-                    "are", "includes", "including", "plus", "to", "of", "for", "in", "on", "at", "by", "from",
-                    "where", "while", "there", "then", "also", "but"})
+_BREAK = frozenset(
+    {
+        "with",
+        "and",
+        "or",
+        "has",
+        "have",
+        "had",
+        "features",
+        "feature",
+        "contains",
+        "holds",
+        "is",
+        "are",
+        "includes",
+        "including",
+        "plus",
+        "to",
+        "of",
+        "for",
+        "in",
+        "on",
+        "at",
+        "by",
+        "from",
+        "where",
+        "while",
+        "there",
+        "then",
+        "also",
+        "but",
+    }
+)
 
 
 @dataclass
@@ -81,8 +111,7 @@ def _aliases(kb: KnowledgeBase) -> list[tuple[str, str, bool]]:
             if p != a:
                 out.setdefault(p, (r.name, True))
     ambiguous = kb.ambiguous_room_aliases
-    return sorted(((a, t, pl) for a, (t, pl) in out.items() if a not in ambiguous),
-                  key=lambda x: (-len(x[0]), x[0]))
+    return sorted(((a, t, pl) for a, (t, pl) in out.items() if a not in ambiguous), key=lambda x: (-len(x[0]), x[0]))
 
 
 def _prepared(sentence: str) -> str:
@@ -91,8 +120,10 @@ def _prepared(sentence: str) -> str:
 
 
 def _alias_pattern(kb: KnowledgeBase) -> list[tuple[re.Pattern[str], str, bool, str]]:
-    return [(re.compile(r"(?<![a-z0-9'])" + r"\s+".join(map(re.escape, a.split())) + r"(?![a-z0-9'])"), t, pl, a)
-            for a, t, pl in _aliases(kb)]
+    return [
+        (re.compile(r"(?<![a-z0-9'])" + r"\s+".join(map(re.escape, a.split())) + r"(?![a-z0-9'])"), t, pl, a)
+        for a, t, pl in _aliases(kb)
+    ]
 
 
 _PATTERNS: dict[int, list[tuple[re.Pattern[str], str, bool, str]]] = {}
@@ -142,7 +173,7 @@ def _read_before(kb: KnowledgeBase, s: str, lo: int, start: int, m: _Mention) ->
     stage = 0
     while k > 0:
         w, pos = words[k - 1]
-        hit = next((a for a in attach if len(a) <= k and [x for x, _ in words[k - len(a): k]] == a), None)
+        hit = next((a for a in attach if len(a) <= k and [x for x, _ in words[k - len(a) : k]] == a), None)
         if hit is not None:
             m.attached = True
             if hit[0] in _POSSESSIVE:
@@ -195,12 +226,15 @@ def _merged_names(kb: KnowledgeBase, s: str) -> list[tuple[int, int, str, bool, 
     found = _find_names(kb, s)
     # a building noun that is a room's name too ("a clinic") is the building; one inside a longer room name ("a
     # hotel lobby") is that room's
-    nouns = [(a, b) for a, b, _ in _building_nouns(kb, s)
-             if not any(n[0] <= a and b <= n[1] and n[1] - n[0] > b - a for n in found)]
+    nouns = [
+        (a, b)
+        for a, b, _ in _building_nouns(kb, s)
+        if not any(n[0] <= a and b <= n[1] and n[1] - n[0] > b - a for n in found)
+    ]
     names = [n for n in found if not any(a <= n[0] and n[1] <= b for a, b in nouns)]
     out: list[tuple[int, int, str, bool, bool]] = []
     for a, b, rtype, plural in names:
-        if out and not s[out[-1][1]:a].strip():
+        if out and not s[out[-1][1] : a].strip():
             pa, _pb, ptype, _pp, patt = out[-1]
             keep = ptype if (kb.rooms[rtype].domain == "home" and kb.rooms[ptype].domain != "home") else rtype
             out[-1] = (pa, b, keep, plural, patt or " ".join(s[pa:_pb].split()) in attach)
@@ -263,8 +297,12 @@ def read_building(text: str, kb: KnowledgeBase | None = None) -> BuildingRequest
     subjects = [m for _, _, ms in parsed for m in ms if not m.reference]
     # without a building noun, only rooms named with their own article or count make it a building: "an open
     # kitchen and dining area" is one room
-    types = {m.room_type for _, s, ms in parsed for m in ms
-             if (m.start < m.name_start or m.count or m.ordinal) and not m.modifier}
+    types = {
+        m.room_type
+        for _, s, ms in parsed
+        for m in ms
+        if (m.start < m.name_start or m.count or m.ordinal) and not m.modifier
+    }
     several = any((m.count or 0) >= 2 or (m.plural and m.count is None and not m.definite) for m in subjects)
     if kind is None and len(types) < 2 and not several:
         return None
@@ -280,8 +318,9 @@ def _kind_of_rooms(kb: KnowledgeBase, types: set[str]) -> BuildingKind:
     return kb.buildings.kinds[0]
 
 
-def _assemble(kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_Mention]]],
-              kind: BuildingKind) -> BuildingRequest:
+def _assemble(
+    kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_Mention]]], kind: BuildingKind
+) -> BuildingRequest:
     rooms: list[_Room] = []
     notes: list[str] = []
     adjacent: list[tuple[int, int]] = []
@@ -305,13 +344,16 @@ def _assemble(kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_M
             if m.reference:
                 # "a kitchen next to the dining room": the room before; "adjacent to the bedroom, the bathroom":
                 # the one after
-                near = ms[i - 1] if i and not ms[i - 1].reference else next(
-                    (x for x in ms[i + 1:] if not x.reference), None)
+                near = (
+                    ms[i - 1]
+                    if i and not ms[i - 1].reference
+                    else next((x for x in ms[i + 1 :] if not x.reference), None)
+                )
                 if near is not None:
                     adjacent.extend((r, t) for r in m.rooms for t in near.rooms if r != t)
         for i, m in enumerate(ms):
             nxt = ms[i + 1].start if i + 1 < len(ms) else len(s)
-            content = _content(sent[m.end:nxt])
+            content = _content(sent[m.end : nxt])
             if content and not m.reference:
                 for r in m.rooms:
                     rooms[r].contents.append(content)
@@ -333,18 +375,28 @@ def _assemble(kb: KnowledgeBase, text: str, parsed: list[tuple[str, str, list[_M
     rules = kb.buildings
     if len(rooms) >= kind.corridor_from and not any(rules.rule(r.room_type).circulation for r in rooms):
         rooms.append(_Room(room_type=kind.corridor, named=False))
-        notes.append(f"a {kind.corridor} joins the {len(rooms) - 1} rooms (a {kind.name} of {kind.corridor_from} "
-                     f"rooms or more gets one)")
+        notes.append(
+            f"a {kind.corridor} joins the {len(rooms) - 1} rooms (a {kind.name} of {kind.corridor_from} "
+            f"rooms or more gets one)"
+        )
     ids = _ids(rooms)
-    reqs = [RoomRequest(id=ids[k], room_type=r.room_type, text=_room_text(kb, r), qualifier=r.qualifier,
-                        attached_to=ids[r.attached_to] if r.attached_to is not None else None, named=r.named)
-            for k, r in enumerate(rooms)]
+    reqs = [
+        RoomRequest(
+            id=ids[k],
+            room_type=r.room_type,
+            text=_room_text(kb, r),
+            qualifier=r.qualifier,
+            attached_to=ids[r.attached_to] if r.attached_to is not None else None,
+            named=r.named,
+        )
+        for k, r in enumerate(rooms)
+    ]
     pairs = sorted({(min(ids[a], ids[b]), max(ids[a], ids[b])) for a, b in adjacent})
     return BuildingRequest(kind=kind.name, text=text, rooms=reqs, adjacent=pairs, notes=notes)
 
 
 def _ordinal_pick(kb: KnowledgeBase, s: str, rooms: list[_Room], focus: list[int]) -> tuple[int, str] | None:
-    """"the second has a single bed": the room an ordinal picks among the rooms of the type just named, and
+    """ "the second has a single bed": the room an ordinal picks among the rooms of the type just named, and
     the rest of the sentence."""
     words = dict(kb.buildings.ordinals, other=2)
     m = re.match(r"\s*(?:and |but |while )?the (\w+)(?: one)?\b(.*)", s)
@@ -363,8 +415,7 @@ def _names_building(kb: KnowledgeBase, s: str) -> bool:
     return bool(_building_nouns(kb, s))
 
 
-def _resolve(kb: KnowledgeBase, m: _Mention, rooms: list[_Room], hosts: list[int],
-             prev: _Mention | None) -> list[int]:
+def _resolve(kb: KnowledgeBase, m: _Mention, rooms: list[_Room], hosts: list[int], prev: _Mention | None) -> list[int]:
     """The rooms a mention stands for: existing ones it refers to, or new ones it adds."""
     same = [k for k, r in enumerate(rooms) if r.room_type == m.room_type]
     qual = " ".join(m.qualifier)
@@ -433,6 +484,9 @@ def _ids(rooms: list[_Room]) -> list[str]:
 
 def _room_text(kb: KnowledgeBase, r: _Room) -> str:
     """The room's own description: its type (with qualifiers that keep the type) and its contents."""
+    passage = kb.buildings.rule(r.room_type).passage
+    if passage and not r.contents:
+        return passage[0].upper() + passage[1:] + "."
     name = r.room_type
     if r.qualifier:
         found = kb.find_room(f"a {r.qualifier} {name}")

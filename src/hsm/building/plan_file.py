@@ -74,7 +74,7 @@ def _check_overlap(rooms: list[BuildingRoom]) -> None:
 
     polys = [(r.id, Polygon(r.vertices)) for r in rooms]
     for i, (a, pa) in enumerate(polys):
-        for b, pb in polys[i + 1:]:
+        for b, pb in polys[i + 1 :]:
             area = pa.intersection(pb).area
             if area > 1e-4:
                 raise RoomError(f"rooms {a} and {b} overlap by {area:.2f} m²")
@@ -116,10 +116,13 @@ def _doors(data: dict[str, Any], rooms: list[BuildingRoom]) -> list[BuildingDoor
                 other = [x for x in con if x != c][0]
                 where = "an outside wall" if other == OUTSIDE else f"the wall {c} shares with {other}"
                 raise RoomError(f"door {did} at ({pos[0]:.2f}, {pos[1]:.2f}) is not on {where} (room {c})")
-        out.append(BuildingDoor(id=did, connects=(con[0], con[1]), position=pos, width=width,
-                                height=float(d.get("height", 2.1))))
+        out.append(
+            BuildingDoor(
+                id=did, connects=(con[0], con[1]), position=pos, width=width, height=float(d.get("height", 2.1))
+            )
+        )
     if not any(OUTSIDE in d.connects for d in out):
-        raise RoomError("the house plan needs an entrance: a door that connects \"outside\" and a room")
+        raise RoomError('the house plan needs an entrance: a door that connects "outside" and a room')
     return out
 
 
@@ -142,9 +145,16 @@ def _windows(data: dict[str, Any], rooms: list[BuildingRoom], doors: list[Buildi
         hit = wall_hit(verts, pos, MAX_WALL / 2 + 0.02)
         if hit is None or not opening_fits(verts, hit[0], hit[1], width):
             raise RoomError(f"window {k} is not on a wall of room {w['room']}")
-        out.append(BuildingWindow(id=str(w.get("id", f"window_{k}")), room_id=w["room"], position=pos, width=width,
-                                  height=float(w.get("height", rules.window_height)),
-                                  sill=float(w.get("sill", rules.window_sill))))
+        out.append(
+            BuildingWindow(
+                id=str(w.get("id", f"window_{k}")),
+                room_id=w["room"],
+                position=pos,
+                width=width,
+                height=float(w.get("height", rules.window_height)),
+                sill=float(w.get("sill", rules.window_sill)),
+            )
+        )
     return out
 
 
@@ -173,8 +183,16 @@ def _outside_windows(rooms: list[BuildingRoom], doors: list[BuildingDoor]) -> li
                 best = (seg.length, (mid.x, mid.y))
         if best is not None:
             w = round(min(rules.window_width, best[0] - 0.6), 3)
-            out.append(BuildingWindow(id=f"window_{len(out)}", room_id=r.id, position=best[1], width=w,
-                                      height=rules.window_height, sill=rules.window_sill))
+            out.append(
+                BuildingWindow(
+                    id=f"window_{len(out)}",
+                    room_id=r.id,
+                    position=best[1],
+                    width=w,
+                    height=rules.window_height,
+                    sill=rules.window_sill,
+                )
+            )
     return out
 
 

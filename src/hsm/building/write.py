@@ -10,8 +10,18 @@ import io
 from ..assets import AssetLibrary
 from ..scene import Scene
 
-TYPE_COLORS = ["#f3e3c3", "#d9ead3", "#d0e0f0", "#f4cccc", "#e6d7f0", "#fff2cc", "#d9d2e9", "#cfe2f3",
-               "#fce5cd", "#ead1dc"]
+TYPE_COLORS = [
+    "#f3e3c3",
+    "#d9ead3",
+    "#d0e0f0",
+    "#f4cccc",
+    "#e6d7f0",
+    "#fff2cc",
+    "#d9d2e9",
+    "#cfe2f3",
+    "#fce5cd",
+    "#ead1dc",
+]
 
 
 def floor_plan_png(scene: Scene, size_px: int = 1200) -> bytes:
@@ -36,31 +46,44 @@ def floor_plan_png(scene: Scene, size_px: int = 1200) -> bytes:
     for o in scene.objects:
         if o.level in ("floor", "wall"):
             alpha = 0.25 if cats.is_floor_covering(o.category) else 0.6
-            ax.add_patch(MplPolygon(o.footprint(), closed=True, fc="#b08d57", ec="#444444", lw=0.4, alpha=alpha,
-                                    zorder=2))
+            ax.add_patch(
+                MplPolygon(o.footprint(), closed=True, fc="#b08d57", ec="#444444", lw=0.4, alpha=alpha, zorder=2)
+            )
     for d in scene.doors or []:
         entrance = "outside" in d.connects
         color = "#2a9d3c" if entrance else "#d0442c"
         ax.plot(*d.position, marker="s", ms=7 if entrance else 5, color=color, zorder=5)
         if entrance:
-            ax.annotate("entrance", d.position, xytext=(6, 6), textcoords="offset points", color=color, fontsize=8,
-                        zorder=6)
+            ax.annotate(
+                "entrance", d.position, xytext=(6, 6), textcoords="offset points", color=color, fontsize=8, zorder=6
+            )
     for r in scene.rooms:
         for w in r.windows:
             ax.plot(*w.position, marker="D", ms=4, color="#2c8fd0", zorder=5)
         poly = Polygon(r.vertices)
         c = poly.representative_point()
         n = sum(o.room_id == r.id for o in scene.objects)
-        ax.text(c.x, c.y, f"{r.id}\n{r.room_type}\n{poly.area:.1f} m², {n} objects", ha="center", va="center",
-                fontsize=8, zorder=8, bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="none", alpha=0.8))
+        ax.text(
+            c.x,
+            c.y,
+            f"{r.id}\n{r.room_type}\n{poly.area:.1f} m², {n} objects",
+            ha="center",
+            va="center",
+            fontsize=8,
+            zorder=8,
+            bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="none", alpha=0.8),
+        )
     ax.set_aspect("equal")
     minx, minz, maxx, maxz = scene.room.bounds()
     ax.set_xlim(minx - 0.5, maxx + 0.5)
     ax.set_ylim(maxz + 0.5, minz - 0.5)  # +Z down the page, as every top view
     ax.set_xlabel("x (m) →")
     ax.set_ylabel("z (m) ↓")
-    ax.set_title(f"{scene.room.room_type}: {len(scene.rooms)} rooms, {len(scene.doors or [])} doors, "
-                 f"{len(scene.objects)} objects (■ door, ◆ window)", fontsize=10)
+    ax.set_title(
+        f"{scene.room.room_type}: {len(scene.rooms)} rooms, {len(scene.doors or [])} doors, "
+        f"{len(scene.objects)} objects (■ door, ◆ window)",
+        fontsize=10,
+    )
     ax.grid(True, lw=0.3, alpha=0.4)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", bbox_inches="tight", metadata={"Software": None})
@@ -97,14 +120,19 @@ def views_png(house: Scene, rooms: list[tuple[str, Scene]], assets: AssetLibrary
     return buf.getvalue()
 
 
-def house_files(house: Scene, rooms: list[tuple[str, Scene, str]], assets: AssetLibrary | None,
-                views: bool, log: str) -> dict[str, bytes]:
+def house_files(
+    house: Scene, rooms: list[tuple[str, Scene, str]], assets: AssetLibrary | None, views: bool, log: str
+) -> dict[str, bytes]:
     """Every output file of a building, by its path under the output folder (made in memory, written later)."""
     from ..export.glb import scene_to_glb
     from ..export.topdown import render_top_down
 
-    files = {"scene.json": house.to_json().encode("utf-8"), "scene.glb": scene_to_glb(house, assets),
-             "top.png": floor_plan_png(house), "hsm.log": log.encode("utf-8")}
+    files = {
+        "scene.json": house.to_json().encode("utf-8"),
+        "scene.glb": scene_to_glb(house, assets),
+        "top.png": floor_plan_png(house),
+        "hsm.log": log.encode("utf-8"),
+    }
     for rid, sc, room_log in rooms:
         files[f"rooms/{rid}/scene.json"] = sc.to_json().encode("utf-8")
         files[f"rooms/{rid}/scene.glb"] = scene_to_glb(sc, assets)

@@ -189,11 +189,16 @@ def build_stage(
     UsdGeom.Xform.Define(stage, "/World/Room")
     n_colliders = 0
     for name, mesh in room_meshes(scene).items():
-        prim_path = "/World/Room/" + name.split("/", 1)[1]
+        if name.startswith("room/"):
+            prim_path = "/World/Room/" + name.split("/", 1)[1]
+        else:  # a building's room: <room id>/room/<piece> -> /World/Room/<room id>/<piece>
+            rid, _, piece = name.split("/", 2)
+            prim_path = f"/World/Room/{re.sub(r'[^A-Za-z0-9_]', '_', rid)}/{piece}"
+            UsdGeom.Xform.Define(stage, prim_path.rsplit("/", 1)[0])
         m = w.mesh(prim_path, w.to_stage(mesh), with_materials=True)
         UsdPhysics.CollisionAPI.Apply(m.GetPrim())
         # the floor polygon may be concave: a static triangle-mesh collider; wall pieces are boxes
-        approx = "none" if name == "room/floor" else "convexHull"
+        approx = "none" if name.endswith("room/floor") else "convexHull"
         UsdPhysics.MeshCollisionAPI.Apply(m.GetPrim()).CreateApproximationAttr(approx)
         n_colliders += 1
     UsdGeom.Xform.Define(stage, "/World/Objects")

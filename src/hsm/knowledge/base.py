@@ -38,7 +38,7 @@ class KnowledgeBase:
     lexicon: Lexicon
     sources: tuple[str, ...] = field(default=())
     """The folders it was loaded from, built-in first."""
-    buildings: BuildingRules = field(default_factory=BuildingRules)
+    buildings: BuildingRules = field(default_factory=lambda: BuildingRules.model_validate({}))
     """Room rules, adjacency and building kinds of multi-room buildings (``buildings.yaml``)."""
 
     # --- checks -------------------------------------------------------------------------------
@@ -102,8 +102,11 @@ class KnowledgeBase:
         b = self.buildings
         named = [(f"buildings rule {r.name}", n) for r in b.rooms for n in (r.name, *r.attach_to)]
         named += [(f"buildings adjacency {a.a}-{a.b}", n) for a in b.adjacency for n in (a.a, a.b)]
-        named += [(f"building kind {k.name}", n) for k in b.kinds
-                  for n in (*k.default_rooms, *k.room_map.values(), *k.marker_rooms, k.corridor)]
+        named += [
+            (f"building kind {k.name}", n)
+            for k in b.kinds
+            for n in (*k.default_rooms, *k.room_map.values(), *k.marker_rooms, k.corridor)
+        ]
         return [f"{where}: unknown room type {n!r}" for where, n in named if n not in self.rooms]
 
     # --- object types ---------------------------------------------------------------------------

@@ -341,6 +341,9 @@ class BuildingRoomRule(_Record):
     """Floor area in a building, when it differs from the room type's own prior."""
     door_width: float = Field(0.9, ge=0.6, le=2.0)
     min_side: float = Field(1.6, ge=0.8, le=10.0)
+    passage: str | None = None
+    """A room people walk through (a hallway): furnished with this text when the building's text names nothing
+    in it, and never with extra objects, so that its floor stays free between its doors."""
     """Shortest side (m) the floor-plan solver gives the room."""
 
 
@@ -406,7 +409,7 @@ class BuildingRules(_Record):
         for r in self.rooms:
             if r.name == room_type:
                 return r
-        return BuildingRoomRule(name=room_type)
+        return BuildingRoomRule.model_validate({"name": room_type})
 
     def kind(self, name: str) -> BuildingKind:
         for k in self.kinds:

@@ -33,7 +33,8 @@ rooms:
    area: {min: 3, typical: 5, max: 10}, door_width: 0.8, min_side: 1.5}
 - {name: walk-in closet, private: true, needs_window: false, attach_to: [bedroom], door_width: 0.8, min_side: 1.2}
 - {name: laundry room, needs_window: false, door_width: 0.8, min_side: 1.4}
-- {name: hallway, circulation: true, needs_window: false, min_side: 1.2}
+- {name: hallway, circulation: true, needs_window: false, min_side: 1.2,
+   passage: "a hallway with a doormat, a mirror on the wall and a ceiling lamp"}
 - {name: waiting room, public: true, area: {min: 12, typical: 20, max: 60}}
 - {name: exam room, private: true, area: {min: 9, typical: 12, max: 20}}
 - {name: dental office, private: true}
