@@ -37,8 +37,9 @@ class RoomResult(BaseModel):
     """The room's ``scene.json`` text."""
     log: str = ""
     tries: int = 1
-    """Seeds tried: a room whose floor objects cut the way between its doors is furnished again with the next
-    seed, at most :data:`TRIES` times (the last try is kept, and the house's checks say so)."""
+    """Furnishings tried: a room whose floor objects cut the walkways from its doors is furnished again without
+    the occupancy-driven extra objects, then also with the next seed (the last try is kept, and the house's
+    checks say so)."""
 
 
 TRIES = 3
@@ -74,14 +75,23 @@ def furnish_room(job: RoomJob) -> RoomResult:
 
     room = room_from_dict(job.room)
     logs = []
-    for k in range(TRIES):
+    tries = [
+        (job.seed, job.options),
+        (job.seed, dict(job.options, extra_objects=False)),
+        (job.seed + 1, dict(job.options, extra_objects=False)),
+    ]
+    for k, (seed, options) in enumerate(tries[:TRIES]):
         with capture_log() as log:
-            scene = generate(job.text, room=room, seed=job.seed + k, options=GenerateOptions(**job.options))
+            scene = generate(job.text, room=room, seed=seed, options=GenerateOptions(**options))
         logs.append(log.getvalue())
         why = room_passable(room, scene.objects)
         if why is None:
             break
-        logs.append(f"building: {job.room_id} with seed {job.seed + k}: {why}; furnished again with the next seed\n")
+        if k + 1 < TRIES:
+            logs.append(
+                f"building: {job.room_id} (seed {seed}, extra objects {options.get('extra_objects', True)}):"
+                f" {why}; furnished again without extra objects{' and the next seed' if k else ''}\n"
+            )
     return RoomResult(room_id=job.room_id, scene=scene.to_json(), log="".join(logs), tries=k + 1)
 
 

@@ -43,6 +43,7 @@ const state = {
   levels: Object.fromEntries(LEVELS.map((l) => [l, true])),
   shellOn: true, cutaway: true, selected: null, box: null, bounds: null,
   walk: null, ready: false, error: null, frames: 0,
+  rooms: new Map(),        // a building's room id -> shown (empty for a one-room scene)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -96,6 +97,38 @@ function clearScene() {
   state.objects = new Map();
   state.shell = [];
   state.selected = null;
+  state.rooms = new Map();
+}
+
+function roomShown(id) {
+  return id === null || id === undefined || state.rooms.get(id) !== false;
+}
+
+function buildRoomToggles(data) {
+  // a building: one checkbox per room, to switch its shell and objects on and off
+  const box = document.getElementById('room-toggles');
+  box.replaceChildren();
+  box.hidden = !data.rooms;
+  for (const r of data.rooms || []) {
+    state.rooms.set(r.id, true);
+    const label = document.createElement('label');
+    label.title = `${r.room_type}: ${r.text || ''}`;
+    const input = document.createElement('input');
+    input.type = 'checkbox';
+    input.checked = true;
+    input.dataset.room = r.id;
+    input.addEventListener('change', () => setRoom(r.id, input.checked));
+    label.append(input, ` ${r.id}`);
+    box.append(label);
+  }
+}
+
+function setRoom(id, on) {
+  if (!state.rooms.has(id)) throw new Error(`unknown room ${id}`);
+  state.rooms.set(id, !!on);
+  const input = document.querySelector(`input[data-room="${CSS.escape(id)}"]`);
+  if (input) input.checked = !!on;
+  applyVisibility();
 }
 
 async function loadScene(name) {
@@ -110,6 +143,7 @@ async function loadScene(name) {
   state.name = name;
   state.data = data;
   state.walls = roomWalls(data.room);
+  buildRoomToggles(data);
   const byId = new Map(data.objects.map((o) => [o.id, o]));
   const regionWall = new Map(data.regions.filter((r) => r.kind === 'wall').map((r) => [r.id, r.wall_index]));
   const root = gltf.scene;
@@ -131,13 +165,19 @@ async function loadScene(name) {
       const materials = [];
       node.traverse((m) => { if (m.isMesh) materials.push(m.material); });
       const o = byId.get(orig);
-      const wall = o.support && regionWall.has(o.support.region_id) ? regionWall.get(o.support.region_id) : null;
+      // a building's wall indexes are its rooms' own: its walls are never cut away
+      const wall = !data.rooms && o.support && regionWall.has(o.support.region_id) ? regionWall.get(o.support.region_id) : null;
       state.objects.set(orig, { data: o, node, materials, wall });
       if (o.level === 'ceiling') node.traverse((m) => { if (m.isMesh) m.castShadow = false; });
     } else if (orig.startsWith('room/')) {
       const m = orig.match(/^room\/wall_(\d+)_\d+$/);
-      state.shell.push({ node, wall: m ? Number(m[1]) : null });
+      state.shell.push({ node, wall: m ? Number(m[1]) : null, room: null });
       if (!m) node.traverse((o) => { if (o.isMesh) o.castShadow = false; });
+    } else if (data.rooms && /^[^/]+\/room\//.test(orig)) {
+      // a building's room shell, <room id>/room/...: never cut away (walk through its doors)
+      const room = orig.split('/')[0];
+      state.shell.push({ node, wall: null, room });
+      if (!orig.includes('/wall_')) node.traverse((o) => { if (o.isMesh) o.castShadow = false; });
     }
   });
   state.root = root;
@@ -188,9 +228,10 @@ function placeSun() {
 function applyVisibility() {
   placeSun();
   for (const rec of state.objects.values()) {
-    rec.node.visible = !!state.levels[rec.data.level] && !(state.shellOn && wallCut(rec.wall));
+    rec.node.visible = !!state.levels[rec.data.level] && !(state.shellOn && wallCut(rec.wall))
+      && roomShown(rec.data.room_id);
   }
-  for (const s of state.shell) s.node.visible = state.shellOn && !wallCut(s.wall);
+  for (const s of state.shell) s.node.visible = state.shellOn && !wallCut(s.wall) && roomShown(s.room);
   invalidate();
 }
 
@@ -551,7 +592,9 @@ window.hsmViewer = {
     });
   },
   describe,
-  setLevel, setShell,
+  setLevel, setShell, setRoom,
+  /** a building's rooms and whether each is shown ({} for a one-room scene) */
+  get rooms() { return Object.fromEntries(state.rooms); },
   setCutaway(on) { state.cutaway = !!on; document.getElementById('cutaway').checked = !!on; applyVisibility(); },
   setView, startWalk, stopWalk,
   /** camera position and viewing direction, world frame (metres, +Y up) */

@@ -80,13 +80,13 @@ kinds:
   marker_rooms: [exam room, dental office, waiting room]
   nouns: [clinic, dental practice, dental clinic, medical practice, doctor's office, doctors office, health centre, health center, surgery]
   default_rooms: [waiting room, exam room, exam room, bathroom]
-  corridor_from: 4
+  corridor_from: 3
   corridor_width: 1.6
 - name: office floor
   marker_rooms: [open plan office, conference room, office lobby, server room]
   nouns: [office floor, office suite, office space, coworking space, company floor, startup office]
   default_rooms: [office lobby, open plan office, conference room, kitchen, bathroom]
-  corridor_from: 5
+  corridor_from: 3
   corridor_width: 1.5
 - name: hotel floor
   marker_rooms: [hotel room, hotel lobby]
