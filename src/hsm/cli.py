@@ -149,6 +149,8 @@ def generate(
     from .progress import stage_display
     from .room import load_room
 
+    if house is not None and room is not None:
+        _fail("--room gives one room and --house a floor plan of several: give one of them")
     if house is not None or room is None:
         from .building.parse import read_building
 

@@ -431,6 +431,11 @@ def _resolve(kb: KnowledgeBase, m: _Mention, rooms: list[_Room], hosts: list[int
         own = [k for k in same if rooms[k].attached_to in host_pool]
         if own:
             return own
+        free = [k for k in same if rooms[k].attached_to is None]
+        if free and len(host_pool) == 1:
+            # "a bedroom and a bathroom. ... Its bathroom has ...": the bathroom named before, now its own
+            rooms[free[-1]].attached_to = host_pool[0]
+            return free[-1:]
         m.attached = True
     if m.each and same:
         return same

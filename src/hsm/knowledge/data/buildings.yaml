@@ -69,12 +69,12 @@ kinds:
 - name: apartment
   nouns: [apartment, flat, condo, condominium, studio apartment, penthouse]
   default_rooms: [living room, kitchen, bedroom, bathroom]
-  corridor_from: 6
+  corridor_from: 5
   corridor_width: 1.3
 - name: house
   nouns: [house, family home, cottage, bungalow, villa, townhouse, farmhouse]
   default_rooms: [living room, kitchen, dining room, bedroom, bedroom, bathroom]
-  corridor_from: 6
+  corridor_from: 5
   corridor_width: 1.3
 - name: clinic
   marker_rooms: [exam room, dental office, waiting room]
