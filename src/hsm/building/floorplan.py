@@ -409,7 +409,9 @@ def _build(lay: _Layout, req: BuildingRequest, rooms: list[RoomRequest], kb: Kno
             )
             if not any(doors.connect(g.host, m, host_rule.door_width) for m in options):
                 # no middle room to open onto: the band neighbour that already has a door
-                for j in _band_neighbours(g, groups, cells):
+                for j in sorted(
+                    _band_neighbours(g, groups, cells), key=lambda j: (rules.rule(rooms[j].room_type).private, j)
+                ):
                     if doors.connect(g.host, j, host_rule.door_width):
                         break
             for a in g.attached:
@@ -550,12 +552,15 @@ class _Doors:
         """The keep-clear zone of a door at ``u`` on the line ``axis = c``, inside ``room``."""
         x0, z0, x1, z1 = self.cells[room]
         half = max(width, DOOR_BOX) / 2
+        # in a hallway the doors on its two sides face each other: each zone takes under half its width
+        across = (x1 - x0) if axis == "x" else (z1 - z0)
+        depth = min(DOOR_BOX, 0.45 * across) if self.rules.rule(self.rooms[room].room_type).circulation else DOOR_BOX
         if axis == "x":
             inside = 1.0 if (x0 + x1) / 2 > c else -1.0
-            xa, xb = sorted((c, c + inside * DOOR_BOX))
+            xa, xb = sorted((c, c + inside * depth))
             return (xa, u - half, xb, u + half)
         inside = 1.0 if (z0 + z1) / 2 > c else -1.0
-        za, zb = sorted((c, c + inside * DOOR_BOX))
+        za, zb = sorted((c, c + inside * depth))
         return (u - half, za, u + half, zb)
 
 
