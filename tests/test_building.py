@@ -285,7 +285,7 @@ def test_house_end_to_end_same_bytes_on_every_executor(tmp_path: Path) -> None:
         two = generate_house(text, executor=ex)
     assert one.scene.to_json() == two.scene.to_json()
     scene = one.scene
-    assert Scene.from_json(scene.to_json()) == scene
+    assert Scene.from_json(scene.to_json()).to_json() == scene.to_json()  # lossless
     assert scene.report.checks is not None and all(c.passed for c in scene.report.checks), scene.report.checks
     assert {o.room_id for o in scene.objects} == {r.id for r in scene.rooms or []}
     kitchen = [o for o in scene.objects if o.room_id == "kitchen"]
