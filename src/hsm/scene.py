@@ -131,6 +131,8 @@ class SceneObject(_Model):
     attributes: list[str] = Field(default_factory=list)
     articulation: list[Joint] = Field(default_factory=list)
     """Joints of the movable parts (procedural doors, drawers and lids); left out of scene.json when empty."""
+    room_id: str | None = None
+    """The room of a building it stands in (``None``, and absent from ``scene.json``, in a one-room scene)."""
 
     @model_serializer(mode="wrap")
     def _omit_empty_articulation(self, handler: Any, info: SerializationInfo) -> dict[str, Any]:
@@ -213,6 +215,8 @@ class UnplacedItem(_Model):
     """Pipeline stage that gave up (``plan``, ``assets``, ``motif``, ``layout``, ...)."""
     reason: str
     requirement_id: int | None = None
+    room_id: str | None = None
+    """The building's room it was asked for (absent in a one-room scene)."""
 
 
 class Substitution(_Model):
@@ -279,6 +283,43 @@ class SettleRecord(_Model):
     """``<id>: moved <cm> cm, turned <deg>°`` for each small object whose pose was replaced."""
     kept: list[str] = Field(default_factory=list)
     """Small objects that did not come to rest upright (fell, tipped, exploded) and keep their placed pose."""
+class HouseCheck(_Model):
+    """One check of a building (:mod:`hsm.building.checks`): no overlap, connectivity, walkways, ..."""
+
+    name: str
+    passed: bool
+    detail: str = ""
+
+
+class HouseWindow(_Model):
+    id: str
+    position: Vec2
+    """Centre of the opening in the middle of its wall (x, z)."""
+    width: float
+    height: float
+    sill: float
+
+
+class HouseRoom(_Model):
+    """A room of a building scene."""
+
+    id: str
+    room_type: str
+    vertices: list[Vec2]
+    height: float
+    text: str = ""
+    """The room's own description, which the single-room pipeline furnished."""
+    windows: list[HouseWindow] = Field(default_factory=list)
+
+
+class HouseDoor(_Model):
+    """A door of a building: ``connects`` two room ids, or ``"outside"`` and the room of an entrance."""
+
+    id: str
+    connects: tuple[str, str]
+    position: Vec2
+    width: float
+    height: float = 2.1
 
 
 class Report(_Model):
@@ -299,6 +340,8 @@ class Report(_Model):
     or did not understand (the plan's notes)."""
     settle: SettleRecord | None = None
     """What ``--settle`` changed; left out of scene.json without the flag."""
+    checks: list[HouseCheck] | None = None
+    """A building's checks (absent in a one-room scene)."""
 
     @model_serializer(mode="wrap")
     def _omit_no_settle(self, handler: Any, info: SerializationInfo) -> dict[str, Any]:
@@ -327,6 +370,10 @@ class Scene(_Model):
     motifs: list[MotifNode] = Field(default_factory=list)
     regions: list[SupportRegion] = Field(default_factory=list)
     report: Report = Field(default_factory=Report)
+    rooms: list[HouseRoom] | None = None
+    """A building's rooms; ``room`` is then its footprint (absent in a one-room scene)."""
+    doors: list[HouseDoor] | None = None
+    """A building's doors, the entrance among them (absent in a one-room scene)."""
 
     @model_validator(mode="after")
     def _unique_ids(self) -> Scene:
@@ -344,7 +391,7 @@ class Scene(_Model):
 
     def to_json(self) -> str:
         """Canonical JSON text (sorted keys inside dicts of free-form args kept as given)."""
-        return json.dumps(self.model_dump(mode="json"), indent=1, sort_keys=False,
+        return json.dumps(_omit_absent(self.model_dump(mode="json")), indent=1, sort_keys=False,
                           allow_nan=False) + "\n"
 
     @classmethod
@@ -363,6 +410,21 @@ class Scene(_Model):
     @classmethod
     def load(cls, path: str | Path) -> Scene:
         return cls.from_json(Path(path).read_text(encoding="utf-8"))
+
+
+def _omit_absent(data: dict[str, Any]) -> dict[str, Any]:
+    """The building fields left out where they are ``None``: a one-room scene's file is as it always was."""
+    for key in ("rooms", "doors"):
+        if data.get(key) is None:
+            data.pop(key, None)
+    report = data.get("report") or {}
+    if report.get("checks") is None:
+        report.pop("checks", None)
+    for items in (data.get("objects") or [], report.get("unplaced") or []):
+        for item in items:
+            if item.get("room_id") is None:
+                item.pop("room_id", None)
+    return data
 
 
 MotifNode.model_rebuild()

@@ -13,7 +13,7 @@ from functools import cached_property
 from typing import Any
 
 from ..errors import InputError
-from .models import Lexicon, ObjectType, RoomType
+from .models import BuildingRules, Lexicon, ObjectType, RoomType
 from .words import normalize, phrase_plural, phrase_singular, singular
 
 _Object = ObjectType
@@ -38,6 +38,8 @@ class KnowledgeBase:
     lexicon: Lexicon
     sources: tuple[str, ...] = field(default=())
     """The folders it was loaded from, built-in first."""
+    buildings: BuildingRules = field(default_factory=lambda: BuildingRules.model_validate({}))
+    """Room rules, adjacency and building kinds of multi-room buildings (``buildings.yaml``)."""
 
     # --- checks -------------------------------------------------------------------------------
 
@@ -94,6 +96,7 @@ class KnowledgeBase:
                     or len(parts) > 2
                 ):
                     problems.append(f"lexicon: contents of {phrase!r}: {item!r} is not '[count] object_type'")
+        problems.extend(self._building_problems())
         seen: dict[str, str] = {}
         for o in self.objects.values():
             for alias in sorted(self._declared_names(o)):
@@ -117,6 +120,17 @@ class KnowledgeBase:
             parts = item.split()
             out.append((int(parts[0]) if len(parts) == 2 else 1, parts[-1]))
         return out
+    def _building_problems(self) -> list[str]:
+        """Room types ``buildings.yaml`` names that the knowledge base does not have."""
+        b = self.buildings
+        named = [(f"buildings rule {r.name}", n) for r in b.rooms for n in (r.name, *r.attach_to)]
+        named += [(f"buildings adjacency {a.a}-{a.b}", n) for a in b.adjacency for n in (a.a, a.b)]
+        named += [
+            (f"building kind {k.name}", n)
+            for k in b.kinds
+            for n in (*k.default_rooms, *k.room_map.values(), *k.marker_rooms, k.corridor)
+        ]
+        return [f"{where}: unknown room type {n!r}" for where, n in named if n not in self.rooms]
 
     # --- object types ---------------------------------------------------------------------------
 
