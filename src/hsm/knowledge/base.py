@@ -120,6 +120,7 @@ class KnowledgeBase:
             parts = item.split()
             out.append((int(parts[0]) if len(parts) == 2 else 1, parts[-1]))
         return out
+
     def _building_problems(self) -> list[str]:
         """Room types ``buildings.yaml`` names that the knowledge base does not have."""
         b = self.buildings
