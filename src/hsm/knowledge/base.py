@@ -13,7 +13,7 @@ from functools import cached_property
 from typing import Any
 
 from ..errors import InputError
-from .models import Lexicon, ObjectType, RoomType
+from .models import Group, GroupMember, Lexicon, ObjectType, RoomType
 from .words import normalize, phrase_plural, phrase_singular, singular
 
 _Object = ObjectType
@@ -36,6 +36,8 @@ class KnowledgeBase:
     objects: dict[str, _Object]
     rooms: dict[str, RoomType]
     lexicon: Lexicon
+    groups: dict[str, Group] = field(default_factory=dict)
+    """Functional groups by name (``groups.yaml``)."""
     sources: tuple[str, ...] = field(default=())
     """The folders it was loaded from, built-in first."""
 
@@ -79,6 +81,18 @@ class KnowledgeBase:
                 for cat in t.objects:
                     if cat not in self.objects:
                         problems.append(f"room {rt.name}: template {t.arrangement} names unknown object {cat!r}")
+        for g in self.groups.values():
+            cats = {m.category for m in g.members}
+            for name in (*g.anchor, *g.exact, *(c for m in g.members for c in (m.category, *m.also))):
+                if name not in self.objects:
+                    problems.append(f"group {g.name}: unknown object {name!r}")
+            for m in g.members:
+                if m.ref is not None and m.ref not in cats:
+                    problems.append(f"group {g.name}: {m.category} is placed by {m.ref!r}, which is no member")
+        for rt in self.rooms.values():
+            for gname in rt.groups:
+                if gname not in self.groups:
+                    problems.append(f"room {rt.name}: unknown group {gname!r}")
         if self.lexicon.default_room_type not in self.rooms:
             problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
         seen: dict[str, str] = {}
@@ -143,6 +157,34 @@ class KnowledgeBase:
             if s in up:
                 return True
         return False
+
+    def anchors(self, group: Group, name: str) -> bool:
+        """Whether an object of type ``name`` anchors ``group``: it is one of its anchors or a kind of one."""
+        return name in self.objects and (name in group.exact or any(self.is_a(name, a) for a in group.anchor))
+
+    def member_match(self, group: Group, name: str) -> tuple[GroupMember, int] | None:
+        """The rule of ``group`` that places an object of type ``name`` (its category or ``also`` type, or a kind
+        of one) and how far up ``name``'s ancestors the match is (0: the type itself); ``None`` if none does."""
+        if name not in self.objects:
+            return None
+        chain = self.ancestors(name)
+        best: tuple[GroupMember, int] | None = None
+        for m in group.members:
+            for c in (m.category, *m.also):
+                if c in chain and (best is None or chain.index(c) < best[1]):
+                    best = (m, chain.index(c))
+        return best
+
+    def member_rule(self, group: Group, name: str) -> GroupMember | None:
+        """The rule of ``group`` that places an object of type ``name``, or ``None``."""
+        found = self.member_match(group, name)
+        return found[0] if found else None
+
+    def groups_with_member(self, name: str) -> list[Group]:
+        """The groups an object of type ``name`` is a member of, the most specific match first (an armchair is
+        a conversation seat before it is a dining chair), then in file order."""
+        found = [(m[1], k, g) for k, g in enumerate(self.groups.values()) if (m := self.member_match(g, name))]
+        return [g for _, _, g in sorted(found, key=lambda t: (t[0], t[1]))]
 
     def with_role(self, role: str) -> list[str]:
         return [o.name for o in self.objects.values() if self.has_role(o.name, role)]

@@ -4,6 +4,7 @@ A knowledge folder holds any of::
 
     objects/*.yaml   (or objects.yaml)   {"objects": [ObjectType, ...]}
     rooms/*.yaml     (or rooms.yaml)     {"rooms": [RoomType, ...]}
+    groups/*.yaml    (or groups.yaml)    {"groups": [Group, ...]}
     lexicon.yaml                         fields of Lexicon
 
 Merging (``--knowledge DIR``, later folders win): an object or room type whose ``name``
@@ -28,7 +29,7 @@ import yaml
 from pydantic import ValidationError
 
 from .base import KnowledgeBase, KnowledgeError
-from .models import Lexicon, ObjectType, RoomType
+from .models import Group, Lexicon, ObjectType, RoomType
 
 try:  # the C loader is ~10x faster; PyYAML wheels ship it
     _Loader: Any = yaml.CSafeLoader
@@ -141,7 +142,7 @@ def _merge_lexicon(base: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _validate(model: type[ObjectType] | type[RoomType], rec: dict[str, Any], where: Path) -> Any:
+def _validate(model: type[ObjectType] | type[RoomType] | type[Group], rec: dict[str, Any], where: Path) -> Any:
     try:
         return model.model_validate(rec)
     except ValidationError as e:
@@ -168,10 +169,10 @@ def _load(extra: tuple[str, ...]) -> KnowledgeBase:
     for f in folders[1:]:
         if not f.is_dir():
             raise KnowledgeError(f"knowledge folder {f} does not exist")
-    raw: dict[str, dict[str, tuple[Path, dict[str, Any]]]] = {"objects": {}, "rooms": {}}
+    raw: dict[str, dict[str, tuple[Path, dict[str, Any]]]] = {"objects": {}, "rooms": {}, "groups": {}}
     lexicon: dict[str, Any] = {}
     for folder in folders:
-        for section in ("objects", "rooms"):
+        for section in ("objects", "rooms", "groups"):
             for path, rec in _records(folder, section):
                 old = raw[section].get(rec["name"])
                 raw[section][rec["name"]] = (path, {**old[1], **rec} if old else rec)
@@ -183,13 +184,14 @@ def _load(extra: tuple[str, ...]) -> KnowledgeBase:
             lexicon = _merge_lexicon(lexicon, doc)
     objects = {n: _validate(ObjectType, r, p) for n, (p, r) in raw["objects"].items()}
     rooms = {n: _validate(RoomType, r, p) for n, (p, r) in raw["rooms"].items()}
+    groups = {n: _validate(Group, r, p) for n, (p, r) in raw["groups"].items()}
     try:
         lex = Lexicon.model_validate(lexicon)
     except ValidationError as e:
         first = e.errors()[0]
         raise KnowledgeError(f"lexicon: {'.'.join(str(x) for x in first['loc'])}: {first['msg']}") from None
     kb = KnowledgeBase(
-        objects=objects, rooms=rooms, lexicon=lex, sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra))
+        objects=objects, rooms=rooms, lexicon=lex, groups=groups, sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra))
     )
     kb.check()
     return kb

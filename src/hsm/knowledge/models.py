@@ -224,6 +224,84 @@ class AreaPrior(_Record):
         return self
 
 
+class Band(_Record):
+    """A distance band (m): ``min <= max``."""
+
+    min: float = Field(ge=0.0, le=20.0)
+    max: float = Field(ge=0.0, le=20.0)
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Band:
+        if self.min > self.max:
+            raise ValueError(f"band must satisfy min <= max, got {self.min}/{self.max}")
+        return self
+
+
+GroupFacing = Literal["anchor", "same", "away", "any"]
+"""Which way a member faces: towards its reference (a chair at a table), the reference's own way (a nightstand
+beside a bed), away from it, or any way."""
+
+GroupAlong = Literal["head", "centre", "foot", "spread"]
+"""Where along the reference's side a member stands: at its back end (a nightstand at a bed's head), the middle,
+its front end, or spread along it (seats at a table)."""
+
+
+class GroupMember(_Record):
+    """One kind of member of a functional group and its placement rule in its reference's frame."""
+
+    category: str
+    """The member's object type (a kind of it counts too: ``chair`` takes a dining chair)."""
+    also: list[str] = Field(default_factory=list)
+    """Other types that take the same place (benches and armchairs take a table's seats)."""
+    ref: str | None = None
+    """The member category it is placed by (armchairs by the coffee table); ``None``: the anchor."""
+    sides: list[Side] = Field(min_length=1)
+    """Sides of the reference it may stand at, in order of preference."""
+    gap: Band
+    """Distance (m) from the reference's side to the member's nearest face."""
+    along: GroupAlong = "centre"
+    facing: GroupFacing = "anchor"
+    per_side: int = Field(1, ge=1, le=200)
+    """How many stand at one side at most."""
+    per_length: float | None = Field(None, gt=0.1, le=5.0)
+    """Metres of the reference's side each member takes (a dining seat: 0.6 m of table edge); with it a side
+    holds ``floor(length / per_length)`` members, and a side shorter than it none."""
+    max: int = Field(2, ge=1, le=500)
+    """How many one group holds at most."""
+    to_wall: bool = False
+    """Stands with its back to a wall (a TV stand)."""
+    under: bool = False
+    """Lies under the reference (a rug): the gap is then how far it reaches past the reference's sides."""
+    on_top: bool = False
+    """Stands on the reference (a lamp on a nightstand): the small-object level places it there."""
+
+
+class Group(_Record):
+    """A functional group: an anchor and the members placed around it (``knowledge/data/groups.yaml``)."""
+
+    name: str = Field(pattern=r"^[a-z][a-z_]*$")
+    anchor: list[str] = Field(default_factory=list)
+    """Object types that anchor it, in order of preference (a kind of one counts too)."""
+    exact: list[str] = Field(default_factory=list)
+    """Object types that anchor it as themselves only, not their kinds (a plain ``table``: not a coffee table)."""
+    min_height: float = Field(0.0, ge=0.0, le=10.0)
+    """Only anchors at least this tall (m) form it (tall casework: not a low sideboard)."""
+    anchor_to_wall: bool = False
+    """The anchor stands with its back to a wall (a bed's headboard)."""
+    members: list[GroupMember] = Field(default_factory=list)
+    clearance: float = Field(0.0, ge=0.0, le=3.0)
+    """Free floor (m) the group needs in front of its anchor to be used (chair pull-out, walking past)."""
+    source: str = ""
+    """Where its clearances come from (see docs/knowledge.md)."""
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _anchored(self) -> Group:
+        if not self.anchor and not self.exact:
+            raise ValueError(f"group {self.name}: give at least one anchor (anchor or exact)")
+        return self
+
+
 class RoomType(_Record):
     """A kind of room: what it must hold, what it may hold, and how it is arranged."""
 
@@ -243,6 +321,9 @@ class RoomType(_Record):
     prefer: dict[str, str] = Field(default_factory=dict)
     """Generic types a text names by their own word, read as a more specific type in this room ("a table" in
     a dining room: ``{table: dining_table}``)."""
+    groups: list[str] = Field(default_factory=list)
+    """The functional groups (``groups.yaml``) its furniture forms; every group applies wherever its anchor and
+    members stand, these are the ones its essentials are arranged by."""
 
 
 class Role(_Record):

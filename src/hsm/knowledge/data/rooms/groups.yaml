@@ -1,0 +1,71 @@
+# The functional groups (groups.yaml) each room type's furniture forms: merged over the room types of the
+# other files by name. A group applies wherever its anchor and members stand; these arrange a room's essentials.
+rooms:
+- {name: classroom, groups: [work, classroom, storage]}
+- {name: kindergarten, groups: [work, classroom, storage]}
+- {name: lecture hall, groups: [work, classroom]}
+- {name: library, groups: [dining, work, reading, shop, storage]}
+- {name: computer lab, groups: [work, classroom]}
+- {name: art room, groups: [dining, bathroom, storage]}
+- {name: music room, groups: [storage]}
+- {name: science lab, groups: [work, bathroom, classroom, storage]}
+- {name: restaurant, groups: [dining, conversation, media, storage]}
+- {name: cafe, groups: [dining, conversation, media, reading, kitchen, storage]}
+- {name: pub, groups: [dining, conversation, media, storage]}
+- {name: fast food restaurant, groups: [dining, conversation, media, kitchen, storage]}
+- {name: pizzeria, groups: [dining, conversation, media, kitchen, storage]}
+- {name: buffet restaurant, groups: [dining, storage]}
+- {name: cafeteria, groups: [dining, shop, storage]}
+- {name: restaurant kitchen, groups: [bathroom, storage, kitchen]}
+- {name: exam room, groups: [work, bathroom, storage]}
+- {name: dental office, groups: [work, kitchen, bathroom, storage]}
+- {name: hospital ward, groups: [sleeping, bathroom]}
+- {name: physiotherapy room, groups: [work, storage]}
+- {name: vet clinic, groups: [work, kitchen, bathroom, storage]}
+- {name: kids room, groups: [sleeping, work, storage]}
+- {name: living room, groups: [conversation, media, reading, storage]}
+- {name: bedroom, groups: [sleeping, work, reading, storage]}
+- {name: dining room, groups: [dining, storage]}
+- {name: kitchen, groups: [dining, kitchen, bathroom, storage]}
+- {name: bathroom, groups: [bathroom, storage]}
+- {name: study, groups: [work, reading, storage]}
+- {name: office, groups: [work, reading, storage]}
+- {name: gaming room, groups: [conversation, media, work, storage]}
+- {name: basement, groups: [conversation, media, storage]}
+- {name: gym, groups: [storage]}
+- {name: den, groups: [reading, storage]}
+- {name: laundry room, groups: [bathroom, storage]}
+- {name: hallway, groups: [storage]}
+- {name: hotel lobby, groups: [conversation, media, work, reading]}
+- {name: hotel room, groups: [sleeping, work, reading, storage]}
+- {name: fitness center, groups: [storage]}
+- {name: yoga studio, groups: [storage]}
+- {name: dance studio, groups: [storage]}
+- {name: spa, groups: [conversation, media, storage]}
+- {name: game room, groups: [dining, conversation, media, storage]}
+- {name: home cinema, groups: [conversation, media, storage]}
+- {name: locker room, groups: [bathroom, storage]}
+- {name: conference room, groups: [dining, storage]}
+- {name: open plan office, groups: [work, storage]}
+- {name: office lobby, groups: [conversation, media, work]}
+- {name: server room, groups: [work, storage]}
+- {name: waiting room, groups: [work, storage]}
+- {name: laundromat, groups: [dining, storage]}
+- {name: post office, groups: [shop, storage]}
+- {name: bank, groups: [work, shop, storage]}
+- {name: pharmacy, groups: [shop, storage]}
+- {name: bookstore, groups: [reading, shop, storage]}
+- {name: florist, groups: [shop, storage]}
+- {name: bakery, groups: [dining, shop, storage]}
+- {name: deli, groups: [dining, shop, storage]}
+- {name: clothing store, groups: [shop, storage]}
+- {name: supermarket, groups: [shop, storage]}
+- {name: hardware store, groups: [shop, storage]}
+- {name: electronics store, groups: [shop, storage]}
+- {name: hair salon, groups: [work, storage, shop]}
+- {name: barber shop, groups: [conversation, media, shop]}
+- {name: woodworking shop, groups: [storage]}
+- {name: garage, groups: [storage]}
+- {name: pottery studio, groups: [dining, bathroom, storage]}
+- {name: sewing room, groups: [dining, storage]}
+- {name: recording studio, groups: [conversation, media, work]}
