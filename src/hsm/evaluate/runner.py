@@ -21,6 +21,9 @@ Aggregates (percentages unless noted; every value is defined for empty inputs, n
 * ``furnished_surfaces`` — share of furniture with a usable surface (a category with
   ``has_surface``, on the floor or a wall) that carries at least one object
   (``support.parent_id``); 0 when there is no such furniture. Not a SceneEval metric.
+* ``FUN`` — the designer check (:mod:`.functional`): share of its checks passed, pooled over scenes
+  (100 without checks); ``FUN_sc`` — share of scenes that pass every check; ``FUN_rules`` — per rule
+  (passed, checked). Not a SceneEval metric.
 """
 
 from __future__ import annotations
@@ -37,6 +40,7 @@ from ..io import atomic_write_text
 from ..scene import Scene
 from .annotations import Annotation, find_annotation, load_annotations
 from .fidelity import FidelityResult, evaluate_fidelity
+from .functional import RULES, FunctionalResult, evaluate_functional
 from .geometry import build_eval_scene
 from .openings import OpeningsResult, evaluate_openings
 from .plausibility import OOB_RATIO, PlausibilityResult, evaluate_plausibility
@@ -71,12 +75,13 @@ class SceneEvaluation:
     surfaces: tuple[int, int] = (0, 0)
     """(furniture with a usable surface that carries objects, all such furniture)."""
     openings: OpeningsResult = field(default_factory=OpeningsResult)
+    functional: FunctionalResult = field(default_factory=FunctionalResult)
 
     def as_dict(self) -> dict:
         d = {"scene": self.name, "method": LABEL,
              "summary": {**self.plausibility.summary(), **self.openings.summary(),
-                         "furnished_surfaces": list(self.surfaces)},
-             "details": self.plausibility.details(), "note": self.note}
+                         "furnished_surfaces": list(self.surfaces), **self.functional.summary()},
+             "details": self.plausibility.details(), "functional": self.functional.details(), "note": self.note}
         if self.fidelity is not None:
             d["fidelity"] = {"summary": self.fidelity.summary(), "details": self.fidelity.details()}
         return d
@@ -104,6 +109,7 @@ class EvalReport:
             "OOB": 100.0 * oob / n_obj if n_obj else 0.0,
             "furnished_surfaces": _pct(sum(s.surfaces[0] for s in self.scenes), sum(s.surfaces[1] for s in self.scenes)),
             **_openings([s.openings for s in self.scenes], ps),
+            **_functional([s.functional for s in self.scenes]),
             "macro": {
                 "COL_ob": _mean([100.0 * p.col_objects for p in ps], 0.0),
                 "SUP": _mean([100.0 * p.sup for p in ps], 100.0),
@@ -125,7 +131,8 @@ class EvalReport:
     def as_dict(self) -> dict:
         return {"method": LABEL, "aggregate": self.aggregate(),
                 "scenes": [{"scene": s.name, **s.plausibility.summary(),
-                            **({"fidelity": s.fidelity.summary()} if s.fidelity else {}), "note": s.note}
+                            **({"fidelity": s.fidelity.summary()} if s.fidelity else {}),
+                            "FUN": s.functional.fun, "FUN_failed": s.functional.details(), "note": s.note}
                            for s in self.scenes]}
 
 
@@ -139,6 +146,20 @@ def _openings(res: list[OpeningsResult], ps: list[PlausibilityResult]) -> dict:
             "windows": n_win, "WALK": sum(walk) / len(walk) if walk else 1.0, "n_walk": len(walk),
             "doors_blocked": sum(len(p.summary()["doors_blocked"]) for p in ps),
             "doors": sum(len(p.door_occlusion) for p in ps)}
+
+
+def _functional(res: list[FunctionalResult]) -> dict:
+    rules: dict[str, list[int]] = {}
+    for r in res:
+        for k, (p, n) in r.per_rule().items():
+            acc = rules.setdefault(k, [0, 0])
+            acc[0] += p
+            acc[1] += n
+    passed = sum(p for p, _ in rules.values())
+    total = sum(n for _, n in rules.values())
+    return {"FUN": 100.0 * passed / total if total else 100.0,
+            "FUN_sc": 100.0 * sum(not r.failures for r in res) / len(res) if res else 100.0,
+            "FUN_rules": {k: rules[k] for k in RULES if k in rules}}
 
 
 def _pct(part: int, whole: int) -> float:
@@ -155,7 +176,8 @@ def evaluate_scene(scene: Scene, annotation: Annotation | None = None, assets: A
     es = build_eval_scene(scene, assets)
     fid = evaluate_fidelity(es, annotation) if annotation is not None else None
     return SceneEvaluation(name=name, plausibility=evaluate_plausibility(es), fidelity=fid,
-                           surfaces=furnished_surfaces(scene), openings=evaluate_openings(es))
+                           surfaces=furnished_surfaces(scene), openings=evaluate_openings(es),
+                           functional=evaluate_functional(scene))
 
 
 def evaluate_dirs(scene_dirs: list[Path], annotations: str | Path | None = None, write: bool = True,
@@ -193,18 +215,19 @@ def _fmt(v, pct: bool = True) -> str:
 def format_table(report: EvalReport) -> str:
     """A plain-text table: one row per scene and the aggregate."""
     cols = ["scene", "#obj", "COL_ob", "COL_sc", "SUP", "NAV", "ACC", "OOB", "CNT", "ATR", "OOR", "OAR",
-            "| ATR_meta"]
+            "| ATR_meta", "FUN"]
     rows = []
     for s in report.scenes:
         p = s.plausibility.summary()
         f = s.fidelity.summary() if s.fidelity else {}
         rows.append([Path(s.name).name or s.name, str(p["n_objects"]), _fmt(100 * p["COL_ob"]), _fmt(p["COL_sc"]),
                      _fmt(100 * p["SUP"]), _fmt(p["NAV"], False), _fmt(p["ACC"], False), _fmt(100 * p["OOB"]),
-                     *[_fmt(None if f.get(k) is None else 100 * f[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")]])
+                     *[_fmt(None if f.get(k) is None else 100 * f[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")],
+                     _fmt(100 * s.functional.fun)])
     a = report.aggregate()
     rows.append(["ALL", f"{a['objects_per_scene']:.1f}", _fmt(a["COL_ob"]), _fmt(a["COL_sc"]), _fmt(a["SUP"]),
                  _fmt(a["NAV"], False), _fmt(a["ACC"], False), _fmt(a["OOB"]),
-                 *[_fmt(a[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")]])
+                 *[_fmt(a[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")], _fmt(a["FUN"])])
     widths = [max(len(c), *(len(r[i]) for r in rows)) for i, c in enumerate(cols)]
     line = lambda r: "  ".join(x.rjust(w) if i else x.ljust(w) for i, (x, w) in enumerate(zip(r, widths)))  # noqa: E731
     out = [f"# {LABEL}; percentages except NAV/ACC (0-1); ALL = pooled over objects/specs, #obj = mean",
@@ -212,6 +235,10 @@ def format_table(report: EvalReport) -> str:
            line(cols), line(["-" * w for w in widths])]
     out += [line(r) for r in rows[:-1]]
     out += [line(["-" * w for w in widths]), line(rows[-1])]
+    out.append("# FUN (designer check) per rule: " + ", ".join(f"{k} {p}/{n}" for k, (p, n) in a["FUN_rules"].items()))
+    for s in report.scenes:
+        for c in s.functional.failures:
+            out.append(f"#   {Path(s.name).name or s.name}: {c.rule} {c.object_id}: {c.why}")
     return "\n".join(out)
 
 

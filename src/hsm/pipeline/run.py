@@ -24,6 +24,7 @@ from ..room import Room, grow_room
 from ..scene import PlannerUsage, Scene
 from .complete import complete, essentials, with_seats
 from .exchanges import LoggedPlanner
+from .groups import arrange_groups
 from .floor import essentials_growth, floor_occupancy, place_floor
 from .options import GenerateOptions, ProgressFn
 from .relation_report import check_relations
@@ -172,6 +173,8 @@ def _generate(text: str, room: Room | None, seed: int, options: GenerateOptions,
             if not extra:
                 break
             place_floor(st, plan, extra, options, required=False)
+    if options.use_motifs:
+        arrange_groups(st, plan)  # every functional group's members in their place by its anchor
     _optimise(st, options, "floor")
 
     if options.wall_and_ceiling:

@@ -13,16 +13,6 @@ groups:
   - {category: nightstand, sides: [left, right], along: head, gap: {min: 0.0, max: 0.15}, facing: same, max: 2}
   - {category: table_lamp, ref: nightstand, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 2}
   - {category: rug, sides: [front], along: foot, gap: {min: 0.3, max: 0.9}, under: true, max: 1}
-- name: dining
-  description: seats round a table by its size and shape, on its long sides or at its ends; a place setting per seat
-  anchor: [dining_table, conference_table, banquet_table, bistro_table, bar_table, reading_table, folding_table, poker_table]
-  exact: [table]
-  clearance: 0.9
-  source: "0.6 m of table edge per diner; 0.9-1.2 m from the table edge to a wall for pulling a chair out (NKBA, Neufert)"
-  members:
-  - {category: dining_chair, also: [chair, bench, stool, bistro_chair, folding_chair, kids_chair], sides: [left, right, front, back], along: spread, gap: {min: 0.0, max: 0.35}, facing: anchor, per_side: 8, per_length: 0.6, max: 24}
-  - {category: plate, also: [glass, cup], ref: dining_chair, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 24}
-  - {category: rug, sides: [front], gap: {min: 0.6, max: 1.2}, under: true, max: 1}
 - name: conversation
   description: a sofa, the coffee table in front of it, armchairs facing the coffee table from its sides, a rug under the front legs
   anchor: [sofa]
@@ -41,6 +31,16 @@ groups:
   members:
   - {category: tv_stand, sides: [front], gap: {min: 1.5, max: 4.0}, facing: anchor, to_wall: true, max: 1}
   - {category: tv, ref: tv_stand, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 1}
+- name: dining
+  description: seats round a table by its size and shape, on its long sides or at its ends; a place setting per seat
+  anchor: [dining_table, conference_table, banquet_table, bistro_table, bar_table, reading_table, folding_table, poker_table]
+  exact: [table]
+  clearance: 0.9
+  source: "0.6 m of table edge per diner; 0.9-1.2 m from the table edge to a wall for pulling a chair out (NKBA, Neufert)"
+  members:
+  - {category: dining_chair, also: [chair, bench, stool, bistro_chair, folding_chair, kids_chair], sides: [left, right, front, back], along: spread, gap: {min: 0.0, max: 0.35}, facing: anchor, per_side: 8, per_length: 0.6, max: 24}
+  - {category: plate, also: [glass, cup], ref: dining_chair, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 24}
+  - {category: rug, sides: [front], gap: {min: 0.6, max: 1.2}, under: true, max: 1}
 - name: work
   description: a desk with its chair facing it, the monitor facing the chair, guest chairs facing the desk
   anchor: [desk, standing_desk, l_shaped_desk, reception_desk, teacher_desk]
