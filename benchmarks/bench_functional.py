@@ -87,8 +87,11 @@ def main() -> int:
                 plaus[k][1] += n_obj
             plaus["NAV"].append(ev.nav)
         scenes.append((r["id"], res, len(scene.objects), len(scene.report.unplaced)))
-        print(f"{r['id']:8s} FUN {100 * res.fun:5.1f} %  {len(res.checks):3d} checks  {len(scene.objects):3d} objects"
-              f"  {len(scene.report.unplaced)} not placed", flush=True)
+        print(
+            f"{r['id']:8s} FUN {100 * res.fun:5.1f} %  {len(res.checks):3d} checks  {len(scene.objects):3d} objects"
+            f"  {len(scene.report.unplaced)} not placed",
+            flush=True,
+        )
     print()
     print(f"# {len(rows)} scenes ({which}); rule: passed/checked")
     for k, (p, n) in per_rule.items():
@@ -98,14 +101,18 @@ def main() -> int:
     total = sum(n for _, n in per_rule.values())
     seats = [per_rule[k] for k in ("seat_at_table", "seat_at_desk")]
     sp, sn = sum(x[0] for x in seats), sum(x[1] for x in seats)
-    print(f"FUN {100 * passed / max(1, total):.1f} % ({passed}/{total}); scenes passing every check "
-          f"{sum(not s[1].failures for s in scenes)}/{len(scenes)}; seats at their table or desk "
-          f"{100 * sp / max(1, sn):.1f} % ({sp}/{sn}); expected groups anchored {groups_ok}/{groups_n}")
+    print(
+        f"FUN {100 * passed / max(1, total):.1f} % ({passed}/{total}); scenes passing every check "
+        f"{sum(not s[1].failures for s in scenes)}/{len(scenes)}; seats at their table or desk "
+        f"{100 * sp / max(1, sn):.1f} % ({sp}/{sn}); expected groups anchored {groups_ok}/{groups_n}"
+    )
     if not a.no_plausibility and plaus["NAV"]:
-        print(f"COL_ob {100 * plaus['COL'][0] / max(1, plaus['COL'][1]):.2f} %  SUP "
-              f"{100 * plaus['SUP'][0] / max(1, plaus['SUP'][1]):.1f} %  OOB "
-              f"{100 * plaus['OOB'][0] / max(1, plaus['OOB'][1]):.2f} %  NAV "
-              f"{sum(plaus['NAV']) / len(plaus['NAV']):.3f}")
+        print(
+            f"COL_ob {100 * plaus['COL'][0] / max(1, plaus['COL'][1]):.2f} %  SUP "
+            f"{100 * plaus['SUP'][0] / max(1, plaus['SUP'][1]):.1f} %  OOB "
+            f"{100 * plaus['OOB'][0] / max(1, plaus['OOB'][1]):.2f} %  NAV "
+            f"{sum(plaus['NAV']) / len(plaus['NAV']):.3f}"
+        )
     print("# worst scenes")
     for sid, res, _, _ in sorted(scenes, key=lambda s: (s[1].fun, s[0]))[:8]:
         if not res.failures:

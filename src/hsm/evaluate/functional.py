@@ -7,6 +7,7 @@ thresholds, from published clearances (docs/knowledge.md#functional-groups):
 * ``seat_at_table`` / ``seat_at_desk`` — a dining or desk seat (a chair, bench or stool whose most specific
   group is dining or work) stands within :data:`SEAT_GAP` of a table or desk and faces it (within
   :data:`SEAT_ANGLE`); 0.6 m of edge per diner and a chair tucked to within a hand of the edge (Neufert).
+  Rows of seats without a table (a lecture hall's, a waiting room's) are audience seating and not judged.
 * ``nightstand_at_bed_head`` — beside a bed (within :data:`NIGHTSTAND_GAP`), at its head end.
 * ``nothing_hard_on_bed`` — only textiles and toys lie on a bed (a bedside lamp on the mattress fails).
 * ``bed_head_to_wall`` — the headboard within :data:`WALL_GAP` of a wall, the bed square to it.
@@ -37,6 +38,9 @@ from ..scene import Scene, SceneObject
 
 SEAT_GAP = 0.45
 """Largest gap (m) between a seat's box and its table's or desk's box: a chair pulled out to sit down."""
+ROW_SEATS = 4
+"""Seats in one row or grid (with no table among them) from which on they are audience seating, not table seats
+(a dining chair is always a table seat)."""
 GUEST_GAP = 1.6
 """Largest gap (m) between a guest chair and the desk it faces (0.6-1.2 m recommended)."""
 SEAT_ANGLE = 35.0
@@ -66,9 +70,19 @@ RUG_SHARE = 0.1
 SOFT_ON_BED = ("textile", "toy")
 """Roles of the small things that may lie on a bed."""
 
-RULES = ("seat_at_table", "seat_at_desk", "nightstand_at_bed_head", "nothing_hard_on_bed", "bed_head_to_wall",
-         "backs_to_wall", "sofa_faces_tv", "tv_on_stand", "coffee_table_before_sofa", "armchair_faces_group",
-         "rug_under_group")
+RULES = (
+    "seat_at_table",
+    "seat_at_desk",
+    "nightstand_at_bed_head",
+    "nothing_hard_on_bed",
+    "bed_head_to_wall",
+    "backs_to_wall",
+    "sofa_faces_tv",
+    "tv_on_stand",
+    "coffee_table_before_sofa",
+    "armchair_faces_group",
+    "rug_under_group",
+)
 
 
 @dataclass(frozen=True)
@@ -104,8 +118,12 @@ class FunctionalResult:
         return [c for c in self.checks if not c.passed]
 
     def summary(self) -> dict:
-        return {"FUN": self.fun, "FUN_checks": len(self.checks), "FUN_failed": len(self.failures),
-                "FUN_rules": {k: list(v) for k, v in self.per_rule().items()}}
+        return {
+            "FUN": self.fun,
+            "FUN_checks": len(self.checks),
+            "FUN_failed": len(self.failures),
+            "FUN_rules": {k: list(v) for k, v in self.per_rule().items()},
+        }
 
     def details(self) -> list[dict]:
         return [{"rule": c.rule, "object": c.object_id, "why": c.why} for c in self.failures]
@@ -208,7 +226,26 @@ def _anchors_of(kb: knowledge.KnowledgeBase, objs: list[SceneObject], group: str
 # --- the rules ------------------------------------------------------------------------------------------------
 
 
-def _seats(kb, floor: list[SceneObject]) -> list[Check]:
+def _rows_of_seats(kb, scene: Scene) -> set[str]:
+    """Seats in rows or grids of :data:`ROW_SEATS` or more with no table among them (audience seating in a
+    lecture hall, waiting-room chairs along a wall): they are not at a table, and are not judged as if."""
+    out: set[str] = set()
+    by_id = {o.id: o for o in scene.objects}
+
+    def walk(n) -> None:
+        objs = [by_id[i] for i in n.object_ids if i in by_id]
+        seats = [o for o in objs if _role(kb, o, "seat")]
+        if n.type in ("row", "grid") and len(seats) >= ROW_SEATS and not any(_role(kb, o, "table_like") for o in objs):
+            out.update(o.id for o in seats if not _is(kb, o, "dining_chair"))
+        for c in n.children:
+            walk(c)
+
+    for m in scene.motifs:
+        walk(m)
+    return out
+
+
+def _seats(kb, floor: list[SceneObject], audience: frozenset[str] | set[str] = frozenset()) -> list[Check]:
     out = []
     present = frozenset(o.category for o in floor)
     for rule, group in (("seat_at_table", "dining"), ("seat_at_desk", "work")):
@@ -216,19 +253,26 @@ def _seats(kb, floor: list[SceneObject]) -> list[Check]:
         if not tables:
             continue
         for s in floor:
-            if not _role(kb, s, "seat") or _first_group(kb, s, present) != group or _is(kb, s, "sofa"):
+            if s.id in audience or not _role(kb, s, "seat") or _first_group(kb, s, present) != group or _is(kb, s, "sofa"):
                 continue
             near = min(tables, key=lambda t: _gap(s, t))
             gap = _gap(s, near)
             most = GUEST_GAP if _is(kb, s, "guest_chair") else SEAT_GAP
             if gap > most:
-                out.append(Check(rule, s.id, False, f"{gap:.2f} m from the nearest {near.category} {near.id} "
-                                                    f"(at most {most})"))
+                out.append(
+                    Check(rule, s.id, False, f"{gap:.2f} m from the nearest {near.category} {near.id} (at most {most})")
+                )
                 continue
             front = kb.object(s.category).front if s.category in kb else "+z"
             ang = 0.0 if front == "none" or _is(kb, s, "bench") else _facing_angle(s, near)
-            out.append(Check(rule, s.id, ang <= SEAT_ANGLE,
-                             "" if ang <= SEAT_ANGLE else f"turned {ang:.0f} deg away from {near.id}"))
+            out.append(
+                Check(
+                    rule,
+                    s.id,
+                    ang <= SEAT_ANGLE,
+                    "" if ang <= SEAT_ANGLE else f"turned {ang:.0f} deg away from {near.id}",
+                )
+            )
     return out
 
 
@@ -247,8 +291,14 @@ def _nightstands(kb, floor: list[SceneObject]) -> list[Check]:
         elif abs(x) < w / 2:
             out.append(Check("nightstand_at_bed_head", n.id, False, f"at the head or foot of {bed.id}, not beside it"))
         elif z + d / 2 > HEAD_REACH:
-            out.append(Check("nightstand_at_bed_head", n.id, False,
-                             f"{z + d / 2:.2f} m from the head end of {bed.id} (at most {HEAD_REACH})"))
+            out.append(
+                Check(
+                    "nightstand_at_bed_head",
+                    n.id,
+                    False,
+                    f"{z + d / 2:.2f} m from the head end of {bed.id} (at most {HEAD_REACH})",
+                )
+            )
         else:
             out.append(Check("nightstand_at_bed_head", n.id, True))
     return out
@@ -271,8 +321,12 @@ def _walls(kb, scene: Scene, floor: list[SceneObject]) -> list[Check]:
         if _role(kb, o, "bed") and not _is(kb, o, "crib"):
             ok, why = _back_to_wall(scene, o)
             out.append(Check("bed_head_to_wall", o.id, ok, why))
-        elif (o.category in kb and kb.object(o.category).against_wall and o.dimensions[1] >= TALL
-              and (_role(kb, o, "storage") or _role(kb, o, "appliance"))):
+        elif (
+            o.category in kb
+            and kb.object(o.category).against_wall
+            and o.dimensions[1] >= TALL
+            and (_role(kb, o, "storage") or _role(kb, o, "appliance"))
+        ):
             ok, why = _back_to_wall(scene, o)
             out.append(Check("backs_to_wall", o.id, ok, why))
     return out
@@ -295,13 +349,24 @@ def _media(kb, scene: Scene, floor: list[SceneObject]) -> list[Check]:
                 if ok:
                     break
             assert best is not None
-            out.append(Check("sofa_faces_tv", tv.id, best[0], "" if best[0] else
-                             f"{best[3]} at {best[1]:.1f} m, turned {best[2]:.0f} deg from it "
-                             f"(wanted {TV_DISTANCE[0]}-{TV_DISTANCE[1]} m within {TV_ANGLE:.0f} deg)"))
+            out.append(
+                Check(
+                    "sofa_faces_tv",
+                    tv.id,
+                    best[0],
+                    ""
+                    if best[0]
+                    else f"{best[3]} at {best[1]:.1f} m, turned {best[2]:.0f} deg from it "
+                    f"(wanted {TV_DISTANCE[0]}-{TV_DISTANCE[1]} m within {TV_ANGLE:.0f} deg)",
+                )
+            )
         if stands:
             parent = tv.support.parent_id if tv.support else None
-            above = any(_footprint(st).buffer(0.3).contains(Point(*_centre(tv)))
-                        and tv.transform.position[1] >= st.dimensions[1] - 0.05 for st in stands)
+            above = any(
+                _footprint(st).buffer(0.3).contains(Point(*_centre(tv)))
+                and tv.transform.position[1] >= st.dimensions[1] - 0.05
+                for st in stands
+            )
             ok = parent in {s.id for s in stands} or above
             out.append(Check("tv_on_stand", tv.id, ok, "" if ok else "neither on nor above a TV stand"))
     return out
@@ -318,8 +383,14 @@ def _conversation(kb, floor: list[SceneObject]) -> list[Check]:
                 x, z = _to_local(s, _centre(t))
                 gap = _gap(s, t)
                 ok = z > 0 and abs(x) < s.dimensions[0] / 2 and COFFEE_GAP[0] <= gap <= COFFEE_GAP[1]
-                why = "" if ok else (f"{gap:.2f} m from {s.id}" + ("" if z > 0 and abs(x) < s.dimensions[0] / 2
-                                                                   else ", not in front of it"))
+                why = (
+                    ""
+                    if ok
+                    else (
+                        f"{gap:.2f} m from {s.id}"
+                        + ("" if z > 0 and abs(x) < s.dimensions[0] / 2 else ", not in front of it")
+                    )
+                )
                 if best is None or ok or gap < best[1]:
                     best = (ok, gap, why)
                 if ok:
@@ -328,21 +399,34 @@ def _conversation(kb, floor: list[SceneObject]) -> list[Check]:
             out.append(Check("coffee_table_before_sofa", t.id, best[0], best[2]))
     if tables:
         present = frozenset(o.category for o in floor)
-        for a in (o for o in floor if _first_group(kb, o, present) == "conversation" and _role(kb, o, "seat")
-                  and not _is(kb, o, "sofa")):
+        for a in (
+            o
+            for o in floor
+            if _first_group(kb, o, present) == "conversation" and _role(kb, o, "seat") and not _is(kb, o, "sofa")
+        ):
             t = min(tables, key=lambda t: _gap(a, t))
             gap = _gap(a, t)
             ang = _angle(_front(a), _centre(t) - _centre(a))
             ok = gap <= CONVERSATION_REACH and ang <= ARMCHAIR_ANGLE
-            out.append(Check("armchair_faces_group", a.id, ok, "" if ok else
-                             f"{gap:.2f} m from {t.id}, turned {ang:.0f} deg from it"))
+            out.append(
+                Check(
+                    "armchair_faces_group",
+                    a.id,
+                    ok,
+                    "" if ok else f"{gap:.2f} m from {t.id}, turned {ang:.0f} deg from it",
+                )
+            )
     return out
 
 
 def _rugs(kb, floor: list[SceneObject]) -> list[Check]:
     out = []
-    pieces = [o for o in floor if not _role(kb, o, "floor_covering")
-              and (_role(kb, o, "seat") or _role(kb, o, "bed") or _role(kb, o, "table_like"))]
+    pieces = [
+        o
+        for o in floor
+        if not _role(kb, o, "floor_covering")
+        and (_role(kb, o, "seat") or _role(kb, o, "bed") or _role(kb, o, "table_like"))
+    ]
     for r in (o for o in floor if _role(kb, o, "floor_covering") and _is(kb, o, "rug")):
         rp = _footprint(r)
         ok = any(rp.intersection(fp := _footprint(p)).area >= RUG_SHARE * fp.area for p in pieces)
@@ -354,6 +438,13 @@ def evaluate_functional(scene: Scene) -> FunctionalResult:
     """Every rule's checks on ``scene``."""
     kb = knowledge.current()
     floor = [o for o in scene.objects if o.level == "floor"]
-    checks = [*_seats(kb, floor), *_nightstands(kb, floor), *_on_bed(kb, scene), *_walls(kb, scene, floor),
-              *_media(kb, scene, floor), *_conversation(kb, floor), *_rugs(kb, floor)]
+    checks = [
+        *_seats(kb, floor, _rows_of_seats(kb, scene)),
+        *_nightstands(kb, floor),
+        *_on_bed(kb, scene),
+        *_walls(kb, scene, floor),
+        *_media(kb, scene, floor),
+        *_conversation(kb, floor),
+        *_rugs(kb, floor),
+    ]
     return FunctionalResult(checks=checks)

@@ -222,7 +222,8 @@ def format_table(report: EvalReport) -> str:
         f = s.fidelity.summary() if s.fidelity else {}
         rows.append([Path(s.name).name or s.name, str(p["n_objects"]), _fmt(100 * p["COL_ob"]), _fmt(p["COL_sc"]),
                      _fmt(100 * p["SUP"]), _fmt(p["NAV"], False), _fmt(p["ACC"], False), _fmt(100 * p["OOB"]),
-                     *[_fmt(None if f.get(k) is None else 100 * f[k]) for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")],
+                     *[_fmt(None if f.get(k) is None else 100 * f[k])
+                       for k in ("CNT", "ATR", "OOR", "OAR", "ATR_meta")],
                      _fmt(100 * s.functional.fun)])
     a = report.aggregate()
     rows.append(["ALL", f"{a['objects_per_scene']:.1f}", _fmt(a["COL_ob"]), _fmt(a["COL_sc"]), _fmt(a["SUP"]),

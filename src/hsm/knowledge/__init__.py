@@ -12,7 +12,19 @@ module that needs to know what a "bookshelf" or a "pharmacy" is reads it from he
 
 from .base import KnowledgeBase, KnowledgeError
 from .load import active_folders, current, load, using
-from .models import Companion, Group, GroupMember, Kind, Lexicon, ObjectType, RoomObject, RoomType, ShapeSpec, SizePrior, Template
+from .models import (
+    Companion,
+    Group,
+    GroupMember,
+    Kind,
+    Lexicon,
+    ObjectType,
+    RoomObject,
+    RoomType,
+    ShapeSpec,
+    SizePrior,
+    Template,
+)
 from .words import fold, normalize, phrase_plural, phrase_singular, plural, singular
 
 __all__ = [

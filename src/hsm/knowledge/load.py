@@ -191,7 +191,11 @@ def _load(extra: tuple[str, ...]) -> KnowledgeBase:
         first = e.errors()[0]
         raise KnowledgeError(f"lexicon: {'.'.join(str(x) for x in first['loc'])}: {first['msg']}") from None
     kb = KnowledgeBase(
-        objects=objects, rooms=rooms, lexicon=lex, groups=groups, sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra))
+        objects=objects,
+        rooms=rooms,
+        lexicon=lex,
+        groups=groups,
+        sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra)),
     )
     kb.check()
     return kb

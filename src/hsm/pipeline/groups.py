@@ -51,7 +51,9 @@ def _world(ref: SceneObject, local: tuple[float, float]) -> np.ndarray:
 def _local(ref: SceneObject, o: SceneObject) -> np.ndarray:
     f = _front(ref.transform.yaw_deg)
     r = np.array([f[1], -f[0]])
-    d = np.array([o.transform.position[0] - ref.transform.position[0], o.transform.position[2] - ref.transform.position[2]])
+    d = np.array(
+        [o.transform.position[0] - ref.transform.position[0], o.transform.position[2] - ref.transform.position[2]]
+    )
     return np.array([float(d @ r), float(d @ f)])
 
 
@@ -72,8 +74,9 @@ def _member_yaw(ref: SceneObject, rule: GroupMember, n: tuple[float, float], kee
     return keep
 
 
-def slots(ref: SceneObject, member: SceneObject, rule: GroupMember,
-          walls: Polygon | None = None) -> list[tuple[float, float, float]]:
+def slots(
+    ref: SceneObject, member: SceneObject, rule: GroupMember, walls: Polygon | None = None
+) -> list[tuple[float, float, float]]:
     """Candidate poses ``(x, z, yaw)`` of ``member`` by ``ref`` under ``rule``, in order of preference."""
     rw, _, rd = ref.dimensions
     mw, _, md = member.dimensions
@@ -140,8 +143,17 @@ def _satisfied(ref: SceneObject, o: SceneObject, rule: GroupMember) -> bool:
         return False
     x, z = _local(ref, o)
     rw, _, rd = ref.dimensions
-    side = "front" if z > rd / 2 and abs(x) < rw / 2 + 0.3 else "back" if z < -rd / 2 and abs(x) < rw / 2 + 0.3 \
-        else "left" if x < -rw / 2 else "right" if x > rw / 2 else None
+    side = (
+        "front"
+        if z > rd / 2 and abs(x) < rw / 2 + 0.3
+        else "back"
+        if z < -rd / 2 and abs(x) < rw / 2 + 0.3
+        else "left"
+        if x < -rw / 2
+        else "right"
+        if x > rw / 2
+        else None
+    )
     if side not in rule.sides:
         return False
     if rule.along == "head" and side in ("left", "right") and z > -rd / 2 + 0.75:
@@ -180,8 +192,11 @@ class _Floor:
     def __init__(self, st: SceneState) -> None:
         self.room = st.room.polygon().buffer(-0.01)
         self.doors = st.room.door_clearance_boxes()
-        self.fps = {o.id: Polygon(o.footprint()) for o in st.objects
-                    if o.level == "floor" and not cats.is_floor_covering(o.category)}
+        self.fps = {
+            o.id: Polygon(o.footprint())
+            for o in st.objects
+            if o.level == "floor" and not cats.is_floor_covering(o.category)
+        }
 
     def free(self, oid: str, fp: Polygon) -> bool:
         if not self.room.contains(fp) or any(fp.intersects(d) for d in self.doors):
@@ -191,8 +206,13 @@ class _Floor:
 
 
 def _move(st: SceneState, o: SceneObject, x: float, z: float, yaw: float) -> SceneObject:
-    new = o.model_copy(update={"transform": o.transform.model_copy(update={
-        "position": (round(x, 9), 0.0, round(z, 9)), "yaw_deg": normalize_yaw(round(yaw, 9))})})
+    new = o.model_copy(
+        update={
+            "transform": o.transform.model_copy(
+                update={"position": (round(x, 9), 0.0, round(z, 9)), "yaw_deg": normalize_yaw(round(yaw, 9))}
+            )
+        }
+    )
     st.objects = [new if k.id == o.id else k for k in st.objects]
     return new
 
@@ -226,13 +246,22 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
         for rule in g.members:
             if rule.on_top:
                 continue  # the small-object level puts it on its reference
-            members = [o for o in objs.values() if (h := _home(kb, o)) is not None and h[0] is g and h[1] is rule
-                       and o.id not in drop]
+            members = [
+                o
+                for o in objs.values()
+                if (h := _home(kb, o)) is not None and h[0] is g and h[1] is rule and o.id not in drop
+            ]
             if not members:
                 continue
-            refs = anchors if rule.ref is None else [
-                o for o in objs.values() if (h := _home(kb, o)) is not None and h[0] is g
-                and h[1].category == rule.ref and o.id not in drop]
+            refs = (
+                anchors
+                if rule.ref is None
+                else [
+                    o
+                    for o in objs.values()
+                    if (h := _home(kb, o)) is not None and h[0] is g and h[1].category == rule.ref and o.id not in drop
+                ]
+            )
             if not refs and rule.under:
                 refs = anchors  # no coffee table: the rug goes under the sofa's front
             if not refs:
@@ -240,22 +269,36 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
                     for o in members:
                         if o.requirement_id is None and o.category in kb and _exact(kb, rule, o.category):
                             drop.add(o.id)
-                            st.report.warn(f"{o.category.replace('_', ' ')} left out: a {g.name} piece needs "
-                                           f"a {g.anchor[0] if g.anchor else g.exact[0]} to stand by, and there is none")
+                            st.report.warn(
+                                f"{o.category.replace('_', ' ')} left out: a {g.name} piece needs "
+                                f"a {g.anchor[0] if g.anchor else g.exact[0]} to stand by, and there is none"
+                            )
                 continue
             load: dict[str, int] = {}
             for o in sorted(members, key=lambda m: (m.requirement_id is None, m.id)):
-                ref = min(refs, key=lambda r: (load.get(r.id, 0) >= rule.max,
-                                               float(Polygon(r.footprint()).distance(Polygon(o.footprint())))))
+                ref = min(
+                    refs,
+                    key=lambda r: (
+                        load.get(r.id, 0) >= rule.max,
+                        float(Polygon(r.footprint()).distance(Polygon(o.footprint()))),
+                    ),
+                )
                 if load.get(ref.id, 0) >= rule.max:
                     if o.requirement_id is None and _exact(kb, rule, o.category):
                         drop.add(o.id)
-                        st.report.warn(f"{o.category.replace('_', ' ')} left out: every {ref.category.replace('_', ' ')}"
-                                       f" already has its {rule.category.replace('_', ' ')}s")
+                        st.report.warn(
+                            f"{o.category.replace('_', ' ')} left out: every {ref.category.replace('_', ' ')}"
+                            f" already has its {rule.category.replace('_', ' ')}s"
+                        )
                     continue
                 load[ref.id] = load.get(ref.id, 0) + 1
-                anchor = ref if rule.ref is None else min(anchors or [ref], key=lambda a: float(
-                    Polygon(a.footprint()).distance(Polygon(ref.footprint()))))
+                anchor = (
+                    ref
+                    if rule.ref is None
+                    else min(
+                        anchors or [ref], key=lambda a: float(Polygon(a.footprint()).distance(Polygon(ref.footprint())))
+                    )
+                )
                 if _explicit(plan, o, anchor):
                     continue
                 if rule.under:
@@ -276,8 +319,10 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
                 if not placed and o.requirement_id is None and _exact(kb, rule, o.category):
                     drop.add(o.id)
                     floor.fps.pop(o.id, None)
-                    st.report.warn(f"{o.category.replace('_', ' ')} left out: no free place by the "
-                                   f"{ref.category.replace('_', ' ')} ({g.name})")
+                    st.report.warn(
+                        f"{o.category.replace('_', ' ')} left out: no free place by the "
+                        f"{ref.category.replace('_', ' ')} ({g.name})"
+                    )
     if drop:
         _drop(st, drop)
     _rest_on_rugs_again(st)
@@ -291,8 +336,10 @@ def _exact(kb: KnowledgeBase, rule: GroupMember, name: str) -> bool:
 
 def _lay_under(st: SceneState, ref: SceneObject, rug: SceneObject, rule: GroupMember) -> None:
     """Centre a rug under its reference (a bed's lower part for ``along: foot``), turned with it."""
-    if float(Polygon(rug.footprint()).intersection(Polygon(ref.footprint())).area) >= 0.25 * Polygon(
-            ref.footprint()).area:
+    if (
+        float(Polygon(rug.footprint()).intersection(Polygon(ref.footprint())).area)
+        >= 0.25 * Polygon(ref.footprint()).area
+    ):
         return
     rd = ref.dimensions[2]
     shift = rd / 2 - min(rd / 2, rug.dimensions[2] / 2) if rule.along == "foot" else 0.0

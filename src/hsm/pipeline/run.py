@@ -24,8 +24,8 @@ from ..room import Room, grow_room
 from ..scene import PlannerUsage, Scene
 from .complete import complete, essentials, with_seats
 from .exchanges import LoggedPlanner
-from .groups import arrange_groups
 from .floor import essentials_growth, floor_occupancy, place_floor
+from .groups import arrange_groups
 from .options import GenerateOptions, ProgressFn
 from .relation_report import check_relations
 from .small import place_small, requested_category
