@@ -29,8 +29,8 @@ def _o(
     return SceneObject(
         id=oid,
         category=cat,
-        level=level,
-        asset=AssetRef(source="box", id=cat),  # type: ignore[arg-type]
+        level=level,  # type: ignore[arg-type]
+        asset=AssetRef(source="box", id=cat),
         transform=Transform(position=(x, y, z), yaw_deg=yaw),
         dimensions=dims,
         support=SupportRef(region_id=f"{parent}/s0" if parent else "floor", parent_id=parent),
@@ -217,3 +217,75 @@ def test_every_rule_is_tested():
         "rug_under_group",
     }
     assert tested == set(RULES)
+
+
+# --- the planner's group pass (hsm.pipeline.groups) -----------------------------------------------------------
+
+
+def _state(*objs: SceneObject):
+    from hsm.pipeline.state import SceneState
+
+    st = SceneState(text="test", seed=0, options={}, room=ROOM, assets=None)  # type: ignore[arg-type]
+    st.objects = list(objs)
+    return st
+
+
+def _plan(*relations: tuple[int, str, int | None]):
+    from hsm.planner.schema import ObjectRequirement, Relation, RequirementPlan
+
+    ids = sorted({i for s, _, t in relations for i in (s, t) if i is not None})
+    return RequirementPlan(
+        room_type="bedroom",
+        objects=[
+            ObjectRequirement(id=i, name="nightstand", kind="floor", amount=1, dimensions=(0.45, 0.55, 0.4))
+            for i in ids
+        ],
+        relations=[Relation(subject=s, relation=r, target=t) for s, r, t in relations],  # type: ignore[arg-type]
+    )
+
+
+def test_group_pass_moves_a_nightstand_to_the_bed_head():
+    from hsm.pipeline.groups import arrange_groups
+
+    bed = BED.model_copy(update={"requirement_id": 0})
+    far = _o("nightstand_0", "nightstand", 4.5, 3.5, 90.0, (0.45, 0.55, 0.4)).model_copy(update={"requirement_id": 1})
+    st = _state(bed, far)
+    assert _verdicts(_scene(*st.objects), "nightstand_at_bed_head") == [False]
+    arrange_groups(st, _plan())
+    assert _verdicts(_scene(*st.objects), "nightstand_at_bed_head") == [True]
+    assert [o.id for o in st.objects] == ["bed_0", "nightstand_0"] and not st.report.warnings
+
+
+def test_group_pass_keeps_what_the_text_says():
+    from hsm.pipeline.groups import arrange_groups
+
+    bed = BED.model_copy(update={"requirement_id": 0})
+    far = _o("nightstand_0", "nightstand", 4.5, 3.5, 90.0, (0.45, 0.55, 0.4)).model_copy(update={"requirement_id": 1})
+    st = _state(bed, far)
+    arrange_groups(st, _plan((1, "next_to_window", None)))  # "a nightstand by the window"
+    assert st.objects[1].transform == far.transform
+
+
+def test_group_pass_leaves_out_an_unrequested_piece_with_no_place():
+    from hsm.pipeline.groups import arrange_groups
+
+    lone = _o("nightstand_0", "nightstand", 4.5, 3.5, 90.0, (0.45, 0.55, 0.4))  # a room type's: no requirement
+    st = _state(SOFA, lone)
+    arrange_groups(st, _plan())
+    assert [o.id for o in st.objects] == ["sofa_0"]
+    assert any("nightstand left out" in w for w in st.report.warnings)
+    # a requested one stays, even without a bed
+    st = _state(SOFA, lone.model_copy(update={"requirement_id": 3}))
+    arrange_groups(st, _plan())
+    assert [o.id for o in st.objects] == ["sofa_0", "nightstand_0"]
+
+
+def test_group_pass_puts_the_coffee_table_before_the_sofa_and_the_rug_under_it():
+    from hsm.pipeline.groups import arrange_groups
+
+    ct = _o("coffee_table_0", "coffee_table", 4.3, 3.5, 0.0, (1.1, 0.45, 0.6))
+    rug = _o("rug_0", "rug", 1.0, 3.2, 0.0, (2.0, 0.01, 1.4))
+    st = _state(SOFA, ct, rug)
+    arrange_groups(st, _plan())
+    s = _scene(*st.objects)
+    assert _verdicts(s, "coffee_table_before_sofa") == [True] and _verdicts(s, "rug_under_group") == [True]

@@ -38,7 +38,7 @@ from ..scene import Scene, SceneObject
 
 SEAT_GAP = 0.45
 """Largest gap (m) between a seat's box and its table's or desk's box: a chair pulled out to sit down."""
-ROW_SEATS = 4
+ROW_SEATS = 3
 """Seats in one row or grid (with no table among them) from which on they are audience seating, not table seats
 (a dining chair is always a table seat)."""
 GUEST_GAP = 1.6
@@ -253,7 +253,12 @@ def _seats(kb, floor: list[SceneObject], audience: frozenset[str] | set[str] = f
         if not tables:
             continue
         for s in floor:
-            if s.id in audience or not _role(kb, s, "seat") or _first_group(kb, s, present) != group or _is(kb, s, "sofa"):
+            if (
+                s.id in audience
+                or not _role(kb, s, "seat")
+                or _first_group(kb, s, present) != group
+                or _is(kb, s, "sofa")
+            ):
                 continue
             near = min(tables, key=lambda t: _gap(s, t))
             gap = _gap(s, near)

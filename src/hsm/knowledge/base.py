@@ -163,14 +163,17 @@ class KnowledgeBase:
         return name in self.objects and (name in group.exact or any(self.is_a(name, a) for a in group.anchor))
 
     def member_match(self, group: Group, name: str) -> tuple[GroupMember, int] | None:
-        """The rule of ``group`` that places an object of type ``name`` (its category or ``also`` type, or a kind
-        of one) and how far up ``name``'s ancestors the match is (0: the type itself); ``None`` if none does."""
+        """The rule of ``group`` that places an object of type ``name`` (its category or a kind of it, or one of its
+        ``also`` types itself) and how far up ``name``'s ancestors the match is (0: the type itself); ``None`` if
+        none does."""
         if name not in self.objects:
             return None
         chain = self.ancestors(name)
         best: tuple[GroupMember, int] | None = None
         for m in group.members:
-            for c in (m.category, *m.also):
+            # the rule's own category takes its kinds too; an ``also`` type only itself (a plain chair at a
+            # table, not every kind of chair)
+            for c in (m.category, *(a for a in m.also if a == name)):
                 if c in chain and (best is None or chain.index(c) < best[1]):
                     best = (m, chain.index(c))
         return best

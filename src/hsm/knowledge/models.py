@@ -252,7 +252,8 @@ class GroupMember(_Record):
     category: str
     """The member's object type (a kind of it counts too: ``chair`` takes a dining chair)."""
     also: list[str] = Field(default_factory=list)
-    """Other types that take the same place (benches and armchairs take a table's seats)."""
+    """Other types that take the same place, as themselves only (a bench or a plain chair takes a table's seat;
+    the kinds of ``category`` count anyway)."""
     ref: str | None = None
     """The member category it is placed by (armchairs by the coffee table); ``None``: the anchor."""
     sides: list[Side] = Field(min_length=1)

@@ -67,6 +67,8 @@ def with_seats(kb: KnowledgeBase, plan: RequirementPlan) -> RequirementPlan:
             continue
         if any(kb.same_kind(x.name, comp.category) for x in objs):
             continue  # the text names such seats ("a chair", "four dining chairs"; a bean bag is no desk chair)
+        if _seated(kb, o.name, objs):
+            continue  # seats the text gives take the table's places (benches on its long sides, armchairs at its ends)
         if (
             comp.motif != "in_front_of"
             and rt is not None
@@ -97,6 +99,38 @@ def with_seats(kb: KnowledgeBase, plan: RequirementPlan) -> RequirementPlan:
     return plan.model_copy(update={"objects": objs, "notes": notes})
 
 
+def _seated(kb: KnowledgeBase, table: str, objs: list[ObjectRequirement]) -> bool:
+    """Whether the text names floor seats that are members of a functional group ``table`` anchors and that
+    the text does not give to a group of their own (a bench, an armchair without a sofa): they take its seats."""
+    for g in kb.groups.values():
+        if not kb.anchors(g, table):
+            continue
+        for x in objs:
+            if (
+                x.kind != "floor"
+                or x.name not in kb
+                or not kb.has_role(x.name, "seat")
+                or kb.member_rule(g, x.name) is None
+            ):
+                continue
+            home = next(
+                (h for h in kb.groups_with_member(x.name) if any(kb.anchors(h, y.name) for y in objs if y.name in kb)),
+                None,
+            )
+            if home is g:
+                return True
+    return False
+
+
+def essential_seats_taken(kb: KnowledgeBase, plan: RequirementPlan, category: str) -> bool:
+    """Whether an essential seat ``category`` (a dining room's dining chairs) is not needed: the plan's tables
+    are seated by the seats the text names."""
+    if category not in kb or not kb.has_role(category, "seat"):
+        return False
+    tables = [o for o in plan.objects if o.kind == "floor" and o.name in kb and kb.has_role(o.name, "table_like")]
+    return bool(tables) and all(_seated(kb, t.name, list(plan.objects)) for t in tables)
+
+
 def room_type(kb: KnowledgeBase, plan: RequirementPlan) -> RoomType | None:
     return kb.rooms.get(plan.room_type)
 
@@ -119,6 +153,8 @@ def essentials(
     by_name: dict[str, int] = {}
     for ro in rt.essential:
         if ro.category not in kb or any(_requested(kb, plan, c) for c in (ro.category, *ro.alternatives)):
+            continue
+        if essential_seats_taken(kb, plan, ro.category):
             continue
         n = ro.amount(area, people)
         if n <= 0:

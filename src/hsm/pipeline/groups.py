@@ -166,9 +166,13 @@ def _explicit(plan: RequirementPlan, o: SceneObject, anchor: SceneObject) -> boo
     """The text relates this requested member to something other than its anchor (or to the room)."""
     if o.requirement_id is None:
         return False
+    shared = {r.relation for r in plan.relations if r.subject == anchor.requirement_id and r.target is None}
     for r in plan.relations:
-        if r.subject == o.requirement_id and r.target != anchor.requirement_id and r.target != o.requirement_id:
-            return True
+        if r.subject != o.requirement_id or r.target in (anchor.requirement_id, o.requirement_id):
+            continue
+        if r.target is None and r.relation in shared:
+            continue  # "a desk and chair under the window": the anchor is there, and the member goes with it
+        return True
     return False
 
 
@@ -190,7 +194,7 @@ class _Floor:
     """The floor's free space: the room, the doors' keep-clear zones and the pieces' footprints."""
 
     def __init__(self, st: SceneState) -> None:
-        self.room = st.room.polygon().buffer(-0.01)
+        self.room = st.room.polygon().buffer(1e-6)
         self.doors = st.room.door_clearance_boxes()
         self.fps = {
             o.id: Polygon(o.footprint())
@@ -267,7 +271,7 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
             if not refs:
                 if not anchors:
                     for o in members:
-                        if o.requirement_id is None and o.category in kb and _exact(kb, rule, o.category):
+                        if o.requirement_id is None and _exact(kb, rule, o.category) and not _has_place(kb, o, present):
                             drop.add(o.id)
                             st.report.warn(
                                 f"{o.category.replace('_', ' ')} left out: a {g.name} piece needs "
@@ -326,6 +330,14 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
     if drop:
         _drop(st, drop)
     _rest_on_rugs_again(st)
+
+
+def _has_place(kb: KnowledgeBase, o: SceneObject, present: list[str]) -> bool:
+    """Whether ``o`` anchors a group itself (an armchair: a reading corner) or belongs to another group whose
+    anchor is in the room: then it is not left out for want of this group's anchor."""
+    if any(kb.anchors(g, o.category) for g in kb.groups.values()):
+        return True
+    return any(any(kb.anchors(g, c) for c in present) for g in kb.groups_with_member(o.category))
 
 
 def _exact(kb: KnowledgeBase, rule: GroupMember, name: str) -> bool:

@@ -126,6 +126,33 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
                     best = (n, w.index, u)
             if best is not None:
                 return best[1], best[2], obj.top() if rel.relation == Rel.ABOVE else 0.0
+    if not any(rel.subject == r.id and rel.target is not None for rel in plan.relations):
+        return _group_target(st, r)
+    return None
+
+
+def _group_target(st: SceneState, r: ObjectRequirement) -> tuple[int, float, float] | None:
+    """(wall, u, top) above the piece a wall object's functional group puts it on (a TV above its stand,
+    ``groups.yaml``), when the text relates it to nothing: the wall behind the nearest such piece."""
+    from .groups import home_group
+
+    kb = knowledge.current()
+    present = sorted({o.category for o in st.objects if o.level == "floor"})
+    home = home_group(kb, r.name, present) if r.name in kb else None
+    if home is None or home[1].ref is None or not home[1].on_top:
+        return None
+    for obj in st.objects:
+        if obj.level != "floor" or obj.category not in kb or not kb.is_a(obj.category, home[1].ref):
+            continue
+        c = np.array([obj.transform.position[0], obj.transform.position[2]])
+        best = None
+        for w in st.room.walls():
+            n = float((c - w.start) @ w.inward)
+            u = float((c - w.start) @ w.direction)
+            if 0 <= u <= w.length and (best is None or n < best[0]):
+                best = (n, w.index, u)
+        if best is not None and best[0] <= obj.dimensions[2] / 2 + 0.3:
+            return best[1], best[2], obj.top()
     return None
 
 

@@ -38,7 +38,7 @@ groups:
   clearance: 0.9
   source: "0.6 m of table edge per diner; 0.9-1.2 m from the table edge to a wall for pulling a chair out (NKBA, Neufert)"
   members:
-  - {category: dining_chair, also: [chair, bench, stool, bistro_chair, folding_chair, kids_chair], sides: [left, right, front, back], along: spread, gap: {min: 0.0, max: 0.35}, facing: anchor, per_side: 8, per_length: 0.6, max: 24}
+  - {category: dining_chair, also: [chair, bench, stool, bar_stool, bistro_chair, folding_chair, kids_chair, armchair], sides: [left, right, front, back], along: spread, gap: {min: 0.0, max: 0.35}, facing: anchor, per_side: 8, per_length: 0.6, max: 24}
   - {category: plate, also: [glass, cup], ref: dining_chair, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 24}
   - {category: rug, sides: [front], gap: {min: 0.6, max: 1.2}, under: true, max: 1}
 - name: work
