@@ -3,6 +3,8 @@ when the rule is broken (a chair turned away, a nightstand at the foot, a wardro
 
 from __future__ import annotations
 
+from typing import Literal
+
 import pytest
 
 from hsm import knowledge
@@ -22,14 +24,14 @@ def _o(
     z: float,
     yaw: float,
     dims: tuple[float, float, float],
-    level: str = "floor",
+    level: Literal["floor", "wall", "ceiling", "small"] = "floor",
     y: float = 0.0,
     parent: str | None = None,
 ) -> SceneObject:
     return SceneObject(
         id=oid,
         category=cat,
-        level=level,  # type: ignore[arg-type]
+        level=level,
         asset=AssetRef(source="box", id=cat),
         transform=Transform(position=(x, y, z), yaw_deg=yaw),
         dimensions=dims,
@@ -225,7 +227,7 @@ def test_every_rule_is_tested():
 def _state(*objs: SceneObject):
     from hsm.pipeline.state import SceneState
 
-    st = SceneState(text="test", seed=0, options={}, room=ROOM, assets=None)  # type: ignore[arg-type]
+    st = SceneState(text="test", seed=0, options={}, room=ROOM, assets=None)
     st.objects = list(objs)
     return st
 
@@ -240,7 +242,7 @@ def _plan(*relations: tuple[int, str, int | None]):
             ObjectRequirement(id=i, name="nightstand", kind="floor", amount=1, dimensions=(0.45, 0.55, 0.4))
             for i in ids
         ],
-        relations=[Relation(subject=s, relation=r, target=t) for s, r, t in relations],  # type: ignore[arg-type]
+        relations=[Relation(subject=s, relation=r, target=t) for s, r, t in relations],
     )
 
 
