@@ -1804,6 +1804,17 @@ def _parents(p: Parse, objs: list[ObjectRequirement]) -> None:
             objs[m.obj] = objs[m.obj].model_copy(update={"parent": pid})
 
 
+def _seats_at(kb: KnowledgeBase, seat: str, table: str, present: list[str]) -> bool:
+    """Whether a seat listed with a table ("a dining table with six chairs and two armchairs") sits at it: its
+    functional group (the most specific one whose anchor the text names, ``groups.yaml``) is one the table
+    anchors. Two armchairs with a sofa in the room are the sofa's, not the dining table's."""
+    if seat not in kb or table not in kb:
+        return True
+    groups = kb.groups_with_member(seat)
+    home = next((g for g in groups if any(kb.anchors(g, c) for c in present if c in kb)), None)
+    return home is None or kb.anchors(home, table)
+
+
 def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
     kb = p.kb
     ms = p.mentions
@@ -1878,6 +1889,7 @@ def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
             and table(objs[t])
             and s != t
             and not any(o[0] == s and o[2] == t for o in out)
+            and _seats_at(kb, objs[s].name, objs[t].name, [o.name for o in objs])
         ):
             add(s, Rel.FACE_TO if m.amount == 1 else Rel.NEXT_TO, t)
     for o in objs:
