@@ -145,9 +145,9 @@ def _satisfied(ref: SceneObject, o: SceneObject, rule: GroupMember) -> bool:
     rw, _, rd = ref.dimensions
     side = (
         "front"
-        if z > rd / 2 and abs(x) < rw / 2 + 0.3
+        if z > rd / 2 and abs(x) < rw / 2
         else "back"
-        if z < -rd / 2 and abs(x) < rw / 2 + 0.3
+        if z < -rd / 2 and abs(x) < rw / 2
         else "left"
         if x < -rw / 2
         else "right"
