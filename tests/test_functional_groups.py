@@ -291,3 +291,13 @@ def test_group_pass_puts_the_coffee_table_before_the_sofa_and_the_rug_under_it()
     arrange_groups(st, _plan())
     s = _scene(*st.objects)
     assert _verdicts(s, "coffee_table_before_sofa") == [True] and _verdicts(s, "rug_under_group") == [True]
+
+
+def test_group_pass_puts_a_bed_with_its_head_to_a_wall():
+    from hsm.pipeline.groups import arrange_groups
+
+    middle = BED.model_copy(update={"transform": Transform(position=(2.5, 0.0, 2.0), yaw_deg=90.0)})
+    st = _state(middle)
+    assert _verdicts(_scene(*st.objects), "bed_head_to_wall") == [False]
+    arrange_groups(st, _plan())
+    assert _verdicts(_scene(*st.objects), "bed_head_to_wall") == [True]

@@ -247,6 +247,9 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
     for g in kb.groups.values():
         objs = {o.id: o for o in st.objects if o.level == "floor"}
         anchors = [o for o in objs.values() if kb.anchors(g, o.category) and o.dimensions[1] >= g.min_height]
+        if g.anchor_to_wall:
+            anchors = [_to_wall(st, plan, floor, a) for a in anchors]
+            objs.update({a.id: a for a in anchors})
         for rule in g.members:
             if rule.on_top:
                 continue  # the small-object level puts it on its reference
@@ -330,6 +333,47 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
     if drop:
         _drop(st, drop)
     _rest_on_rugs_again(st)
+
+
+WALL_STEP = 0.25
+"""Step (m) along a wall between the spots tried for an anchor that belongs against one."""
+
+
+def _to_wall(st: SceneState, plan: RequirementPlan, floor: _Floor, o: SceneObject) -> SceneObject:
+    """``o`` with its back to a wall (a bed's headboard) when it stands away from every wall, the text says
+    nothing of where it stands, and a free spot along a wall takes it (the nearest one); else ``o`` as it is."""
+    if o.requirement_id is not None and any(r.subject == o.requirement_id for r in plan.relations):
+        return o
+    w, _, d = o.dimensions
+    f = _front(o.transform.yaw_deg)
+    c = np.array([o.transform.position[0], o.transform.position[2]])
+    back = c - f * d / 2
+    walls = st.room.walls()
+    if any(_near_wall(back, wall, f) for wall in walls):
+        return o
+    best: tuple[float, float, float, float] | None = None
+    for wall in walls:
+        for k in range(int((wall.length - w) / WALL_STEP) + 1):
+            u = w / 2 + k * WALL_STEP
+            p = wall.point_at(u) + wall.inward * (d / 2 + 0.01)
+            yaw = wall.facing_yaw
+            fp = _footprint(float(p[0]), float(p[1]), yaw, w, d)
+            dist = float(np.linalg.norm(p - c))
+            if (best is None or dist < best[0]) and floor.free(o.id, fp):
+                best = (dist, float(p[0]), float(p[1]), yaw)
+    if best is None:
+        return o
+    moved = _move(st, o, best[1], best[2], best[3])
+    floor.fps[o.id] = Polygon(moved.footprint())
+    log.info("group: %s moved with its back to a wall", o.id)
+    return moved
+
+
+def _near_wall(back: np.ndarray, wall, front: np.ndarray) -> bool:
+    rel = back - wall.start
+    u = float(rel @ wall.direction)
+    n = float(rel @ wall.inward)
+    return -0.05 <= u <= wall.length + 0.05 and abs(n) <= 0.15 and float(front @ wall.inward) > 0.97
 
 
 def _has_place(kb: KnowledgeBase, o: SceneObject, present: list[str]) -> bool:
