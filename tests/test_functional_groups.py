@@ -3,7 +3,7 @@ when the rule is broken (a chair turned away, a nightstand at the foot, a wardro
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, cast
 
 import pytest
 
@@ -225,15 +225,17 @@ def test_every_rule_is_tested():
 
 
 def _state(*objs: SceneObject):
+    from hsm.assets import AssetLibrary
     from hsm.pipeline.state import SceneState
 
-    st = SceneState(text="test", seed=0, options={}, room=ROOM, assets=None)
+    st = SceneState(text="test", seed=0, options={}, room=ROOM, assets=cast(AssetLibrary, None))
     st.objects = list(objs)
     return st
 
 
 def _plan(*relations: tuple[int, str, int | None]):
     from hsm.planner.schema import ObjectRequirement, Relation, RequirementPlan
+    from hsm.relations import Rel
 
     ids = sorted({i for s, _, t in relations for i in (s, t) if i is not None})
     return RequirementPlan(
@@ -242,7 +244,7 @@ def _plan(*relations: tuple[int, str, int | None]):
             ObjectRequirement(id=i, name="nightstand", kind="floor", amount=1, dimensions=(0.45, 0.55, 0.4))
             for i in ids
         ],
-        relations=[Relation(subject=s, relation=r, target=t) for s, r, t in relations],
+        relations=[Relation(subject=s, relation=Rel(r), target=t) for s, r, t in relations],
     )
 
 
