@@ -30,6 +30,8 @@ from .state import SceneState
 
 log = logging.getLogger("hsm.pipeline.groups")
 
+WALKER = 0.2
+"""Width (m) of the walker whose free floor a move must keep connected (SceneEval's navigability robot)."""
 MARGIN = 0.03
 """Clearance (m) a moved member keeps from every other piece."""
 
@@ -196,11 +198,34 @@ class _Floor:
     def __init__(self, st: SceneState) -> None:
         self.room = st.room.polygon().buffer(1e-6)
         self.doors = st.room.door_clearance_boxes()
+        self._nav: float | None = None
         self.fps = {
             o.id: Polygon(o.footprint())
             for o in st.objects
             if o.level == "floor" and not cats.is_floor_covering(o.category)
         }
+
+    def nav(self, oid: str | None = None, fp: Polygon | None = None) -> float:
+        """Share of the free floor (for a :data:`WALKER` m walker) in its largest connected part, with ``oid``'s
+        footprint replaced by ``fp``: SceneEval's navigability, so that no move cuts the floor in two."""
+        from shapely.ops import unary_union
+
+        fps = [p for k, p in self.fps.items() if k != oid] + ([fp] if fp is not None else [])
+        floor = self.room.buffer(-WALKER / 2)
+        free = floor.difference(unary_union(fps).buffer(WALKER / 2)) if fps else floor
+        parts = list(getattr(free, "geoms", [free]))
+        total = sum(g.area for g in parts)
+        return max((g.area for g in parts), default=0.0) / total if total > 0 else 1.0
+
+    def keeps_nav(self, oid: str, fp: Polygon) -> bool:
+        """Whether moving ``oid`` to ``fp`` keeps the floor as walkable as it is."""
+        if self._nav is None:
+            self._nav = self.nav()
+        return self.nav(oid, fp) >= self._nav - 1e-3
+
+    def moved(self, oid: str, fp: Polygon) -> None:
+        self.fps[oid] = fp
+        self._nav = None
 
     def free(self, oid: str, fp: Polygon) -> bool:
         if not self.room.contains(fp) or any(fp.intersects(d) for d in self.doors):
@@ -316,9 +341,9 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
                 placed = False
                 for x, z, yaw in slots(ref, o, rule, st.room.polygon()):
                     fp = _footprint(x, z, yaw, o.dimensions[0], o.dimensions[2])
-                    if floor.free(o.id, fp):
+                    if floor.free(o.id, fp) and floor.keeps_nav(o.id, fp):
                         o = _move(st, o, x, z, yaw)
-                        floor.fps[o.id] = fp
+                        floor.moved(o.id, fp)
                         objs[o.id] = o
                         placed = True
                         log.info("group %s: %s moved to its place by %s", g.name, o.id, ref.id)
@@ -361,10 +386,10 @@ def _to_wall(st: SceneState, plan: RequirementPlan, floor: _Floor, o: SceneObjec
             dist = float(np.linalg.norm(p - c))
             if (best is None or dist < best[0]) and floor.free(o.id, fp):
                 best = (dist, float(p[0]), float(p[1]), yaw)
-    if best is None:
+    if best is None or not floor.keeps_nav(o.id, _footprint(best[1], best[2], best[3], w, d)):
         return o
     moved = _move(st, o, best[1], best[2], best[3])
-    floor.fps[o.id] = Polygon(moved.footprint())
+    floor.moved(o.id, Polygon(moved.footprint()))
     log.info("group: %s moved with its back to a wall", o.id)
     return moved
 
