@@ -273,6 +273,9 @@ class GroupMember(_Record):
     """Stands with its back to a wall (a TV stand)."""
     under: bool = False
     """Lies under the reference (a rug): the gap is then how far it reaches past the reference's sides."""
+    needs_anchor: bool = False
+    """Only useful by its anchor (a nightstand without a bed, a coffee table without a sofa): a room type's piece
+    of this kind is left out where no anchor stands."""
     on_top: bool = False
     """Stands on the reference (a lamp on a nightstand): the small-object level places it there."""
 

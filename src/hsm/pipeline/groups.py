@@ -299,7 +299,12 @@ def arrange_groups(st: SceneState, plan: RequirementPlan) -> None:
             if not refs:
                 if not anchors:
                     for o in members:
-                        if o.requirement_id is None and _exact(kb, rule, o.category) and not _has_place(kb, o, present):
+                        if (
+                            o.requirement_id is None
+                            and rule.needs_anchor
+                            and _exact(kb, rule, o.category)
+                            and not _has_place(kb, o, present)
+                        ):
                             drop.add(o.id)
                             st.report.warn(
                                 f"{o.category.replace('_', ' ')} left out: a {g.name} piece needs "

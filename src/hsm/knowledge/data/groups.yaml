@@ -10,7 +10,7 @@ groups:
   clearance: 0.6
   source: "Neufert: 0.6-0.7 m beside and at the foot of a bed; nightstand at mattress height beside the headboard"
   members:
-  - {category: nightstand, sides: [left, right], along: head, gap: {min: 0.0, max: 0.15}, facing: same, max: 2}
+  - {category: nightstand, needs_anchor: true, sides: [left, right], along: head, gap: {min: 0.0, max: 0.15}, facing: same, max: 2}
   - {category: table_lamp, ref: nightstand, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 2}
   - {category: rug, sides: [front], along: foot, gap: {min: 0.3, max: 0.9}, under: true, max: 1}
 - name: conversation
@@ -20,7 +20,7 @@ groups:
   clearance: 0.4
   source: "coffee table 0.35-0.45 m (14-18 in) from the sofa; seats of a conversation area within 2.4 m (8 ft) of each other"
   members:
-  - {category: coffee_table, sides: [front], gap: {min: 0.3, max: 0.5}, facing: same, max: 1}
+  - {category: coffee_table, needs_anchor: true, sides: [front], gap: {min: 0.3, max: 0.5}, facing: same, max: 1}
   - {category: armchair, also: [recliner_sofa, rocking_chair, ottoman], ref: coffee_table, sides: [left, right, front], gap: {min: 0.25, max: 0.7}, facing: anchor, max: 3}
   - {category: side_table, sides: [left, right], along: head, gap: {min: 0.0, max: 0.15}, facing: same, max: 2}
   - {category: rug, ref: coffee_table, sides: [front], gap: {min: 0.3, max: 0.9}, under: true, max: 1}
@@ -29,7 +29,7 @@ groups:
   anchor: [sofa, sectional_sofa, recliner_sofa]
   source: "viewing distance 1.5-2.5 x the screen diagonal (THX, SMPTE EG-18): 1.5-4 m for 40-65 in screens"
   members:
-  - {category: tv_stand, sides: [front], gap: {min: 1.5, max: 4.0}, facing: anchor, to_wall: true, max: 1}
+  - {category: tv_stand, needs_anchor: true, sides: [front], gap: {min: 1.5, max: 4.0}, facing: anchor, to_wall: true, max: 1}
   - {category: tv, ref: tv_stand, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 1}
 - name: dining
   description: seats round a table by its size and shape, on its long sides or at its ends; a place setting per seat
@@ -38,7 +38,7 @@ groups:
   clearance: 0.9
   source: "0.6 m of table edge per diner; 0.9-1.2 m from the table edge to a wall for pulling a chair out (NKBA, Neufert)"
   members:
-  - {category: dining_chair, also: [chair, bench, stool, bar_stool, bistro_chair, folding_chair, kids_chair, armchair], sides: [left, right, front, back], along: spread, gap: {min: 0.0, max: 0.35}, facing: anchor, per_side: 8, per_length: 0.6, max: 24}
+  - {category: dining_chair, needs_anchor: true, also: [chair, bench, stool, bar_stool, bistro_chair, folding_chair, kids_chair, armchair], sides: [left, right, front, back], along: spread, gap: {min: 0.0, max: 0.35}, facing: anchor, per_side: 8, per_length: 0.6, max: 24}
   - {category: plate, also: [glass, cup], ref: dining_chair, sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 24}
   - {category: rug, sides: [front], gap: {min: 0.6, max: 1.2}, under: true, max: 1}
 - name: work
@@ -47,7 +47,7 @@ groups:
   clearance: 0.9
   source: "0.9-1.1 m behind the desk edge for the chair (Neufert; ANSI/BIFMA G1); guest chairs 0.6-1.2 m in front of the desk"
   members:
-  - {category: office_chair, also: [chair, gaming_chair, stool], sides: [front], gap: {min: 0.0, max: 0.35}, facing: anchor, max: 1}
+  - {category: office_chair, needs_anchor: true, also: [chair, gaming_chair, stool], sides: [front], gap: {min: 0.0, max: 0.35}, facing: anchor, max: 1}
   - {category: guest_chair, sides: [front], gap: {min: 0.5, max: 1.5}, facing: anchor, max: 3}
   - {category: monitor, also: [laptop, keyboard, desk_lamp], sides: [front], gap: {min: 0.0, max: 0.0}, on_top: true, max: 3}
 - name: reading
