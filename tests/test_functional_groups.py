@@ -303,3 +303,15 @@ def test_group_pass_puts_a_bed_with_its_head_to_a_wall():
     assert _verdicts(_scene(*st.objects), "bed_head_to_wall") == [False]
     arrange_groups(st, _plan())
     assert _verdicts(_scene(*st.objects), "bed_head_to_wall") == [True]
+
+
+def test_group_pass_puts_a_wardrobe_the_text_puts_against_the_wall_there():
+    from hsm.pipeline.groups import arrange_groups
+
+    off = _o("wardrobe_0", "wardrobe", 2.5, 2.0, 0.0, (1.2, 2.0, 0.6)).model_copy(update={"requirement_id": 0})
+    st = _state(off)
+    arrange_groups(st, _plan((0, "against_wall", None)))
+    assert _verdicts(_scene(*st.objects), "backs_to_wall") == [True]
+    st = _state(off)
+    arrange_groups(st, _plan((0, "middle_of_room", None)))  # the text wins
+    assert _verdicts(_scene(*st.objects), "backs_to_wall") == [False]

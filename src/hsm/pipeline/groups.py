@@ -25,6 +25,7 @@ from .. import knowledge
 from ..conventions import normalize_yaw
 from ..knowledge import Group, GroupMember, KnowledgeBase
 from ..planner.schema import RequirementPlan
+from ..relations import Rel
 from ..scene import MotifNode, SceneObject
 from .state import SceneState
 
@@ -372,8 +373,10 @@ WALL_STEP = 0.25
 def _to_wall(st: SceneState, plan: RequirementPlan, floor: _Floor, o: SceneObject) -> SceneObject:
     """``o`` with its back to a wall (a bed's headboard) when it stands away from every wall, the text says
     nothing of where it stands, and a free spot along a wall takes it (the nearest one); else ``o`` as it is."""
-    if o.requirement_id is not None and any(r.subject == o.requirement_id for r in plan.relations):
-        return o
+    if o.requirement_id is not None and any(
+        r.subject == o.requirement_id and r.relation != Rel.AGAINST_WALL for r in plan.relations
+    ):
+        return o  # the text places it (by the window, in the middle): only "against the wall" agrees
     w, _, d = o.dimensions
     f = _front(o.transform.yaw_deg)
     c = np.array([o.transform.position[0], o.transform.position[2]])
