@@ -130,14 +130,53 @@ def generate(
     vlm_deadline: Optional[float] = typer.Option(None, "--vlm-deadline", help=DEADLINE_HELP),
     fallback: Optional[str] = typer.Option(None, "--fallback", help=FALLBACK_HELP),
     vlm_replay: bool = typer.Option(False, "--vlm-replay", help=REPLAY_HELP),
+    settle: bool = typer.Option(False, "--settle", help="Simulate 3 s in MuJoCo and keep the rested poses of small "
+                                "objects (recorded in the report)."),
+    house: Optional[Path] = typer.Option(None, "--house", help="A floor plan JSON (rooms as polygons with types "
+                                         "and doors): furnish every room. See docs/buildings.md."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="A building's rooms on this many "
+                                          "local processes (default 1)."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="A building's rooms on dask.distributed: local, "
+                                       "local:N or tcp://HOST:PORT."),
 ) -> None:
-    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log."""
+    """Generate a scene and write OUT/scene.json, scene.glb, top.png, views.png and hsm.log.
+
+    A text that describes a building (several rooms, or "an apartment with ...") or a --house plan gives a
+    building: every room furnished, a floor plan, OUT/rooms/<id>/ for each room.
+    """
     from .export import write_outputs
     from .io import check_output_dir
     from .logs import capture_log
     from .pipeline import GenerateOptions, generate as run, validate_text
     from .progress import stage_display
     from .room import load_room
+
+    if house is not None and room is not None:
+        _fail("--room gives one room and --house a floor plan of several: give one of them")
+    if house is not None or room is None:
+        from .building.parse import read_building
+
+        try:
+            validate_text(text)
+            check_output_dir(out)
+            with kb_using(_knowledge_folders(knowledge)):
+                building_text = house is not None or read_building(text.strip()) is not None
+        except HSMError as e:
+            _fail(str(e))
+            return
+        if building_text:
+            if backend != "rules" or assets is not None or vlm_config or vlm_deadline or fallback or vlm_replay:
+                _fail("a building is furnished with the rule planner and the built-in assets (the vlm backend "
+                      "and --assets apply to one-room scenes)")
+            if settle:
+                _fail("--settle applies to one-room scenes; run `hsm simulate` on a building's rooms/<id>/ folders")
+            options = GenerateOptions(use_motifs=not no_motifs, use_solver=not no_solver,
+                                      use_optimizer=not no_optimizer, wall_and_ceiling=not no_wall_ceiling,
+                                      extra_objects=not no_extra, knowledge=_knowledge_folders(knowledge))
+            _generate_house(text.strip(), out, seed, options, house, workers, dask, no_views, quiet)
+            return
+    elif workers is not None or dask is not None:
+        _fail("-j and --dask furnish the rooms of a building; a --room scene has one room")
 
     try:
         validate_text(text)
@@ -159,6 +198,11 @@ def generate(
         with capture_log() as log_buffer, stage_display(enabled=not quiet) as progress:
             scene = run(text, room=room_obj, seed=seed, options=options, planner=planner, assets=library,
                         progress=progress)
+            if settle and scene.objects:
+                from .simulate import settle as settle_scene
+
+                progress("settle")
+                scene, _ = settle_scene(scene, library)
             views = {} if no_views or not scene.objects else _render_views(scene, library, progress)  # in hsm.log
         if not scene.objects:
             reasons = "; ".join(f"{u.name}: {u.reason}" for u in scene.report.unplaced[:3])
@@ -176,6 +220,56 @@ def generate(
         n_unplaced = sum(u.requested - u.placed for u in scene.report.unplaced)
         typer.echo(f"{len(scene.objects)} objects placed, {n_unplaced} not placed "
                    f"({scene.room.room_type}); wrote {', '.join(str(p) for p in paths.values())}")
+
+
+def kb_using(folders: tuple[str, ...]) -> Any:
+    from . import knowledge as kb
+
+    return kb.using(folders)
+
+
+def _generate_house(text: str, out: Path, seed: int, options: Any, house: Optional[Path], workers: Optional[int],
+                    dask: Optional[str], no_views: bool, quiet: bool) -> None:
+    """A building: plan (or read --house), furnish every room on the chosen executor, check, write."""
+    from concurrent.futures import Executor, ProcessPoolExecutor
+
+    from .assets import AssetLibrary
+    from .batch import dask_executor
+    from .building.house import generate_house
+    from .building.plan_file import load_plan
+    from .building.write import house_files
+    from .io import atomic_write_bytes
+    from .logs import capture_log
+
+    try:
+        with kb_using(options.knowledge):
+            plan, plan_text = load_plan(house) if house is not None else (None, "")
+        with contextlib.ExitStack() as stack:
+            executor: Executor | None = None
+            if dask is not None:
+                executor, _name, _n = stack.enter_context(dask_executor(dask, workers))
+            elif (workers or 1) > 1:
+                executor = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+            with capture_log() as log_buffer:
+                result = generate_house(text or plan_text, plan, seed=seed, options=options, executor=executor)
+        library = AssetLibrary()
+        files = house_files(result.scene, result.rooms, library, views=not no_views, log=log_buffer.getvalue())
+    except HSMError as e:
+        _fail(str(e))
+        return
+    for name, data in files.items():
+        atomic_write_bytes(out / name, data)
+    scene = result.scene
+    for u in scene.report.unplaced:
+        typer.echo(f"not placed: {u.room_id}: {u.name} ×{u.requested - u.placed} [{u.stage}] {u.reason}", err=True)
+    failed = [c for c in scene.report.checks or [] if not c.passed]
+    for c in failed:
+        typer.echo(f"check failed: {c.name}: {c.detail}", err=True)
+    if not quiet:
+        typer.echo(f"{scene.room.room_type}: {len(scene.rooms or [])} rooms, {len(scene.doors or [])} doors, "
+                   f"{len(scene.objects)} objects; checks {len(scene.report.checks or []) - len(failed)}/"
+                   f"{len(scene.report.checks or [])} passed; wrote {out}/scene.json, scene.glb, top.png"
+                   f"{'' if no_views else ', views.png'}, rooms/")
 
 
 def _render_views(scene, library, progress) -> dict[str, bytes]:
@@ -709,7 +803,118 @@ def export_usd(
         _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
         return
     typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
-               f"{summary.dynamic} dynamic, {summary.materials} materials ({axis}-up, metres)")
+               f"{summary.dynamic} dynamic, {summary.joints} joints, {summary.materials} materials ({axis}-up, metres)")
+
+
+# --- simulation-ready exports: MJCF, URDF, and a MuJoCo check of the scene ------------------------
+
+
+def _load_for_export(scene_dir: Path, assets: Optional[Path]):
+    from .export.source import library_for, load_scene_dir
+
+    scene = load_scene_dir(scene_dir)
+    library, warnings = library_for(scene, assets)
+    for w in warnings:
+        typer.echo(f"warning: {w}", err=True)
+    return scene, library
+
+
+@app.command("export-mjcf")
+def export_mjcf(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="MJCF file to write (.xml); its meshes/ folder goes beside it."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with "
+                                          "(default: the one recorded in scene.json)."),
+) -> None:
+    """Export a scene for MuJoCo: free bodies, jointed doors and drawers, masses, inertias, friction (Z-up, metres)."""
+    from .export.mjcf import write_mjcf
+
+    try:
+        if out.suffix.lower() != ".xml":
+            raise InputError(f"the MJCF file must end in .xml, not {out.name!r}")
+        scene, library = _load_for_export(scene_dir, assets)
+        model = write_mjcf(scene, out, library)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    for n in model.notes:
+        typer.echo(f"note: {n}", err=True)
+    typer.echo(f"wrote {out}: {len(model.bodies)} objects, {model.n_free} free bodies, {model.n_joints} joints, "
+               f"{len(model.meshes)} meshes (Z-up, metres, degrees)")
+
+
+@app.command("export-urdf")
+def export_urdf(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    out: Path = typer.Option(..., "-o", "--out", help="Folder to write: one <id>.urdf per object, meshes/, "
+                             "scene.json of poses."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with."),
+) -> None:
+    """Export one URDF per object (links, joints, masses, inertias) and the poses that place them (Z-up, metres)."""
+    from .export.urdf import write_urdf
+
+    try:
+        if out.exists() and not out.is_dir():
+            raise InputError(f"output {out} is a file; give a folder")
+        scene, library = _load_for_export(scene_dir, assets)
+        summary = write_urdf(scene, out, library)
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
+        return
+    typer.echo(f"wrote {out}: {summary.objects} URDF files, {summary.joints} joints, {summary.meshes} meshes "
+               f"(Z-up, metres, radians)")
+
+
+@app.command()
+def simulate(
+    scene_dir: Path = typer.Argument(..., help="Folder written by `hsm generate` (holds scene.json)."),
+    seconds: float = typer.Option(3.0, "--seconds", help="Simulated seconds."),
+    shake: bool = typer.Option(False, "--shake", help="Tilt gravity back and forth for the first half."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Report file (default SCENE_DIR/simulation.json)."),
+    assets: Optional[Path] = typer.Option(None, "--assets", help="Asset catalogue the scene was made with."),
+    as_json: bool = typer.Option(False, "--json", help="Print the report as JSON."),
+) -> None:
+    """Run the scene in MuJoCo and report, per object, how far it moved and turned, and what fell, slid or tipped."""
+    from .io import atomic_write_text
+    from .simulate import simulate as run_sim
+
+    try:
+        if not (0 < seconds <= 600):
+            raise InputError(f"--seconds must be in (0, 600], got {seconds}")
+        scene, library = _load_for_export(scene_dir, assets)
+        target = out or ((scene_dir if scene_dir.is_dir() else scene_dir.parent) / "simulation.json")
+        if target.is_dir():
+            raise InputError(f"output {target} is a folder; give a file name")
+        report = run_sim(scene, library, seconds=seconds, shake=shake).report
+        atomic_write_text(target, report.model_dump_json(indent=1) + "\n")
+    except HSMError as e:
+        _fail(str(e))
+        return
+    except OSError as e:
+        _fail(f"cannot write the report: {e.strerror or e.__class__.__name__}")
+        return
+    if as_json:
+        typer.echo(report.model_dump_json(indent=1))
+        return
+    for o in report.objects:
+        moved = "n/a" if o.moved_m is None else f"{o.moved_m * 100:.1f} cm"
+        turned = "n/a" if o.turned_deg is None else f"{o.turned_deg:.1f}°"
+        typer.echo(f"{o.id:<28} {o.verdict:<9} moved {moved:>9}  turned {turned:>7}")
+    bad = report.unstable()
+    for verdict in ("exploded", "sank", "fell", "tipped", "slid", "turned"):
+        names = [o.id for o in bad if o.verdict == verdict]
+        if names:
+            typer.echo(f"{verdict}: {', '.join(names)}")
+    state = "EXPLODED (non-finite or far outside the room)" if report.exploded else \
+        f"{report.stable}/{report.free_bodies} free bodies stable ({report.stable_share * 100:.1f} %)"
+    typer.echo(f"{report.seconds:g} s{' with shaking' if shake else ''}: {state}, {report.joints} joints; "
+               f"wrote {target}")
 
 
 def main() -> None:

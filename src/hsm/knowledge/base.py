@@ -13,7 +13,7 @@ from functools import cached_property
 from typing import Any
 
 from ..errors import InputError
-from .models import Group, GroupMember, Lexicon, ObjectType, RoomType
+from .models import BuildingRules, Group, GroupMember, Lexicon, ObjectType, RoomType
 from .words import normalize, phrase_plural, phrase_singular, singular
 
 _Object = ObjectType
@@ -40,6 +40,8 @@ class KnowledgeBase:
     """Functional groups by name (``groups.yaml``)."""
     sources: tuple[str, ...] = field(default=())
     """The folders it was loaded from, built-in first."""
+    buildings: BuildingRules = field(default_factory=lambda: BuildingRules.model_validate({}))
+    """Room rules, adjacency and building kinds of multi-room buildings (``buildings.yaml``)."""
 
     # --- checks -------------------------------------------------------------------------------
 
@@ -95,6 +97,20 @@ class KnowledgeBase:
                     problems.append(f"room {rt.name}: unknown group {gname!r}")
         if self.lexicon.default_room_type not in self.rooms:
             problems.append(f"lexicon: default room type {self.lexicon.default_room_type!r} is not a room type")
+        for noun, host in self.lexicon.container_hosts.items():
+            if host not in self.objects:
+                problems.append(f"lexicon: container_hosts: {noun!r} names unknown object {host!r}")
+        for phrase, items in self.lexicon.contents.items():
+            for item in items:
+                parts = item.split()
+                if (
+                    not parts
+                    or parts[-1] not in self.objects
+                    or (len(parts) == 2 and not parts[0].isdigit())
+                    or len(parts) > 2
+                ):
+                    problems.append(f"lexicon: contents of {phrase!r}: {item!r} is not '[count] object_type'")
+        problems.extend(self._building_problems())
         seen: dict[str, str] = {}
         for o in self.objects.values():
             for alias in sorted(self._declared_names(o)):
@@ -108,6 +124,29 @@ class KnowledgeBase:
                 + (f" (and {len(problems) - 12} more)" if len(problems) > 12 else "")
             )
 
+    def contents(self, phrase: str) -> list[tuple[int, str]] | None:
+        """What a container phrase holds ("dj" for "a DJ setup"): ``(count, object type)`` pairs, else ``None``."""
+        items = self.lexicon.contents.get(normalize(phrase))
+        if items is None:
+            return None
+        out = []
+        for item in items:
+            parts = item.split()
+            out.append((int(parts[0]) if len(parts) == 2 else 1, parts[-1]))
+        return out
+
+    def _building_problems(self) -> list[str]:
+        """Room types ``buildings.yaml`` names that the knowledge base does not have."""
+        b = self.buildings
+        named = [(f"buildings rule {r.name}", n) for r in b.rooms for n in (r.name, *r.attach_to)]
+        named += [(f"buildings adjacency {a.a}-{a.b}", n) for a in b.adjacency for n in (a.a, a.b)]
+        named += [
+            (f"building kind {k.name}", n)
+            for k in b.kinds
+            for n in (*k.default_rooms, *k.room_map.values(), *k.marker_rooms, k.corridor)
+        ]
+        return [f"{where}: unknown room type {n!r}" for where, n in named if n not in self.rooms]
+
     # --- object types ---------------------------------------------------------------------------
 
     def object(self, name: str) -> _Object:
@@ -120,10 +159,22 @@ class KnowledgeBase:
     def __iter__(self) -> Iterator[_Object]:
         return iter(self.objects.values())
 
+    def head_type(self, name: str) -> str | None:
+        """The object type a name stands for: itself when known, else the type its head noun names (the planner's
+        own name for "a puzzle table", ``puzzle_table``, is a ``table``); ``None`` when even the head is unknown."""
+        if name in self.objects:
+            return name
+        cache: dict[str, str | None] = self.__dict__.setdefault("_head_types", {})
+        if name not in cache:
+            phrase = name.replace("_", " ")
+            cache[name] = self.lookup(phrase) or self.head_lookup(phrase)[0]
+        return cache[name]
+
     def ancestors(self, name: str) -> list[str]:
-        """``name`` and its parents, nearest first."""
+        """``name`` and its parents, nearest first (for a name the knowledge base knows only by its head, the
+        head's type and its parents: :meth:`head_type`)."""
         out: list[str] = []
-        cur: str | None = name
+        cur: str | None = self.head_type(name)
         while cur is not None and cur in self.objects and cur not in out:
             out.append(cur)
             cur = self.objects[cur].parent
@@ -134,7 +185,15 @@ class KnowledgeBase:
 
     def same_kind(self, a: str, b: str) -> bool:
         """``a`` and ``b`` are the same type, or one is a kind of the other ("chair" and "office_chair")."""
-        return a == b or (a in self.objects and b in self.objects and (self.is_a(a, b) or self.is_a(b, a)))
+        return a == b or (
+            a in self.objects
+            and b in self.objects
+            and (self.is_a(a, b) or self.is_a(b, a))
+            or b in self.objects
+            and self.is_a(a, b)
+            or a in self.objects
+            and self.is_a(b, a)
+        )
 
     def has_role(self, name: str, role: str) -> bool:
         """True when the object type, or one of its ancestors, has ``role``."""
@@ -359,6 +418,9 @@ class KnowledgeBase:
         found: list[tuple[bool, int, int, str]] = []
         ambiguous = self.ambiguous_room_aliases
         for alias, name in self.room_aliases.items():
+            # the pattern below needs exactly this; most aliases fail it (and compile no pattern)
+            if f" {alias} " not in t:
+                continue
             for mt in re.finditer(rf"(?<= ){re.escape(alias)}(?= )", t):
                 if " " not in alias and self.in_object_name(t[1:].split(" "), t[: mt.start()].count(" ") - 1):
                     continue  # "a bar cart", "a salad bar": not a pub

@@ -32,7 +32,9 @@ from ...knowledge import KnowledgeBase
 from ...knowledge.words import singular
 from ...relations import Rel
 from ..schema import MAX_AMOUNT, ArrangementSpec, ObjectRequirement, Relation, RequirementPlan
+from .containers import resolve_containers
 from .mentions import Mention, find_group_nouns, find_known, find_unknown
+from .parts import read_parts
 from .vocabulary import KEEP_IN_PATH, ROOM_NOUNS, STRUCTURE_NOUNS
 
 PRONOUNS = frozenset({"it", "them", "they", "both", "which", "that", "one", "each", "these", "those", "either"})
@@ -148,6 +150,8 @@ class Parse:
     rels: list[Link] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     room_tokens: set[int] = field(default_factory=set)
+    part_tokens: set[int] = field(default_factory=set)
+    """Tokens of parts of furniture ("padded backboard"): attributes of their host."""
     sent_of: list[int] = field(default_factory=list)
     at: dict[int, int] = field(default_factory=dict)
     """Token index -> mention index, for every token inside a mention's name."""
@@ -183,11 +187,29 @@ def find_mentions(p: Parse) -> None:
         if not set(range(m.start, m.end)) & p.room_tokens and not _feature(p, m, known) and not _possessor(p, m)
     ]
     unknown = [m for m in find_unknown(p.kb, doc, p.sent_of, known, p.room_tokens) if not _possessor(p, m)]
-    taken = set(p.room_tokens)
-    for m in (*known, *unknown):
+    # parts of furniture ("a bed with a padded backboard") are the host's attributes, never objects
+    part_tokens = read_parts(p.kb, doc, [*known, *unknown])
+    known = [m for m in known if m.head not in part_tokens]
+    unknown = [m for m in unknown if m.head not in part_tokens]
+    p.part_tokens = part_tokens
+    # container nouns ("a DJ setup", "a plant collection") stand for what they hold
+    # the first room name is the room; a later one that is a container ("a kindergarten with a reading corner")
+    # may stand for what it holds
+    first_room: set[int] = set()
+    for i in sorted(p.room_tokens):
+        if first_room and i != max(first_room) + 1:
+            break
+        first_room.add(i)
+    found, unread = resolve_containers(p.kb, doc, [*known, *unknown], p.sent_of, part_tokens | first_room)
+    p.notes.extend(unread)
+    for m in found:
+        if m.container:
+            p.room_tokens -= set(range(m.start, m.end))
+    taken = set(p.room_tokens) | part_tokens
+    for m in found:
         taken.update(range(m.start, m.end))
     groups = find_group_nouns(p.kb, doc, p.sent_of, taken)
-    p.mentions = sorted([*known, *unknown, *groups], key=lambda m: m.start)
+    p.mentions = sorted([*found, *groups], key=lambda m: m.start)
     for k, m in enumerate(p.mentions):
         for t in range(m.start, m.end):
             p.at[t] = k
@@ -268,7 +290,13 @@ def _number(kb: KnowledgeBase, tok: Any) -> int | None:
     w = tok.lower_.replace(",", "")
     if re.fullmatch(r"\d+", w):
         return int(w)
-    return kb.lexicon.number_words.get(w)
+    words = kb.lexicon.number_words
+    if "-" in w:  # "twenty-four"
+        tens, _, unit = w.partition("-")
+        t, u = words.get(tens), words.get(unit)
+        if t is not None and u is not None and t % 10 == 0 and 20 <= t <= 90 and 1 <= u <= 9:
+            return t + u
+    return words.get(w)
 
 
 def read_quantities(p: Parse) -> None:
@@ -292,6 +320,10 @@ def read_quantities(p: Parse) -> None:
                 m.definite = True
             elif w in ("a", "an", "another", "single") and count is None:
                 count, m.indefinite = 1, True
+            elif w == "hundred" and count is not None and m.explicit:
+                count *= 100  # "one hundred and twenty"
+            elif n is not None and count is not None and m.explicit and count % 100 == 0 and n < 100:
+                count += n
             elif n is not None and w not in ("a", "an", "another", "single"):
                 count, m.explicit = n, True
                 if w in ("several", "few", "many", "some", "multiple", "numerous"):
@@ -517,6 +549,28 @@ def _word_number(kb: KnowledgeBase, w: str) -> int | None:
 
 # --- 3. attributes --------------------------------------------------------------------------------
 
+_NOT_ATTRIBUTES = frozenset(
+    {
+        "few",
+        "other",
+        "many",
+        "several",
+        "more",
+        "most",
+        "same",
+        "each",
+        "such",
+        "own",
+        "next",
+        "last",
+        "first",
+        "only",
+        "additional",
+        "extra",
+    }
+)
+"""Adjectives that quantify or order, never an object's attribute."""
+
 _AXES = {"wide": 0, "long": 0, "width": 0, "length": 0, "tall": 1, "high": 1, "height": 1, "deep": 2, "depth": 2}
 
 
@@ -528,46 +582,44 @@ def read_attributes(p: Parse) -> None:
         head = doc[m.head]
         start = _phrase_start(doc, m)
         mods = [doc[i] for i in range(start, m.start)] + [doc[i] for i in range(m.start, m.end - 1)]
-        attrs = list(m.attrs)
+        attrs = [*m.attrs, *m.parts]
         for t in mods:
             w = t.lower_
+            if m.label and m.start <= t.i < m.end:
+                continue  # in the object's own name ("a puzzle table")
+            if t.pos_ == "VERB" and any(doc[x].pos_ == "DET" for x in range(t.i + 1, m.start)):
+                continue  # "a sofa *facing* the TV": a verb, not the TV's attribute
             if (
                 w in words
                 or ("-" in w and w.rsplit("-", 1)[-1] in suffixes)
                 or (
-                    t.pos_ == "ADJ"
-                    and t.dep_ in ("amod", "compound")
-                    and w.isalpha()
+                    (t.pos_ == "ADJ" or t.pos_ == "VERB" and t.tag_ in ("VBN", "VBD", "VBG") and t.dep_ == "amod")
+                    and t.dep_ in ("amod", "compound", "nmod")
+                    and w.replace("-", "").isalpha()
                     and len(w) > 2
-                    and w
-                    not in (
-                        "few",
-                        "other",
-                        "many",
-                        "several",
-                        "more",
-                        "most",
-                        "same",
-                        "each",
-                        "such",
-                        "own",
-                        "next",
-                        "last",
-                        "first",
-                        "only",
-                        "additional",
-                        "extra",
-                    )
+                    and w not in _NOT_ATTRIBUTES
                 )
             ):
                 attrs.append(w)
-            elif t.i < m.start and t.pos_ in ("NOUN", "PROPN") and t.dep_ == "compound" and (w in words or not m.known):
-                attrs.append(w)
+            elif t.i < m.start and t.pos_ in ("NOUN", "PROPN") and t.dep_ in ("compound", "nmod") and t.is_alpha:
+                attrs.append(w)  # "a *back* counter", "a *slouchy* linen sofa": never dropped
+        # words right before the name the parse gave elsewhere ("a *leather* reading chair"): never dropped
+        j = min(start, m.start) - 1
+        opened = doc[min(start, m.start)].pos_ in ("DET", "NUM", "PRON") or doc[min(start, m.start)].like_num
+        while not opened and j >= 0 and j not in p.at and j not in p.room_tokens and doc[j].is_alpha:
+            t = doc[j]
+            if t.pos_ not in ("ADJ", "NOUN", "PROPN", "VERB") or t.pos_ == "VERB" and t.tag_ not in ("VBG", "VBN"):
+                break
+            if t.lower_ in _NOT_ATTRIBUTES or t.lower_ in kb.lexicon.number_words or t.lower_ in kb.non_objects:
+                break
+            attrs.insert(0, t.lower_)
+            j -= 1
         # "a sofa in grey linen", "made of oak"
+        later = next((_phrase_start(doc, x) for x in p.mentions if x.start > m.head), len(doc))
         for c in head.rights:
             if c.dep_ == "prep" and c.lower_ in ("in", "of", "from") or (c.lower_ == "made"):
                 for t in c.subtree:
-                    if t.lower_ in words and words[t.lower_] in ("material", "colour"):
+                    if t.i < later and t.lower_ in words and words[t.lower_] in ("material", "colour"):
                         attrs.append(t.lower_)
         # "a bookshelf with five shelves": a feature, not objects; "a desk 1.8 m wide": its size
         nxt = next((x.start for x in p.mentions if x.start >= m.end), len(doc))
@@ -1590,6 +1642,19 @@ def _referent(p: Parse, k: int) -> int:
             and (x.name == m.name or (x.known and m.known and p.kb.is_a(x.name, m.name)))
         ):
             return j
+    # "six lab benches ... a microscope on each bench": the earlier mention its head word names
+    head = singular(m.words[-1]) if m.words else ""
+    for j in range(k):
+        x = p.mentions[j]
+        if (
+            not x.group
+            and not x.definite
+            and not x.each
+            and not x.negated
+            and x.words
+            and singular(x.words[-1]) == head
+        ):
+            return j
     return k
 
 
@@ -1659,13 +1724,15 @@ def _hosts_hold_their_objects(kb: KnowledgeBase, objs: list[ObjectRequirement]) 
 def build_plan(p: Parse, room_type: str) -> RequirementPlan:
     objs: list[ObjectRequirement] = []
     by_name: dict[str, int] = {}
+    labels: dict[int, str] = {}
+    """Object id -> its own name, for objects the knowledge base knows only by their head ("puzzle_table")."""
     for k, m in enumerate(p.mentions):
         if m.group:
             continue
         if m.negated:
             p.notes.append(f"left out as the text asks: no {m.desc or m.name.replace('_', ' ')}")
             continue
-        existing = by_name.get(m.name)
+        existing = by_name.get(m.label or m.name)
         if existing is not None and m.definite and m.attrs:
             same = [o.id for o in objs if o.name == objs[existing].name and set(m.attrs) <= set(o.attributes)]
             existing = same[-1] if same else existing
@@ -1676,7 +1743,7 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             or after_per
             or (not m.indefinite and not m.explicit and any(r.target == k for r in p.rels))
         )
-        if existing is None and refer and not m.explicit:
+        if existing is None and refer and not m.explicit and not m.label:
             existing = _refers_to(p, k, objs)
         if existing is not None and refer and not m.explicit:
             m.obj = existing
@@ -1686,12 +1753,23 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             p.notes.append(f"{m.desc or m.name}: {total} requested, capped at {MAX_AMOUNT}")
         elif m.requested > MAX_AMOUNT:
             p.notes.append(f"{m.desc or m.name}: {m.requested} requested, capped at {MAX_AMOUNT}")
+        if m.container_count > 1 and not m.explicit:
+            total *= m.container_count  # "a plant collection": several plants
+            m.exact = False
         amount = max(1, min(MAX_AMOUNT, total))
         # what the text puts on a piece of furniture stays what it is ("a lamp on the desk" is no ceiling light)
         hosted = any(
             r.subject == k and r.relation in (Rel.ON_TOP, Rel.INSIDE_OF) and r.target is not None for r in p.rels
         )
-        name = m.name if hosted else _room_prefers(p.kb, room_type, m.name, m.words)
+        if m.contents and hosted and m.kind != "small":
+            # "a podcast setup on a round table": the table is the text's, the setup its small things
+            smalls = [(n, t) for n, t in m.contents if p.kb.object(t).kind == "small"]
+            if smalls:
+                _become(p, k, smalls[0][1])
+                m.contents, m.label = smalls[1:], ""
+                if not m.explicit:
+                    amount = max(1, min(MAX_AMOUNT, amount * smalls[0][0]))
+        name = m.name if hosted or m.label else _room_prefers(p.kb, room_type, m.name, m.words)
         if name != m.name:
             _become(p, k, name)
         if not m.known:
@@ -1699,6 +1777,14 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
                 f"'{m.desc or name.replace('_', ' ')}' is not in the knowledge base: placed as an approximate shape"
             )
         rid = len(objs)
+        if m.unread:
+            p.notes.append(m.unread)
+        if m.label:
+            labels[rid] = m.label
+            p.notes.append(
+                f"approximate: '{m.label.replace('_', ' ')}' is not in the knowledge base: planned as a "
+                f"{name.replace('_', ' ')} named {m.label}"
+            )
         arrangement = ArrangementSpec.model_validate(m.arrangement) if m.arrangement else None
         objs.append(
             ObjectRequirement(
@@ -1714,14 +1800,57 @@ def build_plan(p: Parse, room_type: str) -> RequirementPlan:
             )
         )
         m.obj = rid
-        by_name.setdefault(m.name, rid)
-        by_name.setdefault(name, rid)
+        by_name.setdefault(m.label or m.name, rid)
+        if not m.label:
+            by_name.setdefault(name, rid)
     _parents(p, objs)
     _hosts_hold_their_objects(p.kb, objs)
     rels = _relations(p, objs)
+    _add_contents(p, objs, rels)
+    objs = [o.model_copy(update={"name": labels[o.id]}) if o.id in labels else o for o in objs]
     if not objs:
         p.notes.append("no objects recognised in the description")
     return RequirementPlan(room_type=room_type, objects=objs, relations=rels, notes=p.notes)
+
+
+def _add_contents(p: Parse, objs: list[ObjectRequirement], rels: list[Relation]) -> None:
+    """The contents of each container mention ("a DJ setup": the decks, the mixer and the speakers with the DJ
+    table), as many per container as the knowledge base says; small ones on the container's furniture."""
+    kb = p.kb
+    for m in p.mentions:
+        if not m.contents or m.obj is None or m.negated:
+            continue
+        host = objs[m.obj]
+        surface = host.kind == "floor" and host.name in kb and kb.object(host.name).has_surface
+        added = []
+        for n, t in m.contents:
+            o = kb.object(t)
+            parent = (host.id if surface else host.parent) if o.kind == "small" else None
+            if any(x.name == t and (x.parent == host.id or x.parent is None and parent is None) for x in objs):
+                continue  # the text names it itself ("an aquarium stand holding a fish tank")
+            if any(x.parent == host.id and kb.same_kind(x.name, t) for x in objs):
+                continue
+            rid = len(objs)
+            objs.append(
+                ObjectRequirement(
+                    id=rid,
+                    name=t,
+                    kind=o.kind,
+                    amount=max(1, min(MAX_AMOUNT, n * host.amount)),
+                    parent=parent,
+                    dimensions=o.size.typical,
+                    description=f"{t.replace('_', ' ')} of the {m.desc or m.name}",
+                )
+            )
+            if parent is not None:
+                rels.append(Relation(subject=rid, relation=Rel.ON_TOP, target=parent))
+            added.append(f"{n * host.amount} {t.replace('_', ' ')}" if n * host.amount > 1 else t.replace("_", " "))
+        if added:
+            p.notes.append(
+                f"contents: '{m.desc or m.name}' is a {host.name.replace('_', ' ')} with "
+                + ", ".join(added)
+                + " (the knowledge base's contents)"
+            )
 
 
 def _host_of(p: Parse, k: int, objs: list[ObjectRequirement], seen: frozenset[int] = frozenset()) -> int | None:
