@@ -159,6 +159,26 @@ def test_chairs_at_the_table_pass_and_a_chair_turned_away_fails():
     assert _verdicts(_scene(TABLE, by_wall), "seat_at_table") == [False]
 
 
+def test_chairs_in_a_row_by_a_wall_are_no_audience_where_the_table_could_seat_them():
+    """A row of plain chairs along a wall beside a dining table that seats them all is judged: they are the
+    table's seats standing in the wrong place, not a lecture hall's audience."""
+    from hsm.scene import MotifNode
+
+    at = _o("chair_0", "chair", 2.1, 2.75, 180.0, (0.45, 0.9, 0.5))
+    row = [_o(f"chair_{k}", "chair", 0.3, 0.6 + 0.6 * k, 90.0, (0.45, 0.9, 0.5)) for k in range(1, 4)]
+    scene = _scene(TABLE, at, *row).model_copy(
+        update={"motifs": [MotifNode(id="m_row", type="row", object_ids=[c.id for c in row])]}
+    )
+    assert _verdicts(scene, "seat_at_table") == [True, False, False, False]
+    # the same row in a room whose one small table cannot seat them all is audience seating, not judged
+    many = [_o(f"chair_{k}", "chair", 0.3, 0.3 + 0.5 * k, 90.0, (0.45, 0.9, 0.5)) for k in range(1, 8)]
+    small = TABLE.model_copy(update={"dimensions": (0.6, 0.75, 0.6)})
+    crowd = _scene(small, *many).model_copy(
+        update={"motifs": [MotifNode(id="m_row", type="row", object_ids=[c.id for c in many])]}
+    )
+    assert _verdicts(crowd, "seat_at_table") == []
+
+
 def test_desk_chair_turned_away_fails():
     desk = _o("desk_0", "desk", 2.5, 0.35, 0.0, (1.2, 0.75, 0.6))
     chair = _o("office_chair_0", "office_chair", 2.5, 1.0, 180.0, (0.6, 1.0, 0.6))
@@ -315,3 +335,22 @@ def test_group_pass_puts_a_wardrobe_the_text_puts_against_the_wall_there():
     st = _state(off)
     arrange_groups(st, _plan((0, "middle_of_room", None)))  # the text wins
     assert _verdicts(_scene(*st.objects), "backs_to_wall") == [False]
+
+
+def test_armchairs_with_a_sofa_are_not_a_dining_tables_seats():
+    """Two armchairs in a living room with a sofa and a dining table with six chairs: the six chairs sit at the
+    table (all of them), the armchairs belong to the sofa's group, not to the table's seats; a TV the text puts on
+    its stand hangs above it, although the sofa faces it too."""
+    import hsm
+    from hsm.pipeline import GenerateOptions
+
+    scene = hsm.generate(
+        "A living room with a sofa facing a TV on a TV stand, a coffee table in front of the sofa, two armchairs, "
+        "a dining table with six chairs and a bookshelf.",
+        seed=0,
+        options=GenerateOptions(suggested_small=False, extra_objects=False),
+    )
+    assert _verdicts(scene, "seat_at_table") == [True] * 6
+    dining = next(m for m in scene.motifs if "dining_table_0" in m.all_object_ids())
+    assert not any(i.startswith("armchair") for i in dining.all_object_ids())
+    assert _verdicts(scene, "tv_on_stand") == [True]

@@ -41,6 +41,8 @@ SEAT_GAP = 0.45
 ROW_SEATS = 3
 """Seats in one row or grid (with no table among them) from which on they are audience seating, not table seats
 (a dining chair is always a table seat)."""
+TABLE_EDGE = 0.6
+"""Metres of table edge one diner takes (Neufert): a room's tables seat their perimeter over this."""
 GUEST_GAP = 1.6
 """Largest gap (m) between a guest chair and the desk it faces (0.6-1.2 m recommended)."""
 SEAT_ANGLE = 35.0
@@ -242,6 +244,16 @@ def _rows_of_seats(kb, scene: Scene) -> set[str]:
 
     for m in scene.motifs:
         walk(m)
+    if out:
+        # seats the room's tables could take are table seats, in a row or not (six chairs lined up along a wall
+        # beside a dining table are not an audience)
+        floor = [o for o in scene.objects if o.level == "floor"]
+        seats = [o for o in floor if _role(kb, o, "seat") and not _is(kb, o, "sofa")]
+        capacity = sum(
+            int(2 * (t.dimensions[0] + t.dimensions[2]) / TABLE_EDGE) for t in _anchors_of(kb, floor, "dining")
+        )
+        if len(seats) <= capacity:
+            return set()
     return out
 
 

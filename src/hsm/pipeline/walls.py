@@ -107,10 +107,9 @@ def _ray_from(st: SceneState, o: np.ndarray, yaw: float) -> tuple[int, float] | 
 
 
 def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -> tuple[int, float, float] | None:
-    """(wall, u, top) of the floor object a wall object should hang above ("a mirror above the sink")."""
-    faced = _faced_by(st, plan, r)
-    if faced is not None:
-        return faced
+    """(wall, u, top) of the floor object a wall object should hang above ("a mirror above the sink"); the piece
+    the text puts it on or above comes before the wall a seat faces ("a TV on its stand" and "a sofa facing the
+    TV": the TV hangs above its stand)."""
     for rel in plan.relations:
         if rel.subject != r.id or rel.relation not in (Rel.ABOVE, Rel.NEXT_TO, Rel.ON_TOP) or rel.target is None:
             continue
@@ -125,7 +124,10 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
                 if 0 <= u <= w.length and (best is None or n < best[0]):
                     best = (n, w.index, u)
             if best is not None:
-                return best[1], best[2], obj.top() if rel.relation == Rel.ABOVE else 0.0
+                return best[1], best[2], obj.top() if rel.relation in (Rel.ABOVE, Rel.ON_TOP) else 0.0
+    faced = _faced_by(st, plan, r)
+    if faced is not None:
+        return faced
     if not any(rel.subject == r.id and rel.target is not None for rel in plan.relations):
         return _group_target(st, r)
     return None

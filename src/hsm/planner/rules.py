@@ -87,6 +87,21 @@ def _implicit_motif(anchor: str, companion: str) -> str | None:
     return None
 
 
+def _own_group_anchors(objs: dict[int, ObjectRequirement], comp: int) -> set[int] | None:
+    """The objects that anchor the most specific functional group ``objs[comp]`` is a member of, among the groups
+    one of whose anchors the room holds (an armchair's is the sofa's conversation group before the dining table's
+    seats); ``None`` when no group of it is anchored here."""
+    kb = knowledge.current()
+    name = objs[comp].name
+    if name not in kb:
+        return None
+    for g in kb.groups_with_member(name):
+        present = {i for i, o in objs.items() if i != comp and kb.anchors(g, o.name)}
+        if present:
+            return present
+    return None
+
+
 def _category(name: str):
     c, _ = cats.lookup(name)
     return c
@@ -163,9 +178,12 @@ class RulePlanner:
         for comp in sorted(objs):
             if comp in linked:
                 continue
+            own = _own_group_anchors(objs, comp)
             for anchor in sorted(objs):
                 if objs[anchor].amount != 1 or find(anchor) == find(comp) or anchor == comp:
                     continue
+                if own is not None and anchor not in own:
+                    continue  # its own functional group's anchor stands here (armchairs with the sofa, not the table)
                 found = _implicit_motif(objs[anchor].name, objs[comp].name)
                 if found is None or (found == "bed_setup" and objs[comp].amount > 2):
                     continue
