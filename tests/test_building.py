@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 from shapely.geometry import Point, Polygon
 
@@ -291,3 +292,61 @@ def test_house_end_to_end_same_bytes_on_every_executor(tmp_path: Path) -> None:
     kitchen = [o for o in scene.objects if o.room_id == "kitchen"]
     assert any(o.category == "refrigerator" for o in kitchen)
     assert any(o.category == "toilet" for o in scene.objects if o.room_id == "bathroom")  # the type's essentials
+
+
+def test_every_door_walkway_joins_the_doors() -> None:
+    """With ``every_door`` a walker centre counts only when every door reaches it: a bar of furniture that cuts
+    the room in two leaves a walkway from each door, but none from both."""
+    from hsm.layout.walkways import WalkwayRaster, WalkwaySpec, door_needs
+
+    room = Polygon([(0, 0), (4, 0), (4, 3), (0, 3)])
+    doors = [Polygon([(0.2, 0), (1.2, 0), (1.2, 1), (0.2, 1)]), Polygon([(2.8, 3), (3.8, 3), (3.8, 2), (2.8, 2)])]
+    bar = (2.0, 1.5, 0.0, 0.1, 1.5)  # x = 1.9 .. 2.1, the room's whole depth
+    for every in (False, True):
+        spec = WalkwaySpec(starts=doors, fixed=door_needs(doors), every_door=every)
+        r = WalkwayRaster(room, spec)
+        open_floor = r.reach()
+        assert all(r.need_met(open_floor, n) for n in spec.fixed)
+        cut = r.reach(np.array([bar]))
+        assert [r.need_met(cut, n) for n in spec.fixed] == ([True, True] if not every else [False, False])
+    assert door_needs(doors[:1]) == []
+
+
+def test_every_door_walkway_option_leaves_one_room_scenes_alone() -> None:
+    from hsm.pipeline import GenerateOptions
+
+    assert "every_door_walkway" not in GenerateOptions().as_dict()  # a one-room scene.json keeps its bytes
+    assert GenerateOptions(every_door_walkway=True).as_dict()["every_door_walkway"] is True
+    assert GenerateOptions(**GenerateOptions(every_door_walkway=True).as_dict()).every_door_walkway
+
+
+TWO_DOORS = {
+    "vertices": [[0.0, 0.0], [0.0, 4.0], [5.0, 4.0], [5.0, 0.0]],
+    "height": 2.7,
+    "room_type": "living room",
+    "doors": [
+        {"id": "a", "kind": "door", "wall": 0, "position": 0.7, "width": 0.9, "height": 2.1, "sill": 0.0},
+        {"id": "b", "kind": "door", "wall": 2, "position": 0.7, "width": 0.9, "height": 2.1, "sill": 0.0},
+    ],
+    "windows": [],
+}
+
+
+def test_two_door_room_of_a_building_keeps_both_walkways() -> None:
+    """A room of a building is furnished with a walkway from every door (``room_jobs`` sets the option): both
+    doors reach the room's furniture and each other, and ``room_passable`` holds."""
+    from hsm.building.checks import room_passable
+    from hsm.layout.problems import door_swing_boxes
+    from hsm.layout.walkways import WalkwayRaster, WalkwaySpec
+    from hsm.pipeline import GenerateOptions, generate
+    from hsm.room import room_from_dict
+
+    room = room_from_dict(TWO_DOORS)
+    text = "A living room with a sofa, a coffee table and an armchair."
+    scene = generate(text, room=room, seed=0, options=GenerateOptions(every_door_walkway=True))
+    assert not [w for w in scene.report.warnings if w.startswith("walkway")], scene.report.warnings
+    assert room_passable(room, scene.objects) is None
+    solid = [Polygon(o.footprint()) for o in scene.objects if o.level == "floor" and o.category != "rug"]
+    boxes = door_swing_boxes(room)
+    each = [WalkwayRaster(room.polygon(), WalkwaySpec(starts=[b], solid=solid)).reach().centres for b in boxes]
+    assert each[0].sum() > 0 and (each[0] == each[1]).all()  # one walkway, entered from either door

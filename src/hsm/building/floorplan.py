@@ -10,8 +10,8 @@ The search (deterministic, bounded by ``buildings.yaml``'s ``search_nodes``) tri
 the footprint's width, and scores area error, aspect ratio, the adjacency rules (the kitchen beside the dining
 room), the text's adjacencies, exterior walls for rooms that need windows, public rooms near the entrance and
 doors that private rooms reach from a circulation or public room. Walls have a thickness: each room is its
-cell inset by half of it, doors sit in the middle of the shared wall, clear of corners and of each other's
-keep-clear zones.
+cell inset by half of it, interior doors sit at an end of the shared wall (``door_at_wall_end``; else in its
+middle), clear of corners and of each other's keep-clear zones.
 """
 
 from __future__ import annotations
@@ -510,6 +510,8 @@ class _Doors:
         if hi < lo - EPS:
             return False
         mid = (lo + hi) / 2
+        if self.rules.door_at_wall_end and isinstance(a, int):
+            mid = lo  # the rest of the wall stays whole for the rooms' furniture
         if axis == "x" and self.middle_z is not None and isinstance(a, int) and hi > lo:
             # a side door between rooms of a band: at the end by the middle band, out of the rooms' middle
             near = min(self.middle_z, key=lambda m: min(abs(m - lo), abs(m - hi)))

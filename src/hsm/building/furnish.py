@@ -46,14 +46,19 @@ TRIES = 3
 
 
 def room_jobs(building: Building, seed: int, options: dict[str, Any], reach: float) -> list[RoomJob]:
-    """One job per room; a passage (a hallway) is furnished without extra objects, so that it stays walkable."""
+    """One job per room, keeping the walkways from every one of its doors
+    (:attr:`~hsm.pipeline.GenerateOptions.every_door_walkway`); a passage (a hallway) is furnished without
+    extra objects, so that it stays walkable."""
     from ..knowledge import current
 
     rules = current().buildings
     out = []
     for r in building.rooms:
         room = single_room(building, r.id, reach)
-        opts = dict(options, extra_objects=False) if rules.rule(r.room_type).passage else options
+        # every door of a room leads on: each keeps its walkway into the room and to the furniture
+        opts = dict(options, every_door_walkway=True)
+        if rules.rule(r.room_type).passage:
+            opts["extra_objects"] = False
         out.append(
             RoomJob(
                 room_id=r.id,

@@ -419,6 +419,9 @@ class BuildingRules(_Record):
     door_height: float = Field(2.1, gt=1.5, le=3.0)
     entrance_width: float = Field(1.0, ge=0.7, le=3.0)
     door_corner_clearance: float = Field(0.15, ge=0.0, le=1.0)
+    door_at_wall_end: bool = False
+    """An interior door goes at an end of its shared wall (by the corner clearance), not in its middle: the rest
+    of the wall stays whole for furniture, and the walkway from the door runs along a wall."""
     window_width: float = Field(1.2, gt=0.2, le=5.0)
     window_height: float = Field(1.2, gt=0.2, le=3.0)
     window_sill: float = Field(0.9, ge=0.0, le=2.0)

@@ -22,7 +22,7 @@ from shapely.geometry import Polygon, box
 from ..errors import LayoutError
 from ..room import Room
 from .types import LayoutItem, LayoutProblem, Relation, WallSpec
-from .walkways import WALK_WIDTH, AccessNeed, WalkwaySpec
+from .walkways import WALK_WIDTH, AccessNeed, WalkwaySpec, door_needs
 
 WALL_FURNITURE_REACH = 1.5
 """Floor furniture closer than this (m) to a wall blocks the wall span behind it."""
@@ -71,18 +71,21 @@ def door_swing_boxes(room: Room) -> list[Polygon]:
 
 def floor_problem(room: Room, items: list[LayoutItem], relations: Iterable[Relation] = (),
                   obstacles: Iterable[Polygon] = (), window_clearance: bool = False, walkway: bool = False,
-                  fixed_needs: Iterable[AccessNeed] = (), walk_width: float = WALK_WIDTH) -> LayoutProblem:
+                  fixed_needs: Iterable[AccessNeed] = (), walk_width: float = WALK_WIDTH,
+                  every_door: bool = False) -> LayoutProblem:
     """The floor of ``room``: door swing boxes (and window boxes when asked) are keep-clear obstacles,
     ``obstacles`` the furniture already standing; window fronts are closed to tall members; with
     ``walkway``, a ``walk_width`` path from a door to every item's (and every ``fixed_needs``) access
-    need is kept."""
+    need is kept; with ``every_door`` too, from every door (and the doors' paths join:
+    :attr:`~hsm.layout.walkways.WalkwaySpec.every_door`)."""
     doors = door_swing_boxes(room)
     solid = list(obstacles)
     obs = [*doors, *solid]
     if window_clearance:
         obs.extend(window_clearance_boxes(room))
-    spec = (WalkwaySpec(starts=doors, solid=solid, fixed=list(fixed_needs), width=walk_width, margin=WALK_MARGIN)
-            if walkway else None)
+    fixed = [*fixed_needs, *door_needs(doors)] if every_door else list(fixed_needs)
+    spec = (WalkwaySpec(starts=doors, solid=solid, fixed=fixed, width=walk_width, margin=WALK_MARGIN,
+                        every_door=every_door) if walkway else None)
     return LayoutProblem(region=room.polygon(), items=items, walls=room_walls(room), obstacles=obs,
                          relations=list(relations), kind="floor",
                          tall_obstacles=window_clearance_boxes(room, margin=WINDOW_MARGIN), walkway=spec)

@@ -8,6 +8,10 @@ are *reachable*. An :class:`AccessNeed` (one seat, bed, desk or appliance) is me
 its access points (just outside a functional side) lies within half a walker width of a
 reachable centre: someone walking the path can stand there.
 
+With :attr:`WalkwaySpec.every_door` (a room of a building, whose doors all lead somewhere) a centre is
+reachable only when a walker gets to it from *every* door, so the doors' walkways join and each reaches
+every need; :func:`door_needs` adds one need per door, so a door cut off from the others fails too.
+
 Adding furniture only removes free floor, so a need that fails for a partial layout fails for
 every completion: the DFS solver uses :meth:`WalkwayChecker.ok` to prune, exactly.
 All lengths are metres in the floor's XZ frame.
@@ -71,6 +75,10 @@ class WalkwaySpec:
     margin: float = 0.0
     """Extra clearance (m) the walker keeps from furniture, on each side (the solver keeps a little, so that
     the optimiser's nudges and the evaluator's rounding never close a path it kept)."""
+    every_door: bool = False
+    """Reachable means reachable from every door in :attr:`starts` (off: from any one of them). Doors whose
+    threshold holds no walker even on the empty floor are left out; when the doors do not join even there, any
+    door will do (nothing placed could help)."""
 
 
 def local_to_world(points: np.ndarray, x: float, z: float, yaw: float) -> np.ndarray:
@@ -131,9 +139,17 @@ class WalkwayRaster:
         """How far (m) a walker centre stays from furniture."""
         self.valid = floor & (clear >= self.keep + self.res / 2 - 1e-9)
         start = np.zeros_like(floor)
+        each = []
         for poly in spec.starts:
-            start |= shapely.contains_xy(poly, X, Z)
+            cells = shapely.contains_xy(poly, X, Z) & self.valid
+            start |= cells
+            if cells.any():
+                each.append(cells)
         self.start = start & self.valid
+        self.each: list[np.ndarray] = each if spec.every_door and len(each) > 1 else []
+        """Per door, its threshold's walker cells, when every door must reach (else empty: any door will do)."""
+        if self.each and not self._reach(self.valid, self.floor).centres.any():
+            self.each = []
         r = int(math.ceil((self.half + self.res) / self.res))
         di, dj = np.meshgrid(np.arange(-r, r + 1), np.arange(-r, r + 1), indexing="ij")
         disc = (di * self.res) ** 2 + (dj * self.res) ** 2 <= (self.half + self.res) ** 2 + 1e-12
@@ -163,7 +179,14 @@ class WalkwayRaster:
         if n == 0:
             return Reach(np.zeros_like(valid), free, reach, self.res)
         lut = np.zeros(n + 1, dtype=bool)
-        lut[labels[self.start & valid]] = True
+        if self.each:  # the components every door's threshold touches
+            lut[:] = True
+            for cells in self.each:
+                one = np.zeros(n + 1, dtype=bool)
+                one[labels[cells & valid]] = True
+                lut &= one
+        else:
+            lut[labels[self.start & valid]] = True
         lut[0] = False
         return Reach(lut[labels], free, reach, self.res)
 
@@ -352,6 +375,18 @@ def _alone_reach(parts: np.ndarray, spec: WalkwaySpec, back: float | None) -> tu
     return raster.reach(parts), raster
 
 
+def door_needs(starts: Sequence[Polygon]) -> list[AccessNeed]:
+    """One need per door threshold (its centre, floor frame), for :attr:`WalkwaySpec.every_door`: with several
+    doors, each must join the walkway of the others."""
+    if len(starts) < 2:
+        return []
+    out = []
+    for k, poly in enumerate(starts):
+        c = poly.centroid
+        out.append(AccessNeed(f"door {k}", ((round(float(c.x), 4), round(float(c.y), 4)),)))
+    return out
+
+
 OPEN_WIDTH = 0.2
 """Width (m) of the walker for :func:`open_share` (SceneEval's navigability robot)."""
 
@@ -392,6 +427,7 @@ __all__ = [
     "WalkwayChecker",
     "WalkwayRaster",
     "WalkwaySpec",
+    "door_needs",
     "local_to_world",
     "open_raster",
     "open_share",

@@ -246,9 +246,17 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
         # seat, bed side, desk and appliance front, the ones already standing included
         relations = [r for r in _relations(plan, motif_of_req) if r.subject not in too_tall and r.target not in too_tall]
         problem = floor_problem(st.room, solvable, relations=relations, obstacles=fixed, walkway=True,
-                                fixed_needs=st.walk_needs)
+                                fixed_needs=st.walk_needs, every_door=options.every_door_walkway)
         # an extra the text did not ask for is left out rather than put in the middle of the room
         result = solve_layout(problem, SolverConfig(seed=st.seed, relax_wall_alignment=required))
+        if options.every_door_walkway and result.walkways_cut:
+            # no layout found keeps every door's walkway: one that keeps a walkway from some door, if better
+            any_door = floor_problem(st.room, solvable, relations=relations, obstacles=fixed, walkway=True,
+                                     fixed_needs=st.walk_needs)
+            other = solve_layout(any_door, SolverConfig(seed=st.seed, relax_wall_alignment=required))
+            if _cut_count(other) < _cut_count(result):
+                st.report.warn("walkway: no layout keeps the walkways from every door; kept from one door")
+                problem, result = any_door, other
         placements, unplaced = dict(result.placements), {**result.unplaced, **too_tall}
         cut = [label for _, labels in sorted(result.walkways_cut.items()) for label in labels]
         if required:
@@ -321,6 +329,11 @@ def place_floor(st: SceneState, plan: RequirementPlan, reqs: list[ObjectRequirem
 OPEN_DROP = 0.01
 """An extra the text did not ask for is left out when it lowers the share of floor reachable from the door
 (:func:`hsm.layout.walkways.open_share`) by more than this."""
+
+
+def _cut_count(result) -> int:
+    """How many needs the layout ``result`` leaves without a walkway, or places nothing for."""
+    return sum(len(v) for v in result.walkways_cut.values()) + len(result.unplaced)
 
 
 def _closing_off(st: SceneState, problem, placements: dict, items: list[LayoutItem]) -> list[str]:

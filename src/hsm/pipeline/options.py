@@ -35,6 +35,19 @@ class GenerateOptions:
     """Also place small objects the planner suggests for furniture (beyond the ones the text names)."""
     knowledge: tuple[str, ...] = ()
     """Knowledge folders merged over the built-in knowledge base, in order (``--knowledge DIR``)."""
+    every_door_walkway: bool = False
+    """Keep the 0.8 m walkway from *every* door to the furniture, the doors' walkways joined (a room of a
+    building, whose doors all lead on); off: from any one door, as in a one-room scene."""
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        """The options as written in ``scene.json``; a field added later is left out at its default, so that a
+        scene made without it keeps its bytes."""
+        d = asdict(self)
+        for k in LATER_FIELDS:
+            if d[k] == getattr(GenerateOptions, k):
+                del d[k]
+        return d
+
+
+LATER_FIELDS = ("every_door_walkway",)
+"""Fields of :class:`GenerateOptions` written to ``scene.json`` only when set (see :meth:`GenerateOptions.as_dict`)."""

@@ -6,6 +6,7 @@ room_height: 2.7
 door_height: 2.1
 entrance_width: 1.0
 door_corner_clearance: 0.15   # a door's leaf stays this far from the corner of its wall
+door_at_wall_end: true        # an interior door at an end of its shared wall, the rest of the wall left whole
 window_width: 1.2
 window_height: 1.2
 window_sill: 0.9
