@@ -350,3 +350,28 @@ def test_two_door_room_of_a_building_keeps_both_walkways() -> None:
     boxes = door_swing_boxes(room)
     each = [WalkwayRaster(room.polygon(), WalkwaySpec(starts=[b], solid=solid)).reach().centres for b in boxes]
     assert each[0].sum() > 0 and (each[0] == each[1]).all()  # one walkway, entered from either door
+
+
+def test_a_blocked_door_has_other_places_on_its_shared_wall() -> None:
+    """Where a room's furniture blocks a door, the house tries it elsewhere on the same shared wall: every place
+    lies on a wall of both its rooms, with the door fitting there."""
+    from hsm.building.doors import door_places
+
+    b = _plan(HOTEL)
+    reach = door_reach(b)
+    rules = current().buildings
+    moved = 0
+    for d in b.doors:
+        if OUTSIDE in d.connects:
+            continue
+        places = door_places(b, d, reach, rules.door_corner_clearance)
+        assert places, d.id
+        for p in places:
+            assert Point(p).distance(Point(d.position)) > d.width / 2
+            trial = b.model_copy(
+                update={"doors": [x.model_copy(update={"position": p}) if x.id == d.id else x for x in b.doors]}
+            )
+            for rid in d.connects:  # raises RoomError when the door is off the room's wall or does not fit
+                assert d.id in [o.id for o in single_room(trial, rid, reach).doors]
+            moved += 1
+    assert moved >= len(b.doors)

@@ -14,6 +14,7 @@ from ..knowledge import current, using
 from ..pipeline.options import GenerateOptions
 from ..scene import Scene
 from .checks import check_building
+from .doors import move_blocked_doors
 from .floorplan import plan_floor, room_areas
 from .furnish import furnish, room_jobs
 from .geometry import door_reach
@@ -71,7 +72,16 @@ def generate_house(
         reach = door_reach(building)
         jobs = room_jobs(building, seed, options.as_dict(), reach)
     results = furnish(jobs, executor)
+
+    def again(b: Building, ids: list[str]) -> list[tuple[Scene, str]]:
+        with using(options.knowledge):
+            todo = [j for j in room_jobs(b, seed, options.as_dict(), reach) if j.room_id in ids]
+        return furnish(sorted(todo, key=lambda j: ids.index(j.room_id)), executor)
+
     with using(options.knowledge):
+        clearance = current().buildings.door_corner_clearance
+        # a door the room's furniture blocks moves along its shared wall (both its rooms furnished again)
+        building, results = move_blocked_doors(building, results, reach, clearance, again)
         house = house_scene(
             text, seed, options.as_dict(), building, [s for s, _ in results], kb.buildings.wall_thickness / 2
         )
