@@ -353,6 +353,8 @@ class MaterialTable(_Record):
         if bad:
             raise ValueError(f"unknown materials {bad}; known: {sorted(self.materials)}")
         return self
+
+
 # --- buildings: room rules, adjacency, building kinds (knowledge/data/buildings.yaml) ---------------
 
 
