@@ -89,15 +89,18 @@ def _implicit_motif(anchor: str, companion: str) -> str | None:
 
 def _own_group_anchors(objs: dict[int, ObjectRequirement], comp: int) -> set[int] | None:
     """The objects that anchor the most specific functional group ``objs[comp]`` is a member of, among the groups
-    one of whose anchors the room holds (an armchair's is the sofa's conversation group before the dining table's
-    seats); ``None`` when no group of it is anchored here."""
+    that can place it here: one of its anchors stands in the room, and so does the member its rule places it by
+    (an armchair's is the sofa's conversation group before the dining table's seats, when a coffee table is there
+    to face); ``None`` when no group of it can."""
     kb = knowledge.current()
     name = objs[comp].name
     if name not in kb:
         return None
     for g in kb.groups_with_member(name):
         present = {i for i, o in objs.items() if i != comp and kb.anchors(g, o.name)}
-        if present:
+        rule = kb.member_rule(g, name)
+        ref = rule.ref if rule is not None else None
+        if present and (ref is None or any(o.name in kb and kb.is_a(o.name, ref) for o in objs.values())):
             return present
     return None
 
