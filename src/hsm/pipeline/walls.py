@@ -116,13 +116,7 @@ def _above_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement) -
         for obj in st.objects:
             if obj.requirement_id != rel.target or obj.level != "floor":
                 continue
-            c = np.array([obj.transform.position[0], obj.transform.position[2]])
-            best = None
-            for w in st.room.walls():
-                n = float((c - w.start) @ w.inward)
-                u = float((c - w.start) @ w.direction)
-                if 0 <= u <= w.length and (best is None or n < best[0]):
-                    best = (n, w.index, u)
+            best = _nearest_wall(st, obj)
             if best is not None:
                 return best[1], best[2], obj.top() if rel.relation in (Rel.ABOVE, Rel.ON_TOP) else 0.0
     faced = _faced_by(st, plan, r)
@@ -146,16 +140,23 @@ def _group_target(st: SceneState, r: ObjectRequirement) -> tuple[int, float, flo
     for obj in st.objects:
         if obj.level != "floor" or obj.category not in kb or not kb.is_a(obj.category, home[1].ref):
             continue
-        c = np.array([obj.transform.position[0], obj.transform.position[2]])
-        best = None
-        for w in st.room.walls():
-            n = float((c - w.start) @ w.inward)
-            u = float((c - w.start) @ w.direction)
-            if 0 <= u <= w.length and (best is None or n < best[0]):
-                best = (n, w.index, u)
+        best = _nearest_wall(st, obj)
         if best is not None and best[0] <= obj.dimensions[2] / 2 + 0.3:
             return best[1], best[2], obj.top()
     return None
+
+
+def _nearest_wall(st: SceneState, obj) -> tuple[float, int, float] | None:
+    """(distance, wall index, u) of the wall nearest to a floor object's centre among those it stands in front
+    of (its foot point lies on the wall): the wall a wall object hangs on above it."""
+    c = np.array([obj.transform.position[0], obj.transform.position[2]])
+    best = None
+    for w in st.room.walls():
+        n = float((c - w.start) @ w.inward)
+        u = float((c - w.start) @ w.direction)
+        if 0 <= u <= w.length and (best is None or n < best[0]):
+            best = (n, w.index, u)
+    return best
 
 
 def _side_target(st: SceneState, plan: RequirementPlan, r: ObjectRequirement, width: float
