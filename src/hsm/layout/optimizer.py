@@ -194,18 +194,54 @@ def convex_pieces(mesh: trimesh.Trimesh) -> list[tuple[np.ndarray, np.ndarray]]:
         return hit
     out = []
     for c in _components(mesh):
-        try:
-            h = trimesh.convex.convex_hull(c.vertices)  # what ``c.convex_hull`` computes, without its cache
-        except (QhullError, ValueError):  # degenerate (flat or collinear) piece: its bounding box stands in
-            h = c.bounding_box
-        n = np.round(h.face_normals, 6)
-        n = n * np.where((n[:, :1] < 0) | ((n[:, :1] == 0) & (n[:, 1:2] < 0)) |
-                         ((n[:, :1] == 0) & (n[:, 1:2] == 0) & (n[:, 2:3] < 0)), -1.0, 1.0)
-        out.append((np.asarray(h.vertices, dtype=float), np.unique(n, axis=0)))
+        piece = _hull_piece(c.vertices.view(np.ndarray))
+        if piece is None:
+            try:
+                h = trimesh.convex.convex_hull(c.vertices)  # what ``c.convex_hull`` computes, without its cache
+            except (QhullError, ValueError):  # degenerate (flat or collinear) piece: its bounding box stands in
+                h = c.bounding_box
+            piece = np.asarray(h.vertices, dtype=float), _axes(np.asarray(h.face_normals))
+        out.append(piece)
     _PIECES[key] = out
     while len(_PIECES) > PIECES_CACHE_SIZE:
         _PIECES.popitem(last=False)
     return out
+
+
+def _axes(normals: np.ndarray) -> np.ndarray:
+    """Face normals as separating axes: rounded to 6 decimals, sign made canonical, unique (sorted)."""
+    n = np.round(normals, 6)
+    n = n * np.where((n[:, :1] < 0) | ((n[:, :1] == 0) & (n[:, 1:2] < 0)) |
+                     ((n[:, :1] == 0) & (n[:, 1:2] == 0) & (n[:, 2:3] < 0)), -1.0, 1.0)
+    return np.unique(n, axis=0)
+
+
+def _hull_piece(points: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """The convex piece of ``points`` as ``trimesh.convex.convex_hull`` gives it, straight from qhull.
+
+    The same qhull call, the same referenced vertices and the same per-face cross products as trimesh (the
+    axes are sign-free, so face winding does not matter; the piece's users read its vertices as a set, through
+    projections' minima and maxima), without building and repairing a ``Trimesh``. ``None`` where trimesh's own
+    path may differ (qhull needs joggling or fails, a face has no area, too few vertices): the caller uses it.
+    """
+    from scipy.spatial import ConvexHull
+
+    if len(points) < 4:
+        return None
+    try:
+        hull = ConvexHull(points)
+    except QhullError:
+        return None
+    vid = np.sort(hull.vertices)
+    if len(vid) < 4:
+        return None
+    mask = np.zeros(len(hull.points), dtype=np.int64)
+    mask[vid] = np.arange(len(vid))
+    vertices = hull.points[vid].copy()
+    normals, valid = trimesh.util.unitize(trimesh.triangles.cross(vertices[mask[hull.simplices]]), check_valid=True)
+    if not np.all(valid):
+        return None
+    return np.asarray(vertices, dtype=float), _axes(normals)
 
 
 def _components(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
