@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from ..knowledge import KnowledgeBase, current
 from ..knowledge.models import BuildingKind
@@ -119,20 +120,20 @@ def _prepared(sentence: str) -> str:
     return sentence.lower().replace("-", " ").replace("’", "'")
 
 
-def _alias_pattern(kb: KnowledgeBase) -> list[tuple[re.Pattern[str], str, bool, str]]:
-    return [
-        (re.compile(r"(?<![a-z0-9'])" + r"\s+".join(map(re.escape, a.split())) + r"(?![a-z0-9'])"), t, pl, a)
-        for a, t, pl in _aliases(kb)
-    ]
+@lru_cache(maxsize=8192)
+def _alias_regex(alias: str) -> re.Pattern[str]:
+    """A room name as a whole-word pattern (any whitespace between its words)."""
+    return re.compile(r"(?<![a-z0-9'])" + r"\s+".join(map(re.escape, alias.split())) + r"(?![a-z0-9'])")
 
 
-_PATTERNS: dict[int, list[tuple[re.Pattern[str], str, bool, str]]] = {}
+_PATTERNS: dict[int, list[tuple[str, str, bool, tuple[str, ...]]]] = {}
 
 
-def _patterns(kb: KnowledgeBase) -> list[tuple[re.Pattern[str], str, bool, str]]:
+def _patterns(kb: KnowledgeBase) -> list[tuple[str, str, bool, tuple[str, ...]]]:
+    """``(alias, room type, plural, alias words)``, longest first; each alias compiled only where it may match."""
     key = id(kb)
     if key not in _PATTERNS:
-        _PATTERNS[key] = _alias_pattern(kb)
+        _PATTERNS[key] = [(a, t, pl, tuple(a.split())) for a, t, pl in _aliases(kb)]
     return _PATTERNS[key]
 
 
@@ -142,8 +143,10 @@ def _find_names(kb: KnowledgeBase, s: str) -> list[tuple[int, int, str, bool]]:
     taken: list[tuple[int, int]] = []
     found = []
     words = s.split()
-    for pat, rtype, plural, alias in _patterns(kb):
-        for m in pat.finditer(s):
+    for alias, rtype, plural, alias_words in _patterns(kb):
+        if not all(w in s for w in alias_words):  # each word is matched literally: it must be in the sentence
+            continue
+        for m in _alias_regex(alias).finditer(s):
             if any(m.start() < e and b < m.end() for b, e in taken):
                 continue
             if " " not in alias:
