@@ -4,6 +4,7 @@ A knowledge folder holds any of::
 
     objects/*.yaml   (or objects.yaml)   {"objects": [ObjectType, ...]}
     rooms/*.yaml     (or rooms.yaml)     {"rooms": [RoomType, ...]}
+    groups/*.yaml    (or groups.yaml)    {"groups": [Group, ...]}
     lexicon.yaml                         fields of Lexicon
 
 Merging (``--knowledge DIR``, later folders win): an object or room type whose ``name``
@@ -30,7 +31,7 @@ from pydantic import ValidationError
 
 from ..cache import content_key, load_pickle, store_pickle
 from .base import KnowledgeBase, KnowledgeError
-from .models import BuildingRules, Lexicon, MaterialTable, ObjectType, RoomType
+from .models import BuildingRules, Group, Lexicon, MaterialTable, ObjectType, RoomType
 
 try:  # the C loader is ~10x faster; PyYAML wheels ship it
     _Loader: Any = yaml.CSafeLoader
@@ -143,7 +144,7 @@ def _merge_lexicon(base: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _validate(model: type[ObjectType] | type[RoomType], rec: dict[str, Any], where: Path) -> Any:
+def _validate(model: type[ObjectType] | type[RoomType] | type[Group], rec: dict[str, Any], where: Path) -> Any:
     try:
         return model.model_validate(rec)
     except ValidationError as e:
@@ -192,12 +193,12 @@ def _source_key(folders: list[Path]) -> str:
 
 
 def _load(folders: list[Path], extra: tuple[str, ...]) -> KnowledgeBase:
-    raw: dict[str, dict[str, tuple[Path, dict[str, Any]]]] = {"objects": {}, "rooms": {}}
+    raw: dict[str, dict[str, tuple[Path, dict[str, Any]]]] = {"objects": {}, "rooms": {}, "groups": {}}
     lexicon: dict[str, Any] = {}
     buildings: dict[str, Any] = {}
     for folder in folders:
         buildings = _merge_buildings(buildings, folder / "buildings.yaml")
-        for section in ("objects", "rooms"):
+        for section in ("objects", "rooms", "groups"):
             for path, rec in _records(folder, section):
                 old = raw[section].get(rec["name"])
                 raw[section][rec["name"]] = (path, {**old[1], **rec} if old else rec)
@@ -209,6 +210,7 @@ def _load(folders: list[Path], extra: tuple[str, ...]) -> KnowledgeBase:
             lexicon = _merge_lexicon(lexicon, doc)
     objects = {n: _validate(ObjectType, r, p) for n, (p, r) in raw["objects"].items()}
     rooms = {n: _validate(RoomType, r, p) for n, (p, r) in raw["rooms"].items()}
+    groups = {n: _validate(Group, r, p) for n, (p, r) in raw["groups"].items()}
     try:
         lex = Lexicon.model_validate(lexicon)
     except ValidationError as e:
@@ -223,6 +225,7 @@ def _load(folders: list[Path], extra: tuple[str, ...]) -> KnowledgeBase:
         objects=objects,
         rooms=rooms,
         lexicon=lex,
+        groups=groups,
         sources=(BUILTIN, *(str(Path(p).resolve()) for p in extra)),
         buildings=rules,
     )
