@@ -1632,28 +1632,15 @@ def _total(p: Parse, k: int, seen: frozenset[int] = frozenset()) -> int:
 def _referent(p: Parse, k: int) -> int:
     """The earlier mention a definite or "each" mention refers to ("two desks, each desk ..."), else itself."""
     m = p.mentions[k]
-    for j in range(k):
-        x = p.mentions[j]
-        if (
-            not x.group
-            and not x.definite
-            and not x.each
-            and not x.negated
-            and (x.name == m.name or (x.known and m.known and p.kb.is_a(x.name, m.name)))
-        ):
+    # only a plain, new mention can be referred to: not a group, a reference itself or a negation
+    earlier = [(j, x) for j, x in enumerate(p.mentions[:k]) if not (x.group or x.definite or x.each or x.negated)]
+    for j, x in earlier:
+        if x.name == m.name or (x.known and m.known and p.kb.is_a(x.name, m.name)):
             return j
     # "six lab benches ... a microscope on each bench": the earlier mention its head word names
     head = singular(m.words[-1]) if m.words else ""
-    for j in range(k):
-        x = p.mentions[j]
-        if (
-            not x.group
-            and not x.definite
-            and not x.each
-            and not x.negated
-            and x.words
-            and singular(x.words[-1]) == head
-        ):
+    for j, x in earlier:
+        if x.words and singular(x.words[-1]) == head:
             return j
     return k
 
