@@ -209,3 +209,17 @@ def test_a_host_grows_within_its_prior_to_hold_what_the_text_puts_on_it():
     towel = next(o for o in plan.objects if o.name == "towel")
     assert min(stool.dimensions[0], stool.dimensions[2]) >= 1.4 * max(towel.dimensions[0], towel.dimensions[2]) - 1e-6
     assert stool.dimensions[0] <= knowledge.current().object("stool").size.max[0]
+
+
+def test_seats_listed_with_a_table_sit_at_it_unless_a_seat_group_elsewhere_takes_them():
+    """Bar stools listed with a kitchen island sit at it, although the room's dining table anchors their
+    group; armchairs listed with a dining table in a room with a sofa and a coffee table are the sofa's."""
+    p = parse(
+        "An open kitchen with a kitchen island with four bar stools and a dining table with six chairs around it."
+    )
+    names = {o.id: o.name for o in p.objects}
+    rel = {(names[r.subject], r.relation, names.get(r.target)) for r in p.relations}
+    assert ("bar_stool", "next_to", "kitchen_island") in rel
+    p = parse("A living room with a sofa, a coffee table and a dining table with six chairs and two armchairs.")
+    names = {o.id: o.name for o in p.objects}
+    assert not any(names[r.subject] == "armchair" and names.get(r.target) == "dining_table" for r in p.relations)

@@ -1923,12 +1923,16 @@ def _parents(p: Parse, objs: list[ObjectRequirement]) -> None:
 def _seats_at(kb: KnowledgeBase, seat: str, table: str, present: list[str]) -> bool:
     """Whether a seat listed with a table ("a dining table with six chairs and two armchairs") sits at it: its
     functional group (the most specific one whose anchor the text names, ``groups.yaml``) is one the table
-    anchors. Two armchairs with a sofa in the room are the sofa's, not the dining table's."""
+    anchors, or it is anchored here only by tables too. Two armchairs with a sofa in the room are the sofa's, not
+    the dining table's; four bar stools with a kitchen island stay at the island although a dining table anchors
+    their group."""
     if seat not in kb or table not in kb:
         return True
     groups = kb.groups_with_member(seat)
     home = next((g for g in groups if any(kb.anchors(g, c) for c in present if c in kb)), None)
-    return home is None or kb.anchors(home, table)
+    if home is None or kb.anchors(home, table):
+        return True
+    return all(kb.has_role(c, "table_like") for c in present if c in kb and kb.anchors(home, c))
 
 
 def _relations(p: Parse, objs: list[ObjectRequirement]) -> list[Relation]:
