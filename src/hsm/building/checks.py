@@ -159,14 +159,12 @@ def _raster(b: Building, scene: Scene, width: float, doors: bool) -> tuple[np.nd
     """Where a walker ``width`` wide can stand (its centre), over the whole house: inside rooms, off the floor
     objects; with ``doors`` the door openings bridge the walls."""
     from matplotlib.path import Path
-    from scipy import ndimage
 
     xs = [x for r in b.rooms for x, _ in r.vertices]
     zs = [z for r in b.rooms for _, z in r.vertices]
     x0, z0 = min(xs) - 1.0, min(zs) - 1.0
     nx, nz = int((max(xs) + 1.0 - x0) / CELL) + 1, int((max(zs) + 1.0 - z0) / CELL) + 1
-    gx, gz = np.meshgrid(x0 + (np.arange(nx) + 0.5) * CELL, z0 + (np.arange(nz) + 0.5) * CELL)
-    pts = np.column_stack([gx.ravel(), gz.ravel()])
+    pts = _cell_centres(x0, z0, nx, nz)
     free = np.zeros(nx * nz, bool)
     for r in b.rooms:
         free |= Path(np.asarray(r.vertices)).contains_points(pts)
@@ -183,14 +181,31 @@ def _raster(b: Building, scene: Scene, width: float, doors: bool) -> tuple[np.nd
                     p - t * half + n * 0.1,
                 ]
                 free |= Path(np.asarray(quad)).contains_points(pts)
-    for o in scene.objects:
+    return _walker_cells(free, pts, scene.objects, (nz, nx), width), (x0, z0)
+
+
+def _cell_centres(x0: float, z0: float, nx: int, nz: int) -> np.ndarray:
+    """(nx * nz, 2) centres (x, z) of a grid of :data:`CELL` cells from corner (x0, z0), row by row."""
+    gx, gz = np.meshgrid(x0 + (np.arange(nx) + 0.5) * CELL, z0 + (np.arange(nz) + 0.5) * CELL)
+    return np.column_stack([gx.ravel(), gz.ravel()])
+
+
+def _walker_cells(
+    free: np.ndarray, pts: np.ndarray, objects: list[SceneObject], shape: tuple[int, int], width: float
+) -> np.ndarray:
+    """The cells of ``free`` (flat, over ``pts``) where the centre of a walker ``width`` wide stands off every
+    blocking floor object: the free floor eroded by the walker's disk, shaped ``shape`` (rows, columns). ``free``
+    is cleared in place where objects stand."""
+    from matplotlib.path import Path
+    from scipy import ndimage
+
+    for o in objects:
         if _blocking(o):
             free &= ~Path(o.footprint()).contains_points(pts)
-    grid = free.reshape(nz, nx)
     rad = int(math.ceil(width / 2 / CELL))
     yy, xx = np.mgrid[-rad : rad + 1, -rad : rad + 1]
     disk = (xx**2 + yy**2) * CELL**2 <= (width / 2) ** 2
-    return ndimage.binary_erosion(grid, structure=disk, border_value=0), (x0, z0)
+    return ndimage.binary_erosion(free.reshape(shape), structure=disk, border_value=0)
 
 
 def b_thickness(b: Building, d: BuildingDoor) -> float:
@@ -299,21 +314,12 @@ def check_building(b: Building, scene: Scene) -> list[HouseCheck]:
 def _room_grid(room: Room, objects: list[SceneObject], width: float) -> tuple[np.ndarray, tuple[float, float]]:
     """Walker-centre cells of a one-room scene for a walker ``width`` wide, past its floor objects."""
     from matplotlib.path import Path
-    from scipy import ndimage
 
     x0, z0, x1, z1 = room.bounds()
     nx, nz = int((x1 - x0) / CELL) + 1, int((z1 - z0) / CELL) + 1
-    gx, gz = np.meshgrid(x0 + (np.arange(nx) + 0.5) * CELL, z0 + (np.arange(nz) + 0.5) * CELL)
-    pts = np.column_stack([gx.ravel(), gz.ravel()])
+    pts = _cell_centres(x0, z0, nx, nz)
     free = Path(np.asarray(room.vertices)).contains_points(pts)
-    for o in objects:
-        if _blocking(o):
-            free &= ~Path(o.footprint()).contains_points(pts)
-    grid = free.reshape(nz, nx)
-    rad = int(math.ceil(width / 2 / CELL))
-    yy, xx = np.mgrid[-rad : rad + 1, -rad : rad + 1]
-    disk = (xx**2 + yy**2) * CELL**2 <= (width / 2) ** 2
-    return ndimage.binary_erosion(grid, structure=disk, border_value=0), (x0, z0)
+    return _walker_cells(free, pts, objects, (nz, nx), width), (x0, z0)
 
 
 def _door_cells(room: Room, grid: np.ndarray, origin: tuple[float, float], depth: float) -> list:
