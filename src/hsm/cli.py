@@ -9,7 +9,7 @@ from __future__ import annotations
 import contextlib
 import json
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, Optional
 
@@ -780,10 +780,9 @@ def export_usd(
                                           "(default: the one recorded in scene.json)."),
 ) -> None:
     """Export a scene as USD with materials, colliders and masses (metres, Z-up by default)."""
-    from .export.source import library_for, load_scene_dir
     from .export.usd import write_usd
 
-    try:
+    with _export_errors(out):
         axis = up_axis.upper()
         if axis not in ("Y", "Z"):
             raise InputError(f"--up-axis must be Y or Z, got {up_axis!r}")
@@ -791,22 +790,25 @@ def export_usd(
             raise InputError(f"--dynamic must be small, none or all, got {dynamic!r}")
         if out.suffix.lower() not in (".usda", ".usdc", ".usd"):
             raise InputError(f"the USD file must end in .usda, .usdc or .usd, not {out.name!r}")
-        scene = load_scene_dir(scene_dir)
-        library, warnings = library_for(scene, assets)
-        for w in warnings:
-            typer.echo(f"warning: {w}", err=True)
+        scene, library = _load_for_export(scene_dir, assets)
         summary = write_usd(scene, out, library, up_axis=axis, dynamic=dynamic)  # type: ignore[arg-type]
-    except HSMError as e:
-        _fail(str(e))
-        return
-    except OSError as e:
-        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
-        return
     typer.echo(f"wrote {summary.path}: {summary.objects} objects, {summary.colliders} collision shapes, "
                f"{summary.dynamic} dynamic, {summary.joints} joints, {summary.materials} materials ({axis}-up, metres)")
 
 
 # --- simulation-ready exports: MJCF, URDF, and a MuJoCo check of the scene ------------------------
+
+
+@contextlib.contextmanager
+def _export_errors(out: Path) -> Iterator[None]:
+    """An exporter's clean failures: an ``HSMError`` is its own ``error:`` line, an ``OSError`` says that ``out``
+    cannot be written; both exit 2."""
+    try:
+        yield
+    except HSMError as e:
+        _fail(str(e))
+    except OSError as e:
+        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
 
 
 def _load_for_export(scene_dir: Path, assets: Optional[Path]):
@@ -829,17 +831,11 @@ def export_mjcf(
     """Export a scene for MuJoCo: free bodies, jointed doors and drawers, masses, inertias, friction (Z-up, metres)."""
     from .export.mjcf import write_mjcf
 
-    try:
+    with _export_errors(out):
         if out.suffix.lower() != ".xml":
             raise InputError(f"the MJCF file must end in .xml, not {out.name!r}")
         scene, library = _load_for_export(scene_dir, assets)
         model = write_mjcf(scene, out, library)
-    except HSMError as e:
-        _fail(str(e))
-        return
-    except OSError as e:
-        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
-        return
     for n in model.notes:
         typer.echo(f"note: {n}", err=True)
     typer.echo(f"wrote {out}: {len(model.bodies)} objects, {model.n_free} free bodies, {model.n_joints} joints, "
@@ -856,17 +852,11 @@ def export_urdf(
     """Export one URDF per object (links, joints, masses, inertias) and the poses that place them (Z-up, metres)."""
     from .export.urdf import write_urdf
 
-    try:
+    with _export_errors(out):
         if out.exists() and not out.is_dir():
             raise InputError(f"output {out} is a file; give a folder")
         scene, library = _load_for_export(scene_dir, assets)
         summary = write_urdf(scene, out, library)
-    except HSMError as e:
-        _fail(str(e))
-        return
-    except OSError as e:
-        _fail(f"cannot write {out}: {e.strerror or e.__class__.__name__}")
-        return
     typer.echo(f"wrote {out}: {summary.objects} URDF files, {summary.joints} joints, {summary.meshes} meshes "
                f"(Z-up, metres, radians)")
 
