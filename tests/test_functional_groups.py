@@ -179,6 +179,17 @@ def test_chairs_in_a_row_by_a_wall_are_no_audience_where_the_table_could_seat_th
     assert _verdicts(crowd, "seat_at_table") == []
 
 
+def test_stools_at_a_bar_counter_are_at_their_table_but_a_chair_there_is_not():
+    """A bar counter's companions (bar stools) standing at it are seats at their table, in a room whose dining
+    table they are far from; a dining chair at the same counter is still a dining seat astray."""
+    counter = _o("bar_counter_0", "bar_counter", 2.5, 3.6, 180.0, (2.0, 1.1, 0.6))  # front faces -Z
+    stools = [_o(f"stool_{k}", "stool", 2.0 + k, 3.05, 0.0, (0.4, 0.7, 0.4)) for k in range(2)]  # facing +Z
+    table = TABLE.model_copy(update={"transform": Transform(position=(2.5, 0.0, 1.0), yaw_deg=0.0)})
+    assert _verdicts(_scene(table, counter, *stools), "seat_at_table") == [True, True]
+    chair = _o("dining_chair_0", "dining_chair", 2.5, 3.05, 0.0, (0.45, 0.9, 0.5))
+    assert _verdicts(_scene(table, counter, chair), "seat_at_table") == [False]
+
+
 def test_desk_chair_turned_away_fails():
     desk = _o("desk_0", "desk", 2.5, 0.35, 0.0, (1.2, 0.75, 0.6))
     chair = _o("office_chair_0", "office_chair", 2.5, 1.0, 180.0, (0.6, 1.0, 0.6))

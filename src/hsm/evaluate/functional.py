@@ -220,6 +220,18 @@ def _first_group(kb: knowledge.KnowledgeBase, o: SceneObject, present: frozenset
     return g.name if g else None
 
 
+def _counter_seat(kb: knowledge.KnowledgeBase, counter: SceneObject, seat: SceneObject) -> bool:
+    """Whether ``seat`` is the kind of seat ``counter``'s type is used with (a kind of one of its knowledge-base
+    companions, or the companion's own parent type: bar stools, or stools, at a bar counter), so that a stool at
+    the bar is a seat at its table, not a dining seat astray. A plain chair is not a bar stool's parent."""
+    if counter.category not in kb or seat.category not in kb or not _role(kb, counter, "table_like"):
+        return False
+    return any(
+        kb.is_a(seat.category, c.category) or (c.category in kb and kb.object(c.category).parent == seat.category)
+        for c in kb.object(counter.category).companions
+    )
+
+
 def _anchors_of(kb: knowledge.KnowledgeBase, objs: list[SceneObject], group: str) -> list[SceneObject]:
     g = kb.groups.get(group)
     return [o for o in objs if g is not None and kb.anchors(g, o.category)]
@@ -272,7 +284,8 @@ def _seats(kb, floor: list[SceneObject], audience: frozenset[str] | set[str] = f
                 or _is(kb, s, "sofa")
             ):
                 continue
-            near = min(tables, key=lambda t: _gap(s, t))
+            hosts = [*tables, *(c for c in floor if _counter_seat(kb, c, s))]
+            near = min(hosts, key=lambda t: _gap(s, t))
             gap = _gap(s, near)
             most = GUEST_GAP if _is(kb, s, "guest_chair") else SEAT_GAP
             if gap > most:
