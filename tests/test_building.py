@@ -45,6 +45,8 @@ def _rooms(text: str) -> dict[str, tuple[str, str | None, str]]:
     [
         "A bedroom with a double bed and two nightstands.",
         "An open kitchen and dining area: a kitchen island with four bar stools.",
+        "A primary school classroom with desks in rows, the teacher's desk at the front and a reading corner.",
+        "A living room with a sofa, a TV and a cosy reading nook by the window.",
         "A basement home gym with a treadmill.",
         "A bedroom in a beach house with a bed.",
         "A primary school classroom of 6 x 8 m with colourful mats.",

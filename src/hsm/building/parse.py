@@ -87,6 +87,9 @@ class _Mention:
     reference: bool = False
     modifier: bool = False
     """"a two-bedroom flat": it says what the building holds, it is not a room of its own."""
+    zone: bool = False
+    """Named by a zone noun ("a reading corner", "a play area"): a room of a building, but in a text about one room
+    a part of it, so it never makes a text a building by itself."""
     qualifier: list[str] = field(default_factory=list)
     rooms: list[int] = field(default_factory=list)
     """Indexes of the rooms it stands for."""
@@ -250,8 +253,9 @@ def _mentions(kb: KnowledgeBase, s: str) -> list[_Mention]:
     out: list[_Mention] = []
     lo = 0
     noun_starts = {a for a, _b, _k in _building_nouns(kb, s)}
+    zones = set(kb.lexicon.container_nouns)
     for a, b, rtype, plural, attached in _merged_names(kb, s):
-        m = _Mention(start=a, name_start=a, end=b, room_type=rtype, plural=plural)
+        m = _Mention(start=a, name_start=a, end=b, room_type=rtype, plural=plural, zone=s[a:b].split()[-1] in zones)
         _read_before(kb, s, lo, a, m)
         m.attached = m.attached or attached
         m.modifier = (b + len(s[b:]) - len(s[b:].lstrip())) in noun_starts
@@ -297,14 +301,14 @@ def read_building(text: str, kb: KnowledgeBase | None = None) -> BuildingRequest
     parsed = [(sent, _prepared(sent), _mentions(kb, _prepared(sent))) for sent in sentences]
     first_s, first_m = parsed[0][1], parsed[0][2]
     kind = _leading_kind(kb, first_s, first_m)
-    subjects = [m for _, _, ms in parsed for m in ms if not m.reference]
+    subjects = [m for _, _, ms in parsed for m in ms if not (m.reference or m.zone)]
     # without a building noun, only rooms named with their own article or count make it a building: "an open
-    # kitchen and dining area" is one room
+    # kitchen and dining area" is one room, and so is a classroom with a reading corner
     types = {
         m.room_type
         for _, s, ms in parsed
         for m in ms
-        if (m.start < m.name_start or m.count or m.ordinal) and not m.modifier
+        if (m.start < m.name_start or m.count or m.ordinal) and not (m.modifier or m.zone)
     }
     several = any((m.count or 0) >= 2 or (m.plural and m.count is None and not m.definite) for m in subjects)
     if kind is None and len(types) < 2 and not several:
