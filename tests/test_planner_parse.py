@@ -218,8 +218,11 @@ def test_seats_listed_with_a_table_sit_at_it_unless_a_seat_group_elsewhere_takes
         "An open kitchen with a kitchen island with four bar stools and a dining table with six chairs around it."
     )
     names = {o.id: o.name for o in p.objects}
-    rel = {(names[r.subject], r.relation, names.get(r.target)) for r in p.relations}
+    rel = {(names[r.subject], r.relation, names[r.target]) for r in p.relations if r.target is not None}
     assert ("bar_stool", "next_to", "kitchen_island") in rel
     p = parse("A living room with a sofa, a coffee table and a dining table with six chairs and two armchairs.")
     names = {o.id: o.name for o in p.objects}
-    assert not any(names[r.subject] == "armchair" and names.get(r.target) == "dining_table" for r in p.relations)
+    assert not any(
+        names[r.subject] == "armchair" and r.target is not None and names[r.target] == "dining_table"
+        for r in p.relations
+    )
