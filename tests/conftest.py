@@ -14,6 +14,9 @@ SHARED = REPO.parent / "shared"
 # session (and of the processes it starts) go to one temporary folder, set before any test module imports hsm.
 _CACHE = tempfile.mkdtemp(prefix="hsm-test-cache-")
 os.environ["HSM_CACHE"] = _CACHE
+# the libraries' own caches too: Mesa's shader cache (views.png) and matplotlib's font cache
+os.environ["XDG_CACHE_HOME"] = os.path.join(_CACHE, "xdg")
+os.environ["MPLCONFIGDIR"] = os.path.join(_CACHE, "matplotlib")
 
 
 def pytest_unconfigure(config):
